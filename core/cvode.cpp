@@ -1,5 +1,7 @@
 #include "core/cvode.hpp"
 
+#include "core/nvector_kernels.hpp"
+
 #include <cvode/cvode.h>
 #include <nvector/nvector_serial.h>
 #include <sundials/sundials_context.h>
@@ -89,6 +91,10 @@ Cvode::Cvode(int n, Rhs rhs, const IntegratorOptions& options, int n_roots, Root
   if (SUNContext_Create(nullptr, &impl_->ctx) != 0) throw std::runtime_error("SUNContext_Create failed");
   impl_->y = N_VNew_Serial(n, impl_->ctx);
   impl_->dky = N_VNew_Serial(n, impl_->ctx);
+  if (!impl_->y || !impl_->dky) throw std::runtime_error("N_VNew_Serial failed");
+  // Before any clone: CVODE's and the solver's vectors copy these kernels.
+  install_short_vector_kernels(impl_->y);
+  install_short_vector_kernels(impl_->dky);
   const bool adams = options.method == IntegratorOptions::Method::adams;
   impl_->mem = CVodeCreate(adams ? CV_ADAMS : CV_BDF, impl_->ctx);
   if (!impl_->mem || !impl_->y) throw std::runtime_error("CVodeCreate failed");

@@ -79,46 +79,52 @@ FlightModel::FlightModel(const Case& c) {
   t_end_ = tr.time_s.back();
 }
 
+// The tables of one input table share its abscissa (the constructor builds them from the
+// same vector), so each group is searched once.
 FlightCondition FlightModel::at(double t) const {
   FlightCondition fc;
   fc.time_s = t;
   std::uint32_t cl = 0;
-  auto take = [&cl](const Table1D& tab, double x, std::uint32_t bit) {
-    if (tab.empty()) return 0.0;
-    const Sample1D s = tab.at(x);
-    if (s.clamped) cl |= bit;
-    return s.value;
+  auto locate = [&cl](const Table1D& lead, double x, std::uint32_t bit) {
+    const Bracket b = lead.locate(x);
+    if (b.clamped) cl |= bit;
+    return b;
   };
-  fc.velocity_m_s = take(velocity_, t, kClampTrajectory);
+  auto take = [](const Table1D& tab, const Bracket& b) { return tab.empty() ? 0.0 : tab.value_at(b); };
+
+  const Bracket bt = locate(velocity_, t, kClampTrajectory);
+  fc.velocity_m_s = velocity_.value_at(bt);
   if (altitude_form_) {
-    fc.altitude_m = take(altitude_, t, kClampTrajectory);
+    fc.altitude_m = altitude_.value_at(bt);
     const AtmosphereState atm = us76(fc.altitude_m);
     if (atm.above_us76) cl |= kClampAtmosphere;
     fc.qbar_pa = 0.5 * atm.density_kg_m3 * fc.velocity_m_s * fc.velocity_m_s;
     fc.mach = fc.velocity_m_s / atm.speed_of_sound_m_s;
   } else {
     fc.altitude_m = std::numeric_limits<double>::quiet_NaN();
-    fc.qbar_pa = take(qbar_, t, kClampTrajectory);
-    fc.mach = take(mach_, t, kClampTrajectory);
+    fc.qbar_pa = qbar_.value_at(bt);
+    fc.mach = mach_.value_at(bt);
   }
-  fc.mass_kg = take(mass_, t, kClampMass);
-  fc.pitch_inertia_kg_m2 = take(pitch_inertia_, t, kClampMass);
-  fc.roll_inertia_kg_m2 = take(roll_inertia_, t, kClampMass);
-  fc.x_cg_m = take(x_cg_, t, kClampMass);
+  const Bracket bm = locate(mass_, t, kClampMass);
+  fc.mass_kg = mass_.value_at(bm);
+  fc.pitch_inertia_kg_m2 = pitch_inertia_.value_at(bm);
+  fc.roll_inertia_kg_m2 = roll_inertia_.value_at(bm);
+  fc.x_cg_m = x_cg_.value_at(bm);
   // Propulsion tables end at burnout: past their ends the motor is off, which is not a clamp.
   if (!thrust_.empty() && t >= thrust_.front_x() && t <= thrust_.back_x()) {
-    fc.thrust_n = thrust_(t);
-    fc.mass_flow_kg_s = mass_flow_.empty() ? 0.0 : mass_flow_(t);
+    const Bracket bp = thrust_.locate(t);
+    fc.thrust_n = thrust_.value_at(bp);
+    fc.mass_flow_kg_s = take(mass_flow_, bp);
   }
   fc.nozzle_arm_m = nozzle_x_m_ - fc.x_cg_m;
-  const double M = fc.mach;
-  fc.c_n_alpha = take(c_n_alpha_, M, kClampAeroMach);
-  fc.x_cp_m = take(x_cp_, M, kClampAeroMach);
-  fc.c_a = take(c_a_, M, kClampAeroMach);
-  fc.c_mq = take(c_mq_, M, kClampAeroMach);
-  fc.c_lp = take(c_lp_, M, kClampAeroMach);
-  fc.c_l_delta = take(c_l_delta_, M, kClampAeroMach);
-  fc.c_npa = take(c_npa_, M, kClampAeroMach);
+  const Bracket ba = locate(c_n_alpha_, fc.mach, kClampAeroMach);
+  fc.c_n_alpha = c_n_alpha_.value_at(ba);
+  fc.x_cp_m = x_cp_.value_at(ba);
+  fc.c_a = take(c_a_, ba);
+  fc.c_mq = take(c_mq_, ba);
+  fc.c_lp = take(c_lp_, ba);
+  fc.c_l_delta = take(c_l_delta_, ba);
+  fc.c_npa = take(c_npa_, ba);
   fc.diameter_m = diameter_m_;
   fc.area_m2 = area_m2_;
   fc.clamps = cl;

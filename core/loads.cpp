@@ -27,8 +27,8 @@ void note(std::uint32_t* clamps, const Sample2D& s, const Table2D& t, double ang
 
 }  // namespace
 
-LoadModel::LoadModel(const Vehicle& v, const Asymmetries& a, AeroModel model)
-    : fins_(v.fins), asym_(a), model_(model) {
+LoadModel::LoadModel(const Vehicle& v, const Asymmetries& a, AeroModel model) : fins_(v.fins), model_(model) {
+  set_asymmetries(a);
   if (model_ == AeroModel::nonlinear) {
     const auto& nl = v.nonlinear;
     c_n_ = make(nl.c_n);
@@ -42,6 +42,14 @@ LoadModel::LoadModel(const Vehicle& v, const Asymmetries& a, AeroModel model)
     moment_reference_x_m_ = nl.moment_reference_x_m;
     nonlinear_principal_ = !c_n_.empty();
   }
+}
+
+void LoadModel::set_asymmetries(const Asymmetries& a) {
+  asym_ = a;
+  delta_cg_ = std::polar(a.cg_offset_m, a.cg_offset_angle_rad);
+  c_m0_direction_ = std::polar(1.0, a.c_m0_angle_rad);
+  thrust_misalignment_ = std::polar(a.thrust_misalignment_rad, a.thrust_misalignment_angle_rad);
+  nozzle_offset_ = std::polar(a.nozzle_offset_m, a.nozzle_offset_angle_rad);
 }
 
 LoadModel::PlaneCoefficients LoadModel::plane(const FlightCondition& fc, double a, std::uint32_t* clamps) const {
@@ -97,7 +105,6 @@ Loads LoadModel::evaluate(const FlightCondition& fc, const LoadState& s) const {
   const double d = fc.diameter_m;
   const double V = fc.velocity_m_s;
   const double alpha = s.xi.imag(), beta = s.xi.real();
-  const double alpha_t = std::abs(s.xi);
   const cplx I(0.0, 1.0);
   const cplx q_ir = -I * s.w_c;  // q + i r
 
@@ -113,7 +120,8 @@ Loads LoadModel::evaluate(const FlightCondition& fc, const LoadState& s) const {
   // frame F = qA (C_Y - i C_N), M = qA d (C_m + i C_n); rotated to the body by -i u.
   cplx f_induced = 0.0;
   double c_x_induced = 0.0;
-  if (model_ == AeroModel::nonlinear && alpha_t > 0.0) {
+  const double alpha_t = model_ == AeroModel::nonlinear ? std::abs(s.xi) : 0.0;
+  if (alpha_t > 0.0) {
     const cplx u = s.xi / alpha_t;
     const double phi_a = std::arg(s.xi) - fins_.fin1_roll_rad;
     const InducedCoefficients ic = induced(fc, alpha_t, phi_a, &out.clamps);
@@ -131,17 +139,13 @@ Loads LoadModel::evaluate(const FlightCondition& fc, const LoadState& s) const {
   m += -fc.mass_flow_kg_s * fc.jet_radius_squared() * q_ir;
 
   // Asymmetries (spec section 1).
-  const Asymmetries& as = asym_;
-  const cplx delta_cg = std::polar(as.cg_offset_m, as.cg_offset_angle_rad);
-  m += -I * qA * d * as.c_m0 * std::polar(1.0, as.c_m0_angle_rad);  // trim moment M_c0
-  const cplx thrust_lateral = fc.thrust_n * std::polar(as.thrust_misalignment_rad, as.thrust_misalignment_angle_rad);
-  m += -I * fc.thrust_n *
-       (fc.nozzle_arm_m * std::polar(as.thrust_misalignment_rad, as.thrust_misalignment_angle_rad) +
-        std::polar(as.nozzle_offset_m, as.nozzle_offset_angle_rad));
+  m += -I * qA * d * asym_.c_m0 * c_m0_direction_;  // trim moment M_c0
+  const cplx thrust_lateral = fc.thrust_n * thrust_misalignment_;
+  m += -I * fc.thrust_n * (fc.nozzle_arm_m * thrust_misalignment_ + nozzle_offset_);
 
   // Axial force on the axis, acting off the offset c.g.: M_c = i X Delta.
   out.axial_n = fc.thrust_n - qA * (fc.c_a + c_x_induced);
-  m += I * out.axial_n * delta_cg;
+  m += I * out.axial_n * delta_cg_;
 
   out.force_n = f_aero + f_induced + thrust_lateral;
   out.moment_nm = m;
@@ -151,7 +155,7 @@ Loads LoadModel::evaluate(const FlightCondition& fc, const LoadState& s) const {
   // the side thrust is second order and neglected.)
   out.roll.fins_nm = qA * d * fc.c_l_delta * fins_.cant_rad;
   if (V > 0) out.roll.damping_nm = qA * d * fc.c_lp * s.p * d / (2.0 * V);
-  out.roll.cg_offset_nm = -std::imag(std::conj(delta_cg) * out.force_n);
+  out.roll.cg_offset_nm = -std::imag(std::conj(delta_cg_) * out.force_n);
   return out;
 }
 

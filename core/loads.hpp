@@ -53,7 +53,7 @@ class LoadModel {
   Loads evaluate(const FlightCondition& fc, const LoadState& s) const;
 
   const Asymmetries& asymmetries() const { return asym_; }
-  void set_asymmetries(const Asymmetries& a) { asym_ = a; }
+  void set_asymmetries(const Asymmetries& a);
   const Fins& fins() const { return fins_; }
   AeroModel model() const { return model_; }
 
@@ -75,6 +75,9 @@ class LoadModel {
  private:
   Fins fins_;
   Asymmetries asym_;
+  // The asymmetries as phasors, computed once (spec section 1): Delta = dcg e^{i Gamma},
+  // e^{i theta_m0}, eps e^{i theta_e}, a_n e^{i theta_n}.
+  cplx delta_cg_, c_m0_direction_, thrust_misalignment_, nozzle_offset_;
   AeroModel model_;
   Table2D c_n_, c_m_, c_xi_, c_ni_, c_yi_, c_mi_, c_nyi_, c_li_;
   double moment_reference_x_m_ = 0;

@@ -64,6 +64,14 @@ class Table1D {
 
   Sample1D at(double x) const;
   double operator()(double x) const { return at(x).value; }
+  // Tables on one abscissa (the columns of one input table) share one search: locate
+  // once, then read each column at the bracket. b must come from a table whose x() equals
+  // this one's.
+  Bracket locate(double x) const { return gx_.locate(x_, x); }
+  double value_at(const Bracket& b) const {
+    if (x_.size() == 1) return y_[0];
+    return y_[b.i] + b.frac * (y_[b.i + 1] - y_[b.i]);
+  }
 
  private:
   std::vector<double> x_, y_;
