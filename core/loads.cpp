@@ -10,14 +10,15 @@ Table2D make(const CoefficientTable& t) {
   return Table2D(t.angle_rad, t.mach, t.values);
 }
 
-// Odd extension of a table given for angles >= 0.
-Sample2D odd_lookup(const Table2D& t, double angle, double mach) {
-  Sample2D s = t.at(std::fabs(angle), mach);
-  if (angle < 0) s.value = -s.value;  // slope_x of an odd function is even
+// Odd extension of a table given for angles >= 0: look up at |angle| (located on the
+// table's angle axis), negate the value for angle < 0; the slope of an odd function is even.
+Sample1D odd_lookup(const Table2D& t, double angle, const Bracket& abs_angle, const Bracket& mach) {
+  Sample1D s = t.along_x(abs_angle, mach);
+  if (angle < 0) s.value = -s.value;
   return s;
 }
 
-void note(std::uint32_t* clamps, const Sample2D& s, const Table2D& t, double angle, double mach) {
+void note(std::uint32_t* clamps, const Sample1D& s, const Table2D& t, double angle, double mach) {
   if (!clamps || !s.clamped) return;
   const auto& a = t.x();
   const auto& m = t.y();
@@ -41,6 +42,16 @@ LoadModel::LoadModel(const Vehicle& v, const Asymmetries& a, AeroModel model) : 
     c_li_ = make(nl.c_li);
     moment_reference_x_m_ = nl.moment_reference_x_m;
     nonlinear_principal_ = !c_n_.empty();
+    c_m_on_c_n_angles_ = nonlinear_principal_ && !c_m_.empty() && c_m_.same_x(c_n_);
+    // Each induced table shares the angle search of the first earlier one on equal angles.
+    for (int k = 0; k < kInducedTables; ++k) {
+      induced_angle_lead_[k] = k;
+      for (int j = 0; j < k; ++j)
+        if (!(this->*kInduced[j]).empty() && (this->*kInduced[j]).same_x(this->*kInduced[k])) {
+          induced_angle_lead_[k] = j;
+          break;
+        }
+    }
   }
 }
 
@@ -52,7 +63,30 @@ void LoadModel::set_asymmetries(const Asymmetries& a) {
   nozzle_offset_ = std::polar(a.nozzle_offset_m, a.nozzle_offset_angle_rad);
 }
 
+LoadModel::MachBrackets LoadModel::mach_brackets(double mach) const {
+  MachBrackets mb;
+  if (model_ != AeroModel::nonlinear) return mb;
+  mb.c_n = c_n_.locate_y(mach);
+  mb.c_m = c_m_.locate_y(mach);
+  mb.c_xi = c_xi_.locate_y(mach);
+  mb.c_ni = c_ni_.locate_y(mach);
+  mb.c_yi = c_yi_.locate_y(mach);
+  mb.c_mi = c_mi_.locate_y(mach);
+  mb.c_nyi = c_nyi_.locate_y(mach);
+  mb.c_li = c_li_.locate_y(mach);
+  return mb;
+}
+
 LoadModel::PlaneCoefficients LoadModel::plane(const FlightCondition& fc, double a, std::uint32_t* clamps) const {
+  if (!nonlinear_principal_) return plane(fc, a, MachBrackets{}, clamps);
+  MachBrackets mb;
+  mb.c_n = c_n_.locate_y(fc.mach);
+  mb.c_m = c_m_.locate_y(fc.mach);
+  return plane(fc, a, mb, clamps);
+}
+
+LoadModel::PlaneCoefficients LoadModel::plane(const FlightCondition& fc, double a, const MachBrackets& mb,
+                                              std::uint32_t* clamps) const {
   PlaneCoefficients pc;
   if (!nonlinear_principal_) {
     // Linear: C_N = C_Na a acting at x_cp, no pure moment there.
@@ -61,17 +95,18 @@ LoadModel::PlaneCoefficients LoadModel::plane(const FlightCondition& fc, double 
     pc.reference_x_m = fc.x_cp_m;
     return pc;
   }
-  const Sample2D n = odd_lookup(c_n_, a, fc.mach);
+  const Bracket abs_a = c_n_.locate_x(std::fabs(a));
+  const Sample1D n = odd_lookup(c_n_, a, abs_a, mb.c_n);
   note(clamps, n, c_n_, a, fc.mach);
   pc.c_n = n.value;
-  pc.dc_n = n.slope_x;
+  pc.dc_n = n.slope;
   if (c_m_.empty()) {
     pc.reference_x_m = fc.x_cp_m;  // C_N(alpha) acting at the linear centre of pressure
   } else {
-    const Sample2D m = odd_lookup(c_m_, a, fc.mach);
+    const Sample1D m = odd_lookup(c_m_, a, c_m_on_c_n_angles_ ? abs_a : c_m_.locate_x(std::fabs(a)), mb.c_m);
     note(clamps, m, c_m_, a, fc.mach);
     pc.c_m = m.value;
-    pc.dc_m = m.slope_x;
+    pc.dc_m = m.slope;
     pc.reference_x_m = moment_reference_x_m_;
   }
   return pc;
@@ -79,23 +114,38 @@ LoadModel::PlaneCoefficients LoadModel::plane(const FlightCondition& fc, double 
 
 LoadModel::InducedCoefficients LoadModel::induced(const FlightCondition& fc, double alpha_t, double phi_a,
                                                   std::uint32_t* clamps) const {
+  if (model_ != AeroModel::nonlinear || fins_.count == 0) return {};
+  return induced(fc, alpha_t, induced_phase(phi_a), mach_brackets(fc.mach), clamps);
+}
+
+LoadModel::InducedPhase LoadModel::induced_phase(double phi_a) const {
+  const double n = fins_.count;
+  return {std::sin(n * phi_a / 2.0), std::sin(n * phi_a)};
+}
+
+LoadModel::InducedCoefficients LoadModel::induced(const FlightCondition& fc, double alpha_t, const InducedPhase& phase,
+                                                  const MachBrackets& mb, std::uint32_t* clamps) const {
   InducedCoefficients ic;
   if (model_ != AeroModel::nonlinear || fins_.count == 0) return ic;
-  const double n = fins_.count;
-  const double s_half = std::sin(n * phi_a / 2.0);  // sin(N phi_a / 2)
-  const double s_full = std::sin(n * phi_a);        // sin(N phi_a)
-  auto get = [&](const Table2D& t) {
-    if (t.empty()) return 0.0;
-    const Sample2D s = t.at(alpha_t, fc.mach);
+  const double s_half = phase.s_half, s_full = phase.s_full;
+  const Bracket* mach[kInducedTables] = {&mb.c_xi, &mb.c_ni, &mb.c_mi, &mb.c_yi, &mb.c_nyi, &mb.c_li};
+  double value[kInducedTables] = {};
+  Bracket angle[kInducedTables];
+  for (int k = 0; k < kInducedTables; ++k) {
+    const Table2D& t = this->*kInduced[k];
+    if (t.empty()) continue;
+    const int lead = induced_angle_lead_[k];
+    angle[k] = lead == k ? t.locate_x(alpha_t) : angle[lead];
+    const Sample1D s = t.along_x(angle[k], *mach[k]);
     note(clamps, s, t, alpha_t, fc.mach);
-    return s.value;
-  };
-  ic.c_x = get(c_xi_) * s_half;
-  ic.c_n = get(c_ni_) * s_half;
-  ic.c_m = get(c_mi_) * s_half;
-  ic.c_y = get(c_yi_) * s_full;
-  ic.c_n_yaw = get(c_nyi_) * s_full;
-  ic.c_l = get(c_li_) * s_full;
+    value[k] = s.value;
+  }
+  ic.c_x = value[0] * s_half;
+  ic.c_n = value[1] * s_half;
+  ic.c_m = value[2] * s_half;
+  ic.c_y = value[3] * s_full;
+  ic.c_n_yaw = value[4] * s_full;
+  ic.c_l = value[5] * s_full;
   return ic;
 }
 
@@ -110,8 +160,9 @@ Loads LoadModel::evaluate(const FlightCondition& fc, const LoadState& s) const {
 
   // Principal aerodynamics per body plane: F = -qA (C_N(beta) + i C_N(alpha)) at the
   // reference station; pure moment qA d (C_m(alpha) - i C_m(beta)) about it.
-  const PlaneCoefficients pa = plane(fc, alpha, &out.clamps);
-  const PlaneCoefficients pb = plane(fc, beta, &out.clamps);
+  const MachBrackets mb = mach_brackets(fc.mach);
+  const PlaneCoefficients pa = plane(fc, alpha, mb, &out.clamps);
+  const PlaneCoefficients pb = plane(fc, beta, mb, &out.clamps);
   const cplx f_aero = -qA * cplx(pb.c_n, pa.c_n);
   const double arm_aero = fc.x_cg_m - pa.reference_x_m;  // station forward of the c.g.
   cplx m = I * arm_aero * f_aero + qA * d * cplx(pa.c_m, -pb.c_m);
@@ -124,7 +175,7 @@ Loads LoadModel::evaluate(const FlightCondition& fc, const LoadState& s) const {
   if (alpha_t > 0.0) {
     const cplx u = s.xi / alpha_t;
     const double phi_a = std::arg(s.xi) - fins_.fin1_roll_rad;
-    const InducedCoefficients ic = induced(fc, alpha_t, phi_a, &out.clamps);
+    const InducedCoefficients ic = induced(fc, alpha_t, induced_phase(phi_a), mb, &out.clamps);
     f_induced = -qA * cplx(ic.c_n, ic.c_y) * u;
     m += I * (fc.x_cg_m - moment_reference_x_m_) * f_induced + qA * d * cplx(ic.c_m, ic.c_n_yaw) * (-I * u);
     c_x_induced = ic.c_x;

@@ -66,11 +66,29 @@ class LoadModel {
   };
   PlaneCoefficients plane(const FlightCondition& fc, double angle_rad, std::uint32_t* clamps = nullptr) const;
 
+  // Every nonlinear table located in Mach at one Mach number. Lookups at one flight
+  // condition (a time point's many angles) then search only in angle; each table keeps
+  // its own Mach axis.
+  struct MachBrackets {
+    Bracket c_n, c_m, c_xi, c_ni, c_yi, c_mi, c_nyi, c_li;
+  };
+  MachBrackets mach_brackets(double mach) const;
+  // As above, with mb = mach_brackets(fc.mach).
+  PlaneCoefficients plane(const FlightCondition& fc, double angle_rad, const MachBrackets& mb,
+                          std::uint32_t* clamps = nullptr) const;
+
   struct InducedCoefficients {
     double c_x = 0, c_n = 0, c_y = 0, c_m = 0, c_n_yaw = 0, c_l = 0;  // already times sin(...)
   };
   InducedCoefficients induced(const FlightCondition& fc, double alpha_t, double phi_a,
                               std::uint32_t* clamps = nullptr) const;
+  // sin(N phi_a / 2) and sin(N phi_a): fixed along one trim direction.
+  struct InducedPhase {
+    double s_half = 0, s_full = 0;
+  };
+  InducedPhase induced_phase(double phi_a) const;
+  InducedCoefficients induced(const FlightCondition& fc, double alpha_t, const InducedPhase& phase,
+                              const MachBrackets& mb, std::uint32_t* clamps = nullptr) const;
 
  private:
   Fins fins_;
@@ -82,6 +100,12 @@ class LoadModel {
   Table2D c_n_, c_m_, c_xi_, c_ni_, c_yi_, c_mi_, c_nyi_, c_li_;
   double moment_reference_x_m_ = 0;
   bool nonlinear_principal_ = false;
+  // Angle searches shared between tables on equal angle axes (the usual case).
+  bool c_m_on_c_n_angles_ = false;
+  static constexpr int kInducedTables = 6;
+  static constexpr Table2D LoadModel::*kInduced[kInducedTables] = {
+      &LoadModel::c_xi_, &LoadModel::c_ni_, &LoadModel::c_mi_, &LoadModel::c_yi_, &LoadModel::c_nyi_, &LoadModel::c_li_};
+  int induced_angle_lead_[kInducedTables] = {0, 1, 2, 3, 4, 5};
 };
 
 }  // namespace rollres::core

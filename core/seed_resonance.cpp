@@ -34,6 +34,7 @@ class SeedProblem {
  public:
   SeedProblem(const LoadModel& loads, const FlightCondition& fc, double pdot, double sigma, SeedOptions::Assembly mode)
       : loads_(loads), fc_(fc), pdot_(pdot), sigma_(sigma), mode_(mode), t_(linear_trim_terms(fc, loads.asymmetries())) {
+    mach_ = loads.mach_brackets(fc.mach);
     qa_ = fc.qbar_pa * fc.area_m2;
     mv_ = fc.mass_kg * fc.velocity_m_s;
     ip_ = fc.pitch_inertia_kg_m2;
@@ -54,7 +55,7 @@ class SeedProblem {
   void set_direction(cplx u, double kappa, double alpha_check) {
     u_ = u;
     kappa_ = kappa;
-    phi_a_ = std::arg(u) - loads_.fins().fin1_roll_rad;
+    phase_ = loads_.induced_phase(std::arg(u) - loads_.fins().fin1_roll_rad);
     if (mode_ != SeedOptions::Assembly::verify) {
       fast_ = mode_ == SeedOptions::Assembly::trusted;
       return;
@@ -84,8 +85,8 @@ class SeedProblem {
       clamps |= l.clamps;
       moment = l.moment_nm - m_ref_;
       axial = l.axial_n;
-      pa = loads_.plane(fc_, xi.imag(), &clamps);
-      pb = loads_.plane(fc_, xi.real(), &clamps);
+      pa = loads_.plane(fc_, xi.imag(), mach_, &clamps);
+      pb = loads_.plane(fc_, xi.real(), mach_, &clamps);
     }
     const cplx z = moment * std::conj(u_) / (ip_ * alpha);  // M/(I xi) = i omega_s^2 + nu (|u| = 1)
     st.omega2 = z.imag();
@@ -132,14 +133,14 @@ class SeedProblem {
                         LoadModel::PlaneCoefficients& pb) {
     const cplx i(0.0, 1.0);
     const cplx xi = alpha * u_;
-    pa = loads_.plane(fc_, xi.imag(), &clamps);
-    pb = loads_.plane(fc_, xi.real(), &clamps);
+    pa = loads_.plane(fc_, xi.imag(), mach_, &clamps);
+    pb = loads_.plane(fc_, xi.real(), mach_, &clamps);
     const double d = fc_.diameter_m, arm = fc_.x_cg_m - pa.reference_x_m;
     const cplx f = -qa_ * cplx(pb.c_n, pa.c_n);
     cplx m = i * arm * f + qa_ * d * cplx(pa.c_m, -pb.c_m);
     double c_x = 0;
     if (loads_.model() == AeroModel::nonlinear && alpha > 0) {
-      const LoadModel::InducedCoefficients ic = loads_.induced(fc_, alpha, phi_a_, &clamps);
+      const LoadModel::InducedCoefficients ic = loads_.induced(fc_, alpha, phase_, mach_, &clamps);
       const cplx f_ind = -qa_ * cplx(ic.c_n, ic.c_y) * u_;
       m += i * arm * f_ind + qa_ * d * cplx(ic.c_m, ic.c_n_yaw) * (-i * u_);
       c_x = ic.c_x;
@@ -157,7 +158,8 @@ class SeedProblem {
   double qa_ = 0, mv_ = 0, ip_ = 0, magnus_ = 0;
   cplx m_ref_;
   cplx u_{0.0, 1.0};
-  double phi_a_ = 0;
+  LoadModel::MachBrackets mach_;      // the tables located at fc's Mach, once
+  LoadModel::InducedPhase phase_;     // sin(N phi_a / 2), sin(N phi_a) along u
   double kappa_ = 1.0;
   bool fast_ = false;
   cplx delta_cg_;
@@ -224,14 +226,18 @@ SeedResonance seed_resonance(const LoadModel& loads, const FlightCondition& fc, 
   // A hint (a neighbouring solution: the previous time point, or another orientation of
   // the family) only moves the start of the upward stepping to just below it, once p1 < p2
   // is confirmed there; the steps then grow back to step_factor.
+  // The first step brackets the hint by about +-kHintBracket (neighbouring time points
+  // differ by ~1.4% at the median on the benchmark trajectory); a hint that is off only
+  // costs steps, which double their growth each time.
+  constexpr double kHintBracket = 0.02;
   double factor = o.step_factor;
   if (alpha_hint > lo && alpha_hint < o.alpha_max_rad) {
-    const double a = 0.98 * alpha_hint;
+    const double a = (1.0 - kHintBracket) * alpha_hint;
     const Step sa = sp.at(a);
     if (std::isfinite(sa.s1) && !std::isnan(sa.s2) && g_of(sa) < 0) {
       lo = a;
       s_lo = sa;
-      factor = std::min(1.04, o.step_factor);
+      factor = std::min(1.0 + 2.0 * kHintBracket, o.step_factor);
     }
   }
   double hi = lo;
@@ -249,7 +255,10 @@ SeedResonance seed_resonance(const LoadModel& loads, const FlightCondition& fc, 
     lo = hi;
     s_lo = s_hi;
   }
-  // Refine the crossing of g = p1 - p2 (Illinois; bisection where g is unbounded).
+  // Refine the crossing of g = p1 - p2: regula falsi with the Anderson-Bjorck
+  // modification (when the new point falls on the same side twice, the far end's g is
+  // scaled by 1 - g_new / g_old, or halved, as Illinois does, if that is not positive);
+  // bisection where g is unbounded.
   double g_lo = g_of(s_lo), g_hi = g_of(s_hi);
   int side = 0;
   Step s_m = s_hi;
@@ -262,17 +271,22 @@ SeedResonance seed_resonance(const LoadModel& loads, const FlightCondition& fc, 
     if (std::isnan(g)) {  // the restoring moment vanished inside the bracket: keep below it
       hi = m;
       g_hi = 1.0;
+      side = 0;
       continue;
     }
+    auto scale = [](double g_new, double g_old) {
+      const double f = 1.0 - g_new / g_old;
+      return f > 0 && std::isfinite(f) ? f : 0.5;
+    };
     if (g > 0) {
+      if (side == 1) g_lo *= scale(g, g_hi);
       hi = m;
       g_hi = g;
-      if (side == 1) g_lo *= 0.5;
       side = 1;
     } else {
+      if (side == -1) g_hi *= scale(g, g_lo);
       lo = m;
       g_lo = g;
-      if (side == -1) g_hi *= 0.5;
       side = -1;
     }
     if (g == 0) break;

@@ -121,25 +121,40 @@ Table2D::Table2D(std::vector<double> x, std::vector<double> y, std::vector<doubl
   gy_ = Grid(y_);
 }
 
-Sample2D Table2D::at(double x, double y) const {
-  Sample2D s;
-  if (x_.empty()) return s;
-  const Bracket bx = gx_.locate(x_, x), by = gy_.locate(y_, y);
-  s.clamped = bx.clamped || by.clamped;
+Sample2D Table2D::at(double x, double y) const { return at(x, locate_y(y)); }
+
+Table2D::Corners Table2D::corners(const Bracket& bx, const Bracket& by) const {
   const std::size_t ny = y_.size();
   const std::size_t ix1 = x_.size() > 1 ? bx.i + 1 : bx.i;
   const std::size_t iy1 = ny > 1 ? by.i + 1 : by.i;
-  const double v00 = v_[bx.i * ny + by.i], v01 = v_[bx.i * ny + iy1];
-  const double v10 = v_[ix1 * ny + by.i], v11 = v_[ix1 * ny + iy1];
-  const double fx = bx.frac, fy = by.frac;
-  const double a = v00 + fy * (v01 - v00);  // at x_i
-  const double b = v10 + fy * (v11 - v10);  // at x_{i+1}
-  s.value = a + fx * (b - a);
-  if (bx.width > 0 && !bx.clamped) s.slope_x = (b - a) / bx.width;
+  return {v_[bx.i * ny + by.i], v_[bx.i * ny + iy1], v_[ix1 * ny + by.i], v_[ix1 * ny + iy1]};
+}
+
+Sample1D Table2D::along_x(const Bracket& bx, const Bracket& by) const {
+  Sample1D s;
+  if (x_.empty()) return s;
+  s.clamped = bx.clamped || by.clamped;
+  const Corners c = corners(bx, by);
+  const double a = c.v00 + by.frac * (c.v01 - c.v00);  // at x_i
+  const double b = c.v10 + by.frac * (c.v11 - c.v10);  // at x_{i+1}
+  s.value = a + bx.frac * (b - a);
+  if (bx.width > 0 && !bx.clamped) s.slope = (b - a) / bx.width;
+  return s;
+}
+
+Sample2D Table2D::at(double x, const Bracket& by) const {
+  Sample2D s;
+  if (x_.empty()) return s;
+  const Bracket bx = locate_x(x);
+  const Sample1D along = along_x(bx, by);
+  s.value = along.value;
+  s.slope_x = along.slope;
+  s.clamped = along.clamped;
   if (by.width > 0 && !by.clamped) {
-    const double c = v00 + fx * (v10 - v00);
-    const double d = v01 + fx * (v11 - v01);
-    s.slope_y = (d - c) / by.width;
+    const Corners c = corners(bx, by);
+    const double lo = c.v00 + bx.frac * (c.v10 - c.v00);
+    const double hi = c.v01 + bx.frac * (c.v11 - c.v01);
+    s.slope_y = (hi - lo) / by.width;
   }
   return s;
 }

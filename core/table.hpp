@@ -90,8 +90,21 @@ class Table2D {
   const std::vector<double>& values() const { return v_; }
 
   Sample2D at(double x, double y) const;
+  // Lookups at one y (one Mach number) search y once: at(x, locate_y(y)) == at(x, y).
+  Bracket locate_y(double y) const { return gy_.locate(y_, y); }
+  Sample2D at(double x, const Bracket& by) const;
+  // Tables on equal x axes share one x search as well.
+  Bracket locate_x(double x) const { return gx_.locate(x_, x); }
+  bool same_x(const Table2D& other) const { return x_ == other.x_; }
+  // The value and d/dx (slope) at located (x, y): what at(x, y) gives, without d/dy.
+  Sample1D along_x(const Bracket& bx, const Bracket& by) const;
 
  private:
+  struct Corners {
+    double v00, v01, v10, v11;  // (x_i, y_j), (x_i, y_j+1), (x_i+1, y_j), (x_i+1, y_j+1)
+  };
+  Corners corners(const Bracket& bx, const Bracket& by) const;
+
   std::vector<double> x_, y_, v_;
   Grid gx_, gy_;
 };
