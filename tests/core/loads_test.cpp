@@ -167,6 +167,57 @@ TEST(Loads, InducedRollSignAtTwentyTwoAndAHalfDegrees) {
   EXPECT_EQ(LoadModel(v, {}, AeroModel::linear).evaluate(f.fc, {std::polar(alpha_t, 0.39), 0.0, 0.0}).roll.induced_nm, 0.0);
 }
 
+// The nonlinear lookups share their Mach and angle searches between tables on equal axes.
+// Against a direct Table2D lookup of every table: induced tables on the same and on
+// different angle axes (and a different Mach axis), c_m on other angles than c_n.
+TEST(Loads, SharedTableSearchesGiveTheDirectLookups) {
+  Fixture f;
+  Vehicle v = f.cs.vehicle;
+  v.fins.count = 4;
+  v.fins.fin1_roll_rad = 0.3;
+  auto table = [](std::vector<double> angles, std::vector<double> machs, double scale) {
+    CoefficientTable t;
+    t.angle_rad = angles;
+    t.mach = machs;
+    for (double a : angles)
+      for (double m : machs) t.values.push_back(scale * (a + 0.3 * a * a) * (1.0 + 0.1 * m));
+    return t;
+  };
+  const std::vector<double> a1{0.0, 0.1, 0.2, 0.4}, a2{0.0, 0.05, 0.3}, m1{0.5, 2.0, 5.0}, m2{0.8, 3.0};
+  NonlinearAero& nl = v.nonlinear;
+  nl.c_n = table(a1, m1, 20.0);
+  nl.c_m = table(a2, m1, -8.0);
+  nl.c_xi = table(a1, m1, 0.3);
+  nl.c_ni = table(a2, m1, 1.1);
+  nl.c_yi = table(a1, m2, 0.7);
+  nl.c_mi = table(a2, m1, -0.9);
+  nl.c_nyi = table(a1, m1, 0.4);
+  nl.c_li = table(a2, m2, 0.05);
+  nl.moment_reference_x_m = 1.0;
+  const LoadModel lm(v, {}, AeroModel::nonlinear);
+  auto direct = [&](const CoefficientTable& c, double angle) {
+    const Sample2D s = Table2D(c.angle_rad, c.mach, c.values).at(std::fabs(angle), f.fc.mach);
+    return std::pair<double, double>{angle < 0 ? -s.value : s.value, s.slope_x};
+  };
+  for (double angle : {-0.35, -0.12, 0.0, 0.04, 0.1, 0.27, 0.5}) {
+    const LoadModel::PlaneCoefficients pc = lm.plane(f.fc, angle);
+    EXPECT_EQ(pc.c_n, direct(nl.c_n, angle).first) << angle;
+    EXPECT_EQ(pc.dc_n, direct(nl.c_n, angle).second) << angle;
+    EXPECT_EQ(pc.c_m, direct(nl.c_m, angle).first) << angle;
+    EXPECT_EQ(pc.dc_m, direct(nl.c_m, angle).second) << angle;
+    if (angle < 0) continue;
+    const double phi_a = 0.2;
+    const LoadModel::InducedCoefficients ic = lm.induced(f.fc, angle, phi_a);
+    const double s_half = std::sin(2.0 * phi_a), s_full = std::sin(4.0 * phi_a);
+    EXPECT_EQ(ic.c_x, direct(nl.c_xi, angle).first * s_half) << angle;
+    EXPECT_EQ(ic.c_n, direct(nl.c_ni, angle).first * s_half) << angle;
+    EXPECT_EQ(ic.c_m, direct(nl.c_mi, angle).first * s_half) << angle;
+    EXPECT_EQ(ic.c_y, direct(nl.c_yi, angle).first * s_full) << angle;
+    EXPECT_EQ(ic.c_n_yaw, direct(nl.c_nyi, angle).first * s_full) << angle;
+    EXPECT_EQ(ic.c_l, direct(nl.c_li, angle).first * s_full) << angle;
+  }
+}
+
 TEST(Loads, DampingMomentsOpposeRates) {
   Fixture f;
   const LoadModel lm(f.cs.vehicle, {}, AeroModel::linear);

@@ -97,5 +97,48 @@ TEST(Grid, UniformLocateAgreesWithBinarySearch) {
   }
 }
 
+// A search shared between lookups (locate_x / locate_y once, then along_x) gives what
+// at(x, y) gives, to the bit, inside, at nodes and clamped outside; also on a one-point axis.
+TEST(Table2D, SharedSearchesEqualTheFullLookup) {
+  const std::vector<double> xs{0.0, 0.1, 0.2, 0.3, 0.4}, ys{0.5, 0.9, 2.0, 4.5};
+  std::vector<double> v;
+  for (double x : xs)
+    for (double y : ys) v.push_back(std::sin(3.0 * x) * (1.0 + y * y) - 0.3 * x * y);
+  const Table2D t(xs, ys, v);
+  const Table2D single({0.0, 0.2, 0.4}, {1.5}, {0.0, 1.0, 3.0});
+  for (int i = -3; i <= 45; ++i)
+    for (int j = -2; j <= 52; ++j) {
+      const double x = 0.01 * i, y = 0.1 * j;
+      for (const Table2D* tab : {&t, &single}) {
+        const Sample2D full = tab->at(x, y);
+        const Sample2D by_y = tab->at(x, tab->locate_y(y));
+        const Sample1D along = tab->along_x(tab->locate_x(x), tab->locate_y(y));
+        EXPECT_EQ(full.value, by_y.value) << x << " " << y;
+        EXPECT_EQ(full.slope_x, by_y.slope_x) << x << " " << y;
+        EXPECT_EQ(full.slope_y, by_y.slope_y) << x << " " << y;
+        EXPECT_EQ(full.clamped, by_y.clamped) << x << " " << y;
+        EXPECT_EQ(full.value, along.value) << x << " " << y;
+        EXPECT_EQ(full.slope_x, along.slope) << x << " " << y;
+        EXPECT_EQ(full.clamped, along.clamped) << x << " " << y;
+      }
+    }
+  EXPECT_TRUE(t.same_x(Table2D(xs, {1.0}, {1, 2, 3, 4, 5})));
+  EXPECT_FALSE(t.same_x(single));
+}
+
+// One search per input table (Table1D::locate + value_at) equals the lookup per column.
+TEST(Table1D, SharedSearchEqualsTheLookup) {
+  const std::vector<double> xs{0.0, 1.0, 2.5, 7.0};
+  const Table1D a(xs, {1.0, -2.0, 0.5, 4.0}), b(xs, {0.1, 0.2, 0.3, 0.4}), one({2.0}, {9.0});
+  for (int k = -10; k <= 90; ++k) {
+    const double x = 0.1 * k;
+    const Bracket bx = a.locate(x);
+    EXPECT_EQ(a.value_at(bx), a(x)) << x;
+    EXPECT_EQ(b.value_at(bx), b(x)) << x;
+    EXPECT_EQ(bx.clamped, a.at(x).clamped) << x;
+    EXPECT_EQ(one.value_at(one.locate(x)), 9.0);
+  }
+}
+
 }  // namespace
 }  // namespace rollres::core
