@@ -107,11 +107,13 @@ void BM_NonlinearP1P2History(benchmark::State& state) {
   const rc::CgHistory h(c, rc::AeroModel::nonlinear, family_options(static_cast<int>(state.range(0))));
   const std::vector<double>& t = c.trajectory.time_s;
   for (auto _ : state) {
-    rc::CgTimePoint prev = h.at(t.front());
-    for (std::size_t i = 1; i < t.size(); ++i) {
-      rc::CgTimePoint p = h.at(t[i], &prev);
-      benchmark::DoNotOptimize(p);
-      prev = std::move(p);
+    // As the c.g.-tolerance analysis runs its history: each point starts from the two before.
+    std::vector<rc::CgTimePoint> hist;
+    hist.reserve(t.size());
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      const std::size_t n = hist.size();
+      hist.push_back(h.at(t[i], n > 0 ? &hist[n - 1] : nullptr, n > 1 ? &hist[n - 2] : nullptr));
+      benchmark::DoNotOptimize(hist.back());
     }
   }
   report(state, t.size());

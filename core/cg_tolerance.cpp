@@ -47,7 +47,7 @@ const char* to_string(CgStatus s) {
 }
 
 ResonantState resonant_state(const LoadModel& loads, const FlightCondition& fc, double sigma, double p_res,
-                             double pdot, const SeedOptions& seed, double alpha_hint) {
+                             double pdot, const SeedOptions& seed, double alpha_hint, double hint_spread) {
   ResonantState s;
   s.sigma = sigma < 0 ? -1.0 : 1.0;
   s.pdot = pdot;
@@ -66,7 +66,7 @@ ResonantState resonant_state(const LoadModel& loads, const FlightCondition& fc, 
     s.den = cplx(-t.omega_squared + (1.0 - t.k) * s.p * s.p + t.a * t.m_q, -(s.p * t.b + pdot));
     s.c_n_slope = fc.c_n_alpha;
   } else {
-    const SeedResonance b = seed_resonance(loads, fc, pdot, s.sigma, seed, alpha_hint);
+    const SeedResonance b = seed_resonance(loads, fc, pdot, s.sigma, seed, alpha_hint, hint_spread);
     s.clamps |= b.clamps;
     if (b.status != SeedStatus::ok) {
       s.message = "the seed's p1/p2 method found no resonant trim: " + b.message;
@@ -206,7 +206,7 @@ double CgHistory::alpha_star(const FlightCondition& fc) const {
   return -1.0;
 }
 
-CgTimePoint CgHistory::at(double t, const CgTimePoint* previous) const {
+CgTimePoint CgHistory::at(double t, const CgTimePoint* previous, const CgTimePoint* before) const {
   CgTimePoint pt;
   pt.time_s = t;
   const FlightCondition fc = flight_.at(t);
@@ -235,13 +235,27 @@ CgTimePoint CgHistory::at(double t, const CgTimePoint* previous) const {
       pt.family.push_back(v);
       continue;
     }
-    // Hint: this member at the previous time, else the member before at this time.
-    double hint = 0.0;
-    if (previous && j < previous->family.size() && previous->family[j].offset.status != CgPointStatus::no_trim)
+    // Hint: this member extrapolated from the two previous times, else at the previous
+    // time, else the member before at this time; the spread is its typical relative error
+    // on a smooth history (extrapolated ~0.03%, previous ~1.4% on the benchmark's 0.1 s).
+    auto trimmed = [j](const CgTimePoint* q) {
+      return q && j < q->family.size() && q->family[j].offset.status != CgPointStatus::no_trim;
+    };
+    double hint = 0.0, spread = 0.02;
+    if (trimmed(previous)) {
       hint = previous->family[j].alpha_r;
-    else if (j > 0 && pt.family[j - 1].offset.status != CgPointStatus::no_trim)
+      if (trimmed(before) && previous->time_s > before->time_s) {
+        const double slope = (hint - before->family[j].alpha_r) / (previous->time_s - before->time_s);
+        const double extrapolated = hint + slope * (t - previous->time_s);
+        if (extrapolated > 0.5 * hint && extrapolated < 2.0 * hint) {
+          hint = extrapolated;
+          spread = 0.002;
+        }
+      }
+    } else if (j > 0 && pt.family[j - 1].offset.status != CgPointStatus::no_trim) {
       hint = pt.family[j - 1].alpha_r;
-    const ResonantState s = resonant_state(members_[j], fc, sigma, p_res, pdot, options_.seed, hint);
+    }
+    const ResonantState s = resonant_state(members_[j], fc, sigma, p_res, pdot, options_.seed, hint, spread);
     pt.clamps |= s.clamps | fc.clamps;
     if (j == 0 && s.ok) pt.p_res = s.p;
     v.offset = required_offset(s, fc, options_.orientation_samples);
@@ -420,7 +434,8 @@ CgToleranceResult cg_tolerance(const Case& c, AeroModel model, const CgTolerance
   if (res.window_end_s > res.window_start_s) pts.push_back(res.window_end_s);
   res.history.reserve(pts.size());
   for (double t : pts) {
-    res.history.push_back(hist.at(t, res.history.empty() ? nullptr : &res.history.back()));
+    const std::size_t n = res.history.size();
+    res.history.push_back(hist.at(t, n > 0 ? &res.history[n - 1] : nullptr, n > 1 ? &res.history[n - 2] : nullptr));
     res.clamps |= res.history.back().clamps;
   }
 

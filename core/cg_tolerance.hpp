@@ -76,7 +76,8 @@ struct ResonantState {
 // asymmetries must not include the c.g. offset) at spin magnitude p_res_lin (linear) and
 // pdot.
 ResonantState resonant_state(const LoadModel& loads, const FlightCondition& fc, double sigma, double p_res,
-                             double pdot, const SeedOptions& seed = {}, double alpha_hint = 0.0);
+                             double pdot, const SeedOptions& seed = {}, double alpha_hint = 0.0,
+                             double hint_spread = 0.02);
 
 enum class CgPointStatus {
   offset_required,  // dcg_req is the smallest positive root
@@ -164,8 +165,9 @@ class CgHistory {
  public:
   CgHistory(const Case& c, AeroModel model, const CgToleranceOptions& options);
   // `previous`: the point computed just before, whose alpha_R start the seed's search
-  // (nonlinear); nullptr for none.
-  CgTimePoint at(double t, const CgTimePoint* previous = nullptr) const;
+  // (nonlinear); nullptr for none. With `before` (the point before that) as well, the
+  // start is their linear extrapolation to t, which is closer.
+  CgTimePoint at(double t, const CgTimePoint* previous = nullptr, const CgTimePoint* before = nullptr) const;
   const FlightModel& flight() const { return flight_; }
 
  private:

@@ -43,7 +43,16 @@ LoadModel::LoadModel(const Vehicle& v, const Asymmetries& a, AeroModel model) : 
     moment_reference_x_m_ = nl.moment_reference_x_m;
     nonlinear_principal_ = !c_n_.empty();
     c_m_on_c_n_angles_ = nonlinear_principal_ && !c_m_.empty() && c_m_.same_x(c_n_);
-    // Each induced table shares the angle search of the first earlier one on equal angles.
+    // Each table shares the Mach search of the first earlier one on an equal Mach axis, and
+    // each induced table the angle search of the first earlier one on equal angles.
+    for (int k = 0; k < kTables; ++k) {
+      mach_lead_[k] = k;
+      for (int j = 0; j < k; ++j)
+        if (!(this->*kAll[j]).empty() && (this->*kAll[j]).same_y(this->*kAll[k])) {
+          mach_lead_[k] = j;
+          break;
+        }
+    }
     for (int k = 0; k < kInducedTables; ++k) {
       induced_angle_lead_[k] = k;
       for (int j = 0; j < k; ++j)
@@ -66,14 +75,11 @@ void LoadModel::set_asymmetries(const Asymmetries& a) {
 LoadModel::MachBrackets LoadModel::mach_brackets(double mach) const {
   MachBrackets mb;
   if (model_ != AeroModel::nonlinear) return mb;
-  mb.c_n = c_n_.locate_y(mach);
-  mb.c_m = c_m_.locate_y(mach);
-  mb.c_xi = c_xi_.locate_y(mach);
-  mb.c_ni = c_ni_.locate_y(mach);
-  mb.c_yi = c_yi_.locate_y(mach);
-  mb.c_mi = c_mi_.locate_y(mach);
-  mb.c_nyi = c_nyi_.locate_y(mach);
-  mb.c_li = c_li_.locate_y(mach);
+  Bracket* out[kTables] = {&mb.c_n, &mb.c_m, &mb.c_xi, &mb.c_ni, &mb.c_yi, &mb.c_mi, &mb.c_nyi, &mb.c_li};
+  for (int k = 0; k < kTables; ++k) {
+    const int lead = mach_lead_[k];
+    *out[k] = lead == k ? (this->*kAll[k]).locate_y(mach) : *out[lead];
+  }
   return mb;
 }
 

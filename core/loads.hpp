@@ -106,6 +106,12 @@ class LoadModel {
   static constexpr Table2D LoadModel::*kInduced[kInducedTables] = {
       &LoadModel::c_xi_, &LoadModel::c_ni_, &LoadModel::c_mi_, &LoadModel::c_yi_, &LoadModel::c_nyi_, &LoadModel::c_li_};
   int induced_angle_lead_[kInducedTables] = {0, 1, 2, 3, 4, 5};
+  // Likewise the Mach searches of mach_brackets(), in MachBrackets' order.
+  static constexpr int kTables = 8;
+  static constexpr Table2D LoadModel::*kAll[kTables] = {&LoadModel::c_n_,  &LoadModel::c_m_,  &LoadModel::c_xi_,
+                                                        &LoadModel::c_ni_, &LoadModel::c_yi_, &LoadModel::c_mi_,
+                                                        &LoadModel::c_nyi_, &LoadModel::c_li_};
+  int mach_lead_[kTables] = {0, 1, 2, 3, 4, 5, 6, 7};
 };
 
 }  // namespace rollres::core

@@ -169,7 +169,7 @@ class SeedProblem {
 }  // namespace
 
 SeedResonance seed_resonance(const LoadModel& loads, const FlightCondition& fc, double pdot, double spin_sign,
-                             const SeedOptions& o, double alpha_hint) {
+                             const SeedOptions& o, double alpha_hint, double hint_spread) {
   SeedResonance out;
   const double sigma = spin_sign < 0 ? -1.0 : 1.0;
   if (!(fc.qbar_pa > 0) || !(fc.velocity_m_s > 0)) {
@@ -226,18 +226,15 @@ SeedResonance seed_resonance(const LoadModel& loads, const FlightCondition& fc, 
   // A hint (a neighbouring solution: the previous time point, or another orientation of
   // the family) only moves the start of the upward stepping to just below it, once p1 < p2
   // is confirmed there; the steps then grow back to step_factor.
-  // The first step brackets the hint by about +-kHintBracket (neighbouring time points
-  // differ by ~1.4% at the median on the benchmark trajectory); a hint that is off only
-  // costs steps, which double their growth each time.
-  constexpr double kHintBracket = 0.02;
+  const double spread = std::clamp(hint_spread, 1e-4, 0.25);
   double factor = o.step_factor;
   if (alpha_hint > lo && alpha_hint < o.alpha_max_rad) {
-    const double a = (1.0 - kHintBracket) * alpha_hint;
+    const double a = (1.0 - spread) * alpha_hint;
     const Step sa = sp.at(a);
     if (std::isfinite(sa.s1) && !std::isnan(sa.s2) && g_of(sa) < 0) {
       lo = a;
       s_lo = sa;
-      factor = std::min(1.0 + 2.0 * kHintBracket, o.step_factor);
+      factor = std::min(1.0 + 2.0 * spread, o.step_factor);
     }
   }
   double hi = lo;

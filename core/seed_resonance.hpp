@@ -70,8 +70,10 @@ struct SeedResonance {
 // spin_sign: +1 or -1, the direction of the spin. Uses loads.asymmetries() as the forcing.
 // alpha_hint (rad, 0 for none): a neighbouring alpha_p; the upward stepping then starts just
 // below it once p1 < p2 is confirmed both at the small start and there (a speed-up for
-// histories; a crossing between the two is not looked for).
+// histories; a crossing between the two is not looked for). hint_spread: the hint's
+// expected relative error; the first step brackets the hint by about that much (a hint
+// that is further off only costs steps, whose growth doubles each time).
 SeedResonance seed_resonance(const LoadModel& loads, const FlightCondition& fc, double pdot, double spin_sign,
-                             const SeedOptions& options = {}, double alpha_hint = 0.0);
+                             const SeedOptions& options = {}, double alpha_hint = 0.0, double hint_spread = 0.02);
 
 }  // namespace rollres::core

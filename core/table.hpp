@@ -96,6 +96,7 @@ class Table2D {
   // Tables on equal x axes share one x search as well.
   Bracket locate_x(double x) const { return gx_.locate(x_, x); }
   bool same_x(const Table2D& other) const { return x_ == other.x_; }
+  bool same_y(const Table2D& other) const { return y_ == other.y_; }
   // The value and d/dx (slope) at located (x, y): what at(x, y) gives, without d/dy.
   Sample1D along_x(const Bracket& bx, const Bracket& by) const;
 
