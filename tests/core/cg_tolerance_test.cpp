@@ -382,6 +382,40 @@ TEST(CgTolerance, AssembledMomentMatchesEvaluate) {
   EXPECT_NEAR(rv.alpha_p, re.alpha_p, 1e-12 * re.alpha_p);
 }
 
+// The history's starting guesses (the previous point, the extrapolation of the two before,
+// or a poor one from far away) only speed up the search: every point equals the point
+// computed on its own, without a guess.
+TEST(CgTolerance, HistoryGuessesDoNotChangeTheAnswer) {
+  rc::Case cs = induced_case({0, 100}, {10000, 40000});
+  add_c_li(cs, 0.002);
+  rc::CgToleranceOptions o;
+  o.gamma_family_rad = {0.0, 0.4, 1.1};
+  const rc::CgHistory h(cs, rc::AeroModel::nonlinear, o);
+  std::vector<rc::CgTimePoint> hist;
+  hist.reserve(60);
+  const rc::CgTimePoint far = h.at(95.0);
+  int compared = 0;
+  for (int i = 0; i < 50; ++i) {
+    const double t = 2.0 * i;
+    const std::size_t n = hist.size();
+    hist.push_back(h.at(t, n > 0 ? &hist[n - 1] : nullptr, n > 1 ? &hist[n - 2] : nullptr));
+    const rc::CgTimePoint alone = h.at(t), poor = h.at(t, &far);
+    for (std::size_t j = 0; j < o.gamma_family_rad.size(); ++j) {
+      const rc::CgTimePoint* guessed[] = {&hist.back(), &poor};
+      for (const rc::CgTimePoint* q : guessed) {
+        ASSERT_EQ(q->family[j].offset.status, alone.family[j].offset.status) << t;
+        if (alone.family[j].offset.status == rc::CgPointStatus::no_trim) continue;
+        EXPECT_NEAR(q->family[j].alpha_r, alone.family[j].alpha_r, 1e-10 * alone.family[j].alpha_r) << t;
+        if (std::isfinite(alone.family[j].offset.dcg_m)) {
+          EXPECT_NEAR(q->family[j].offset.dcg_m, alone.family[j].offset.dcg_m, 1e-9 * alone.family[j].offset.dcg_m) << t;
+        }
+        ++compared;
+      }
+    }
+  }
+  EXPECT_GT(compared, 200);
+}
+
 // The lock-in problem shared with the motion tests (tests/support): its hand-calculated
 // requirement at Gamma = theta_m is 0.021832 m. The numerical search finds an orientation
 // a little off theta_m (pitch damping turns the lag off 90 deg), which can only need less;
