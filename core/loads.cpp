@@ -130,14 +130,15 @@ LoadModel::InducedPhase LoadModel::induced_phase(double phi_a) const {
 }
 
 LoadModel::InducedCoefficients LoadModel::induced(const FlightCondition& fc, double alpha_t, const InducedPhase& phase,
-                                                  const MachBrackets& mb, std::uint32_t* clamps) const {
+                                                  const MachBrackets& mb, std::uint32_t* clamps,
+                                                  bool with_roll) const {
   InducedCoefficients ic;
   if (model_ != AeroModel::nonlinear || fins_.count == 0) return ic;
   const double s_half = phase.s_half, s_full = phase.s_full;
   const Bracket* mach[kInducedTables] = {&mb.c_xi, &mb.c_ni, &mb.c_mi, &mb.c_yi, &mb.c_nyi, &mb.c_li};
   double value[kInducedTables] = {};
   Bracket angle[kInducedTables];
-  for (int k = 0; k < kInducedTables; ++k) {
+  for (int k = 0; k < (with_roll ? kInducedTables : kInducedTables - 1); ++k) {  // c_l is last
     const Table2D& t = this->*kInduced[k];
     if (t.empty()) continue;
     const int lead = induced_angle_lead_[k];

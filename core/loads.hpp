@@ -87,8 +87,9 @@ class LoadModel {
     double s_half = 0, s_full = 0;
   };
   InducedPhase induced_phase(double phi_a) const;
+  // with_roll = false leaves c_l at 0 (for callers that need only the lateral loads).
   InducedCoefficients induced(const FlightCondition& fc, double alpha_t, const InducedPhase& phase,
-                              const MachBrackets& mb, std::uint32_t* clamps = nullptr) const;
+                              const MachBrackets& mb, std::uint32_t* clamps = nullptr, bool with_roll = true) const;
 
  private:
   Fins fins_;

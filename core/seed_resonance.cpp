@@ -140,7 +140,7 @@ class SeedProblem {
     cplx m = i * arm * f + qa_ * d * cplx(pa.c_m, -pb.c_m);
     double c_x = 0;
     if (loads_.model() == AeroModel::nonlinear && alpha > 0) {
-      const LoadModel::InducedCoefficients ic = loads_.induced(fc_, alpha, phase_, mach_, &clamps);
+      const LoadModel::InducedCoefficients ic = loads_.induced(fc_, alpha, phase_, mach_, &clamps, /*with_roll=*/false);
       const cplx f_ind = -qa_ * cplx(ic.c_n, ic.c_y) * u_;
       m += i * arm * f_ind + qa_ * d * cplx(ic.c_m, ic.c_n_yaw) * (-i * u_);
       c_x = ic.c_x;
@@ -252,16 +252,21 @@ SeedResonance seed_resonance(const LoadModel& loads, const FlightCondition& fc, 
     lo = hi;
     s_lo = s_hi;
   }
-  // Refine the crossing of g = p1 - p2: regula falsi with the Anderson-Bjorck
-  // modification (when the new point falls on the same side twice, the far end's g is
-  // scaled by 1 - g_new / g_old, or halved, as Illinois does, if that is not positive);
-  // bisection where g is unbounded.
+  // Refine the crossing of g = p1 - p2 inside [lo, hi] (Dekker's scheme): a secant step
+  // through the last two evaluations when it falls inside the bracket, else regula falsi
+  // with the Anderson-Bjorck modification (when the new point falls on the same side
+  // twice, the far end's g is scaled by 1 - g_new / g_old, or halved if that is not
+  // positive); bisection where g is unbounded. Done when the bracket is within the
+  // tolerance, or when the next secant correction is (the iterates converge superlinearly,
+  // mostly from one side: the bracket would close only evaluations later).
   double g_lo = g_of(s_lo), g_hi = g_of(s_hi);
+  double x_last = hi, g_last = g_hi, x_before = lo, g_before = g_lo;  // the two latest evaluations
   int side = 0;
   Step s_m = s_hi;
   double m = hi;
   for (int it = 0; it < 100 && (hi - lo) > o.tolerance * hi; ++it) {
-    m = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);
+    m = x_last - g_last * (x_last - x_before) / (g_last - g_before);  // secant
+    if (!(m > lo && m < hi)) m = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);  // regula falsi
     if (!(m > lo && m < hi)) m = 0.5 * (lo + hi);
     s_m = sp.at(m);
     double g = g_of(s_m);
@@ -269,6 +274,7 @@ SeedResonance seed_resonance(const LoadModel& loads, const FlightCondition& fc, 
       hi = m;
       g_hi = 1.0;
       side = 0;
+      x_last = hi, g_last = g_hi, x_before = lo, g_before = g_lo;
       continue;
     }
     auto scale = [](double g_new, double g_old) {
@@ -286,7 +292,11 @@ SeedResonance seed_resonance(const LoadModel& loads, const FlightCondition& fc, 
       g_lo = g;
       side = -1;
     }
-    if (g == 0) break;
+    x_before = x_last, g_before = g_last;
+    x_last = m, g_last = g;
+    // The next secant correction estimates the error of m (superlinear convergence).
+    const double correction = g_last * (x_last - x_before) / (g_last - g_before);
+    if (g == 0 || std::fabs(correction) <= o.tolerance * m) break;
   }
   if (!std::isfinite(s_m.s1) || !std::isfinite(s_m.s2)) {
     m = hi;
