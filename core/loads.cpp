@@ -18,8 +18,8 @@ Sample1D odd_lookup(const Table2D& t, double angle, const Bracket& abs_angle, co
   return s;
 }
 
-void note(std::uint32_t* clamps, const Sample1D& s, const Table2D& t, double angle, double mach) {
-  if (!clamps || !s.clamped) return;
+// Which of a table's axes a clamped lookup left.
+void note(std::uint32_t* clamps, const Table2D& t, double angle, double mach) {
   const auto& a = t.x();
   const auto& m = t.y();
   if (std::fabs(angle) > a.back() || std::fabs(angle) < a.front()) *clamps |= kClampNonlinearAngle;
@@ -103,14 +103,14 @@ LoadModel::PlaneCoefficients LoadModel::plane(const FlightCondition& fc, double 
   }
   const Bracket abs_a = c_n_.locate_x(std::fabs(a));
   const Sample1D n = odd_lookup(c_n_, a, abs_a, mb.c_n);
-  note(clamps, n, c_n_, a, fc.mach);
+  if (clamps && n.clamped) note(clamps, c_n_, a, fc.mach);
   pc.c_n = n.value;
   pc.dc_n = n.slope;
   if (c_m_.empty()) {
     pc.reference_x_m = fc.x_cp_m;  // C_N(alpha) acting at the linear centre of pressure
   } else {
     const Sample1D m = odd_lookup(c_m_, a, c_m_on_c_n_angles_ ? abs_a : c_m_.locate_x(std::fabs(a)), mb.c_m);
-    note(clamps, m, c_m_, a, fc.mach);
+    if (clamps && m.clamped) note(clamps, c_m_, a, fc.mach);
     pc.c_m = m.value;
     pc.dc_m = m.slope;
     pc.reference_x_m = moment_reference_x_m_;
@@ -143,9 +143,8 @@ LoadModel::InducedCoefficients LoadModel::induced(const FlightCondition& fc, dou
     if (t.empty()) continue;
     const int lead = induced_angle_lead_[k];
     angle[k] = lead == k ? t.locate_x(alpha_t) : angle[lead];
-    const Sample1D s = t.along_x(angle[k], *mach[k]);
-    note(clamps, s, t, alpha_t, fc.mach);
-    value[k] = s.value;
+    if (clamps && (angle[k].clamped || mach[k]->clamped)) note(clamps, t, alpha_t, fc.mach);
+    value[k] = t.value_at(angle[k], *mach[k]);
   }
   ic.c_x = value[0] * s_half;
   ic.c_n = value[1] * s_half;

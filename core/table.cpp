@@ -142,6 +142,14 @@ Sample1D Table2D::along_x(const Bracket& bx, const Bracket& by) const {
   return s;
 }
 
+double Table2D::value_at(const Bracket& bx, const Bracket& by) const {
+  if (x_.empty()) return 0.0;
+  const Corners c = corners(bx, by);
+  const double a = c.v00 + by.frac * (c.v01 - c.v00);
+  const double b = c.v10 + by.frac * (c.v11 - c.v10);
+  return a + bx.frac * (b - a);
+}
+
 Sample2D Table2D::at(double x, const Bracket& by) const {
   Sample2D s;
   if (x_.empty()) return s;

@@ -99,6 +99,8 @@ class Table2D {
   bool same_y(const Table2D& other) const { return y_ == other.y_; }
   // The value and d/dx (slope) at located (x, y): what at(x, y) gives, without d/dy.
   Sample1D along_x(const Bracket& bx, const Bracket& by) const;
+  // The value alone (along_x(bx, by).value, without the slope's division).
+  double value_at(const Bracket& bx, const Bracket& by) const;
 
  private:
   struct Corners {

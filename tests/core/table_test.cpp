@@ -118,6 +118,7 @@ TEST(Table2D, SharedSearchesEqualTheFullLookup) {
         EXPECT_EQ(full.slope_y, by_y.slope_y) << x << " " << y;
         EXPECT_EQ(full.clamped, by_y.clamped) << x << " " << y;
         EXPECT_EQ(full.value, along.value) << x << " " << y;
+        EXPECT_EQ(full.value, tab->value_at(tab->locate_x(x), tab->locate_y(y))) << x << " " << y;
         EXPECT_EQ(full.slope_x, along.slope) << x << " " << y;
         EXPECT_EQ(full.clamped, along.clamped) << x << " " << y;
       }
