@@ -83,7 +83,7 @@ core::Case aerobee_class_case() {
   return c;
 }
 
-core::MotionOptions bench_options(int max_order = 0, bool bdf = false) {
+core::MotionOptions bench_options(int max_order = 0, bool bdf = false, bool kernels = true) {
   core::MotionOptions o;
   o.t_start_s = 0.0;
   o.t_end_s = 60.0;
@@ -92,12 +92,13 @@ core::MotionOptions bench_options(int max_order = 0, bool bdf = false) {
   o.integrator.atol = 1e-10;
   o.integrator.max_order = max_order;
   if (bdf) o.integrator.method = core::IntegratorOptions::Method::bdf;
+  o.integrator.short_vector_kernels = kernels;
   return o;
 }
 
 void BM_MotionAerobee60s(benchmark::State& state) {
   const core::Case c = aerobee_class_case();
-  const core::MotionOptions o = bench_options(int(state.range(0)), state.range(1) != 0);
+  const core::MotionOptions o = bench_options(int(state.range(0)), state.range(1) != 0, state.range(2) != 0);
   core::MotionResult r;
   for (auto _ : state) {
     r = core::simulate_motion(c, core::AeroModel::linear, o);
@@ -108,13 +109,15 @@ void BM_MotionAerobee60s(benchmark::State& state) {
   state.counters["peak_alpha_t_deg"] = units::rad_to_deg(r.peak_alpha_t);
   state.counters["completed"] = r.status == core::MotionStatus::completed;
 }
-// Args: max_order (0 = CVODE's default), bdf.
+// Args: max_order (0 = CVODE's default), bdf, kernels (0: the library's serial N_Vector
+// operations, the in-command baseline for the short-vector kernels).
 BENCHMARK(BM_MotionAerobee60s)
-    ->ArgNames({"max_order", "bdf"})
-    ->Args({0, 0})
-    ->Args({5, 0})
-    ->Args({8, 0})
-    ->Args({0, 1})
+    ->ArgNames({"max_order", "bdf", "kernels"})
+    ->Args({0, 0, 1})
+    ->Args({0, 0, 0})
+    ->Args({5, 0, 1})
+    ->Args({8, 0, 1})
+    ->Args({0, 1, 1})
     ->Unit(benchmark::kMillisecond);
 
 // The case as flat tables for the Python reference.

@@ -93,8 +93,10 @@ Cvode::Cvode(int n, Rhs rhs, const IntegratorOptions& options, int n_roots, Root
   impl_->dky = N_VNew_Serial(n, impl_->ctx);
   if (!impl_->y || !impl_->dky) throw std::runtime_error("N_VNew_Serial failed");
   // Before any clone: CVODE's and the solver's vectors copy these kernels.
-  install_short_vector_kernels(impl_->y);
-  install_short_vector_kernels(impl_->dky);
+  if (options.short_vector_kernels) {
+    install_short_vector_kernels(impl_->y);
+    install_short_vector_kernels(impl_->dky);
+  }
   const bool adams = options.method == IntegratorOptions::Method::adams;
   impl_->mem = CVodeCreate(adams ? CV_ADAMS : CV_BDF, impl_->ctx);
   if (!impl_->mem || !impl_->y) throw std::runtime_error("CVodeCreate failed");

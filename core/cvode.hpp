@@ -19,6 +19,9 @@ struct IntegratorOptions {
   double max_step_s = 0.0;        // 0: no maximum
   long max_steps = 5'000'000;     // per integration (CVODE's own default of 500 is too low)
   int max_order = 0;              // 0: CVODE's default (12 Adams, 5 BDF)
+  // The short-vector kernels of core/nvector_kernels.hpp (same results, fewer instructions);
+  // false keeps the library's serial operations, for benchmarks that compare the two.
+  bool short_vector_kernels = true;
 };
 
 // Returns an empty string, or a sentence naming the first option that is out of range.

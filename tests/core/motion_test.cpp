@@ -341,6 +341,29 @@ TEST(SecondMethod, BdfAndAdamsAgree) {
   EXPECT_NEAR(adams.peak_alpha_t_time_s, bdf.peak_alpha_t_time_s, 1e-5);
 }
 
+// The short-vector N_Vector kernels change how CVODE's vector arithmetic is executed, not
+// what it computes: Adams and BDF runs with and without them agree to the last bit.
+TEST(SecondMethod, ShortVectorKernelsChangeNoBit) {
+  const Case c = asymmetric_powered_case();
+  for (const auto method : {IntegratorOptions::Method::adams, IntegratorOptions::Method::bdf}) {
+    MotionOptions o = tight(40.0, 0.5);
+    o.integrator.method = method;
+    const MotionResult fast = simulate_motion(c, AeroModel::linear, o);
+    o.integrator.short_vector_kernels = false;
+    const MotionResult library = simulate_motion(c, AeroModel::linear, o);
+    ASSERT_EQ(fast.status, MotionStatus::completed) << fast.message;
+    EXPECT_EQ(fast.steps, library.steps);
+    ASSERT_EQ(fast.samples.size(), library.samples.size());
+    for (std::size_t i = 0; i < fast.samples.size(); ++i) {
+      ASSERT_EQ(fast.samples[i].time_s, library.samples[i].time_s);
+      ASSERT_EQ(fast.samples[i].state.xi, library.samples[i].state.xi) << i;
+      ASSERT_EQ(fast.samples[i].state.w_c, library.samples[i].state.w_c) << i;
+      ASSERT_EQ(fast.samples[i].state.p, library.samples[i].state.p) << i;
+      ASSERT_EQ(fast.samples[i].state.attitude_nr, library.samples[i].state.attitude_nr) << i;
+    }
+  }
+}
+
 // Table clamps are reported, not hidden: Mach beyond the aerodynamic table.
 TEST(Clamps, MachPastTheAeroTableIsReported) {
   ConstantConditions cc;
