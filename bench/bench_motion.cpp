@@ -8,21 +8,30 @@
 //
 //   ./build/release/bench/bench_motion
 //
-// Measured 2026-12-13 on the shared 2-core build machine (load average 3-4 from other
-// builds, so wall times are inflated; CPU times and instruction counts are steadier):
-//   BM_MotionAerobee60s (default order): 6.7 ms CPU per run, 3589 steps, 6302 RHS
-//     evaluations; ~79 M instructions per run (callgrind), ~72% of them inside CVODE.
-//   Order caps 5 and 8, and BDF: no faster (order 5 takes 10% more steps; Adams never
-//     used an order above 6 here; BDF takes 4870 steps with Newton iterations).
-//   Also tried (callgrind instruction counts, not kept): fused N_Vector operations (-1%),
-//     no root function (-2%), CVodeSetNonlinConvCoef 0.2-0.5 and wider fixed-step bounds
-//     (more steps, no gain). Kept: reusing the corrector's flight condition and derivatives
-//     at step ends (-17%: 94 M -> 79 M instructions).
-//   scipy solve_ivp LSODA, same equations and tolerances: ~440 ms per run (best of 3);
-//     speedup ~60x (the counter). Final states agree to 3e-9 (p) and 1e-6 (alpha_T).
-//   The 2 ms target is not met: CVODE's own per-step cost on an 8-state system (Nordsieck
-//   prediction and fixed-point corrector, ~16 k instructions per step) sets the floor
-//   at ~57 M instructions for the 3589 steps this trajectory needs at rtol 1e-8.
+// Measured 2026-12-13 on the shared 2-core machine, whose speed drifts by up to 40% between
+// minutes (wall times are only comparable inside one command; instruction counts are steady):
+//   BM_MotionAerobee60s (default order, kernels:1): 3589 steps, 6302 RHS evaluations,
+//     40.3 M instructions per run (callgrind), 3.7-5.2 ms; kernels:0 (the library's serial
+//     N_Vector operations, same results to the bit) 8.3 ms in the same command (1.6x).
+//     Before this session's work: 79.8 M instructions, 6.6-9.4 ms.
+//   Where it went: the short-vector kernels (core/nvector_kernels.hpp) replace N_VLinearSum
+//     and friends at ~190 instructions per call on 8 values with ~40 (-30 M); the asymmetry
+//     phasors are computed once per case, and each input table is searched once per time
+//     (-5 M). What is left: CVODE's own step logic ~13 M, its vector calls ~14 M (wrappers
+//     included), the right-hand side ~10 M (1.6 k instructions per evaluation).
+//   Order caps 5 and 8, and BDF: no faster (order 5 takes 10% more steps; Adams never uses
+//     an order above 6 here; BDF takes 4870 steps). Tried and not kept: fused operations,
+//     no root function, CVodeSetNonlinConvCoef 0.2-0.5, wider fixed-step bounds, a restart
+//     at every trajectory breakpoint (3521 steps but more RHS evaluations), and switching
+//     off error control on phi and the attitude (3406 steps, -5%, not worth the accuracy).
+//   scipy solve_ivp LSODA, same equations and tolerances: 290-496 ms per run; the speedup
+//     counter (C++ best of 20 in the same command) read 72.8x and 128.9x. Final states agree
+//     to 3.5e-9 (p) and 1.1e-6 (alpha_T).
+//   The 2 ms target is not met, and cannot be with CVODE at these tolerances: the steps are
+//     set by the dynamics (a start in the steady trim, which removes the initial transient,
+//     takes as many; rtol 1e-8 with atol 1e-9 takes 2891 steps but moves the final alpha_T by
+//     1.9e-5 relative against an rtol 1e-12 reference, twenty times the default's 9.7e-7), and
+//     CVODE's own work alone is ~27 M instructions for those 3589 steps, ~2.7 ms here.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
