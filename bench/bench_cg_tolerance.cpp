@@ -15,13 +15,13 @@
 // minutes, so the figures that matter are side by side in one command and instruction
 // counts): linear history 1.2-1.5 M points/s with 5 orientations; nonlinear p1/p2 history
 // 121.7-122.2 k points/s with 5 orientations, against 93.1-93.9 k/s for the session's
-// starting build (8f9ad6a) run alternately with it at --benchmark_min_time=3; 49.1 M
+// starting build (8f9ad6a) run alternately with it at --benchmark_min_time=3; 48.4 M
 // instructions per history (callgrind), 85.9 M before. What changed: the nonlinear tables
 // are searched in Mach once per flight condition and in angle once per shared axis; the
 // history starts each point from the extrapolation of the two before (0.03% off at the
 // median, against 1.4% for the previous point); the crossing is refined by Dekker's secant
-// steps and stops when the next correction is within the tolerance (about 6.7 evaluations of
-// p1/p2 per solve, 9.6 before).
+// steps and stops when the next correction is within the tolerance (19,605 evaluations of
+// p1/p2 for the 3000 solves of a history, 6.5 per solve; 28,765 before, 9.6 per solve).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
