@@ -45,22 +45,15 @@ LoadModel::LoadModel(const Vehicle& v, const Asymmetries& a, AeroModel model) : 
     c_m_on_c_n_angles_ = nonlinear_principal_ && !c_m_.empty() && c_m_.same_x(c_n_);
     // Each table shares the Mach search of the first earlier one on an equal Mach axis, and
     // each induced table the angle search of the first earlier one on equal angles.
-    for (int k = 0; k < kTables; ++k) {
-      mach_lead_[k] = k;
+    using Same = bool (Table2D::*)(const Table2D&) const;
+    using Member = Table2D LoadModel::*;
+    auto first_equal = [this](const Member* tables, int k, Same same) {
       for (int j = 0; j < k; ++j)
-        if (!(this->*kAll[j]).empty() && (this->*kAll[j]).same_y(this->*kAll[k])) {
-          mach_lead_[k] = j;
-          break;
-        }
-    }
-    for (int k = 0; k < kInducedTables; ++k) {
-      induced_angle_lead_[k] = k;
-      for (int j = 0; j < k; ++j)
-        if (!(this->*kInduced[j]).empty() && (this->*kInduced[j]).same_x(this->*kInduced[k])) {
-          induced_angle_lead_[k] = j;
-          break;
-        }
-    }
+        if (!(this->*tables[j]).empty() && ((this->*tables[j]).*same)(this->*tables[k])) return j;
+      return k;
+    };
+    for (int k = 0; k < kTables; ++k) mach_lead_[k] = first_equal(kAll, k, &Table2D::same_y);
+    for (int k = 0; k < kInducedTables; ++k) induced_angle_lead_[k] = first_equal(kInduced, k, &Table2D::same_x);
   }
 }
 
