@@ -26,7 +26,10 @@ info:
     beyond that, 429 with Retry-After. Each job has a wall-clock limit
     (`--job-wall-limit-s`, default 3600 s, counted from its first shard in the running
     process) and each synchronous request one too (`--sync-wall-limit-s`, default 60 s;
-    past it, 503 `time-limit`: send it as a job). Bodies must be JSON: a missing
+    past it, 503 `time-limit`: send it as a job). A finished job, its result and its
+    Idempotency-Key are kept for `--job-retention-s` (default 604800 s, 7 days; 0 keeps
+    them for ever) after it finishes, then deleted: its URLs become 404. Queued and running
+    jobs are never deleted. Bodies must be JSON: a missing
     Content-Type and curl's default `application/x-www-form-urlencoded` are read as JSON,
     another type is a 415. `Accept` picks JSON (default), CSV or SVG where an analysis
     has them (406 otherwise).

@@ -1,6 +1,7 @@
 #include "server/jobs.hpp"
 
 #include <algorithm>
+#include <iostream>
 #include <random>
 
 #include <nlohmann/json.hpp>
@@ -323,8 +324,23 @@ void JobManager::settle(std::unique_lock<std::mutex>& lock, const std::shared_pt
 
 void JobManager::watchdog_loop() {
   std::unique_lock<std::mutex> lock(mutex_);
+  // Retention: finished jobs older than retention_s are purged at start and then every
+  // tenth of the retention period (at least every second, at most every minute).
+  const double purge_every_s = std::clamp(options_.retention_s / 10.0, 1.0, 60.0);
+  steady::time_point next_purge = steady::now();
   while (!stopping_) {
     const auto now = steady::now();
+    if (options_.retention_s > 0 && now >= next_purge) {
+      next_purge = now + std::chrono::milliseconds(static_cast<long>(purge_every_s * 1e3));
+      lock.unlock();  // the store has its own lock; submissions need not wait for the purge
+      try {
+        metrics_.jobs_purged(store_.purge_finished_before(utc_from_now(-options_.retention_s)));
+      } catch (const std::exception& e) {
+        std::cerr << "rollres: purging finished jobs failed: " << e.what() << "\n";
+      }
+      lock.lock();
+      continue;
+    }
     for (const auto& a : active_)
       if (a->started && a->stop == Stop::none &&
           std::chrono::duration<double>(now - a->started_at).count() > options_.job_wall_limit_s) {

@@ -28,6 +28,7 @@ struct JobOptions {
   std::size_t workers = 1;
   std::size_t queue_limit = 64;    // queued (not started) jobs before submit() throws queue_full
   double job_wall_limit_s = 3600;  // per job, counted from its first shard in this process
+  double retention_s = 0;          // finished jobs older than this are purged (0: kept for ever)
 };
 
 struct Submitted {

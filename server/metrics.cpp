@@ -93,6 +93,9 @@ std::string Metrics::render(const Gauges& g) const {
   out += "# HELP rollres_shards_completed_total Job shards computed and persisted.\n"
          "# TYPE rollres_shards_completed_total counter\n";
   out += "rollres_shards_completed_total " + std::to_string(shards_done_.load()) + "\n";
+  out += "# HELP rollres_jobs_purged_total Finished jobs deleted after the retention period (--job-retention-s).\n"
+         "# TYPE rollres_jobs_purged_total counter\n";
+  out += "rollres_jobs_purged_total " + std::to_string(jobs_purged_.load()) + "\n";
   out += "# HELP rollres_integrator_steps_total ODE integrator steps taken by all analyses.\n"
          "# TYPE rollres_integrator_steps_total counter\n";
   out += "rollres_integrator_steps_total " + std::to_string(integrator_steps_.load()) + "\n";

@@ -39,6 +39,7 @@ class Metrics {
   void request(const std::string& route, const std::string& method, int status, double seconds);
   void job_finished(const std::string& analysis, const std::string& state, double seconds);
   void shard_done() { shards_done_.fetch_add(1); }
+  void jobs_purged(std::size_t n) { jobs_purged_.fetch_add(n); }
   std::atomic<long>& integrator_steps() { return integrator_steps_; }
   std::string render(const Gauges& g) const;
 
@@ -48,6 +49,7 @@ class Metrics {
   std::map<std::string, Histogram> latency_;                           // by route
   std::map<std::pair<std::string, std::string>, Histogram> job_time_;  // by analysis, state
   std::atomic<unsigned long long> shards_done_{0};
+  std::atomic<unsigned long long> jobs_purged_{0};
   std::atomic<long> integrator_steps_{0};
 };
 

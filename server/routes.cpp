@@ -217,16 +217,26 @@ void list_jobs(Store& store, const Request& req, Response& res) {
 
 bool finished(const JobRecord& j) { return j.state == "succeeded" || j.state == "failed" || j.state == "cancelled"; }
 
-void get_job(Store& store, const std::string& id, Response& res) {
-  const auto job = store.job(id);
-  if (!job) return problem(res, ErrorCode::not_found, "no job " + id);
+// The 404 for a job id: unknown, or finished longer ago than the retention period.
+std::string no_job(const Config& config, const std::string& id) {
+  std::string s = "no job " + id;
+  if (config.job_retention_s > 0)
+    s += " (finished jobs are kept for " + std::to_string(static_cast<long long>(config.job_retention_s)) +
+         " s after they finish: --job-retention-s)";
+  return s;
+}
+
+void get_job(const ServerState& st, const std::string& id, Response& res) {
+  const auto job = st.store.job(id);
+  if (!job) return problem(res, ErrorCode::not_found, no_job(st.config, id));
   if (!finished(*job)) res.set_header("Retry-After", "1");
   json_reply(res, 200, job_json(*job));
 }
 
-void get_result(Store& store, const std::string& id, const Request& req, Response& res) {
+void get_result(const ServerState& st, const std::string& id, const Request& req, Response& res) {
+  Store& store = st.store;
   const auto job = store.job(id);
-  if (!job) return problem(res, ErrorCode::not_found, "no job " + id);
+  if (!job) return problem(res, ErrorCode::not_found, no_job(st.config, id));
   if (!finished(*job)) {
     problem(res, ErrorCode::job_not_finished,
             "job " + id + " is " + job->state + " (" + std::to_string(job->done) + " of " +
@@ -384,11 +394,11 @@ void install_routes(httplib::Server& svr, ServerState& st) {
   }
   svr.Get("/v1/jobs", [&st](const Request& req, Response& res) { list_jobs(st.store, req, res); });
   svr.Get("/v1/jobs/([^/]+)/result",
-          [&st](const Request& req, Response& res) { get_result(st.store, req.matches[1], req, res); });
-  svr.Get("/v1/jobs/([^/]+)", [&st](const Request& req, Response& res) { get_job(st.store, req.matches[1], res); });
+          [&st](const Request& req, Response& res) { get_result(st, req.matches[1], req, res); });
+  svr.Get("/v1/jobs/([^/]+)", [&st](const Request& req, Response& res) { get_job(st, req.matches[1], res); });
   svr.Delete("/v1/jobs/([^/]+)", [&st](const Request& req, Response& res) {
     const auto job = st.jobs.cancel(req.matches[1], std::chrono::milliseconds(1000));
-    if (!job) return problem(res, ErrorCode::not_found, "no job " + std::string(req.matches[1]));
+    if (!job) return problem(res, ErrorCode::not_found, no_job(st.config, req.matches[1]));
     json_reply(res, 200, job_json(*job));
   });
   svr.Get("/v1/examples", [&st](const Request&, Response& res) { list_examples(st, res); });

@@ -3,6 +3,7 @@
 #include <sqlite3.h>
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -108,9 +109,11 @@ std::string select_jobs(const char* where) { return std::string("SELECT ") + kJo
 
 }  // namespace
 
-std::string utc_now() {
+std::string utc_now() { return utc_from_now(0.0); }
+
+std::string utc_from_now(double offset_s) {
   using namespace std::chrono;
-  const auto now = system_clock::now();
+  const auto now = time_point_cast<milliseconds>(system_clock::now()) + milliseconds(std::llround(offset_s * 1e3));
   const std::time_t t = system_clock::to_time_t(now);
   const long ms = static_cast<long>(duration_cast<milliseconds>(now.time_since_epoch()).count() % 1000);
   std::tm tm{};
@@ -286,6 +289,32 @@ void Store::finish(const std::string& id, const std::string& state, const std::s
       s.step();
     }
     exec("COMMIT");
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+}
+
+std::size_t Store::purge_finished_before(const std::string& cutoff) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  exec("BEGIN IMMEDIATE");
+  try {
+    static const char* kOld =
+        "state IN ('succeeded', 'failed', 'cancelled') AND finished_at IS NOT NULL AND finished_at < ?1";
+    {
+      Stmt s(db_, (std::string("DELETE FROM shard_results WHERE job_id IN (SELECT id FROM jobs WHERE ") + kOld + ")").c_str());
+      s.bind(1, cutoff);
+      s.step();
+    }
+    std::size_t purged = 0;
+    {
+      Stmt s(db_, (std::string("DELETE FROM jobs WHERE ") + kOld).c_str());
+      s.bind(1, cutoff);
+      s.step();
+      purged = static_cast<std::size_t>(sqlite3_changes(db_));
+    }
+    exec("COMMIT");
+    return purged;
   } catch (...) {
     sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
     throw;

@@ -64,6 +64,10 @@ class Store {
   void finish(const std::string& id, const std::string& state, const std::string& result, const std::string& error,
               bool partial, const std::string& finished_at);
   std::optional<std::string> result(const std::string& id);
+  // Deletes the finished jobs (succeeded, failed, cancelled) that finished before `cutoff`
+  // (RFC 3339 UTC as utc_now writes it), with their shards and idempotency keys. Queued and
+  // running jobs are never touched. Returns how many jobs went.
+  std::size_t purge_finished_before(const std::string& cutoff);
 
  private:
   void exec(const char* sql);
@@ -72,7 +76,10 @@ class Store {
   std::mutex mutex_;
 };
 
-// RFC 3339 UTC with milliseconds, e.g. 2026-01-02T03:04:05.678Z.
+// RFC 3339 UTC with milliseconds, e.g. 2026-01-02T03:04:05.678Z; the fixed width makes
+// text order time order.
 std::string utc_now();
+// The same form, offset_s seconds from now (negative: in the past).
+std::string utc_from_now(double offset_s);
 
 }  // namespace rollres::server

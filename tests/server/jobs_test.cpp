@@ -285,5 +285,46 @@ TEST(JobLimits, AJobPastItsWallClockLimitFailsAndKeepsItsShards) {
   EXPECT_EQ(next->status, 200);
 }
 
+// Retention: a finished job and its result go once --job-retention-s has passed since it
+// finished (with its Idempotency-Key, which then names a new job); a running job stays,
+// however old; the purge is counted in /metrics.
+TEST(JobRetention, FinishedJobsGoAfterTheRetentionRunningOnesStay) {
+  TempDir dir;
+  ServerProcess server(dir.path(), {"--workers", "1", "--job-retention-s", "2"});
+  server.start();
+  auto c = server.client();
+  auto a = submit(c, selftest(1, 0), "retained-key");
+  ASSERT_TRUE(a);
+  ASSERT_EQ(a->status, 202) << a->body;
+  const std::string first = a->get_header_value("Location");
+  ASSERT_EQ(poll_job(c, first, is_finished)["state"], "succeeded");
+  auto kept = c.Get((first + "/result").c_str());
+  ASSERT_TRUE(kept);
+  EXPECT_EQ(kept->status, 200);
+  auto b = submit(c, selftest(50, 100));  // runs for about 5 s
+  ASSERT_TRUE(b);
+  const std::string running = b->get_header_value("Location");
+  std::this_thread::sleep_for(3500ms);  // past the 2 s retention, purged within 1 s more
+  auto gone = c.Get(first.c_str());
+  ASSERT_TRUE(gone);
+  EXPECT_EQ(gone->status, 404) << gone->body;
+  EXPECT_NE(json::parse(gone->body)["detail"].get<std::string>().find("--job-retention-s"), std::string::npos);
+  auto result_gone = c.Get((first + "/result").c_str());
+  ASSERT_TRUE(result_gone);
+  EXPECT_EQ(result_gone->status, 404);
+  auto still = c.Get(running.c_str());
+  ASSERT_TRUE(still);
+  ASSERT_EQ(still->status, 200) << still->body;
+  EXPECT_EQ(json::parse(still->body)["state"], "running");
+  auto again = submit(c, selftest(1, 0), "retained-key");  // the key went with its job
+  ASSERT_TRUE(again);
+  EXPECT_EQ(again->status, 202) << again->body;
+  EXPECT_NE(again->get_header_value("Location"), first);
+  auto metrics = c.Get("/metrics");
+  ASSERT_TRUE(metrics);
+  EXPECT_NE(metrics->body.find("rollres_jobs_purged_total 1\n"), std::string::npos) << metrics->body;
+  c.Delete(running.c_str());
+}
+
 }  // namespace
 }  // namespace rollres::testing
