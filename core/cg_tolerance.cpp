@@ -14,7 +14,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kPi = units::kPi;
-const cplx kI(0.0, 1.0);
 
 double wrap(double a) {
   a = std::remainder(a, 2.0 * kPi);

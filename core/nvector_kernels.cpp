@@ -15,7 +15,7 @@ inline Real* dat(N_Vector v) { return NV_DATA_S(v); }
 
 // The special cases of N_VLinearSum_Serial are kept, so that the results are the same to
 // the last bit: a (x + y) and a (x - y) round differently from a x + b y.
-extern "C" void linear_sum(Real a, N_Vector x, Real b, N_Vector y, N_Vector z) {
+void linear_sum(Real a, N_Vector x, Real b, N_Vector y, N_Vector z) {
   const sunindextype n = len(x);
   const Real* xd = dat(x);
   const Real* yd = dat(y);
@@ -30,55 +30,55 @@ extern "C" void linear_sum(Real a, N_Vector x, Real b, N_Vector y, N_Vector z) {
   }
 }
 
-extern "C" void const_fill(Real c, N_Vector z) {
+void const_fill(Real c, N_Vector z) {
   Real* zd = dat(z);
   for (sunindextype i = 0, n = len(z); i < n; ++i) zd[i] = c;
 }
 
-extern "C" void prod(N_Vector x, N_Vector y, N_Vector z) {
+void prod(N_Vector x, N_Vector y, N_Vector z) {
   const Real *xd = dat(x), *yd = dat(y);
   Real* zd = dat(z);
   for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = xd[i] * yd[i];
 }
 
-extern "C" void div(N_Vector x, N_Vector y, N_Vector z) {
+void divide(N_Vector x, N_Vector y, N_Vector z) {
   const Real *xd = dat(x), *yd = dat(y);
   Real* zd = dat(z);
   for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = xd[i] / yd[i];
 }
 
-extern "C" void scale(Real c, N_Vector x, N_Vector z) {
+void scale(Real c, N_Vector x, N_Vector z) {
   const Real* xd = dat(x);
   Real* zd = dat(z);
   for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = c * xd[i];
 }
 
-extern "C" void abs_value(N_Vector x, N_Vector z) {
+void abs_value(N_Vector x, N_Vector z) {
   const Real* xd = dat(x);
   Real* zd = dat(z);
   for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = std::fabs(xd[i]);
 }
 
-extern "C" void inv(N_Vector x, N_Vector z) {
+void inv(N_Vector x, N_Vector z) {
   const Real* xd = dat(x);
   Real* zd = dat(z);
   for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = 1.0 / xd[i];
 }
 
-extern "C" void add_const(N_Vector x, Real b, N_Vector z) {
+void add_const(N_Vector x, Real b, N_Vector z) {
   const Real* xd = dat(x);
   Real* zd = dat(z);
   for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = xd[i] + b;
 }
 
-extern "C" Real dot(N_Vector x, N_Vector y) {
+Real dot(N_Vector x, N_Vector y) {
   const Real *xd = dat(x), *yd = dat(y);
   Real sum = 0.0;
   for (sunindextype i = 0, n = len(x); i < n; ++i) sum += xd[i] * yd[i];
   return sum;
 }
 
-extern "C" Real max_norm(N_Vector x) {
+Real max_norm(N_Vector x) {
   const Real* xd = dat(x);
   Real m = 0.0;
   for (sunindextype i = 0, n = len(x); i < n; ++i)
@@ -86,7 +86,7 @@ extern "C" Real max_norm(N_Vector x) {
   return m;
 }
 
-extern "C" Real wsqr_sum(N_Vector x, N_Vector w) {
+Real wsqr_sum(N_Vector x, N_Vector w) {
   const Real *xd = dat(x), *wd = dat(w);
   Real sum = 0.0;
   for (sunindextype i = 0, n = len(x); i < n; ++i) {
@@ -97,9 +97,9 @@ extern "C" Real wsqr_sum(N_Vector x, N_Vector w) {
 }
 
 // sqrt(sum (x_i w_i)^2 / N), as N_VWrmsNorm_Serial.
-extern "C" Real wrms_norm(N_Vector x, N_Vector w) { return std::sqrt(wsqr_sum(x, w) / Real(len(x))); }
+Real wrms_norm(N_Vector x, N_Vector w) { return std::sqrt(wsqr_sum(x, w) / Real(len(x))); }
 
-extern "C" Real min_value(N_Vector x) {
+Real min_value(N_Vector x) {
   const Real* xd = dat(x);
   Real m = xd[0];
   for (sunindextype i = 1, n = len(x); i < n; ++i)
@@ -107,13 +107,13 @@ extern "C" Real min_value(N_Vector x) {
   return m;
 }
 
-extern "C" void compare(Real c, N_Vector x, N_Vector z) {
+void compare(Real c, N_Vector x, N_Vector z) {
   const Real* xd = dat(x);
   Real* zd = dat(z);
   for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = std::fabs(xd[i]) >= c ? 1.0 : 0.0;
 }
 
-extern "C" booleantype inv_test(N_Vector x, N_Vector z) {
+booleantype inv_test(N_Vector x, N_Vector z) {
   const Real* xd = dat(x);
   Real* zd = dat(z);
   booleantype no_zero = SUNTRUE;
@@ -126,7 +126,7 @@ extern "C" booleantype inv_test(N_Vector x, N_Vector z) {
 
 // z = sum_j c_j X_j, accumulated in j order as the library's fallback (fused operations
 // off, the serial default) does.
-extern "C" int linear_combination(int nvec, Real* c, N_Vector* X, N_Vector z) {
+int linear_combination(int nvec, Real* c, N_Vector* X, N_Vector z) {
   if (nvec < 1) return -1;
   if (nvec == 1) {
     scale(c[0], X[0], z);
@@ -145,7 +145,7 @@ extern "C" int linear_combination(int nvec, Real* c, N_Vector* X, N_Vector z) {
 }
 
 // Z_j = a_j x + Y_j.
-extern "C" int scale_add_multi(int nvec, Real* a, N_Vector x, N_Vector* Y, N_Vector* Z) {
+int scale_add_multi(int nvec, Real* a, N_Vector x, N_Vector* Y, N_Vector* Z) {
   const sunindextype n = len(x);
   const Real* xd = dat(x);
   for (int j = 0; j < nvec; ++j) {
@@ -157,22 +157,22 @@ extern "C" int scale_add_multi(int nvec, Real* a, N_Vector x, N_Vector* Y, N_Vec
   return 0;
 }
 
-extern "C" int scale_vector_array(int nvec, Real* c, N_Vector* X, N_Vector* Z) {
+int scale_vector_array(int nvec, Real* c, N_Vector* X, N_Vector* Z) {
   for (int j = 0; j < nvec; ++j) scale(c[j], X[j], Z[j]);
   return 0;
 }
 
-extern "C" int linear_sum_vector_array(int nvec, Real a, N_Vector* X, Real b, N_Vector* Y, N_Vector* Z) {
+int linear_sum_vector_array(int nvec, Real a, N_Vector* X, Real b, N_Vector* Y, N_Vector* Z) {
   for (int j = 0; j < nvec; ++j) linear_sum(a, X[j], b, Y[j], Z[j]);
   return 0;
 }
 
-extern "C" int const_vector_array(int nvec, Real c, N_Vector* Z) {
+int const_vector_array(int nvec, Real c, N_Vector* Z) {
   for (int j = 0; j < nvec; ++j) const_fill(c, Z[j]);
   return 0;
 }
 
-extern "C" int wrms_norm_vector_array(int nvec, N_Vector* X, N_Vector* W, Real* norms) {
+int wrms_norm_vector_array(int nvec, N_Vector* X, N_Vector* W, Real* norms) {
   for (int j = 0; j < nvec; ++j) norms[j] = wrms_norm(X[j], W[j]);
   return 0;
 }
@@ -186,7 +186,7 @@ void install_short_vector_kernels(N_Vector v) {
   o->nvlinearsum = linear_sum;
   o->nvconst = const_fill;
   o->nvprod = prod;
-  o->nvdiv = div;
+  o->nvdiv = divide;
   o->nvscale = scale;
   o->nvabs = abs_value;
   o->nvinv = inv;
