@@ -48,9 +48,12 @@ struct Cvode::Impl {
   static int f(realtype t, N_Vector y, N_Vector ydot, void* user) {
     auto* self = static_cast<Impl*>(user);
     try {
-      self->rhs(t, N_VGetArrayPointer(y), N_VGetArrayPointer(ydot));
-      for (sunindextype i = 0, n = N_VGetLength(ydot); i < n; ++i)
-        if (!std::isfinite(N_VGetArrayPointer(ydot)[i])) return 1;  // recoverable: CVODE retries smaller
+      // Serial vectors (N_VNew_Serial and its clones): their data directly.
+      const double* yd = NV_DATA_S(y);
+      double* dd = NV_DATA_S(ydot);
+      self->rhs(t, yd, dd);
+      for (sunindextype i = 0, n = NV_LENGTH_S(ydot); i < n; ++i)
+        if (!std::isfinite(dd[i])) return 1;  // recoverable: CVODE retries smaller
       return 0;
     } catch (const std::exception& e) {
       *self->error = std::string("right-hand side failed: ") + e.what();
