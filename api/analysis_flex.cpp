@@ -10,6 +10,7 @@
 #include "api/analysis_factories.hpp"
 #include "api/json_case.hpp"
 #include "api/json_structure.hpp"
+#include "api/plots.hpp"
 #include "core/fins/fin_aeroelastic.hpp"
 #include "core/flex/iteration.hpp"
 #include "core/units.hpp"
@@ -300,6 +301,8 @@ class FlexAnalysis final : public Analysis {
     result["warnings"] = std::move(warnings);
     return result;
   }
+
+  std::string svg(const json& result) const override { return plots::flex_svg(result); }
 
   // The solved deflection, one row per node: station_m, v_m, w_m.
   std::string csv(const json& result) const override {

@@ -27,4 +27,8 @@ std::string cg_tolerance_svg(const json& result);
 // with the intercepts marked and the motion verification runs as points by verdict.
 std::string contours_svg(const json& result);
 
+// FLEXCOR: the lowest pitch bending mode shapes, the steady aeroelastic deflection at the
+// resonant state, and the tolerance per RPM-FLEXCOR pass when the request iterated.
+std::string flex_svg(const json& result);
+
 }  // namespace rollres::api::plots

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "api/dispatch.hpp"
+#include "api/errors.hpp"
 #include "tests/support/wire_case.hpp"
 #include "tests/support/xml_summary.hpp"
 
@@ -187,6 +188,62 @@ TEST(CgTolerancePlots, FamilyInMillimetresWithTheToleranceAndCrossingMarked) {
   EXPECT_DOUBLE_EQ(f["markers"][1]["x"].get<double>(), 55.0);
 }
 
+// FLEXCOR: the three lowest pitch mode shapes (a fourth is not drawn), the deflection in mm
+// with both planes, and the tolerance per pass; a result with nothing to draw is a 406.
+TEST(FlexPlots, ModeShapesDeflectionAndPasses) {
+  json station = json::array(), pitch = json::array(), v = json::array(), w = json::array();
+  for (int i = 0; i <= 20; ++i) station.push_back(0.4 * i);
+  for (int k = 1; k <= 4; ++k) {
+    json u = json::array();
+    for (int i = 0; i <= 20; ++i) u.push_back(0.01 * std::cos(k * 3.14159 * i / 20.0));
+    pitch.push_back({{"frequency_hz", 8.0 * k * k}, {"deflection", u}});
+  }
+  for (int i = 0; i <= 20; ++i) {
+    v.push_back(1e-3 * std::sin(0.1 * i));
+    w.push_back(-2e-3 * std::sin(0.1 * i));
+  }
+  json passes = json::array();
+  for (int p = 0; p <= 3; ++p) passes.push_back({{"pass", p}, {"tolerance", 0.01 * (1.0 + 0.3 / (1 + p))}});
+  const json r = {{"status", "ok"},
+                  {"message", "elastic corrections at the resonant state"},
+                  {"modes", {{"station_m", station}, {"pitch", pitch}}},
+                  {"correction",
+                   {{"status", "ok"}, {"message", "solved"},
+                    {"deflection", {{"station_m", station}, {"v_m", v}, {"w_m", w}}}}},
+                  {"iteration", {{"status", "converged"}, {"message", "within 5%"}, {"tolerance", "delcg"},
+                                 {"tolerance_units", "m"}, {"passes", passes}}}};
+  const json s = svg_summary(flex_svg(r));
+  ASSERT_EQ(s["plots"].size(), 3u);
+  for (const auto& p : s["plots"]) expect_axes_with_units(p);
+  const json& modes = s["plots"][0];
+  ASSERT_EQ(modes["series"].size(), 3u);
+  EXPECT_EQ(modes["series"][1]["name"], "mode 2: 32 Hz");
+  EXPECT_EQ(points_of(modes["series"][0]), 21u);
+  EXPECT_EQ(s["plots"][1]["y"]["label"], "deflection (mm)");
+  EXPECT_EQ(s["plots"][1]["series"].size(), 2u);
+  EXPECT_EQ(s["plots"][2]["y"]["label"], "tolerance (m)");
+  EXPECT_EQ(points_of(s["plots"][2]["series"][0]), 2u * 4u);  // a line and a point per pass
+  json empty = {{"status", "failed"}, {"message", "no structure"}};
+  EXPECT_THROW(flex_svg(empty), ApiError);
+}
+
+// The real FLEXCOR analysis on the Aerobee 150 example: the plots draw the result's modes
+// and deflection.
+TEST(RealPlots, FlexOnTheAerobeeExample) {
+  const std::string body = example("aerobee150");
+  const Reply j = run("flex", body, Format::json);
+  ASSERT_EQ(j.status, 200) << j.body.substr(0, 400);
+  const json r = json::parse(j.body);
+  const Reply s = run("flex", body, Format::svg);
+  ASSERT_EQ(s.status, 200) << s.body.substr(0, 400);
+  const json sum = svg_summary(s.body);
+  ASSERT_EQ(sum["plots"].size(), 2u);
+  for (const auto& p : sum["plots"]) expect_axes_with_units(p);
+  ASSERT_EQ(sum["plots"][0]["series"].size(), 3u);
+  EXPECT_EQ(points_of(sum["plots"][0]["series"][0]), r["modes"]["station_m"].size());
+  EXPECT_EQ(points_of(sum["plots"][1]["series"][0]), r["correction"]["deflection"]["station_m"].size());
+}
+
 // The real resonance and c.g.-tolerance analyses on the bundled Aerobee 150 example: the SVG
 // marks what the JSON result of the same request says.
 TEST(RealPlots, ResonanceAndCgToleranceOnTheAerobeeExample) {
@@ -272,7 +329,7 @@ TEST(EmbeddedPlots, OptionPlotsEmbedsTheSameSvg) {
   json contours = base;
   contours["options"] = {{"sweep", {{"parameter", "c_m0"}, {"values", {0.0, 0.001}}}}};
   const std::vector<std::pair<std::string, json>> cases = {
-      {"motion", base}, {"resonance", base}, {"cg-tolerance", base}, {"contours", contours}};
+      {"motion", base}, {"resonance", base}, {"cg-tolerance", base}, {"contours", contours}, {"flex", base}};
   for (const auto& [analysis, body] : cases) {
     json with = body;
     with["options"]["plots"] = true;

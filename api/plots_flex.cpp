@@ -1,0 +1,76 @@
+// FLEXCOR plots: the lowest pitch bending mode shapes along the body (each scaled to a
+// largest deflection of 1), the steady aeroelastic deflection at the resonant state, and
+// the RPM-FLEXCOR passes' tolerance when the request iterated.
+#include <algorithm>
+#include <cmath>
+
+#include "api/errors.hpp"
+#include "api/plots.hpp"
+#include "api/plots_util.hpp"
+
+namespace rollres::api::plots {
+namespace {
+constexpr double kMillimetresPerMetre = 1000.0;  // deflections are plotted in mm
+constexpr std::size_t kModesShown = 3;
+}  // namespace
+
+std::string flex_svg(const json& r) {
+  const std::vector<double> station = column(r, "/modes/station_m");
+  std::vector<svg::Plot> plots;
+
+  svg::Plot modes;
+  modes.title = "pitch bending mode shapes, each scaled to a largest deflection of 1";
+  modes.x_label = "station from the nose (m)";
+  modes.y_label = "deflection (-)";
+  modes.include_zero_y = true;
+  if (r.contains("/modes/pitch"_json_pointer) && r["modes"]["pitch"].is_array())
+    for (const auto& m : r["modes"]["pitch"]) {
+      if (modes.series.size() == kModesShown) break;
+      std::vector<double> u = column(m, "/deflection");
+      if (u.size() != station.size() || u.empty()) continue;
+      double peak = 0.0;
+      for (double v : u) peak = std::max(peak, std::fabs(v));
+      if (!(peak > 0)) continue;
+      for (double& v : u) v /= peak;
+      modes.series.push_back({"mode " + std::to_string(modes.series.size() + 1) + ": " +
+                                  format(number(m, "/frequency_hz"), 4) + " Hz",
+                              station, std::move(u), svg::Style::line, false});
+    }
+  if (!modes.series.empty()) plots.push_back(std::move(modes));
+
+  svg::Plot def;
+  def.title = "steady aeroelastic deflection at the resonant state";
+  def.x_label = "station from the nose (m)";
+  def.y_label = "deflection (mm)";
+  def.include_zero_y = true;
+  const std::vector<double> at = column(r, "/correction/deflection/station_m");
+  for (const auto& [pointer, name] : {std::pair<const char*, const char*>{"/correction/deflection/w_m", "w (pitch plane)"},
+                                      {"/correction/deflection/v_m", "v (yaw plane)"}}) {
+    std::vector<double> d = column(r, pointer);
+    if (d.size() != at.size() || d.empty()) continue;
+    for (double& v : d) v *= kMillimetresPerMetre;
+    def.series.push_back({name, at, std::move(d), svg::Style::line, false});
+  }
+  def.note = "correction " + text(r, "/correction/status", "?") + ": " + text(r, "/correction/message");
+  if (!def.series.empty()) plots.push_back(std::move(def));
+
+  if (r.contains("/iteration/passes"_json_pointer) && r["iteration"]["passes"].is_array()) {
+    svg::Plot it;
+    it.title = "RPM-FLEXCOR passes: the tolerance after each (pass 0 is rigid)";
+    it.x_label = "pass (-)";
+    it.y_label = "tolerance (" + text(r, "/iteration/tolerance_units", "-") + ")";
+    std::vector<double> pass, tol;
+    for (const auto& p : r["iteration"]["passes"]) {
+      pass.push_back(number(p, "/pass"));
+      tol.push_back(number(p, "/tolerance"));
+    }
+    it.series.push_back({text(r, "/iteration/tolerance", "tolerance"), std::move(pass), std::move(tol),
+                         svg::Style::line_points, false});
+    it.note = "iteration " + text(r, "/iteration/status", "?") + ": " + text(r, "/iteration/message");
+    plots.push_back(std::move(it));
+  }
+  if (plots.empty()) throw ApiError(ErrorCode::not_acceptable, "no mode shapes or deflection to plot: " + text(r, "/message"));
+  return svg::render(plots, "FLEXCOR: " + text(r, "/status", "unknown"));
+}
+
+}  // namespace rollres::api::plots
