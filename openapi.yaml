@@ -289,7 +289,7 @@ paths:
         every trajectory point (or `options.times_s`): the fin twist under load, the loss of
         effectiveness (uniform incidence: fin C_Na and C_ld; spanwise-linear: C_lp), the
         divergence dynamic pressure with its margin, and the NACA TN 4197 flutter velocity
-        (original constant; needs `shear_modulus_pa`). `Accept: text/csv` returns the series.
+        (original constant; needs `shear_modulus_pa`). `Accept: text/csv` returns the series, `Accept: image/svg+xml` the plots.
       parameters:
         - $ref: '#/components/parameters/Prefer'
         - $ref: '#/components/parameters/IdempotencyKey'
@@ -306,6 +306,10 @@ paths:
               schema: {$ref: '#/components/schemas/FinsResult'}
             text/csv:
               schema: {type: string}
+            image/svg+xml:
+              schema:
+                type: string
+                description: The fin's lift and roll-damping effectiveness, the tip twist, and the divergence and flutter margins (limit / flight value - 1, clipped at 10) against time, the least margins marked.
         '202': {$ref: '#/components/responses/Accepted'}
         '400': {$ref: '#/components/responses/Problem'}
         '406': {$ref: '#/components/responses/Problem'}

@@ -10,6 +10,7 @@
 #include "api/analysis_factories.hpp"
 #include "api/json_case.hpp"
 #include "api/json_structure.hpp"
+#include "api/plots.hpp"
 #include "core/atmosphere.hpp"
 #include "core/flight_condition.hpp"
 #include "core/units.hpp"
@@ -140,6 +141,8 @@ class FinsStiffnessAnalysis final : public Analysis {
         {"warnings", std::move(warnings)},
     };
   }
+
+  std::string svg(const json& result) const override { return plots::fins_svg(result); }
 
   std::string csv(const json& result) const override {
     const json& s = result.at("series");

@@ -31,4 +31,8 @@ std::string contours_svg(const json& result);
 // resonant state, and the tolerance per RPM-FLEXCOR pass when the request iterated.
 std::string flex_svg(const json& result);
 
+// Fin stiffness: the fin's lift and roll-damping effectiveness, the tip twist, and the
+// divergence and flutter margins against time, the least margins marked.
+std::string fins_svg(const json& result);
+
 }  // namespace rollres::api::plots

@@ -244,6 +244,39 @@ TEST(RealPlots, FlexOnTheAerobeeExample) {
   EXPECT_EQ(points_of(sum["plots"][1]["series"][0]), r["correction"]["deflection"]["station_m"].size());
 }
 
+// Fin stiffness: effectiveness and twist against time, the margins with the limit at 0 and
+// the least margins marked where the summary puts them.
+TEST(FinsPlots, EffectivenessTwistAndMarginsAgainstTime) {
+  json s = {{"time_s", json::array()}, {"effectiveness", json::array()}, {"roll_damping_effectiveness", json::array()},
+            {"tip_twist_deg", json::array()}, {"tip_twist_at_cant_deg", json::array()},
+            {"divergence_margin", json::array()}, {"flutter_margin", json::array()}};
+  for (int i = 0; i <= 30; ++i) {
+    const double t = 2.0 * i;
+    s["time_s"].push_back(t);
+    s["effectiveness"].push_back(1.0 - 0.004 * t);
+    s["roll_damping_effectiveness"].push_back(1.0 - 0.005 * t);
+    s["tip_twist_deg"].push_back(-0.01 * t);
+    s["tip_twist_at_cant_deg"].push_back(-0.002 * t);
+    s["divergence_margin"].push_back(i < 3 ? json() : json(5.0 - 0.05 * t));  // cannot diverge at first
+    s["flutter_margin"].push_back(2.0 + 0.01 * (t - 30) * (t - 30));
+  }
+  const json r = {{"status", "ok"}, {"message", "no divergence"}, {"series", s},
+                  {"summary", {{"min_divergence_margin", 2.0}, {"min_divergence_margin_time_s", 60.0},
+                               {"min_flutter_margin", 2.0}, {"min_flutter_margin_time_s", 30.0}}}};
+  const json sum = svg_summary(fins_svg(r));
+  ASSERT_EQ(sum["plots"].size(), 3u);
+  for (const auto& p : sum["plots"]) expect_axes_with_units(p);
+  EXPECT_EQ(points_of(sum["plots"][0]["series"][0]), 31u);
+  EXPECT_EQ(sum["plots"][1]["y"]["label"], "tip twist (deg)");
+  const json& m = sum["plots"][2];
+  EXPECT_EQ(points_of(m["series"][0]), 28u);  // the three nulls are a gap
+  ASSERT_EQ(m["reflines"].size(), 1u);
+  EXPECT_DOUBLE_EQ(m["reflines"][0]["y"].get<double>(), 0.0);
+  ASSERT_EQ(m["markers"].size(), 2u);
+  EXPECT_DOUBLE_EQ(m["markers"][0]["x"].get<double>(), 60.0);
+  EXPECT_DOUBLE_EQ(m["markers"][1]["x"].get<double>(), 30.0);
+}
+
 // The real resonance and c.g.-tolerance analyses on the bundled Aerobee 150 example: the SVG
 // marks what the JSON result of the same request says.
 TEST(RealPlots, ResonanceAndCgToleranceOnTheAerobeeExample) {
@@ -329,7 +362,8 @@ TEST(EmbeddedPlots, OptionPlotsEmbedsTheSameSvg) {
   json contours = base;
   contours["options"] = {{"sweep", {{"parameter", "c_m0"}, {"values", {0.0, 0.001}}}}};
   const std::vector<std::pair<std::string, json>> cases = {
-      {"motion", base}, {"resonance", base}, {"cg-tolerance", base}, {"contours", contours}, {"flex", base}};
+      {"motion", base},   {"resonance", base}, {"cg-tolerance", base},
+      {"contours", contours}, {"flex", base},  {"fins/stiffness", rollres::testing::with_fin_structure(base)}};
   for (const auto& [analysis, body] : cases) {
     json with = body;
     with["options"]["plots"] = true;
