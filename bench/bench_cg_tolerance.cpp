@@ -13,9 +13,10 @@
 //
 // Measured 2026-12-13 (shared 2-core machine; its speed drifts by up to 40% between
 // minutes, so the figures that matter are side by side in one command and instruction
-// counts): linear history 1.2-1.5 M points/s with 5 orientations; nonlinear p1/p2 history
-// 121.7-122.2 k points/s with 5 orientations, against 93.1-93.9 k/s for the session's
-// starting build (8f9ad6a) run alternately with it at --benchmark_min_time=3; 48.4 M
+// counts): linear history 1.1-1.5 M points/s with 5 orientations; nonlinear p1/p2 history
+// with 5 orientations 93-123 k points/s over eight runs, each run right after one of the
+// session's starting build (8f9ad6a) at --benchmark_min_time=3, which gave 62-95 k (pairs:
+// 62.6/93.4, 94.5/123.4, 86.2/119.1, 93.9/121.7 k; 1.30-1.49x); 48.4 M
 // instructions per history (callgrind), 85.9 M before. What changed: the nonlinear tables
 // are searched in Mach once per flight condition and in angle once per shared axis; the
 // history starts each point from the extrapolation of the two before (0.03% off at the
