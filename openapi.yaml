@@ -1716,7 +1716,7 @@ components:
         follower_thrust: {type: boolean, default: true}
         max_slop_iterations: {type: integer, minimum: 1, maximum: 10000, default: 50}
         iterate: {type: boolean, default: false, description: run the RPM-FLEXCOR passes}
-        max_passes: {type: integer, minimum: 1, maximum: 20, default: 3}
+        max_passes: {type: integer, minimum: 1, maximum: 20, default: 10, description: 'a cap: the passes stop as soon as the tolerance changes by less than convergence_fraction'}
         convergence_fraction: {type: number, minimum: 1.0e-9, maximum: 1, default: 0.05}
         relaxation: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1, description: 'weight of each new pass''s equivalent asymmetries against the previous pass''s (from pass 2); 1 is the seed''s plain passes'}
         tolerance: {type: string, enum: [auto, delcg, cg_offset, c_m0_intercept, eps_intercept], default: auto, description: '`auto` and `delcg`: the c.g. tolerance of /v1/cg-tolerance (minimum over the window, family {0}); the next pass evaluates FLEXCOR at the time that set it. `cg_offset`: the smallest offset at the one FLEXCOR time. `c_m0_intercept`, `eps_intercept`: the magnitude that holds resonance with no offset at that time (needs induced roll).'}

@@ -97,7 +97,11 @@ ToleranceMeasure magnitude_intercept(const std::function<Case(double)>& at_magni
 Case apply_correction(const Case& rigid, const FlexCorrection& fc_corr, const FlightCondition& at);
 
 struct IterationOptions {
-  int max_passes = 3;              // FLEXCOR passes after the rigid pass 0
+  // FLEXCOR passes after the rigid pass 0, at most: a cap, the iteration stops on
+  // convergence_fraction (spec section 6). 3 stopped one pass short of converging on the
+  // Aerobee 150 example with the c.g. offset removed, as in the contours' elastic variant
+  // (changes -42%, +51%, +12%, then 0.9%).
+  int max_passes = 10;
   double convergence_fraction = 0.05;  // stop when |tol_n - tol_{n-1}| <= fraction |tol_{n-1}|
   std::optional<double> time_s;    // default: the nominal resonance time
   ToleranceKind tolerance = ToleranceKind::delcg;
