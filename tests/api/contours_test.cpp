@@ -141,6 +141,26 @@ TEST(Contours, ElasticVariantOfTheExampleStructureDiffersFromRigid) {
             1e-3 * a.at("dcg_allow_m").get<double>());
 }
 
+// The elastic variant's RPM-FLEXCOR passes run until the tolerance settles: on the
+// example they converge, and to the tolerance /v1/flex reports for the same case iterated
+// (the contour's magnitude, no c.g. offset).
+TEST(Contours, ElasticVariantConvergesOnTheExampleAsFlexDoes) {
+  json req = sweep_case({{"parameter", "c_m0"}, {"values", {0.0005, 0.001}}});
+  req["options"]["variants"] = {"elastic"};
+  const json res = json::parse(run("contours", req.dump(), Format::json).body);
+  const json& p = res.at("contours").at("elastic")[0];
+  ASSERT_EQ(p.at("flexcor").at("iteration_status"), "converged") << p.dump();
+  json flex = json::parse(example("aerobee150"));
+  flex["asymmetries"]["c_m0"] = 0.0005;
+  flex["asymmetries"]["cg_offset_m"] = 0.0;
+  flex["options"] = {{"iterate", true}};
+  const json f = json::parse(run("flex", flex.dump(), Format::json).body);
+  ASSERT_EQ(f.at("iteration").at("status"), "converged") << f.at("iteration").dump();
+  const double last = f.at("iteration").at("passes").back().at("tolerance").get<double>();
+  EXPECT_EQ(p.at("flexcor").at("passes"), f.at("iteration").at("passes").size());
+  EXPECT_NEAR(p.at("dcg_allow_m").get<double>(), last, 1e-9 * last);
+}
+
 ApiError plan_error(const json& req) {
   try {
     (void)plan("contours", req.dump());
