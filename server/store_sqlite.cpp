@@ -188,6 +188,18 @@ void Store::exec(const char* sql) {
   }
 }
 
+template <class Body>
+void Store::transaction(Body body) {
+  exec("BEGIN IMMEDIATE");
+  try {
+    body();
+    exec("COMMIT");
+  } catch (...) {
+    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
+    throw;
+  }
+}
+
 void Store::insert_job(JobRecord& j) {
   std::lock_guard<std::mutex> lock(mutex_);
   Stmt s(db_,
@@ -242,23 +254,16 @@ void Store::mark_running(const std::string& id, const std::string& started_at) {
 
 void Store::put_shard(const std::string& id, std::size_t index, const std::string& result) {
   std::lock_guard<std::mutex> lock(mutex_);
-  exec("BEGIN IMMEDIATE");
-  try {
+  transaction([&] {
     {
       Stmt s(db_, "INSERT OR REPLACE INTO shard_results (job_id, idx, result) VALUES (?1, ?2, ?3)");
       s.bind(1, id).bind(2, static_cast<std::int64_t>(index)).bind(3, result);
       s.step();
     }
-    {
-      Stmt s(db_, "UPDATE jobs SET done = (SELECT COUNT(*) FROM shard_results WHERE job_id = ?1) WHERE id = ?1");
-      s.bind(1, id);
-      s.step();
-    }
-    exec("COMMIT");
-  } catch (...) {
-    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
-    throw;
-  }
+    Stmt s(db_, "UPDATE jobs SET done = (SELECT COUNT(*) FROM shard_results WHERE job_id = ?1) WHERE id = ?1");
+    s.bind(1, id);
+    s.step();
+  });
 }
 
 std::vector<std::pair<std::size_t, std::string>> Store::shards(const std::string& id) {
@@ -273,8 +278,7 @@ std::vector<std::pair<std::size_t, std::string>> Store::shards(const std::string
 void Store::finish(const std::string& id, const std::string& state, const std::string& result,
                    const std::string& error, bool partial, const std::string& finished_at) {
   std::lock_guard<std::mutex> lock(mutex_);
-  exec("BEGIN IMMEDIATE");
-  try {
+  transaction([&] {
     {
       Stmt s(db_,
              "UPDATE jobs SET state = ?2, result = ?3, error = ?4, partial = ?5, finished_at = ?6 WHERE id = ?1");
@@ -288,37 +292,26 @@ void Store::finish(const std::string& id, const std::string& state, const std::s
       s.bind(1, id);
       s.step();
     }
-    exec("COMMIT");
-  } catch (...) {
-    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
-    throw;
-  }
+  });
 }
 
 std::size_t Store::purge_finished_before(const std::string& cutoff) {
+  static const std::string kOld =
+      "state IN ('succeeded', 'failed', 'cancelled') AND finished_at IS NOT NULL AND finished_at < ?1";
   std::lock_guard<std::mutex> lock(mutex_);
-  exec("BEGIN IMMEDIATE");
-  try {
-    static const char* kOld =
-        "state IN ('succeeded', 'failed', 'cancelled') AND finished_at IS NOT NULL AND finished_at < ?1";
+  std::size_t purged = 0;
+  transaction([&] {
     {
-      Stmt s(db_, (std::string("DELETE FROM shard_results WHERE job_id IN (SELECT id FROM jobs WHERE ") + kOld + ")").c_str());
+      Stmt s(db_, ("DELETE FROM shard_results WHERE job_id IN (SELECT id FROM jobs WHERE " + kOld + ")").c_str());
       s.bind(1, cutoff);
       s.step();
     }
-    std::size_t purged = 0;
-    {
-      Stmt s(db_, (std::string("DELETE FROM jobs WHERE ") + kOld).c_str());
-      s.bind(1, cutoff);
-      s.step();
-      purged = static_cast<std::size_t>(sqlite3_changes(db_));
-    }
-    exec("COMMIT");
-    return purged;
-  } catch (...) {
-    sqlite3_exec(db_, "ROLLBACK", nullptr, nullptr, nullptr);
-    throw;
-  }
+    Stmt s(db_, ("DELETE FROM jobs WHERE " + kOld).c_str());
+    s.bind(1, cutoff);
+    s.step();
+    purged = static_cast<std::size_t>(sqlite3_changes(db_));
+  });
+  return purged;
 }
 
 std::optional<std::string> Store::result(const std::string& id) {

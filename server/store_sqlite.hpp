@@ -71,6 +71,9 @@ class Store {
 
  private:
   void exec(const char* sql);
+  // body() between BEGIN IMMEDIATE and COMMIT; on any exception, ROLLBACK and rethrow.
+  template <class Body>
+  void transaction(Body body);
   std::string path_;
   sqlite3* db_ = nullptr;
   std::mutex mutex_;
