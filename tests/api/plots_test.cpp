@@ -34,6 +34,20 @@ void expect_axes_with_units(const json& plot) {
   EXPECT_EQ(plot["legend"].size(), plot["series"].size()) << plot["title"];
 }
 
+// One request through the facade as JSON and as SVG: the result and the plots' summary,
+// both null unless both replies are 200 (which the test then reports).
+struct Rendered {
+  json result, plots;
+};
+Rendered json_and_svg(const std::string& analysis, const std::string& body) {
+  const Reply j = run(analysis, body, Format::json);
+  EXPECT_EQ(j.status, 200) << analysis << ": " << j.body.substr(0, 400);
+  const Reply s = run(analysis, body, Format::svg);
+  EXPECT_EQ(s.status, 200) << analysis << ": " << s.body.substr(0, 400);
+  if (j.status != 200 || s.status != 200) return {};
+  return {json::parse(j.body), svg_summary(s.body)};
+}
+
 // A spun-up coning motion: alpha_T rises and falls, p ramps through p_res at t = 20 s.
 json motion_result() {
   json s = {{"time_s", json::array()}, {"alpha_deg", json::array()}, {"beta_deg", json::array()},
@@ -230,13 +244,8 @@ TEST(FlexPlots, ModeShapesDeflectionAndPasses) {
 // The real FLEXCOR analysis on the Aerobee 150 example: the plots draw the result's modes
 // and deflection.
 TEST(RealPlots, FlexOnTheAerobeeExample) {
-  const std::string body = example("aerobee150");
-  const Reply j = run("flex", body, Format::json);
-  ASSERT_EQ(j.status, 200) << j.body.substr(0, 400);
-  const json r = json::parse(j.body);
-  const Reply s = run("flex", body, Format::svg);
-  ASSERT_EQ(s.status, 200) << s.body.substr(0, 400);
-  const json sum = svg_summary(s.body);
+  const auto [r, sum] = json_and_svg("flex", example("aerobee150"));
+  ASSERT_FALSE(r.is_null());
   ASSERT_EQ(sum["plots"].size(), 2u);
   for (const auto& p : sum["plots"]) expect_axes_with_units(p);
   ASSERT_EQ(sum["plots"][0]["series"].size(), 3u);
@@ -284,12 +293,8 @@ TEST(RealPlots, ResonanceAndCgToleranceOnTheAerobeeExample) {
   {
     json rc = c;
     rc["options"]["response_curve"] = {{"time_s", 43.7}};
-    const Reply j = run("resonance", rc.dump(), Format::json);
-    ASSERT_EQ(j.status, 200) << j.body.substr(0, 400);
-    const json r = json::parse(j.body);
-    const Reply s = run("resonance", rc.dump(), Format::svg);
-    ASSERT_EQ(s.status, 200) << s.body.substr(0, 400);
-    const json sum = svg_summary(s.body);
+    const auto [r, sum] = json_and_svg("resonance", rc.dump());
+    ASSERT_FALSE(r.is_null());
     ASSERT_EQ(sum["plots"].size(), 3u);
     for (const auto& p : sum["plots"]) expect_axes_with_units(p);
     const json& curve = sum["plots"][0];
@@ -299,12 +304,8 @@ TEST(RealPlots, ResonanceAndCgToleranceOnTheAerobeeExample) {
     EXPECT_EQ(points_of(sum["plots"][1]["series"][0]), 2 * r["points"].size());
   }
   {
-    const Reply j = run("cg-tolerance", c.dump(), Format::json);
-    ASSERT_EQ(j.status, 200) << j.body.substr(0, 400);
-    const json r = json::parse(j.body);
-    const Reply s = run("cg-tolerance", c.dump(), Format::svg);
-    ASSERT_EQ(s.status, 200) << s.body.substr(0, 400);
-    const json sum = svg_summary(s.body);
+    const auto [r, sum] = json_and_svg("cg-tolerance", c.dump());
+    ASSERT_FALSE(r.is_null());
     ASSERT_EQ(sum["plots"].size(), 2u);
     const json& fam = sum["plots"][0];
     expect_axes_with_units(fam);
@@ -325,12 +326,8 @@ TEST(RealPlots, ContoursPerVariantWithVerificationPoints) {
   json c = json::parse(example("aerobee150"));
   c["options"] = {{"sweep", {{"parameter", "c_m0"}, {"values", {0.0, 0.001, 0.002}}}},
                   {"verify", {{"enabled", true}, {"output_interval_s", 1.0}}}};
-  const Reply j = run("contours", c.dump(), Format::json);
-  ASSERT_EQ(j.status, 200) << j.body.substr(0, 400);
-  const json r = json::parse(j.body);
-  const Reply s = run("contours", c.dump(), Format::svg);
-  ASSERT_EQ(s.status, 200) << s.body.substr(0, 400);
-  const json sum = svg_summary(s.body);
+  const auto [r, sum] = json_and_svg("contours", c.dump());
+  ASSERT_FALSE(r.is_null());
   ASSERT_EQ(sum["plots"].size(), 1u);
   const json& p = sum["plots"][0];
   expect_axes_with_units(p);
