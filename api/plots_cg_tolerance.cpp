@@ -15,11 +15,7 @@ std::string cg_tolerance_svg(const json& r) {
   const std::vector<double> t = column(r, "/history/time_s");
   const std::string status = text(r, "/status", "unknown");
 
-  svg::Plot fam;
-  fam.title = "required c.g. offset dcg_req(t), one curve per orientation Gamma";
-  fam.x_label = "time (s)";
-  fam.y_label = "dcg_req (mm)";
-  fam.include_zero_y = true;
+  svg::Plot fam = titled("required c.g. offset dcg_req(t), one curve per orientation Gamma", "time (s)", "dcg_req (mm)");
   if (r.contains("/history/family"_json_pointer) && r["history"]["family"].is_array())
     for (const auto& f : r["history"]["family"]) {
       std::vector<double> d = column(f, "/dcg_req_m");
@@ -38,11 +34,7 @@ std::string cg_tolerance_svg(const json& r) {
   if (std::isfinite(w1)) fam.markers.push_back({w1, "window end"});
   fam.note = "status " + status + ": " + text(r, "/message");
 
-  svg::Plot rr;
-  rr.title = "quasi-steady spin ratio |p_ss|/p_res against time";
-  rr.x_label = "time (s)";
-  rr.y_label = "|p_ss|/p_res (-)";
-  rr.include_zero_y = true;
+  svg::Plot rr = titled("quasi-steady spin ratio |p_ss|/p_res against time", "time (s)", "|p_ss|/p_res (-)");
   rr.y_clip_max = 3.0;
   std::vector<double> ratio = column(r, "/history/p_over_p_res");
   for (double& v : ratio) v = std::fabs(v);

@@ -15,11 +15,9 @@ constexpr double kMillimetresPerMetre = 1000.0;  // offsets are plotted in mm fo
 
 std::string contours_svg(const json& r) {
   const std::string parameter = text(r, "/parameter", "c_m0");
-  svg::Plot p;
-  p.title = "tolerance contours: allowable c.g. offset against asymmetry magnitude";
-  p.x_label = parameter == "c_m0" ? "trim moment coefficient C_m0 (-)" : "thrust misalignment eps (deg)";
-  p.y_label = "allowable dcg (mm)";
-  p.include_zero_y = true;
+  svg::Plot p = titled("tolerance contours: allowable c.g. offset against asymmetry magnitude",
+                       parameter == "c_m0" ? "trim moment coefficient C_m0 (-)" : "thrust misalignment eps (deg)",
+                       "allowable dcg (mm)");
   std::map<std::string, svg::Series> verification;  // by verdict
   if (r.contains("contours") && r["contours"].is_object())
     for (const auto& [variant, points] : r["contours"].items()) {

@@ -2,8 +2,6 @@
 // damping, the tip twist, and the divergence and flutter margins, each against time along
 // the trajectory; a margin of 0 is the limit.
 #include <cmath>
-#include <string>
-#include <utility>
 
 #include "api/plots.hpp"
 #include "api/plots_util.hpp"
@@ -11,15 +9,6 @@
 namespace rollres::api::plots {
 namespace {
 constexpr double kMarginClip = 10.0;  // margins far above the limit say nothing more
-
-svg::Plot against_time(std::string title, std::string y_label) {
-  svg::Plot p;
-  p.title = std::move(title);
-  p.x_label = "time (s)";
-  p.y_label = std::move(y_label);
-  p.include_zero_y = true;
-  return p;
-}
 }  // namespace
 
 std::string fins_svg(const json& r) {
@@ -27,16 +16,17 @@ std::string fins_svg(const json& r) {
   const double t_div = number(r, "/summary/min_divergence_margin_time_s");
   const double t_flut = number(r, "/summary/min_flutter_margin_time_s");
 
-  svg::Plot eff = against_time("fin effectiveness (elastic / rigid) against time", "effectiveness (-)");
+  svg::Plot eff = titled("fin effectiveness (elastic / rigid) against time", "time (s)", "effectiveness (-)");
   eff.series.push_back({"lift at uniform incidence", t, column(r, "/series/effectiveness"), svg::Style::line, false});
   eff.series.push_back({"roll damping", t, column(r, "/series/roll_damping_effectiveness"), svg::Style::line, true});
   eff.reflines.push_back({1.0, "rigid"});
 
-  svg::Plot twist = against_time("fin tip twist against time", "tip twist (deg)");
+  svg::Plot twist = titled("fin tip twist against time", "time (s)", "tip twist (deg)");
   twist.series.push_back({"per the request's incidence", t, column(r, "/series/tip_twist_deg"), svg::Style::line, false});
   twist.series.push_back({"at the fin cant", t, column(r, "/series/tip_twist_at_cant_deg"), svg::Style::line, true});
 
-  svg::Plot margins = against_time("divergence and flutter margins (limit / flight value - 1) against time", "margin (-)");
+  svg::Plot margins =
+      titled("divergence and flutter margins (limit / flight value - 1) against time", "time (s)", "margin (-)");
   margins.y_clip_max = kMarginClip;
   margins.series.push_back({"divergence (qbar)", t, column(r, "/series/divergence_margin"), svg::Style::line, false});
   margins.series.push_back({"flutter (TN 4197 velocity)", t, column(r, "/series/flutter_margin"), svg::Style::line, true});

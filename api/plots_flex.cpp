@@ -18,11 +18,8 @@ std::string flex_svg(const json& r) {
   const std::vector<double> station = column(r, "/modes/station_m");
   std::vector<svg::Plot> plots;
 
-  svg::Plot modes;
-  modes.title = "pitch bending mode shapes, each scaled to a largest deflection of 1";
-  modes.x_label = "station from the nose (m)";
-  modes.y_label = "deflection (-)";
-  modes.include_zero_y = true;
+  svg::Plot modes = titled("pitch bending mode shapes, each scaled to a largest deflection of 1",
+                           "station from the nose (m)", "deflection (-)");
   if (r.contains("/modes/pitch"_json_pointer) && r["modes"]["pitch"].is_array())
     for (const auto& m : r["modes"]["pitch"]) {
       if (modes.series.size() == kModesShown) break;
@@ -38,11 +35,7 @@ std::string flex_svg(const json& r) {
     }
   if (!modes.series.empty()) plots.push_back(std::move(modes));
 
-  svg::Plot def;
-  def.title = "steady aeroelastic deflection at the resonant state";
-  def.x_label = "station from the nose (m)";
-  def.y_label = "deflection (mm)";
-  def.include_zero_y = true;
+  svg::Plot def = titled("steady aeroelastic deflection at the resonant state", "station from the nose (m)", "deflection (mm)");
   const std::vector<double> at = column(r, "/correction/deflection/station_m");
   for (const auto& [pointer, name] : {std::pair<const char*, const char*>{"/correction/deflection/w_m", "w (pitch plane)"},
                                       {"/correction/deflection/v_m", "v (yaw plane)"}}) {
@@ -55,10 +48,8 @@ std::string flex_svg(const json& r) {
   if (!def.series.empty()) plots.push_back(std::move(def));
 
   if (r.contains("/iteration/passes"_json_pointer) && r["iteration"]["passes"].is_array()) {
-    svg::Plot it;
-    it.title = "RPM-FLEXCOR passes: the tolerance after each (pass 0 is rigid)";
-    it.x_label = "pass (-)";
-    it.y_label = "tolerance (" + text(r, "/iteration/tolerance_units", "-") + ")";
+    svg::Plot it = titled("RPM-FLEXCOR passes: the tolerance after each (pass 0 is rigid)", "pass (-)",
+                          "tolerance (" + text(r, "/iteration/tolerance_units", "-") + ")", false);
     std::vector<double> pass, tol;
     for (const auto& p : r["iteration"]["passes"]) {
       pass.push_back(number(p, "/pass"));

@@ -50,29 +50,21 @@ std::string motion_svg(const json& r) {
 
   std::vector<svg::Plot> plots;
 
-  svg::Plot ab;
-  ab.title = "alpha-beta locus (body axes)";
-  ab.x_label = "beta, sideslip (deg)";
-  ab.y_label = "alpha, angle of attack (deg)";
+  svg::Plot ab = titled("alpha-beta locus (body axes)", "beta, sideslip (deg)", "alpha, angle of attack (deg)",
+                        false);
   ab.equal_aspect = true;
   ab.series.push_back({"xi = beta + i alpha", beta, alpha, svg::Style::line, false});
   add_ends(ab, beta, alpha);
   plots.push_back(std::move(ab));
 
-  svg::Plot att;
-  att.title = "inertial attitude locus (non-rolling axes)";
-  att.x_label = "psi_nr, yaw attitude (deg)";
-  att.y_label = "theta_nr, pitch attitude (deg)";
+  svg::Plot att = titled("inertial attitude locus (non-rolling axes)", "psi_nr, yaw attitude (deg)",
+                         "theta_nr, pitch attitude (deg)", false);
   att.equal_aspect = true;
   att.series.push_back({"theta_nr + i psi_nr", psi, theta, svg::Style::line, false});
   add_ends(att, psi, theta);
   plots.push_back(std::move(att));
 
-  svg::Plot at;
-  at.title = "total angle of attack alpha_T against time";
-  at.x_label = "time (s)";
-  at.y_label = "alpha_T (deg)";
-  at.include_zero_y = true;
+  svg::Plot at = titled("total angle of attack alpha_T against time", "time (s)", "alpha_T (deg)");
   at.series.push_back({"alpha_T", t, alpha_t, svg::Style::line, false});
   at.markers = crossing_markers(crossings);
   if (std::isfinite(peak_t)) at.markers.push_back({peak_t, "peak " + format(peak, 3) + " deg at " + format(peak_t, 4) + " s"});
@@ -83,11 +75,7 @@ std::string motion_svg(const json& r) {
   at.note = "status " + status + ": " + text(r, "/message");
   plots.push_back(std::move(at));
 
-  svg::Plot spin;
-  spin.title = "roll rate p and resonant spin p_res against time";
-  spin.x_label = "time (s)";
-  spin.y_label = "roll rate (deg/s)";
-  spin.include_zero_y = true;
+  svg::Plot spin = titled("roll rate p and resonant spin p_res against time", "time (s)", "roll rate (deg/s)");
   spin.series.push_back({"p", t, p, svg::Style::line, false});
   spin.series.push_back({"p_res", t, p_res, svg::Style::line, true});
   if (std::any_of(p.begin(), p.end(), [](double v) { return v < 0; })) {
@@ -98,10 +86,7 @@ std::string motion_svg(const json& r) {
   spin.markers = crossing_markers(crossings);
   plots.push_back(std::move(spin));
 
-  svg::Plot rr;
-  rr.title = "spin ratio |p|/p_res against time";
-  rr.x_label = "time (s)";
-  rr.y_label = "|p|/p_res (-)";
+  svg::Plot rr = titled("spin ratio |p|/p_res against time", "time (s)", "|p|/p_res (-)", false);
   std::vector<double> abs_ratio(ratio.size());
   std::transform(ratio.begin(), ratio.end(), abs_ratio.begin(), [](double v) { return std::fabs(v); });
   rr.series.push_back({"|p|/p_res", t, std::move(abs_ratio), svg::Style::line, false});

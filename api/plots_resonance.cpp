@@ -52,21 +52,13 @@ std::string resonance_svg(const json& r) {
       a_ss.push_back(number(pt, "/alpha_ss_deg"));
       a_st.push_back(number(pt, "/alpha_st_deg"));
     }
-  svg::Plot rr;
-  rr.title = "quasi-steady spin ratio |p_ss|/p_res against time";
-  rr.x_label = "time (s)";
-  rr.y_label = "|p_ss|/p_res (-)";
-  rr.include_zero_y = true;
+  svg::Plot rr = titled("quasi-steady spin ratio |p_ss|/p_res against time", "time (s)", "|p_ss|/p_res (-)");
   rr.y_clip_max = 3.0;  // p_res goes to 0 above the atmosphere
   rr.series.push_back({"|p_ss|/p_res", t, ratio, svg::Style::line_points, false});
   rr.reflines.push_back({1.0, "resonance"});
   plots.push_back(std::move(rr));
 
-  svg::Plot trim;
-  trim.title = "steady trim amplitude at the held spin against time";
-  trim.x_label = "time (s)";
-  trim.y_label = "alpha_T (deg)";
-  trim.include_zero_y = true;
+  svg::Plot trim = titled("steady trim amplitude at the held spin against time", "time (s)", "alpha_T (deg)");
   trim.series.push_back({"steady trim alpha_ss", t, a_ss, svg::Style::line_points, false});
   trim.series.push_back({"static trim alpha_st", t, a_st, svg::Style::line, true});
   trim.note = "status " + text(r, "/status", "unknown") + ": " + text(r, "/message");

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -31,6 +32,17 @@ inline std::string text(const nlohmann::json& r, const char* pointer, std::strin
 inline double number(const nlohmann::json& r, const char* pointer) {
   const nlohmann::json::json_pointer p(pointer);
   return r.contains(p) && r.at(p).is_number() ? r.at(p).get<double>() : std::numeric_limits<double>::quiet_NaN();
+}
+
+// A plot with its title and axis labels (the units in the labels); the y range holds 0
+// unless include_zero_y is false.
+inline svg::Plot titled(std::string title, std::string x_label, std::string y_label, bool include_zero_y = true) {
+  svg::Plot p;
+  p.title = std::move(title);
+  p.x_label = std::move(x_label);
+  p.y_label = std::move(y_label);
+  p.include_zero_y = include_zero_y;
+  return p;
 }
 
 inline std::string format(double v, int digits = 4) {
