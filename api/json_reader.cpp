@@ -2,19 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
+
+#include "core/format.hpp"
 
 namespace rollres::api {
 namespace {
 
 constexpr const char* kNonFiniteMarker = "\x01rollres-nonfinite\x01";
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return core::format_number(v, 10); }
 
 const char* type_name(const json& v) {
   switch (v.type()) {

@@ -2,9 +2,9 @@
 
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 
+#include "core/format.hpp"
 #include "core/units.hpp"
 
 namespace rollres::core {
@@ -20,12 +20,7 @@ const char* to_string(AeroEstimate::Regime r) {
 
 namespace {
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(8);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return format_number(v, 8); }
 
 double or_reference(double d, double ref) { return d > 0 ? d : ref; }
 

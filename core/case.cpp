@@ -1,8 +1,8 @@
 #include "core/case.hpp"
 
 #include <cmath>
-#include <sstream>
 
+#include "core/format.hpp"
 #include "core/units.hpp"
 
 namespace rollres::core {
@@ -14,12 +14,7 @@ double Vehicle::reference_area() const {
 
 namespace {
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return format_number(v, 10); }
 
 class Checker {
  public:

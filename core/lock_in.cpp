@@ -2,8 +2,9 @@
 
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
+
+#include "core/format.hpp"
 
 namespace rollres::core {
 
@@ -31,12 +32,7 @@ double edge_time(double t0, double r0, double t1, double r1, double band) {
   return t0 + std::fmin(std::fmax(s, 0.0), 1.0) * (t1 - t0);
 }
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return format_number(v, 4); }
 
 }  // namespace
 

@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
+#include "core/format.hpp"
 #include "core/linear_trim.hpp"
 #include "core/units.hpp"
 
@@ -13,12 +13,7 @@ namespace rollres::core {
 namespace {
 const cplx kI(0.0, 1.0);
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return format_number(v, 6); }
 }  // namespace
 
 // ---- state ---------------------------------------------------------------------------

@@ -2,21 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
+#include "core/format.hpp"
 #include "core/table.hpp"
 #include "core/units.hpp"
 
 namespace rollres::core {
 namespace {
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(8);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return format_number(v, 8); }
 
 bool follows_thrust(const Stage& s) { return !s.mass_flow_kg_s.has_value(); }
 

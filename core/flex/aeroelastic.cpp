@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 #include <stdexcept>
 
 #include <Eigen/Eigenvalues>
 
 #include "core/flex/five_point_mass.hpp"
 #include "core/flex/slop.hpp"
+#include "core/format.hpp"
 
 namespace rollres::core::flex {
 
@@ -27,12 +27,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 const cplx kI(0.0, 1.0);
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return format_number(v, 6); }
 
 // Smallest positive real s with det(B - s C) = 0, i.e. 1 / the largest positive real
 // eigenvalue of B^-1 C; +inf when there is none.

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 #include "core/cg_tolerance.hpp"
+#include "core/format.hpp"
 #include "core/linear_trim.hpp"
 #include "core/units.hpp"
 
@@ -14,12 +14,7 @@ namespace {
 
 const cplx kI(0.0, 1.0);
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(6);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return format_number(v, 6); }
 
 double p_res_at(const FlightModel& fm, double t, bool seed) { return fm.at(t).p_res(seed); }
 

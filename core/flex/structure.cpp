@@ -3,17 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <sstream>
+
+#include "core/format.hpp"
 
 namespace rollres::core::flex {
 namespace {
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(8);
-  s << v;
-  return s.str();
-}
+std::string num(double v) { return format_number(v, 8); }
 
 }  // namespace
 
