@@ -2,7 +2,10 @@
 
 #include <cstdlib>
 #include <stdexcept>
+#include <optional>
 #include <thread>
+
+#include "server/parse_integer.hpp"
 
 namespace rollres::server {
 namespace {
@@ -15,17 +18,11 @@ struct Field {
 };
 
 long to_long(const std::string& name, const std::string& v, long lo, long hi) {
-  std::size_t used = 0;
-  long x = 0;
-  try {
-    x = std::stol(v, &used);
-  } catch (...) {
-    used = 0;
-  }
-  if (used != v.size() || v.empty() || x < lo || x > hi)
+  const std::optional<long> x = parse_integer(v, lo, hi);
+  if (!x)
     throw std::invalid_argument(name + " = '" + v + "': must be an integer from " + std::to_string(lo) + " to " +
                                 std::to_string(hi));
-  return x;
+  return *x;
 }
 
 double to_double(const std::string& name, const std::string& v, double lo, double hi) {

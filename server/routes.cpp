@@ -7,6 +7,7 @@
 #include <condition_variable>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string_view>
 
 #include <nlohmann/json.hpp>
@@ -14,6 +15,7 @@
 #include "api/errors.hpp"
 #include "server/http_negotiation.hpp"
 #include "server/openapi_data.hpp"
+#include "server/parse_integer.hpp"
 #include "server/ui_page.hpp"
 
 namespace rollres::server {
@@ -188,18 +190,12 @@ void post_analysis(ServerState& st, const api::AnalysisInfo& info, const Request
 long query_integer(const Request& req, const char* name, long fallback, long lo, long hi) {
   if (!req.has_param(name)) return fallback;
   const std::string v = req.get_param_value(name);
-  std::size_t used = 0;
-  long x = 0;
-  try {
-    x = std::stol(v, &used);
-  } catch (...) {
-    used = 0;
-  }
-  if (v.empty() || used != v.size() || x < lo || x > hi)
+  const std::optional<long> x = parse_integer(v, lo, hi);
+  if (!x)
     throw ApiError(ErrorCode::invalid_case, std::string("the query parameter '") + name + "' is '" + v +
                                                 "'; it must be an integer from " + std::to_string(lo) + " to " +
                                                 std::to_string(hi));
-  return x;
+  return *x;
 }
 
 void list_jobs(Store& store, const Request& req, Response& res) {
