@@ -9,11 +9,14 @@
 
 #include "api/dispatch.hpp"
 #include "core/units.hpp"
+#include "tests/support/facade_calls.hpp"
 
 namespace rollres::api {
 namespace {
 
 using json = nlohmann::json;
+using rollres::testing::has_pointer;
+using rollres::testing::run_json;
 
 json flex_case() {
   return json::parse(R"({
@@ -39,18 +42,6 @@ json flex_case() {
     "trajectory": {"time_s": [0, 100], "velocity_m_s": [500, 500], "qbar_pa": [20000, 20000], "mach": [1.5, 1.5]},
     "options": {"time_s": 50}
   })");
-}
-
-json run_json(const char* analysis, const json& body, int expected_status) {
-  const Reply r = run(analysis, body.dump(), Format::json);
-  EXPECT_EQ(r.status, expected_status) << r.body.substr(0, 3000);
-  return json::parse(r.body);
-}
-
-bool has_pointer(const json& problem, const std::string& p) {
-  for (const auto& e : problem.value("errors", json::array()))
-    if (e.at("pointer") == p) return true;
-  return false;
 }
 
 TEST(FlexApi, CorrectionsAtResonance) {

@@ -9,11 +9,18 @@
 
 #include "api/dispatch.hpp"
 #include "core/units.hpp"
+#include "tests/support/facade_calls.hpp"
 
 namespace rollres::api {
 namespace {
 
 using json = nlohmann::json;
+using rollres::testing::has_pointer;
+using rollres::testing::pointers;
+
+json run_json(const json& body, int expected_status) {
+  return rollres::testing::run_json("motion", body, expected_status);
+}
 
 // The constant-conditions vehicle of tests/support/known_cases (0.5 deg of cant, so the
 // spin crosses resonance), on the wire.
@@ -32,25 +39,6 @@ json constant_case_json() {
     "trajectory": {"time_s": [0, 100], "velocity_m_s": [500, 500], "qbar_pa": [20000, 20000], "mach": [1.5, 1.5]},
     "options": {"t_end_s": 60, "output_interval_s": 0.5}
   })");
-}
-
-json run_json(const json& body, int expected_status) {
-  const Reply r = run("motion", body.dump(), Format::json);
-  EXPECT_EQ(r.status, expected_status) << r.body.substr(0, 2000);
-  return json::parse(r.body);
-}
-
-// The pointers of a problem+json reply.
-std::vector<std::string> pointers(const json& problem) {
-  std::vector<std::string> out;
-  for (const auto& e : problem.value("errors", json::array())) out.push_back(e.at("pointer").get<std::string>());
-  return out;
-}
-
-bool has_pointer(const json& problem, const std::string& p) {
-  for (const auto& q : pointers(problem))
-    if (q == p) return true;
-  return false;
 }
 
 TEST(MotionApi, SpinUpCrossesResonanceWhereTheExponentialSays) {

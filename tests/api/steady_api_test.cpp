@@ -14,11 +14,14 @@
 #include "core/linear_trim.hpp"
 #include "core/units.hpp"
 #include "tests/support/known_cases.hpp"
+#include "tests/support/facade_calls.hpp"
 
 namespace rollres::api {
 namespace {
 
 using json = nlohmann::json;
+using rollres::testing::has_pointer;
+using rollres::testing::run_json;
 
 // tests/support/known_cases' constant-conditions vehicle with 0.5 deg of cant, on the wire.
 json case_json() {
@@ -44,18 +47,6 @@ core::Case core_case() {
   cs.asymmetries.c_m0 = 0.002;
   cs.asymmetries.c_m0_angle_rad = units::deg_to_rad(30);
   return cs;
-}
-
-json run_json(const char* analysis, const json& body, int expected_status) {
-  const Reply r = run(analysis, body.dump(), Format::json);
-  EXPECT_EQ(r.status, expected_status) << r.body.substr(0, 2000);
-  return json::parse(r.body);
-}
-
-bool has_pointer(const json& problem, const std::string& p) {
-  for (const auto& e : problem.value("errors", json::array()))
-    if (e.at("pointer") == p) return true;
-  return false;
 }
 
 std::size_t lines(const std::string& s) {
