@@ -132,6 +132,21 @@ def structure150(parts_at_40s, length_in, joints_in, radius_in):
     return {"blocks": blocks, "segments": segments, "joints": joints}
 
 
+def representative_asymmetries(source):
+    """The small manufacturing asymmetries both examples carry (synthesized, not data)."""
+    return {
+        "source": source,
+        "cg_offset_m": 0.0005,
+        "cg_offset_angle_deg": 0.0,
+        "c_m0": 0.0005,
+        "c_m0_angle_deg": 0.0,
+        "thrust_misalignment_deg": 0.05,
+        "thrust_misalignment_angle_deg": 90.0,
+        "nozzle_offset_m": 0.0,
+        "nozzle_offset_angle_deg": 0.0,
+    }
+
+
 def aerobee150():
     R = 7.5
     fin = {"root_in": 39.0, "tip_in": 27.0, "span_in": 16.0, "sweep_in": 12.0, "le_in": 264.0}
@@ -186,17 +201,8 @@ def aerobee150():
             "geometry": geo,
             "structure": structure,
         },
-        "asymmetries": {
-            "source": "synthesized: small representative manufacturing asymmetries (not from flight 4.81); the c.g. offset lies along the trim direction, the worst orientation of spec section 4",
-            "cg_offset_m": 0.0005,
-            "cg_offset_angle_deg": 0.0,
-            "c_m0": 0.0005,
-            "c_m0_angle_deg": 0.0,
-            "thrust_misalignment_deg": 0.05,
-            "thrust_misalignment_angle_deg": 90.0,
-            "nozzle_offset_m": 0.0,
-            "nozzle_offset_angle_deg": 0.0,
-        },
+        "asymmetries": representative_asymmetries(
+            "synthesized: small representative manufacturing asymmetries (not from flight 4.81); the c.g. offset lies along the trim direction, the worst orientation of spec section 4"),
         "trajectory": {
             "source": {
                 "boost": "about 18,000 lbf for 2.5 s (spec section 10). Synthesized: booster 540 lb loaded, 315 lb burnt out (Isp 200 s gives the 225 lb of propellant from the 45,000 lbf s impulse), 80 in long aft of the sustainer; separation at burnout",
@@ -269,17 +275,7 @@ def aerobee350():
             },
             "geometry": geo,
         },
-        "asymmetries": {
-            "source": "synthesized: small representative manufacturing asymmetries",
-            "cg_offset_m": 0.0005,
-            "cg_offset_angle_deg": 0.0,
-            "c_m0": 0.0005,
-            "c_m0_angle_deg": 0.0,
-            "thrust_misalignment_deg": 0.05,
-            "thrust_misalignment_angle_deg": 90.0,
-            "nozzle_offset_m": 0.0,
-            "nozzle_offset_angle_deg": 0.0,
-        },
+        "asymmetries": representative_asymmetries("synthesized: small representative manufacturing asymmetries"),
         "trajectory": {
             "source": {
                 "boost": "Nike boost (spec section 10). Synthesized: 48,700 lbf for 3.5 s, 1,300 lb loaded and 550 lb burnt out (the flow follows the thrust; the 750 lb of propellant and the impulse imply Isp 227 s), 16.5 in diameter and 135 in long (representative of the Nike M5 booster); separation at burnout",
