@@ -470,14 +470,26 @@ TEST(LockIn, SteadyResonantStartIsAnEquilibriumWithTheSpinHeld) {
   }
 }
 
-TEST(LockIn, TwentyPercentAboveTheRequirementStaysLocked) {
-  Case c = lock_in_case();
-  c.asymmetries.cg_offset_m = 1.2 * lock_in_requirement(c);
-  c.asymmetries.cg_offset_angle_rad = c.asymmetries.c_m0_angle_rad;
+// A lock-in case started in the steady resonant state and released for 300 s.
+MotionResult released_lock_in_run(const Case& c) {
   MotionOptions o = tight(300.0, 0.5);
   o.integrator.rtol = 1e-10;
   o.initial.start = StartMode::steady_resonant;
-  const MotionResult r = simulate_motion(c, AeroModel::linear, o);
+  return simulate_motion(c, AeroModel::linear, o);
+}
+
+// The lock-in case with the c.g. offset at `factor` times the requirement, at the worst
+// orientation (Gamma = theta_m).
+Case lock_in_case_at(double factor) {
+  Case c = lock_in_case();
+  c.asymmetries.cg_offset_m = factor * lock_in_requirement(c);
+  c.asymmetries.cg_offset_angle_rad = c.asymmetries.c_m0_angle_rad;
+  return c;
+}
+
+TEST(LockIn, TwentyPercentAboveTheRequirementStaysLocked) {
+  const Case c = lock_in_case_at(1.2);
+  const MotionResult r = released_lock_in_run(c);
   ASSERT_EQ(r.status, MotionStatus::completed) << r.message;
   EXPECT_EQ(r.lock_in.verdict, LockInVerdict::locked_in) << r.lock_in.message;
   EXPECT_FALSE(r.lock_in.breakout_time_s.has_value());
@@ -497,13 +509,8 @@ TEST(LockIn, TwentyPercentAboveTheRequirementStaysLocked) {
 }
 
 TEST(LockIn, TwentyPercentBelowTheRequirementBreaksOutToPss) {
-  Case c = lock_in_case();
-  c.asymmetries.cg_offset_m = 0.8 * lock_in_requirement(c);
-  c.asymmetries.cg_offset_angle_rad = c.asymmetries.c_m0_angle_rad;
-  MotionOptions o = tight(300.0, 0.5);
-  o.integrator.rtol = 1e-10;
-  o.initial.start = StartMode::steady_resonant;
-  const MotionResult r = simulate_motion(c, AeroModel::linear, o);
+  const Case c = lock_in_case_at(0.8);
+  const MotionResult r = released_lock_in_run(c);
   ASSERT_EQ(r.status, MotionStatus::completed) << r.message;
   EXPECT_EQ(r.lock_in.verdict, LockInVerdict::passes_through) << r.lock_in.message;
   ASSERT_TRUE(r.lock_in.breakout_time_s.has_value());
