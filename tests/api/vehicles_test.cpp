@@ -19,6 +19,14 @@ using json = nlohmann::json;
 
 json example_json(const char* name) { return json::parse(example(name)); }
 
+// An example read as a case (its options left aside); problems go to `errors`.
+core::Case read_example_case(const json& ex, Errors& errors) {
+  Reader root(ex, "", errors);
+  core::Case c = read_case(root);
+  root.raw("options");
+  return c;
+}
+
 Reply run_json(const char* analysis, const json& body) { return run(analysis, body.dump(), Format::json); }
 
 // The pointers of a 422 reply.
@@ -58,12 +66,7 @@ TEST(Examples, BothExamplesAreValidCasesForTheCaseAnalyses) {
 TEST(Examples, GeneratedCaseCarriesTheStackAndTheFlight) {
   const json ex = example_json("aerobee150");
   Errors errors;
-  core::Case c;
-  {
-    Reader root(ex, "", errors);
-    c = read_case(root);
-    root.raw("options");
-  }
+  const core::Case c = read_example_case(ex, errors);
   ASSERT_TRUE(errors.empty()) << errors.list().front().pointer << " " << errors.list().front().detail;
   EXPECT_TRUE(core::validate(c).empty());
   // Loaded mass at 0 is the sum of the stages' loaded masses.
@@ -87,13 +90,8 @@ TEST(Examples, Aerobee150SteadyRollMeetsResonance) {
   // checks that the crossing exists and is computed consistently, and prints the figure.
   const json ex = example_json("aerobee150");
   Errors errors;
-  core::Case c;
-  {
-    Reader root(ex, "", errors);
-    c = read_case(root);
-    root.raw("options");
-  }
-  ASSERT_TRUE(errors.empty());
+  const core::Case c = read_example_case(ex, errors);
+  ASSERT_TRUE(errors.empty()) << errors.list().front().pointer << " " << errors.list().front().detail;
   const core::FlightModel model(c);
   const auto& times = model.trajectory_times();
   double t_cross = -1;

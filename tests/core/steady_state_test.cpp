@@ -46,6 +46,17 @@ rc::Asymmetries every_asymmetry() {
 
 double rel(cplx a, cplx b) { return std::abs(a - b) / std::abs(b); }
 
+// The constant-conditions case with its linear aerodynamics written as nonlinear tables and a
+// trim moment C_m0 = 0.001 at 0.5 rad.
+rc::Case linear_tables_case() {
+  ConstantConditions cc;
+  rc::Case cs = constant_case(cc);
+  rollres::testing::add_linear_tables_as_nonlinear(cs, cc);
+  cs.asymmetries.c_m0 = 0.001;
+  cs.asymmetries.c_m0_angle_rad = 0.5;
+  return cs;
+}
+
 // Analytic maximum over p of |xi_ss(p)| for constant forcing (no lateral thrust):
 // |den|^2 = ((1-k)P - c)^2 + P b^2 with P = p^2, c = omega^2 - a Mq, is least at
 // P* = c/(1-k) - b^2/(2 (1-k)^2).
@@ -91,11 +102,7 @@ TEST(SteadyState, NegativeSpinMatchesClosedForm) {
 // Linear tables written in the nonlinear form: Newton (nonlinear model), the closed form
 // and the seed's p1/p2 method describe the same response.
 TEST(SteadyState, LinearTablesInNonlinearFormAllMethodsAgree) {
-  ConstantConditions cc;
-  rc::Case cs = constant_case(cc);
-  rollres::testing::add_linear_tables_as_nonlinear(cs, cc);
-  cs.asymmetries.c_m0 = 0.001;
-  cs.asymmetries.c_m0_angle_rad = 0.5;
+  const rc::Case cs = linear_tables_case();
   const rc::FlightCondition fc = rc::FlightModel(cs).at(0.0);
   const rc::LoadModel nl(cs.vehicle, cs.asymmetries, rc::AeroModel::nonlinear);
   const rc::SteadyEquations eq(nl, fc);
@@ -244,11 +251,7 @@ TEST(Resonance, LinearPointAmplificationAndPhase) {
 // sign and the trim leads instead of lagging; the seed's point B must still be the closed
 // form at the same p (the same equations), on the right side.
 TEST(SteadyState, SeedPointWhenTheSpinRateDominatesTheDamping) {
-  ConstantConditions cc;
-  rc::Case cs = constant_case(cc);
-  rollres::testing::add_linear_tables_as_nonlinear(cs, cc);
-  cs.asymmetries.c_m0 = 0.001;
-  cs.asymmetries.c_m0_angle_rad = 0.5;
+  const rc::Case cs = linear_tables_case();
   const rc::FlightCondition fc = rc::FlightModel(cs).at(0.0);
   const rc::LoadModel nl(cs.vehicle, cs.asymmetries, rc::AeroModel::nonlinear);
   const rc::LinearTrimTerms terms = rc::linear_trim_terms(fc, cs.asymmetries);
