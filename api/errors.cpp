@@ -16,7 +16,6 @@ const ErrorInfo& info(ErrorCode code) {
       {415, "unsupported-media-type", "The request body must be application/json"},
       {429, "queue-full", "The job queue is full; retry later"},
       {503, "not-ready", "The service is not ready"},
-      {501, "not-implemented", "This analysis is not implemented yet"},
       {409, "job-not-finished", "The job has no result yet"},
       {500, "internal", "Internal error"},
       {503, "time-limit", "The computation ran past its wall-clock limit"},

@@ -19,7 +19,6 @@ enum class ErrorCode {
   unsupported_media,  // 415
   queue_full,         // 429
   not_ready,          // 503
-  not_implemented,    // 501
   job_not_finished,   // 409: a job's result asked for before it has one
   internal,           // 500: a bug
   time_limit,         // 503: a request or job ran past its wall-clock limit

@@ -192,9 +192,9 @@ TEST(ChecksDesign, OneShardPerNeededAnalysisAndDefaultsFilledIn) {
   EXPECT_EQ(n["options"]["aero_model"], "linear");  // "auto" resolved: no tables
 }
 
-// An analysis that cannot run the case leaves its criterion without a pass: 501 (not in this
-// version) makes it unavailable and the check fails naming it; 422 (the case lacks what the
-// analysis needs) makes the design itself a 422.
+// An analysis that cannot run the case leaves its criterion without a pass: an error reply
+// other than 422 makes it unavailable and the check fails naming it; 422 (the case lacks
+// what the analysis needs) makes the design itself a 422.
 TEST(ChecksDesign, AnAnalysisThatCannotRunNeverPasses) {
   json d = rollres::testing::minimal_wire_case();
   d["criteria"] = {{{"kind", "fin_divergence_margin"}, {"name", "fins stay below divergence"}}};

@@ -53,10 +53,9 @@ TEST(Examples, BothExamplesAreValidCasesForTheCaseAnalyses) {
   for (const char* name : {"aerobee150", "aerobee350"}) {
     for (const char* analysis : {"motion", "resonance", "cg-tolerance"}) {
       const Reply r = run(analysis, example(name), Format::json);
-      // 200 once the analysis has landed; 501 (valid case, analysis pending) before.
-      EXPECT_TRUE(r.status == 200 || r.status == 501) << name << " " << analysis << ": " << r.status << " " << r.body.substr(0, 800);
+      EXPECT_EQ(r.status, 200) << name << " " << analysis << ": " << r.body.substr(0, 800);
     }
-    // Motion has landed: the example flies its generated trajectory to the end.
+    // The example flies its generated trajectory to the end.
     const Reply m = run("motion", example(name), Format::json);
     ASSERT_EQ(m.status, 200) << m.body.substr(0, 800);
     EXPECT_EQ(json::parse(m.body)["status"], "completed") << name;

@@ -170,25 +170,19 @@ TEST_F(HttpErrors, WrongMediaTypesAre415And406) {
   EXPECT_EQ(r->status, 406);
 }
 
-TEST_F(HttpErrors, AValidCaseToAPendingAnalysisIs501) {
-  // A valid case is never refused for its case parts: an analysis that has not landed
-  // answers 501, one that has computes (200), or names its own missing options (422 under
-  // /options). At the time of writing resonance, cg-tolerance, flex and checks are pending.
-  int pending = 0;
+TEST_F(HttpErrors, AValidCaseIsComputedOrOnlyTheAnalysisOwnPartsAreMissing) {
+  // A valid case is never refused for its case parts: every analysis computes (200) or
+  // names only what it adds itself (422 under /options, the flex structure, the checks'
+  // criteria). curl -d's default Content-Type is read as JSON all the same.
   for (const char* path : {"/v1/motion", "/v1/resonance", "/v1/cg-tolerance", "/v1/flex", "/v1/checks"}) {
     auto r = post(path, minimal_case().dump());
     ASSERT_TRUE(r) << path;
     const json p = json::parse(r->body);
-    if (r->status == 501) {
-      ++pending;
-      EXPECT_EQ(p["type"], "https://rollres.dev/problems/not-implemented") << path;
-      EXPECT_FALSE(p.contains("errors")) << path;
-      // curl -d's default Content-Type is accepted too (the body is JSON all the same).
-      auto c = server_->client();
-      auto r2 = c.Post(path, minimal_case().dump(), "application/x-www-form-urlencoded");
-      ASSERT_TRUE(r2);
-      EXPECT_EQ(r2->status, 501) << path;
-    } else if (r->status == 422) {
+    auto c = server_->client();
+    auto form = c.Post(path, minimal_case().dump(), "application/x-www-form-urlencoded");
+    ASSERT_TRUE(form) << path;
+    EXPECT_EQ(form->status, r->status) << path;
+    if (r->status == 422) {
       // Only what the analysis itself adds may be missing: its options, (flex) the structure
       // model that the minimal case does not carry, or (checks) the criteria of a design.
       for (const auto& e : p["errors"]) {
@@ -201,7 +195,6 @@ TEST_F(HttpErrors, AValidCaseToAPendingAnalysisIs501) {
       EXPECT_EQ(r->status, 200) << path << ": " << r->body;
     }
   }
-  if (pending == 0) std::cout << "note: no analysis is pending any more; the 501 path was not exercised\n";
 }
 
 TEST_F(HttpErrors, CurlsDefaultContentTypeIsReadAsJsonBeyond8KiB) {

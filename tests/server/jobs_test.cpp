@@ -233,7 +233,7 @@ TEST_F(Jobs, ListingPagesThroughEveryJobNewestFirst) {
 
 TEST_F(Jobs, AnyAnalysisRunsAsAJobWithTheSynchronousResult) {
   // motion (a real analysis) as a job equals the same request answered synchronously, the
-  // whole document, provenance included. A pending analysis's job fails with its 501.
+  // whole document, provenance included.
   auto c = server_.client();
   const std::string body = minimal_case().dump();
   auto sync = c.Post("/v1/motion", body, "application/json");
@@ -245,12 +245,6 @@ TEST_F(Jobs, AnyAnalysisRunsAsAJobWithTheSynchronousResult) {
   const json j = poll_job(c, location, is_finished, 8000ms);
   auto result = c.Get((location + "/result").c_str());
   ASSERT_TRUE(result);
-  if (sync->status == 501) {  // motion not in this build
-    EXPECT_EQ(j["state"], "failed");
-    EXPECT_EQ(j["error"]["status"], 501);
-    EXPECT_EQ(result->status, 501);
-    return;
-  }
   ASSERT_EQ(sync->status, 200) << sync->body;
   ASSERT_EQ(j["state"], "succeeded") << j.dump();
   ASSERT_EQ(result->status, 200);
