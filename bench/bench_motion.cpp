@@ -14,6 +14,12 @@
 //     40.3 M instructions per run (callgrind), 3.7-5.2 ms; kernels:0 (the library's serial
 //     N_Vector operations, same results to the bit) 8.3 ms in the same command (1.6x).
 //     Before this session's work: 79.8 M instructions, 6.6-9.4 ms.
+//   Second pass (third session): the kernels run a loop of constant trip count for the
+//     motion state's length of 8, which the compiler unrolls and vectorizes (N_VLinearSum
+//     66 -> 45 instructions per call, most of them now pointer loads and the coefficient
+//     branches): 38.5 M -> 35.2 M instructions per run (callgrind, one run subtracted from
+//     five), same results to the bit. In one command: kernels:1 4.93 ms, kernels:0 8.69 ms
+//     (1.76x); scipy LSODA 499 ms, speedup counter 116.6x.
 //   Where it went: the short-vector kernels (core/nvector_kernels.hpp) replace N_VLinearSum
 //     and friends at ~190 instructions per call on 8 values with ~40 (-30 M); the asymmetry
 //     phasors are computed once per case, and each input table is searched once per time

@@ -13,6 +13,18 @@ using Real = realtype;
 inline sunindextype len(N_Vector v) { return NV_LENGTH_S(v); }
 inline Real* dat(N_Vector v) { return NV_DATA_S(v); }
 
+// Calls body(i) for i in [0, n). The motion state's length gets a loop of constant trip
+// count, which the compiler unrolls (about half the instructions of the general loop).
+constexpr sunindextype kMotionLength = 8;
+template <class Body>
+inline void each(sunindextype n, Body body) {
+  if (n == kMotionLength) {
+    for (sunindextype i = 0; i < kMotionLength; ++i) body(i);
+  } else {
+    for (sunindextype i = 0; i < n; ++i) body(i);
+  }
+}
+
 // The special cases of N_VLinearSum_Serial are kept, so that the results are the same to
 // the last bit: a (x + y) and a (x - y) round differently from a x + b y.
 void linear_sum(Real a, N_Vector x, Real b, N_Vector y, N_Vector z) {
@@ -21,78 +33,79 @@ void linear_sum(Real a, N_Vector x, Real b, N_Vector y, N_Vector z) {
   const Real* yd = dat(y);
   Real* zd = dat(z);
   if (a == b) {
-    for (sunindextype i = 0; i < n; ++i) zd[i] = a * (xd[i] + yd[i]);
+    each(n, [&](sunindextype i) { zd[i] = a * (xd[i] + yd[i]); });
   } else if (a == -b) {
-    for (sunindextype i = 0; i < n; ++i) zd[i] = a * (xd[i] - yd[i]);
+    each(n, [&](sunindextype i) { zd[i] = a * (xd[i] - yd[i]); });
   } else {
     // Covers a or b = +-1 (exact products) and the axpy forms z == x or z == y.
-    for (sunindextype i = 0; i < n; ++i) zd[i] = a * xd[i] + b * yd[i];
+    each(n, [&](sunindextype i) { zd[i] = a * xd[i] + b * yd[i]; });
   }
 }
 
 void const_fill(Real c, N_Vector z) {
   Real* zd = dat(z);
-  for (sunindextype i = 0, n = len(z); i < n; ++i) zd[i] = c;
+  each(len(z), [&](sunindextype i) { zd[i] = c; });
 }
 
 void prod(N_Vector x, N_Vector y, N_Vector z) {
   const Real *xd = dat(x), *yd = dat(y);
   Real* zd = dat(z);
-  for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = xd[i] * yd[i];
+  each(len(x), [&](sunindextype i) { zd[i] = xd[i] * yd[i]; });
 }
 
 void divide(N_Vector x, N_Vector y, N_Vector z) {
   const Real *xd = dat(x), *yd = dat(y);
   Real* zd = dat(z);
-  for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = xd[i] / yd[i];
+  each(len(x), [&](sunindextype i) { zd[i] = xd[i] / yd[i]; });
 }
 
 void scale(Real c, N_Vector x, N_Vector z) {
   const Real* xd = dat(x);
   Real* zd = dat(z);
-  for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = c * xd[i];
+  each(len(x), [&](sunindextype i) { zd[i] = c * xd[i]; });
 }
 
 void abs_value(N_Vector x, N_Vector z) {
   const Real* xd = dat(x);
   Real* zd = dat(z);
-  for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = std::fabs(xd[i]);
+  each(len(x), [&](sunindextype i) { zd[i] = std::fabs(xd[i]); });
 }
 
 void inv(N_Vector x, N_Vector z) {
   const Real* xd = dat(x);
   Real* zd = dat(z);
-  for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = 1.0 / xd[i];
+  each(len(x), [&](sunindextype i) { zd[i] = 1.0 / xd[i]; });
 }
 
 void add_const(N_Vector x, Real b, N_Vector z) {
   const Real* xd = dat(x);
   Real* zd = dat(z);
-  for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = xd[i] + b;
+  each(len(x), [&](sunindextype i) { zd[i] = xd[i] + b; });
 }
 
 Real dot(N_Vector x, N_Vector y) {
   const Real *xd = dat(x), *yd = dat(y);
   Real sum = 0.0;
-  for (sunindextype i = 0, n = len(x); i < n; ++i) sum += xd[i] * yd[i];
+  each(len(x), [&](sunindextype i) { sum += xd[i] * yd[i]; });
   return sum;
 }
 
 Real max_norm(N_Vector x) {
   const Real* xd = dat(x);
   Real m = 0.0;
-  for (sunindextype i = 0, n = len(x); i < n; ++i)
+  each(len(x), [&](sunindextype i) {
     if (std::fabs(xd[i]) > m) m = std::fabs(xd[i]);
+  });
   return m;
 }
 
 Real wsqr_sum(N_Vector x, N_Vector w) {
   const Real *xd = dat(x), *wd = dat(w);
   Real sum = 0.0;
-  for (sunindextype i = 0, n = len(x); i < n; ++i) {
+  each(len(x), [&](sunindextype i) {
     const Real p = xd[i] * wd[i];
     sum += p * p;
-  }
+  });
   return sum;
 }
 
@@ -110,7 +123,7 @@ Real min_value(N_Vector x) {
 void compare(Real c, N_Vector x, N_Vector z) {
   const Real* xd = dat(x);
   Real* zd = dat(z);
-  for (sunindextype i = 0, n = len(x); i < n; ++i) zd[i] = std::fabs(xd[i]) >= c ? 1.0 : 0.0;
+  each(len(x), [&](sunindextype i) { zd[i] = std::fabs(xd[i]) >= c ? 1.0 : 0.0; });
 }
 
 booleantype inv_test(N_Vector x, N_Vector z) {
@@ -135,11 +148,11 @@ int linear_combination(int nvec, Real* c, N_Vector* X, N_Vector z) {
   const sunindextype n = len(z);
   Real* zd = dat(z);
   const Real* x0 = dat(X[0]);
-  for (sunindextype i = 0; i < n; ++i) zd[i] = c[0] * x0[i];
+  each(n, [&](sunindextype i) { zd[i] = c[0] * x0[i]; });
   for (int j = 1; j < nvec; ++j) {
     const Real* xd = dat(X[j]);
     const Real cj = c[j];
-    for (sunindextype i = 0; i < n; ++i) zd[i] += cj * xd[i];
+    each(n, [&](sunindextype i) { zd[i] += cj * xd[i]; });
   }
   return 0;
 }
@@ -152,7 +165,7 @@ int scale_add_multi(int nvec, Real* a, N_Vector x, N_Vector* Y, N_Vector* Z) {
     const Real* yd = dat(Y[j]);
     Real* zd = dat(Z[j]);
     const Real aj = a[j];
-    for (sunindextype i = 0; i < n; ++i) zd[i] = aj * xd[i] + yd[i];
+    each(n, [&](sunindextype i) { zd[i] = aj * xd[i] + yd[i]; });
   }
   return 0;
 }

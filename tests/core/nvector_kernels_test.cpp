@@ -10,23 +10,26 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <string>
 #include <stdexcept>
 #include <vector>
 
 namespace rollres::core {
 namespace {
 
-constexpr int kLength = 8;
 constexpr int kVectors = 6;
 
 // Two sets of vectors holding the same data: one with the library's operations, one with
 // the kernels installed on its template (the others are clones, as CVODE makes them).
-class KernelsTest : public ::testing::Test {
+// The parameter is the vector length: the motion state's 8 takes the kernels' fixed-length
+// loops, every other length their general loops.
+class KernelsTest : public ::testing::TestWithParam<int> {
  protected:
   void SetUp() override {
+    length_ = GetParam();
     ASSERT_EQ(SUNContext_Create(nullptr, &ctx_), 0);
-    N_Vector lib_template = N_VNew_Serial(kLength, ctx_);
-    N_Vector fast_template = N_VNew_Serial(kLength, ctx_);
+    N_Vector lib_template = N_VNew_Serial(length_, ctx_);
+    N_Vector fast_template = N_VNew_Serial(length_, ctx_);
     install_short_vector_kernels(fast_template);
     for (int j = 0; j < kVectors; ++j) {
       lib_.push_back(N_VClone(lib_template));
@@ -47,7 +50,7 @@ class KernelsTest : public ::testing::Test {
     std::uniform_real_distribution<double> mant(-1.0, 1.0);
     std::uniform_int_distribution<int> expo(-12, 6);
     for (int j = 0; j < kVectors; ++j)
-      for (int i = 0; i < kLength; ++i) {
+      for (int i = 0; i < length_; ++i) {
         const double v = (i + j) % 7 == 3 ? 0.0 : std::ldexp(mant(gen), expo(gen));
         NV_Ith_S(lib_[j], i) = v;
         NV_Ith_S(fast_[j], i) = v;
@@ -55,7 +58,7 @@ class KernelsTest : public ::testing::Test {
   }
   void expect_same(const char* what) {
     for (int j = 0; j < kVectors; ++j)
-      for (int i = 0; i < kLength; ++i) {
+      for (int i = 0; i < length_; ++i) {
         const double a = NV_Ith_S(lib_[j], i), b = NV_Ith_S(fast_[j], i);
         ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << what << ": vector " << j << "[" << i << "] library "
                                                     << a << ", kernel " << b;
@@ -65,11 +68,15 @@ class KernelsTest : public ::testing::Test {
     EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << what << ": library " << a << ", kernel " << b;
   }
 
+  int length_ = 0;
   SUNContext ctx_ = nullptr;
   std::vector<N_Vector> lib_, fast_;
 };
 
-TEST_F(KernelsTest, LinearSumEveryCoefficientCaseAndAlias) {
+INSTANTIATE_TEST_SUITE_P(Lengths, KernelsTest, ::testing::Values(8, 1, 5, 13),
+                         [](const ::testing::TestParamInfo<int>& length) { return "n" + std::to_string(length.param); });
+
+TEST_P(KernelsTest, LinearSumEveryCoefficientCaseAndAlias) {
   const double coefficients[] = {1.0, -1.0, 0.0, 0.375, -2.5e-3, 7.0};
   for (const double a : coefficients)
     for (const double b : {1.0, -1.0, 0.0, 0.375, -0.375, 2.5e-3, 7.0, a, -a}) {
@@ -86,7 +93,7 @@ TEST_F(KernelsTest, LinearSumEveryCoefficientCaseAndAlias) {
     }
 }
 
-TEST_F(KernelsTest, ElementwiseOperations) {
+TEST_P(KernelsTest, ElementwiseOperations) {
   for (const double c : {1.0, -1.0, 0.0, 3.25, -1e-7}) {
     fill(11);
     for (auto* v : {&lib_, &fast_}) {
@@ -114,7 +121,7 @@ TEST_F(KernelsTest, ElementwiseOperations) {
   expect_same("N_VDiv / N_VInv");
 }
 
-TEST_F(KernelsTest, ReductionsInTheSameOrder) {
+TEST_P(KernelsTest, ReductionsInTheSameOrder) {
   for (unsigned seed = 20; seed < 30; ++seed) {
     fill(seed);
     expect_same_value(N_VWrmsNorm(lib_[0], lib_[1]), N_VWrmsNorm(fast_[0], fast_[1]), "N_VWrmsNorm");
@@ -130,7 +137,7 @@ TEST_F(KernelsTest, ReductionsInTheSameOrder) {
   }
 }
 
-TEST_F(KernelsTest, FusedAndVectorArrayOperations) {
+TEST_P(KernelsTest, FusedAndVectorArrayOperations) {
   double c[kVectors] = {1.0, -0.5, 2.0, 1e-3, -1.0, 0.25};
   for (int nvec = 1; nvec <= 4; ++nvec) {
     for (int alias = 0; alias < 2; ++alias) {  // z separate, z == X[0] (Nordsieck updates)
