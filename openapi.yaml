@@ -1714,6 +1714,7 @@ components:
         centrifugal: {type: boolean, default: true}
         aero_stiffness: {type: boolean, default: true}
         follower_thrust: {type: boolean, default: true}
+        geometric_stiffness: {type: boolean, default: false, description: 'the beam geometric stiffness K_G of the axial load (spec section 6, optional): compression softens the body in bending. Its drag part scales with qbar and enters critical_qbar_pa; see correction.axial_load.'}
         max_slop_iterations: {type: integer, minimum: 1, maximum: 10000, default: 50}
         iterate: {type: boolean, default: false, description: run the RPM-FLEXCOR passes}
         max_passes: {type: integer, minimum: 1, maximum: 20, default: 10, description: 'a cap: the passes stop as soon as the tolerance changes by less than convergence_fraction'}
@@ -1839,6 +1840,12 @@ components:
             station_m: {type: array, items: {type: number}}
             v_m: {type: array, items: {type: number}}
             w_m: {type: array, items: {type: number}}
+        axial_load:
+          type: object
+          description: 'the axial load at the beam elements'' midpoints, compression positive: D + a m_fwd(x) - T [x > x_nozzle], with a = (T - D)/m and the axial aerodynamic force D = C_A qbar A at the nose (reconstructed). Reported whether or not geometric_stiffness is on.'
+          properties:
+            x_m: {type: array, items: {type: number}}
+            compression_n: {type: array, items: {type: number}}
     FinsStructure:
       type: object
       additionalProperties: false

@@ -49,6 +49,7 @@ FlexRequest read_request(const json& request, json* echo_out) {
     f.centrifugal = o.boolean("centrifugal", true);
     f.aero_stiffness = o.boolean("aero_stiffness", true);
     f.follower_thrust = o.boolean("follower_thrust", true);
+    f.geometric_stiffness = o.boolean("geometric_stiffness", false);
     f.max_slop_iterations = static_cast<int>(o.integer("max_slop_iterations", f.max_slop_iterations, 1, 10000));
     out.iterate = o.boolean("iterate", false);
     auto& it = out.iteration;
@@ -77,6 +78,7 @@ FlexRequest read_request(const json& request, json* echo_out) {
     echo["centrifugal"] = f.centrifugal;
     echo["aero_stiffness"] = f.aero_stiffness;
     echo["follower_thrust"] = f.follower_thrust;
+    echo["geometric_stiffness"] = f.geometric_stiffness;
     echo["max_slop_iterations"] = f.max_slop_iterations;
     echo["iterate"] = out.iterate;
     echo["max_passes"] = it.max_passes;
@@ -173,6 +175,7 @@ json correction_json(const core::flex::FlexCorrection& k, const core::flex::Flex
   json v = json::array(), w = json::array();
   for (const cplx& u : k.deflection_m) v.push_back(u.real()), w.push_back(u.imag());
   j["deflection"] = {{"station_m", k.station_m}, {"v_m", std::move(v)}, {"w_m", std::move(w)}};
+  j["axial_load"] = {{"x_m", k.axial_x_m}, {"compression_n", k.axial_compression_n}};
   return j;
 }
 

@@ -85,6 +85,17 @@ FlexModel::FlexModel(const Structure& s, const FlexOptions& o, double diameter_m
     const Eigen::MatrixXd MR = pm->beam.mass * R;
     pm->rigid_projector = R * (R.transpose() * MR).ldlt().solve(MR.transpose());
   }
+  // The axial load depends on the mass along the axis only: the same in both planes.
+  axial_ = axial_load_shares(pitch_.beam, nozzle_x_m_);
+  if (o_.geometric_stiffness) {
+    for (PlaneModes* pm : {&pitch_, &yaw_}) {
+      pm->geometric_thrust = geometric_stiffness(pm->beam, axial_.per_thrust);
+      pm->geometric_drag = geometric_stiffness(pm->beam, axial_.per_drag);
+      const Eigen::MatrixXd& Phi = pm->modes.shapes;
+      pm->geometric_thrust_modal = Phi.transpose() * pm->geometric_thrust * Phi;
+      pm->geometric_drag_modal = Phi.transpose() * pm->geometric_drag * Phi;
+    }
+  }
 }
 
 std::vector<FlexModel::Lump> FlexModel::normal_force_lumps(const FlightCondition& fc) const {
@@ -142,11 +153,17 @@ FlexCorrection FlexModel::correct(const FlightCondition& fc, const Asymmetries& 
     for (const Entry& e : es) G.noalias() += e.per_unit * Phi.row(e.row).transpose() * Phi.row(e.col);
     return G;
   };
-  // The loads of a displacement u in one plane: (qbar G_aero + p^2 G_cent + G_thrust) u.
+  const double drag = fc.c_a * qA;  // axial aerodynamic force, at the nose (axial_load.hpp)
+  const bool geometric = o_.geometric_stiffness;
+  out.axial_x_m = axial_.x_mid_m;
+  out.axial_compression_n = axial_.compression_n(T, drag);
+  // The loads of a displacement u in one plane:
+  // (qbar G_aero + p^2 G_cent + G_thrust + T K_G,T + D K_G,D) u.
   auto load_of = [&](const PlaneModes& pm, const Eigen::VectorXd& u) {
     Eigen::VectorXd f = (p * p) * (pm.centrifugal * u);
     for (const Entry& e : aero_entries) f(e.row) += fc.qbar_pa * e.per_unit * u(e.col);
     for (const Entry& e : thrust_entries) f(e.row) += e.per_unit * u(e.col);
+    if (geometric) f += T * (pm.geometric_thrust * u) + drag * (pm.geometric_drag * u);
     return f;
   };
 
@@ -216,13 +233,18 @@ FlexCorrection FlexModel::correct(const FlightCondition& fc, const Asymmetries& 
     const Eigen::MatrixXd& Gc = pm.centrifugal_modal;
     const Eigen::MatrixXd Gt = modal(thrust_entries, Phi);
     const Eigen::MatrixXd Kd = kd.asDiagonal();
-    const double sq = critical_multiplier(Kd - p * p * Gc - Gt, Ga);  // critical qbar
-    const double sp = critical_multiplier(Kd - fc.qbar_pa * Ga - Gt, Gc);  // critical p^2
+    // K_G: the thrust part is constant, the drag part scales with qbar like the aero stiffness.
+    const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(m, m);
+    const Eigen::MatrixXd& GgT = geometric ? pm.geometric_thrust_modal : zero;
+    const Eigen::MatrixXd& GgD = geometric ? pm.geometric_drag_modal : zero;
+    const Eigen::MatrixXd Gq = Ga + (fc.c_a * fc.area_m2) * GgD;  // per Pa of qbar
+    const double sq = critical_multiplier(Kd - p * p * Gc - Gt - T * GgT, Gq);  // critical qbar
+    const double sp = critical_multiplier(Kd - fc.qbar_pa * Gq - Gt - T * GgT, Gc);  // critical p^2
     const char* name = k == 0 ? "yaw" : "pitch";
     if (sq < crit_q) crit_q = sq, crit_plane_q = name;
     if (sp < crit_p * crit_p) crit_p = std::sqrt(sp), crit_plane_p = name;
     ps[k].pm = &pm;
-    ps[k].e_lu.compute(Kd - fc.qbar_pa * Ga - p * p * Gc - Gt);
+    ps[k].e_lu.compute(Kd - fc.qbar_pa * Gq - p * p * Gc - Gt - T * GgT);
   }
   out.critical_qbar_pa = crit_q;
   out.critical_p_rad_s = crit_p;

@@ -24,6 +24,7 @@
 #include <Eigen/Dense>
 
 #include "core/case.hpp"
+#include "core/flex/axial_load.hpp"
 #include "core/flex/beam_model.hpp"
 #include "core/flex/modes.hpp"
 #include "core/flex/structure.hpp"
@@ -57,6 +58,7 @@ struct FlexOptions {
   bool centrifugal = true;           // p^2 M
   bool aero_stiffness = true;        // qbar A c phi'
   bool follower_thrust = true;       // T phi'_n
+  bool geometric_stiffness = false;  // K_G of the axial load (core/flex/axial_load.hpp); spec: optional
   bool slop = true;                  // joint slop kinks
   int max_slop_iterations = 50;
   double slop_direction_tolerance_rad = 1e-6;  // the pattern has settled when no kink turns more
@@ -90,6 +92,9 @@ struct FlexCorrection {
   // The solved deflection at the nodes (complex u = v + i w, slope theta).
   std::vector<double> station_m;
   std::vector<cplx> deflection_m, slope_rad;
+  // The axial load at the element midpoints, compression positive (whether or not K_G is
+  // on): thrust against axial inertia and drag.
+  std::vector<double> axial_x_m, axial_compression_n;
 };
 
 struct PlaneModes {
@@ -98,6 +103,9 @@ struct PlaneModes {
   Eigen::MatrixXd centrifugal;        // load per unit displacement per (rad/s)^2: M - diag(roll inertia)
   Eigen::MatrixXd centrifugal_modal;  // Phi^T centrifugal Phi
   Eigen::MatrixXd rigid_projector;    // R (R^T M R)^-1 R^T M (mean axes)
+  // K_G per newton of thrust and of drag, and their modal forms (empty when K_G is off).
+  Eigen::MatrixXd geometric_thrust, geometric_drag;
+  Eigen::MatrixXd geometric_thrust_modal, geometric_drag_modal;
 };
 
 // The structure's beams and modes (independent of the flight condition), built once.
@@ -110,6 +118,7 @@ class FlexModel {
   const Structure& structure() const { return s_; }
   const PlaneModes& plane(Plane p) const { return p == Plane::pitch ? pitch_ : yaw_; }
   const FlexOptions& options() const { return o_; }
+  const AxialLoadShares& axial_load() const { return axial_; }
 
   // Normal-force derivative shares c_j (sum C_Na) at their stations for this condition.
   struct Lump {
@@ -130,6 +139,7 @@ class FlexModel {
   double diameter_m_, nozzle_x_m_;
   double lump_nose_x_m_ = 0, lump_aft_x_m_ = 0;
   PlaneModes pitch_, yaw_;
+  AxialLoadShares axial_;
 };
 
 }  // namespace rollres::core::flex

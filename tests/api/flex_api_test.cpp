@@ -6,6 +6,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "api/dispatch.hpp"
 #include "core/units.hpp"
@@ -65,6 +66,46 @@ TEST(FlexApi, CorrectionsAtResonance) {
   EXPECT_EQ(csv.body.substr(0, 18), "station_m,v_m,w_m\n");
   EXPECT_EQ(static_cast<std::size_t>(std::count(csv.body.begin(), csv.body.end(), '\n')),
             k.at("deflection").at("station_m").size() + 1);
+}
+
+TEST(FlexApi, GeometricStiffnessReportsTheAxialLoadAndSoftensTheBody) {
+  // Thrust 10 kN at the base (8 m) and C_A 0.4 at qbar 20 kPa: D = C_A qbar A at the nose.
+  json body = flex_case();
+  body["vehicle"]["propulsion"] = {
+      {"time_s", {0, 100}}, {"thrust_n", {1e4, 1e4}}, {"mass_flow_kg_s", {0, 0}}, {"nozzle_x_m", 8.0}};
+  body["vehicle"]["aero"]["c_a"] = {0.4, 0.4};
+  body["options"]["slop"] = false;
+  const json off = run_json("flex", body, 200);
+  body["options"]["geometric_stiffness"] = true;
+  const json on = run_json("flex", body, 200);
+  EXPECT_EQ(off.at("provenance").at("options").at("geometric_stiffness"), false);
+  EXPECT_EQ(on.at("provenance").at("options").at("geometric_stiffness"), true);
+  // The axial load, reported either way: D ahead of the first block (0.5 m), then rising
+  // with the mass forward of x to T behind the last block (7.5 m).
+  const double area = rollres::units::kPi * 0.381 * 0.381 / 4.0, drag = 0.4 * 20000.0 * area;
+  const json& ax = on.at("correction").at("axial_load");
+  ASSERT_EQ(ax, off.at("correction").at("axial_load"));
+  const std::vector<double> x = ax.at("x_m"), n = ax.at("compression_n");
+  ASSERT_EQ(x.size(), n.size());
+  ASSERT_GT(n.size(), 10u);
+  for (std::size_t e = 0; e < n.size(); ++e) {
+    if (x[e] < 0.5) {
+      EXPECT_NEAR(n[e], drag, 1e-9 * drag) << "x = " << x[e];
+    }
+    if (x[e] > 7.5) {
+      EXPECT_NEAR(n[e], 1e4, 1e-9) << "x = " << x[e];
+    }
+    if (e > 0) {
+      EXPECT_GE(n[e], n[e - 1] - 1e-9);
+    }
+  }
+  // Compression everywhere softens the body: a lower divergence dynamic pressure.
+  const double q_off = off.at("correction").at("critical_qbar_pa"), q_on = on.at("correction").at("critical_qbar_pa");
+  EXPECT_LT(q_on, q_off);
+  EXPECT_GT(q_on, 0.5 * q_off);
+  // A non-boolean is a 422 that names the field.
+  body["options"]["geometric_stiffness"] = "yes";
+  EXPECT_TRUE(has_pointer(run_json("flex", body, 422), "/options/geometric_stiffness"));
 }
 
 TEST(FlexApi, IteratesAndReportsEveryPass) {
