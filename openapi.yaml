@@ -489,9 +489,16 @@ paths:
       summary: A finished job's result, in the format the Accept header asks for
       description: |
         409 while the job is queued or running. A `failed` job answers with its error
-        (problem+json, with the error's status). A `cancelled` job answers with its partial
-        result.
+        (problem+json, with the error's status), or, with `?partial=true`, with the shards it
+        finished when it has them (a job stopped at its wall-clock or interruption limit). A
+        `cancelled` job answers with its partial result.
       operationId: getJobResult
+      parameters:
+        - name: partial
+          in: query
+          required: false
+          description: 'true: a failed job''s partial result instead of its error (422 when neither true nor false)'
+          schema: {type: string, enum: ['true', 'false', '1', '0'], default: 'false'}
       responses:
         '200': {$ref: '#/components/responses/Result'}
         '404': {$ref: '#/components/responses/Problem'}
@@ -655,7 +662,9 @@ components:
         started_at: {type: [string, 'null'], format: date-time}
         finished_at: {type: [string, 'null'], format: date-time}
         request_sha256: {type: string, pattern: '^[0-9a-f]{64}$', description: SHA-256 of the canonical request}
-        partial: {type: boolean, description: the result lacks some shards (cancelled)}
+        partial: {type: boolean, description: 'the result lacks some shards (cancelled, or failed at the wall-clock or interruption limit)'}
+        run_s: {type: number, minimum: 0, description: 'wall seconds spent running, summed over every server process that ran it, as of its last finished shard (or its finish); --job-wall-limit-s applies to this sum'}
+        interruptions: {type: integer, minimum: 0, description: 'times a server stopped without a clean shutdown (a crash, SIGKILL) while the job ran; at --job-max-interruptions (default 3) the job fails instead of resuming again. A SIGTERM drain is not counted.'}
         error:
           description: the failure, in problem form; null unless failed
           oneOf:

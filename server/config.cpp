@@ -53,11 +53,17 @@ const Field kFields[] = {
      [](Config& c, const std::string& v) { c.max_body_bytes = std::size_t(to_long("max-body-bytes", v, 1024, 1L << 30)); }},
     {"--queue-limit", "ROLLRES_QUEUE_LIMIT", "queued jobs before 429 (default 64)",
      [](Config& c, const std::string& v) { c.queue_limit = std::size_t(to_long("queue-limit", v, 1, 100000)); }},
-    {"--job-wall-limit-s", "ROLLRES_JOB_WALL_LIMIT_S", "wall-clock limit per job (default 3600)",
+    {"--job-wall-limit-s", "ROLLRES_JOB_WALL_LIMIT_S", "wall-clock limit per job, summed over restarts (default 3600)",
      [](Config& c, const std::string& v) { c.job_wall_limit_s = to_double("job-wall-limit-s", v, 1, 86400 * 7); }},
     {"--job-retention-s", "ROLLRES_JOB_RETENTION_S",
      "how long finished jobs and their results are kept, 0 for ever (default 604800, 7 days)",
      [](Config& c, const std::string& v) { c.job_retention_s = to_double("job-retention-s", v, 0, 86400.0 * 3660); }},
+    {"--job-max-interruptions", "ROLLRES_JOB_MAX_INTERRUPTIONS",
+     "a job that was running when the server died this many times fails instead of resuming again, 0 for never "
+     "(default 3)",
+     [](Config& c, const std::string& v) {
+       c.job_max_interruptions = int(to_long("job-max-interruptions", v, 0, 1000000));
+     }},
     {"--sync-wall-limit-s", "ROLLRES_SYNC_WALL_LIMIT_S", "wall-clock limit of a synchronous request (default 60)",
      [](Config& c, const std::string& v) { c.sync_wall_limit_s = to_double("sync-wall-limit-s", v, 1, 3600); }},
     {"--keep-alive-max", "ROLLRES_KEEP_ALIVE_MAX", "requests per keep-alive connection (default 1000)",

@@ -15,8 +15,9 @@ struct Config {
   int http_threads = 8;                 // ROLLRES_HTTP_THREADS, --http-threads
   std::size_t max_body_bytes = 8u << 20;  // ROLLRES_MAX_BODY_BYTES, --max-body-bytes
   std::size_t queue_limit = 64;         // ROLLRES_QUEUE_LIMIT, --queue-limit: queued jobs before 429
-  double job_wall_limit_s = 3600;       // ROLLRES_JOB_WALL_LIMIT_S, --job-wall-limit-s
+  double job_wall_limit_s = 3600;       // ROLLRES_JOB_WALL_LIMIT_S, --job-wall-limit-s (summed over restarts)
   double job_retention_s = 7 * 86400;   // ROLLRES_JOB_RETENTION_S, --job-retention-s: finished jobs kept (0: forever)
+  int job_max_interruptions = 3;        // ROLLRES_JOB_MAX_INTERRUPTIONS, --job-max-interruptions (0: resume for ever)
   double sync_wall_limit_s = 60;        // ROLLRES_SYNC_WALL_LIMIT_S, --sync-wall-limit-s
   int keep_alive_max = 1000;            // ROLLRES_KEEP_ALIVE_MAX, --keep-alive-max
   int read_timeout_s = 30;              // ROLLRES_READ_TIMEOUT_S, --read-timeout-s

@@ -26,7 +26,12 @@ struct JobManager::Active {
   Stop stop = Stop::none;
   std::string error;  // problem+json when stop is failed
   bool started = false, finalizing = false;
-  steady::time_point started_at{};
+  steady::time_point started_at{};  // the first shard in this process
+  double prior_run_s = 0.0;         // running time in earlier processes (from the store)
+  // Running time over every process so far.
+  double run_s(steady::time_point now) const {
+    return prior_run_s + (started ? std::chrono::duration<double>(now - started_at).count() : 0.0);
+  }
 };
 
 std::string new_job_id() {
@@ -51,6 +56,8 @@ std::string job_json(const JobRecord& j) {
               {"finished_at", opt(j.finished_at)},
               {"request_sha256", j.request_sha256},
               {"partial", j.partial},
+              {"run_s", j.run_s},
+              {"interruptions", j.interruptions},
               {"error", j.error.empty() ? json() : json::parse(j.error, nullptr, false)},
               {"links", {{"self", "/v1/jobs/" + j.id}, {"result", "/v1/jobs/" + j.id + "/result"}}}};
   if (!j.idempotency_key.empty()) out["idempotency_key"] = j.idempotency_key;
@@ -81,10 +88,14 @@ void JobManager::start() {
       a->done[index] = 1;
       ++a->done_count;
     }
+    if (rec.state == "running") rec.interruptions = store_.note_resume(rec.id);
+    a->prior_run_s = rec.run_s;
     if (!api::find_analysis(rec.analysis)) {
       a->stop = Stop::failed;
       a->error = api::problem_json(ErrorCode::not_found, "the job's analysis '" + rec.analysis +
                                                              "' is not available in this server; the job cannot resume");
+    } else if (options_.max_interruptions > 0 && rec.interruptions >= options_.max_interruptions) {
+      a->stop = Stop::interrupted;
     }
     a->rec = std::move(rec);
     resumed.push_back(std::move(a));
@@ -260,7 +271,7 @@ void JobManager::run_claimed(const std::shared_ptr<Active>& job, std::size_t ind
     return;
   }
   try {
-    store_.put_shard(job->rec.id, index, result);
+    store_.put_shard(job->rec.id, index, result, job->run_s(steady::now()));
   } catch (const std::exception& e) {
     std::lock_guard<std::mutex> lock(mutex_);
     if (job->stop == Stop::none) {
@@ -291,7 +302,7 @@ void JobManager::settle(std::unique_lock<std::mutex>& lock, const std::shared_pt
   lock.unlock();
   bool partial = false;
   try {
-    if (stop == Stop::none || stop == Stop::cancelled || stop == Stop::time_limit) {
+    if (stop == Stop::none || stop == Stop::cancelled || stop == Stop::time_limit || stop == Stop::interrupted) {
       partial = stop != Stop::none;
       result = api::combine(job->plan, job->results, api::Format::json, partial).body;
     }
@@ -300,7 +311,15 @@ void JobManager::settle(std::unique_lock<std::mutex>& lock, const std::shared_pt
       error = api::problem_json(
           ErrorCode::time_limit,
           "the job ran past its wall-clock limit of " + std::to_string(static_cast<long>(options_.job_wall_limit_s)) +
-              " s (--job-wall-limit-s); its finished shards are kept in the partial result");
+              " s (--job-wall-limit-s, summed over restarts); its finished shards are kept: GET " +
+              "/v1/jobs/" + job->rec.id + "/result?partial=true");
+    if (stop == Stop::interrupted)
+      error = api::problem_json(
+          ErrorCode::internal,
+          "the server stopped without a clean shutdown " + std::to_string(job->rec.interruptions) +
+              " times while this job ran (a crash or SIGKILL), the limit of --job-max-interruptions; it is not "
+              "resumed again, so that it cannot keep the server in a crash loop. Its finished shards are kept: GET "
+              "/v1/jobs/" + job->rec.id + "/result?partial=true; submit it again to rerun it");
   } catch (const ApiError& e) {
     state = "failed";
     error = api::problem_json(e);
@@ -309,14 +328,13 @@ void JobManager::settle(std::unique_lock<std::mutex>& lock, const std::shared_pt
     error = api::problem_json(ErrorCode::internal, std::string("combining the shards failed: ") + e.what());
   }
   const std::string finished = utc_now();
+  const double run_s = job->run_s(steady::now());
   try {
-    store_.finish(job->rec.id, state, result, state == "failed" ? error : std::string(), partial, finished);
+    store_.finish(job->rec.id, state, result, state == "failed" ? error : std::string(), partial, finished, run_s);
   } catch (const std::exception&) {
     // The job stays unfinished in the store and resumes on restart; nothing else to do.
   }
-  const double seconds =
-      job->started ? std::chrono::duration<double>(steady::now() - job->started_at).count() : 0.0;
-  metrics_.job_finished(job->rec.analysis, state, seconds);
+  metrics_.job_finished(job->rec.analysis, state, run_s);
   lock.lock();
   active_.erase(std::remove(active_.begin(), active_.end(), job), active_.end());
   settled_cv_.notify_all();
@@ -342,8 +360,7 @@ void JobManager::watchdog_loop() {
       continue;
     }
     for (const auto& a : active_)
-      if (a->started && a->stop == Stop::none &&
-          std::chrono::duration<double>(now - a->started_at).count() > options_.job_wall_limit_s) {
+      if (a->started && a->stop == Stop::none && a->run_s(now) > options_.job_wall_limit_s) {
         a->stop = Stop::time_limit;
         a->cancel = true;
       }
@@ -374,6 +391,16 @@ void JobManager::shutdown(std::chrono::milliseconds grace) {
         a->cancel = true;
       }
     settled_cv_.wait(lock, [&] { return in_flight_ == 0; });
+    // A clean stop: the next start resumes these jobs without counting an interruption.
+    const auto now = steady::now();
+    for (const auto& a : active_)
+      if (!a->finalizing && (a->started || a->rec.state == "running")) {
+        try {
+          store_.checkpoint(a->rec.id, a->run_s(now));
+        } catch (const std::exception& e) {
+          std::cerr << "rollres: checkpointing job " << a->rec.id << " failed: " << e.what() << "\n";
+        }
+      }
     stopping_ = true;
     work_cv_.notify_all();
   }

@@ -27,8 +27,12 @@ namespace rollres::server {
 struct JobOptions {
   std::size_t workers = 1;
   std::size_t queue_limit = 64;    // queued (not started) jobs before submit() throws queue_full
-  double job_wall_limit_s = 3600;  // per job, counted from its first shard in this process
+  double job_wall_limit_s = 3600;  // per job: its running time summed over every process
   double retention_s = 0;          // finished jobs older than this are purged (0: kept for ever)
+  // A job that was running when a server stopped without a checkpoint (a crash, SIGKILL)
+  // this many times fails at the next start instead of resuming: a job that kills the
+  // server cannot keep it in a crash loop. 0: always resume.
+  int max_interruptions = 3;
 };
 
 struct Submitted {
@@ -69,7 +73,7 @@ class JobManager {
 
  private:
   struct Active;
-  enum class Stop { none, cancelled, time_limit, failed, shutdown };
+  enum class Stop { none, cancelled, time_limit, interrupted, failed, shutdown };
 
   void worker_loop();
   void watchdog_loop();

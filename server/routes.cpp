@@ -211,6 +211,15 @@ void list_jobs(Store& store, const Request& req, Response& res) {
   json_reply(res, 200, out.dump());
 }
 
+bool query_boolean(const Request& req, const char* name, bool fallback) {
+  if (!req.has_param(name)) return fallback;
+  const std::string v = req.get_param_value(name);
+  if (v == "true" || v == "1") return true;
+  if (v == "false" || v == "0") return false;
+  throw ApiError(ErrorCode::invalid_case,
+                 std::string("the query parameter '") + name + "' is '" + v + "'; it must be true or false");
+}
+
 bool finished(const JobRecord& j) { return j.state == "succeeded" || j.state == "failed" || j.state == "cancelled"; }
 
 // The 404 for a job id: unknown, or finished longer ago than the retention period.
@@ -240,7 +249,10 @@ void get_result(const ServerState& st, const std::string& id, const Request& req
     res.set_header("Retry-After", "1");
     return;
   }
-  if (job->state == "failed") {  // the job's own problem, with its status
+  // A failed job answers with its own problem, with its status; ?partial=true asks for the
+  // shards it finished (a job stopped at its time limit or after repeated interruptions).
+  const bool want_partial = query_boolean(req, "partial", false);
+  if (job->state == "failed" && !(want_partial && job->partial)) {
     const json p = json::parse(job->error, nullptr, false);
     res.status = p.is_object() && p.contains("status") && p["status"].is_number_integer() ? p["status"].get<int>() : 500;
     res.set_content(job->error, kProblemType);

@@ -96,7 +96,7 @@ int run_serve(const std::vector<std::string>& args) {
   Metrics metrics;
   JobManager jobs(*store, metrics,
                   {static_cast<std::size_t>(config.workers), config.queue_limit, config.job_wall_limit_s,
-                   config.job_retention_s});
+                   config.job_retention_s, config.job_max_interruptions});
   ServerState state{config, *store, jobs, metrics, survey_examples()};
   httplib::Server svr;
   install_routes(svr, state);

@@ -11,7 +11,9 @@
 namespace rollres::server {
 namespace {
 
-constexpr int kSchemaVersion = 1;
+// 1: the first store. 2: jobs.run_s, jobs.interruptions and jobs.checkpointed (added to a
+// version-1 store on open).
+constexpr int kSchemaVersion = 2;
 
 const char* kSchema = R"sql(
 CREATE TABLE IF NOT EXISTS jobs (
@@ -29,7 +31,10 @@ CREATE TABLE IF NOT EXISTS jobs (
   error TEXT,
   result TEXT,
   partial INTEGER NOT NULL DEFAULT 0,
-  idempotency_key TEXT UNIQUE
+  idempotency_key TEXT UNIQUE,
+  run_s REAL NOT NULL DEFAULT 0,
+  interruptions INTEGER NOT NULL DEFAULT 0,
+  checkpointed INTEGER NOT NULL DEFAULT 0
 );
 CREATE INDEX IF NOT EXISTS jobs_state ON jobs(state);
 CREATE TABLE IF NOT EXISTS shard_results (
@@ -64,6 +69,10 @@ class Stmt {
     sqlite3_bind_int64(s_, i, v);
     return *this;
   }
+  Stmt& bind(int i, double v) {
+    sqlite3_bind_double(s_, i, v);
+    return *this;
+  }
   bool step() {
     const int rc = sqlite3_step(s_);
     if (rc == SQLITE_ROW) return true;
@@ -76,6 +85,7 @@ class Stmt {
              : std::string();
   }
   std::int64_t integer(int col) const { return sqlite3_column_int64(s_, col); }
+  double real(int col) const { return sqlite3_column_double(s_, col); }
 
  private:
   sqlite3* db_;
@@ -84,7 +94,7 @@ class Stmt {
 
 constexpr const char* kJobColumns =
     "seq, id, analysis, request, request_sha256, shards, state, done, created_at, started_at, finished_at, error, "
-    "partial, idempotency_key";
+    "partial, idempotency_key, run_s, interruptions, checkpointed";
 
 JobRecord read_job(const Stmt& s) {
   JobRecord j;
@@ -102,6 +112,9 @@ JobRecord read_job(const Stmt& s) {
   j.error = s.text(11);
   j.partial = s.integer(12) != 0;
   j.idempotency_key = s.text(13);
+  j.run_s = s.real(14);
+  j.interruptions = static_cast<int>(s.integer(15));
+  j.checkpointed = s.integer(16) != 0;
   return j;
 }
 
@@ -166,6 +179,11 @@ Store::Store(const std::string& data_dir) {
     if (version > kSchemaVersion)
       throw StoreError("the store has schema version " + std::to_string(version) + ", newer than this rollres (" +
                        std::to_string(kSchemaVersion) + ")");
+    if (version == 1) {
+      exec("ALTER TABLE jobs ADD COLUMN run_s REAL NOT NULL DEFAULT 0");
+      exec("ALTER TABLE jobs ADD COLUMN interruptions INTEGER NOT NULL DEFAULT 0");
+      exec("ALTER TABLE jobs ADD COLUMN checkpointed INTEGER NOT NULL DEFAULT 0");
+    }
     exec(kSchema);
     exec(("PRAGMA user_version=" + std::to_string(kSchemaVersion)).c_str());
   } catch (const StoreError& e) {
@@ -252,7 +270,7 @@ void Store::mark_running(const std::string& id, const std::string& started_at) {
   s.step();
 }
 
-void Store::put_shard(const std::string& id, std::size_t index, const std::string& result) {
+void Store::put_shard(const std::string& id, std::size_t index, const std::string& result, double run_s) {
   std::lock_guard<std::mutex> lock(mutex_);
   transaction([&] {
     {
@@ -260,10 +278,37 @@ void Store::put_shard(const std::string& id, std::size_t index, const std::strin
       s.bind(1, id).bind(2, static_cast<std::int64_t>(index)).bind(3, result);
       s.step();
     }
-    Stmt s(db_, "UPDATE jobs SET done = (SELECT COUNT(*) FROM shard_results WHERE job_id = ?1) WHERE id = ?1");
-    s.bind(1, id);
+    Stmt s(db_,
+           "UPDATE jobs SET done = (SELECT COUNT(*) FROM shard_results WHERE job_id = ?1), run_s = MAX(run_s, ?2) "
+           "WHERE id = ?1");
+    s.bind(1, id).bind(2, run_s);
     s.step();
   });
+}
+
+void Store::checkpoint(const std::string& id, double run_s) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  Stmt s(db_, "UPDATE jobs SET run_s = MAX(run_s, ?2), checkpointed = 1 WHERE id = ?1");
+  s.bind(1, id).bind(2, run_s);
+  s.step();
+}
+
+int Store::note_resume(const std::string& id) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  int interruptions = 0;
+  transaction([&] {
+    {
+      Stmt s(db_,
+             "UPDATE jobs SET interruptions = interruptions + (1 - checkpointed), checkpointed = 0 "
+             "WHERE id = ?1 AND state = 'running'");
+      s.bind(1, id);
+      s.step();
+    }
+    Stmt s(db_, "SELECT interruptions FROM jobs WHERE id = ?1");
+    s.bind(1, id);
+    if (s.step()) interruptions = static_cast<int>(s.integer(0));
+  });
+  return interruptions;
 }
 
 std::vector<std::pair<std::size_t, std::string>> Store::shards(const std::string& id) {
@@ -276,14 +321,15 @@ std::vector<std::pair<std::size_t, std::string>> Store::shards(const std::string
 }
 
 void Store::finish(const std::string& id, const std::string& state, const std::string& result,
-                   const std::string& error, bool partial, const std::string& finished_at) {
+                   const std::string& error, bool partial, const std::string& finished_at, double run_s) {
   std::lock_guard<std::mutex> lock(mutex_);
   transaction([&] {
     {
       Stmt s(db_,
-             "UPDATE jobs SET state = ?2, result = ?3, error = ?4, partial = ?5, finished_at = ?6 WHERE id = ?1");
+             "UPDATE jobs SET state = ?2, result = ?3, error = ?4, partial = ?5, finished_at = ?6, "
+             "run_s = MAX(run_s, ?7), checkpointed = 0 WHERE id = ?1");
       s.bind(1, id).bind(2, state).bind_or_null(3, result).bind_or_null(4, error);
-      s.bind(5, std::int64_t{partial ? 1 : 0}).bind(6, finished_at);
+      s.bind(5, std::int64_t{partial ? 1 : 0}).bind(6, finished_at).bind(7, run_s);
       s.step();
     }
     // A stored result holds the finished shards: their rows are no longer needed.

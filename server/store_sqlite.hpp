@@ -37,6 +37,10 @@ struct JobRecord {
   std::string error;              // problem+json text for a failed job
   bool partial = false;           // the stored result lacks some shards (cancelled)
   std::string idempotency_key;    // empty when none
+  double run_s = 0.0;             // wall seconds spent running, over every process, as of
+                                  // the last persisted shard (or the finish)
+  int interruptions = 0;          // times a server stopped without a checkpoint while it ran
+  bool checkpointed = false;      // the last server stopped it cleanly (SIGTERM drain)
 };
 
 class Store {
@@ -58,11 +62,19 @@ class Store {
   std::vector<JobRecord> unfinished_jobs();  // queued or running, oldest first
 
   void mark_running(const std::string& id, const std::string& started_at);
-  // Persists one shard's result and updates the job's done count, in one transaction.
-  void put_shard(const std::string& id, std::size_t index, const std::string& result);
+  // Persists one shard's result and updates the job's done count and run time, in one
+  // transaction.
+  void put_shard(const std::string& id, std::size_t index, const std::string& result, double run_s);
+  // A clean stop (drain) of a job that is still unfinished: its run time so far, and a mark
+  // that the next start is a resume, not a recovery from a crash.
+  void checkpoint(const std::string& id, double run_s);
+  // At start, for a job the store holds as running: clears the checkpoint mark, or, when
+  // there is none (the last server died while the job ran), counts an interruption.
+  // Returns the job's interruptions.
+  int note_resume(const std::string& id);
   std::vector<std::pair<std::size_t, std::string>> shards(const std::string& id);
   void finish(const std::string& id, const std::string& state, const std::string& result, const std::string& error,
-              bool partial, const std::string& finished_at);
+              bool partial, const std::string& finished_at, double run_s);
   std::optional<std::string> result(const std::string& id);
   // Deletes the finished jobs (succeeded, failed, cancelled) that finished before `cutoff`
   // (RFC 3339 UTC as utc_now writes it), with their shards and idempotency keys. Queued and

@@ -265,6 +265,19 @@ TEST(JobLimits, AJobPastItsWallClockLimitFailsAndKeepsItsShards) {
   const long done = j["progress"]["done"];
   EXPECT_GE(done, 3);   // ~10 shards fit in the second; finished ones are kept
   EXPECT_LE(done, 15);  // and the job stopped long before its 40
+  // Its result is the time-limit problem (503); ?partial=true gives the finished shards.
+  EXPECT_EQ(c.Get((location + "/result").c_str())->status, 503);
+  const auto part = c.Get((location + "/result?partial=true").c_str());
+  ASSERT_EQ(part->status, 200) << part->body;
+  const json values = json::parse(part->body)["values"];
+  long kept = 0;
+  for (std::size_t i = 0; i < values.size(); ++i)
+    if (!values[i].is_null()) {
+      EXPECT_EQ(values[i], sum_of_squares(static_cast<long long>(i)));
+      ++kept;
+    }
+  EXPECT_EQ(kept, done);
+  EXPECT_EQ(c.Get((location + "/result?partial=maybe").c_str())->status, 422);
   // A synchronous request past its limit is a 503 that points to jobs.
   const auto t0 = std::chrono::steady_clock::now();
   auto sync = c.Post("/v1/selftest", selftest(3, 1000), "application/json");

@@ -1,5 +1,7 @@
 // Reliability of the job store (issue 6): a SIGKILL mid-job loses nothing, SIGTERM drains
 // and exits 0, and a corrupt or unusable store stops the start with a clear message.
+#include <sqlite3.h>
+
 #include <fstream>
 
 #include "tests/server/server_process.hpp"
@@ -88,8 +90,146 @@ TEST(Recovery, SigtermDrainsExitsZeroAndTheJobResumes) {
   EXPECT_GE(before["progress"]["done"], 3);  // the shards finished before SIGTERM were kept
   const json j = poll_job(c, location, is_finished, 8000ms);
   ASSERT_EQ(j["state"], "succeeded") << j.dump();
+  EXPECT_EQ(j["interruptions"], 0);  // a drain is a clean stop, not an interruption
   const json result = json::parse(c.Get((location + "/result").c_str())->body);
   for (std::size_t i = 0; i < 24; ++i) EXPECT_EQ(result["values"][i], sum_of_squares(static_cast<long long>(i)));
+}
+
+// SIGKILLs the server once the job has `at_least` shards done; returns the job as last seen.
+json kill_when_done(ServerProcess& s, const std::string& location, long at_least) {
+  auto c = s.client();
+  const json mid = poll_job(c, location, [&](const json& j) { return j["progress"]["done"] >= at_least; }, 8000ms);
+  EXPECT_EQ(s.stop(SIGKILL), 128 + SIGKILL);
+  return mid;
+}
+
+TEST(Recovery, AJobThatKeepsKillingTheServerFailsInsteadOfLooping) {
+  // Two deaths while the job runs (--job-max-interruptions 2): the third start fails it,
+  // with the finished shards kept as a partial result.
+  TempDir dir;
+  const std::vector<std::string> flags = {"--workers", "1", "--job-max-interruptions", "2"};
+  const std::string slow = json{{"shards", 24}, {"shard_ms", 100}}.dump();
+  std::string location;
+  long done = 0;
+  {
+    ServerProcess s(dir.path(), flags);
+    s.start();
+    auto c = s.client();
+    auto r = submit(c, slow);
+    ASSERT_TRUE(r);
+    ASSERT_EQ(r->status, 202);
+    location = r->get_header_value("Location");
+    done = kill_when_done(s, location, 2)["progress"]["done"];
+  }
+  {
+    ServerProcess s(dir.path(), flags);
+    s.start();
+    auto c = s.client();
+    const json resumed = json::parse(c.Get(location.c_str())->body);
+    EXPECT_EQ(resumed["interruptions"], 1) << resumed.dump();
+    EXPECT_EQ(resumed["state"], "running");
+    done = kill_when_done(s, location, done + 2)["progress"]["done"];
+  }
+  ServerProcess s(dir.path(), flags);
+  s.start();
+  auto c = s.client();
+  const json j = poll_job(c, location, is_finished, 5000ms);
+  ASSERT_EQ(j["state"], "failed") << j.dump();
+  EXPECT_EQ(j["interruptions"], 2);
+  EXPECT_EQ(j["partial"], true);
+  const std::string detail = j["error"]["detail"];
+  EXPECT_NE(detail.find("--job-max-interruptions"), std::string::npos) << detail;
+  EXPECT_NE(detail.find("2 times"), std::string::npos) << detail;
+  // Nothing ran in the third process, and every shard persisted before the kills is kept.
+  EXPECT_EQ(metric(c.Get("/metrics")->body, "rollres_shards_completed_total"), 0);
+  // The result is the job's problem; ?partial=true gives the shards it finished.
+  const auto failed = c.Get((location + "/result").c_str());
+  EXPECT_EQ(failed->status, 500);
+  EXPECT_EQ(json::parse(failed->body)["detail"], detail);
+  const auto part = c.Get((location + "/result?partial=true").c_str());
+  ASSERT_EQ(part->status, 200) << part->body;
+  const json result = json::parse(part->body);
+  EXPECT_EQ(result["provenance"]["partial"], true);
+  long kept = 0;
+  for (std::size_t i = 0; i < 24; ++i)
+    if (!result["values"][i].is_null()) {
+      EXPECT_EQ(result["values"][i], sum_of_squares(static_cast<long long>(i)));
+      ++kept;
+    }
+  EXPECT_GE(kept, done);
+}
+
+TEST(Recovery, TheWallClockLimitCountsTheRunningTimeBeforeARestart) {
+  // 40 shards of 100 ms on one worker take 4 s; the limit is 3 s. Killed after 20 shards
+  // (>= 2 s run), the restarted job has at most ~1 s left: it stops at the limit well
+  // short of 40. A limit counted afresh after the restart would let it finish: the 20 shards
+  // left take 2 s.
+  TempDir dir;
+  const std::vector<std::string> flags = {"--workers", "1", "--job-wall-limit-s", "3"};
+  std::string location;
+  double run_before = 0;
+  {
+    ServerProcess s(dir.path(), flags);
+    s.start();
+    auto c = s.client();
+    auto r = submit(c, json{{"shards", 40}, {"shard_ms", 100}}.dump());
+    ASSERT_TRUE(r);
+    location = r->get_header_value("Location");
+    const json mid = kill_when_done(s, location, 20);
+    run_before = mid["run_s"];
+    EXPECT_GE(run_before, 1.9) << mid.dump();
+  }
+  ServerProcess s(dir.path(), flags);
+  s.start();
+  auto c = s.client();
+  const json j = poll_job(c, location, is_finished, 8000ms);
+  ASSERT_EQ(j["state"], "failed") << j.dump();
+  EXPECT_LT(j["progress"]["done"], 36);
+  EXPECT_GE(j["run_s"].get<double>(), 3.0);
+  EXPECT_GE(j["run_s"].get<double>(), run_before);
+  const std::string detail = j["error"]["detail"];
+  EXPECT_NE(detail.find("summed over restarts"), std::string::npos) << detail;
+}
+
+// Runs SQL on a store file outside the server; false (with the message) on failure.
+::testing::AssertionResult run_sql(const std::string& db_path, const char* sql) {
+  sqlite3* db = nullptr;
+  if (sqlite3_open(db_path.c_str(), &db) != SQLITE_OK) return ::testing::AssertionFailure() << "cannot open " << db_path;
+  char* msg = nullptr;
+  const int rc = sqlite3_exec(db, sql, nullptr, nullptr, &msg);
+  const std::string why = msg ? msg : "";
+  sqlite3_free(msg);
+  sqlite3_close(db);
+  if (rc != SQLITE_OK) return ::testing::AssertionFailure() << why;
+  return ::testing::AssertionSuccess();
+}
+
+TEST(Recovery, AVersionOneStoreIsMigratedAndItsJobsResume) {
+  // A job in a store written by the first schema (no run_s, interruptions, checkpointed):
+  // made by killing a server mid-job and removing the new columns.
+  TempDir dir;
+  std::string location;
+  {
+    ServerProcess s(dir.path(), {"--workers", "1"});
+    s.start();
+    auto c = s.client();
+    auto r = submit(c, kSweep);
+    ASSERT_TRUE(r);
+    location = r->get_header_value("Location");
+    kill_when_done(s, location, 3);
+  }
+  const std::string db = dir.path() + "/rollres.db";
+  ASSERT_TRUE(run_sql(db,
+                      "ALTER TABLE jobs DROP COLUMN run_s; ALTER TABLE jobs DROP COLUMN interruptions; "
+                      "ALTER TABLE jobs DROP COLUMN checkpointed; PRAGMA user_version = 1;"));
+  ServerProcess again(dir.path(), {"--workers", "2"});
+  again.start();
+  auto c = again.client();
+  const json j = poll_job(c, location, is_finished, 8000ms);
+  ASSERT_EQ(j["state"], "succeeded") << j.dump() << again.stderr_text();
+  EXPECT_EQ(j["interruptions"], 1);  // the kill, counted from the migrated default of 0
+  const json result = json::parse(c.Get((location + "/result").c_str())->body);
+  EXPECT_EQ(result, uninterrupted_result());
 }
 
 // Starts a server that must refuse to start; returns its exit code and stderr.
