@@ -17,8 +17,9 @@ int usage(std::ostream& out, int code) {
          "       rollres run ANALYSIS FILE|- [--format json|csv|svg]\n"
          "       rollres check DESIGN.json [--junit FILE] [--output FILE] [--quiet]\n"
          "       rollres --version | --help\n"
-         "\nserve options (each also an environment variable):\n"
-      << rollres::server::config_help();
+         "\nanalyses:";
+  for (const auto& a : rollres::api::analyses()) out << " " << a.name;
+  out << "\n\nserve options (each also an environment variable):\n" << rollres::server::config_help();
   return code;
 }
 
@@ -72,6 +73,8 @@ int main(int argc, char** argv) {
     return 0;
   }
   if (cmd == "--help" || cmd == "-h") return usage(std::cout, 0);
+  for (int i = 2; i < argc; ++i)  // `rollres serve --help` and the like
+    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") return usage(std::cout, 0);
   if (cmd == "run") return run(argc, argv);
   const std::vector<std::string> rest(argv + 2, argv + argc);
   if (cmd == "serve") return rollres::server::run_serve(rest);

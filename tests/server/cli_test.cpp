@@ -63,6 +63,13 @@ TEST(Cli, MisuseExitsTwo) {
   EXPECT_EQ(sh("frobnicate").code, 2);
   EXPECT_EQ(sh("--version").code, 0);
   EXPECT_EQ(sh("--help").code, 0);
+  // Help after a subcommand is help, not an unknown option; it names every analysis.
+  for (const char* cmd : {"serve --help", "run --help", "check -h", "serve --port 9 --help"}) {
+    const auto o = sh(cmd);
+    EXPECT_EQ(o.code, 0) << cmd;
+    EXPECT_NE(o.out.find("analyses: motion resonance cg-tolerance"), std::string::npos) << cmd << ": " << o.out;
+  }
+  EXPECT_EQ(sh("serve --no-such-flag").code, 2);
 }
 
 }  // namespace
