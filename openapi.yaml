@@ -1674,11 +1674,12 @@ components:
           items:
             type: object
             additionalProperties: false
-            required: [x_start_m, x_end_m, ei_y_n_m2, gj_n_m2]
+            required: [x_start_m, x_end_m, gj_n_m2]
             properties:
               x_start_m: {type: number}
               x_end_m: {type: number}
-              ei_y_n_m2: {type: number, exclusiveMinimum: 0, description: pitch-plane bending (deflection along z)}
+              rigid: {type: boolean, default: false, description: 'rigid in bending (both planes): its nodes move with the segment''s first node and EI is not needed. For stiff bodies on soft joints: an EI many decades above the joints'' springs swamps them in the stiffness matrix and costs the lowest modes their accuracy.'}
+              ei_y_n_m2: {type: number, exclusiveMinimum: 0, description: 'pitch-plane bending (deflection along z); required unless rigid'}
               ei_z_n_m2: {type: number, exclusiveMinimum: 0, description: 'yaw-plane bending; default ei_y_n_m2'}
               gj_n_m2: {type: number, exclusiveMinimum: 0}
               mass_per_length_kg_m: {type: number, minimum: 0, default: 0}

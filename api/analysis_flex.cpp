@@ -13,6 +13,7 @@
 #include "api/plots.hpp"
 #include "core/fins/fin_aeroelastic.hpp"
 #include "core/flex/iteration.hpp"
+#include "core/format.hpp"
 #include "core/units.hpp"
 
 namespace rollres::api {
@@ -266,6 +267,11 @@ class FlexAnalysis final : public Analysis {
                          std::to_string(state.condition.mass_kg) + " kg)");
     if (fm.default_distribution())
       warnings.push_back("no normal_force_distribution given: C_Na is split into a nose lump and a fin lump (reconstructed)");
+    if (const double contrast = core::flex::stiffness_contrast(req.structure, fm.plane(core::flex::Plane::pitch).beam);
+        contrast > 1e6)
+      warnings.push_back("the stiffest elastic element (EI / length) is " + core::format_number(contrast, 3) +
+                         " times the softest joint spring: round-off in the stiffness matrix may cost the lowest modes "
+                         "their accuracy; declare very stiff segments rigid (segments[].rigid) or use fewer elements");
     for (const auto& w : core::describe_clamps(state.condition.clamps)) warnings.push_back(w);
     const core::flex::TwistModes tw = core::flex::twist_modes(req.structure, req.flex.beam, 6);
     json twist = json::array();

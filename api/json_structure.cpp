@@ -55,8 +55,11 @@ std::optional<core::flex::Structure> read_structure(const json& request, Errors&
       core::flex::BeamSegment seg;
       seg.x_start_m = g.number("x_start_m");
       seg.x_end_m = g.number("x_end_m");
-      seg.ei_y_n_m2 = g.number("ei_y_n_m2");
-      seg.ei_z_n_m2 = g.number("ei_z_n_m2", seg.ei_y_n_m2);
+      seg.rigid = g.boolean("rigid", false);
+      // A rigid segment needs no EI (one given is kept, unused).
+      seg.ei_y_n_m2 = seg.rigid ? g.optional_number("ei_y_n_m2").value_or(0.0) : g.number("ei_y_n_m2");
+      seg.ei_z_n_m2 = seg.rigid ? g.optional_number("ei_z_n_m2").value_or(seg.ei_y_n_m2)
+                                : g.number("ei_z_n_m2", seg.ei_y_n_m2);
       seg.gj_n_m2 = g.number("gj_n_m2");
       seg.mass_per_length_kg_m = g.number("mass_per_length_kg_m", 0.0);
       seg.roll_inertia_per_length_kg_m = g.number("roll_inertia_per_length_kg_m", 0.0);

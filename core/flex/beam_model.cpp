@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace rollres::core::flex {
@@ -83,6 +84,7 @@ BeamModel build_beam(const Structure& s, Plane plane, const BeamOptions& o, cons
 
   // Elements.
   std::size_t seg = 0;
+  std::vector<char> rigid_element(ns > 0 ? ns - 1 : 0, 0);
   for (int i = 0; i + 1 < ns; ++i) {
     const double x0 = b.station_m[i], x1 = b.station_m[i + 1], l = x1 - x0;
     const double mid = 0.5 * (x0 + x1);
@@ -90,13 +92,36 @@ BeamModel build_beam(const Structure& s, Plane plane, const BeamOptions& o, cons
     const BeamSegment& g = s.segments[seg];
     const double ei = plane == Plane::pitch ? g.ei_y_n_m2 : g.ei_z_n_m2;
     const int idx[4] = {b.w_dof[i], b.theta_aft_dof[i], b.w_dof[i + 1], b.theta_fore_dof[i + 1]};
-    const Eigen::Matrix4d ke = element_stiffness(ei, l);
+    rigid_element[i] = g.rigid ? 1 : 0;
+    const Eigen::Matrix4d ke = g.rigid ? Eigen::Matrix4d::Zero() : element_stiffness(ei, l);
     const Eigen::Matrix4d me = element_consistent_mass(g.mass_per_length_kg_m, l);
     for (int r = 0; r < 4; ++r)
       for (int c = 0; c < 4; ++c) {
         b.stiffness(idx[r], idx[c]) += ke(r, c);
         b.mass_translational(idx[r], idx[c]) += me(r, c);
       }
+  }
+  if (std::find(rigid_element.begin(), rigid_element.end(), 1) != rigid_element.end()) {
+    // Sweep from the nose: each DOF is a new independent one, or (across a rigid element)
+    // the rigid-body continuation of the node before it.
+    Eigen::MatrixXd T = Eigen::MatrixXd::Zero(n, n);
+    int r = 0;
+    auto fresh = [&](int dof) { T(dof, r++) = 1.0; };
+    fresh(b.w_dof[0]);
+    fresh(b.theta_fore_dof[0]);
+    if (b.theta_aft_dof[0] != b.theta_fore_dof[0]) fresh(b.theta_aft_dof[0]);
+    for (int i = 0; i + 1 < ns; ++i) {
+      const int w0 = b.w_dof[i], t0 = b.theta_aft_dof[i], w1 = b.w_dof[i + 1], t1 = b.theta_fore_dof[i + 1];
+      if (rigid_element[i]) {
+        T.row(w1) = T.row(w0) + (b.station_m[i + 1] - b.station_m[i]) * T.row(t0);
+        T.row(t1) = T.row(t0);
+      } else {
+        fresh(w1);
+        fresh(t1);
+      }
+      if (b.theta_aft_dof[i + 1] != t1) fresh(b.theta_aft_dof[i + 1]);  // a joint: its own rotation
+    }
+    b.rigid_map = T.leftCols(r);
   }
   // Joint springs between the fore and aft slopes.
   for (std::size_t j = 0; j < s.joints.size(); ++j) {
@@ -119,6 +144,21 @@ BeamModel build_beam(const Structure& s, Plane plane, const BeamOptions& o, cons
     b.rotary_roll(b.theta_dof(i)) += blk.roll_inertia_kg_m2;
   }
   return b;
+}
+
+double stiffness_contrast(const Structure& s, const BeamModel& b) {
+  if (s.joints.empty()) return 0.0;
+  double k_min = std::numeric_limits<double>::infinity();
+  for (const auto& j : s.joints) k_min = std::min({k_min, j.k_y_n_m_rad, j.k_z_n_m_rad});
+  double element_max = 0.0;
+  std::size_t seg = 0;
+  for (std::size_t i = 0; i + 1 < b.station_m.size(); ++i) {
+    const double l = b.station_m[i + 1] - b.station_m[i], mid = 0.5 * (b.station_m[i] + b.station_m[i + 1]);
+    while (seg + 1 < s.segments.size() && mid > s.segments[seg].x_end_m) ++seg;
+    const BeamSegment& g = s.segments[seg];
+    if (!g.rigid) element_max = std::max(element_max, std::max(g.ei_y_n_m2, g.ei_z_n_m2) / l);
+  }
+  return element_max / k_min;
 }
 
 RigidProperties rigid_properties(const BeamModel& b) {

@@ -32,6 +32,10 @@ struct BeamModel {
   Eigen::MatrixXd mass;            // M (lumped blocks + consistent segment mass + rotary inertia)
   Eigen::MatrixXd mass_translational;  // M without the blocks' rotary inertia
   Eigen::VectorXd rotary_roll;     // block roll inertia on each slope DOF (gyroscopic stiffening)
+  // With rigid segments: u = T u_r, the DOFs in terms of the independent ones (a rigid
+  // segment's nodes follow its first node: u_j = u_a + (x_j - x_a) theta_a, theta_j =
+  // theta_a). Its elements add no stiffness to K. Empty when no segment is rigid.
+  Eigen::MatrixXd rigid_map;
   int dofs() const { return static_cast<int>(stiffness.rows()); }
   int station_index(double x_m) const;  // nearest node
   // The rotation DOF a block or load at station i uses (the aft side at a joint).
@@ -41,6 +45,11 @@ struct BeamModel {
 // `extra_stations`: stations that must be nodes (load points: nozzle, aero lumps, trim).
 BeamModel build_beam(const Structure& s, Plane plane, const BeamOptions& o = {},
                      const std::vector<double>& extra_stations = {});
+
+// max over elastic elements of EI / l, over min over joints of k (both planes); 0 without
+// joints. Past about 1e6 the joints' springs are swamped in K by round-off and the lowest
+// modes lose accuracy (tests/core/flex/beam_test.cpp); rigid segments avoid it.
+double stiffness_contrast(const Structure& s, const BeamModel& b);
 
 // Rigid-body shapes of the free-free beam, about the c.g.: column 0 translation (u = 1),
 // column 1 rotation (u = x - x_cg, theta = 1).

@@ -44,17 +44,22 @@ Eigenpairs generalized_eigen(const Eigen::MatrixXd& K, const Eigen::MatrixXd& M,
 }
 
 ModeSet free_free_modes(const BeamModel& b, int max_elastic) {
-  const Eigen::MatrixXd& K = b.stiffness;
-  const Eigen::MatrixXd& M = b.mass;
   ModeSet ms;
   ms.rigid = rigid_properties(b);
   if (!(ms.rigid.mass_kg > 0) || !(ms.rigid.pitch_inertia_kg_m2 > 0))
     throw std::runtime_error("free_free_modes: the structure needs mass at two stations at least");
+  // With rigid segments the eigen-problem is posed on the independent DOFs, u = T u_r:
+  // K_r = T^T K T, M_r = T^T M T, and the rigid shapes R = T R_r (R lies in T's range).
+  const bool reduced = b.rigid_map.size() > 0;
+  const Eigen::MatrixXd& T = b.rigid_map;
+  const Eigen::MatrixXd K = reduced ? Eigen::MatrixXd(T.transpose() * b.stiffness * T) : b.stiffness;
+  const Eigen::MatrixXd M = reduced ? Eigen::MatrixXd(T.transpose() * b.mass * T) : b.mass;
   // The shift: the fundamental elastic Omega^2, estimated by a few steps of inverse
   // iteration on the mean-axis (bordered) static problem [K  MR; (MR)^T 0], which is
   // regular although K is singular; one generalized solve with that shift is then accurate
   // over many decades of Omega^2 about sigma.
-  const Eigen::MatrixXd& R = ms.rigid.shapes;
+  const Eigen::MatrixXd R = reduced ? Eigen::MatrixXd((T.transpose() * T).ldlt().solve(T.transpose() * ms.rigid.shapes))
+                                    : ms.rigid.shapes;
   const Eigen::MatrixXd MR = M * R;
   const Eigen::MatrixXd RtMR = R.transpose() * MR;
   auto project = [&](Eigen::VectorXd& v) { v -= R * RtMR.ldlt().solve(MR.transpose() * v); };
@@ -84,19 +89,20 @@ ModeSet free_free_modes(const BeamModel& b, int max_elastic) {
   if (ep.omega_squared.size() < 3) throw std::runtime_error("free_free_modes: fewer than one elastic mode");
   const Eigen::Index total = ep.omega_squared.size();
   const Eigen::Index n_el = max_elastic < 0 ? total - 2 : std::min<Eigen::Index>(max_elastic, total - 2);
-  ms.shapes.resize(K.rows(), n_el);
+  ms.shapes.resize(b.dofs(), n_el);
   const int ns = static_cast<int>(b.station_m.size());
   for (Eigen::Index k = 0; k < n_el; ++k) {
-    Eigen::VectorXd v = ep.vectors.col(k + 2);
+    Eigen::VectorXd vr = ep.vectors.col(k + 2);
     // Remove any rigid content left by round-off (mean axes: R^T M phi = 0).
-    project(v);
+    project(vr);
+    Eigen::VectorXd v = reduced ? Eigen::VectorXd(T * vr) : vr;
     double umax = 0.0, nose = v(b.w_dof[0]);
     for (int i = 0; i < ns; ++i) umax = std::max(umax, std::fabs(v(b.w_dof[i])));
     if (umax == 0) umax = v.cwiseAbs().maxCoeff();
     v /= (nose < 0 ? -umax : umax);
     ms.shapes.col(k) = v;
     ms.omega_rad_s.push_back(std::sqrt(std::max(0.0, ep.omega_squared(k + 2))));
-    ms.generalized_mass.push_back(v.dot(M * v));
+    ms.generalized_mass.push_back(v.dot(b.mass * v));
   }
   return ms;
 }

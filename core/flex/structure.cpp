@@ -35,14 +35,19 @@ Issues validate(const Structure& s, const std::string& prefix) {
                                    : "segments must be contiguous: starts at " + num(g.x_start_m) +
                                          " m, the previous one ends at " + num(expected_start) + " m");
     if (!finite(g.x_end_m) || !(g.x_end_m > g.x_start_m)) add(p + "/x_end_m", "must be greater than x_start_m");
-    if (!finite(g.ei_y_n_m2) || !(g.ei_y_n_m2 > 0)) add(p + "/ei_y_n_m2", "bending stiffness must be > 0, is " + num(g.ei_y_n_m2));
-    if (!finite(g.ei_z_n_m2) || !(g.ei_z_n_m2 > 0)) add(p + "/ei_z_n_m2", "bending stiffness must be > 0, is " + num(g.ei_z_n_m2));
+    if (!g.rigid && (!finite(g.ei_y_n_m2) || !(g.ei_y_n_m2 > 0)))
+      add(p + "/ei_y_n_m2", "bending stiffness must be > 0 (or the segment rigid), is " + num(g.ei_y_n_m2));
+    if (!g.rigid && (!finite(g.ei_z_n_m2) || !(g.ei_z_n_m2 > 0)))
+      add(p + "/ei_z_n_m2", "bending stiffness must be > 0 (or the segment rigid), is " + num(g.ei_z_n_m2));
     if (!finite(g.gj_n_m2) || !(g.gj_n_m2 > 0)) add(p + "/gj_n_m2", "torsional stiffness must be > 0, is " + num(g.gj_n_m2));
     if (!finite(g.mass_per_length_kg_m) || g.mass_per_length_kg_m < 0) add(p + "/mass_per_length_kg_m", "must be >= 0");
     if (!finite(g.roll_inertia_per_length_kg_m) || g.roll_inertia_per_length_kg_m < 0)
       add(p + "/roll_inertia_per_length_kg_m", "must be >= 0");
   }
   const double L = s.length_m();
+  if (!s.segments.empty() && s.joints.empty() &&
+      std::all_of(s.segments.begin(), s.segments.end(), [](const BeamSegment& g) { return g.rigid; }))
+    add("/segments", "every segment is rigid and there are no joints: the body has no elastic modes");
 
   for (std::size_t i = 0; i < s.joints.size(); ++i) {
     const auto& j = s.joints[i];

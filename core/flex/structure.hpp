@@ -35,6 +35,9 @@ struct BeamSegment {
   double gj_n_m2 = 0.0;
   double mass_per_length_kg_m = 0.0;       // consistent mass; 0 when all mass is in blocks
   double roll_inertia_per_length_kg_m = 0.0;  // for twist modes; 0 uses the blocks only
+  // Rigid in bending (both planes; EI unused): its nodes move with the segment's first node.
+  // For stiff bodies joined by soft joints, whose EI would swamp the joint springs in K.
+  bool rigid = false;
 };
 
 // A joint: a pair of nodes at one station, tied in deflection, joined in rotation by a

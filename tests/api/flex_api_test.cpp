@@ -108,6 +108,30 @@ TEST(FlexApi, GeometricStiffnessReportsTheAxialLoadAndSoftensTheBody) {
   EXPECT_TRUE(has_pointer(run_json("flex", body, 422), "/options/geometric_stiffness"));
 }
 
+TEST(FlexApi, RigidSegmentsNeedNoStiffnessAndStiffOnesAreWarnedAbout) {
+  json body = flex_case();
+  const json elastic = run_json("flex", body, 200);
+  // The whole body rigid between its three joints: no EI needed; a constraint can only
+  // raise the frequencies (Rayleigh).
+  json& seg = body["vehicle"]["structure"]["segments"][0];
+  seg.erase("ei_y_n_m2");
+  seg["rigid"] = true;
+  const json rigid = run_json("flex", body, 200);
+  const double f_rigid = rigid.at("modes").at("pitch").at(0).at("omega_rad_s");
+  const double f_elastic = elastic.at("modes").at("pitch").at(0).at("omega_rad_s");
+  EXPECT_GT(f_rigid, f_elastic);
+  // Not rigid, an EI is required.
+  seg.erase("rigid");
+  EXPECT_TRUE(has_pointer(run_json("flex", body, 422), "/vehicle/structure/segments/0/ei_y_n_m2"));
+  // Elastic but 1e7 times stiffer than its joints per element: a warning that names the cure.
+  seg["ei_y_n_m2"] = 1e13;
+  const json stiff = run_json("flex", body, 200);
+  bool warned = false;
+  for (const auto& w : stiff.at("provenance").at("warnings")) warned = warned || w.get<std::string>().find("segments[].rigid") != std::string::npos;
+  EXPECT_TRUE(warned) << stiff.at("provenance").at("warnings").dump();
+  for (const auto& w : rigid.at("provenance").at("warnings")) EXPECT_EQ(w.get<std::string>().find("segments[].rigid"), std::string::npos);
+}
+
 TEST(FlexApi, IteratesAndReportsEveryPass) {
   json body = flex_case();
   body["options"]["iterate"] = true;

@@ -62,6 +62,23 @@ TEST(SteadyAeroelastic, StaticLoadWithInertiaReliefMatchesStatics) {
   EXPECT_NEAR(cy.deflection_m.front().real(), c.deflection_m.front().imag(), 1e-12);
 }
 
+TEST(SteadyAeroelastic, RigidBarsGiveTheStaticsExactlyOnAFineMesh) {
+  // The same statics with the bars declared rigid, on 400 elements (stiff elastic bars need
+  // the coarse mesh): joint moment P l / 4 and nose deflection delta l / 4, to round-off.
+  const double l = 1.2, mu = 25.0, k = 3e5, P = 800.0;
+  Structure s = two_bars(l, mu, k);
+  s.segments[0].rigid = true;
+  FlexOptions o;
+  o.beam.min_elements = 400;
+  o.elastic_modes = -1;
+  const FlexModel fm(s, o, 0.4, 2 * l);
+  const FlexCorrection c = fm.correct(still_air(l), {}, {}, {{0.0, cplx(0.0, P), 0.0}});
+  ASSERT_EQ(c.status, FlexStatus::ok) << c.message;
+  EXPECT_NEAR(std::abs(c.joint_moment_nm[0]) / (P * l / 4), 1.0, 1e-9);
+  const double delta = P * l / (4 * k);
+  EXPECT_NEAR(std::fabs(c.deflection_m.front().imag()) / (delta * l / 4), 1.0, 1e-9);
+}
+
 TEST(SteadyAeroelastic, EndCouplesBendAUniformBeamIntoAParabola) {
   // p = 0, qbar = 0, T = 0: equal and opposite couples M at the ends of a free-free uniform
   // beam are self-equilibrated (no inertia relief); the bending moment is M everywhere, so

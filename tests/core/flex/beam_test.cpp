@@ -76,6 +76,63 @@ TEST(FreeFreeBeam, TwoRigidBarsOnASpring) {
   EXPECT_NEAR(ms.omega_rad_s[0] / expected, 1.0, 1e-5);
 }
 
+// The same two bars declared rigid: exact for any mesh, where stiff elastic bars lose the
+// joint in round-off as the mesh is refined (1e6 k l at 200 elements: ~1e-2 off; at 1e9
+// k l the frequency was lost altogether, measured before rigid segments existed).
+TEST(RigidSegments, TwoRigidBarsOnASpringAreExactOnAnyMesh) {
+  const double l = 1.5, m = 30.0, k = 4.0e4;
+  Structure s;
+  BeamSegment bar{0.0, 2 * l, 0.0, 0.0, 1.0, m / l, 0.0};
+  bar.rigid = true;
+  s.segments.push_back(bar);
+  s.blocks.push_back({1e-12, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0});
+  s.joints.push_back({"middle", l, k, k, 0.0});
+  const double expected = std::sqrt(24 * k / (m * l * l));
+  for (int elements : {2, 20, 200, 1000}) {
+    BeamOptions o;
+    o.min_elements = elements;
+    const BeamModel b = build_beam(s, Plane::pitch, o);
+    ASSERT_EQ(b.rigid_map.cols(), 3) << "two bars on one joint: w, theta of the first and the joint's rotation";
+    const ModeSet ms = free_free_modes(b, -1);
+    ASSERT_EQ(ms.omega_rad_s.size(), 1u);
+    EXPECT_NEAR(ms.omega_rad_s[0] / expected, 1.0, 1e-10) << elements << " elements";
+    // The mode is two straight bars in a symmetric V: each slope constant along its bar (up
+    // to the joint's fore side for the first), the two opposite.
+    const Eigen::VectorXd& v = ms.shapes.col(0);
+    const int j = b.joint_station[0];
+    const double fore = v(b.theta_aft_dof[0]), aft = v(b.theta_fore_dof[b.station_m.size() - 1]);
+    EXPECT_NEAR(aft, -fore, 1e-12 * std::fabs(fore));
+    for (int i = 0; i < static_cast<int>(b.station_m.size()); ++i)
+      EXPECT_NEAR(v(i <= j ? b.theta_fore_dof[i] : b.theta_aft_dof[i]), i <= j ? fore : aft, 1e-12) << "station " << i;
+  }
+}
+
+// A rigid segment between two elastic ones agrees with a stiff elastic one where the stiff
+// one is still accurate (coarse mesh, EI 1e4 times its neighbours'): the stiff segment's
+// own compliance moves the frequencies by ~1e-5 (measured 0.5-1.8e-5), and a constraint
+// can only raise them (Rayleigh).
+TEST(RigidSegments, AgreeWithAStiffElasticSegmentWhereThatIsAccurate) {
+  const double ei = 2e6, mu = 30.0;
+  auto make = [&](bool rigid) {
+    Structure s;
+    BeamSegment middle{2.0, 4.0, 1e4 * ei, 1e4 * ei, 1e6, mu, 0.0};
+    middle.rigid = rigid;
+    s.segments = {{0.0, 2.0, ei, ei, 1e6, mu, 0.0}, middle, {4.0, 7.0, ei, ei, 1e6, mu, 0.0}};
+    s.blocks = {{50.0, 3.0, 2.0, 0.0, 0.0, 0.0, 0.0}};
+    s.joints = {{"fore", 2.0, 5e5, 5e5, 0.0}, {"aft", 4.0, 8e5, 8e5, 0.0}};
+    BeamOptions o;
+    o.min_elements = 28;
+    return free_free_modes(build_beam(s, Plane::pitch, o), 4);
+  };
+  const ModeSet rigid = make(true), stiff = make(false);
+  ASSERT_EQ(rigid.omega_rad_s.size(), 4u);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_NEAR(rigid.omega_rad_s[i] / stiff.omega_rad_s[i], 1.0, 1e-4) << "mode " << i;
+    EXPECT_GE(rigid.omega_rad_s[i], stiff.omega_rad_s[i] * (1 - 1e-12)) << "mode " << i;
+  }
+  EXPECT_NEAR(rigid.rigid.mass_kg, stiff.rigid.mass_kg, 1e-9);
+}
+
 TEST(FreeFreeBeam, StiffJointRecoversTheUniformBeam) {
   const double L = 5.0, ei = 1e6, mu = 20.0;
   const ModeSet plain = free_free_modes(build_beam(uniform_beam(L, ei, mu), Plane::pitch), 3);

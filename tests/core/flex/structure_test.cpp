@@ -51,6 +51,20 @@ TEST(StructureValidation, EveryBrokenRuleHasItsPointer) {
   EXPECT_FALSE(has(it, "/vehicle/structure/blocks/3"));
 }
 
+TEST(StructureValidation, RigidSegmentsNeedNoStiffnessButSomethingMustBend) {
+  Structure s = good();
+  s.segments[1].rigid = true;
+  s.segments[1].ei_y_n_m2 = s.segments[1].ei_z_n_m2 = 0.0;  // not needed when rigid
+  EXPECT_TRUE(validate(s).empty());
+  s.segments[0].ei_y_n_m2 = 0.0;  // an elastic segment still needs its EI
+  EXPECT_TRUE(has(validate(s), "/vehicle/structure/segments/0/ei_y_n_m2"));
+  s = good();
+  for (auto& g : s.segments) g.rigid = true;
+  EXPECT_TRUE(validate(s).empty());  // the joint still bends
+  s.joints.clear();
+  EXPECT_TRUE(has(validate(s), "/vehicle/structure/segments"));
+}
+
 TEST(StructureValidation, TwoPointMassesHaveNoElasticMode) {
   Structure s = good();
   s.blocks = {{20, 0.5, 0, 0, 0, 0, 0}, {30, 2.5, 0, 0, 0, 0, 0}};
