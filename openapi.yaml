@@ -24,8 +24,11 @@ info:
     `Idempotency-Key`, the same key and request return the same job; the same key with
     another request is a 422. At most `--queue-limit` jobs (default 64) wait to start;
     beyond that, 429 with Retry-After. Each job has a wall-clock limit
-    (`--job-wall-limit-s`, default 3600 s, counted from its first shard in the running
-    process) and each synchronous request one too (`--sync-wall-limit-s`, default 60 s;
+    (`--job-wall-limit-s`, default 3600 s, on its running time summed over restarts: the
+    job's `run_s`); a job that was running when the server died `--job-max-interruptions`
+    times (default 3; a SIGTERM drain does not count) fails instead of resuming again, and
+    a failed job's finished shards are at `/v1/jobs/{id}/result?partial=true`. Each
+    synchronous request has a wall-clock limit too (`--sync-wall-limit-s`, default 60 s;
     past it, 503 `time-limit`: send it as a job). A finished job, its result and its
     Idempotency-Key are kept for `--job-retention-s` (default 604800 s, 7 days; 0 keeps
     them for ever) after it finishes, then deleted: its URLs become 404. Queued and running
@@ -1639,7 +1642,7 @@ components:
       type: object
       additionalProperties: false
       required: [vehicle, trajectory]
-      description: '`vehicle.structure` is required (FlexStructure); `vehicle.fin_structure` adds the fins'' loss of effectiveness to dC_ld and dC_lp.'
+      description: '`vehicle.structure` is required (FlexStructure); `vehicle.fin_structure` couples the fins to the body: the fin lump''s lift is scaled by the fins'' effectiveness in the elastic solve, and their losses enter dC_Na, dC_ma, dC_ld and dC_lp (correction.fins).'
       properties:
         vehicle: {$ref: '#/components/schemas/Vehicle'}
         asymmetries: {$ref: '#/components/schemas/Asymmetries'}
@@ -1850,6 +1853,16 @@ components:
             station_m: {type: array, items: {type: number}}
             v_m: {type: array, items: {type: number}}
             w_m: {type: array, items: {type: number}}
+        fins:
+          type: object
+          description: 'present when the request has vehicle.fin_structure: the fins coupled to the body (spec section 7). The fin lump (the aft-most normal-force station; the default distribution''s fin lump) carries lift_effectiveness times its rigid share in the elastic solve, and the fins'' own losses are included in derivatives.d_c_n_alpha_per_rad, d_c_m_alpha_per_rad, d_c_l_delta_per_rad and d_c_lp, for the single correction and every RPM-FLEXCOR pass (reconstructed). applied is false past the fins'' divergence dynamic pressure (then left out, with a warning).'
+          properties:
+            applied: {type: boolean}
+            lift_effectiveness: {type: number}
+            roll_damping_effectiveness: {type: number}
+            divergence_qbar_pa: {type: [number, 'null'], description: null when the fin cannot diverge}
+            fin_lump_x_m: {type: number}
+            fin_lump_c_n_alpha_per_rad: {type: number, description: the fin lump's rigid share of C_Na}
         axial_load:
           type: object
           description: 'the axial load at the beam elements'' midpoints, compression positive: D + a m_fwd(x) - T [x > x_nozzle], with a = (T - D)/m and the axial aerodynamic force D = C_A qbar A at the nose (reconstructed). Reported whether or not geometric_stiffness is on.'

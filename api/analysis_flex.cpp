@@ -43,6 +43,7 @@ FlexRequest read_request(const json& request, json* echo_out) {
     out.fins = read_fin_structure(request, errors, false, out.c.vehicle.reference_diameter_m);
     out.model = common.aero_model;
     auto& f = out.flex;
+    if (out.fins) f.fins = core::flex::FinCoupling{out.fins->planform, core::fins::generalized_stiffness(out.fins->box)};
     f.beam.min_elements = static_cast<int>(o.integer("min_elements", f.beam.min_elements, 4, 2000));
     const long modes = o.integer("elastic_modes", 40, 0, 10000);
     f.elastic_modes = modes == 0 ? -1 : static_cast<int>(modes);
@@ -177,22 +178,14 @@ json correction_json(const core::flex::FlexCorrection& k, const core::flex::Flex
   for (const cplx& u : k.deflection_m) v.push_back(u.real()), w.push_back(u.imag());
   j["deflection"] = {{"station_m", k.station_m}, {"v_m", std::move(v)}, {"w_m", std::move(w)}};
   j["axial_load"] = {{"x_m", k.axial_x_m}, {"compression_n", k.axial_compression_n}};
+  if (k.fins)
+    j["fins"] = {{"applied", k.fins->applied},
+                 {"lift_effectiveness", k.fins->lift},
+                 {"roll_damping_effectiveness", k.fins->roll},
+                 {"divergence_qbar_pa", finite(k.fins->divergence_qbar_pa)},
+                 {"fin_lump_x_m", k.fin_x_m},
+                 {"fin_lump_c_n_alpha_per_rad", k.fin_c_n_alpha}};
   return j;
-}
-
-// Fin flexibility adds the loss of fin effectiveness to C_ld and C_lp (body twist does not
-// change the fins' incidence).
-void add_fin_effectiveness(core::flex::FlexCorrection& k, const FinStructure& f, const core::FlightCondition& fc,
-                           json& warnings) {
-  const auto stiff = core::fins::generalized_stiffness(f.box);
-  const auto aero = core::fins::estimate_fin_aero(f.planform, fc.mach);
-  const auto r = core::fins::fin_static_aeroelastic(f.planform, stiff, aero, fc.qbar_pa);
-  if (r.diverged) {
-    warnings.push_back("the fins are past their divergence dynamic pressure; dC_ld and dC_lp left at zero");
-    return;
-  }
-  k.d_c_l_delta = (r.effectiveness_uniform - 1.0) * fc.c_l_delta;
-  k.d_c_lp = (r.effectiveness_roll - 1.0) * fc.c_lp;
 }
 
 json passes_json(const core::flex::IterationResult& it) {
@@ -260,7 +253,7 @@ class FlexAnalysis final : public Analysis {
       state = core::flex::linear_resonant_state(req.c, req.model, t, req.iteration.seed_p_res);
     }
     core::flex::FlexCorrection k = fm.correct(state.condition, req.c.asymmetries, state.gamma);
-    if (req.fins && k.status != core::flex::FlexStatus::divergence) add_fin_effectiveness(k, *req.fins, state.condition, warnings);
+    if (k.fins && !k.fins->applied) warnings.push_back(k.fins->message + "; dC_ld and dC_lp left at zero");
     const auto& rp = fm.plane(core::flex::Plane::pitch).modes.rigid;
     if (std::fabs(rp.mass_kg - state.condition.mass_kg) > 0.05 * state.condition.mass_kg)
       warnings.push_back("the structure's mass (" + std::to_string(rp.mass_kg) + " kg) differs by more than 5% from the vehicle's at t (" +

@@ -123,7 +123,15 @@ FlexCorrection FlexModel::correct(const FlightCondition& fc, const Asymmetries& 
   const int ns = static_cast<int>(mesh.station_m.size());
   const double qA = fc.qbar_pa * fc.area_m2, d = fc.diameter_m, V = fc.velocity_m_s;
   const double x_cg = fc.x_cg_m, p = g.p_rad_s, T = fc.thrust_n;
-  const std::vector<Lump> lumps = normal_force_lumps(fc);
+  std::vector<Lump> lumps = normal_force_lumps(fc);
+  // Flexible fins: the fin lump's lift per unit root incidence is e times the rigid fin's.
+  if (o_.fins && !lumps.empty()) {
+    out.fins = fin_effect(*o_.fins, fc.mach, fc.qbar_pa);
+    Lump& fin = *std::max_element(lumps.begin(), lumps.end(), [](const Lump& a, const Lump& b) { return a.x_m < b.x_m; });
+    out.fin_x_m = fin.x_m;
+    out.fin_c_n_alpha = fin.c_n_alpha;
+    if (out.fins->applied) fin.c_n_alpha *= out.fins->lift;
+  }
   const int nozzle = mesh.station_index(nozzle_x_m_);
   const int trim = mesh.station_index(s_.trim_station_m);
   const double xi_n = mesh.station_m[nozzle] - x_cg;
@@ -366,6 +374,14 @@ FlexCorrection FlexModel::correct(const FlightCondition& fc, const Asymmetries& 
       dX += (std::conj(F) * th).real();
     }
     out.d_c_a = -dX / qA;
+    // The fins' own loss (the body's response to the reduced fin load is in fea above).
+    if (out.fins && out.fins->applied) {
+      const double loss = (out.fins->lift - 1.0) * out.fin_c_n_alpha;
+      out.d_c_n_alpha += loss;
+      out.d_c_m_alpha -= loss * (out.fin_x_m - x_cg) / d;  // C_ma = -C_Na (x - x_cg) / d per lump
+      out.d_c_l_delta = (out.fins->lift - 1.0) * fc.c_l_delta;
+      out.d_c_lp = (out.fins->roll - 1.0) * fc.c_lp;
+    }
   }
   if (o_.follower_thrust && T != 0.0) {
     out.d_eps = -u_const(mesh.theta_dof(nozzle));

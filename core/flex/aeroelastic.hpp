@@ -18,6 +18,7 @@
 #pragma once
 
 #include <complex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,7 @@
 #include "core/case.hpp"
 #include "core/flex/axial_load.hpp"
 #include "core/flex/beam_model.hpp"
+#include "core/flex/fin_coupling.hpp"
 #include "core/flex/modes.hpp"
 #include "core/flex/structure.hpp"
 #include "core/flight_condition.hpp"
@@ -59,6 +61,7 @@ struct FlexOptions {
   bool aero_stiffness = true;        // qbar A c phi'
   bool follower_thrust = true;       // T phi'_n
   bool geometric_stiffness = false;  // K_G of the axial load (core/flex/axial_load.hpp); spec: optional
+  std::optional<FinCoupling> fins;   // flexible fins at the fin lump (core/flex/fin_coupling.hpp)
   bool slop = true;                  // joint slop kinks
   int max_slop_iterations = 50;
   double slop_direction_tolerance_rad = 1e-6;  // the pattern has settled when no kink turns more
@@ -92,6 +95,11 @@ struct FlexCorrection {
   // The solved deflection at the nodes (complex u = v + i w, slope theta).
   std::vector<double> station_m;
   std::vector<cplx> deflection_m, slope_rad;
+  // Fin coupling (FlexOptions::fins): the effectiveness used, the fin lump's station and
+  // rigid share of C_Na. Its direct losses are in d_c_n_alpha, d_c_m_alpha, d_c_l_delta
+  // and d_c_lp.
+  std::optional<FinEffect> fins;
+  double fin_x_m = 0.0, fin_c_n_alpha = 0.0;
   // The axial load at the element midpoints, compression positive (whether or not K_G is
   // on): thrust against axial inertia and drag.
   std::vector<double> axial_x_m, axial_compression_n;

@@ -281,6 +281,21 @@ TEST(FlexApi, FinStructureGivesTheSameEffectivenessAsTheFinsEndpoint) {
   const double eff_roll = f.at("series").at("roll_damping_effectiveness").at(0).get<double>();
   EXPECT_NEAR(r.at("correction").at("derivatives").at("d_c_l_delta_per_rad").get<double>(), (eff - 1.0) * 5.0, 1e-12);
   EXPECT_NEAR(r.at("correction").at("derivatives").at("d_c_lp").get<double>(), (eff_roll - 1.0) * -20.0, 1e-12);
+  // The fins are coupled into the body's solve: the fin lump's lift is scaled by the same
+  // effectiveness, and the fin loss is part of dC_Na (compare the same request without fins).
+  const json& fins = r.at("correction").at("fins");
+  EXPECT_EQ(fins.at("applied"), true);
+  EXPECT_NEAR(fins.at("lift_effectiveness").get<double>(), eff, 1e-12);
+  ASSERT_LT(eff, 0.999);
+  const json plain = run_json("flex", flex_case(), 200);
+  const double with = r.at("correction").at("derivatives").at("d_c_n_alpha_per_rad");
+  const double without = plain.at("correction").at("derivatives").at("d_c_n_alpha_per_rad");
+  const double direct = (eff - 1.0) * fins.at("fin_lump_c_n_alpha_per_rad").get<double>();
+  EXPECT_LT(with, without);
+  // Beyond the direct loss, the body's own elastic increment changes with the smaller fin
+  // load (3% of the loss here), by less than that whole increment.
+  EXPECT_GT(std::fabs(with - without - direct), 1e-6 * std::fabs(direct));
+  EXPECT_LT(std::fabs(with - without - direct), std::fabs(without));
 }
 
 }  // namespace
