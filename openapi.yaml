@@ -213,8 +213,9 @@ paths:
         set it. One shard per magnitude: progress counts magnitudes, a resumed job redoes
         only unfinished ones, and a cancelled job's result holds the finished magnitudes.
         Limit: 500 magnitudes. The `elastic` variant runs the RPM-FLEXCOR iteration (/v1/flex)
-        on `vehicle.structure` at every magnitude and computes the tolerance of the corrected
-        vehicle; each of its points reports the iteration status under `flexcor`.
+        on `vehicle.structure` (with `vehicle.fin_structure`'s fins coupled, when given) at every
+        magnitude and computes the tolerance of the corrected vehicle; each of its points
+        reports the iteration status under `flexcor`.
         The job's result with `Accept: image/svg+xml` plots the allowable dcg against the
         magnitude per variant, with the intercepts and the verification runs marked.
       operationId: contours

@@ -51,6 +51,7 @@ struct ContourRequest {
   std::vector<Variant> variants;
   core::AeroModel nonlinear_if_tables = core::AeroModel::linear;  // the elastic variant's aero
   std::optional<core::flex::Structure> structure;                // for the elastic variant
+  std::optional<core::flex::FinCoupling> fins;                   // its fins, from vehicle.fin_structure
   Verify verify;
 
   core::AeroModel model(Variant v) const {
@@ -111,6 +112,8 @@ ContourRequest read_request(const json& request, json* echo_out) {
         } else if (x == "elastic") {
           // FLEXCOR corrections (RPM-FLEXCOR iteration) applied at every magnitude.
           out.structure = read_structure(request, errors, true);
+          if (auto f = read_fin_structure(request, errors, false, out.c.vehicle.reference_diameter_m))
+            out.fins = core::flex::FinCoupling{f->planform, core::fins::generalized_stiffness(f->box)};
           out.variants.push_back(Variant::elastic);
         } else {
           errors.add(p, "must be one of rigid_linear, rigid_nonlinear, elastic");
@@ -209,7 +212,9 @@ class ContoursAnalysis final : public Analysis {
         core::flex::IterationOptions io;
         io.seed_p_res = r.cg.seed_p_res;
         io.tolerance = core::flex::ToleranceKind::delcg;
-        const core::flex::ElasticCase e = core::flex::elastic_case(c, m, *r.structure, {}, io);
+        core::flex::FlexOptions fo;
+        fo.fins = r.fins;
+        const core::flex::ElasticCase e = core::flex::elastic_case(c, m, *r.structure, fo, io);
         vc = e.corrected;
         vc.asymmetries.cg_offset_m = 0.0;
         elastic = {{"iteration_status", e.iteration.status},

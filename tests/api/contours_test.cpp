@@ -161,6 +161,35 @@ TEST(Contours, ElasticVariantConvergesOnTheExampleAsFlexDoes) {
   EXPECT_NEAR(p.at("dcg_allow_m").get<double>(), last, 1e-9 * last);
 }
 
+TEST(Contours, ElasticVariantCouplesTheFinsAsFlexDoes) {
+  // Soft fins (vehicle.fin_structure) reach the contour's FLEXCOR passes as they reach
+  // /v1/flex: the same allowable offset as the last pass of the same iteration there.
+  const json fins = json::parse(R"({
+    "root_chord_m": 0.99, "tip_chord_m": 0.69, "span_m": 0.41, "sweep_m": 0.3, "root_thickness_m": 0.012,
+    "elastic_axis_chord_fraction": 0.4,
+    "torque_box": {"root_width_m": 0.3, "tip_width_m": 0.3, "root_depth_m": 0.012, "tip_depth_m": 0.012,
+                   "gj_root_n_m2": 4000, "ei_root_n_m2": 12000}
+  })");
+  json req = sweep_case({{"parameter", "c_m0"}, {"values", {0.0005, 0.001}}});
+  req["options"]["variants"] = {"elastic"};
+  const json plain = json::parse(run("contours", req.dump(), Format::json).body);
+  req["vehicle"]["fin_structure"] = fins;
+  const json res = json::parse(run("contours", req.dump(), Format::json).body);
+  const json& p = res.at("contours").at("elastic")[0];
+  json flex = json::parse(example("aerobee150"));
+  flex["vehicle"]["fin_structure"] = fins;
+  flex["asymmetries"]["c_m0"] = 0.0005;
+  flex["asymmetries"]["cg_offset_m"] = 0.0;
+  flex["options"] = {{"iterate", true}};
+  const json f = json::parse(run("flex", flex.dump(), Format::json).body);
+  ASSERT_TRUE(f.at("correction").at("fins").at("applied").get<bool>());
+  ASSERT_LT(f.at("correction").at("fins").at("lift_effectiveness").get<double>(), 0.999);
+  const double last = f.at("iteration").at("passes").back().at("tolerance").get<double>();
+  EXPECT_EQ(p.at("flexcor").at("passes"), f.at("iteration").at("passes").size());
+  EXPECT_NEAR(p.at("dcg_allow_m").get<double>(), last, 1e-9 * last);
+  EXPECT_NE(p.at("dcg_allow_m"), plain.at("contours").at("elastic")[0].at("dcg_allow_m"));  // the fins matter
+}
+
 ApiError plan_error(const json& req) {
   try {
     (void)plan("contours", req.dump());
