@@ -23,6 +23,15 @@ double metric(const std::string& text, const std::string& series) {
 
 const std::string kSweep = json{{"shards", 24}, {"shard_ms", 40}}.dump();
 
+// Starts `s` and submits `body` as a job; returns its Location ("" after a failed check).
+std::string start_with_job(ServerProcess& s, const std::string& body) {
+  s.start();
+  auto c = s.client();
+  auto r = submit(c, body);
+  EXPECT_TRUE(r && r->status == 202) << (r ? r->body : std::string("no reply"));
+  return r ? r->get_header_value("Location") : std::string();
+}
+
 // The result document of the same request run without interruption, on its own server.
 json uninterrupted_result() {
   TempDir dir;
@@ -71,11 +80,8 @@ TEST(Recovery, SigtermDrainsExitsZeroAndTheJobResumes) {
   std::string location;
   {
     ServerProcess s(dir.path(), {"--workers", "1"});
-    s.start();
+    location = start_with_job(s, kSweep);
     auto c = s.client();
-    auto r = submit(c, kSweep);
-    ASSERT_TRUE(r);
-    location = r->get_header_value("Location");
     poll_job(c, location, [](const json& j) { return j["progress"]["done"] >= 3; });
     const auto code = s.stop(SIGTERM, 8000ms);
     ASSERT_TRUE(code.has_value()) << "no exit within 8 s of SIGTERM";
@@ -113,12 +119,7 @@ TEST(Recovery, AJobThatKeepsKillingTheServerFailsInsteadOfLooping) {
   long done = 0;
   {
     ServerProcess s(dir.path(), flags);
-    s.start();
-    auto c = s.client();
-    auto r = submit(c, slow);
-    ASSERT_TRUE(r);
-    ASSERT_EQ(r->status, 202);
-    location = r->get_header_value("Location");
+    location = start_with_job(s, slow);
     done = kill_when_done(s, location, 2)["progress"]["done"];
   }
   {
@@ -170,11 +171,7 @@ TEST(Recovery, TheWallClockLimitCountsTheRunningTimeBeforeARestart) {
   double run_before = 0;
   {
     ServerProcess s(dir.path(), flags);
-    s.start();
-    auto c = s.client();
-    auto r = submit(c, json{{"shards", 40}, {"shard_ms", 100}}.dump());
-    ASSERT_TRUE(r);
-    location = r->get_header_value("Location");
+    location = start_with_job(s, json{{"shards", 40}, {"shard_ms", 100}}.dump());
     const json mid = kill_when_done(s, location, 20);
     run_before = mid["run_s"];
     EXPECT_GE(run_before, 1.9) << mid.dump();
@@ -211,11 +208,7 @@ TEST(Recovery, AVersionOneStoreIsMigratedAndItsJobsResume) {
   std::string location;
   {
     ServerProcess s(dir.path(), {"--workers", "1"});
-    s.start();
-    auto c = s.client();
-    auto r = submit(c, kSweep);
-    ASSERT_TRUE(r);
-    location = r->get_header_value("Location");
+    location = start_with_job(s, kSweep);
     kill_when_done(s, location, 3);
   }
   const std::string db = dir.path() + "/rollres.db";
