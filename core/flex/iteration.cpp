@@ -286,6 +286,37 @@ Case apply_correction(const Case& rigid, const FlexCorrection& k, const FlightCo
   return c;
 }
 
+namespace {
+
+// Why passes may not settle: the point that sets a trajectory-wide tolerance moved between
+// passes. The minimum over the window is discontinuous in the corrected vehicle where that
+// point drops out (e.g. its offset quadratic loses its real root), and the passes can
+// alternate between branches. Empty when the time stayed put.
+std::string branch_diagnosis(const std::vector<FlexPass>& passes) {
+  std::vector<double> times;
+  double lo = std::numeric_limits<double>::infinity(), hi = 0.0;
+  for (const FlexPass& p : passes) {
+    if (p.pass == 0 || !p.tolerance.value || !p.tolerance.time_s) continue;
+    lo = std::min(lo, *p.tolerance.value);
+    hi = std::max(hi, *p.tolerance.value);
+    const double t = *p.tolerance.time_s;
+    if (std::none_of(times.begin(), times.end(), [&](double u) { return std::fabs(u - t) <= 1e-9 * (1.0 + std::fabs(t)); }))
+      times.push_back(t);
+  }
+  if (times.size() < 2) return {};
+  std::sort(times.begin(), times.end());
+  std::string list;
+  for (std::size_t i = 0; i < times.size() && i < 4; ++i) list += (i ? ", " : "") + num(times[i]) + " s";
+  if (times.size() > 4) list += ", ...";
+  return "; the time that set the tolerance moved between passes (" + list + ") and the tolerance ranged from " +
+         num(lo) + " to " + num(hi) +
+         ": the minimum over the window jumps when the point that set it drops out (for example when its offset "
+         "quadratic loses its real root), so the passes can alternate between branches; options.relaxation below 1 "
+         "damps the steps but not the jump";
+}
+
+}  // namespace
+
 IterationResult iterate_rpm_flexcor(const Case& rigid, AeroModel model, const FlexModel& flex, const IterationOptions& o,
                                     ToleranceFunction tol) {
   IterationResult out;
@@ -408,7 +439,7 @@ IterationResult iterate_rpm_flexcor(const Case& rigid, AeroModel model, const Fl
     return out;
   }
   out.message = "the tolerance still changed by more than " + num(100 * o.convergence_fraction) + "% after " +
-                std::to_string(o.max_passes) + " passes";
+                std::to_string(o.max_passes) + " passes" + branch_diagnosis(out.passes);
   return out;
 }
 
