@@ -925,6 +925,22 @@ components:
           minItems: 1
           maxItems: 3
           description: the first is the reference for intercept changes
+        flexcor:
+          type: object
+          additionalProperties: false
+          description: 'the elastic variant''s FLEXCOR model and RPM-FLEXCOR passes, as in /v1/flex''s options (a 422 without the elastic variant)'
+          properties:
+            min_elements: {type: integer, minimum: 4, maximum: 2000, default: 60}
+            elastic_modes: {type: integer, minimum: 0, maximum: 10000, default: 40}
+            slop: {type: boolean, default: true}
+            centrifugal: {type: boolean, default: true}
+            aero_stiffness: {type: boolean, default: true}
+            follower_thrust: {type: boolean, default: true}
+            geometric_stiffness: {type: boolean, default: false}
+            max_slop_iterations: {type: integer, minimum: 1, maximum: 10000, default: 50}
+            max_passes: {type: integer, minimum: 1, maximum: 20, default: 10}
+            convergence_fraction: {type: number, minimum: 1.0e-9, maximum: 1, default: 0.05}
+            relaxation: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1}
         cg_tolerance:
           type: object
           description: the /v1/cg-tolerance options (CgToleranceOptions) except aero_model and p_res_form

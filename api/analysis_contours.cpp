@@ -12,6 +12,7 @@
 #include "api/json_case.hpp"
 #include "api/plots.hpp"
 #include "api/json_cg_tolerance.hpp"
+#include "api/json_flex_options.hpp"
 #include "api/json_structure.hpp"
 #include "core/cg_tolerance.hpp"
 #include "core/contour.hpp"
@@ -51,7 +52,8 @@ struct ContourRequest {
   std::vector<Variant> variants;
   core::AeroModel nonlinear_if_tables = core::AeroModel::linear;  // the elastic variant's aero
   std::optional<core::flex::Structure> structure;                // for the elastic variant
-  std::optional<core::flex::FinCoupling> fins;                   // its fins, from vehicle.fin_structure
+  core::flex::FlexOptions flex;            // the elastic variant's FLEXCOR model (options.flexcor)
+  core::flex::IterationOptions passes;     // and its RPM-FLEXCOR passes
   Verify verify;
 
   core::AeroModel model(Variant v) const {
@@ -113,7 +115,7 @@ ContourRequest read_request(const json& request, json* echo_out) {
           // FLEXCOR corrections (RPM-FLEXCOR iteration) applied at every magnitude.
           out.structure = read_structure(request, errors, true);
           if (auto f = read_fin_structure(request, errors, false, out.c.vehicle.reference_diameter_m))
-            out.fins = core::flex::FinCoupling{f->planform, core::fins::generalized_stiffness(f->box)};
+            out.flex.fins = core::flex::FinCoupling{f->planform, core::fins::generalized_stiffness(f->box)};
           out.variants.push_back(Variant::elastic);
         } else {
           errors.add(p, "must be one of rigid_linear, rigid_nonlinear, elastic");
@@ -123,6 +125,15 @@ ContourRequest read_request(const json& request, json* echo_out) {
     } else {
       out.variants.push_back(Variant::rigid_linear);
       if (common.aero_model == core::AeroModel::nonlinear) out.variants.push_back(Variant::rigid_nonlinear);
+    }
+    if (std::find(out.variants.begin(), out.variants.end(), Variant::elastic) != out.variants.end()) {
+      Reader fx = o.object("flexcor");
+      json fx_echo = json::object();
+      read_flex_model_options(fx, out.flex, fx_echo);
+      read_flex_pass_options(fx, out.passes, fx_echo);
+      echo["flexcor"] = std::move(fx_echo);
+    } else if (o.raw("flexcor")) {
+      errors.add(o.child("flexcor"), "applies to the elastic variant only; add \"elastic\" to options.variants");
     }
     json v_echo = json::array();
     for (Variant v : out.variants) v_echo.push_back(name(v));
@@ -209,12 +220,10 @@ class ContoursAnalysis final : public Analysis {
       core::Case vc = c;
       json elastic = nullptr;
       if (v == Variant::elastic) {
-        core::flex::IterationOptions io;
+        core::flex::IterationOptions io = r.passes;
         io.seed_p_res = r.cg.seed_p_res;
         io.tolerance = core::flex::ToleranceKind::delcg;
-        core::flex::FlexOptions fo;
-        fo.fins = r.fins;
-        const core::flex::ElasticCase e = core::flex::elastic_case(c, m, *r.structure, fo, io);
+        const core::flex::ElasticCase e = core::flex::elastic_case(c, m, *r.structure, r.flex, io);
         vc = e.corrected;
         vc.asymmetries.cg_offset_m = 0.0;
         elastic = {{"iteration_status", e.iteration.status},

@@ -9,6 +9,7 @@
 #include "api/analysis.hpp"
 #include "api/analysis_factories.hpp"
 #include "api/json_case.hpp"
+#include "api/json_flex_options.hpp"
 #include "api/json_structure.hpp"
 #include "api/plots.hpp"
 #include "core/fins/fin_aeroelastic.hpp"
@@ -44,22 +45,12 @@ FlexRequest read_request(const json& request, json* echo_out) {
     out.model = common.aero_model;
     auto& f = out.flex;
     if (out.fins) f.fins = core::flex::FinCoupling{out.fins->planform, core::fins::generalized_stiffness(out.fins->box)};
-    f.beam.min_elements = static_cast<int>(o.integer("min_elements", f.beam.min_elements, 4, 2000));
-    const long modes = o.integer("elastic_modes", 40, 0, 10000);
-    f.elastic_modes = modes == 0 ? -1 : static_cast<int>(modes);
-    f.slop = o.boolean("slop", true);
-    f.centrifugal = o.boolean("centrifugal", true);
-    f.aero_stiffness = o.boolean("aero_stiffness", true);
-    f.follower_thrust = o.boolean("follower_thrust", true);
-    f.geometric_stiffness = o.boolean("geometric_stiffness", false);
-    f.max_slop_iterations = static_cast<int>(o.integer("max_slop_iterations", f.max_slop_iterations, 1, 10000));
+    read_flex_model_options(o, f, echo);
     out.iterate = o.boolean("iterate", false);
     auto& it = out.iteration;
     it.seed_p_res = common.seed_p_res;
-    it.max_passes = static_cast<int>(o.integer("max_passes", it.max_passes, 1, 20));
-    it.convergence_fraction = o.number("convergence_fraction", it.convergence_fraction, Range::closed(1e-9, 1.0));
+    read_flex_pass_options(o, it, echo);
     it.time_s = o.optional_number("time_s");
-    it.relaxation = o.number("relaxation", it.relaxation, Range{0.0, 1.0, true});
     it.rigid_state = o.string("rigid_state", "linear_trim", {"linear_trim", "resonance"}) == "resonance"
                          ? core::flex::RigidStateSource::resonance
                          : core::flex::RigidStateSource::linear_trim;
@@ -74,19 +65,8 @@ FlexRequest read_request(const json& request, json* echo_out) {
       if (*it.time_s < fm.t_begin() || *it.time_s > fm.t_end())
         errors.add(o.child("time_s"), "is outside the trajectory's time span");
     }
-    echo["min_elements"] = f.beam.min_elements;
-    echo["elastic_modes"] = modes;
-    echo["slop"] = f.slop;
-    echo["centrifugal"] = f.centrifugal;
-    echo["aero_stiffness"] = f.aero_stiffness;
-    echo["follower_thrust"] = f.follower_thrust;
-    echo["geometric_stiffness"] = f.geometric_stiffness;
-    echo["max_slop_iterations"] = f.max_slop_iterations;
     echo["iterate"] = out.iterate;
-    echo["max_passes"] = it.max_passes;
-    echo["convergence_fraction"] = it.convergence_fraction;
     echo["time_s"] = it.time_s ? json(*it.time_s) : json();
-    echo["relaxation"] = it.relaxation;
     echo["rigid_state"] = core::flex::to_string(it.rigid_state);
     echo["tolerance"] = core::flex::to_string(it.tolerance);
     echo["shapes_reported"] = out.shapes_reported;

@@ -204,6 +204,33 @@ bool points_to(const ApiError& e, const std::string& ptr) {
   return std::any_of(e.errors().begin(), e.errors().end(), [&](const FieldError& f) { return f.pointer == ptr; });
 }
 
+TEST(Contours, FlexcorOptionsReachTheElasticVariantAsInFlex) {
+  // options.flexcor takes /v1/flex's model and pass options: with slop off and two passes,
+  // the contour's allowable equals the last pass of the same /v1/flex iteration.
+  json req = sweep_case({{"parameter", "c_m0"}, {"values", {0.0005, 0.001}}});
+  req["options"]["variants"] = {"elastic"};
+  req["options"]["flexcor"] = {{"slop", false}, {"max_passes", 2}, {"min_elements", 40}};
+  const json res = json::parse(run("contours", req.dump(), Format::json).body);
+  const json& p = res.at("contours").at("elastic")[0];
+  EXPECT_EQ(res.at("provenance").at("options").at("flexcor").at("slop"), false);
+  json flex = json::parse(example("aerobee150"));
+  flex["asymmetries"]["c_m0"] = 0.0005;
+  flex["asymmetries"]["cg_offset_m"] = 0.0;
+  flex["options"] = {{"iterate", true}, {"slop", false}, {"max_passes", 2}, {"min_elements", 40}};
+  const json f = json::parse(run("flex", flex.dump(), Format::json).body);
+  EXPECT_EQ(f.at("iteration").at("passes").size(), 3u);  // the rigid pass and two
+  EXPECT_EQ(p.at("flexcor").at("passes"), 3);
+  const double last = f.at("iteration").at("passes").back().at("tolerance").get<double>();
+  EXPECT_NEAR(p.at("dcg_allow_m").get<double>(), last, 1e-9 * last);
+  // Without the elastic variant, options.flexcor is a 422 that says why.
+  json rigid = req;
+  rigid["options"]["variants"] = {"rigid_linear"};
+  EXPECT_TRUE(points_to(plan_error(rigid), "/options/flexcor"));
+  json bad = req;
+  bad["options"]["flexcor"] = {{"max_passes", 0}};
+  EXPECT_TRUE(points_to(plan_error(bad), "/options/flexcor/max_passes"));
+}
+
 TEST(Contours, BadSweepsAre422WithPointers) {
   json no_sweep = json::parse(example("aerobee150"));
   no_sweep["options"] = json::object();
