@@ -667,7 +667,7 @@ components:
         finished_at: {type: [string, 'null'], format: date-time}
         request_sha256: {type: string, pattern: '^[0-9a-f]{64}$', description: SHA-256 of the canonical request}
         partial: {type: boolean, description: 'the result lacks some shards (cancelled, or failed at the wall-clock or interruption limit)'}
-        run_s: {type: number, minimum: 0, description: 'wall seconds spent running, summed over every server process that ran it, as of its last finished shard (or its finish); --job-wall-limit-s applies to this sum'}
+        run_s: {type: number, minimum: 0, description: 'wall seconds spent running, summed over every server process that ran it: live while it runs, else as of its last finished shard (or its finish); --job-wall-limit-s applies to this sum'}
         interruptions: {type: integer, minimum: 0, description: 'times a server stopped without a clean shutdown (a crash, SIGKILL) while the job ran; at --job-max-interruptions (default 3) the job fails instead of resuming again. A SIGTERM drain is not counted.'}
         error:
           description: the failure, in problem form; null unless failed

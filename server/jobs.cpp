@@ -123,6 +123,13 @@ Gauges JobManager::gauges() const {
   return g;
 }
 
+std::optional<double> JobManager::live_run_s(const std::string& id) const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (const auto& a : active_)
+    if (a->rec.id == id && a->started) return a->run_s(steady::now());
+  return std::nullopt;
+}
+
 Submitted JobManager::submit(const api::Plan& plan, const std::string& key) {
   std::unique_lock<std::mutex> lock(mutex_);
   if (!key.empty()) {

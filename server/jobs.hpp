@@ -69,6 +69,9 @@ class JobManager {
   void shutdown(std::chrono::milliseconds grace);
 
   Gauges gauges() const;
+  // The running time so far of a job active in this process (nullopt otherwise): the
+  // stored run_s is as of the job's last persisted shard.
+  std::optional<double> live_run_s(const std::string& id) const;
   std::atomic<long>& integrator_steps() { return metrics_.integrator_steps(); }
 
  private:

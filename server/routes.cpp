@@ -232,9 +232,12 @@ std::string no_job(const Config& config, const std::string& id) {
 }
 
 void get_job(const ServerState& st, const std::string& id, Response& res) {
-  const auto job = st.store.job(id);
+  auto job = st.store.job(id);
   if (!job) return problem(res, ErrorCode::not_found, no_job(st.config, id));
-  if (!finished(*job)) res.set_header("Retry-After", "1");
+  if (!finished(*job)) {
+    res.set_header("Retry-After", "1");
+    if (const auto live = st.jobs.live_run_s(id)) job->run_s = std::max(job->run_s, *live);
+  }
   json_reply(res, 200, job_json(*job));
 }
 

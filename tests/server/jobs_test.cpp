@@ -105,6 +105,24 @@ TEST_F(Jobs, IdempotencyKeyReturnsTheSameJobAndRejectsAnotherBody) {
   EXPECT_NE(fresh->get_header_value("Location"), a->get_header_value("Location"));
 }
 
+TEST_F(Jobs, RunSecondsAreLiveWhileTheJobRuns) {
+  // One 3 s shard: nothing is persisted for 3 s, yet run_s counts from the start.
+  auto c = server_.client();
+  auto r = submit(c, selftest(1, 3000));
+  ASSERT_TRUE(r);
+  const std::string location = r->get_header_value("Location");
+  poll_job(c, location, [](const json& j) { return j["state"] == "running"; });
+  std::this_thread::sleep_for(600ms);
+  const json mid = json::parse(c.Get(location.c_str())->body);
+  ASSERT_EQ(mid["state"], "running") << mid.dump();
+  EXPECT_EQ(mid["progress"]["done"], 0);
+  EXPECT_GE(mid["run_s"].get<double>(), 0.5);
+  EXPECT_LT(mid["run_s"].get<double>(), 3.0);
+  const json done = poll_job(c, location, is_finished, 8000ms);
+  ASSERT_EQ(done["state"], "succeeded");
+  EXPECT_GE(done["run_s"].get<double>(), 3.0);
+}
+
 TEST_F(Jobs, CancelStopsWithinASecondAndKeepsFinishedShards) {
   auto c = server_.client();
   auto r = submit(c, selftest(60, 50));
