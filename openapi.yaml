@@ -1825,6 +1825,7 @@ components:
         message: {type: string}
         critical_qbar_pa: {type: [number, 'null']}
         critical_p_deg_s: {type: [number, 'null']}
+        critical_thrust_n: {type: [number, 'null'], description: 'the thrust at which E loses positive definiteness at this qbar and spin (the follower and K_G thrust terms scaled together); null when none. A dead thrust with geometric_stiffness buckles a free-free body (17.24 EI/L^2 for a uniform beam); a follower thrust alone does not (Beck''s column loses stability by flutter, which this steady solve cannot show).'}
         qbar_margin: {type: [number, 'null']}
         rows: {type: array, items: {type: string}}
         columns: {type: array, items: {type: string}}

@@ -126,6 +126,7 @@ json correction_json(const core::flex::FlexCorrection& k, const core::flex::Flex
             {"message", k.message.empty() ? "the steady aeroelastic solution exists at this state" : k.message},
             {"critical_qbar_pa", finite(k.critical_qbar_pa)},
             {"critical_p_deg_s", finite(units::rad_s_to_deg_s(k.critical_p_rad_s))},
+            {"critical_thrust_n", finite(k.critical_thrust_n)},
             {"qbar_margin", finite(k.critical_qbar_pa / fc.qbar_pa - 1.0)}};
   if (k.status == core::flex::FlexStatus::divergence) return j;
   j["rows"] = {"X_n", "Y_n", "Z_n", "L_nm", "M_nm", "N_nm"};

@@ -229,8 +229,8 @@ FlexCorrection FlexModel::correct(const FlightCondition& fc, const Asymmetries& 
 
   // Per-plane factorization.
   PlaneSolve ps[2];  // 0: yaw (real part), 1: pitch (imaginary part)
-  double crit_q = kInf, crit_p = kInf;
-  std::string crit_plane_q, crit_plane_p;
+  double crit_q = kInf, crit_p = kInf, crit_t = kInf;  // crit_t: a multiple of the thrust
+  std::string crit_plane_q, crit_plane_p, crit_plane_t;
   for (int k = 0; k < 2; ++k) {
     const PlaneModes& pm = k == 0 ? yaw_ : pitch_;
     const Eigen::MatrixXd& Phi = pm.modes.shapes;
@@ -248,14 +248,24 @@ FlexCorrection FlexModel::correct(const FlightCondition& fc, const Asymmetries& 
     const Eigen::MatrixXd Gq = Ga + (fc.c_a * fc.area_m2) * GgD;  // per Pa of qbar
     const double sq = critical_multiplier(Kd - p * p * Gc - Gt - T * GgT, Gq);  // critical qbar
     const double sp = critical_multiplier(Kd - fc.qbar_pa * Gq - Gt - T * GgT, Gc);  // critical p^2
+    // The thrust terms scale together with T: the multiple of T at which E turns singular.
+    const double st = T != 0.0 ? critical_multiplier(Kd - fc.qbar_pa * Gq - p * p * Gc, Gt + T * GgT) : kInf;
     const char* name = k == 0 ? "yaw" : "pitch";
     if (sq < crit_q) crit_q = sq, crit_plane_q = name;
     if (sp < crit_p * crit_p) crit_p = std::sqrt(sp), crit_plane_p = name;
+    if (st < crit_t) crit_t = st, crit_plane_t = name;
     ps[k].pm = &pm;
     ps[k].e_lu.compute(Kd - fc.qbar_pa * Gq - p * p * Gc - Gt - T * GgT);
   }
   out.critical_qbar_pa = crit_q;
   out.critical_p_rad_s = crit_p;
+  out.critical_thrust_n = crit_t * std::fabs(T);
+  if (crit_t <= 1.0) {
+    out.status = FlexStatus::divergence;
+    out.message = "E lost positive definiteness: thrust " + num(std::fabs(T)) + " N is past the critical thrust " +
+                  num(out.critical_thrust_n) + " N (" + crit_plane_t + " plane); no corrections are returned past it";
+    return out;
+  }
   if (fc.qbar_pa >= crit_q || std::fabs(p) >= crit_p) {
     out.status = FlexStatus::divergence;
     out.message = fc.qbar_pa >= crit_q

@@ -88,6 +88,9 @@ struct FlexCorrection {
   cplx d_nozzle_offset_m;  // complex a_n e^{i theta_n} increment (nozzle displaced)
   // Critical values (divergence or spin instability); +inf when none.
   double critical_qbar_pa = 0, critical_p_rad_s = 0;
+  // The thrust at which E loses positive definiteness at this qbar and spin (the follower
+  // and K_G thrust terms scaled together); +inf when none, or with no thrust.
+  double critical_thrust_n = 0;
   // Slop.
   int slop_iterations = 0;
   std::vector<cplx> joint_moment_nm;  // bending moment at each joint, M_c form (M_y + i M_z)

@@ -131,6 +131,31 @@ TEST(GeometricStiffness, FreeFreeColumnUnderEqualEndLoadsBucklesAtEuler) {
   for (double n : above.axial_compression_n) EXPECT_NEAR(n, 1.02 * kEuler, 1e-9 * kEuler);
 }
 
+TEST(GeometricStiffness, AFreeFreeBeamUnderADeadThrustDivergesAtItsRitzLoad) {
+  // Thrust at the base, constant in direction (follower off), no drag: N = T x / L on the
+  // uniform free-free beam. A second method, Rayleigh-Ritz on the analytic free-free modes
+  // (cosh/cos shapes, tests/core/flex/free_free_thrust_ritz.py), converges from above:
+  // T_cr L^2/EI = 17.3934 (4 modes), 17.2958 (6), 17.2658 (8), 17.2535 (10). N is below
+  // the constant T of the equal-end-load case everywhere, so T_cr > pi^2 EI / L^2 too.
+  FlexOptions o = geometric_only(true);
+  const FlexModel fm(column(), o, 0.4, kL);
+  const double unit = kEI / (kL * kL);
+  const FlexCorrection below = fm.correct(end_loads(10.0 * unit, 0.0), {}, {});
+  ASSERT_EQ(below.status, FlexStatus::ok) << below.message;
+  const double t_cr = below.critical_thrust_n / unit;
+  EXPECT_LT(t_cr, 17.2535);
+  EXPECT_GT(t_cr, 17.2535 * (1 - 2e-3));  // the 10-mode series is within ~1e-3 of its limit
+  EXPECT_GT(t_cr, units::kPi * units::kPi);
+  const FlexCorrection above = fm.correct(end_loads(1.01 * t_cr * unit, 0.0), {}, {});
+  EXPECT_EQ(above.status, FlexStatus::divergence);
+  EXPECT_NE(above.message.find("critical thrust"), std::string::npos) << above.message;
+  // The same thrust as a follower force: no static divergence (Beck's column loses
+  // stability by flutter, which a steady solve cannot show), at twice that load.
+  o.follower_thrust = true;
+  const FlexCorrection follower = FlexModel(column(), o, 0.4, kL).correct(end_loads(2.0 * t_cr * unit, 0.0), {}, {});
+  EXPECT_EQ(follower.status, FlexStatus::ok) << follower.message;
+}
+
 TEST(GeometricStiffness, OffLeavesTheSolveAsItWasAndNoLoadAddsNothing) {
   const FlightCondition loaded = end_loads(0.9 * kEuler, 0.9 * kEuler);
   const FlexModel off(column(), geometric_only(false), 0.4, kL);
