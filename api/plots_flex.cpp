@@ -1,6 +1,7 @@
 // FLEXCOR plots: the lowest pitch bending mode shapes along the body (each scaled to a
-// largest deflection of 1), the steady aeroelastic deflection at the resonant state, and
-// the RPM-FLEXCOR passes' tolerance when the request iterated.
+// largest deflection of 1), the steady aeroelastic deflection at the resonant state, the
+// axial load along the body when there is thrust or drag, and the RPM-FLEXCOR passes'
+// tolerance when the request iterated.
 #include <algorithm>
 #include <cmath>
 
@@ -11,6 +12,7 @@
 namespace rollres::api::plots {
 namespace {
 constexpr double kMillimetresPerMetre = 1000.0;  // deflections are plotted in mm
+constexpr double kKilonewtonsPerNewton = 1e-3;    // the axial load is plotted in kN
 constexpr std::size_t kModesShown = 3;
 }  // namespace
 
@@ -46,6 +48,17 @@ std::string flex_svg(const json& r) {
   }
   def.note = "correction " + text(r, "/correction/status", "?") + ": " + text(r, "/correction/message");
   if (!def.series.empty()) plots.push_back(std::move(def));
+
+  const std::vector<double> ax = column(r, "/correction/axial_load/x_m");
+  std::vector<double> compression = column(r, "/correction/axial_load/compression_n");
+  if (!ax.empty() && compression.size() == ax.size() &&
+      std::any_of(compression.begin(), compression.end(), [](double v) { return v != 0.0; })) {
+    svg::Plot axial = titled("axial load at the resonant state (thrust against inertia and drag)",
+                             "station from the nose (m)", "compression (kN)");
+    for (double& v : compression) v *= kKilonewtonsPerNewton;
+    axial.series.push_back({"compression", ax, std::move(compression), svg::Style::line, false});
+    plots.push_back(std::move(axial));
+  }
 
   if (r.contains("/iteration/passes"_json_pointer) && r["iteration"]["passes"].is_array()) {
     svg::Plot it = titled("RPM-FLEXCOR passes: the tolerance after each (pass 0 is rigid)", "pass (-)",

@@ -20,6 +20,12 @@
 //     branches): 38.5 M -> 35.2 M instructions per run (callgrind, one run subtracted from
 //     five), same results to the bit. In one command: kernels:1 4.93 ms, kernels:0 8.69 ms
 //     (1.76x); scipy LSODA 499 ms, speedup counter 116.6x.
+//   Also measured in the third session (scratch drivers): CVODE Adams needs 38 steps per
+//     period on a pure harmonic oscillator at these tolerances, against our ~22 per period of
+//     the fastest body-axis frequency (omega + p), so the step count is the method's;
+//     per-component atol does not buy steps without accuracy (w_c alone at 1e-9: more
+//     steps); non-rolling axes take 17% fewer steps but lose a decade in alpha_T, through
+//     the absolute error of phi (~250 rad by 60 s) in the rotation back to body axes.
 //   Where it went: the short-vector kernels (core/nvector_kernels.hpp) replace N_VLinearSum
 //     and friends at ~190 instructions per call on 8 values with ~40 (-30 M); the asymmetry
 //     phasors are computed once per case, and each input table is searched once per time

@@ -239,6 +239,15 @@ TEST(FlexPlots, ModeShapesDeflectionAndPasses) {
   EXPECT_EQ(points_of(s["plots"][2]["series"][0]), 2u * 4u);  // a line and a point per pass
   json empty = {{"status", "failed"}, {"message", "no structure"}};
   EXPECT_THROW(flex_svg(empty), ApiError);
+  // An axial load is drawn, in kN, after the deflection, when any of it is non-zero.
+  json loaded = r;
+  loaded["correction"]["axial_load"] = {{"x_m", {0.2, 0.6, 1.0}}, {"compression_n", {500.0, 1500.0, 0.0}}};
+  const json sl = svg_summary(flex_svg(loaded));
+  ASSERT_EQ(sl["plots"].size(), 4u);
+  EXPECT_EQ(sl["plots"][2]["y"]["label"], "compression (kN)");
+  EXPECT_EQ(points_of(sl["plots"][2]["series"][0]), 3u);
+  loaded["correction"]["axial_load"]["compression_n"] = {0.0, 0.0, 0.0};
+  EXPECT_EQ(svg_summary(flex_svg(loaded))["plots"].size(), 3u);
 }
 
 // The real FLEXCOR analysis on the Aerobee 150 example: the plots draw the result's modes
@@ -246,11 +255,12 @@ TEST(FlexPlots, ModeShapesDeflectionAndPasses) {
 TEST(RealPlots, FlexOnTheAerobeeExample) {
   const auto [r, sum] = json_and_svg("flex", example("aerobee150"));
   ASSERT_FALSE(r.is_null());
-  ASSERT_EQ(sum["plots"].size(), 2u);
+  ASSERT_EQ(sum["plots"].size(), 3u);  // modes, deflection, and the axial load under thrust
   for (const auto& p : sum["plots"]) expect_axes_with_units(p);
   ASSERT_EQ(sum["plots"][0]["series"].size(), 3u);
   EXPECT_EQ(points_of(sum["plots"][0]["series"][0]), r["modes"]["station_m"].size());
   EXPECT_EQ(points_of(sum["plots"][1]["series"][0]), r["correction"]["deflection"]["station_m"].size());
+  EXPECT_EQ(points_of(sum["plots"][2]["series"][0]), r["correction"]["axial_load"]["x_m"].size());
 }
 
 // Fin stiffness: effectiveness and twist against time, the margins with the limit at 0 and
