@@ -275,7 +275,7 @@ paths:
             image/svg+xml:
               schema:
                 type: string
-                description: The three lowest pitch bending mode shapes (each scaled to a largest deflection of 1), the steady aeroelastic deflection in mm at the resonant state, and the tolerance per RPM-FLEXCOR pass when the request iterated. 406 when the result has none of these.
+                description: The three lowest pitch bending mode shapes (each scaled to a largest deflection of 1), the steady aeroelastic deflection in mm at the resonant state, the axial load in kN when there is thrust or drag, and the tolerance per RPM-FLEXCOR pass when the request iterated. 406 when the result has none of these.
         '202': {$ref: '#/components/responses/Accepted'}
         '400': {$ref: '#/components/responses/Problem'}
         '406': {$ref: '#/components/responses/Problem'}
