@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Sets everything up and runs every test: unit, known-answer, HTTP, browser, the OpenAPI
-# validation, and a bounded fuzz run of the request parser. Exits non-zero on any failure.
-#   FUZZ_SECONDS=N  length of the fuzz run (default 30)
+# validation, and bounded fuzz runs (every fuzz/fuzz_*.cpp target). Exits non-zero on any failure.
+#   FUZZ_SECONDS=N  length of each fuzz run (default 30)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 start=$(date +%s)
