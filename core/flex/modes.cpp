@@ -52,8 +52,13 @@ ModeSet free_free_modes(const BeamModel& b, int max_elastic) {
   // K_r = T^T K T, M_r = T^T M T, and the rigid shapes R = T R_r (R lies in T's range).
   const bool reduced = b.rigid_map.size() > 0;
   const Eigen::MatrixXd& T = b.rigid_map;
-  const Eigen::MatrixXd K = reduced ? Eigen::MatrixXd(T.transpose() * b.stiffness * T) : b.stiffness;
-  const Eigen::MatrixXd M = reduced ? Eigen::MatrixXd(T.transpose() * b.mass * T) : b.mass;
+  Eigen::MatrixXd K_r, M_r;
+  if (reduced) {
+    K_r = T.transpose() * b.stiffness * T;
+    M_r = T.transpose() * b.mass * T;
+  }
+  const Eigen::MatrixXd& K = reduced ? K_r : b.stiffness;
+  const Eigen::MatrixXd& M = reduced ? M_r : b.mass;
   // The shift: the fundamental elastic Omega^2, estimated by a few steps of inverse
   // iteration on the mean-axis (bordered) static problem [K  MR; (MR)^T 0], which is
   // regular although K is singular; one generalized solve with that shift is then accurate
