@@ -115,7 +115,7 @@ ContourRequest read_request(const json& request, json* echo_out) {
           // FLEXCOR corrections (RPM-FLEXCOR iteration) applied at every magnitude.
           out.structure = read_structure(request, errors, true);
           if (auto f = read_fin_structure(request, errors, false, out.c.vehicle.reference_diameter_m))
-            out.flex.fins = core::flex::FinCoupling{f->planform, core::fins::generalized_stiffness(f->box)};
+            out.flex.fins = fin_coupling(*f);
           out.variants.push_back(Variant::elastic);
         } else {
           errors.add(p, "must be one of rigid_linear, rigid_nonlinear, elastic");

@@ -26,7 +26,6 @@ using units::rad_to_deg;
 struct FlexRequest {
   core::Case c;
   core::flex::Structure structure;
-  std::optional<FinStructure> fins;
   core::AeroModel model = core::AeroModel::linear;
   core::flex::FlexOptions flex;
   core::flex::IterationOptions iteration;
@@ -41,10 +40,9 @@ FlexRequest read_request(const json& request, json* echo_out) {
                     [&](Reader& o, [[maybe_unused]] bool case_ok, [[maybe_unused]] const CommonOptions& common) {
     [[maybe_unused]] Errors& errors = o.errors();
     if (auto s = read_structure(request, errors, true)) out.structure = *s;
-    out.fins = read_fin_structure(request, errors, false, out.c.vehicle.reference_diameter_m);
     out.model = common.aero_model;
     auto& f = out.flex;
-    if (out.fins) f.fins = core::flex::FinCoupling{out.fins->planform, core::fins::generalized_stiffness(out.fins->box)};
+    if (auto fins = read_fin_structure(request, errors, false, out.c.vehicle.reference_diameter_m)) f.fins = fin_coupling(*fins);
     read_flex_model_options(o, f, echo);
     out.iterate = o.boolean("iterate", false);
     auto& it = out.iteration;

@@ -164,4 +164,8 @@ std::optional<FinStructure> read_fin_structure(const json& request, Errors& erro
   return f;
 }
 
+core::flex::FinCoupling fin_coupling(const FinStructure& f) {
+  return {f.planform, core::fins::generalized_stiffness(f.box)};
+}
+
 }  // namespace rollres::api

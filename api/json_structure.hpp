@@ -8,6 +8,7 @@
 #include "core/fins/fin_aeroelastic.hpp"
 #include "core/fins/multicell_torsion.hpp"
 #include "core/fins/torque_box.hpp"
+#include "core/flex/fin_coupling.hpp"
 #include "core/flex/structure.hpp"
 
 namespace rollres::api {
@@ -27,5 +28,7 @@ struct FinStructure {
 // body radius at the fin root.
 std::optional<FinStructure> read_fin_structure(const json& request, Errors& errors, bool required,
                                                double reference_diameter_m);
+// The fins as FLEXCOR couples them to the body (planform and torque-box stiffness).
+core::flex::FinCoupling fin_coupling(const FinStructure& f);
 
 }  // namespace rollres::api

@@ -87,14 +87,16 @@ FlexModel::FlexModel(const Structure& s, const FlexOptions& o, double diameter_m
   }
   // The axial load depends on the mass along the axis only: the same in both planes.
   axial_ = axial_load_shares(pitch_.beam, nozzle_x_m_);
-  if (o_.geometric_stiffness) {
-    for (PlaneModes* pm : {&pitch_, &yaw_}) {
-      pm->geometric_thrust = geometric_stiffness(pm->beam, axial_.per_thrust);
-      pm->geometric_drag = geometric_stiffness(pm->beam, axial_.per_drag);
-      const Eigen::MatrixXd& Phi = pm->modes.shapes;
-      pm->geometric_thrust_modal = Phi.transpose() * pm->geometric_thrust * Phi;
-      pm->geometric_drag_modal = Phi.transpose() * pm->geometric_drag * Phi;
+  for (PlaneModes* pm : {&pitch_, &yaw_}) {
+    const Eigen::MatrixXd& Phi = pm->modes.shapes;
+    if (!o_.geometric_stiffness) {
+      pm->geometric_thrust_modal = pm->geometric_drag_modal = Eigen::MatrixXd::Zero(Phi.cols(), Phi.cols());
+      continue;
     }
+    pm->geometric_thrust = geometric_stiffness(pm->beam, axial_.per_thrust);
+    pm->geometric_drag = geometric_stiffness(pm->beam, axial_.per_drag);
+    pm->geometric_thrust_modal = Phi.transpose() * pm->geometric_thrust * Phi;
+    pm->geometric_drag_modal = Phi.transpose() * pm->geometric_drag * Phi;
   }
 }
 
@@ -242,9 +244,8 @@ FlexCorrection FlexModel::correct(const FlightCondition& fc, const Asymmetries& 
     const Eigen::MatrixXd Gt = modal(thrust_entries, Phi);
     const Eigen::MatrixXd Kd = kd.asDiagonal();
     // K_G: the thrust part is constant, the drag part scales with qbar like the aero stiffness.
-    const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(m, m);
-    const Eigen::MatrixXd& GgT = geometric ? pm.geometric_thrust_modal : zero;
-    const Eigen::MatrixXd& GgD = geometric ? pm.geometric_drag_modal : zero;
+    const Eigen::MatrixXd& GgT = pm.geometric_thrust_modal;
+    const Eigen::MatrixXd& GgD = pm.geometric_drag_modal;
     const Eigen::MatrixXd Gq = Ga + (fc.c_a * fc.area_m2) * GgD;  // per Pa of qbar
     const double sq = critical_multiplier(Kd - p * p * Gc - Gt - T * GgT, Gq);  // critical qbar
     const double sp = critical_multiplier(Kd - fc.qbar_pa * Gq - Gt - T * GgT, Gc);  // critical p^2

@@ -114,7 +114,8 @@ struct PlaneModes {
   Eigen::MatrixXd centrifugal;        // load per unit displacement per (rad/s)^2: M - diag(roll inertia)
   Eigen::MatrixXd centrifugal_modal;  // Phi^T centrifugal Phi
   Eigen::MatrixXd rigid_projector;    // R (R^T M R)^-1 R^T M (mean axes)
-  // K_G per newton of thrust and of drag, and their modal forms (empty when K_G is off).
+  // K_G per newton of thrust and of drag (empty when K_G is off), and their modal forms
+  // (zero when it is off).
   Eigen::MatrixXd geometric_thrust, geometric_drag;
   Eigen::MatrixXd geometric_thrust_modal, geometric_drag_modal;
 };

@@ -89,6 +89,7 @@ BeamModel build_beam(const Structure& s, Plane plane, const BeamOptions& o, cons
     const double x0 = b.station_m[i], x1 = b.station_m[i + 1], l = x1 - x0;
     const double mid = 0.5 * (x0 + x1);
     while (seg + 1 < s.segments.size() && mid > s.segments[seg].x_end_m) ++seg;
+    b.element_segment.push_back(static_cast<int>(seg));
     const BeamSegment& g = s.segments[seg];
     const double ei = plane == Plane::pitch ? g.ei_y_n_m2 : g.ei_z_n_m2;
     const int idx[4] = {b.w_dof[i], b.theta_aft_dof[i], b.w_dof[i + 1], b.theta_fore_dof[i + 1]};
@@ -151,11 +152,9 @@ double stiffness_contrast(const Structure& s, const BeamModel& b) {
   double k_min = std::numeric_limits<double>::infinity();
   for (const auto& j : s.joints) k_min = std::min({k_min, j.k_y_n_m_rad, j.k_z_n_m_rad});
   double element_max = 0.0;
-  std::size_t seg = 0;
   for (std::size_t i = 0; i + 1 < b.station_m.size(); ++i) {
-    const double l = b.station_m[i + 1] - b.station_m[i], mid = 0.5 * (b.station_m[i] + b.station_m[i + 1]);
-    while (seg + 1 < s.segments.size() && mid > s.segments[seg].x_end_m) ++seg;
-    const BeamSegment& g = s.segments[seg];
+    const double l = b.station_m[i + 1] - b.station_m[i];
+    const BeamSegment& g = s.segments[b.element_segment[i]];
     if (!g.rigid) element_max = std::max(element_max, std::max(g.ei_y_n_m2, g.ei_z_n_m2) / l);
   }
   return element_max / k_min;

@@ -28,6 +28,7 @@ struct BeamModel {
   std::vector<int> w_dof, theta_fore_dof, theta_aft_dof;
   std::vector<int> joint_station;  // station index of each joint, in Structure::joints order
   std::vector<int> block_station;  // station index of each block
+  std::vector<int> element_segment;  // Structure::segments index of each element (stations e, e+1)
   Eigen::MatrixXd stiffness;       // K
   Eigen::MatrixXd mass;            // M (lumped blocks + consistent segment mass + rotary inertia)
   Eigen::MatrixXd mass_translational;  // M without the blocks' rotary inertia

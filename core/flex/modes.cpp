@@ -117,12 +117,10 @@ TwistModes twist_modes(const Structure& s, const BeamOptions& o, int max_modes) 
   const BeamModel mesh = build_beam(s, Plane::pitch, o);
   const int ns = static_cast<int>(mesh.station_m.size());
   Eigen::MatrixXd K = Eigen::MatrixXd::Zero(ns, ns), J = Eigen::MatrixXd::Zero(ns, ns);
-  std::size_t seg = 0;
   for (int i = 0; i + 1 < ns; ++i) {
     const double l = mesh.station_m[i + 1] - mesh.station_m[i];
-    const double mid = 0.5 * (mesh.station_m[i] + mesh.station_m[i + 1]);
-    while (seg + 1 < s.segments.size() && mid > s.segments[seg].x_end_m) ++seg;
-    const double k = s.segments[seg].gj_n_m2 / l, jm = s.segments[seg].roll_inertia_per_length_kg_m * l / 6.0;
+    const BeamSegment& g = s.segments[mesh.element_segment[i]];
+    const double k = g.gj_n_m2 / l, jm = g.roll_inertia_per_length_kg_m * l / 6.0;
     K(i, i) += k; K(i + 1, i + 1) += k; K(i, i + 1) -= k; K(i + 1, i) -= k;
     J(i, i) += 2 * jm; J(i + 1, i + 1) += 2 * jm; J(i, i + 1) += jm; J(i + 1, i) += jm;
   }
