@@ -19,6 +19,7 @@ std::unique_ptr<Analysis> make_fins_stiffness_analysis();
 std::unique_ptr<Analysis> make_trajectory_analysis();
 std::unique_ptr<Analysis> make_aero_estimate_analysis();
 std::unique_ptr<Analysis> make_checks_analysis();
+std::unique_ptr<Analysis> make_envelope_analysis();
 
 inline std::vector<AnalysisFactory> analysis_factories() {
   return {make_motion_analysis,       make_resonance_analysis,  make_cg_tolerance_analysis,

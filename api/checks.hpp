@@ -7,6 +7,7 @@
 // check: never a pass by default.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -22,6 +23,13 @@ const char* analysis_for(const std::string& kind);
 // "unavailable" reason when the analysis gave none). Returns
 // {name, kind, analysis, status: pass|fail|unavailable, message, figures}.
 json evaluate(const json& criterion, const json* analysis_result, const std::string& unavailable_reason);
+
+// The criterion's margin, from an outcome of evaluate(): positive where it passes, in the
+// criterion's own terms (max_alpha_t: the limit less the peak, deg; cg_tolerance_margin: the
+// margin factor less the required factor; fin_divergence_margin: the margin less the required
+// margin). nullopt for a criterion without a graded figure (no_lock_in is a verdict) or an
+// outcome without the figure (unavailable, or a pass with no number, e.g. no resonance).
+std::optional<double> margin(const json& outcome);
 
 // JUnit XML for a combined checks result: one testsuite, one testcase per criterion;
 // "fail" is a <failure>, "unavailable" an <error>.

@@ -186,6 +186,19 @@ json evaluate(const json& c, const json* r, const std::string& unavailable_reaso
   return outcome(c, "unavailable", "unknown criterion kind " + kind);
 }
 
+std::optional<double> margin(const json& o) {
+  const std::string kind = o.value("kind", std::string());
+  const json& f = o.contains("figures") ? o["figures"] : json::object();
+  auto diff = [&](const char* a, const char* b) -> std::optional<double> {
+    if (!f.contains(a) || !f.contains(b) || !f[a].is_number() || !f[b].is_number()) return std::nullopt;
+    return f[a].get<double>() - f[b].get<double>();
+  };
+  if (kind == "max_alpha_t") return diff("max_alpha_t_deg", "peak_alpha_t_deg");
+  if (kind == "cg_tolerance_margin") return diff("margin_factor", "min_margin_factor");
+  if (kind == "fin_divergence_margin") return diff("min_divergence_margin", "min_margin");
+  return std::nullopt;
+}
+
 std::string junit_xml(const json& res, const std::string& suite_name) {
   using svg::escape;
   const json& criteria = res.at("criteria");

@@ -35,4 +35,8 @@ std::string flex_svg(const json& result);
 // divergence and flutter margins against time, the least margins marked.
 std::string fins_svg(const json& result);
 
+// Envelope: the criterion's margin along one variable with the crossings marked, or the grid
+// of two variables by outcome with the traced boundary.
+std::string envelope_svg(const json& result);
+
 }  // namespace rollres::api::plots

@@ -84,28 +84,28 @@ double lengthened_x_cp(double x_cp_m, double c_n_alpha, const Lengthening& l) {
 namespace {
 
 // The bays' ends: 0, the joints' stations in order, the body's length.
-std::vector<double> bay_ends(const std::vector<flex::Joint>& joints, double length_m) {
+std::vector<double> bay_ends(const std::vector<PlacedJoint>& joints, double length_m) {
   std::vector<double> x{0.0};
-  for (const auto& j : joints) x.push_back(j.x_m);
+  for (const auto& j : joints) x.push_back(j.joint.x_m);
   x.push_back(length_m);
   return x;
 }
 
-void add_joint(std::vector<flex::Joint>& joints, double length_m, int serial) {
+void add_joint(std::vector<PlacedJoint>& joints, double length_m, int serial) {
   const std::vector<double> x = bay_ends(joints, length_m);
   std::size_t widest = 0;
   for (std::size_t k = 1; k + 1 < x.size(); ++k)
     if (x[k + 1] - x[k] > x[widest + 1] - x[widest]) widest = k;
-  const double at = 0.5 * (x[widest] + x[widest + 1]);
   // Bay k lies between joint k - 1 (forward) and joint k (aft); its middle is as near to
   // both, so the copy is of joint k - 1, or of joint 0 for the bay behind the nose.
-  flex::Joint j = joints[widest == 0 ? 0 : widest - 1];
-  j.name = "added " + std::to_string(serial);
-  j.x_m = at;
+  PlacedJoint j = joints[widest == 0 ? 0 : widest - 1];
+  j.joint.name = "added " + std::to_string(serial);
+  j.joint.x_m = 0.5 * (x[widest] + x[widest + 1]);
+  j.added = true;
   joints.insert(joints.begin() + static_cast<std::ptrdiff_t>(widest), j);
 }
 
-void remove_joint(std::vector<flex::Joint>& joints, double length_m) {
+void remove_joint(std::vector<PlacedJoint>& joints, double length_m) {
   const std::vector<double> x = bay_ends(joints, length_m);
   std::size_t best = 0;  // joint k spans x[k] .. x[k + 2]
   for (std::size_t k = 1; k < joints.size(); ++k)
@@ -115,16 +115,23 @@ void remove_joint(std::vector<flex::Joint>& joints, double length_m) {
 
 }  // namespace
 
-std::vector<flex::Joint> with_joint_count(const flex::Structure& s, int count) {
+std::vector<PlacedJoint> place_joints(const flex::Structure& s, int count) {
   if (count < 0) throw std::invalid_argument("a joint count cannot be negative");
-  std::vector<flex::Joint> joints = s.joints;
-  std::sort(joints.begin(), joints.end(), [](const flex::Joint& a, const flex::Joint& b) { return a.x_m < b.x_m; });
-  if (static_cast<std::size_t>(count) == s.joints.size()) return s.joints;
+  std::vector<PlacedJoint> joints;
+  for (std::size_t i = 0; i < s.joints.size(); ++i) joints.push_back({s.joints[i], i, false});
+  if (static_cast<std::size_t>(count) == joints.size()) return joints;
+  std::stable_sort(joints.begin(), joints.end(), [](const PlacedJoint& a, const PlacedJoint& b) { return a.joint.x_m < b.joint.x_m; });
   if (joints.empty()) throw std::invalid_argument("joints can be added only to a structure that has one to copy");
   int serial = 0;
   while (joints.size() < static_cast<std::size_t>(count)) add_joint(joints, s.length_m(), ++serial);
   while (joints.size() > static_cast<std::size_t>(count)) remove_joint(joints, s.length_m());
   return joints;
+}
+
+std::vector<flex::Joint> with_joint_count(const flex::Structure& s, int count) {
+  std::vector<flex::Joint> out;
+  for (const PlacedJoint& p : place_joints(s, count)) out.push_back(p.joint);
+  return out;
 }
 
 }  // namespace rollres::core::envelope

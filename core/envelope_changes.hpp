@@ -71,5 +71,12 @@ double lengthened_x_cp(double x_cp_m, double c_n_alpha, const Lengthening& l);
 // on a tie). `count` equal to the present count leaves the joints as they are. Throws
 // std::invalid_argument when joints are to be added to a structure that has none.
 std::vector<flex::Joint> with_joint_count(const flex::Structure& s, int count);
+// The same, with each joint's origin: the index in s.joints of the joint kept or copied.
+struct PlacedJoint {
+  flex::Joint joint;
+  std::size_t source = 0;
+  bool added = false;
+};
+std::vector<PlacedJoint> place_joints(const flex::Structure& s, int count);
 
 }  // namespace rollres::core::envelope
