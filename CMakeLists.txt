@@ -27,6 +27,9 @@ find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+if(ROLLRES_SERVER)
+  find_package(spdlog REQUIRED)  # the server's JSON-lines logs (server/log.cpp)
+endif()
 
 # ---- core: physics; Eigen and SUNDIALS only -------------------------------------------
 file(GLOB_RECURSE ROLLRES_CORE_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.cpp)
@@ -65,7 +68,7 @@ add_custom_command(OUTPUT ${ROLLRES_OPENAPI_CPP}
   COMMENT "Embedding openapi.yaml")
 add_library(rollres_server STATIC ${ROLLRES_SERVER_SRC} ${ROLLRES_OPENAPI_CPP})
 target_link_libraries(rollres_server PUBLIC rollres_api PRIVATE PkgConfig::HTTPLIB SQLite::SQLite3
-  nlohmann_json::nlohmann_json Threads::Threads)
+  nlohmann_json::nlohmann_json Threads::Threads spdlog::spdlog)
 target_compile_options(rollres_server PRIVATE ${ROLLRES_WARNINGS})
 
 add_executable(rollres server/main.cpp)

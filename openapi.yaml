@@ -43,6 +43,31 @@ info:
     ms and return the sum of k^2 for k up to the shard index (shard K, if given, fails).
     It is not listed here and not registered by default.
 
+    Hardening (what every request meets before its analysis; docs/service.md). Every reply
+    carries `X-Request-Id` (the client's, when it is 1 to 128 visible ASCII characters,
+    else a new one) and every problem its `request_id`; an internal error is a 500 whose
+    detail is only that id, and the server log explains it under the same id. A body must
+    be valid UTF-8 JSON: an invalid byte is a 400 naming its offset and the pointer of the
+    string it sits in. Headers must be UTF-8 text without control characters, and the path
+    valid UTF-8 once percent-decoded (400, `bad-request`, naming the `header`). The
+    request head is at most `--max-header-bytes` (16384) with at most `--max-headers`
+    (100) fields, else 431; a request target over 8192 bytes is a 414; an invalid
+    Content-Length or a Transfer-Encoding other than `chunked` is an immediate 400; a POST
+    without a length is a 411. `--max-body-bytes` bounds the body after decoding
+    (`Content-Encoding` gzip, deflate or br; chunked or not), counted while it is read: a
+    bomb is cut at the limit with a 413. The head must arrive within
+    `--header-timeout-s` (10 s) and the body within `--body-timeout-s` (60 s), else 408;
+    an idle keep-alive connection closes after `--keep-alive-timeout-s` (5 s) and carries
+    at most `--keep-alive-max` (1000) requests. Past `--max-connections` (512) open
+    connections, or `--sync-queue-limit` analysis requests waiting on a worker (default 4
+    per worker), the answer is a fast 503 `busy` with `Retry-After`. Validation and the
+    computation of every analysis run on the worker pool, never on a connection thread,
+    and stop at the synchronous wall limit.
+
+    Authentication is optional: with `--auth-token-file` (one bearer token a line), every
+    `/v1/*` route and `/metrics` need `Authorization: Bearer <token>` (401 with
+    `WWW-Authenticate` otherwise); `/livez`, `/readyz`, `/openapi.yaml` and `/ui` stay open.
+
     Every result carries `provenance`: service version, SHA-256 of the canonical
     request (the request with every default filled in, keys sorted), the model variant,
     the options used, and warnings (for example a table lookup clamped at its edge).
@@ -50,6 +75,10 @@ info:
     name: Proprietary
 servers:
   - url: http://127.0.0.1:8080
+# A bearer token when the server runs with --auth-token-file; none otherwise.
+security:
+  - bearerAuth: []
+  - {}
 tags:
   - name: analyses
   - name: jobs
@@ -545,6 +574,7 @@ paths:
       tags: [operations]
       summary: The process is alive
       operationId: livez
+      security: []
       responses:
         '200':
           description: alive
@@ -557,6 +587,7 @@ paths:
       summary: The service takes work
       description: 503 until the job store is open and the workers run, and again while draining after SIGTERM.
       operationId: readyz
+      security: []
       responses:
         '200':
           description: ready
@@ -586,6 +617,7 @@ paths:
       tags: [operations]
       summary: This document (embedded in the binary at build time)
       operationId: openapi
+      security: []
       responses:
         '200':
           description: OpenAPI 3.1
@@ -597,6 +629,7 @@ paths:
       tags: [operations]
       summary: The browser page
       operationId: ui
+      security: []
       responses:
         '200':
           description: One self-contained HTML document.
@@ -604,6 +637,11 @@ paths:
             text/html:
               schema: {type: string}
 components:
+  securitySchemes:
+    bearerAuth:
+      type: http
+      scheme: bearer
+      description: One of the tokens in the server's --auth-token-file (ROLLRES_AUTH_TOKEN_FILE), when it has one.
   parameters:
     JobId:
       name: id
@@ -621,8 +659,8 @@ components:
       name: Idempotency-Key
       in: header
       required: false
-      description: The same key and body return the same job; the same key with another body is a 422.
-      schema: {type: string, maxLength: 200}
+      description: The same key and body return the same job; the same key with another body is a 422. 1 to 200 visible ASCII characters (else a 400).
+      schema: {type: string, minLength: 1, maxLength: 200, pattern: '^[!-~]+$'}
   responses:
     Result:
       description: The analysis result, with provenance.
@@ -707,13 +745,17 @@ components:
         title: {type: string}
         status: {type: integer}
         detail: {type: string}
+        request_id: {type: string, description: 'the X-Request-Id of the request, under which the server log explains a 500'}
         errors:
           type: array
           items:
             type: object
-            required: [pointer, detail]
+            required: [detail]
+            description: one offending place, named by `pointer` (in the body), `header` or `parameter` (in the query or path)
             properties:
-              pointer: {type: string, description: JSON Pointer into the request}
+              pointer: {type: string, description: JSON Pointer into the request body}
+              header: {type: string, description: the name of the offending header}
+              parameter: {type: string, description: the name of the offending query or path parameter}
               detail: {type: string}
     Provenance:
       type: object

@@ -100,6 +100,9 @@ Reply run(std::string_view analysis, std::string_view body, Format format, const
     return combine(p, results, format, partial);
   } catch (const ApiError& e) {
     return error_reply(e);
+  } catch (const std::exception& e) {
+    // A bug: the detail is for the caller's log (the server shows its client only a request id).
+    return error_reply(ApiError(ErrorCode::internal, std::string(analysis) + ": " + e.what()));
   }
 }
 

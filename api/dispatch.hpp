@@ -59,7 +59,8 @@ Reply combine(const Plan& plan, const std::vector<std::string>& shard_results, F
 // Renders an already-combined JSON result in another format (CSV, SVG).
 Reply render(std::string_view analysis, const std::string& result_json, Format format);
 
-// plan + all shards + combine; errors become problem+json replies, never exceptions.
+// plan + all shards + combine; errors become problem+json replies, never exceptions (an
+// internal error is a 500 whose detail names the exception).
 Reply run(std::string_view analysis, std::string_view body, Format format, const RunContext& ctx = {});
 
 // The bundled examples (examples/*.json), by name.

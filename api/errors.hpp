@@ -22,6 +22,13 @@ enum class ErrorCode {
   job_not_finished,   // 409: a job's result asked for before it has one
   internal,           // 500: a bug
   time_limit,         // 503: a request or job ran past its wall-clock limit
+  bad_request,        // 400: the HTTP request itself (head, header, path, parameter)
+  request_timeout,    // 408: the head or the body did not arrive in time
+  length_required,    // 411: a body without Content-Length or chunked framing
+  uri_too_long,       // 414
+  headers_too_large,  // 431: the head, or its field count, over the limit
+  busy,               // 503: past the connection limit, or every sync slot taken
+  unauthorized,       // 401: no valid bearer token (--auth-token-file)
 };
 
 struct ErrorInfo {
@@ -31,10 +38,13 @@ struct ErrorInfo {
 };
 const ErrorInfo& info(ErrorCode code);
 
-// One offending field: a JSON Pointer into the request and a sentence.
+// One offending field: a JSON Pointer into the request body and a sentence. Errors outside
+// the body name their place by another member: "header" (a header's name) or "parameter"
+// (a query or path parameter), in `pointer`.
 struct FieldError {
   std::string pointer;
   std::string detail;
+  const char* member = "pointer";  // "pointer", "header" or "parameter"
 };
 
 class ApiError : public std::runtime_error {
@@ -52,8 +62,11 @@ class ApiError : public std::runtime_error {
   std::vector<FieldError> errors_;
 };
 
-// problem+json text for an error.
-std::string problem_json(const ApiError& e);
+// problem+json text for an error; with a request id, a "request_id" member. Never throws.
+std::string problem_json(const ApiError& e, const std::string& request_id = "");
+// The generic 500 a client sees for an internal error: no internal message, only the
+// request id under which the server log holds the detail.
+std::string internal_problem_json(const std::string& request_id);
 std::string problem_json(ErrorCode code, const std::string& detail);
 
 }  // namespace rollres::api

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "api/utf8.hpp"
 #include "core/format.hpp"
 
 namespace rollres::api {
@@ -63,6 +64,97 @@ bool is_marker(const json& v) {
   return v.is_string() && v.get_ref<const std::string&>().rfind(kNonFiniteMarker, 0) == 0;
 }
 
+// Where a parse stopped: the JSON Pointer of the value being read (or, in a key, of the
+// object that holds it). A SAX pass over the text, run only to explain an error.
+struct Location {
+  std::string pointer;
+  bool in_key = false;
+};
+
+class PointerTracker {
+ public:
+  using string_t = json::string_t;
+  bool null() { return value(); }
+  bool boolean(bool) { return value(); }
+  bool number_integer(json::number_integer_t) { return value(); }
+  bool number_unsigned(json::number_unsigned_t) { return value(); }
+  bool number_float(json::number_float_t, const string_t&) { return value(); }
+  bool string(string_t&) { return value(); }
+  bool binary(json::binary_t&) { return value(); }
+  bool start_object(std::size_t) { return open(false); }
+  bool start_array(std::size_t) { return open(true); }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+  bool key(string_t& k) {
+    if (!frames_.empty()) {
+      frames_.back().key = k;
+      frames_.back().have_key = true;
+    }
+    return true;
+  }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) { return false; }
+
+  Location location() const {
+    Location at;
+    for (const Frame& f : frames_) {
+      if (f.array) at.pointer += "/" + std::to_string(f.index);
+      else if (f.have_key) at.pointer += "/" + escape_pointer(f.key);
+      else at.in_key = &f == &frames_.back();
+    }
+    return at;
+  }
+
+ private:
+  struct Frame {
+    bool array = false;
+    std::size_t index = 0;
+    std::string key;
+    bool have_key = false;
+  };
+  bool value() {
+    if (frames_.empty()) return true;
+    Frame& f = frames_.back();
+    if (f.array) ++f.index;
+    else f.have_key = false;
+    return true;
+  }
+  bool open(bool array) {
+    frames_.push_back({array, 0, {}, false});
+    return true;
+  }
+  bool close() {
+    if (!frames_.empty()) frames_.pop_back();
+    return value();
+  }
+  std::vector<Frame> frames_;
+};
+
+Location locate(std::string_view text) {
+  PointerTracker tracker;
+  json::sax_parse(text.begin(), text.end(), &tracker, json::input_format_t::json, false);
+  return tracker.location();
+}
+
+std::string quoted(const std::string& pointer) { return pointer.empty() ? "the top level" : pointer; }
+
+std::string hex_byte(char c) {
+  static const char* digits = "0123456789abcdef";
+  const auto b = static_cast<unsigned char>(c);
+  return {digits[b >> 4], digits[b & 0xF]};
+}
+
+// A syntax error with the byte where the parser stopped and the pointer of the value it
+// was reading. nlohmann's message is kept without its prefix, shortened and made printable.
+ApiError syntax_error(std::string_view body, const json::parse_error& e) {
+  const std::size_t byte = e.byte > 0 ? e.byte - 1 : 0;  // e.byte counts from 1
+  const Location at = locate(body.substr(0, std::min(body.size(), e.byte)));
+  std::string reason = e.what();
+  if (const auto colon = reason.find(": "); colon != std::string::npos) reason = reason.substr(colon + 2);
+  const std::string sentence = "is not valid JSON at byte " + std::to_string(byte) + ": " + printable(reason, 160);
+  return ApiError(ErrorCode::malformed_json, "the body " + sentence + " (in " + quoted(at.pointer) + ")",
+                  {{at.pointer, sentence}});
+}
+
 }  // namespace
 
 std::string escape_pointer(const std::string& key) {
@@ -79,6 +171,14 @@ json parse_request(std::string_view body) {
   if (body.size() > Limits::kMaxBodyBytes)
     throw ApiError(ErrorCode::payload_too_large, "the body has " + std::to_string(body.size()) +
                                                      " bytes; the limit is " + std::to_string(Limits::kMaxBodyBytes));
+  if (const auto bad = first_invalid_utf8(body)) {
+    const Location at = locate(body.substr(0, *bad));
+    const std::string where = at.in_key ? "a key in " + quoted(at.pointer) : "the string at " + quoted(at.pointer);
+    const std::string what = "is not valid UTF-8 at byte " + std::to_string(*bad) + " (0x" + hex_byte(body[*bad]) +
+                             (at.in_key ? ", in a key)" : ")");
+    throw ApiError(ErrorCode::malformed_json, "the body is not valid UTF-8: byte " + std::to_string(*bad) + " in " + where,
+                   {{at.pointer, what}});
+  }
   try {
     return json::parse(body);
   } catch (const json::parse_error& first) {
@@ -90,10 +190,11 @@ json parse_request(std::string_view body) {
       } catch (const json::exception&) {
       }
     }
-    throw ApiError(ErrorCode::malformed_json, first.what());
+    throw syntax_error(body, first);
   } catch (const json::exception& e) {
     // e.g. a number too large for a double
-    throw ApiError(ErrorCode::malformed_json, e.what());
+    throw ApiError(ErrorCode::malformed_json, std::string("the body is not valid JSON: ") + printable(e.what(), 200),
+                   {{"", "is not valid JSON"}});
   }
 }
 

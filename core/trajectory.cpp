@@ -182,6 +182,7 @@ TrajectoryResult generate_trajectory(const TrajectorySpec& spec, const Vehicle& 
   record_events_at(0.0, y);
   push_sample(flight.sample(0.0, y, true));
   double next_out = spec.output_interval_s;
+  long next_index = 1;
   bool done = false;
   double dky[4];
 
@@ -197,11 +198,15 @@ TrajectoryResult generate_trajectory(const TrajectorySpec& spec, const Vehicle& 
         done = true;
         break;
       }
-      // Samples on the output grid inside the step just taken.
+      // Samples on the output grid inside the step just taken, [t, tr]. The grid is k times
+      // the interval (a running sum drifts), and a grid time a rounding error before t (left
+      // by the 1e-12 margin at the last step's end) is interpolated at t: CVODE's
+      // interpolant is valid only within the last step.
       while (next_out < tr - 1e-12) {
-        cv.dky(next_out, 0, dky);
-        push_sample(flight.sample(next_out, dky, true));
-        next_out += spec.output_interval_s;
+        const double at = std::max(next_out, t);
+        cv.dky(at, 0, dky);
+        push_sample(flight.sample(at, dky, true));
+        next_out = spec.output_interval_s * static_cast<double>(++next_index);
       }
       t = tr;
       std::copy(cv.y(), cv.y() + 4, y);

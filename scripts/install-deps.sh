@@ -9,14 +9,14 @@ set -euo pipefail
 build_pkgs=(
   build-essential cmake pkg-config ninja-build
   libeigen3-dev libsundials-dev nlohmann-json3-dev libcpp-httplib-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libsqlite3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libsqlite3-dev libspdlog-dev zlib1g-dev
   clang libclang-rt-14-dev
   python3-scipy python3-numpy
   curl chromium
 )
 runtime_pkgs=(
   libsundials-cvode6 libsundials-kinsol6 libsundials-nvecserial6 libsundials-sunlinsol3 libsundials-sunmatrix4
-  libcpp-httplib0.11 libsqlite3-0 ca-certificates
+  libcpp-httplib0.11 libsqlite3-0 libspdlog1.10 libfmt9 ca-certificates
 )
 
 if [[ "${1:-}" == "--runtime" ]]; then pkgs=("${runtime_pkgs[@]}"); else pkgs=("${build_pkgs[@]}"); fi

@@ -68,8 +68,31 @@ const Field kFields[] = {
      [](Config& c, const std::string& v) { c.sync_wall_limit_s = to_double("sync-wall-limit-s", v, 1, 3600); }},
     {"--keep-alive-max", "ROLLRES_KEEP_ALIVE_MAX", "requests per keep-alive connection (default 1000)",
      [](Config& c, const std::string& v) { c.keep_alive_max = int(to_long("keep-alive-max", v, 1, 1000000)); }},
-    {"--read-timeout-s", "ROLLRES_READ_TIMEOUT_S", "socket read timeout (default 30)",
+    {"--read-timeout-s", "ROLLRES_READ_TIMEOUT_S",
+     "longest silence within a request body, and longest stall of a reply (default 10)",
      [](Config& c, const std::string& v) { c.read_timeout_s = int(to_long("read-timeout-s", v, 1, 3600)); }},
+    {"--max-connections", "ROLLRES_MAX_CONNECTIONS",
+     "open connections served at once; past it a new connection gets 503 with Retry-After (default 512)",
+     [](Config& c, const std::string& v) { c.max_connections = std::size_t(to_long("max-connections", v, 1, 100000)); }},
+    {"--header-timeout-s", "ROLLRES_HEADER_TIMEOUT_S", "time for a whole request head to arrive, then 408 (default 10)",
+     [](Config& c, const std::string& v) { c.header_timeout_s = to_double("header-timeout-s", v, 0.1, 3600); }},
+    {"--body-timeout-s", "ROLLRES_BODY_TIMEOUT_S", "time for a whole request body to arrive, then 408 (default 60)",
+     [](Config& c, const std::string& v) { c.body_timeout_s = to_double("body-timeout-s", v, 0.1, 3600); }},
+    {"--keep-alive-timeout-s", "ROLLRES_KEEP_ALIVE_TIMEOUT_S",
+     "how long an idle keep-alive connection stays open (default 5)",
+     [](Config& c, const std::string& v) { c.keep_alive_timeout_s = to_double("keep-alive-timeout-s", v, 0.1, 3600); }},
+    {"--max-header-bytes", "ROLLRES_MAX_HEADER_BYTES", "largest request head, then 431 (default 16384)",
+     [](Config& c, const std::string& v) { c.max_header_bytes = std::size_t(to_long("max-header-bytes", v, 1024, 1L << 20)); }},
+    {"--max-headers", "ROLLRES_MAX_HEADERS", "most header fields in a request, then 431 (default 100)",
+     [](Config& c, const std::string& v) { c.max_headers = std::size_t(to_long("max-headers", v, 1, 10000)); }},
+    {"--sync-queue-limit", "ROLLRES_SYNC_QUEUE_LIMIT",
+     "analysis requests waiting on or running on a worker, then 503 with Retry-After (default: 4 per worker, at least 8)",
+     [](Config& c, const std::string& v) { c.sync_queue_limit = std::size_t(to_long("sync-queue-limit", v, 1, 100000)); }},
+    {"--auth-token-file", "ROLLRES_AUTH_TOKEN_FILE",
+     "bearer tokens, one a line: /v1/* and /metrics then need 'Authorization: Bearer <token>' (default: no auth)",
+     [](Config& c, const std::string& v) { c.auth_token_file = v; }},
+    {"--access-log", "ROLLRES_ACCESS_LOG", "where the JSON-lines access log goes: stderr, off, or a file (default stderr)",
+     [](Config& c, const std::string& v) { c.access_log = v; }},
     {"--port-file", "ROLLRES_PORT_FILE", "write the bound port to this file once listening",
      [](Config& c, const std::string& v) { c.port_file = v; }},
 };
@@ -101,6 +124,7 @@ Config parse_config(const std::vector<std::string>& args) {
     match->set(c, value);
   }
   if (c.workers == 0) c.workers = std::max(1, int(std::thread::hardware_concurrency()));
+  if (c.sync_queue_limit == 0) c.sync_queue_limit = std::max<std::size_t>(8, 4 * static_cast<std::size_t>(c.workers));
   return c;
 }
 

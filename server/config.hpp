@@ -20,7 +20,17 @@ struct Config {
   int job_max_interruptions = 3;        // ROLLRES_JOB_MAX_INTERRUPTIONS, --job-max-interruptions (0: resume for ever)
   double sync_wall_limit_s = 60;        // ROLLRES_SYNC_WALL_LIMIT_S, --sync-wall-limit-s
   int keep_alive_max = 1000;            // ROLLRES_KEEP_ALIVE_MAX, --keep-alive-max
-  int read_timeout_s = 30;              // ROLLRES_READ_TIMEOUT_S, --read-timeout-s
+  int read_timeout_s = 10;              // ROLLRES_READ_TIMEOUT_S, --read-timeout-s: silence within a body, a stalled reply
+  // The connection layer (server/connection.hpp).
+  std::size_t max_connections = 512;    // ROLLRES_MAX_CONNECTIONS, --max-connections: then a fast 503
+  double header_timeout_s = 10;         // ROLLRES_HEADER_TIMEOUT_S, --header-timeout-s: the whole head
+  double body_timeout_s = 60;           // ROLLRES_BODY_TIMEOUT_S, --body-timeout-s: the whole body
+  double keep_alive_timeout_s = 5;      // ROLLRES_KEEP_ALIVE_TIMEOUT_S, --keep-alive-timeout-s: idle between requests
+  std::size_t max_header_bytes = 16384; // ROLLRES_MAX_HEADER_BYTES, --max-header-bytes: then 431
+  std::size_t max_headers = 100;        // ROLLRES_MAX_HEADERS, --max-headers: header fields, then 431
+  std::size_t sync_queue_limit = 0;     // ROLLRES_SYNC_QUEUE_LIMIT, --sync-queue-limit (0: 4 per worker, at least 8)
+  std::string auth_token_file;          // ROLLRES_AUTH_TOKEN_FILE, --auth-token-file: bearer tokens, one a line
+  std::string access_log = "stderr";    // ROLLRES_ACCESS_LOG, --access-log: stderr, off or a file
   std::string port_file;                // ROLLRES_PORT_FILE, --port-file: write the bound port here
 };
 

@@ -3,16 +3,15 @@
 #pragma once
 
 #include <atomic>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "server/auth.hpp"
 #include "server/config.hpp"
+#include "server/connection.hpp"
 #include "server/jobs.hpp"
 #include "server/metrics.hpp"
-
-namespace httplib {
-class Server;
-}
 
 namespace rollres::server {
 
@@ -27,13 +26,24 @@ struct ServerState {
   JobManager& jobs;
   Metrics& metrics;
   std::vector<ExampleInfo> examples;
-  std::atomic<bool> ready{false};  // store open, workers running, not draining
+  std::atomic<bool> ready{false};     // store open, workers running, not draining
+  std::atomic<bool> draining{false};      // SIGTERM: new analysis requests get 503
+  std::atomic<bool> stop_waiting{false};  // the drain's grace is over: running requests stop
+  // Analysis requests handed to a worker and not finished (validation and synchronous
+  // runs), at most sync_queue_limit; shared with the worker tasks, which may outlive a
+  // waiter that gave up.
+  std::shared_ptr<std::atomic<std::size_t>> sync_in_flight = std::make_shared<std::atomic<std::size_t>>(0);
+  std::size_t sync_queue_limit = 8;
+  TokenSet tokens{};  // --auth-token-file; empty: no authentication
 };
 
 // Which analyses accept each bundled example (validated once, at start).
 std::vector<ExampleInfo> survey_examples();
 
-// Sets limits, timeouts and every route on `svr`.
-void install_routes(httplib::Server& svr, ServerState& state);
+// The connection limits of a configuration.
+ConnectionLimits connection_limits(const Config& c);
+
+// Sets every route on `svr`, and its access log and metrics.
+void install_routes(HttpServer& svr, ServerState& state);
 
 }  // namespace rollres::server

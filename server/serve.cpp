@@ -2,6 +2,8 @@
 
 #include <httplib.h>
 #include <fcntl.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <pthread.h>
 #include <signal.h>
 #include <sys/file.h>
@@ -16,6 +18,7 @@
 
 #include "server/config.hpp"
 #include "server/jobs.hpp"
+#include "server/log.hpp"
 #include "server/routes.hpp"
 #include "server/store_sqlite.hpp"
 
@@ -93,15 +96,33 @@ int run_serve(const std::vector<std::string>& args) {
     return 1;
   }
 
+  TokenSet tokens;
+  try {
+    configure_logs(config.access_log);
+    if (!config.auth_token_file.empty()) tokens = TokenSet::load(config.auth_token_file);
+  } catch (const std::exception& e) {
+    std::cerr << "rollres serve: " << e.what() << "\n";
+    return 1;
+  }
+
   Metrics metrics;
   JobManager jobs(*store, metrics,
                   {static_cast<std::size_t>(config.workers), config.queue_limit, config.job_wall_limit_s,
                    config.job_retention_s, config.job_max_interruptions});
   ServerState state{config, *store, jobs, metrics, survey_examples()};
-  httplib::Server svr;
+  state.sync_queue_limit = config.sync_queue_limit;
+  state.tokens = std::move(tokens);
+  HttpServer svr(connection_limits(config));
+  // SO_REUSEADDR only: httplib's default adds SO_REUSEPORT, with which a second server binds
+  // the same port and the kernel splits the requests between two stores.
+  svr.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
   install_routes(svr, state);
 
   int port = config.port;
+  errno = 0;
   if (port == 0) {
     port = svr.bind_to_any_port(config.host);
     if (port < 0) port = -1;
@@ -109,7 +130,9 @@ int run_serve(const std::vector<std::string>& args) {
     port = -1;
   }
   if (port <= 0) {
-    std::cerr << "rollres serve: cannot listen on " << config.host << ":" << config.port << ": " << std::strerror(errno)
+    const int err = errno;
+    std::cerr << "rollres serve: cannot listen on " << config.host << " port " << config.port << ": "
+              << (err == EADDRINUSE ? "the port is in use by another process" : err ? std::strerror(err) : "bind failed")
               << "\n";
     return 1;
   }
@@ -123,7 +146,9 @@ int run_serve(const std::vector<std::string>& args) {
   jobs.start();
   state.ready = true;
   std::cerr << "rollres serve: listening on http://" << config.host << ":" << port << " (" << config.workers
-            << " workers, store " << store->path() << ")\n";
+            << " workers, store " << store->path()
+            << (state.tokens.enabled() ? ", bearer tokens: " + std::to_string(state.tokens.size()) : std::string())
+            << ")\n";
 
   std::atomic<bool> finished{false};
   std::atomic<int> caught{0};
@@ -134,10 +159,16 @@ int run_serve(const std::vector<std::string>& args) {
       if (sig == SIGTERM || sig == SIGINT) {
         caught = sig;
         state.ready = false;
+        state.draining = true;
         jobs.begin_drain();
         // A signal just before listen_after_bind() starts: stop() would be a no-op then.
         while (!svr.is_running() && !finished.load()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-        svr.stop();
+        svr.stop_serving();
+        // Synchronous requests already running may finish within the grace; then they stop.
+        const auto until = std::chrono::steady_clock::now() + kDrainGrace;
+        while (!finished.load() && std::chrono::steady_clock::now() < until)
+          std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        state.stop_waiting = true;
         return;
       }
     }

@@ -28,4 +28,5 @@ endfunction()
 
 rollres_tests(core rollres_core)
 rollres_tests(api rollres_api nlohmann_json::nlohmann_json)
-rollres_tests(server rollres_server PkgConfig::HTTPLIB nlohmann_json::nlohmann_json SQLite::SQLite3)
+find_package(ZLIB REQUIRED)  # gzip request bodies in the server tests
+rollres_tests(server rollres_server PkgConfig::HTTPLIB nlohmann_json::nlohmann_json SQLite::SQLite3 ZLIB::ZLIB)

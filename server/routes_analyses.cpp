@@ -1,0 +1,209 @@
+// POST /v1/<analysis>: the headers are checked on the connection thread, the body is read
+// under its limits, and everything else (validation, which may generate a trajectory, and
+// the computation) runs on a worker under the synchronous wall limit. A job is submitted
+// once a worker has validated its request.
+#include <chrono>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+
+#include "api/utf8.hpp"
+#include "server/http_negotiation.hpp"
+#include "server/replies.hpp"
+#include "server/request_checks.hpp"
+#include "server/request_context.hpp"
+#include "server/route_table.hpp"
+#include "server/routes_internal.hpp"
+
+namespace rollres::server {
+namespace {
+
+using api::ApiError;
+using api::ErrorCode;
+using httplib::Request;
+using httplib::Response;
+
+// One request's work on a worker, shared by the connection thread that waits for it.
+struct WorkerCall {
+  std::mutex mutex;
+  std::condition_variable cv;
+  bool done = false;
+  std::atomic<bool> cancel{false};  // the waiter gave up: stop soon
+  api::Reply reply;                 // the answer, unless `plan` is set
+  std::optional<api::Plan> plan;    // a job's validated request, to submit
+};
+
+struct Work {
+  std::string analysis, body, request_id;
+  bool as_job = false;
+  api::Format format = api::Format::json;
+};
+
+// Runs on a worker. Every error becomes a reply here: nothing leaves the task.
+void run_work(WorkerCall& call, const Work& w, std::atomic<long>* steps) {
+  api::Reply r;
+  std::optional<api::Plan> plan;
+  try {
+    if (w.as_job) {
+      plan = api::plan(w.analysis, w.body);
+    } else {
+      api::RunContext ctx;
+      ctx.cancel = &call.cancel;
+      ctx.integrator_steps = steps;
+      r = api::run(w.analysis, w.body, w.format, ctx);
+    }
+  } catch (const ApiError& e) {
+    r = {e.status(), kProblemType, api::problem_json(e, w.request_id)};
+  } catch (const std::exception& e) {
+    r = {500, kProblemType, std::string(w.analysis) + ": " + e.what()};
+  } catch (...) {
+    r = {500, kProblemType, w.analysis + ": an unknown exception"};
+  }
+  std::lock_guard<std::mutex> lock(call.mutex);
+  call.reply = std::move(r);
+  call.plan = std::move(plan);
+  call.done = true;
+  call.cv.notify_all();
+}
+
+// Waits for the call until the synchronous wall limit or the drain; on either the work is
+// cancelled (analyses stop at their next check) and the reply says why. False then.
+bool await_call(const ServerState& st, WorkerCall& call, Response& res) {
+  using clock = std::chrono::steady_clock;
+  const double limit_s = st.config.sync_wall_limit_s;
+  const auto deadline = clock::now() + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(limit_s));
+  std::unique_lock<std::mutex> lock(call.mutex);
+  while (!call.done) {
+    if (st.stop_waiting.load()) {
+      call.cancel = true;
+      problem(res, ErrorCode::not_ready, "the server is shutting down; the request was stopped: send it again");
+      return false;
+    }
+    if (clock::now() >= deadline) {
+      call.cancel = true;
+      problem(res, ErrorCode::time_limit,
+              "the request ran past the synchronous limit of " + std::to_string(long(limit_s)) +
+                  " s (--sync-wall-limit-s) and was stopped; send it with 'Prefer: respond-async' to run it as a job");
+      return false;
+    }
+    call.cv.wait_until(lock, std::min(deadline, clock::now() + std::chrono::milliseconds(100)));
+  }
+  return true;
+}
+
+void submit_job(ServerState& st, const api::Plan& plan, const std::string& key, const Request& req, Response& res) {
+  const Submitted s = st.jobs.submit(plan, key);
+  res.status = 202;
+  res.set_header("Location", "/v1/jobs/" + s.job.id);
+  res.set_header("Retry-After", "1");
+  if (prefers_async(req.get_header_value("Prefer"))) res.set_header("Preference-Applied", "respond-async");
+  res.set_content(job_json(s.job), "application/json");
+}
+
+// The headers, before the body is read: a refusal here closes the connection unread.
+Work check_headers(const ServerState& st, const api::AnalysisInfo& info, const Request& req) {
+  const std::string type = req.get_header_value("Content-Type");
+  if (!json_content_type(type))
+    throw ApiError(ErrorCode::unsupported_media, "the body is '" + api::printable(type) + "'; send application/json",
+                   {{"Content-Type", "must be application/json", "header"}});
+  const auto format = negotiate(req.get_header_value("Accept"));
+  if (!format)
+    throw ApiError(ErrorCode::not_acceptable,
+                   "Accept '" + api::printable(req.get_header_value("Accept")) +
+                       "' names none of application/json, text/csv, image/svg+xml",
+                   {{"Accept", "names no representation served here", "header"}});
+  check_idempotency_key(req.get_header_value("Idempotency-Key"));
+  if (st.draining.load()) throw ApiError(ErrorCode::not_ready, "the server is shutting down; retry shortly");
+  Work w;
+  w.analysis = info.name;
+  w.as_job = info.always_job || prefers_async(req.get_header_value("Prefer"));
+  w.format = *format;
+  w.request_id = this_request().id;
+  return w;
+}
+
+// Holds one of the synchronous slots (--sync-queue-limit) for as long as its work runs.
+struct SyncSlot {
+  std::shared_ptr<std::atomic<std::size_t>> count;
+  ~SyncSlot() { count->fetch_sub(1); }
+};
+
+void post_analysis(ServerState& st, const api::AnalysisInfo& info, const Request& req,
+                   const httplib::ContentReader& read, Response& res) {
+  Work work;
+  try {
+    work = check_headers(st, info, req);
+  } catch (const ApiError& e) {
+    close_after_reply(res);
+    return problem(res, e);
+  }
+  std::optional<std::string> body = read_body(req, read, st.config.max_body_bytes, res);
+  if (!body) return;
+  if (st.sync_in_flight->fetch_add(1) >= st.sync_queue_limit) {
+    st.sync_in_flight->fetch_sub(1);
+    return problem(res, ErrorCode::busy,
+                   "every one of the " + std::to_string(st.sync_queue_limit) +
+                       " places for requests waiting on a worker is taken (--sync-queue-limit); retry shortly");
+  }
+  work.body = std::move(*body);
+  auto call = std::make_shared<WorkerCall>();
+  auto slot = std::make_shared<SyncSlot>();
+  slot->count = st.sync_in_flight;
+  std::atomic<long>* steps = &st.jobs.integrator_steps();
+  st.jobs.run_sync([call, slot, work, steps] { run_work(*call, work, steps); });
+  if (!await_call(st, *call, res)) return;
+  if (call->plan) return submit_job(st, *call->plan, req.get_header_value("Idempotency-Key"), req, res);
+  reply(res, call->reply);
+}
+
+}  // namespace
+
+std::optional<std::string> read_body(const Request& req, const httplib::ContentReader& read, std::size_t limit,
+                                     Response& res) {
+  std::string body;
+  bool over = false;
+  const auto count = [&](const char* data, std::size_t n) {
+    if (body.size() + n > limit) {
+      over = true;
+      return false;
+    }
+    body.append(data, n);
+    return true;
+  };
+  bool ok = false;
+  if (req.is_multipart_form_data()) {  // drained within the limit, then refused by the route (415)
+    ok = read([](const httplib::MultipartFormData&) { return true; },
+              [&](const char* data, std::size_t n) { return count(data, n) && (body.clear(), true); });
+  } else {
+    ok = read(count);
+  }
+  RequestContext& ctx = this_request();
+  ctx.body_bytes = body.size();
+  ctx.body_complete = ok;
+  if (ok) return body;
+  close_after_reply(res);
+  if (over || ctx.body_over_limit)
+    problem(res, ErrorCode::payload_too_large,
+            "the request body is larger than the limit of " + std::to_string(limit) +
+                " bytes (--max-body-bytes), counted after decoding");
+  else if (ctx.body_timed_out)
+    problem(res, ErrorCode::request_timeout, "the request body did not arrive in time (--body-timeout-s, --read-timeout-s)");
+  else if (ctx.stopping)
+    problem(res, ErrorCode::not_ready, "the server is shutting down; retry shortly");
+  else if (res.status == 415)
+    problem(res, ErrorCode::unsupported_media, "the Content-Encoding is not one of gzip, deflate, br");
+  else
+    problem(res, ErrorCode::bad_request, "the request body could not be read: its framing or encoding is broken");
+  return std::nullopt;
+}
+
+void install_analysis_routes(httplib::Server& svr, ServerState& st) {
+  for (const auto& a : api::analyses()) {
+    const api::AnalysisInfo info = a;
+    svr.Post(regex_escape(info.path), [&st, info](const Request& req, Response& res, const httplib::ContentReader& read) {
+      post_analysis(st, info, req, read, res);
+    });
+  }
+}
+
+}  // namespace rollres::server

@@ -1,0 +1,127 @@
+// GET /v1/jobs, GET and DELETE /v1/jobs/{id}, GET /v1/jobs/{id}/result.
+#include <limits>
+
+#include <nlohmann/json.hpp>
+
+#include "api/utf8.hpp"
+#include "server/http_negotiation.hpp"
+#include "server/parse_integer.hpp"
+#include "server/replies.hpp"
+#include "server/request_checks.hpp"
+#include "server/routes_internal.hpp"
+
+namespace rollres::server {
+namespace {
+
+using api::ApiError;
+using api::ErrorCode;
+using httplib::Request;
+using httplib::Response;
+using nlohmann::json;
+
+ApiError bad_parameter(const char* name, const std::string& value, const std::string& rule) {
+  return ApiError(ErrorCode::invalid_case,
+                  std::string("the query parameter '") + name + "' is '" + api::printable(value) + "'; " + rule,
+                  {{name, rule, "parameter"}});
+}
+
+long query_integer(const Request& req, const char* name, long fallback, long lo, long hi) {
+  if (!req.has_param(name)) return fallback;
+  const std::string v = req.get_param_value(name);
+  const std::optional<long> x = parse_integer(v, lo, hi);
+  if (!x) throw bad_parameter(name, v, "it must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi));
+  return *x;
+}
+
+bool query_boolean(const Request& req, const char* name, bool fallback) {
+  if (!req.has_param(name)) return fallback;
+  const std::string v = req.get_param_value(name);
+  if (v == "true" || v == "1") return true;
+  if (v == "false" || v == "0") return false;
+  throw bad_parameter(name, v, "it must be true or false");
+}
+
+void list_jobs(Store& store, const Request& req, Response& res) {
+  const long limit = query_integer(req, "limit", 20, 1, 200);
+  const long cursor = query_integer(req, "cursor", 0, 0, std::numeric_limits<long>::max());
+  std::vector<JobRecord> jobs = store.list_jobs(static_cast<std::size_t>(limit) + 1, cursor);
+  json out = {{"jobs", json::array()}, {"next_cursor", nullptr}};
+  if (jobs.size() > static_cast<std::size_t>(limit)) {
+    jobs.pop_back();
+    out["next_cursor"] = std::to_string(jobs.back().seq);
+  }
+  for (const auto& j : jobs) out["jobs"].push_back(json::parse(job_json(j)));
+  json_reply(res, 200, out.dump());
+}
+
+bool finished(const JobRecord& j) { return j.state == "succeeded" || j.state == "failed" || j.state == "cancelled"; }
+
+// The 404 for a job id: unknown, or finished longer ago than the retention period.
+std::string no_job(const Config& config, const std::string& id) {
+  std::string s = "no job " + api::printable(id, 64);
+  if (config.job_retention_s > 0)
+    s += " (finished jobs are kept for " + std::to_string(static_cast<long long>(config.job_retention_s)) +
+         " s after they finish: --job-retention-s)";
+  return s;
+}
+
+std::optional<JobRecord> find_job(const ServerState& st, const std::string& id) {
+  if (!is_job_id(id)) return std::nullopt;  // no store query for what cannot be an id
+  return st.store.job(id);
+}
+
+void get_job(const ServerState& st, const std::string& id, Response& res) {
+  auto job = find_job(st, id);
+  if (!job) return problem(res, ErrorCode::not_found, no_job(st.config, id));
+  if (!finished(*job)) {
+    res.set_header("Retry-After", "1");
+    if (const auto live = st.jobs.live_run_s(id)) job->run_s = std::max(job->run_s, *live);
+  }
+  json_reply(res, 200, job_json(*job));
+}
+
+void failed_result(const JobRecord& job, Response& res) {
+  const json p = json::parse(job.error, nullptr, false);
+  res.status = p.is_object() && p.contains("status") && p["status"].is_number_integer() ? p["status"].get<int>() : 500;
+  if (res.status < 400 || res.status > 599) res.status = 500;
+  res.set_content(job.error, kProblemType);
+}
+
+void get_result(const ServerState& st, const std::string& id, const Request& req, Response& res) {
+  const auto job = find_job(st, id);
+  if (!job) return problem(res, ErrorCode::not_found, no_job(st.config, id));
+  if (!finished(*job)) {
+    problem(res, ErrorCode::job_not_finished,
+            "job " + id + " is " + job->state + " (" + std::to_string(job->done) + " of " +
+                std::to_string(job->shards) + " shards done)");
+    res.set_header("Retry-After", "1");
+    return;
+  }
+  // A failed job answers with its own problem, with its status; ?partial=true asks for the
+  // shards it finished (a job stopped at its time limit or after repeated interruptions).
+  const bool want_partial = query_boolean(req, "partial", false);
+  if (job->state == "failed" && !(want_partial && job->partial)) return failed_result(*job, res);
+  const auto format = negotiate(req.get_header_value("Accept"));
+  if (!format) return problem(res, ErrorCode::not_acceptable, "Accept names no representation of this result");
+  const auto result = st.store.result(id);
+  if (!result) return problem(res, ErrorCode::internal, "job " + id + " finished without a stored result");
+  reply(res, api::render(job->analysis, *result, *format));
+}
+
+}  // namespace
+
+void delete_job(ServerState& st, const std::string& id, Response& res) {
+  const auto job = is_job_id(id) ? st.jobs.cancel(id, std::chrono::milliseconds(1000)) : std::nullopt;
+  if (!job) return problem(res, ErrorCode::not_found, no_job(st.config, id));
+  json_reply(res, 200, job_json(*job));
+}
+
+void install_job_routes(httplib::Server& svr, ServerState& st) {
+  svr.Get("/v1/jobs", [&st](const Request& req, Response& res) { list_jobs(st.store, req, res); });
+  svr.Get("/v1/jobs/([^/]+)/result",
+          [&st](const Request& req, Response& res) { get_result(st, req.matches[1], req, res); });
+  svr.Get("/v1/jobs/([^/]+)", [&st](const Request& req, Response& res) { get_job(st, req.matches[1], res); });
+  svr.Delete("/v1/jobs/([^/]+)", [&st](const Request& req, Response& res) { delete_job(st, req.matches[1], res); });
+}
+
+}  // namespace rollres::server

@@ -1,0 +1,256 @@
+// Issue 14, against a real server: what used to crash the process, poison the store or
+// hold a connection for ever. Invalid UTF-8 anywhere in a body, bytes that are not text in
+// headers and paths, internal errors, oversized heads, broken framing, and a second server
+// on a port in use.
+#include <set>
+
+#include "tests/server/raw_http.hpp"
+#include "tests/server/server_process.hpp"
+#include "tests/server/wire_case.hpp"
+
+namespace rollres::testing {
+namespace {
+
+const std::vector<std::string> kPostPaths = {"/v1/motion",          "/v1/resonance", "/v1/cg-tolerance",
+                                             "/v1/contours",        "/v1/flex",      "/v1/fins/stiffness",
+                                             "/v1/trajectory",      "/v1/aero/estimate", "/v1/checks"};
+
+class Hardening : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new TempDir;
+    server_ = new ServerProcess(dir_->path(), {"--workers", "1"});
+    server_->start();
+  }
+  static void TearDownTestSuite() {
+    delete server_;
+    delete dir_;
+  }
+  static std::string raw(const std::string& request) {
+    RawConnection c(server_->port());
+    EXPECT_TRUE(c.connected());
+    c.send(request);
+    return c.read_reply();
+  }
+  static void expect_alive() {
+    auto c = server_->client();
+    auto r = c.Get("/livez");
+    ASSERT_TRUE(r) << "the server died";
+    EXPECT_EQ(r->status, 200);
+  }
+  static TempDir* dir_;
+  static ServerProcess* server_;
+};
+TempDir* Hardening::dir_ = nullptr;
+ServerProcess* Hardening::server_ = nullptr;
+
+struct Utf8Case {
+  std::string body;
+  std::size_t offset;   // of the first invalid byte
+  std::string pointer;  // where it sits
+};
+
+TEST_F(Hardening, InvalidUtf8AnywhereInABodyIs400NamingTheByteOnEveryEndpoint) {
+  const std::vector<Utf8Case> cases = {
+      {"{\"vehicle\": \"\xff\xfe\"}", 13, "/vehicle"},                          // the issue's 17 bytes
+      {"{\"vehicle\": {\"na\xffme\": 1}}", 16, "/vehicle"},                     // in a key
+      {"{\"vehicle\": {\"source\": \"ok \xc3\x28\"}}", 27, "/vehicle/source"},  // a bad continuation
+      {"{\"a\": [1, \"\xed\xa0\x80\"]}", 11, "/a/1"},                           // a UTF-16 surrogate
+      {"{\"a\": \"\xf4\x90\x80\x80\"}", 7, "/a"},                               // past U+10FFFF
+      {"{\"a\": \"\xc0\xaf\"}", 7, "/a"},                                       // overlong
+      {"\xff", 0, ""},
+  };
+  for (const std::string& path : kPostPaths) {
+    for (const Utf8Case& k : cases) {
+      auto c = server_->client();
+      auto r = c.Post(path.c_str(), k.body, "application/json");
+      ASSERT_TRUE(r) << path << ": the server died on " << k.pointer;
+      EXPECT_EQ(r->status, 400) << path << " " << r->body;
+      EXPECT_EQ(r->get_header_value("Content-Type"), "application/problem+json");
+      const json p = json::parse(r->body);  // itself valid UTF-8
+      EXPECT_EQ(p["type"], "https://rollres.dev/problems/malformed-json");
+      EXPECT_NE(p["detail"].get<std::string>().find("byte " + std::to_string(k.offset)), std::string::npos)
+          << path << " " << r->body;
+      ASSERT_TRUE(p.contains("errors")) << r->body;
+      EXPECT_EQ(p["errors"][0]["pointer"], k.pointer) << r->body;
+    }
+  }
+  expect_alive();
+}
+
+TEST_F(Hardening, SyntaxErrorsNameTheByteAndThePointerWithoutEchoingTheBody) {
+  auto c = server_->client();
+  auto r = c.Post("/v1/motion", R"({"vehicle": {"aero": {"mach": [1, 2,]}}})", "application/json");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 400);
+  const json p = json::parse(r->body);
+  EXPECT_EQ(p["errors"][0]["pointer"], "/vehicle/aero/mach/2") << r->body;
+  EXPECT_NE(p["detail"].get<std::string>().find("byte 36"), std::string::npos) << r->body;
+  // A long string left open: the detail quotes at most a few words of it.
+  const std::string open = "{\"a\": \"" + std::string(100000, 'x');
+  r = c.Post("/v1/motion", open, "application/json");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 400);
+  EXPECT_LT(r->body.size(), 2000u);
+}
+
+TEST_F(Hardening, BytesThatAreNotTextInHeadersAndPathsAre400AndNothingIsStored) {
+  auto c = server_->client();
+  const std::string body = minimal_case().dump();
+  struct Case {
+    std::string what, request;
+    std::string header;  // the header the problem names, if any
+  };
+  const std::string len = std::to_string(body.size());
+  const std::vector<Case> cases = {
+      {"job id", "GET /v1/jobs/%FF HTTP/1.1\r\nHost: x\r\n\r\n", ""},
+      {"raw path byte", "GET /v1/jobs/\xff HTTP/1.1\r\nHost: x\r\n\r\n", ""},
+      {"Accept", "POST /v1/motion HTTP/1.1\r\nHost: x\r\nAccept: \xff\r\nContent-Length: " + len + "\r\n\r\n" + body, "Accept"},
+      {"Content-Type", "POST /v1/motion HTTP/1.1\r\nHost: x\r\nContent-Type: application/\xff\r\nContent-Length: " + len + "\r\n\r\n" + body, "Content-Type"},
+      {"Idempotency-Key", "POST /v1/motion HTTP/1.1\r\nHost: x\r\nPrefer: respond-async\r\nIdempotency-Key: k\xff\r\nContent-Length: " + len + "\r\n\r\n" + body, "Idempotency-Key"},
+      {"a control byte", "POST /v1/motion HTTP/1.1\r\nHost: x\r\nPrefer: respond-async\r\nIdempotency-Key: k\x01\r\nContent-Length: " + len + "\r\n\r\n" + body, "Idempotency-Key"},
+      {"a space in the key", "POST /v1/motion HTTP/1.1\r\nHost: x\r\nPrefer: respond-async\r\nIdempotency-Key: k k\r\nContent-Length: " + len + "\r\n\r\n" + body, "Idempotency-Key"},
+      {"X-Request-Id", "GET /livez HTTP/1.1\r\nHost: x\r\nX-Request-Id: has space\r\n\r\n", "X-Request-Id"},
+      {"a header name", "GET /livez HTTP/1.1\r\nHost: x\r\nBad Name: 1\r\n\r\n", ""},
+  };
+  for (const Case& k : cases) {
+    const std::string reply = raw(k.request);
+    EXPECT_EQ(status_of(reply), 400) << k.what << ": " << reply;
+    const json p = json::parse(body_of(reply), nullptr, false);
+    ASSERT_TRUE(p.is_object()) << k.what << ": " << reply;
+    EXPECT_EQ(p["type"], "https://rollres.dev/problems/bad-request") << k.what;
+    EXPECT_FALSE(p["request_id"].get<std::string>().empty());
+    if (!k.header.empty()) {
+      EXPECT_EQ(p["errors"][0]["header"], k.header) << reply;
+    }
+  }
+  // The refused job was never stored: the list still reads, now and after a restart.
+  auto list = c.Get("/v1/jobs");
+  ASSERT_TRUE(list);
+  EXPECT_EQ(list->status, 200) << list->body;
+  EXPECT_TRUE(json::parse(list->body)["jobs"].empty()) << list->body;
+  expect_alive();
+}
+
+TEST_F(Hardening, AnInternalErrorIsAGeneric500WithARequestIdAndTheDetailGoesToTheLog) {
+  auto c = server_->client();
+  auto r = c.Post("/v1/selftest", R"({"shards": 1, "shard_ms": 0, "fail_shard": 0})", "application/json");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 500);
+  const json p = json::parse(r->body);
+  EXPECT_EQ(p["type"], "https://rollres.dev/problems/internal");
+  const std::string id = p["request_id"];
+  EXPECT_EQ(r->get_header_value("X-Request-Id"), id);
+  EXPECT_EQ(r->body.find("failed as asked"), std::string::npos) << "the internal message leaked: " << r->body;
+  EXPECT_NE(p["detail"].get<std::string>().find(id), std::string::npos);
+  // The log line that explains it carries the same id.
+  std::this_thread::sleep_for(100ms);
+  const std::string log = server_->stderr_text();
+  const std::size_t at = log.find("failed as asked");
+  ASSERT_NE(at, std::string::npos) << log;
+  const std::size_t begin = log.rfind('\n', at), end = log.find('\n', at);
+  const json line = json::parse(log.substr(begin == std::string::npos ? 0 : begin + 1, end - begin - 1), nullptr, false);
+  EXPECT_EQ(line.value("request_id", ""), id) << line.dump();
+  EXPECT_EQ(line.value("level", ""), "error");
+  expect_alive();
+}
+
+TEST_F(Hardening, TheRequestIdIsEchoedOrMadeAndLoggedWithEveryReply) {
+  auto c = server_->client();
+  auto r = c.Get("/livez", {{"X-Request-Id", "trace-abc.123"}});
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->get_header_value("X-Request-Id"), "trace-abc.123");
+  r = c.Get("/no/such/thing");
+  ASSERT_TRUE(r);
+  const std::string made = r->get_header_value("X-Request-Id");
+  EXPECT_EQ(made.size(), 32u);
+  EXPECT_EQ(json::parse(r->body)["request_id"], made);
+  std::this_thread::sleep_for(100ms);
+  // The access log: one JSON line per reply.
+  std::istringstream log(server_->stderr_text());
+  std::string line;
+  bool seen_echoed = false, seen_made = false;
+  while (std::getline(log, line)) {
+    const json j = json::parse(line, nullptr, false);
+    if (!j.is_object() || j.value("log", "") != "access") continue;
+    for (const char* key : {"ts", "method", "path", "status", "bytes", "duration_ms", "request_id"})
+      EXPECT_TRUE(j.contains(key)) << key << " in " << line;
+    seen_echoed |= j["request_id"] == "trace-abc.123" && j["path"] == "/livez" && j["status"] == 200;
+    seen_made |= j["request_id"] == made && j["status"] == 404;
+  }
+  EXPECT_TRUE(seen_echoed);
+  EXPECT_TRUE(seen_made);
+}
+
+TEST_F(Hardening, ARunningSweepOutlivesRequestsThatUsedToCrashTheServer) {
+  auto c = server_->client();
+  auto job = c.Post("/v1/selftest", {{"Prefer", "respond-async"}}, R"({"shards": 10, "shard_ms": 30})", "application/json");
+  ASSERT_TRUE(job);
+  ASSERT_EQ(job->status, 202);
+  for (int i = 0; i < 3; ++i) {
+    auto r = c.Post("/v1/motion", "{\"vehicle\": \"\xff\xfe\"}", "application/json");
+    ASSERT_TRUE(r);
+    EXPECT_EQ(r->status, 400);
+  }
+  const json done = poll_job(c, job->get_header_value("Location"), is_finished, 20000ms);
+  EXPECT_EQ(done["state"], "succeeded") << done.dump();
+  EXPECT_EQ(done["interruptions"], 0);
+}
+
+// ---- protocol -----------------------------------------------------------------------------
+
+TEST_F(Hardening, AnOversizedHeadOrTooManyFieldsIs431) {
+  std::string reply = raw("GET /livez HTTP/1.1\r\nHost: x\r\nX-Big: " + std::string(65536, 'a') + "\r\n\r\n");
+  EXPECT_EQ(status_of(reply), 431) << reply.substr(0, 300);
+  EXPECT_EQ(json::parse(body_of(reply))["type"], "https://rollres.dev/problems/headers-too-large");
+  std::string many = "GET /livez HTTP/1.1\r\nHost: x\r\n";
+  for (int i = 0; i < 200; ++i) many += "X-" + std::to_string(i) + ": 1\r\n";
+  reply = raw(many + "\r\n");
+  EXPECT_EQ(status_of(reply), 431) << reply;
+  expect_alive();
+}
+
+TEST_F(Hardening, AnInvalidContentLengthOrTransferEncodingIsAnImmediate400) {
+  for (const std::string& framing : {std::string("Content-Length: -1"), std::string("Content-Length: 1e30"),
+                                     std::string("Content-Length: 12abc"), std::string("Content-Length: 5\r\nContent-Length: 6"),
+                                     std::string("Transfer-Encoding: gzip, chunked"), std::string("Transfer-Encoding: identity"),
+                                     std::string("Transfer-Encoding: chunked\r\nContent-Length: 4")}) {
+    RawConnection c(server_->port());
+    ASSERT_TRUE(c.connected());
+    const auto t0 = std::chrono::steady_clock::now();
+    c.send("POST /v1/motion HTTP/1.1\r\nHost: x\r\n" + framing + "\r\n\r\n{}");
+    const std::string reply = c.read_reply(5000ms);
+    EXPECT_EQ(status_of(reply), 400) << framing << ": " << reply;
+    EXPECT_LT(std::chrono::steady_clock::now() - t0, 3s) << framing;
+    EXPECT_TRUE(c.closed_within(3000ms)) << framing << ": the connection stayed open";
+  }
+  // A body without any length: 411 at once, not a wait for the connection to close.
+  const std::string reply = raw("POST /v1/motion HTTP/1.1\r\nHost: x\r\n\r\n{}");
+  EXPECT_EQ(status_of(reply), 411) << reply;
+  // A declared body over the limit is refused before it is sent.
+  RawConnection c(server_->port());
+  c.send("POST /v1/motion HTTP/1.1\r\nHost: x\r\nContent-Length: 2147483648\r\n\r\n");
+  EXPECT_EQ(status_of(c.read_reply(3000ms)), 413);
+  expect_alive();
+}
+
+TEST(Ports, ASecondServerOnAPortInUseExits1NamingThePort) {
+  TempDir a, b;
+  ServerProcess first(a.path());
+  first.start();
+  const std::string port = std::to_string(first.port());
+  TempDir logs;
+  ServerProcess second(b.path(), {"--port", port}, logs.path());
+  second.spawn();
+  const auto code = second.wait_exit(10000ms);
+  ASSERT_TRUE(code.has_value()) << "the second server kept running";
+  EXPECT_EQ(*code, 1);
+  EXPECT_NE(second.stderr_text().find(port), std::string::npos) << second.stderr_text();
+  auto c = first.client();
+  auto r = c.Get("/livez");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200);
+}
+
+}  // namespace
+}  // namespace rollres::testing
