@@ -197,6 +197,22 @@ TEST_F(Hardening, ARunningSweepOutlivesRequestsThatUsedToCrashTheServer) {
   EXPECT_EQ(done["interruptions"], 0);
 }
 
+TEST_F(Hardening, AFineOutputGridOnAGeneratedTrajectoryIsAnsweredNotA500) {
+  // The valid request: output_interval_s = 0.001 with max_time_s = 20 used to fail
+  // in CVodeGetDky (a grid time a rounding error before a reset).
+  auto c = server_->client();
+  auto ex = c.Get("/v1/examples/aerobee150");
+  ASSERT_TRUE(ex);
+  json request = json::parse(ex->body);
+  request["trajectory"]["generate"]["output_interval_s"] = 0.001;
+  request["trajectory"]["generate"]["max_time_s"] = 20;
+  for (const char* path : {"/v1/trajectory", "/v1/resonance"}) {
+    auto r = c.Post(path, request.dump(), "application/json");
+    ASSERT_TRUE(r) << path;
+    EXPECT_EQ(r->status, 200) << path << ": " << r->body.substr(0, 400);
+  }
+}
+
 // ---- protocol -----------------------------------------------------------------------------
 
 TEST_F(Hardening, AnOversizedHeadOrTooManyFieldsIs431) {
