@@ -46,6 +46,7 @@ const std::vector<RouteDef>& route_table() {
     t.push_back({"/v1/jobs/{id}/result", {"GET"}});
     t.push_back({"/v1/examples", {"GET"}});
     t.push_back({"/v1/examples/{name}", {"GET"}});
+    t.push_back({"/v1/import/openrocket", {"POST"}});
     for (const char* p : {"/livez", "/readyz", "/metrics", "/openapi.yaml", "/ui"}) t.push_back({p, {"GET"}});
     return t;
   }();

@@ -10,6 +10,7 @@
 
 #include "api/utf8.hpp"
 #include "server/auth.hpp"
+#include "server/import_route.hpp"
 #include "server/openapi_data.hpp"
 #include "server/replies.hpp"
 #include "server/request_checks.hpp"
@@ -223,6 +224,7 @@ void install_routes(HttpServer& svr, ServerState& st) {
   install_analysis_routes(svr, st);
   install_job_routes(svr, st);
   install_operation_routes(svr, st);
+  install_import_routes(svr, st);  // server/import_route.cpp
   install_fallbacks(svr, st);
 }
 

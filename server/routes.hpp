@@ -3,6 +3,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -45,5 +46,10 @@ ConnectionLimits connection_limits(const Config& c);
 
 // Sets every route on `svr`, and its access log and metrics.
 void install_routes(HttpServer& svr, ServerState& state);
+
+// Runs `work` on a worker, never on the connection thread, and writes its reply; past
+// --sync-wall-limit-s the caller gets a 503 time_limit problem and `work`'s context is
+// cancelled. The analyses' synchronous path and the importer (server/import_route.cpp).
+void run_on_worker(ServerState& state, std::function<api::Reply(const api::RunContext&)> work, httplib::Response& res);
 
 }  // namespace rollres::server

@@ -4,6 +4,7 @@
 // once a worker has validated its request.
 #include <chrono>
 #include <condition_variable>
+#include <functional>
 #include <memory>
 #include <mutex>
 
@@ -23,51 +24,40 @@ using api::ErrorCode;
 using httplib::Request;
 using httplib::Response;
 
-// One request's work on a worker, shared by the connection thread that waits for it.
+using Work = std::function<api::Reply(const api::RunContext&)>;
+
+// One request's work on a worker, shared with the connection thread that waits for it.
 struct WorkerCall {
   std::mutex mutex;
   std::condition_variable cv;
   bool done = false;
   std::atomic<bool> cancel{false};  // the waiter gave up: stop soon
-  api::Reply reply;                 // the answer, unless `plan` is set
-  std::optional<api::Plan> plan;    // a job's validated request, to submit
-};
-
-struct Work {
-  std::string analysis, body, request_id;
-  bool as_job = false;
-  api::Format format = api::Format::json;
+  api::Reply reply;
 };
 
 // Runs on a worker. Every error becomes a reply here: nothing leaves the task.
-void run_work(WorkerCall& call, const Work& w, std::atomic<long>* steps) {
+void run_call(WorkerCall& call, const Work& work, const std::string& request_id, std::atomic<long>* steps) {
   api::Reply r;
-  std::optional<api::Plan> plan;
   try {
-    if (w.as_job) {
-      plan = api::plan(w.analysis, w.body);
-    } else {
-      api::RunContext ctx;
-      ctx.cancel = &call.cancel;
-      ctx.integrator_steps = steps;
-      r = api::run(w.analysis, w.body, w.format, ctx);
-    }
+    api::RunContext ctx;
+    ctx.cancel = &call.cancel;
+    ctx.integrator_steps = steps;
+    r = work(ctx);
   } catch (const ApiError& e) {
-    r = {e.status(), kProblemType, api::problem_json(e, w.request_id)};
+    r = {e.status(), kProblemType, api::problem_json(e, request_id)};
   } catch (const std::exception& e) {
-    r = {500, kProblemType, std::string(w.analysis) + ": " + e.what()};
+    r = {500, kProblemType, std::string("on a worker: ") + e.what()};
   } catch (...) {
-    r = {500, kProblemType, w.analysis + ": an unknown exception"};
+    r = {500, kProblemType, "on a worker: an exception of an unknown type"};
   }
   std::lock_guard<std::mutex> lock(call.mutex);
   call.reply = std::move(r);
-  call.plan = std::move(plan);
   call.done = true;
   call.cv.notify_all();
 }
 
-// Waits for the call until the synchronous wall limit or the drain; on either the work is
-// cancelled (analyses stop at their next check) and the reply says why. False then.
+// Waits for the call until the synchronous wall limit or the end of the drain's grace; on
+// either the work is cancelled (analyses stop at their next check) and the reply says why.
 bool await_call(const ServerState& st, WorkerCall& call, Response& res) {
   using clock = std::chrono::steady_clock;
   const double limit_s = st.config.sync_wall_limit_s;
@@ -91,8 +81,34 @@ bool await_call(const ServerState& st, WorkerCall& call, Response& res) {
   return true;
 }
 
-void submit_job(ServerState& st, const api::Plan& plan, const std::string& key, const Request& req, Response& res) {
-  const Submitted s = st.jobs.submit(plan, key);
+// Holds one of the places for work on a worker (--sync-queue-limit) while the work runs:
+// the worker's task owns it, since it may outlive a waiter that gave up.
+struct SyncSlot {
+  std::shared_ptr<std::atomic<std::size_t>> count;
+  ~SyncSlot() { count->fetch_sub(1); }
+};
+
+// Runs `work` on a worker and waits for it; the reply when it finished, nullopt when it
+// was refused (no place left) or stopped (the wall limit, the drain), with `res` set.
+std::optional<api::Reply> on_worker(ServerState& st, Work work, Response& res) {
+  if (st.sync_in_flight->fetch_add(1) >= st.sync_queue_limit) {
+    st.sync_in_flight->fetch_sub(1);
+    problem(res, ErrorCode::busy,
+            "every one of the " + std::to_string(st.sync_queue_limit) +
+                " places for requests waiting on a worker is taken (--sync-queue-limit); retry shortly");
+    return std::nullopt;
+  }
+  auto slot = std::make_shared<SyncSlot>();
+  slot->count = st.sync_in_flight;
+  auto call = std::make_shared<WorkerCall>();
+  std::atomic<long>* steps = &st.jobs.integrator_steps();
+  st.jobs.run_sync([call, slot, work = std::move(work), id = this_request().id, steps] { run_call(*call, work, id, steps); });
+  if (!await_call(st, *call, res)) return std::nullopt;
+  return std::move(call->reply);
+}
+
+void submit_job(ServerState& st, const api::Plan& plan, const Request& req, Response& res) {
+  const Submitted s = st.jobs.submit(plan, req.get_header_value("Idempotency-Key"));
   res.status = 202;
   res.set_header("Location", "/v1/jobs/" + s.job.id);
   res.set_header("Retry-After", "1");
@@ -100,8 +116,8 @@ void submit_job(ServerState& st, const api::Plan& plan, const std::string& key, 
   res.set_content(job_json(s.job), "application/json");
 }
 
-// The headers, before the body is read: a refusal here closes the connection unread.
-Work check_headers(const ServerState& st, const api::AnalysisInfo& info, const Request& req) {
+// The headers, before the body is read: the representation asked for. Throws ApiError.
+api::Format check_headers(const ServerState& st, const Request& req) {
   const std::string type = req.get_header_value("Content-Type");
   if (!json_content_type(type))
     throw ApiError(ErrorCode::unsupported_media, "the body is '" + api::printable(type) + "'; send application/json",
@@ -114,49 +130,43 @@ Work check_headers(const ServerState& st, const api::AnalysisInfo& info, const R
                    {{"Accept", "names no representation served here", "header"}});
   check_idempotency_key(req.get_header_value("Idempotency-Key"));
   if (st.draining.load()) throw ApiError(ErrorCode::not_ready, "the server is shutting down; retry shortly");
-  Work w;
-  w.analysis = info.name;
-  w.as_job = info.always_job || prefers_async(req.get_header_value("Prefer"));
-  w.format = *format;
-  w.request_id = this_request().id;
-  return w;
+  return *format;
 }
-
-// Holds one of the synchronous slots (--sync-queue-limit) for as long as its work runs.
-struct SyncSlot {
-  std::shared_ptr<std::atomic<std::size_t>> count;
-  ~SyncSlot() { count->fetch_sub(1); }
-};
 
 void post_analysis(ServerState& st, const api::AnalysisInfo& info, const Request& req,
                    const httplib::ContentReader& read, Response& res) {
-  Work work;
+  api::Format format = api::Format::json;
   try {
-    work = check_headers(st, info, req);
+    format = check_headers(st, req);
   } catch (const ApiError& e) {
-    close_after_reply(res);
+    close_after_reply(res);  // the body is left unread
     return problem(res, e);
   }
-  std::optional<std::string> body = read_body(req, read, st.config.max_body_bytes, res);
-  if (!body) return;
-  if (st.sync_in_flight->fetch_add(1) >= st.sync_queue_limit) {
-    st.sync_in_flight->fetch_sub(1);
-    return problem(res, ErrorCode::busy,
-                   "every one of the " + std::to_string(st.sync_queue_limit) +
-                       " places for requests waiting on a worker is taken (--sync-queue-limit); retry shortly");
+  auto body = std::make_shared<std::string>();
+  if (auto b = read_body(req, read, st.config.max_body_bytes, res)) *body = std::move(*b);
+  else return;
+  const std::string name = info.name;
+  if (!(info.always_job || prefers_async(req.get_header_value("Prefer")))) {
+    if (auto r = on_worker(st, [name, body, format](const api::RunContext& ctx) { return api::run(name, *body, format, ctx); }, res))
+      reply(res, *r);
+    return;
   }
-  work.body = std::move(*body);
-  auto call = std::make_shared<WorkerCall>();
-  auto slot = std::make_shared<SyncSlot>();
-  slot->count = st.sync_in_flight;
-  std::atomic<long>* steps = &st.jobs.integrator_steps();
-  st.jobs.run_sync([call, slot, work, steps] { run_work(*call, work, steps); });
-  if (!await_call(st, *call, res)) return;
-  if (call->plan) return submit_job(st, *call->plan, req.get_header_value("Idempotency-Key"), req, res);
-  reply(res, call->reply);
+  // A job: validated on a worker, then submitted here.
+  auto plan = std::make_shared<std::optional<api::Plan>>();
+  const auto r = on_worker(st, [name, body, plan](const api::RunContext&) {
+    *plan = api::plan(name, *body);
+    return api::Reply{202, "application/json", ""};
+  }, res);
+  if (!r) return;
+  if (!*plan) return reply(res, *r);
+  submit_job(st, **plan, req, res);
 }
 
 }  // namespace
+
+void run_on_worker(ServerState& st, std::function<api::Reply(const api::RunContext&)> work, Response& res) {
+  if (auto r = on_worker(st, std::move(work), res)) reply(res, *r);
+}
 
 std::optional<std::string> read_body(const Request& req, const httplib::ContentReader& read, std::size_t limit,
                                      Response& res) {
