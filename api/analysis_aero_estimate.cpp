@@ -6,6 +6,7 @@
 #include "api/analysis.hpp"
 #include "api/analysis_factories.hpp"
 #include "api/json_aero_geometry.hpp"
+#include "api/json_case.hpp"
 #include "api/json_reader.hpp"
 #include "core/barrowman.hpp"
 #include "core/table.hpp"
@@ -68,17 +69,17 @@ Parsed parse(const json& request) {
   {
     Reader root(request, "", errors);
     if (root.has("vehicle") && !root.has("geometry")) {
-      // A whole case (e.g. an example): its vehicle.geometry; the rest is not used here.
+      // A whole case (e.g. an example): its vehicle.geometry. The rest is not used here but
+      // is checked all the same (json_case.hpp): a case is valid whatever the analysis.
       p.geometry_pointer = "/vehicle/geometry";
-      Reader v = root.object("vehicle");
-      {
-        Reader g = v.object("geometry", true);
+      read_case(root);
+      const json& v = request.at("vehicle");
+      if (v.is_object() && v.contains("geometry")) {
+        Reader g(v.at("geometry"), p.geometry_pointer, errors);
         p.geometry = read_aero_geometry(g);
+      } else {
+        errors.add(p.geometry_pointer, "is required: the estimate works from the vehicle's geometry");
       }
-      if (v.ok())
-        for (const auto& item : request.at("vehicle").items()) v.raw(item.key().c_str());
-      root.raw("asymmetries");
-      root.raw("trajectory");
     } else {
       Reader g = root.object("geometry", true);
       p.geometry = read_aero_geometry(g);

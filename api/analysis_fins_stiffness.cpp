@@ -121,9 +121,14 @@ class FinsStiffnessAnalysis final : public Analysis {
     const bool diverges = std::isfinite(min_div) && min_div <= 0;
     const bool flutters = std::isfinite(min_flut) && min_flut <= 0;
     std::string status = diverges ? "divergence" : flutters ? "flutter_margin_exceeded" : "ok";
+    const bool flutter_estimated = f.shear_modulus_pa > 0;
     std::string message = diverges ? "the dynamic pressure reaches the fins' divergence dynamic pressure at t = " + std::to_string(t_div) + " s"
                           : flutters ? "the velocity exceeds the TN 4197 flutter estimate at t = " + std::to_string(t_flut) + " s"
-                                     : "no divergence and no flutter-estimate exceedance over the times evaluated";
+                          : flutter_estimated ? "no divergence and no flutter-estimate exceedance over the times evaluated"
+                                              : "no divergence over the times evaluated; flutter was not estimated "
+                                                "(vehicle.fin_structure.shear_modulus_pa is not given)";
+    if (!flutter_estimated)
+      warnings.push_back("no flutter estimate: vehicle.fin_structure.shear_modulus_pa is not given");
     return {
         {"status", status},
         {"message", message},

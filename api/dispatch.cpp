@@ -1,5 +1,8 @@
 #include "api/dispatch.hpp"
 
+#include <cmath>
+#include <optional>
+
 #include "api/analysis.hpp"
 #include "api/examples_data.hpp"
 #include "api/json_reader.hpp"
@@ -19,6 +22,40 @@ const Analysis& require(std::string_view name) {
 
 Reply error_reply(const ApiError& e) { return {e.status(), "application/problem+json", problem_json(e)}; }
 
+// The pointer of the first non-finite number in a result, or nullopt. Results nest a few
+// levels; the walk is bounded by the depth they have.
+std::optional<std::string> first_non_finite(const json& j, const std::string& at = "") {
+  if (j.is_number_float()) {
+    if (!std::isfinite(j.get<double>())) return at.empty() ? std::string("/") : at;
+    return std::nullopt;
+  }
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it)
+      if (auto p = first_non_finite(*it, at + "/" + escape_pointer(it.key()))) return p;
+  } else if (j.is_array()) {
+    for (std::size_t i = 0; i < j.size(); ++i)
+      if (auto p = first_non_finite(j[i], at + "/" + std::to_string(i))) return p;
+  }
+  return std::nullopt;
+}
+
+// The one rule for results (docs/service.md): a result with a non-finite number is never
+// "ok" under any analysis's status. Its status becomes "non_finite" with a sentence naming
+// the first such number; JSON shows those numbers as null.
+void refuse_non_finite(json& result, json& warnings) {
+  const auto where = first_non_finite(result);
+  if (!where) return;
+  const std::string sentence =
+      "the computation gave a non-finite number at " + *where +
+      " (shown as null): an input is outside what the model can represent; check the magnitudes of lengths, "
+      "masses and stiffnesses";
+  if (result.contains("status")) result["status_computed"] = result["status"];
+  result["status"] = "non_finite";
+  result["message"] = sentence;
+  if (warnings.is_null()) warnings = json::array();
+  if (warnings.is_array()) warnings.push_back(sentence);
+}
+
 }  // namespace
 
 Plan plan(std::string_view analysis, std::string_view body) {
@@ -36,7 +73,13 @@ Plan plan(std::string_view analysis, std::string_view body) {
 std::string run_shard(const Plan& p, std::size_t index, const RunContext& ctx) {
   const Analysis& a = require(p.analysis);
   if (index >= p.shards) throw std::out_of_range("shard index past the plan");
-  return a.run_shard(json::parse(p.canonical_request), index, ctx).dump();
+  json shard = a.run_shard(json::parse(p.canonical_request), index, ctx);
+  if (shard.is_object()) {  // before the text form, which writes a non-finite number as null
+    json warnings = shard.contains("warnings") ? shard["warnings"] : json();
+    refuse_non_finite(shard, warnings);
+    if (!warnings.is_null()) shard["warnings"] = std::move(warnings);
+  }
+  return shard.dump();
 }
 
 Reply render(std::string_view analysis, const std::string& result_json, Format format) {
@@ -63,6 +106,7 @@ Reply combine(const Plan& p, const std::vector<std::string>& shard_results, Form
     warnings = std::move(result["warnings"]);
     result.erase("warnings");
   }
+  if (result.is_object()) refuse_non_finite(result, warnings);
   result["provenance"] = {
       {"service", "rollres"},
       {"service_version", version()},

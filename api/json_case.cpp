@@ -1,5 +1,7 @@
 #include "api/json_case.hpp"
 
+#include "api/json_aero_geometry.hpp"
+#include "api/json_structure.hpp"
 #include "api/json_trajectory.hpp"
 #include "core/units.hpp"
 
@@ -44,6 +46,25 @@ core::CoefficientTable read_table2d(Reader& parent, const char* key) {
   return t;
 }
 
+// The parts only some analyses use (flex's structure, the fins' structure, the estimate's
+// geometry) are checked whatever the analysis, by their own readers: a case is valid or
+// not, not valid for one analysis and not for another. An analysis that reads a part again
+// reports each broken rule once (Errors::throw_if_any).
+void read_other_parts(Reader& vehicle, double reference_diameter_m) {
+  Errors& errors = vehicle.errors();
+  if (const json* s = vehicle.raw("structure")) read_structure({{"vehicle", {{"structure", *s}}}}, errors, false);
+  if (const json* f = vehicle.raw("fin_structure"))
+    read_fin_structure({{"vehicle", {{"fin_structure", *f}}}}, errors, false, reference_diameter_m);
+  if (vehicle.has("geometry")) {
+    Reader g = vehicle.object("geometry");
+    const std::size_t before = errors.list().size();
+    const core::AeroGeometry geometry = read_aero_geometry(g);
+    if (errors.list().size() == before) add_issues(errors, core::validate(geometry, g.pointer()));
+  } else {
+    vehicle.raw("geometry");
+  }
+}
+
 }  // namespace
 
 void add_issues(Errors& errors, const core::Issues& issues) {
@@ -55,8 +76,10 @@ core::Vehicle read_vehicle(Reader& r) { return read_vehicle(r, false); }
 core::Vehicle read_vehicle(Reader& r, bool stack_generated) {
   core::Vehicle v;
   if (auto n = r.optional_string("name")) v.name = *n;
-  v.reference_diameter_m = r.number("reference_diameter_m", Range::positive());
-  v.reference_area_m2 = r.optional_number("reference_area_m2", Range::positive());
+  // Physical bounds (a sounding rocket, 1 mm to 100 m): past them the models' numbers
+  // underflow or overflow (a 1e-300 m diameter made flex's corrections NaN).
+  v.reference_diameter_m = r.number("reference_diameter_m", Range::closed(1e-3, 100.0));
+  v.reference_area_m2 = r.optional_number("reference_area_m2", Range::closed(1e-6, 1e4));
   {
     Reader f = r.object("fins");
     v.fins.count = static_cast<int>(f.integer("count", 4, 0, 16));
@@ -118,11 +141,8 @@ core::Vehicle read_vehicle(Reader& r, bool stack_generated) {
   } else {
     r.raw("nonlinear");
   }
-  // Parts read by the analyses that use them (flex, fins, aero estimate).
-  r.raw("structure");
-  r.raw("fin_structure");
-  r.raw("geometry");
-  r.raw("source");
+  read_other_parts(r, v.reference_diameter_m);
+  r.raw("source");  // free-form provenance
   return v;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_set>
 
 #include "api/utf8.hpp"
 #include "core/format.hpp"
@@ -135,6 +136,27 @@ Location locate(std::string_view text) {
   return tracker.location();
 }
 
+// The offset of the bracket that opens level max_depth + 1, outside strings; nullopt when
+// the text never nests that deep.
+std::optional<std::size_t> too_deep(std::string_view text, std::size_t max_depth) {
+  std::size_t depth = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > max_depth) return i;
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return std::nullopt;
+}
+
 std::string quoted(const std::string& pointer) { return pointer.empty() ? "the top level" : pointer; }
 
 std::string hex_byte(char c) {
@@ -179,6 +201,12 @@ json parse_request(std::string_view body) {
     throw ApiError(ErrorCode::malformed_json, "the body is not valid UTF-8: byte " + std::to_string(*bad) + " in " + where,
                    {{at.pointer, what}});
   }
+  if (const auto deep = too_deep(body, Limits::kMaxDepth)) {
+    const Location at = locate(body.substr(0, *deep));
+    const std::string what = "nests arrays and objects deeper than " + std::to_string(Limits::kMaxDepth) +
+                             " levels (at byte " + std::to_string(*deep) + ")";
+    throw ApiError(ErrorCode::malformed_json, "the body " + what, {{at.pointer, what}});
+  }
   try {
     return json::parse(body);
   } catch (const json::parse_error& first) {
@@ -200,9 +228,20 @@ json parse_request(std::string_view body) {
 
 void Errors::throw_if_any(const std::string& what) const {
   if (list_.empty()) return;
-  std::string detail = what + ": " + list_.front().pointer + " " + list_.front().detail;
-  if (list_.size() > 1) detail += " (and " + std::to_string(list_.size() - 1) + " more)";
-  throw ApiError(ErrorCode::invalid_case, detail, list_);
+  // A part read by two readers (the whole case, then an analysis's own) reports a broken
+  // rule twice: each is listed once, and at most kMaxListedErrors of them.
+  std::vector<FieldError> unique;
+  std::unordered_set<std::string> seen;
+  std::size_t total = 0;
+  for (const FieldError& e : list_) {
+    if (!seen.insert(e.pointer + '\n' + e.detail).second) continue;
+    ++total;
+    if (unique.size() < Limits::kMaxListedErrors) unique.push_back(e);
+  }
+  std::string detail = what + ": " + unique.front().pointer + " " + unique.front().detail;
+  if (total > 1) detail += " (and " + std::to_string(total - 1) + " more)";
+  if (total > unique.size()) detail += "; the first " + std::to_string(unique.size()) + " are listed";
+  throw ApiError(ErrorCode::invalid_case, detail, std::move(unique));
 }
 
 const json& Reader::empty_object() {

@@ -21,9 +21,13 @@ using json = nlohmann::json;
 struct Limits {
   static constexpr std::size_t kMaxTablePoints = 20000;   // any one table
   static constexpr std::size_t kMaxBodyBytes = 8u << 20;  // 8 MiB request body
+  static constexpr std::size_t kMaxDepth = 64;            // nesting of arrays and objects
+  static constexpr std::size_t kMaxListedErrors = 100;    // in one 422 (the detail counts them all)
 };
 
-// Parses request text. Bare NaN / Infinity tokens (which Python's json.dumps writes) are
+// Parses request text: valid UTF-8 (a 400 naming the byte and the pointer otherwise), nested
+// at most Limits::kMaxDepth deep (deeper input would exhaust a thread's stack in the
+// recursive walks that follow). Bare NaN / Infinity tokens (which Python's json.dumps writes) are
 // not JSON; they are read as markers so the field that holds one gets a 422 with its
 // pointer rather than the whole body a 400. Throws ApiError(malformed_json) otherwise.
 json parse_request(std::string_view body);

@@ -113,7 +113,7 @@ std::optional<FinStructure> read_fin_structure(const json& request, Errors& erro
     p.root_thickness_m = r.number("root_thickness_m", Range::positive());
     p.body_radius_m = r.number("body_radius_m", 0.5 * diameter_m, Range::non_negative());
     p.elastic_axis_chord_fraction = r.number("elastic_axis_chord_fraction", 0.5, Range::closed(0.0, 1.0));
-    f.shear_modulus_pa = r.number("shear_modulus_pa", 0.0, Range::non_negative());
+    f.shear_modulus_pa = r.number("shear_modulus_pa", 0.0, Range::positive());  // absent: no flutter estimate
     if (r.has("cells")) {
       Reader c = r.object("cells");
       core::fins::CellSection cs;

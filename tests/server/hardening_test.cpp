@@ -213,6 +213,82 @@ TEST_F(Hardening, AFineOutputGridOnAGeneratedTrajectoryIsAnsweredNotA500) {
   }
 }
 
+// ---- whole validation and finite results ---------------------------------------------------
+
+// Expects a 422 with an error at `pointer` (or inside it).
+void expect_422_at(const httplib::Result& r, const std::string& pointer) {
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 422) << pointer << ": " << r->body.substr(0, 400);
+  bool found = false;
+  const json problem = json::parse(r->body);
+  for (const auto& e : problem["errors"]) {
+    const std::string p = e.value("pointer", "");
+    found |= p == pointer || p.rfind(pointer + "/", 0) == 0;
+  }
+  EXPECT_TRUE(found) << "no error at " << pointer << ": " << r->body.substr(0, 400);
+}
+
+json small_geometry() {
+  return {{"reference_diameter_m", 0.2},
+          {"nose", {{"shape", "ogive"}, {"length_m", 0.6}}},
+          {"fins", {{{"count", 4}, {"root_chord_m", 0.3}, {"tip_chord_m", 0.1}, {"span_m", 0.2}, {"sweep_m", 0.1},
+                     {"root_le_x_m", 2.5}}}}};
+}
+
+TEST_F(Hardening, EverySubObjectIsValidatedWhateverTheAnalysis) {
+  auto c = server_->client();
+  json bad = minimal_case();
+  bad["vehicle"]["structure"] = {{"blocks", "not an array"}};
+  expect_422_at(c.Post("/v1/motion", bad.dump(), "application/json"), "/vehicle/structure/blocks");
+  bad = minimal_case();
+  bad["vehicle"]["geometry"] = small_geometry();
+  bad["vehicle"]["geometry"]["nose"]["colour"] = "red";
+  expect_422_at(c.Post("/v1/motion", bad.dump(), "application/json"), "/vehicle/geometry/nose/colour");
+  bad = minimal_case();
+  bad["vehicle"]["fin_structure"] = {{"span_m", "wide"}};
+  expect_422_at(c.Post("/v1/resonance", bad.dump(), "application/json"), "/vehicle/fin_structure/span_m");
+  // aero/estimate of a whole case checks the whole case.
+  json whole = minimal_case();
+  whole["vehicle"]["geometry"] = small_geometry();
+  auto ok = c.Post("/v1/aero/estimate", whole.dump(), "application/json");
+  ASSERT_TRUE(ok);
+  EXPECT_EQ(ok->status, 200) << ok->body.substr(0, 400);
+  whole["vehicle"]["reference_diameter_m"] = "abc";
+  expect_422_at(c.Post("/v1/aero/estimate", whole.dump(), "application/json"), "/vehicle/reference_diameter_m");
+}
+
+TEST_F(Hardening, InputsThatWouldGiveNonFiniteResultsAre422sAndNoResultWithOneIsOk) {
+  auto c = server_->client();
+  // flex with a 1e-300 m diameter used to answer NaN corrections with status ok.
+  json tiny = minimal_case();
+  tiny["vehicle"]["reference_diameter_m"] = 1e-300;
+  expect_422_at(c.Post("/v1/flex", tiny.dump(), "application/json"), "/vehicle/reference_diameter_m");
+  // fins/stiffness with G = 0 used to say "no flutter-estimate exceedance".
+  json fins = minimal_case();
+  fins["vehicle"]["fin_structure"] = json::parse(R"({
+    "root_chord_m": 0.99, "tip_chord_m": 0.69, "span_m": 0.41, "sweep_m": 0.3, "root_thickness_m": 0.012,
+    "elastic_axis_chord_fraction": 0.4, "shear_modulus_pa": 0,
+    "torque_box": {"root_width_m": 0.3, "tip_width_m": 0.3, "root_depth_m": 0.012, "tip_depth_m": 0.012,
+                   "gj_root_n_m2": 4000, "ei_root_n_m2": 12000}})");
+  expect_422_at(c.Post("/v1/fins/stiffness", fins.dump(), "application/json"), "/vehicle/fin_structure/shear_modulus_pa");
+  fins["vehicle"]["fin_structure"].erase("shear_modulus_pa");
+  auto r = c.Post("/v1/fins/stiffness", fins.dump(), "application/json");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200) << r->body.substr(0, 400);
+  EXPECT_NE(json::parse(r->body)["message"].get<std::string>().find("not estimated"), std::string::npos) << r->body.substr(0, 400);
+  // A fin span of 1e300 m used to give NaN derivatives with 200: a 422 at the span, or a
+  // result whose status says it holds a non-finite number.
+  json huge = {{"geometry", small_geometry()}};
+  huge["geometry"]["fins"][0]["span_m"] = 1e300;
+  r = c.Post("/v1/aero/estimate", huge.dump(), "application/json");
+  ASSERT_TRUE(r);
+  if (r->status == 200) {
+    EXPECT_EQ(json::parse(r->body)["status"], "non_finite") << r->body.substr(0, 400);
+  } else {
+    expect_422_at(r, "/geometry/fins/0/span_m");
+  }
+}
+
 // ---- protocol -----------------------------------------------------------------------------
 
 TEST_F(Hardening, AnOversizedHeadOrTooManyFieldsIs431) {
@@ -250,18 +326,43 @@ TEST_F(Hardening, AnInvalidContentLengthOrTransferEncodingIsAnImmediate400) {
   expect_alive();
 }
 
+// Runs `rollres serve` with exactly `args` (ServerProcess adds its own --port) and returns
+// its exit code (nullopt when it kept running past `wait`) and its standard error.
+std::pair<std::optional<int>, std::string> run_serve(const std::vector<std::string>& args, std::chrono::milliseconds wait) {
+  TempDir logs;
+  const std::string log = logs / "stderr.log";
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    if (FILE* f = std::freopen(log.c_str(), "w", stderr)) (void)f;
+    std::vector<std::string> a = {ROLLRES_BINARY, "serve"};
+    a.insert(a.end(), args.begin(), args.end());
+    std::vector<char*> argv;
+    for (auto& s : a) argv.push_back(s.data());
+    argv.push_back(nullptr);
+    ::execv(argv[0], argv.data());
+    std::_Exit(127);
+  }
+  const auto deadline = std::chrono::steady_clock::now() + wait;
+  while (std::chrono::steady_clock::now() < deadline) {
+    int status = 0;
+    if (::waitpid(pid, &status, WNOHANG) == pid)
+      return {WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status), read_text(log)};
+    std::this_thread::sleep_for(20ms);
+  }
+  ::kill(pid, SIGKILL);
+  ::waitpid(pid, nullptr, 0);
+  return {std::nullopt, read_text(log)};
+}
+
 TEST(Ports, ASecondServerOnAPortInUseExits1NamingThePort) {
   TempDir a, b;
   ServerProcess first(a.path());
   first.start();
   const std::string port = std::to_string(first.port());
-  TempDir logs;
-  ServerProcess second(b.path(), {"--port", port}, logs.path());
-  second.spawn();
-  const auto code = second.wait_exit(10000ms);
+  const auto [code, log] = run_serve({"--host", "127.0.0.1", "--port", port, "--data-dir", b.path()}, 10000ms);
   ASSERT_TRUE(code.has_value()) << "the second server kept running";
-  EXPECT_EQ(*code, 1);
-  EXPECT_NE(second.stderr_text().find(port), std::string::npos) << second.stderr_text();
+  EXPECT_EQ(*code, 1) << log;
+  EXPECT_NE(log.find("port " + port), std::string::npos) << log;
   auto c = first.client();
   auto r = c.Get("/livez");
   ASSERT_TRUE(r);
