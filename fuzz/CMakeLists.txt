@@ -1,5 +1,7 @@
-# One libFuzzer target per fuzz_*.cpp. The server is not built in this preset (its HTTP
-# library is compiled for GCC), so its dependency-free parsers are built here, once.
+# One libFuzzer target per fuzz_*.cpp. The server's dependency-free parsers are built here,
+# once; fuzz_http_request drives the whole request path and links the server library (the
+# fuzz preset builds it with clang; httplib, SQLite and spdlog are Debian's shared libraries,
+# uninstrumented).
 add_library(rollres_fuzz_server_parsers STATIC ${PROJECT_SOURCE_DIR}/server/http_negotiation.cpp
   ${PROJECT_SOURCE_DIR}/server/config.cpp)
 target_link_libraries(rollres_fuzz_server_parsers PUBLIC rollres_api Threads::Threads)
@@ -8,6 +10,10 @@ file(GLOB ROLLRES_FUZZ_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(src ${ROLLRES_FUZZ_SRC})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE rollres_fuzz_server_parsers)
+  if(name STREQUAL "fuzz_http_request")
+    target_link_libraries(${name} PRIVATE rollres_server PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
+  else()
+    target_link_libraries(${name} PRIVATE rollres_fuzz_server_parsers)
+  endif()
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
 endforeach()

@@ -1,0 +1,116 @@
+// libFuzzer target for the whole in-process request path: the input is the bytes a client
+// sends on one connection (one or more requests, heads and bodies), served as a connection
+// would serve them (server/connection.hpp, HttpServer::serve_bytes): the head guard,
+// httplib's parser, routing, every route and its reader, the workers, error rendering and
+// the access log, over a real SQLite store in a temporary directory.
+//
+// A bug is: an exception out of serve_bytes, a sanitizer report, a reply that is not HTTP,
+// a 500 (an internal error), or an error reply whose body is not problem+json with a
+// request id.
+#include <unistd.h>
+
+#include <cstdlib>
+#include <cstring>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <string_view>
+
+#include <nlohmann/json.hpp>
+
+#include "server/connection.hpp"
+#include "server/log.hpp"
+#include "server/routes.hpp"
+#include "server/store_sqlite.hpp"
+
+namespace {
+
+using namespace rollres::server;
+
+struct Harness {
+  std::string dir;
+  Config config;
+  std::unique_ptr<Store> store;
+  Metrics metrics;
+  std::unique_ptr<JobManager> jobs;
+  std::unique_ptr<ServerState> state;
+  std::unique_ptr<HttpServer> server;
+
+  Harness() {
+    char pattern[] = "/tmp/rollres-fuzz-XXXXXX";
+    dir = ::mkdtemp(pattern);
+    config.data_dir = dir;
+    config.workers = 1;
+    config.max_body_bytes = 1 << 16;
+    config.sync_wall_limit_s = 2;
+    config.queue_limit = 8;
+    config.job_retention_s = 1;  // keep the store small
+    config.sync_queue_limit = 8;
+    configure_logs("off");
+    store = std::make_unique<Store>(dir);
+    jobs = std::make_unique<JobManager>(*store, metrics,
+                                        JobOptions{1, config.queue_limit, 10.0, config.job_retention_s, 3});
+    state = std::make_unique<ServerState>(ServerState{config, *store, *jobs, metrics, {}});
+    state->sync_queue_limit = config.sync_queue_limit;
+    server = std::make_unique<HttpServer>(connection_limits(config));
+    install_routes(*server, *state);
+    jobs->start();
+    state->ready = true;
+  }
+};
+
+Harness& harness() {
+  static Harness* h = new Harness;  // never destroyed: the workers outlive the fuzzer's exit
+  return *h;
+}
+
+[[noreturn]] void bug(const std::string& what, std::string_view reply) {
+  std::fprintf(stderr, "fuzz_http_request: %s\n--- reply ---\n%.*s\n", what.c_str(),
+               static_cast<int>(std::min<std::size_t>(reply.size(), 2000)), reply.data());
+  std::abort();
+}
+
+// Checks each reply in the output: a status line, headers, and (for an error) a problem
+// body. Replies are split by their Content-Length.
+void check_replies(std::string_view out) {
+  while (!out.empty()) {
+    if (out.substr(0, 9) != "HTTP/1.1 " || out.size() < 12) bug("not an HTTP reply", out);
+    const int status = std::atoi(std::string(out.substr(9, 3)).c_str());
+    if (status < 100 || status > 599) bug("a status out of range", out);
+    const std::size_t head_end = out.find("\r\n\r\n");
+    if (head_end == std::string_view::npos) bug("a reply without the end of its head", out);
+    const std::string head(out.substr(0, head_end));
+    std::size_t length = 0;
+    if (const std::size_t cl = head.find("\r\nContent-Length: "); cl != std::string::npos)
+      length = std::strtoul(head.c_str() + cl + 18, nullptr, 10);
+    // A reply to HEAD states the length of a body it does not carry.
+    if (status < 400 && out.substr(head_end + 4).substr(0, 9) == "HTTP/1.1 ") length = 0;
+    if (head_end + 4 + length > out.size()) bug("a body shorter than its Content-Length", out);
+    const std::string_view body = out.substr(head_end + 4, length);
+    if (status == 500) bug("an internal error", out);
+    if (status >= 400 && status != 100) {
+      if (head.find("Content-Type: application/problem+json") == std::string::npos) bug("an error that is not problem+json", out);
+      const nlohmann::json p = nlohmann::json::parse(body, nullptr, false);
+      if (!p.is_object() || !p.contains("type") || !p.contains("detail") || p.value("status", 0) != status)
+        bug("an error body that is not a problem", out);
+      if (!p.contains("request_id")) bug("a problem without a request id", out);
+    }
+    out.remove_prefix(head_end + 4 + length);  // a 100 Continue has no body and precedes its reply
+  }
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  Harness& h = harness();
+  std::string out;
+  try {
+    out = h.server->serve_bytes(std::string_view(reinterpret_cast<const char*>(data), size));
+  } catch (const std::exception& e) {
+    bug(std::string("an exception left the request path: ") + e.what(), "");
+  } catch (...) {
+    bug("an exception of an unknown type left the request path", "");
+  }
+  check_replies(out);
+  return 0;
+}
