@@ -21,7 +21,7 @@ if(ROLLRES_WERROR)
 endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(SUNDIALS REQUIRED COMPONENTS cvode kinsol nvecserial sunmatrixdense sunlinsoldense)
+find_package(SUNDIALS REQUIRED COMPONENTS cvode arkode kinsol nvecserial sunmatrixdense sunlinsoldense)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
@@ -37,7 +37,7 @@ add_library(rollres_core STATIC ${ROLLRES_CORE_SRC})
 target_include_directories(rollres_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rollres_core
   PUBLIC Eigen3::Eigen
-  PRIVATE SUNDIALS::cvode SUNDIALS::kinsol SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
+  PRIVATE SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::kinsol SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
 target_compile_options(rollres_core PRIVATE ${ROLLRES_WARNINGS})
 
 # ---- import: OpenRocket (.ork: libzip + pugixml) and RASP motor files into core types ------
@@ -57,7 +57,15 @@ add_custom_command(OUTPUT ${ROLLRES_EXAMPLES_CPP}
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_examples.cmake
   DEPENDS ${ROLLRES_EXAMPLES} ${PROJECT_SOURCE_DIR}/cmake/embed_examples.cmake
   COMMENT "Embedding examples/*.json")
-add_library(rollres_api STATIC ${ROLLRES_API_SRC} ${ROLLRES_EXAMPLES_CPP})
+# The US customary conversion table (api/units_us.json), read by api/units_us.cpp.
+set(ROLLRES_UNITS_CPP ${PROJECT_BINARY_DIR}/generated/units_table_data.cpp)
+add_custom_command(OUTPUT ${ROLLRES_UNITS_CPP}
+  COMMAND ${CMAKE_COMMAND} -DIN=${PROJECT_SOURCE_DIR}/api/units_us.json -DOUT=${ROLLRES_UNITS_CPP}
+          -DHEADER=api/units_table_data.hpp -DNAMESPACE=rollres::api::units -DFUNCTION=units_table_json
+          -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/api/units_us.json ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
+  COMMENT "Embedding api/units_us.json")
+add_library(rollres_api STATIC ${ROLLRES_API_SRC} ${ROLLRES_EXAMPLES_CPP} ${ROLLRES_UNITS_CPP})
 target_link_libraries(rollres_api PUBLIC rollres_core rollres_import PRIVATE nlohmann_json::nlohmann_json)
 target_compile_definitions(rollres_api PUBLIC ROLLRES_VERSION="${PROJECT_VERSION}"
   ROLLRES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -13,11 +13,11 @@ build_pkgs=(
   libzip-dev libpugixml-dev
   libcli11-dev
   clang libclang-rt-14-dev
-  python3-scipy python3-numpy
-  curl chromium
+  python3-scipy python3-numpy python3-pandas
+  curl chromium wrk
 )
 runtime_pkgs=(
-  libsundials-cvode6 libsundials-kinsol6 libsundials-nvecserial6 libsundials-sunlinsol3 libsundials-sunmatrix4
+  libsundials-cvode6 libsundials-arkode5 libsundials-kinsol6 libsundials-nvecserial6 libsundials-sunlinsol3 libsundials-sunmatrix4
   libcpp-httplib0.11 libsqlite3-0 libspdlog1.10 libfmt9 ca-certificates
   libzip4 libpugixml1v5
 )

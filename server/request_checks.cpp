@@ -38,4 +38,14 @@ bool is_job_id(const std::string& id) {
          });
 }
 
+std::optional<api::Units> accept_units(const std::string& value) {
+  try {
+    return api::parse_accept_units(value);
+  } catch (const api::ApiError&) {
+    throw api::ApiError(api::ErrorCode::not_acceptable,
+                        "Accept-Units is '" + api::printable(value.substr(0, 40)) + "'; it must be si or us",
+                        {{"Accept-Units", "must be si or us", "header"}});
+  }
+}
+
 }  // namespace rollres::server

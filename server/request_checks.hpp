@@ -4,7 +4,10 @@
 // Pure; the fuzz target drives them through the whole request path.
 #pragma once
 
+#include <optional>
 #include <string>
+
+#include "api/dispatch.hpp"
 
 namespace rollres::server {
 
@@ -17,5 +20,8 @@ void check_idempotency_key(const std::string& key);
 // A job id in a path is 32 lowercase hex digits; anything else names no job (a 404 that
 // need not ask the store).
 bool is_job_id(const std::string& id);
+// Accept-Units: si or us (any case), nullopt when absent; else ApiError(not_acceptable)
+// naming the header.
+std::optional<api::Units> accept_units(const std::string& value);
 
 }  // namespace rollres::server

@@ -116,8 +116,14 @@ void submit_job(ServerState& st, const api::Plan& plan, const Request& req, Resp
   res.set_content(job_json(s.job), "application/json");
 }
 
+// What a request asks for in its headers.
+struct Asked {
+  api::Format format = api::Format::json;
+  std::optional<api::Units> units;  // Accept-Units; nullopt: the case's own
+};
+
 // The headers, before the body is read: the representation asked for. Throws ApiError.
-api::Format check_headers(const ServerState& st, const Request& req) {
+Asked check_headers(const ServerState& st, const Request& req) {
   const std::string type = req.get_header_value("Content-Type");
   if (!json_content_type(type))
     throw ApiError(ErrorCode::unsupported_media, "the body is '" + api::printable(type) + "'; send application/json",
@@ -128,16 +134,19 @@ api::Format check_headers(const ServerState& st, const Request& req) {
                    "Accept '" + api::printable(req.get_header_value("Accept")) +
                        "' names none of application/json, text/csv, image/svg+xml",
                    {{"Accept", "names no representation served here", "header"}});
+  Asked asked;
+  asked.format = *format;
+  asked.units = accept_units(req.get_header_value("Accept-Units"));
   check_idempotency_key(req.get_header_value("Idempotency-Key"));
   if (st.draining.load()) throw ApiError(ErrorCode::not_ready, "the server is shutting down; retry shortly");
-  return *format;
+  return asked;
 }
 
 void post_analysis(ServerState& st, const api::AnalysisInfo& info, const Request& req,
                    const httplib::ContentReader& read, Response& res) {
-  api::Format format = api::Format::json;
+  Asked asked;
   try {
-    format = check_headers(st, req);
+    asked = check_headers(st, req);
   } catch (const ApiError& e) {
     close_after_reply(res);  // the body is left unread
     return problem(res, e);
@@ -147,8 +156,10 @@ void post_analysis(ServerState& st, const api::AnalysisInfo& info, const Request
   else return;
   const std::string name = info.name;
   if (!(info.always_job || prefers_async(req.get_header_value("Prefer")))) {
-    if (auto r = on_worker(st, [name, body, format](const api::RunContext& ctx) { return api::run(name, *body, format, ctx); }, res))
-      reply(res, *r);
+    const auto work = [name, body, asked](const api::RunContext& ctx) {
+      return api::run(name, *body, asked.format, ctx, asked.units);
+    };
+    if (auto r = on_worker(st, work, res)) reply(res, *r);
     return;
   }
   // A job: validated on a worker, then submitted here.

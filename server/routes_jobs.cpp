@@ -103,9 +103,10 @@ void get_result(const ServerState& st, const std::string& id, const Request& req
   if (job->state == "failed" && !(want_partial && job->partial)) return failed_result(*job, res);
   const auto format = negotiate(req.get_header_value("Accept"));
   if (!format) return problem(res, ErrorCode::not_acceptable, "Accept names no representation of this result");
+  const auto units = accept_units(req.get_header_value("Accept-Units"));  // 406 unless si or us
   const auto result = st.store.result(id);
   if (!result) return problem(res, ErrorCode::internal, "job " + id + " finished without a stored result");
-  reply(res, api::render(job->analysis, *result, *format));
+  reply(res, api::in_units(api::render(job->analysis, *result, *format), units.value_or(api::result_units(*result))));
 }
 
 }  // namespace
