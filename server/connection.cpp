@@ -341,7 +341,10 @@ HttpServer::~HttpServer() {
 
 void HttpServer::set_access_log(std::function<void(const AccessRecord&)> log) {
   access_log_ = std::move(log);
-  set_logger([this](const httplib::Request& req, const httplib::Response& res) {
+  // Recorded before the reply is written (httplib calls the post-routing handler after the
+  // error handler, just before the status line; its logger only after the last byte): a
+  // client that has its reply finds it counted in /metrics and in the access log.
+  set_post_routing_handler([this](const httplib::Request& req, httplib::Response& res) {
     const RequestContext& c = this_request();
     this->log({req.method, req.path, c.id, res.status, res.body.size(),
          std::chrono::duration<double>(Clock::now() - c.start).count()});
@@ -431,10 +434,10 @@ void HttpServer::refuse(Stream& s, int status, const std::string& detail, const 
   if (!header.empty()) errors.push_back({header, detail, "header"});
   const std::string body = api::problem_json(api::ApiError(code_for(status), detail, errors), this_request().id);
   const std::string reply = raw_reply(status, body, this_request().id);
+  log({method, target.substr(0, target.find('?')), this_request().id, status, body.size(),
+       std::chrono::duration<double>(Clock::now() - this_request().start).count()});  // before the client has it
   s.write(reply.data(), reply.size());
   if (s.fd() >= 0) linger_close(s.fd(), std::chrono::milliseconds(1000));
-  log({method, target.substr(0, target.find('?')), this_request().id, status, body.size(),
-       std::chrono::duration<double>(Clock::now() - this_request().start).count()});
 }
 
 void HttpServer::reject_busy(int fd) {
@@ -444,11 +447,11 @@ void HttpServer::reject_busy(int fd) {
                                               " connections (--max-connections); retry shortly"),
       this_request().id);
   const std::string reply = raw_reply(503, body, this_request().id);
+  log({"", "", this_request().id, 503, body.size(), 0.0});  // before the client has it
   // A fresh socket's send buffer takes the whole reply at once; never wait for the client.
   [[maybe_unused]] const ssize_t n = ::send(fd, reply.data(), reply.size(), MSG_NOSIGNAL | MSG_DONTWAIT);
   const bool on_accept_thread = t_admission == Admission::reject_now;
   linger_close(fd, on_accept_thread ? std::chrono::milliseconds(0) : std::chrono::milliseconds(500));
-  log({"", "", this_request().id, 503, body.size(), 0.0});
 }
 
 }  // namespace rollres::server

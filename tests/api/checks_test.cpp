@@ -349,9 +349,15 @@ TEST(ChecksJunit, WellFormedWithOneTestcasePerCriterion) {
                 {{"name", "no roll lock-in"}, {"kind", "no_lock_in"}, {"status", "pass"}, {"message", "ok"}, {"figures", json::object()}},
                 {{"name", "fins"}, {"kind", "fin_divergence_margin"}, {"status", "unavailable"}, {"message", "501"}, {"figures", json::object()}}}},
               {"provenance", {{"service_version", "0.1.0"}, {"request_sha256", "ab"}}}};
-  const std::string path = ::testing::TempDir() + "/checks_junit.xml";
+  // A file of this process's own: /tmp is shared by every test process on the machine.
+  char name[] = "/tmp/rollres_checks_junit_XXXXXX";
+  const int fd = ::mkstemp(name);
+  ASSERT_GE(fd, 0);
+  ::close(fd);
+  const std::string path = name;
   { std::ofstream(path) << checks::junit_xml(res, "design.json"); }
   const json s = rollres::testing::junit_summary(path);
+  std::remove(path.c_str());
   EXPECT_EQ(s["root"], "testsuites");
   ASSERT_EQ(s["suites"].size(), 1u);
   const json& suite = s["suites"][0];

@@ -18,8 +18,16 @@ namespace {
 
 using json = nlohmann::json;
 
+// A directory of this test process's own. ::testing::TempDir() is /tmp, shared by every test
+// process on the machine (other checkouts' suites too): fixed names there raced, a
+// concurrent run removing or rewriting usage_junit.xml between this test's write and read.
+const std::string& scratch() {
+  static const rollres::testing::TempDir dir;
+  return dir.path();
+}
+
 std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/" + name;
+  const std::string path = scratch() + "/" + name;
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }
@@ -60,7 +68,7 @@ void expect_one_failed_case(const std::string& junit, const std::string& why) {
 }
 
 TEST(CliCheck, UsageAndUnreadableFilesExitTwoAndStillWriteJunit) {
-  const std::string junit = ::testing::TempDir() + "/usage_junit.xml";
+  const std::string junit = scratch() + "/usage_junit.xml";
   std::remove(junit.c_str());
   EXPECT_EQ(check({"/nonexistent/design.json", "--junit", junit}), 2);
   expect_one_failed_case(junit, "cannot read /nonexistent/design.json");
@@ -76,8 +84,8 @@ TEST(CliCheck, UsageAndUnreadableFilesExitTwoAndStillWriteJunit) {
 TEST(CliCheck, InvalidDesignExitsTwoWithTheProblemAsAFailedTestCase) {
   json d = rollres::testing::minimal_wire_case();
   d["criteria"] = {{{"kind", "max_alpha_t"}}};  // the limit is missing
-  const std::string out = ::testing::TempDir() + "/invalid_out.json";
-  const std::string junit = ::testing::TempDir() + "/invalid_junit.xml";
+  const std::string out = scratch() + "/invalid_out.json";
+  const std::string junit = scratch() + "/invalid_junit.xml";
   std::remove(junit.c_str());
   EXPECT_EQ(check({write_temp("invalid.json", d.dump()), "--output", out, "--quiet", "--junit", junit}), 2);
   const json p = json::parse(read_file(out));
@@ -95,8 +103,8 @@ TEST(CliCheck, FailingDesignExitsOneAndJunitNamesEachCriterion) {
   d["criteria"] = {{{"kind", "max_alpha_t"}, {"name", "alpha_T under 10 deg"}, {"max_alpha_t_deg", 10.0}},
                    {{"kind", "no_lock_in"}, {"name", "no lock-in"}},
                    {{"kind", "max_alpha_t"}, {"name", "alpha_T under 1e-6 deg"}, {"max_alpha_t_deg", 1e-6}}};
-  const std::string junit = ::testing::TempDir() + "/cli_junit.xml";
-  const std::string out = ::testing::TempDir() + "/cli_out.json";
+  const std::string junit = scratch() + "/cli_junit.xml";
+  const std::string out = scratch() + "/cli_out.json";
   const int rc = check({write_temp("design.json", d.dump()), "--junit", junit, "--output", out, "--quiet"});
   const json res = json::parse(read_file(out));
   EXPECT_EQ(rc, res["passed"].get<bool>() ? 0 : 1);
@@ -129,8 +137,8 @@ TEST(CliCheck, ChecksOnARunningServer) {
   rollres::testing::ServerProcess server(data.path());
   server.start();
   const std::string url = "http://127.0.0.1:" + std::to_string(server.port());
-  const std::string local_out = ::testing::TempDir() + "/local.json", remote_out = ::testing::TempDir() + "/remote.json";
-  const std::string junit = ::testing::TempDir() + "/remote_junit.xml";
+  const std::string local_out = scratch() + "/local.json", remote_out = scratch() + "/remote_out.json";
+  const std::string junit = scratch() + "/remote_junit.xml";
   EXPECT_EQ(check({design, "--output", local_out, "--quiet"}), 1);
   EXPECT_EQ(check({design, "--output", remote_out, "--quiet", "--server", url, "--junit", junit}), 1);
   const json local = json::parse(read_file(local_out)), remote = json::parse(read_file(remote_out));

@@ -143,13 +143,17 @@ TEST(SlowClients, PastTheConnectionCapANewConnectionGetsAFast503WithRetryAfter) 
   EXPECT_EQ(header_of(reply, "Retry-After"), "1") << reply;
   EXPECT_EQ(json::parse(body_of(reply))["type"], "https://rollres.dev/problems/busy");
   EXPECT_LT(seconds_since(t0), 2.0);
-  // Once connections go, new ones are served again.
+  // Once connections go (their threads see the close when the scheduler runs them), new
+  // ones are served again.
   held.clear();
-  std::this_thread::sleep_for(300ms);
-  auto c = server.client();
-  auto r = c.Get("/livez");
-  ASSERT_TRUE(r);
-  EXPECT_EQ(r->status, 200);
+  int status = 0;
+  for (const auto t1 = Clock::now(); status != 200 && seconds_since(t1) < 30; std::this_thread::sleep_for(50ms)) {
+    RawConnection c(server.port());
+    c.send("GET /livez HTTP/1.1\r\nHost: x\r\n\r\n");
+    status = status_of(c.read_reply(5000ms));
+    ASSERT_TRUE(status == 200 || status == 503) << status;
+  }
+  EXPECT_EQ(status, 200);
 }
 
 }  // namespace

@@ -119,10 +119,15 @@ TEST(UiPage, RunsTheAerobeeExampleInChromiumAndShowsThePlots) {
   int status = 0;
   const std::string cmd = std::string("/usr/bin/python3 ") + ROLLRES_SOURCE_DIR + "/tests/support/ui_browser.py '" +
                           server.url("/ui#example=" + example + "&analysis=motion&run=1") + "' '" + shot + "' 120";
-  const std::string err_path = ::testing::TempDir() + "/rollres_ui_browser.err";
+  char err_name[] = "/tmp/rollres_ui_browser_XXXXXX";  // not a fixed name: every test process shares /tmp
+  const int err_fd = mkstemp(err_name);
+  ASSERT_GE(err_fd, 0);
+  close(err_fd);
+  const std::string err_path = err_name;
   const std::string out = rollres::testing::run_command(cmd + " 2>'" + err_path + "'", &status);
   std::ifstream errf(err_path);
   const std::string err((std::istreambuf_iterator<char>(errf)), {});
+  std::remove(err_path.c_str());
   ASSERT_EQ(status, 0) << "headless Chromium could not drive the page (this is a failure, not a skip):\n" << err;
   const json s = json::parse(out);
   std::cout << "[ page ] " << s.dump().substr(0, 1500) << "\n";
