@@ -41,6 +41,27 @@ bool query_boolean(const Request& req, const char* name, bool fallback) {
   throw bad_parameter(name, v, "it must be true or false");
 }
 
+// The job as a client sees it: a stored internal error whose detail is an exception's
+// message (server/jobs.cpp: a shard, the store or the combination threw) becomes a generic
+// sentence, as a synchronous 500 does; the detail stays in the job store for the operator.
+// The job manager's own sentences (an analysis gone, too many interruptions) are served.
+JobRecord for_client(JobRecord job) {
+  if (job.error.empty()) return job;
+  const json p = json::parse(job.error, nullptr, false);
+  const std::string detail = p.is_object() ? p.value("detail", "") : "";
+  const auto from_exception = [&detail] {
+    if (detail.rfind("shard ", 0) == 0 && detail.find(" failed: ") != std::string::npos) return true;
+    for (const char* prefix : {"cannot update the job store: ", "cannot persist a shard: ", "combining the shards failed: "})
+      if (detail.rfind(prefix, 0) == 0) return true;
+    return false;
+  };
+  if (!p.is_object() || from_exception())
+    job.error = api::problem_json(ErrorCode::internal, "job " + job.id +
+                                                           " stopped on an internal error; its detail is kept in the "
+                                                           "server's job store");
+  return job;
+}
+
 void list_jobs(Store& store, const Request& req, Response& res) {
   const long limit = query_integer(req, "limit", 20, 1, 200);
   const long cursor = query_integer(req, "cursor", 0, 0, std::numeric_limits<long>::max());
@@ -50,7 +71,7 @@ void list_jobs(Store& store, const Request& req, Response& res) {
     jobs.pop_back();
     out["next_cursor"] = std::to_string(jobs.back().seq);
   }
-  for (const auto& j : jobs) out["jobs"].push_back(json::parse(job_json(j)));
+  for (const auto& j : jobs) out["jobs"].push_back(json::parse(job_json(for_client(j))));
   json_reply(res, 200, out.dump());
 }
 
@@ -77,10 +98,11 @@ void get_job(const ServerState& st, const std::string& id, Response& res) {
     res.set_header("Retry-After", "1");
     if (const auto live = st.jobs.live_run_s(id)) job->run_s = std::max(job->run_s, *live);
   }
-  json_reply(res, 200, job_json(*job));
+  json_reply(res, 200, job_json(for_client(*job)));
 }
 
-void failed_result(const JobRecord& job, Response& res) {
+void failed_result(const JobRecord& stored, Response& res) {
+  const JobRecord job = for_client(stored);
   const json p = json::parse(job.error, nullptr, false);
   res.status = p.is_object() && p.contains("status") && p["status"].is_number_integer() ? p["status"].get<int>() : 500;
   if (res.status < 400 || res.status > 599) res.status = 500;
@@ -114,7 +136,7 @@ void get_result(const ServerState& st, const std::string& id, const Request& req
 void delete_job(ServerState& st, const std::string& id, Response& res) {
   const auto job = is_job_id(id) ? st.jobs.cancel(id, std::chrono::milliseconds(1000)) : std::nullopt;
   if (!job) return problem(res, ErrorCode::not_found, no_job(st.config, id));
-  json_reply(res, 200, job_json(*job));
+  json_reply(res, 200, job_json(for_client(*job)));
 }
 
 void install_job_routes(httplib::Server& svr, ServerState& st) {

@@ -195,7 +195,9 @@ TEST_F(Jobs, AFailingShardFailsTheJobWithAProblem) {
   const json j = poll_job(c, location, is_finished);
   ASSERT_EQ(j["state"], "failed");
   EXPECT_EQ(j["error"]["status"], 500);
-  EXPECT_NE(j["error"]["detail"].get<std::string>().find("fail_shard"), std::string::npos);
+  // The exception's message stays in the store: a client sees a generic internal error.
+  EXPECT_EQ(j["error"]["type"], "https://rollres.dev/problems/internal");
+  EXPECT_EQ(j["error"]["detail"].get<std::string>().find("fail_shard"), std::string::npos);
   auto result = c.Get((location + "/result").c_str());
   ASSERT_TRUE(result);
   EXPECT_EQ(result->status, 500);
