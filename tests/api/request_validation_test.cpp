@@ -114,6 +114,27 @@ TEST(RequestValidation, NumberOverflowIsRejected) {
   EXPECT_TRUE(e.status() == 400 || e.status() == 422);
 }
 
+TEST(RequestValidation, NestingDeeperThan64LevelsIs400NamingTheByteAndThePointer) {
+  // 200,000 nested arrays used to overflow the stack of `rollres run` (a recursive copy).
+  const std::string deep = "{\"vehicle\": " + std::string(200000, '[') + std::string(200000, ']') + "}";
+  for (const char* a : kCaseAnalyses) {
+    const ApiError e = plan_error(a, deep);
+    EXPECT_EQ(e.status(), 400) << a;
+    // The top-level object is level 1, so the array that opens level 65 is at byte 12 + 63.
+    EXPECT_NE(std::string(e.what()).find("deeper than 64 levels (at byte 75)"), std::string::npos) << e.what();
+    ASSERT_FALSE(e.errors().empty());
+    EXPECT_EQ(e.errors()[0].pointer.rfind("/vehicle/0/0/", 0), 0u) << e.errors()[0].pointer.substr(0, 80);
+  }
+  // 64 levels parse: the unknown key that holds them is the error (422), not the depth.
+  json j = minimal_case();
+  j["deep"] = json::parse(std::string(63, '[') + std::string(63, ']'));
+  EXPECT_EQ(plan_error("resonance", j.dump()).status(), 422);
+  // Brackets inside strings (escaped quotes included) do not nest.
+  j = minimal_case();
+  j["vehicle"]["name"] = "\"" + std::string(1000, '[') + "\\\"";
+  EXPECT_NO_THROW((void)plan("resonance", j.dump()));
+}
+
 TEST(RequestValidation, OversizedBodyIs413) {
   const std::string big(9u << 20, ' ');
   EXPECT_EQ(plan_error("resonance", big + "{}").status(), 413);

@@ -8,6 +8,8 @@
 #include <string>
 #include <sys/wait.h>
 
+#include "tests/server/server_process.hpp"
+
 namespace {
 
 struct Output {
@@ -26,6 +28,13 @@ Output sh(const std::string& args, const std::string& env = {}) {
   const int status = pclose(p);
   o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return o;
+}
+
+// A directory of this test process's own (::testing::TempDir() is /tmp, shared by every
+// test process on the machine, other checkouts' suites included).
+const std::string& scratch() {
+  static const rollres::testing::TempDir dir;
+  return dir.path();
 }
 
 const std::string kExample = std::string(ROLLRES_SOURCE_DIR) + "/examples/aerobee150.json";
@@ -49,13 +58,31 @@ TEST(Cli, FormatCsvAndSvg) {
 }
 
 TEST(Cli, InvalidCaseExitsTwoWithProblemJson) {
-  const std::string bad = ::testing::TempDir() + "/bad_case.json";
+  const std::string bad = scratch() + "/bad_case.json";
   std::ofstream(bad) << R"({"vehicle": {"colour": "red"}})";
   const Output o = sh("run motion " + bad);
   EXPECT_EQ(o.code, 2);  // invalid input, as a usage error
   const auto j = nlohmann::json::parse(o.out);
   EXPECT_EQ(j.at("status"), 422);
   EXPECT_FALSE(j.at("errors").empty());
+}
+
+TEST(Cli, ADeeplyNestedCaseExitsTwoWithAProblemNotACrash) {
+  // 200,000 nested arrays (a 1.2 MB file with spaces) once segfaulted `rollres run motion`.
+  const std::string deep = scratch() + "/deep_case.json";
+  {
+    std::ofstream f(deep);
+    f << "{\"vehicle\": ";
+    for (int i = 0; i < 200000; ++i) f << "[ ";
+    for (int i = 0; i < 200000; ++i) f << "] ";
+    f << "}";
+  }
+  const Output o = sh("run motion " + deep);
+  EXPECT_EQ(o.code, 2) << o.out.substr(0, 300);
+  const auto j = nlohmann::json::parse(o.out);
+  EXPECT_EQ(j.at("status"), 400);
+  EXPECT_NE(j.at("detail").get<std::string>().find("deeper than 64 levels"), std::string::npos) << o.out.substr(0, 300);
+  EXPECT_EQ(j.at("errors").at(0).at("pointer").get<std::string>().rfind("/vehicle/0/0/", 0), 0u);
 }
 
 TEST(Cli, MisuseExitsTwoEverywhere) {

@@ -3,6 +3,7 @@
 // headers and paths, internal errors, oversized heads, broken framing, and a second server
 // on a port in use.
 #include <set>
+#include <sstream>
 
 #include "tests/server/raw_http.hpp"
 #include "tests/server/server_process.hpp"
@@ -94,6 +95,24 @@ TEST_F(Hardening, SyntaxErrorsNameTheByteAndThePointerWithoutEchoingTheBody) {
   EXPECT_LT(r->body.size(), 2000u);
 }
 
+TEST_F(Hardening, ABodyNestedDeeperThan64LevelsIs400WithItsPointerNotACrash) {
+  // 600,000 nested arrays (1.2 MB) once exhausted a thread's stack in a recursive copy.
+  const std::string deep = "{\"vehicle\": " + std::string(600000, '[') + std::string(600000, ']') + "}";
+  for (const char* path : {"/v1/motion", "/v1/trajectory", "/v1/aero/estimate"}) {
+    auto c = server_->client();
+    auto r = c.Post(path, deep, "application/json");
+    ASSERT_TRUE(r) << path << ": the server died";
+    ASSERT_EQ(r->status, 400) << path << " " << r->body.substr(0, 400);
+    const json p = json::parse(r->body);
+    EXPECT_NE(p["detail"].get<std::string>().find("deeper than 64 levels"), std::string::npos) << r->body.substr(0, 400);
+    // The pointer of the array that opens level 65: /vehicle, then 63 array indices.
+    std::string pointer = "/vehicle";
+    for (int i = 0; i < 63; ++i) pointer += "/0";
+    EXPECT_EQ(p["errors"][0]["pointer"], pointer) << r->body.substr(0, 400);
+  }
+  expect_alive();
+}
+
 TEST_F(Hardening, BytesThatAreNotTextInHeadersAndPathsAre400AndNothingIsStored) {
   auto c = server_->client();
   const std::string body = minimal_case().dump();
@@ -143,8 +162,7 @@ TEST_F(Hardening, AnInternalErrorIsAGeneric500WithARequestIdAndTheDetailGoesToTh
   EXPECT_EQ(r->get_header_value("X-Request-Id"), id);
   EXPECT_EQ(r->body.find("failed as asked"), std::string::npos) << "the internal message leaked: " << r->body;
   EXPECT_NE(p["detail"].get<std::string>().find(id), std::string::npos);
-  // The log line that explains it carries the same id.
-  std::this_thread::sleep_for(100ms);
+  // The log line that explains it carries the same id (written and flushed before the reply).
   const std::string log = server_->stderr_text();
   const std::size_t at = log.find("failed as asked");
   ASSERT_NE(at, std::string::npos) << log;
@@ -153,6 +171,29 @@ TEST_F(Hardening, AnInternalErrorIsAGeneric500WithARequestIdAndTheDetailGoesToTh
   EXPECT_EQ(line.value("request_id", ""), id) << line.dump();
   EXPECT_EQ(line.value("level", ""), "error");
   expect_alive();
+}
+
+TEST_F(Hardening, AJobThatFailsInternallyShowsNoExceptionText) {
+  // A shard that throws used to leave "shard 0 failed: <the exception's message>" in the
+  // job's error, served by GET job, the job list and GET result.
+  auto c = server_->client();
+  auto r = c.Post("/v1/selftest", {{"Prefer", "respond-async"}}, R"({"shards": 2, "shard_ms": 0, "fail_shard": 1})",
+                  "application/json");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 202) << r->body;
+  const std::string location = r->get_header_value("Location");
+  const json job = poll_job(c, location, is_finished, 60000ms);
+  ASSERT_EQ(job["state"], "failed") << job.dump();
+  EXPECT_EQ(job["error"]["type"], "https://rollres.dev/problems/internal");
+  EXPECT_EQ(job.dump().find("failed as asked"), std::string::npos) << job.dump();
+  EXPECT_NE(job["error"]["detail"].get<std::string>().find("internal error"), std::string::npos) << job.dump();
+  auto result = c.Get((location + "/result").c_str());
+  ASSERT_TRUE(result);
+  EXPECT_EQ(result->status, 500);
+  EXPECT_EQ(result->body.find("failed as asked"), std::string::npos) << result->body;
+  auto list = c.Get("/v1/jobs?limit=200");
+  ASSERT_TRUE(list);
+  EXPECT_EQ(list->body.find("failed as asked"), std::string::npos);
 }
 
 TEST_F(Hardening, TheRequestIdIsEchoedOrMadeAndLoggedWithEveryReply) {
@@ -165,8 +206,7 @@ TEST_F(Hardening, TheRequestIdIsEchoedOrMadeAndLoggedWithEveryReply) {
   const std::string made = r->get_header_value("X-Request-Id");
   EXPECT_EQ(made.size(), 32u);
   EXPECT_EQ(json::parse(r->body)["request_id"], made);
-  std::this_thread::sleep_for(100ms);
-  // The access log: one JSON line per reply.
+  // The access log: one JSON line per reply, written (and flushed) before the reply.
   std::istringstream log(server_->stderr_text());
   std::string line;
   bool seen_echoed = false, seen_made = false;
@@ -324,6 +364,36 @@ TEST_F(Hardening, AnInvalidContentLengthOrTransferEncodingIsAnImmediate400) {
   c.send("POST /v1/motion HTTP/1.1\r\nHost: x\r\nContent-Length: 2147483648\r\n\r\n");
   EXPECT_EQ(status_of(c.read_reply(3000ms)), 413);
   expect_alive();
+}
+
+// Reads one counter value from Prometheus text; 0 when absent.
+double counter(const std::string& text, const std::string& series) {
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind(series + " ", 0) == 0) return std::stod(line.substr(series.size() + 1));
+  return 0;
+}
+
+TEST_F(Hardening, AReplyIsCountedInMetricsBeforeTheClientHasIt) {
+  // The count used to be taken after the reply was written (and, for a refused head, after
+  // the wait for the client to close): a client reading /metrics right after its reply
+  // could miss it. Here the refused client keeps its connection open while /metrics is read.
+  const std::string s413 = R"(rollres_http_requests_total{route="/v1/motion",method="POST",status="413"})";
+  const std::string s404 = R"(rollres_http_requests_total{route="unmatched",method="GET",status="404"})";
+  auto c = server_->client();
+  const std::string before = c.Get("/metrics")->body;
+  RawConnection refused(server_->port());
+  ASSERT_TRUE(refused.connected());
+  refused.send("POST /v1/motion HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\nContent-Length: 1000000000\r\n\r\n");
+  ASSERT_EQ(status_of(refused.read_reply()), 413);
+  RawConnection other(server_->port());  // a reply read, its connection left open
+  ASSERT_TRUE(other.connected());
+  other.send("GET /nowhere HTTP/1.1\r\nHost: x\r\n\r\n");
+  ASSERT_EQ(status_of(other.read_reply()), 404);
+  const std::string after = c.Get("/metrics")->body;
+  EXPECT_EQ(counter(after, s413) - counter(before, s413), 1);
+  EXPECT_EQ(counter(after, s404) - counter(before, s404), 1);
 }
 
 // Runs `rollres serve` with exactly `args` (ServerProcess adds its own --port) and returns
