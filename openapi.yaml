@@ -1553,8 +1553,8 @@ components:
           additionalProperties: false
           description: 'the elastic variant''s FLEXCOR model and RPM-FLEXCOR passes, as in /v1/flex''s options (a 422 without the elastic variant)'
           properties:
-            min_elements: {type: integer, minimum: 4, maximum: 2000, default: 60}
-            elastic_modes: {type: integer, minimum: 0, maximum: 10000, default: 40}
+            min_elements: {type: integer, minimum: 4, maximum: 400, default: 60, description: 'as /v1/flex: the mesh may have at most 400 elements'}
+            elastic_modes: {type: integer, minimum: 0, maximum: 200, default: 40}
             slop: {type: boolean, default: true}
             centrifugal: {type: boolean, default: true}
             aero_stiffness: {type: boolean, default: true}
@@ -2139,7 +2139,7 @@ components:
       type: object
       required: [status, message, events, series, provenance]
       properties:
-        status: {type: string, enum: [completed, time_limit, no_liftoff, integrator_failed]}
+        status: {type: string, enum: [completed, time_limit, no_liftoff, integrator_failed], description: '`integrator_failed` also when the whole flight takes more than 200000 integrator steps'}
         message: {type: string}
         generate: {$ref: '#/components/schemas/TrajectoryGenerate'}
         summary:
@@ -2383,8 +2383,8 @@ components:
         aero_model: {type: string, enum: [auto, linear, nonlinear], default: auto}
         p_res_form: {type: string, enum: [exact, seed], default: exact}
         time_s: {type: [number, 'null'], description: 'the resonance time to evaluate at; default: where p_ss first reaches p_res'}
-        min_elements: {type: integer, minimum: 4, maximum: 2000, default: 60}
-        elastic_modes: {type: integer, minimum: 0, maximum: 10000, default: 40, description: 'per plane, lowest first; 0 keeps every finite-frequency mode'}
+        min_elements: {type: integer, minimum: 4, maximum: 400, default: 60, description: 'the body is cut into at least this many elements, more at joints, blocks and load points; the mesh may have at most 400 elements in all (a 422 names the count): the dense eigensolutions cost the cube of its size and cannot be interrupted by a cancellation'}
+        elastic_modes: {type: integer, minimum: 0, maximum: 200, default: 40, description: 'per plane, lowest first; 0 keeps every finite-frequency mode, at most 200'}
         slop: {type: boolean, default: true}
         centrifugal: {type: boolean, default: true}
         aero_stiffness: {type: boolean, default: true}

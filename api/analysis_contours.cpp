@@ -131,6 +131,9 @@ ContourRequest read_request(const json& request, json* echo_out) {
       json fx_echo = json::object();
       read_flex_model_options(fx, out.flex, fx_echo);
       read_flex_pass_options(fx, out.passes, fx_echo);
+      if (case_ok && out.structure && !out.structure->segments.empty())
+        check_flex_mesh(*out.structure, out.flex, out.c.vehicle.reference_diameter_m, out.c.vehicle.propulsion.nozzle_x_m,
+                        errors, fx.child("min_elements"));
       echo["flexcor"] = std::move(fx_echo);
     } else if (o.raw("flexcor")) {
       errors.add(o.child("flexcor"), "applies to the elastic variant only; add \"elastic\" to options.variants");
@@ -223,7 +226,10 @@ class ContoursAnalysis final : public Analysis {
         core::flex::IterationOptions io = r.passes;
         io.seed_p_res = r.cg.seed_p_res;
         io.tolerance = core::flex::ToleranceKind::delcg;
-        const core::flex::ElasticCase e = core::flex::elastic_case(c, m, *r.structure, r.flex, io);
+        io.cancel = ctx.cancel;
+        core::flex::FlexOptions fo = r.flex;
+        fo.cancel = ctx.cancel;
+        const core::flex::ElasticCase e = core::flex::elastic_case(c, m, *r.structure, fo, io);
         vc = e.corrected;
         vc.asymmetries.cg_offset_m = 0.0;
         elastic = {{"iteration_status", e.iteration.status},

@@ -58,6 +58,9 @@ FlexRequest read_request(const json& request, json* echo_out) {
                    : tol == "eps_intercept"  ? core::flex::ToleranceKind::eps_intercept
                                              : core::flex::ToleranceKind::delcg;
     out.shapes_reported = static_cast<int>(o.integer("shapes_reported", out.shapes_reported, 0, 50));
+    if (case_ok && !out.structure.segments.empty())
+      check_flex_mesh(out.structure, f, out.c.vehicle.reference_diameter_m, out.c.vehicle.propulsion.nozzle_x_m, errors,
+                      o.child("min_elements"));
     if (case_ok && it.time_s) {
       const core::FlightModel fm(out.c);
       if (*it.time_s < fm.t_begin() || *it.time_s > fm.t_end())
@@ -207,8 +210,10 @@ class FlexAnalysis final : public Analysis {
     return canonical_request(request, std::move(echo));
   }
 
-  json run_shard(const json& normalized, std::size_t, const RunContext&) const override {
-    const FlexRequest req = read_request(normalized, nullptr);
+  json run_shard(const json& normalized, std::size_t, const RunContext& ctx) const override {
+    FlexRequest req = read_request(normalized, nullptr);
+    req.flex.cancel = ctx.cancel;  // a cancelled job or an abandoned request stops between eigensolutions
+    req.iteration.cancel = ctx.cancel;
     json warnings = json::array();
     std::optional<core::flex::FlexModel> built;
     try {
@@ -217,6 +222,7 @@ class FlexAnalysis final : public Analysis {
       throw ApiError(ErrorCode::invalid_case, "the structure has no free-free modes", {{"/vehicle/structure", e.what()}});
     }
     const core::flex::FlexModel& fm = *built;
+    if (fm.cancelled()) return cancelled_result();
     const auto res = core::flex::nominal_resonance_time(req.c, req.iteration.seed_p_res);
     const double t = req.iteration.time_s ? *req.iteration.time_s : res.time_s;
     if (!req.iteration.time_s && !res.crossed)
@@ -232,6 +238,7 @@ class FlexAnalysis final : public Analysis {
       state = core::flex::linear_resonant_state(req.c, req.model, t, req.iteration.seed_p_res);
     }
     core::flex::FlexCorrection k = fm.correct(state.condition, req.c.asymmetries, state.gamma);
+    if (k.status == core::flex::FlexStatus::cancelled) return cancelled_result();
     if (k.fins && !k.fins->applied) warnings.push_back(k.fins->message + "; dC_ld and dC_lp left at zero");
     const auto& rp = fm.plane(core::flex::Plane::pitch).modes.rigid;
     if (std::fabs(rp.mass_kg - state.condition.mass_kg) > 0.05 * state.condition.mass_kg)
@@ -245,6 +252,7 @@ class FlexAnalysis final : public Analysis {
                          " times the softest joint spring: round-off in the stiffness matrix may cost the lowest modes "
                          "their accuracy; declare very stiff segments rigid (segments[].rigid) or use fewer elements");
     for (const auto& w : core::describe_clamps(state.condition.clamps)) warnings.push_back(w);
+    if (ctx.cancel && ctx.cancel->load()) return cancelled_result();
     const core::flex::TwistModes tw = core::flex::twist_modes(req.structure, req.flex.beam, 6);
     json twist = json::array();
     for (std::size_t i = 0; i < tw.omega_rad_s.size(); ++i)
@@ -265,6 +273,7 @@ class FlexAnalysis final : public Analysis {
     };
     if (req.iterate) {
       const core::flex::IterationResult it = core::flex::iterate_rpm_flexcor(req.c, req.model, fm, req.iteration);
+      if (it.status == "cancelled") return cancelled_result();
       for (const auto& w : it.warnings) warnings.push_back(w);
       result["iteration"] = {{"status", it.status},
                              {"message", it.message},
@@ -285,8 +294,19 @@ class FlexAnalysis final : public Analysis {
 
   std::string svg(const json& result) const override { return plots::flex_svg(result); }
 
+ private:
+  // A cancelled run keeps nothing worth returning (a job discards a cancelled shard; an
+  // abandoned synchronous request has no reader): the outcome only.
+  static json cancelled_result() {
+    return {{"status", "cancelled"}, {"message", "the FLEXCOR run was cancelled before it finished"}, {"warnings", json::array()}};
+  }
+
+ public:
+
   // The solved deflection, one row per node: station_m, v_m, w_m.
   std::string csv(const json& result) const override {
+    if (!result.contains("correction"))
+      throw ApiError(ErrorCode::not_acceptable, "no deflection to render: " + result.value("message", std::string()));
     const json& c = result.at("correction");
     if (!c.contains("deflection"))
       throw ApiError(ErrorCode::not_acceptable, "no deflection to render: " + c.value("message", std::string()));

@@ -111,7 +111,8 @@ class TrajectoryAnalysis final : public Analysis {
   }
 
   json run_shard(const json& normalized, std::size_t, const RunContext& ctx) const override {
-    const Parsed p = parse(normalized);
+    Parsed p = parse(normalized);
+    p.spec.cancel = ctx.cancel;  // a cancelled job or an abandoned request stops within a step
     const core::TrajectoryResult r = core::generate_trajectory(p.spec, p.vehicle);
     if (ctx.integrator_steps) *ctx.integrator_steps += r.steps;
     json out;

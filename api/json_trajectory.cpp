@@ -130,7 +130,8 @@ void apply_generated_trajectory(const core::TrajectorySpec& spec, core::Case& c,
   if (errors.list().size() != before) return;
   const core::TrajectoryResult r = core::generate_trajectory(spec, c.vehicle);
   if (r.status == core::TrajectoryResult::Status::no_liftoff ||
-      r.status == core::TrajectoryResult::Status::integrator_failed) {
+      r.status == core::TrajectoryResult::Status::integrator_failed ||
+      r.status == core::TrajectoryResult::Status::cancelled) {
     errors.add(pointer, std::string("cannot serve as the case's trajectory (") + core::to_string(r.status) + "): " + r.message);
     return;
   }

@@ -23,8 +23,8 @@ json trajectory_spec_json(const core::TrajectorySpec& s);
 
 // Runs the generator for a case and fills c.trajectory, c.vehicle.mass and
 // c.vehicle.propulsion. A flight that cannot serve as a trajectory (no lift-off, failed
-// integration) is reported as an error at `pointer`. Stack-table issues are reported
-// against the stages.
+// integration, or cancelled through spec.cancel) is reported as an error at `pointer`.
+// Stack-table issues are reported against the stages.
 void apply_generated_trajectory(const core::TrajectorySpec& spec, core::Case& c, Errors& errors,
                                 const std::string& pointer = "/trajectory/generate");
 

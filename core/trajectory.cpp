@@ -30,6 +30,7 @@ const char* to_string(TrajectoryResult::Status s) {
     case TrajectoryResult::Status::time_limit: return "time_limit";
     case TrajectoryResult::Status::no_liftoff: return "no_liftoff";
     case TrajectoryResult::Status::integrator_failed: return "integrator_failed";
+    case TrajectoryResult::Status::cancelled: return "cancelled";
   }
   return "?";
 }
@@ -181,14 +182,25 @@ TrajectoryResult generate_trajectory(const TrajectorySpec& spec, const Vehicle& 
   };
   record_events_at(0.0, y);
   push_sample(flight.sample(0.0, y, true));
-  double next_out = spec.output_interval_s;
+  long next_out = 1;        // the next grid sample is next_out * output_interval_s
+  long steps_before = 0;    // steps of the integrations before the last reset
   bool done = false;
   double dky[4];
+  auto restart = [&](double t0, const double* y0) {
+    steps_before += cv.steps();
+    cv.reset(t0, y0);
+  };
 
   for (std::size_t seg = 0; seg < seg_ends.size() && !done; ++seg) {
     flight.segment_end = seg_ends[seg];
-    cv.reset(t, y);
+    restart(t, y);
     while (!done) {
+      if (spec.cancel && spec.cancel->load(std::memory_order_relaxed)) {
+        out.status = TrajectoryResult::Status::cancelled;
+        out.message = "the generation was cancelled at t = " + std::to_string(t) + " s";
+        done = true;
+        break;
+      }
       double tr = 0;
       const Cvode::Outcome o = cv.advance(flight.segment_end, true, &tr);
       if (o == Cvode::Outcome::failed) {
@@ -197,11 +209,23 @@ TrajectoryResult generate_trajectory(const TrajectorySpec& spec, const Vehicle& 
         done = true;
         break;
       }
-      // Samples on the output grid inside the step just taken.
-      while (next_out < tr - 1e-12) {
-        cv.dky(next_out, 0, dky);
-        push_sample(flight.sample(next_out, dky, true));
-        next_out += spec.output_interval_s;
+      // One-step mode: CVODE's own step limit counts per call, so the flight's is kept here.
+      if (steps_before + cv.steps() > spec.integrator.max_steps) {
+        out.status = TrajectoryResult::Status::integrator_failed;
+        out.message = "the integration took more than max_steps = " + std::to_string(spec.integrator.max_steps) +
+                      " steps and stopped at t = " + std::to_string(tr) + " s";
+        done = true;
+        break;
+      }
+      // Samples on the output grid inside the step just taken, [t, tr). A grid time within
+      // round-off below t (left by the step before, or by a restart at t) is taken at t,
+      // where the interpolant is valid.
+      const double eps = 1e-12 * (1.0 + std::fabs(tr));
+      for (double tk = double(next_out) * spec.output_interval_s; tk < tr - eps;
+           tk = double(++next_out) * spec.output_interval_s) {
+        const double te = std::max(tk, t);
+        cv.dky(te, 0, dky);
+        push_sample(flight.sample(te, dky, true));
       }
       t = tr;
       std::copy(cv.y(), cv.y() + 4, y);
@@ -212,7 +236,7 @@ TrajectoryResult generate_trajectory(const TrajectorySpec& spec, const Vehicle& 
           flight.on_rail = false;
           out.events.push_back({TrajectoryEvent::Kind::rail_exit, "", flight.sample(t, y, true)});
           push_sample(out.events.back().at);
-          cv.reset(t, y);  // gamma is free from here: the right-hand side changes
+          restart(t, y);  // gamma is free from here: the right-hand side changes
           continue;
         }
         if (dir[1] < 0 && !flight.after_apogee) {
@@ -251,7 +275,7 @@ TrajectoryResult generate_trajectory(const TrajectorySpec& spec, const Vehicle& 
                                                           : "integrated from launch to impact";
   std::stable_sort(out.events.begin(), out.events.end(),
                    [](const TrajectoryEvent& a, const TrajectoryEvent& b) { return a.at.time_s < b.at.time_s; });
-  out.steps = cv.steps();
+  out.steps = steps_before + cv.steps();
   out.mach_clamped = flight.mach_clamped;
   out.above_us76 = flight.above_us76;
   return out;

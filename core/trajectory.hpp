@@ -15,6 +15,7 @@
 // (dh/dt = 0 downward) and impact (h back to the launch altitude).
 #pragma once
 
+#include <atomic>
 #include <string>
 #include <vector>
 
@@ -38,7 +39,11 @@ struct TrajectorySpec {
   Gravity gravity = Gravity::inverse_square;
   bool vacuum = false;       // no atmosphere (no drag; qbar and Mach reported as 0)
   bool flat_earth = false;   // drop the V / (r0 + h) curvature term and the s scaling
+  // max_steps bounds the whole flight (every segment together).
   IntegratorOptions integrator = {IntegratorOptions::Method::adams, 1e-8, 1e-8, 0.0, 0.0, 200000, 0};
+  // Set by another thread to stop the generation soon (checked every step): the result so
+  // far is returned with status cancelled. Not owned; not part of the wire form.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 // Issues with pointers rooted at prefix ("/trajectory/generate").
@@ -66,7 +71,7 @@ struct TrajectoryEvent {
 const char* to_string(TrajectoryEvent::Kind k);
 
 struct TrajectoryResult {
-  enum class Status { completed, time_limit, no_liftoff, integrator_failed };
+  enum class Status { completed, time_limit, no_liftoff, integrator_failed, cancelled };
   Status status = Status::completed;
   std::string message;
   std::vector<TrajectorySample> samples;  // every output_interval_s and at every event

@@ -18,6 +18,7 @@ const char* to_string(FlexStatus s) {
     case FlexStatus::ok: return "ok";
     case FlexStatus::divergence: return "divergence";
     case FlexStatus::slop_not_settled: return "slop_not_settled";
+    case FlexStatus::cancelled: return "cancelled";
   }
   return "unknown";
 }
@@ -47,33 +48,59 @@ double critical_multiplier(const Eigen::MatrixXd& B, const Eigen::MatrixXd& C) {
 
 }  // namespace
 
+bool FlexModel::stop_requested() const { return o_.cancel && o_.cancel->load(std::memory_order_relaxed); }
+
+FlexCorrection FlexModel::cancelled_correction() {
+  FlexCorrection out;
+  out.status = FlexStatus::cancelled;
+  out.message = "the FLEXCOR solution was cancelled before it finished";
+  return out;
+}
+
 // Per-plane operators at one flight condition.
 struct FlexModel::PlaneSolve {
   const PlaneModes* pm = nullptr;
   Eigen::PartialPivLU<Eigen::MatrixXd> e_lu;
 };
 
-FlexModel::FlexModel(const Structure& s, const FlexOptions& o, double diameter_m, double nozzle_x_m)
-    : s_(s), o_(o), diameter_m_(diameter_m) {
-  const double L = s_.length_m();
-  nozzle_x_m_ = std::clamp(nozzle_x_m, 0.0, L);
+FlexModel::LoadStations FlexModel::load_stations(const Structure& s, double diameter_m, double nozzle_x_m) {
+  const double L = s.length_m();
+  LoadStations ls;
+  ls.nozzle_x_m = std::clamp(nozzle_x_m, 0.0, L);
   // Reconstructed default distribution: a nose lump at 1.4 d (the c.p. of a 3-calibre
   // ogive, 0.466 of its length) and a fin lump half a calibre from the base; weights
   // follow from C_Na and x_cp at each condition (normal_force_lumps).
-  lump_nose_x_m_ = std::min(1.4 * diameter_m, 0.25 * L);
-  lump_aft_x_m_ = std::max(L - 0.5 * diameter_m, 0.75 * L);
-  std::vector<double> extra{nozzle_x_m_, s_.trim_station_m};
-  if (default_distribution()) {
-    extra.push_back(lump_nose_x_m_);
-    extra.push_back(lump_aft_x_m_);
+  ls.lump_nose_x_m = std::min(1.4 * diameter_m, 0.25 * L);
+  ls.lump_aft_x_m = std::max(L - 0.5 * diameter_m, 0.75 * L);
+  ls.nodes = {ls.nozzle_x_m, s.trim_station_m};
+  if (s.normal_force.x_m.empty()) {
+    ls.nodes.push_back(ls.lump_nose_x_m);
+    ls.nodes.push_back(ls.lump_aft_x_m);
   } else {
-    for (double x : s_.normal_force.x_m) extra.push_back(x);
+    for (double x : s.normal_force.x_m) ls.nodes.push_back(x);
   }
+  return ls;
+}
+
+int FlexModel::mesh_elements(const Structure& s, const FlexOptions& o, double diameter_m, double nozzle_x_m) {
+  return static_cast<int>(beam_stations(s, o.beam, load_stations(s, diameter_m, nozzle_x_m).nodes).size()) - 1;
+}
+
+FlexModel::FlexModel(const Structure& s, const FlexOptions& o, double diameter_m, double nozzle_x_m)
+    : s_(s), o_(o), diameter_m_(diameter_m) {
+  const LoadStations ls = load_stations(s_, diameter_m, nozzle_x_m);
+  nozzle_x_m_ = ls.nozzle_x_m;
+  lump_nose_x_m_ = ls.lump_nose_x_m;
+  lump_aft_x_m_ = ls.lump_aft_x_m;
+  const std::vector<double>& extra = ls.nodes;
+  auto stop = [&] { return cancelled_ = o_.cancel && o_.cancel->load(std::memory_order_relaxed); };
   pitch_.beam = build_beam(s_, Plane::pitch, o_.beam, extra);
+  if (stop()) return;
   pitch_.modes = free_free_modes(pitch_.beam, o_.elastic_modes);
   yaw_.beam = build_beam(s_, Plane::yaw, o_.beam, extra);
   // An axisymmetric structure has the same modes in both planes: solve once.
   if (yaw_.beam.stiffness == pitch_.beam.stiffness) yaw_.modes = pitch_.modes;
+  else if (stop()) return;
   else yaw_.modes = free_free_modes(yaw_.beam, o_.elastic_modes);
   for (PlaneModes* pm : {&pitch_, &yaw_}) {
     pm->centrifugal = pm->beam.mass;
@@ -120,6 +147,7 @@ std::vector<FlexModel::Lump> FlexModel::normal_force_lumps(const FlightCondition
 FlexCorrection FlexModel::correct(const FlightCondition& fc, const Asymmetries& as, const RigidState& g,
                                   const std::vector<PointLoad>& extra, bool with_slop) const {
   FlexCorrection out;
+  if (cancelled_ || stop_requested()) return cancelled_correction();
   const BeamModel& mesh = pitch_.beam;  // the two planes share stations and DOF layout
   const int n = mesh.dofs();
   const int ns = static_cast<int>(mesh.station_m.size());
@@ -234,6 +262,7 @@ FlexCorrection FlexModel::correct(const FlightCondition& fc, const Asymmetries& 
   double crit_q = kInf, crit_p = kInf, crit_t = kInf;  // crit_t: a multiple of the thrust
   std::string crit_plane_q, crit_plane_p, crit_plane_t;
   for (int k = 0; k < 2; ++k) {
+    if (stop_requested()) return cancelled_correction();
     const PlaneModes& pm = k == 0 ? yaw_ : pitch_;
     const Eigen::MatrixXd& Phi = pm.modes.shapes;
     const Eigen::Index m = Phi.cols();
@@ -337,6 +366,7 @@ FlexCorrection FlexModel::correct(const FlightCondition& fc, const Asymmetries& 
   if (o_.slop && with_slop && any_slop) {
     bool settled = false;
     for (int it = 1; it <= o_.max_slop_iterations; ++it) {
+      if (stop_requested()) return cancelled_correction();
       const SlopUpdate up = next_kinks(s_, g_joint, kinks);
       const double turn = up.max_turn_rad;
       const std::vector<cplx>& next = up.kinks;

@@ -17,6 +17,7 @@
 // deflected axis (second order, at the solved state), and the slop iteration's rules.
 #pragma once
 
+#include <atomic>
 #include <complex>
 #include <optional>
 #include <string>
@@ -65,12 +66,18 @@ struct FlexOptions {
   bool slop = true;                  // joint slop kinks
   int max_slop_iterations = 50;
   double slop_direction_tolerance_rad = 1e-6;  // the pattern has settled when no kink turns more
+  // Set by another thread to stop soon: read between the modes' eigensolutions, at each
+  // correct(), between its planes and at every slop iteration, which then return
+  // FlexStatus::cancelled. Not owned. The eigensolutions themselves (dense, n^3 in the
+  // mesh's DOFs) are not interrupted: the API bounds the mesh (api/json_flex_options.hpp).
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 enum class FlexStatus {
   ok,
   divergence,          // E lost positive definiteness: qbar or p is past its critical value
   slop_not_settled,    // the kink pattern still changed after max_slop_iterations
+  cancelled,           // FlexOptions::cancel was set; no corrections
 };
 const char* to_string(FlexStatus s);
 
@@ -144,14 +151,31 @@ class FlexModel {
   FlexCorrection correct(const FlightCondition& fc, const Asymmetries& a, const RigidState& gamma,
                          const std::vector<PointLoad>& extra = {}, bool with_slop = true) const;
 
+  // True when FlexOptions::cancel stopped the construction: the modes are incomplete and
+  // correct() returns FlexStatus::cancelled.
+  bool cancelled() const { return cancelled_; }
+
+  // The stations the load points need as nodes (nozzle, trim station, normal-force lumps),
+  // and the mesh size they give with the structure's own breaks (build_beam), without
+  // building anything: for bounding the work before it starts.
+  struct LoadStations {
+    double nozzle_x_m = 0, lump_nose_x_m = 0, lump_aft_x_m = 0;
+    std::vector<double> nodes;
+  };
+  static LoadStations load_stations(const Structure& s, double diameter_m, double nozzle_x_m);
+  static int mesh_elements(const Structure& s, const FlexOptions& o, double diameter_m, double nozzle_x_m);
+
  private:
   struct PlaneSolve;
+  bool stop_requested() const;
+  static FlexCorrection cancelled_correction();
   Structure s_;
   FlexOptions o_;
   double diameter_m_, nozzle_x_m_;
   double lump_nose_x_m_ = 0, lump_aft_x_m_ = 0;
   PlaneModes pitch_, yaw_;
   AxialLoadShares axial_;
+  bool cancelled_ = false;
 };
 
 }  // namespace rollres::core::flex

@@ -35,7 +35,7 @@ int BeamModel::station_index(double x) const {
   return i;
 }
 
-BeamModel build_beam(const Structure& s, Plane plane, const BeamOptions& o, const std::vector<double>& extra) {
+std::vector<double> beam_stations(const Structure& s, const BeamOptions& o, const std::vector<double>& extra) {
   const double L = s.length_m();
   if (!(L > 0) || s.segments.empty()) throw std::invalid_argument("build_beam: the structure has no segments");
   const double tol = 1e-9 * L;
@@ -51,13 +51,19 @@ BeamModel build_beam(const Structure& s, Plane plane, const BeamOptions& o, cons
     if (uniq.empty() || x - uniq.back() > tol) uniq.push_back(x);
   // Subdivide so that no element is longer than L / min_elements.
   const double h_max = L / std::max(1, o.min_elements);
-  BeamModel b;
+  std::vector<double> stations;
   for (std::size_t i = 0; i + 1 < uniq.size(); ++i) {
     const double a = uniq[i], c = uniq[i + 1];
     const int n = std::max(1, static_cast<int>(std::ceil((c - a) / h_max - 1e-9)));
-    for (int k = 0; k < n; ++k) b.station_m.push_back(a + (c - a) * k / n);
+    for (int k = 0; k < n; ++k) stations.push_back(a + (c - a) * k / n);
   }
-  b.station_m.push_back(L);
+  stations.push_back(L);
+  return stations;
+}
+
+BeamModel build_beam(const Structure& s, Plane plane, const BeamOptions& o, const std::vector<double>& extra) {
+  BeamModel b;
+  b.station_m = beam_stations(s, o, extra);
   const int ns = static_cast<int>(b.station_m.size());
 
   // Joints by station.

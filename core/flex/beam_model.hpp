@@ -43,6 +43,12 @@ struct BeamModel {
   int theta_dof(int station) const { return theta_aft_dof[station]; }
 };
 
+// The node stations of the mesh: the nose, the aft end, every segment end, joint, block and
+// extra station, subdivided so that no element is longer than L / min_elements. The mesh
+// has size() - 1 elements. Throws std::invalid_argument without segments.
+std::vector<double> beam_stations(const Structure& s, const BeamOptions& o = {},
+                                  const std::vector<double>& extra_stations = {});
+
 // `extra_stations`: stations that must be nodes (load points: nozzle, aero lumps, trim).
 BeamModel build_beam(const Structure& s, Plane plane, const BeamOptions& o = {},
                      const std::vector<double>& extra_stations = {});

@@ -334,7 +334,13 @@ IterationResult iterate_rpm_flexcor(const Case& rigid, AeroModel model, const Fl
   p0.rpm_alpha_t_rad = std::abs(p0.state.xi);
   out.passes.push_back(p0);
   out.status = "not_converged";
+  auto cancelled = [&](const std::string& when) {
+    out.status = "cancelled";
+    out.message = "the iteration was cancelled " + when + "; the passes so far are reported";
+    return out;
+  };
   for (int n = 1; n <= o.max_passes; ++n) {
+    if (o.cancel && o.cancel->load(std::memory_order_relaxed)) return cancelled("before pass " + std::to_string(n));
     const FlexPass& prev = out.passes.back();
     FlexPass pn;
     pn.pass = n;
@@ -360,6 +366,7 @@ IterationResult iterate_rpm_flexcor(const Case& rigid, AeroModel model, const Fl
     // FLEXCOR on the physical (rigid) aerodynamics, at the resonant state.
     pn.flex_condition = rigid_fc;
     pn.correction = flex.correct(rigid_fc, phys, pn.state.gamma);
+    if (pn.correction.status == FlexStatus::cancelled) return cancelled("in pass " + std::to_string(n));
     if (pn.correction.status == FlexStatus::divergence) {
       out.passes.push_back(pn);
       out.status = "divergence";
@@ -384,6 +391,7 @@ IterationResult iterate_rpm_flexcor(const Case& rigid, AeroModel model, const Fl
       (cm0 ? unit.c_m0_angle_rad : unit.thrust_misalignment_angle_rad) =
           cm0 ? rigid.asymmetries.c_m0_angle_rad : rigid.asymmetries.thrust_misalignment_angle_rad;
       const FlexCorrection per_unit = flex.correct(rigid_fc, unit, {}, {}, /*with_slop=*/false);
+      if (per_unit.status == FlexStatus::cancelled) return cancelled("in pass " + std::to_string(n));
       const double at = *prev.tolerance.value;
       const FlexCorrection fixed = pn.correction;
       pn.tolerance = magnitude_intercept(
@@ -440,7 +448,7 @@ ElasticCase elastic_case(const Case& rigid, AeroModel model, const Structure& s,
   out.iteration = iterate_rpm_flexcor(rigid, model, fm, io);
   out.corrected = rigid;
   for (auto it = out.iteration.passes.rbegin(); it != out.iteration.passes.rend(); ++it)
-    if (it->pass > 0 && it->correction.status != FlexStatus::divergence) {
+    if (it->pass > 0 && it->correction.status != FlexStatus::divergence && it->correction.status != FlexStatus::cancelled) {
       out.corrected = it->corrected;
       break;
     }

@@ -19,6 +19,7 @@
 // DELCG landed); the intercepts still use them.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <optional>
 #include <string>
@@ -110,6 +111,10 @@ struct IterationOptions {
   // previous pass's, from pass 2 on; 1 takes the new ones as they are (the seed's passes).
   double relaxation = 1.0;
   RigidStateSource rigid_state = RigidStateSource::linear_trim;
+  // Set by another thread to stop soon (read before every pass; FlexModel reads its own
+  // FlexOptions::cancel inside a pass): the result has status "cancelled" and the passes so
+  // far. Not owned.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct FlexPass {
@@ -125,7 +130,7 @@ struct FlexPass {
 };
 
 struct IterationResult {
-  std::string status;   // converged, converged_without_tolerance, not_converged, divergence, no_tolerance
+  std::string status;   // converged, converged_without_tolerance, not_converged, divergence, no_tolerance, cancelled
   std::string converged_on;  // "tolerance" or "resonant_alpha_t"
   std::vector<std::string> warnings;  // e.g. a pass fell back to the linear trim
   std::string message;

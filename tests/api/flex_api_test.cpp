@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "api/dispatch.hpp"
@@ -305,6 +308,88 @@ TEST(FlexApi, FinStructureGivesTheSameEffectivenessAsTheFinsEndpoint) {
   // load (3% of the loss here), by less than that whole increment.
   EXPECT_GT(std::fabs(with - without - direct), 1e-6 * std::fabs(direct));
   EXPECT_LT(std::fabs(with - without - direct), std::fabs(without));
+}
+
+}  // namespace
+}  // namespace rollres::api
+
+namespace rollres::api {
+namespace {
+
+// The mesh is bounded before any work starts (api/json_flex_options.hpp): the eigensolutions
+// are dense and cannot be interrupted, so their size is what bounds a cancellation's delay.
+TEST(FlexApi, TheMeshIsBoundedWithAPointerAndTheCount) {
+  json c = flex_case();
+  c["options"] = {{"min_elements", 401}};
+  EXPECT_TRUE(has_pointer(run_json("flex", c, 422), "/options/min_elements"));
+  c["options"] = {{"elastic_modes", 201}};
+  EXPECT_TRUE(has_pointer(run_json("flex", c, 422), "/options/elastic_modes"));
+  // 390 elements from min_elements, plus a break at each of 40 blocks: over 400.
+  c["options"] = {{"min_elements", 390}};
+  json& blocks = c["vehicle"]["structure"]["blocks"];
+  blocks = json::array();
+  for (int i = 0; i < 40; ++i) blocks.push_back({{"mass_kg", 10}, {"x_m", 0.1 + 0.19 * i + 0.003}});
+  const json p = run_json("flex", c, 422);
+  ASSERT_TRUE(has_pointer(p, "/options/min_elements")) << p.dump();
+  EXPECT_NE(p.dump().find("the limit is 400"), std::string::npos) << p.dump();
+  c["options"] = {{"min_elements", 300}};
+  run_json("flex", c, 200);
+}
+
+// Issue 14: after a synchronous request's 503 a flex run kept its worker for 220 s. A
+// cancelled run now returns between two eigensolutions: here a run of many seconds (380
+// elements with distributed mass, 200 modes, 20 passes) is cancelled 0.3 s in, and returns
+// within a few seconds of the flag (the bound is a generous margin for a loaded machine; the
+// largest uninterruptible step at this size takes about 3 s there, 1 s on a quiet one).
+TEST(FlexApi, ACancelledRunReturnsWithinABoundedTime) {
+  json ex = json::parse(example("aerobee150"));
+  for (auto& s : ex["vehicle"]["structure"]["segments"]) s["mass_per_length_kg_m"] = 1.0;
+  ex["options"] = {{"min_elements", 380}, {"elastic_modes", 0}, {"iterate", true}, {"max_passes", 20},
+                   {"convergence_fraction", 1e-9}};
+  std::atomic<bool> cancel{false};
+  RunContext ctx;
+  ctx.cancel = &cancel;
+  using clock = std::chrono::steady_clock;
+  clock::time_point set_at;
+  std::thread setter([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    set_at = clock::now();
+    cancel = true;
+  });
+  const Reply r = run("flex", ex.dump(), Format::json, ctx);
+  const clock::time_point returned = clock::now();
+  setter.join();
+  ASSERT_EQ(r.status, 200) << r.body.substr(0, 400);
+  const json j = json::parse(r.body);
+  EXPECT_EQ(j.at("status"), "cancelled") << r.body.substr(0, 400);
+  EXPECT_LT(std::chrono::duration<double>(returned - set_at).count(), 10.0);
+}
+
+// Issue 14: trajectory.generate.output_interval_s = 0.001 with max_time_s = 20 was a 500
+// ("CVodeGetDky outside the last step") on every analysis that flies the trajectory.
+TEST(TrajectoryApi, AFineOutputGridIsServedByEveryAnalysisThatFliesIt) {
+  json ex = json::parse(example("aerobee150"));
+  ex["trajectory"]["generate"]["output_interval_s"] = 0.001;
+  ex["trajectory"]["generate"]["max_time_s"] = 20;
+  const json t = run_json("trajectory", ex, 200);
+  EXPECT_EQ(t.at("status"), "time_limit");
+  EXPECT_EQ(t.at("series").at("time_s").size(), t.at("series").at("altitude_m").size());
+  EXPECT_GT(t.at("series").at("time_s").size(), 20000u);
+  json m = ex;
+  m["options"]["t_end_s"] = 19.0;
+  run_json("motion", m, 200);
+  run_json("resonance", ex, 200);
+}
+
+TEST(TrajectoryApi, ACancelledGenerationIsCancelled) {
+  json ex = json::parse(example("aerobee150"));
+  std::atomic<bool> cancel{true};
+  RunContext ctx;
+  ctx.cancel = &cancel;
+  // A plan with its one shard run directly: api::run would skip a cancelled shard.
+  const Plan p = plan("trajectory", ex.dump());
+  const json j = json::parse(run_shard(p, 0, ctx));
+  EXPECT_EQ(j.at("status"), "cancelled");
 }
 
 }  // namespace

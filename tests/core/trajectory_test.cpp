@@ -2,7 +2,10 @@
 // apogee, Kepler energy and angular momentum) and the stage mass rules.
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <thread>
 
 #include "core/atmosphere.hpp"
 #include "core/table.hpp"
@@ -269,6 +272,90 @@ TEST(Trajectory, ThrustBelowWeightNeverLeavesTheRail) {
   const TrajectoryResult r = generate_trajectory(spec, drag_free_vehicle());
   EXPECT_EQ(r.status, TrajectoryResult::Status::no_liftoff);
   EXPECT_EQ(r.samples.back().velocity_m_s, 0.0);
+}
+
+// Issue 14: a fine output grid over a flight with stage events used to step the grid time
+// by repeated addition, and a grid time a little below a restart (an event) fell outside the
+// step CVODE could interpolate: "CVodeGetDky outside the last step". Every grid time
+// k * interval is sampled once, and the samples strictly increase.
+TEST(Trajectory, AFineOutputGridAcrossStageEventsIsSampledExactly) {
+  TrajectorySpec spec;
+  spec.launch_elevation_rad = units::deg_to_rad(87.0);
+  spec.rail_length_m = 43.0;
+  spec.output_interval_s = 0.001;
+  spec.max_time_s = 20.0;
+  Stage boost = stage("boost", 0.0, {0.0, 2.5}, {80000.0, 80000.0}, 1400.0, 1200.0, 6.0, 6.0);
+  boost.separation_s = 2.5;
+  spec.stages = {boost, stage("sustainer", 2.5, {0.0, 52.0}, {18000.0, 18000.0}, 900.0, 400.0, 4.0, 4.5)};
+  Vehicle v = drag_free_vehicle();
+  v.aero.mach = {0.0, 1.2, 3.0};
+  v.aero.c_a = {0.4, 0.8, 0.45};
+  const TrajectoryResult r = generate_trajectory(spec, v);
+  ASSERT_EQ(r.status, TrajectoryResult::Status::time_limit) << r.message;
+  long grid = 0;
+  for (std::size_t i = 1; i < r.samples.size(); ++i) {
+    ASSERT_GT(r.samples[i].time_s, r.samples[i - 1].time_s) << i;
+    const double k = std::round(r.samples[i].time_s / spec.output_interval_s);
+    if (std::abs(r.samples[i].time_s - k * spec.output_interval_s) < 1e-12 * (1 + r.samples[i].time_s)) ++grid;
+  }
+  EXPECT_EQ(grid, 20000);  // 0.001 to 20.000 (t = 0 is the first sample)
+  ASSERT_NE(find(r, TrajectoryEvent::Kind::rail_exit), nullptr);
+}
+
+TEST(Trajectory, MaxStepsBoundsTheWholeFlightAcrossItsSegments) {
+  TrajectorySpec spec;
+  spec.max_time_s = 100.0;
+  spec.stages = {stage("boost", 0.0, {0.0, 2.5}, {80000.0, 80000.0}, 1400.0, 1200.0, 6.0, 6.0),
+                 stage("sustainer", 2.5, {0.0, 10.0}, {18000.0, 18000.0}, 900.0, 400.0, 4.0, 4.5)};
+  const TrajectoryResult whole = generate_trajectory(spec, drag_free_vehicle());
+  ASSERT_EQ(whole.status, TrajectoryResult::Status::completed) << whole.message;  // apogee
+  // The flight is integrated in segments (rail, boost, sustainer, coast), each a restart of
+  // CVODE: the steps are counted over all of them, and the cap applies to the sum.
+  spec.integrator.max_steps = whole.steps;
+  EXPECT_EQ(generate_trajectory(spec, drag_free_vehicle()).status, TrajectoryResult::Status::completed);
+  spec.integrator.max_steps = whole.steps - 1;
+  const TrajectoryResult capped = generate_trajectory(spec, drag_free_vehicle());
+  EXPECT_EQ(capped.status, TrajectoryResult::Status::integrator_failed);
+  EXPECT_NE(capped.message.find("max_steps"), std::string::npos) << capped.message;
+  EXPECT_EQ(capped.steps, whole.steps);
+}
+
+TEST(Trajectory, ACancelledGenerationStopsWithinAStep) {
+  TrajectorySpec spec;
+  spec.stages = {stage("motor", 0.0, {0.0, 30.0}, {40000.0, 40000.0}, 1200.0, 400.0, 4.0, 4.5)};
+  std::atomic<bool> cancel{true};
+  spec.cancel = &cancel;
+  const TrajectoryResult r = generate_trajectory(spec, drag_free_vehicle());
+  EXPECT_EQ(r.status, TrajectoryResult::Status::cancelled);
+  EXPECT_EQ(r.steps, 0);
+  EXPECT_NE(r.message.find("cancelled"), std::string::npos);
+  // Set from another thread while a flight of about a million steps runs (a step cap of 1e8
+  // and a 1e-12 tolerance on 20000 s of a 1 ms output grid would take minutes): the
+  // generation returns within a step of the flag; the bound below is a generous margin for
+  // a loaded machine.
+  TrajectorySpec longer = spec;
+  std::atomic<bool> flag{false};
+  longer.cancel = &flag;
+  longer.end = TrajectorySpec::End::impact;
+  longer.max_time_s = 20000.0;
+  longer.output_interval_s = 1.0;
+  longer.integrator.rtol = 1e-12;
+  longer.integrator.atol = 1e-12;
+  longer.integrator.max_steps = 100000000;
+  longer.integrator.max_step_s = 1e-3;
+  using clock = std::chrono::steady_clock;
+  clock::time_point set_at;
+  std::thread setter([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    set_at = clock::now();
+    flag = true;
+  });
+  const TrajectoryResult c = generate_trajectory(longer, drag_free_vehicle());
+  const clock::time_point returned = clock::now();
+  setter.join();
+  EXPECT_EQ(c.status, TrajectoryResult::Status::cancelled) << c.message;
+  EXPECT_LT(std::chrono::duration<double>(returned - set_at).count(), 2.0);
+  EXPECT_GT(c.steps, 0);
 }
 
 TEST(Stages, ValidationNamesTheOffendingField) {

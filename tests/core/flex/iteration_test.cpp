@@ -4,6 +4,7 @@
 // the iteration of an infinitely stiff vehicle converges at once to the rigid tolerance.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 
 #include "core/flex/iteration.hpp"
@@ -187,6 +188,64 @@ TEST(RpmFlexcorIteration, ResonanceAnalysisStateAgreesWithTheLinearTrimWithoutOf
   const double mV = fc.mass_kg * fc.velocity_m_s;
   const cplx dxi = n.state.w_c - cplx(0, 1) * n.state.p_res_rad_s * n.state.xi + l.force_n / mV - (l.axial_n / mV) * n.state.xi;
   EXPECT_LT(std::abs(dxi), 1e-12 * std::abs(n.state.w_c));
+}
+
+}  // namespace
+}  // namespace rollres::core::flex
+
+namespace rollres::core::flex {
+namespace {
+
+// Cancellation (FlexOptions::cancel, IterationOptions::cancel): a named outcome, no
+// corrections, and the passes finished before the flag are kept.
+TEST(RpmFlexcorIteration, CancellationIsANamedOutcomeAtEveryLevel) {
+  const Case c = lock_in_case();
+  std::atomic<bool> cancel{true};
+  FlexOptions fo;
+  fo.cancel = &cancel;
+  // Set before the model is built: the construction stops before the modes.
+  const FlexModel stopped(eight_blocks(1.0), fo, c.vehicle.reference_diameter_m, c.vehicle.propulsion.nozzle_x_m);
+  EXPECT_TRUE(stopped.cancelled());
+  const FlightCondition fc = FlightModel(c).at(100.0);
+  EXPECT_EQ(stopped.correct(fc, c.asymmetries, {}).status, FlexStatus::cancelled);
+  // Set after: the model is whole, correct() stops at once.
+  cancel = false;
+  const FlexModel built(eight_blocks(1.0), fo, c.vehicle.reference_diameter_m, c.vehicle.propulsion.nozzle_x_m);
+  EXPECT_FALSE(built.cancelled());
+  const FlexCorrection whole = built.correct(fc, c.asymmetries, linear_resonant_state(c, AeroModel::linear, 100.0, false).gamma);
+  EXPECT_EQ(whole.status, FlexStatus::ok) << whole.message;
+  cancel = true;
+  EXPECT_EQ(built.correct(fc, c.asymmetries, {}).status, FlexStatus::cancelled);
+  // The iteration: the flag set while pass 1's tolerance is measured stops it before pass 2.
+  cancel = false;
+  IterationOptions o;
+  o.time_s = 100.0;
+  o.cancel = &cancel;
+  int calls = 0;
+  ToleranceFunction tol = [&](const Case& cc, double t) {
+    if (++calls == 2) cancel = true;  // pass 0, then pass 1
+    return single_point_tolerance(cc, AeroModel::linear, ToleranceKind::cg_offset, t, false, 8);
+  };
+  const IterationResult r = iterate_rpm_flexcor(c, AeroModel::linear, built, o, tol);
+  EXPECT_EQ(r.status, "cancelled") << r.message;
+  EXPECT_EQ(r.passes.size(), 2u);
+  EXPECT_NE(r.message.find("before pass 2"), std::string::npos) << r.message;
+  // The same iteration without the flag runs on.
+  cancel = false;
+  calls = -100;
+  const IterationResult full = iterate_rpm_flexcor(c, AeroModel::linear, built, o, tol);
+  EXPECT_NE(full.status, "cancelled");
+  EXPECT_GT(full.passes.size(), 2u);
+}
+
+TEST(FlexModelMesh, TheMeshSizeIsKnownBeforeAnythingIsBuilt) {
+  const Structure s = eight_blocks(1.0);
+  for (int n : {8, 60, 123}) {
+    FlexOptions o;
+    o.beam.min_elements = n;
+    const FlexModel m(s, o, 0.38, 7.5);
+    EXPECT_EQ(FlexModel::mesh_elements(s, o, 0.38, 7.5), static_cast<int>(m.plane(Plane::pitch).beam.station_m.size()) - 1);
+  }
 }
 
 }  // namespace
