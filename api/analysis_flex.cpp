@@ -200,6 +200,64 @@ json passes_json(const core::flex::IterationResult& it) {
   return arr;
 }
 
+// RPM's resonant state at t, from the requested source (the linear trim, with a warning, when
+// the resonance analysis finds no trim).
+core::flex::ResonantState rigid_state(const FlexRequest& req, double t, json& warnings) {
+  if (req.iteration.rigid_state == core::flex::RigidStateSource::resonance) {
+    const auto r = core::flex::resonance_analysis_state(req.c, req.model, t, req.iteration.seed_p_res);
+    if (r.ok) return r.state;
+    warnings.push_back("the resonance analysis found no resonant trim (" + r.message + "); the linear trim was used");
+  }
+  return core::flex::linear_resonant_state(req.c, req.model, t, req.iteration.seed_p_res);
+}
+
+// What the user should know about the model behind the corrections.
+void model_warnings(const FlexRequest& req, const core::flex::FlexModel& fm, const core::flex::FlexCorrection& k,
+                    const core::flex::ResonantState& state, json& warnings) {
+  if (k.fins && !k.fins->applied) warnings.push_back(k.fins->message + "; dC_ld and dC_lp left at zero");
+  const auto& rp = fm.plane(core::flex::Plane::pitch).modes.rigid;
+  if (std::fabs(rp.mass_kg - state.condition.mass_kg) > 0.05 * state.condition.mass_kg)
+    warnings.push_back("the structure's mass (" + std::to_string(rp.mass_kg) + " kg) differs by more than 5% from the vehicle's at t (" +
+                       std::to_string(state.condition.mass_kg) + " kg)");
+  if (fm.default_distribution())
+    warnings.push_back("no normal_force_distribution given: C_Na is split into a nose lump and a fin lump (reconstructed)");
+  if (const double contrast = core::flex::stiffness_contrast(req.structure, fm.plane(core::flex::Plane::pitch).beam);
+      contrast > 1e6)
+    warnings.push_back("the stiffest elastic element (EI / length) is " + core::format_number(contrast, 3) +
+                       " times the softest joint spring: round-off in the stiffness matrix may cost the lowest modes "
+                       "their accuracy; declare very stiff segments rigid (segments[].rigid) or use fewer elements");
+  for (const auto& w : core::describe_clamps(state.condition.clamps)) warnings.push_back(w);
+}
+
+// The rigid properties, the bending modes of both planes and the twist modes.
+json all_modes_json(const FlexRequest& req, const core::flex::FlexModel& fm) {
+  const auto& rp = fm.plane(core::flex::Plane::pitch).modes.rigid;
+  const core::flex::TwistModes tw = core::flex::twist_modes(req.structure, req.flex.beam, 6);
+  json twist = json::array();
+  for (std::size_t i = 0; i < tw.omega_rad_s.size(); ++i)
+    twist.push_back({{"omega_rad_s", tw.omega_rad_s[i]}, {"frequency_hz", units::rad_s_to_hz(tw.omega_rad_s[i])},
+                     {"generalized_inertia_kg_m2", tw.generalized_inertia[i]}});
+  return {{"rigid", {{"mass_kg", rp.mass_kg}, {"x_cg_m", rp.x_cg_m}, {"pitch_inertia_kg_m2", rp.pitch_inertia_kg_m2}}},
+          {"station_m", fm.plane(core::flex::Plane::pitch).beam.station_m},
+          {"pitch", modes_json(fm.plane(core::flex::Plane::pitch), req.shapes_reported)},
+          {"yaw", modes_json(fm.plane(core::flex::Plane::yaw), req.shapes_reported)},
+          {"twist", std::move(twist)}};
+}
+
+json iteration_json(const core::flex::IterationResult& it, core::flex::ToleranceKind kind) {
+  using core::flex::ToleranceKind;
+  const char* units = kind == ToleranceKind::cg_offset || kind == ToleranceKind::delcg ? "m"
+                      : kind == ToleranceKind::c_m0_intercept                          ? "c_m0"
+                                                                                       : "rad";
+  return {{"status", it.status},
+          {"message", it.message},
+          {"converged_on", it.converged_on},
+          {"tolerance", core::flex::to_string(kind)},
+          {"tolerance_units", units},
+          {"time_s", it.time_s},
+          {"passes", passes_json(it)}};
+}
+
 class FlexAnalysis final : public Analysis {
  public:
   AnalysisInfo info() const override { return {"flex", "/v1/flex", "FLEXCOR elastic corrections", false}; }
@@ -228,65 +286,24 @@ class FlexAnalysis final : public Analysis {
     if (!req.iteration.time_s && !res.crossed)
       warnings.push_back("the spin p_ss never reaches p_res; FLEXCOR is evaluated at the closest approach (p_ss/p_res = " +
                          std::to_string(res.closest_ratio) + ")");
-    core::flex::ResonantState state;
-    if (req.iteration.rigid_state == core::flex::RigidStateSource::resonance) {
-      const auto r = core::flex::resonance_analysis_state(req.c, req.model, t, req.iteration.seed_p_res);
-      if (r.ok) state = r.state;
-      else warnings.push_back("the resonance analysis found no resonant trim (" + r.message + "); the linear trim was used");
-      if (!r.ok) state = core::flex::linear_resonant_state(req.c, req.model, t, req.iteration.seed_p_res);
-    } else {
-      state = core::flex::linear_resonant_state(req.c, req.model, t, req.iteration.seed_p_res);
-    }
+    const core::flex::ResonantState state = rigid_state(req, t, warnings);
     core::flex::FlexCorrection k = fm.correct(state.condition, req.c.asymmetries, state.gamma);
     if (k.status == core::flex::FlexStatus::cancelled) return cancelled_result();
-    if (k.fins && !k.fins->applied) warnings.push_back(k.fins->message + "; dC_ld and dC_lp left at zero");
-    const auto& rp = fm.plane(core::flex::Plane::pitch).modes.rigid;
-    if (std::fabs(rp.mass_kg - state.condition.mass_kg) > 0.05 * state.condition.mass_kg)
-      warnings.push_back("the structure's mass (" + std::to_string(rp.mass_kg) + " kg) differs by more than 5% from the vehicle's at t (" +
-                         std::to_string(state.condition.mass_kg) + " kg)");
-    if (fm.default_distribution())
-      warnings.push_back("no normal_force_distribution given: C_Na is split into a nose lump and a fin lump (reconstructed)");
-    if (const double contrast = core::flex::stiffness_contrast(req.structure, fm.plane(core::flex::Plane::pitch).beam);
-        contrast > 1e6)
-      warnings.push_back("the stiffest elastic element (EI / length) is " + core::format_number(contrast, 3) +
-                         " times the softest joint spring: round-off in the stiffness matrix may cost the lowest modes "
-                         "their accuracy; declare very stiff segments rigid (segments[].rigid) or use fewer elements");
-    for (const auto& w : core::describe_clamps(state.condition.clamps)) warnings.push_back(w);
+    model_warnings(req, fm, k, state, warnings);
     if (ctx.cancel && ctx.cancel->load()) return cancelled_result();
-    const core::flex::TwistModes tw = core::flex::twist_modes(req.structure, req.flex.beam, 6);
-    json twist = json::array();
-    for (std::size_t i = 0; i < tw.omega_rad_s.size(); ++i)
-      twist.push_back({{"omega_rad_s", tw.omega_rad_s[i]}, {"frequency_hz", units::rad_s_to_hz(tw.omega_rad_s[i])},
-                       {"generalized_inertia_kg_m2", tw.generalized_inertia[i]}});
     json result = {
         {"status", core::flex::to_string(k.status)},
         {"message", k.message.empty() ? "elastic corrections at the resonant state" : k.message},
         {"resonance", {{"time_s", t}, {"crossed", res.crossed}, {"closest_p_ss_over_p_res", res.closest_ratio}}},
         {"rigid_state", state_json(state)},
-        {"modes",
-         {{"rigid", {{"mass_kg", rp.mass_kg}, {"x_cg_m", rp.x_cg_m}, {"pitch_inertia_kg_m2", rp.pitch_inertia_kg_m2}}},
-          {"station_m", fm.plane(core::flex::Plane::pitch).beam.station_m},
-          {"pitch", modes_json(fm.plane(core::flex::Plane::pitch), req.shapes_reported)},
-          {"yaw", modes_json(fm.plane(core::flex::Plane::yaw), req.shapes_reported)},
-          {"twist", std::move(twist)}}},
+        {"modes", all_modes_json(req, fm)},
         {"correction", correction_json(k, fm, state.condition)},
     };
     if (req.iterate) {
       const core::flex::IterationResult it = core::flex::iterate_rpm_flexcor(req.c, req.model, fm, req.iteration);
       if (it.status == "cancelled") return cancelled_result();
       for (const auto& w : it.warnings) warnings.push_back(w);
-      result["iteration"] = {{"status", it.status},
-                             {"message", it.message},
-                             {"converged_on", it.converged_on},
-                             {"tolerance", core::flex::to_string(req.iteration.tolerance)},
-                             {"tolerance_units", req.iteration.tolerance == core::flex::ToleranceKind::cg_offset ||
-                                                         req.iteration.tolerance == core::flex::ToleranceKind::delcg
-                                                     ? "m"
-                                                 : req.iteration.tolerance == core::flex::ToleranceKind::c_m0_intercept
-                                                     ? "c_m0"
-                                                     : "rad"},
-                             {"time_s", it.time_s},
-                             {"passes", passes_json(it)}};
+      result["iteration"] = iteration_json(it, req.iteration.tolerance);
     }
     result["warnings"] = std::move(warnings);
     return result;

@@ -137,148 +137,196 @@ struct PendingEvent {
   std::string stage;
 };
 
+// generate_trajectory's steps: the stage events and the integration segments between the
+// known discontinuities, one CVODE step at a time with the output grid, the root events
+// (rail exit, apogee, impact), and the segment ends.
+class Generator {
+ public:
+  Generator(const TrajectorySpec& spec, const Vehicle& vehicle)
+      : spec_(spec), stages_(spec.stages), flight_(spec, vehicle, stages_),
+        cv_(
+            4, [this](double t, const double* y, double* yd) { flight_.rhs(t, y, yd); }, spec.integrator, 3,
+            [this](double t, const double* y, double* g) { flight_.roots(t, y, g); }) {}
+
+  TrajectoryResult run();
+
+ private:
+  enum class Step { more, segment_end, done };
+  void plan_events();
+  void record_events_at(double te, const double* ye);
+  void push_sample(const TrajectorySample& s);
+  void restart(double t0, const double* y0);
+  Step step();
+  void sample_grid(double tr);
+  Step on_root();
+  bool end_segment(std::size_t seg);
+  Step stop(TrajectoryResult::Status status, std::string message);
+
+  const TrajectorySpec& spec_;
+  const StageModel stages_;
+  Flight flight_;
+  Cvode cv_;
+  TrajectoryResult out_;
+  std::vector<PendingEvent> pending_;
+  std::size_t next_event_ = 0;
+  double last_burnout_ = 0;
+  std::vector<double> seg_ends_;
+  double y_[4] = {0.0, 0.0, 0.0, 0.0};
+  double t_ = 0;
+  long next_out_ = 1;      // the next grid sample is next_out_ * output_interval_s
+  long steps_before_ = 0;  // steps of the integrations before the last reset
+  double dky_[4] = {0.0, 0.0, 0.0, 0.0};
+};
+
+// Ignition, burnout and separation of every stage, in time order; the segments end at the
+// stack's discontinuities and at max_time_s.
+void Generator::plan_events() {
+  for (std::size_t i = 0; i < stages_.stages().size(); ++i) {
+    const Stage& st = stages_.stages()[i];
+    const std::string name = st.name.empty() ? "stage " + std::to_string(i + 1) : st.name;
+    pending_.push_back({st.ignition_s, TrajectoryEvent::Kind::ignition, name});
+    pending_.push_back({stages_.burnout_s(i), TrajectoryEvent::Kind::burnout, name});
+    if (st.separation_s) pending_.push_back({*st.separation_s, TrajectoryEvent::Kind::separation, name});
+  }
+  std::stable_sort(pending_.begin(), pending_.end(), [](const PendingEvent& a, const PendingEvent& b) { return a.t < b.t; });
+  for (std::size_t i = 0; i < stages_.stages().size(); ++i) last_burnout_ = std::max(last_burnout_, stages_.burnout_s(i));
+  for (double b : stages_.discontinuities())
+    if (b > 0 && b < spec_.max_time_s) seg_ends_.push_back(b);
+  seg_ends_.push_back(spec_.max_time_s);
+}
+
+void Generator::record_events_at(double te, const double* ye) {
+  while (next_event_ < pending_.size() && pending_[next_event_].t <= te) {
+    TrajectoryEvent e{pending_[next_event_].kind, pending_[next_event_].stage, flight_.sample(te, ye, true)};
+    out_.events.push_back(std::move(e));
+    ++next_event_;
+  }
+}
+
+void Generator::push_sample(const TrajectorySample& s) {
+  if (!out_.samples.empty() && s.time_s <= out_.samples.back().time_s) out_.samples.back() = s;
+  else out_.samples.push_back(s);
+}
+
+void Generator::restart(double t0, const double* y0) {
+  steps_before_ += cv_.steps();
+  cv_.reset(t0, y0);
+}
+
+Generator::Step Generator::stop(TrajectoryResult::Status status, std::string message) {
+  out_.status = status;
+  out_.message = std::move(message);
+  return Step::done;
+}
+
+// Samples on the output grid inside the step just taken, [t, tr). A grid time within
+// round-off below t (left by the step before, or by a restart at t) is taken at t, where the
+// interpolant is valid.
+void Generator::sample_grid(double tr) {
+  const double eps = 1e-12 * (1.0 + std::fabs(tr));
+  for (double tk = double(next_out_) * spec_.output_interval_s; tk < tr - eps;
+       tk = double(++next_out_) * spec_.output_interval_s) {
+    const double te = std::max(tk, t_);
+    cv_.dky(te, 0, dky_);
+    push_sample(flight_.sample(te, dky_, true));
+  }
+}
+
+// A root at t_: rail exit (the right-hand side changes: restart), apogee, impact.
+Generator::Step Generator::on_root() {
+  int dir[3] = {0, 0, 0};
+  cv_.root_info(dir);
+  if (dir[0] != 0 && flight_.on_rail) {
+    flight_.on_rail = false;
+    out_.events.push_back({TrajectoryEvent::Kind::rail_exit, "", flight_.sample(t_, y_, true)});
+    push_sample(out_.events.back().at);
+    restart(t_, y_);  // gamma is free from here: the right-hand side changes
+    return Step::more;
+  }
+  if (dir[1] < 0 && !flight_.after_apogee) {
+    flight_.after_apogee = true;
+    out_.events.push_back({TrajectoryEvent::Kind::apogee, "", flight_.sample(t_, y_, true)});
+    push_sample(out_.events.back().at);
+    return spec_.end == TrajectorySpec::End::apogee ? Step::done : Step::more;
+  }
+  if (dir[2] < 0 && flight_.after_apogee) {
+    out_.events.push_back({TrajectoryEvent::Kind::impact, "", flight_.sample(t_, y_, true)});
+    push_sample(out_.events.back().at);
+    return Step::done;
+  }
+  return Step::more;
+}
+
+// One CVODE step (one-step mode) with its grid samples and root events.
+Generator::Step Generator::step() {
+  if (spec_.cancel && spec_.cancel->load(std::memory_order_relaxed))
+    return stop(TrajectoryResult::Status::cancelled, "the generation was cancelled at t = " + std::to_string(t_) + " s");
+  double tr = 0;
+  const Cvode::Outcome o = cv_.advance(flight_.segment_end, true, &tr);
+  if (o == Cvode::Outcome::failed)
+    return stop(TrajectoryResult::Status::integrator_failed,
+                "the integrator failed at t = " + std::to_string(t_) + " s: " + cv_.error());
+  // One-step mode: CVODE's own step limit counts per call, so the flight's is kept here.
+  if (steps_before_ + cv_.steps() > spec_.integrator.max_steps)
+    return stop(TrajectoryResult::Status::integrator_failed,
+                "the integration took more than max_steps = " + std::to_string(spec_.integrator.max_steps) +
+                    " steps and stopped at t = " + std::to_string(tr) + " s");
+  sample_grid(tr);
+  t_ = tr;
+  std::copy(cv_.y(), cv_.y() + 4, y_);
+  if (o == Cvode::Outcome::root) return on_root();
+  return tr >= flight_.segment_end ? Step::segment_end : Step::more;
+}
+
+// Segment end: a stage event (or max_time_s). True when the run ends there.
+bool Generator::end_segment(std::size_t seg) {
+  record_events_at(t_, y_);
+  push_sample(flight_.sample(t_, y_, true));
+  bool done = false;
+  if (flight_.on_rail && y_[kV] <= 0 && t_ >= last_burnout_) {
+    stop(TrajectoryResult::Status::no_liftoff,
+         "the vehicle never left the rail: thrust did not exceed the weight component along the rail");
+    done = true;
+  }
+  if (seg + 1 == seg_ends_.size() && !done) {
+    stop(TrajectoryResult::Status::time_limit, "max_time_s reached before the end event");
+    done = true;
+  }
+  return done;
+}
+
+TrajectoryResult Generator::run() {
+  plan_events();
+  y_[kGamma] = spec_.launch_elevation_rad;
+  y_[kH] = spec_.launch_altitude_m;
+  record_events_at(0.0, y_);
+  push_sample(flight_.sample(0.0, y_, true));
+  bool done = false;
+  for (std::size_t seg = 0; seg < seg_ends_.size() && !done; ++seg) {
+    flight_.segment_end = seg_ends_[seg];
+    restart(t_, y_);
+    Step s = Step::more;
+    while (s == Step::more) s = step();
+    if (s == Step::done) break;
+    done = end_segment(seg);
+  }
+  if (out_.status == TrajectoryResult::Status::completed)
+    out_.message = spec_.end == TrajectorySpec::End::apogee ? "integrated from launch to apogee"
+                                                            : "integrated from launch to impact";
+  std::stable_sort(out_.events.begin(), out_.events.end(),
+                   [](const TrajectoryEvent& a, const TrajectoryEvent& b) { return a.at.time_s < b.at.time_s; });
+  out_.steps = steps_before_ + cv_.steps();
+  out_.mach_clamped = flight_.mach_clamped;
+  out_.above_us76 = flight_.above_us76;
+  return std::move(out_);
+}
+
 }  // namespace
 
 TrajectoryResult generate_trajectory(const TrajectorySpec& spec, const Vehicle& vehicle) {
   if (auto issues = validate(spec, ""); !issues.empty())
     throw std::invalid_argument("generate_trajectory: " + issues.front().pointer + " " + issues.front().detail);
-  const StageModel stages(spec.stages);
-  Flight flight(spec, vehicle, stages);
-  TrajectoryResult out;
-
-  std::vector<PendingEvent> pending;
-  for (std::size_t i = 0; i < stages.stages().size(); ++i) {
-    const Stage& st = stages.stages()[i];
-    const std::string name = st.name.empty() ? "stage " + std::to_string(i + 1) : st.name;
-    pending.push_back({st.ignition_s, TrajectoryEvent::Kind::ignition, name});
-    pending.push_back({stages.burnout_s(i), TrajectoryEvent::Kind::burnout, name});
-    if (st.separation_s) pending.push_back({*st.separation_s, TrajectoryEvent::Kind::separation, name});
-  }
-  std::stable_sort(pending.begin(), pending.end(), [](const PendingEvent& a, const PendingEvent& b) { return a.t < b.t; });
-  double last_burnout = 0;
-  for (std::size_t i = 0; i < stages.stages().size(); ++i) last_burnout = std::max(last_burnout, stages.burnout_s(i));
-
-  std::vector<double> seg_ends;
-  for (double b : stages.discontinuities())
-    if (b > 0 && b < spec.max_time_s) seg_ends.push_back(b);
-  seg_ends.push_back(spec.max_time_s);
-
-  Cvode cv(
-      4, [&](double t, const double* y, double* yd) { flight.rhs(t, y, yd); }, spec.integrator, 3,
-      [&](double t, const double* y, double* g) { flight.roots(t, y, g); });
-  double y[4] = {0.0, spec.launch_elevation_rad, spec.launch_altitude_m, 0.0};
-  double t = 0;
-  std::size_t next_event = 0;
-  auto record_events_at = [&](double te, const double* ye) {
-    while (next_event < pending.size() && pending[next_event].t <= te) {
-      TrajectoryEvent e{pending[next_event].kind, pending[next_event].stage, flight.sample(te, ye, true)};
-      out.events.push_back(std::move(e));
-      ++next_event;
-    }
-  };
-  auto push_sample = [&](const TrajectorySample& s) {
-    if (!out.samples.empty() && s.time_s <= out.samples.back().time_s) out.samples.back() = s;
-    else out.samples.push_back(s);
-  };
-  record_events_at(0.0, y);
-  push_sample(flight.sample(0.0, y, true));
-  long next_out = 1;        // the next grid sample is next_out * output_interval_s
-  long steps_before = 0;    // steps of the integrations before the last reset
-  bool done = false;
-  double dky[4];
-  auto restart = [&](double t0, const double* y0) {
-    steps_before += cv.steps();
-    cv.reset(t0, y0);
-  };
-
-  for (std::size_t seg = 0; seg < seg_ends.size() && !done; ++seg) {
-    flight.segment_end = seg_ends[seg];
-    restart(t, y);
-    while (!done) {
-      if (spec.cancel && spec.cancel->load(std::memory_order_relaxed)) {
-        out.status = TrajectoryResult::Status::cancelled;
-        out.message = "the generation was cancelled at t = " + std::to_string(t) + " s";
-        done = true;
-        break;
-      }
-      double tr = 0;
-      const Cvode::Outcome o = cv.advance(flight.segment_end, true, &tr);
-      if (o == Cvode::Outcome::failed) {
-        out.status = TrajectoryResult::Status::integrator_failed;
-        out.message = "the integrator failed at t = " + std::to_string(t) + " s: " + cv.error();
-        done = true;
-        break;
-      }
-      // One-step mode: CVODE's own step limit counts per call, so the flight's is kept here.
-      if (steps_before + cv.steps() > spec.integrator.max_steps) {
-        out.status = TrajectoryResult::Status::integrator_failed;
-        out.message = "the integration took more than max_steps = " + std::to_string(spec.integrator.max_steps) +
-                      " steps and stopped at t = " + std::to_string(tr) + " s";
-        done = true;
-        break;
-      }
-      // Samples on the output grid inside the step just taken, [t, tr). A grid time within
-      // round-off below t (left by the step before, or by a restart at t) is taken at t,
-      // where the interpolant is valid.
-      const double eps = 1e-12 * (1.0 + std::fabs(tr));
-      for (double tk = double(next_out) * spec.output_interval_s; tk < tr - eps;
-           tk = double(++next_out) * spec.output_interval_s) {
-        const double te = std::max(tk, t);
-        cv.dky(te, 0, dky);
-        push_sample(flight.sample(te, dky, true));
-      }
-      t = tr;
-      std::copy(cv.y(), cv.y() + 4, y);
-      if (o == Cvode::Outcome::root) {
-        int dir[3] = {0, 0, 0};
-        cv.root_info(dir);
-        if (dir[0] != 0 && flight.on_rail) {
-          flight.on_rail = false;
-          out.events.push_back({TrajectoryEvent::Kind::rail_exit, "", flight.sample(t, y, true)});
-          push_sample(out.events.back().at);
-          restart(t, y);  // gamma is free from here: the right-hand side changes
-          continue;
-        }
-        if (dir[1] < 0 && !flight.after_apogee) {
-          flight.after_apogee = true;
-          out.events.push_back({TrajectoryEvent::Kind::apogee, "", flight.sample(t, y, true)});
-          push_sample(out.events.back().at);
-          if (spec.end == TrajectorySpec::End::apogee) done = true;
-          continue;
-        }
-        if (dir[2] < 0 && flight.after_apogee) {
-          out.events.push_back({TrajectoryEvent::Kind::impact, "", flight.sample(t, y, true)});
-          push_sample(out.events.back().at);
-          done = true;
-        }
-        continue;
-      }
-      if (tr >= flight.segment_end) break;
-    }
-    if (done) break;
-    // Segment end: a stage event (or max_time_s).
-    record_events_at(t, y);
-    push_sample(flight.sample(t, y, true));
-    if (flight.on_rail && y[kV] <= 0 && t >= last_burnout) {
-      out.status = TrajectoryResult::Status::no_liftoff;
-      out.message = "the vehicle never left the rail: thrust did not exceed the weight component along the rail";
-      done = true;
-    }
-    if (seg + 1 == seg_ends.size() && !done) {
-      out.status = TrajectoryResult::Status::time_limit;
-      out.message = "max_time_s reached before the end event";
-      done = true;
-    }
-  }
-  if (out.status == TrajectoryResult::Status::completed)
-    out.message = spec.end == TrajectorySpec::End::apogee ? "integrated from launch to apogee"
-                                                          : "integrated from launch to impact";
-  std::stable_sort(out.events.begin(), out.events.end(),
-                   [](const TrajectoryEvent& a, const TrajectoryEvent& b) { return a.at.time_s < b.at.time_s; });
-  out.steps = steps_before + cv.steps();
-  out.mach_clamped = flight.mach_clamped;
-  out.above_us76 = flight.above_us76;
-  return out;
+  return Generator(spec, vehicle).run();
 }
 
 Trajectory case_trajectory(const TrajectoryResult& r) {

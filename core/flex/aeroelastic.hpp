@@ -166,7 +166,7 @@ class FlexModel {
   static int mesh_elements(const Structure& s, const FlexOptions& o, double diameter_m, double nozzle_x_m);
 
  private:
-  struct PlaneSolve;
+  class CorrectionProblem;
   bool stop_requested() const;
   static FlexCorrection cancelled_correction();
   Structure s_;

@@ -61,19 +61,18 @@ std::vector<double> beam_stations(const Structure& s, const BeamOptions& o, cons
   return stations;
 }
 
-BeamModel build_beam(const Structure& s, Plane plane, const BeamOptions& o, const std::vector<double>& extra) {
-  BeamModel b;
-  b.station_m = beam_stations(s, o, extra);
-  const int ns = static_cast<int>(b.station_m.size());
+namespace {
 
-  // Joints by station.
+// The DOFs per station (deflection, fore and aft slope: two slopes at a joint) and the
+// joints' stations.
+void number_dofs(const Structure& s, BeamModel& b) {
+  const int ns = static_cast<int>(b.station_m.size());
   std::vector<int> joint_at(ns, -1);
   for (std::size_t j = 0; j < s.joints.size(); ++j) {
     const int i = b.station_index(s.joints[j].x_m);
     joint_at[i] = static_cast<int>(j);
     b.joint_station.push_back(i);
   }
-  // DOF numbering.
   int next = 0;
   b.w_dof.resize(ns);
   b.theta_fore_dof.resize(ns);
@@ -83,12 +82,15 @@ BeamModel build_beam(const Structure& s, Plane plane, const BeamOptions& o, cons
     b.theta_fore_dof[i] = next++;
     b.theta_aft_dof[i] = joint_at[i] >= 0 ? next++ : b.theta_fore_dof[i];
   }
-  const int n = next;
-  b.stiffness = Eigen::MatrixXd::Zero(n, n);
-  b.mass_translational = Eigen::MatrixXd::Zero(n, n);
-  b.rotary_roll = Eigen::VectorXd::Zero(n);
+  b.stiffness = Eigen::MatrixXd::Zero(next, next);
+  b.mass_translational = Eigen::MatrixXd::Zero(next, next);
+  b.rotary_roll = Eigen::VectorXd::Zero(next);
+}
 
-  // Elements.
+// The elements' stiffness (none for a rigid segment's) and consistent mass; returns which
+// elements are rigid.
+std::vector<char> assemble_elements(const Structure& s, Plane plane, BeamModel& b) {
+  const int ns = static_cast<int>(b.station_m.size());
   std::size_t seg = 0;
   std::vector<char> rigid_element(ns > 0 ? ns - 1 : 0, 0);
   for (int i = 0; i + 1 < ns; ++i) {
@@ -108,29 +110,36 @@ BeamModel build_beam(const Structure& s, Plane plane, const BeamOptions& o, cons
         b.mass_translational(idx[r], idx[c]) += me(r, c);
       }
   }
-  if (std::find(rigid_element.begin(), rigid_element.end(), 1) != rigid_element.end()) {
-    // Sweep from the nose: each DOF is a new independent one, or (across a rigid element)
-    // the rigid-body continuation of the node before it.
-    Eigen::MatrixXd T = Eigen::MatrixXd::Zero(n, n);
-    int r = 0;
-    auto fresh = [&](int dof) { T(dof, r++) = 1.0; };
-    fresh(b.w_dof[0]);
-    fresh(b.theta_fore_dof[0]);
-    if (b.theta_aft_dof[0] != b.theta_fore_dof[0]) fresh(b.theta_aft_dof[0]);
-    for (int i = 0; i + 1 < ns; ++i) {
-      const int w0 = b.w_dof[i], t0 = b.theta_aft_dof[i], w1 = b.w_dof[i + 1], t1 = b.theta_fore_dof[i + 1];
-      if (rigid_element[i]) {
-        T.row(w1) = T.row(w0) + (b.station_m[i + 1] - b.station_m[i]) * T.row(t0);
-        T.row(t1) = T.row(t0);
-      } else {
-        fresh(w1);
-        fresh(t1);
-      }
-      if (b.theta_aft_dof[i + 1] != t1) fresh(b.theta_aft_dof[i + 1]);  // a joint: its own rotation
+  return rigid_element;
+}
+
+// u = T u_r with rigid elements: a sweep from the nose, where each DOF is a new independent
+// one or (across a rigid element) the rigid-body continuation of the node before it.
+void rigid_map(const std::vector<char>& rigid_element, BeamModel& b) {
+  if (std::find(rigid_element.begin(), rigid_element.end(), 1) == rigid_element.end()) return;
+  const int n = b.dofs(), ns = static_cast<int>(b.station_m.size());
+  Eigen::MatrixXd T = Eigen::MatrixXd::Zero(n, n);
+  int r = 0;
+  auto fresh = [&](int dof) { T(dof, r++) = 1.0; };
+  fresh(b.w_dof[0]);
+  fresh(b.theta_fore_dof[0]);
+  if (b.theta_aft_dof[0] != b.theta_fore_dof[0]) fresh(b.theta_aft_dof[0]);
+  for (int i = 0; i + 1 < ns; ++i) {
+    const int w0 = b.w_dof[i], t0 = b.theta_aft_dof[i], w1 = b.w_dof[i + 1], t1 = b.theta_fore_dof[i + 1];
+    if (rigid_element[i]) {
+      T.row(w1) = T.row(w0) + (b.station_m[i + 1] - b.station_m[i]) * T.row(t0);
+      T.row(t1) = T.row(t0);
+    } else {
+      fresh(w1);
+      fresh(t1);
     }
-    b.rigid_map = T.leftCols(r);
+    if (b.theta_aft_dof[i + 1] != t1) fresh(b.theta_aft_dof[i + 1]);  // a joint: its own rotation
   }
-  // Joint springs between the fore and aft slopes.
+  b.rigid_map = T.leftCols(r);
+}
+
+// The joint springs between the fore and aft slopes, and the blocks lumped at their nodes.
+void joints_and_blocks(const Structure& s, Plane plane, BeamModel& b) {
   for (std::size_t j = 0; j < s.joints.size(); ++j) {
     const int i = b.joint_station[j];
     const double k = plane == Plane::pitch ? s.joints[j].k_y_n_m_rad : s.joints[j].k_z_n_m_rad;
@@ -140,7 +149,6 @@ BeamModel build_beam(const Structure& s, Plane plane, const BeamOptions& o, cons
     b.stiffness(f, a) -= k;
     b.stiffness(a, f) -= k;
   }
-  // Blocks.
   b.mass = b.mass_translational;
   for (const auto& blk : s.blocks) {
     const int i = b.station_index(blk.x_m);
@@ -150,6 +158,16 @@ BeamModel build_beam(const Structure& s, Plane plane, const BeamOptions& o, cons
     b.mass(b.theta_dof(i), b.theta_dof(i)) += blk.pitch_inertia_kg_m2;
     b.rotary_roll(b.theta_dof(i)) += blk.roll_inertia_kg_m2;
   }
+}
+
+}  // namespace
+
+BeamModel build_beam(const Structure& s, Plane plane, const BeamOptions& o, const std::vector<double>& extra) {
+  BeamModel b;
+  b.station_m = beam_stations(s, o, extra);
+  number_dofs(s, b);
+  rigid_map(assemble_elements(s, plane, b), b);
+  joints_and_blocks(s, plane, b);
   return b;
 }
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+#include <utility>
 
 #include "core/cg_tolerance.hpp"
 #include "core/format.hpp"
@@ -307,137 +309,209 @@ std::string branch_diagnosis(const std::vector<FlexPass>& passes) {
 
 }  // namespace
 
+namespace {
+
+// The passes of the RPM-FLEXCOR iteration (docs/physics.md §6, "Iterating with RPM"), one
+// named step each: the rigid pass, a FLEXCOR pass (state, correction, relaxation, corrected
+// vehicle, tolerance), the convergence test, and the closing messages.
+class Passes {
+ public:
+  Passes(const Case& rigid, AeroModel model, const FlexModel& flex, const IterationOptions& o, ToleranceFunction tol,
+         IterationResult& out)
+      : rigid_(rigid), model_(model), flex_(flex), o_(o), tol_(std::move(tol)), out_(out), rigid_flight_(rigid) {
+    if (!tol_) tol_ = [this](const Case& c, double tt) {
+      return single_point_tolerance(c, model_, o_.tolerance, tt, o_.seed_p_res);
+    };
+  }
+
+  void rigid_pass();
+  // Pass n; true when the iteration ends with it (out holds the outcome).
+  bool pass(int n);
+  void not_converged();
+
+ private:
+  bool intercept() const { return o_.tolerance == ToleranceKind::c_m0_intercept || o_.tolerance == ToleranceKind::eps_intercept; }
+  bool cm0() const { return o_.tolerance == ToleranceKind::c_m0_intercept; }
+  bool cancelled(const std::string& when);
+  ResonantState rpm_state(const Case& c, double tt);
+  Asymmetries physical_asymmetries(const FlexPass& prev) const;
+  Case state_case(const FlexPass& prev, const Asymmetries& phys, int n) const;
+  void relax(const FlexPass& prev, FlexPass& pn) const;
+  bool intercept_tolerance(const FlexPass& prev, FlexPass& pn, const Asymmetries& phys, double tn);
+  bool judge(const FlexPass& prev, FlexPass& pn, int n);
+
+  const Case& rigid_;
+  const AeroModel model_;
+  const FlexModel& flex_;
+  const IterationOptions& o_;
+  ToleranceFunction tol_;
+  IterationResult& out_;
+  const FlightModel rigid_flight_;
+};
+
+// RPM's resonant state, from the chosen source (the linear trim when the resonance analysis
+// finds no trim, with a warning).
+ResonantState Passes::rpm_state(const Case& c, double tt) {
+  if (o_.rigid_state == RigidStateSource::resonance) {
+    const ResonanceStateResult r = resonance_analysis_state(c, model_, tt, o_.seed_p_res);
+    if (r.ok) return r.state;
+    out_.warnings.push_back("t = " + num(tt) + " s: " + r.message + "; the linear trim was used");
+  }
+  return linear_resonant_state(c, model_, tt, o_.seed_p_res);
+}
+
+bool Passes::cancelled(const std::string& when) {
+  out_.status = "cancelled";
+  out_.message = "the iteration was cancelled " + when + "; the passes so far are reported";
+  return true;
+}
+
+void Passes::rigid_pass() {
+  out_.resonance = nominal_resonance_time(rigid_, o_.seed_p_res);
+  out_.time_s = o_.time_s ? *o_.time_s : out_.resonance.time_s;
+  FlexPass p0;
+  p0.corrected = rigid_;
+  p0.state = rpm_state(rigid_, out_.time_s);
+  p0.tolerance = tol_(rigid_, out_.time_s);
+  p0.rpm_alpha_t_rad = std::abs(p0.state.xi);
+  out_.passes.push_back(p0);
+  out_.status = "not_converged";
+}
+
+// The physical asymmetries FLEXCOR loads the structure with: the rigid ones, with the
+// searched magnitude at the previous pass's intercept.
+Asymmetries Passes::physical_asymmetries(const FlexPass& prev) const {
+  Asymmetries phys = rigid_.asymmetries;
+  if (intercept() && prev.tolerance.value) {
+    phys.cg_offset_m = 0.0;
+    (cm0() ? phys.c_m0 : phys.thrust_misalignment_rad) = *prev.tolerance.value;
+  }
+  return phys;
+}
+
+// The vehicle RPM's resonant state is taken on: the previous pass's corrected vehicle at
+// the physical asymmetries.
+Case Passes::state_case(const FlexPass& prev, const Asymmetries& phys, int n) const {
+  if (!intercept()) return prev.corrected;
+  Case tmp = rigid_;
+  tmp.asymmetries = phys;
+  return n == 1 ? tmp : apply_correction(tmp, prev.correction, prev.flex_condition);
+}
+
+// Under-relaxation of the constant (slop-driven) increments between passes.
+void Passes::relax(const FlexPass& prev, FlexPass& pn) const {
+  if (pn.pass < 2 || !(o_.relaxation < 1.0)) return;
+  const double w = o_.relaxation;
+  pn.correction.d_c_m0 = w * pn.correction.d_c_m0 + (1 - w) * prev.correction.d_c_m0;
+  pn.correction.d_eps = w * pn.correction.d_eps + (1 - w) * prev.correction.d_eps;
+  pn.correction.d_nozzle_offset_m = w * pn.correction.d_nozzle_offset_m + (1 - w) * prev.correction.d_nozzle_offset_m;
+}
+
+// The intercept of a corrected vehicle. The constant increments are linear in the searched
+// asymmetry except for the slop: carry the pass's increments and scale their linear part with
+// the magnitude. False when cancelled.
+bool Passes::intercept_tolerance(const FlexPass& prev, FlexPass& pn, const Asymmetries& phys, double tn) {
+  const bool c = cm0();
+  Asymmetries unit;
+  (c ? unit.c_m0 : unit.thrust_misalignment_rad) = 1.0;
+  (c ? unit.c_m0_angle_rad : unit.thrust_misalignment_angle_rad) =
+      c ? rigid_.asymmetries.c_m0_angle_rad : rigid_.asymmetries.thrust_misalignment_angle_rad;
+  const FlightCondition& rigid_fc = pn.flex_condition;
+  const FlexCorrection per_unit = flex_.correct(rigid_fc, unit, {}, {}, /*with_slop=*/false);
+  if (per_unit.status == FlexStatus::cancelled) return false;
+  const double at = *prev.tolerance.value;
+  const FlexCorrection fixed = pn.correction;
+  pn.tolerance = magnitude_intercept(
+      [&](double mag) {
+        FlexCorrection k = fixed;
+        k.d_c_m0 += (mag - at) * per_unit.d_c_m0;
+        k.d_eps += (mag - at) * per_unit.d_eps;
+        k.d_nozzle_offset_m += (mag - at) * per_unit.d_nozzle_offset_m;
+        Case cc = rigid_;
+        cc.asymmetries = phys;
+        (c ? cc.asymmetries.c_m0 : cc.asymmetries.thrust_misalignment_rad) = mag;
+        return apply_correction(cc, k, rigid_fc);
+      },
+      model_, o_.tolerance, tn, o_.seed_p_res);
+  return true;
+}
+
+// The change against the previous pass (the tolerance, or the resonant amplitude when a pass
+// has no tolerance); true when it is within convergence_fraction.
+bool Passes::judge(const FlexPass& prev, FlexPass& pn, int n) {
+  const bool on_tolerance = pn.tolerance.value && prev.tolerance.value && *prev.tolerance.value != 0.0;
+  if (on_tolerance) {
+    pn.change_fraction = (*pn.tolerance.value - *prev.tolerance.value) / std::fabs(*prev.tolerance.value);
+    out_.converged_on = "tolerance";
+  } else if (prev.rpm_alpha_t_rad > 0) {
+    // No tolerance exists on one of the passes: converge on the resonant amplitude instead.
+    pn.change_fraction = (pn.rpm_alpha_t_rad - prev.rpm_alpha_t_rad) / prev.rpm_alpha_t_rad;
+    out_.converged_on = "resonant_alpha_t";
+  }
+  if (!(pn.change_fraction && std::fabs(*pn.change_fraction) <= o_.convergence_fraction)) return false;
+  out_.status = on_tolerance ? "converged" : "converged_without_tolerance";
+  out_.message = std::string(on_tolerance ? "the tolerance" : "the resonant trim amplitude") + " changed by " +
+                 num(100 * *pn.change_fraction) + "% on pass " + std::to_string(n) + ", within " +
+                 num(100 * o_.convergence_fraction) + "%" + (on_tolerance ? "" : "; no tolerance: " + pn.tolerance.message);
+  return true;
+}
+
+bool Passes::pass(int n) {
+  if (o_.cancel && o_.cancel->load(std::memory_order_relaxed)) return cancelled("before pass " + std::to_string(n));
+  const FlexPass& prev = out_.passes.back();
+  FlexPass pn;
+  pn.pass = n;
+  // The time the previous tolerance was set at (a trajectory-wide tolerance names it), else t.
+  const double tn = prev.tolerance.time_s.value_or(out_.time_s);
+  const Asymmetries phys = physical_asymmetries(prev);
+  pn.state = rpm_state(state_case(prev, phys, n), tn);
+  // FLEXCOR on the physical (rigid) aerodynamics, at the resonant state.
+  pn.flex_condition = rigid_flight_.at(tn);
+  pn.correction = flex_.correct(pn.flex_condition, phys, pn.state.gamma);
+  if (pn.correction.status == FlexStatus::cancelled) return cancelled("in pass " + std::to_string(n));
+  if (pn.correction.status == FlexStatus::divergence) {
+    out_.passes.push_back(pn);
+    out_.status = "divergence";
+    out_.message = pn.correction.message;
+    return true;
+  }
+  relax(prev, pn);
+  Case base = rigid_;
+  base.asymmetries = phys;
+  pn.corrected = apply_correction(base, pn.correction, pn.flex_condition);
+  if (intercept() && prev.tolerance.value) {
+    if (!intercept_tolerance(prev, pn, phys, tn)) return cancelled("in pass " + std::to_string(n));
+  } else {
+    pn.tolerance = tol_(pn.corrected, tn);
+  }
+  // RPM on the corrected vehicle: its resonant trim amplitude (the fallback measure).
+  pn.rpm_alpha_t_rad = std::abs(rpm_state(pn.corrected, tn).xi);
+  const bool done = judge(prev, pn, n);
+  out_.passes.push_back(pn);
+  return done;
+}
+
+void Passes::not_converged() {
+  if (!out_.passes.back().tolerance.value) {
+    out_.status = "no_tolerance";
+    out_.message = "pass " + std::to_string(o_.max_passes) + ": " + out_.passes.back().tolerance.message +
+                   "; the resonant trim amplitude still changed by more than " + num(100 * o_.convergence_fraction) + "%";
+    return;
+  }
+  out_.message = "the tolerance still changed by more than " + num(100 * o_.convergence_fraction) + "% after " +
+                 std::to_string(o_.max_passes) + " passes" + branch_diagnosis(out_.passes);
+}
+
+}  // namespace
+
 IterationResult iterate_rpm_flexcor(const Case& rigid, AeroModel model, const FlexModel& flex, const IterationOptions& o,
                                     ToleranceFunction tol) {
   IterationResult out;
-  // RPM's resonant state, from the chosen source (the linear trim when the resonance
-  // analysis finds no trim, with a warning).
-  auto rpm_state = [&](const Case& c, double tt) {
-    if (o.rigid_state == RigidStateSource::resonance) {
-      const ResonanceStateResult r = resonance_analysis_state(c, model, tt, o.seed_p_res);
-      if (r.ok) return r.state;
-      out.warnings.push_back("t = " + num(tt) + " s: " + r.message + "; the linear trim was used");
-    }
-    return linear_resonant_state(c, model, tt, o.seed_p_res);
-  };
-  out.resonance = nominal_resonance_time(rigid, o.seed_p_res);
-  out.time_s = o.time_s ? *o.time_s : out.resonance.time_s;
-  const double t = out.time_s;
-  if (!tol) tol = [&](const Case& c, double tt) { return single_point_tolerance(c, model, o.tolerance, tt, o.seed_p_res); };
-  const bool intercept = o.tolerance == ToleranceKind::c_m0_intercept || o.tolerance == ToleranceKind::eps_intercept;
-  const FlightModel rigid_flight(rigid);
-
-  FlexPass p0;
-  p0.corrected = rigid;
-  p0.state = rpm_state(rigid, t);
-  p0.tolerance = tol(rigid, t);
-  p0.rpm_alpha_t_rad = std::abs(p0.state.xi);
-  out.passes.push_back(p0);
-  out.status = "not_converged";
-  auto cancelled = [&](const std::string& when) {
-    out.status = "cancelled";
-    out.message = "the iteration was cancelled " + when + "; the passes so far are reported";
-    return out;
-  };
-  for (int n = 1; n <= o.max_passes; ++n) {
-    if (o.cancel && o.cancel->load(std::memory_order_relaxed)) return cancelled("before pass " + std::to_string(n));
-    const FlexPass& prev = out.passes.back();
-    FlexPass pn;
-    pn.pass = n;
-    // The time the previous tolerance was set at (a trajectory-wide tolerance names it), else t.
-    const double tn = prev.tolerance.time_s.value_or(t);
-    const FlightCondition rigid_fc = rigid_flight.at(tn);
-    const bool cm0 = o.tolerance == ToleranceKind::c_m0_intercept;
-    // The physical asymmetries FLEXCOR loads the structure with: the rigid ones, with the
-    // searched magnitude at the previous pass's intercept.
-    Asymmetries phys = rigid.asymmetries;
-    if (intercept && prev.tolerance.value) {
-      phys.cg_offset_m = 0.0;
-      (cm0 ? phys.c_m0 : phys.thrust_misalignment_rad) = *prev.tolerance.value;
-    }
-    // RPM's resonant state on the previous pass's corrected vehicle at those asymmetries.
-    Case state_case = prev.corrected;
-    if (intercept) {
-      Case tmp = rigid;
-      tmp.asymmetries = phys;
-      state_case = n == 1 ? tmp : apply_correction(tmp, prev.correction, prev.flex_condition);
-    }
-    pn.state = rpm_state(state_case, tn);
-    // FLEXCOR on the physical (rigid) aerodynamics, at the resonant state.
-    pn.flex_condition = rigid_fc;
-    pn.correction = flex.correct(rigid_fc, phys, pn.state.gamma);
-    if (pn.correction.status == FlexStatus::cancelled) return cancelled("in pass " + std::to_string(n));
-    if (pn.correction.status == FlexStatus::divergence) {
-      out.passes.push_back(pn);
-      out.status = "divergence";
-      out.message = pn.correction.message;
-      return out;
-    }
-    // Under-relaxation of the constant (slop-driven) increments between passes.
-    if (n >= 2 && o.relaxation < 1.0) {
-      const double w = o.relaxation;
-      pn.correction.d_c_m0 = w * pn.correction.d_c_m0 + (1 - w) * prev.correction.d_c_m0;
-      pn.correction.d_eps = w * pn.correction.d_eps + (1 - w) * prev.correction.d_eps;
-      pn.correction.d_nozzle_offset_m = w * pn.correction.d_nozzle_offset_m + (1 - w) * prev.correction.d_nozzle_offset_m;
-    }
-    Case base = rigid;
-    base.asymmetries = phys;
-    pn.corrected = apply_correction(base, pn.correction, rigid_fc);
-    if (intercept && prev.tolerance.value) {
-      // The constant increments are linear in the searched asymmetry except for the slop:
-      // carry the pass's increments and scale their linear part with the magnitude.
-      Asymmetries unit;
-      (cm0 ? unit.c_m0 : unit.thrust_misalignment_rad) = 1.0;
-      (cm0 ? unit.c_m0_angle_rad : unit.thrust_misalignment_angle_rad) =
-          cm0 ? rigid.asymmetries.c_m0_angle_rad : rigid.asymmetries.thrust_misalignment_angle_rad;
-      const FlexCorrection per_unit = flex.correct(rigid_fc, unit, {}, {}, /*with_slop=*/false);
-      if (per_unit.status == FlexStatus::cancelled) return cancelled("in pass " + std::to_string(n));
-      const double at = *prev.tolerance.value;
-      const FlexCorrection fixed = pn.correction;
-      pn.tolerance = magnitude_intercept(
-          [&](double mag) {
-            FlexCorrection k = fixed;
-            k.d_c_m0 += (mag - at) * per_unit.d_c_m0;
-            k.d_eps += (mag - at) * per_unit.d_eps;
-            k.d_nozzle_offset_m += (mag - at) * per_unit.d_nozzle_offset_m;
-            Case cc = rigid;
-            cc.asymmetries = phys;
-            (cm0 ? cc.asymmetries.c_m0 : cc.asymmetries.thrust_misalignment_rad) = mag;
-            return apply_correction(cc, k, rigid_fc);
-          },
-          model, o.tolerance, tn, o.seed_p_res);
-    } else {
-      pn.tolerance = tol(pn.corrected, tn);
-    }
-    // RPM on the corrected vehicle: its resonant trim amplitude (the fallback measure).
-    pn.rpm_alpha_t_rad = std::abs(rpm_state(pn.corrected, tn).xi);
-    const bool on_tolerance = pn.tolerance.value && prev.tolerance.value && *prev.tolerance.value != 0.0;
-    if (on_tolerance) {
-      pn.change_fraction = (*pn.tolerance.value - *prev.tolerance.value) / std::fabs(*prev.tolerance.value);
-      out.converged_on = "tolerance";
-    } else if (prev.rpm_alpha_t_rad > 0) {
-      // No tolerance exists on one of the passes: converge on the resonant amplitude instead.
-      pn.change_fraction = (pn.rpm_alpha_t_rad - prev.rpm_alpha_t_rad) / prev.rpm_alpha_t_rad;
-      out.converged_on = "resonant_alpha_t";
-    }
-    out.passes.push_back(pn);
-    if (pn.change_fraction && std::fabs(*pn.change_fraction) <= o.convergence_fraction) {
-      out.status = on_tolerance ? "converged" : "converged_without_tolerance";
-      out.message = std::string(on_tolerance ? "the tolerance" : "the resonant trim amplitude") + " changed by " +
-                    num(100 * *pn.change_fraction) + "% on pass " + std::to_string(n) + ", within " +
-                    num(100 * o.convergence_fraction) + "%" +
-                    (on_tolerance ? "" : "; no tolerance: " + pn.tolerance.message);
-      return out;
-    }
-  }
-  if (!out.passes.back().tolerance.value) {
-    out.status = "no_tolerance";
-    out.message = "pass " + std::to_string(o.max_passes) + ": " + out.passes.back().tolerance.message +
-                  "; the resonant trim amplitude still changed by more than " + num(100 * o.convergence_fraction) + "%";
-    return out;
-  }
-  out.message = "the tolerance still changed by more than " + num(100 * o.convergence_fraction) + "% after " +
-                std::to_string(o.max_passes) + " passes" + branch_diagnosis(out.passes);
+  Passes passes(rigid, model, flex, o, std::move(tol), out);
+  passes.rigid_pass();
+  for (int n = 1; n <= o.max_passes; ++n)
+    if (passes.pass(n)) return out;
+  passes.not_converged();
   return out;
 }
 

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numeric>
+#include <string>
 
 #include "core/format.hpp"
 
@@ -20,11 +22,13 @@ double Structure::total_mass_kg() const {
   return m;
 }
 
-Issues validate(const Structure& s, const std::string& prefix) {
-  Issues out;
-  auto add = [&](const std::string& p, const std::string& d) { out.push_back({prefix + p, d}); };
-  auto finite = [](double v) { return std::isfinite(v); };
+namespace {
 
+using Add = std::function<void(const std::string&, const std::string&)>;
+
+bool finite(double v) { return std::isfinite(v); }
+
+void check_segments(const Structure& s, const Add& add) {
   if (s.segments.empty()) add("/segments", "needs at least one beam segment");
   for (std::size_t i = 0; i < s.segments.size(); ++i) {
     const auto& g = s.segments[i];
@@ -44,11 +48,13 @@ Issues validate(const Structure& s, const std::string& prefix) {
     if (!finite(g.roll_inertia_per_length_kg_m) || g.roll_inertia_per_length_kg_m < 0)
       add(p + "/roll_inertia_per_length_kg_m", "must be >= 0");
   }
-  const double L = s.length_m();
   if (!s.segments.empty() && s.joints.empty() &&
       std::all_of(s.segments.begin(), s.segments.end(), [](const BeamSegment& g) { return g.rigid; }))
     add("/segments", "every segment is rigid and there are no joints: the body has no elastic modes");
+}
 
+void check_joints(const Structure& s, const Add& add) {
+  const double L = s.length_m();
   for (std::size_t i = 0; i < s.joints.size(); ++i) {
     const auto& j = s.joints[i];
     const std::string p = "/joints/" + std::to_string(i);
@@ -61,10 +67,11 @@ Issues validate(const Structure& s, const std::string& prefix) {
       if (std::fabs(s.joints[k].x_m - j.x_m) < 1e-9 * std::max(1.0, L))
         add(p + "/x_m", "two joints at the same station (" + num(j.x_m) + " m), see joint " + std::to_string(k));
   }
+}
 
+void check_blocks(const Structure& s, const Add& add) {
+  const double L = s.length_m();
   if (s.blocks.empty()) add("/blocks", "needs at least one mass block");
-  std::vector<std::size_t> order(s.blocks.size());
-  std::iota(order.begin(), order.end(), 0);
   for (std::size_t i = 0; i < s.blocks.size(); ++i) {
     const auto& b = s.blocks[i];
     const std::string p = "/blocks/" + std::to_string(i);
@@ -77,10 +84,15 @@ Issues validate(const Structure& s, const std::string& prefix) {
     if (!finite(b.sigma_y_kg_m)) add(p + "/sigma_y_kg_m", "must be a finite number");
     if (!finite(b.sigma_z_kg_m)) add(p + "/sigma_z_kg_m", "must be a finite number");
   }
-  // Overlap: sort by fore edge; a block overlaps an earlier one if it starts before the
-  // furthest aft edge seen so far (point blocks overlap when they share a station).
+}
+
+// Overlap: sort by fore edge; a block overlaps an earlier one if it starts before the
+// furthest aft edge seen so far (point blocks overlap when they share a station).
+void check_block_overlap(const Structure& s, const Add& add) {
+  std::vector<std::size_t> order(s.blocks.size());
+  std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return s.blocks[a].x_fore() < s.blocks[b].x_fore(); });
-  const double tol = 1e-9 * std::max(1.0, L);
+  const double tol = 1e-9 * std::max(1.0, s.length_m());
   std::size_t reach = order.empty() ? 0 : order[0];  // the block with the furthest aft edge so far
   for (std::size_t k = 1; k < order.size(); ++k) {
     const auto& prev = s.blocks[reach];
@@ -92,17 +104,21 @@ Issues validate(const Structure& s, const std::string& prefix) {
           "overlaps block " + std::to_string(reach) + " ([" + num(prev.x_fore()) + ", " + num(prev.x_aft()) + "] m)");
     if (cur.x_aft() > prev.x_aft() || (cur.x_aft() == prev.x_aft() && cur.length_m == 0)) reach = order[k];
   }
+}
 
-  // Enough inertia for one elastic mode beyond the two rigid ones: distributed mass, or at
-  // least three lumped inertias (block masses and block pitch inertias).
-  {
-    bool distributed = false;
-    int lumped = 0;
-    for (const auto& g : s.segments) distributed = distributed || g.mass_per_length_kg_m > 0;
-    for (const auto& b : s.blocks) lumped += (b.mass_kg > 0) + (b.pitch_inertia_kg_m2 > 0);
-    if (!distributed && lumped < 3 && !s.blocks.empty())
-      add("/blocks", "the mass model has no elastic mode: give three blocks, a block pitch inertia, or segment mass");
-  }
+// Enough inertia for one elastic mode beyond the two rigid ones: distributed mass, or at
+// least three lumped inertias (block masses and block pitch inertias).
+void check_mass_model(const Structure& s, const Add& add) {
+  bool distributed = false;
+  int lumped = 0;
+  for (const auto& g : s.segments) distributed = distributed || g.mass_per_length_kg_m > 0;
+  for (const auto& b : s.blocks) lumped += (b.mass_kg > 0) + (b.pitch_inertia_kg_m2 > 0);
+  if (!distributed && lumped < 3 && !s.blocks.empty())
+    add("/blocks", "the mass model has no elastic mode: give three blocks, a block pitch inertia, or segment mass");
+}
+
+void check_load_stations(const Structure& s, const Add& add) {
+  const double L = s.length_m();
   if (s.normal_force.x_m.size() != s.normal_force.weight.size())
     add("/normal_force_distribution/weight", "needs one weight per station");
   double wsum = 0.0;
@@ -115,6 +131,19 @@ Issues validate(const Structure& s, const std::string& prefix) {
   if (!finite(s.five_point_radius_m) || s.five_point_radius_m < 0) add("/five_point_radius_m", "must be >= 0");
   if (!finite(s.trim_station_m) || s.trim_station_m < 0 || s.trim_station_m > L)
     add("/trim_station_m", "station is outside the body");
+}
+
+}  // namespace
+
+Issues validate(const Structure& s, const std::string& prefix) {
+  Issues out;
+  const Add add = [&](const std::string& p, const std::string& d) { out.push_back({prefix + p, d}); };
+  check_segments(s, add);
+  check_joints(s, add);
+  check_blocks(s, add);
+  check_block_overlap(s, add);
+  check_mass_model(s, add);
+  check_load_stations(s, add);
   return out;
 }
 
