@@ -39,7 +39,7 @@ set(ROLLRES_OPENAPI_ENV ROLLRES_OPENAPI_TOOLS=${PROJECT_BINARY_DIR}/openapi-tool
 add_test(NAME openapi_tools_install COMMAND ${ROLLRES_OPENAPI_CHECK} install)
 set_tests_properties(openapi_tools_install PROPERTIES FIXTURES_SETUP openapi_tools
   ENVIRONMENT ${ROLLRES_OPENAPI_ENV} TIMEOUT 900)
-foreach(step lint typescript examples)
+foreach(step lint typescript examples units)
   add_test(NAME openapi_${step} COMMAND ${ROLLRES_OPENAPI_CHECK} ${step})
   set_tests_properties(openapi_${step} PROPERTIES FIXTURES_REQUIRED openapi_tools
     ENVIRONMENT ${ROLLRES_OPENAPI_ENV} TIMEOUT 600)
@@ -48,3 +48,9 @@ endforeach()
 # `cmake --install` into a prefix gives a working rollres (tests/support/install_check.cmake).
 add_test(NAME install_prefix COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
   -DPREFIX=${PROJECT_BINARY_DIR}/install-test -P ${CMAKE_CURRENT_SOURCE_DIR}/support/install_check.cmake)
+
+# The Python client (clients/python) against a real `rollres serve`, with Debian's python3
+# (and its python3-pandas for the DataFrame extra).
+add_test(NAME python_client COMMAND /usr/bin/python3 -m unittest discover -v -s ${PROJECT_SOURCE_DIR}/clients/python/tests)
+set_tests_properties(python_client PROPERTIES TIMEOUT 900
+  ENVIRONMENT "ROLLRES_BINARY=$<TARGET_FILE:rollres>;PYTHONPATH=${PROJECT_SOURCE_DIR}/clients/python/src")
