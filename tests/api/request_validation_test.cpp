@@ -131,7 +131,7 @@ TEST(RequestValidation, NestingDeeperThan64LevelsIs400NamingTheByteAndThePointer
   EXPECT_EQ(plan_error("resonance", j.dump()).status(), 422);
   // Brackets inside strings (escaped quotes included) do not nest.
   j = minimal_case();
-  j["vehicle"]["name"] = "\"" + std::string(1000, '[') + "\\\"";
+  j["vehicle"]["name"] = "\"" + std::string(150, '[') + "\\\"";  // names are at most 200 characters
   EXPECT_NO_THROW((void)plan("resonance", j.dump()));
 }
 
