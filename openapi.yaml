@@ -19,15 +19,20 @@ info:
 
     Jobs: `Prefer: respond-async` runs any analysis as a job (contour sweeps always are):
     `202 Accepted` with `Location: /v1/jobs/{id}` and `Retry-After`. A job is split into
-    shards (units of work) persisted in SQLite as each finishes, so a restarted server
-    resumes every queued or running job and redoes only unfinished shards. With an
+    shards (units of work) persisted in the job store as each finishes (SQLite by default;
+    PostgreSQL with `--store postgresql://...`, shared by any number of replicas, any of
+    which serves, cancels and runs any job), so a restarted server resumes every queued or
+    running job and redoes only unfinished shards. With an
     `Idempotency-Key`, the same key and request return the same job; the same key with
     another request is a 422. At most `--queue-limit` jobs (default 64) wait to start;
     beyond that, 429 with Retry-After. Each job has a wall-clock limit
     (`--job-wall-limit-s`, default 3600 s, on its running time summed over restarts: the
-    job's `run_s`); a job that was running when the server died `--job-max-interruptions`
-    times (default 3; a SIGTERM drain does not count) fails instead of resuming again, and
-    a failed job's finished shards are at `/v1/jobs/{id}/result?partial=true`. Each
+    job's `run_s`); a job whose shard was running each of `--job-max-interruptions` times
+    a server died (default 3; a SIGTERM drain does not count, and deaths while different
+    shards ran do not add up) fails instead of running it again, and a failed job's
+    finished shards are at `/v1/jobs/{id}/result?partial=true`. While the job store cannot
+    be reached or written, `/readyz` and submissions answer 503 with Retry-After; the queue
+    retries by itself. Each
     synchronous request has a wall-clock limit too (`--sync-wall-limit-s`, default 60 s;
     past it, 503 `time-limit`: send it as a job). A finished job, its result and its
     Idempotency-Key are kept for `--job-retention-s` (default 604800 s, 7 days; 0 keeps
@@ -495,7 +500,9 @@ paths:
         409 while the job is queued or running. A `failed` job answers with its error
         (problem+json, with the error's status), or, with `?partial=true`, with the shards it
         finished when it has them (a job stopped at its wall-clock or interruption limit). A
-        `cancelled` job answers with its partial result.
+        `cancelled` job answers with its partial result. A stored result is checked against its
+        SHA-256 when read: a damaged one is a 500 `stored-result-damaged` (the server log says
+        more).
       operationId: getJobResult
       parameters:
         - name: partial
@@ -555,7 +562,7 @@ paths:
     get:
       tags: [operations]
       summary: The service takes work
-      description: 503 until the job store is open and the workers run, and again while draining after SIGTERM.
+      description: 503 until the job store is open and the workers run, while the job store cannot be reached or written, and from the start of the drain after SIGTERM.
       operationId: readyz
       responses:
         '200':
@@ -668,7 +675,7 @@ components:
         request_sha256: {type: string, pattern: '^[0-9a-f]{64}$', description: SHA-256 of the canonical request}
         partial: {type: boolean, description: 'the result lacks some shards (cancelled, or failed at the wall-clock or interruption limit)'}
         run_s: {type: number, minimum: 0, description: 'wall seconds spent running, summed over every server process that ran it: live while it runs, else as of its last finished shard (or its finish); --job-wall-limit-s applies to this sum'}
-        interruptions: {type: integer, minimum: 0, description: 'times a server stopped without a clean shutdown (a crash, SIGKILL) while the job ran; at --job-max-interruptions (default 3) the job fails instead of resuming again. A SIGTERM drain is not counted.'}
+        interruptions: {type: integer, minimum: 0, description: 'shard runs of this job lost to a server that stopped without a clean shutdown (a crash, SIGKILL) while running them; when one shard has been lost --job-max-interruptions times (default 3), the job fails instead of running it again. A SIGTERM drain is not counted.'}
         error:
           description: the failure, in problem form; null unless failed
           oneOf:

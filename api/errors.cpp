@@ -19,6 +19,7 @@ const ErrorInfo& info(ErrorCode code) {
       {409, "job-not-finished", "The job has no result yet"},
       {500, "internal", "Internal error"},
       {503, "time-limit", "The computation ran past its wall-clock limit"},
+      {500, "stored-result-damaged", "The stored result is damaged"},
   };
   return kCatalog[static_cast<int>(code)];
 }

@@ -22,6 +22,7 @@ enum class ErrorCode {
   job_not_finished,   // 409: a job's result asked for before it has one
   internal,           // 500: a bug
   time_limit,         // 503: a request or job ran past its wall-clock limit
+  store_damaged,      // 500: a stored result failed its check on read
 };
 
 struct ErrorInfo {

@@ -15,6 +15,7 @@ struct Field {
   const char* env;
   const char* help;
   void (*set)(Config&, const std::string&);
+  bool switch_only = false;  // a switch: no value on the command line ("1" from the environment)
 };
 
 long to_long(const std::string& name, const std::string& v, long lo, long hi) {
@@ -45,8 +46,10 @@ const Field kFields[] = {
      [](Config& c, const std::string& v) { c.port = int(to_long("port", v, 0, 65535)); }},
     {"--data-dir", "ROLLRES_DATA_DIR", "job store directory (default ./data)",
      [](Config& c, const std::string& v) { c.data_dir = v; }},
-    {"--workers", "ROLLRES_WORKERS", "analysis worker threads (default: the core count)",
-     [](Config& c, const std::string& v) { c.workers = int(to_long("workers", v, 1, 256)); }},
+    {"--workers", "ROLLRES_WORKERS",
+     "analysis worker threads (default: the core count); 0 runs no job shards (an API-only replica: synchronous "
+     "requests get one thread)",
+     [](Config& c, const std::string& v) { c.workers = int(to_long("workers", v, 0, 256)); }},
     {"--http-threads", "ROLLRES_HTTP_THREADS", "connection threads (default 8)",
      [](Config& c, const std::string& v) { c.http_threads = int(to_long("http-threads", v, 1, 256)); }},
     {"--max-body-bytes", "ROLLRES_MAX_BODY_BYTES", "largest request body (default 8388608)",
@@ -72,6 +75,24 @@ const Field kFields[] = {
      [](Config& c, const std::string& v) { c.read_timeout_s = int(to_long("read-timeout-s", v, 1, 3600)); }},
     {"--port-file", "ROLLRES_PORT_FILE", "write the bound port to this file once listening",
      [](Config& c, const std::string& v) { c.port_file = v; }},
+    {"--store", "ROLLRES_STORE",
+     "the job store: sqlite:PATH (default sqlite:<data-dir>/rollres.db) or postgresql://user@host:port/db, which "
+     "any number of replicas share",
+     [](Config& c, const std::string& v) { c.store = v; }},
+    {"--init-store", "ROLLRES_INIT_STORE", "accept a store file that exists but holds no schema, and create one",
+     [](Config& c, const std::string& v) { c.init_store = v != "0"; }, true},
+    {"--drain-timeout-s", "ROLLRES_DRAIN_TIMEOUT_S",
+     "after SIGTERM, running shards may finish this long; the rest are checkpointed and resume (default 30)",
+     [](Config& c, const std::string& v) { c.drain_timeout_s = to_double("drain-timeout-s", v, 0.5, 3600); }},
+    {"--sync-reserved-workers", "ROLLRES_SYNC_RESERVED_WORKERS",
+     "workers that job shards may not use, kept for synchronous requests (default: a quarter, rounded up; 0 with "
+     "one worker)",
+     [](Config& c, const std::string& v) { c.sync_reserved = int(to_long("sync-reserved-workers", v, 0, 256)); }},
+    {"--replica-id", "ROLLRES_REPLICA_ID", "this replica's name in /metrics and the logs (default: the host name)",
+     [](Config& c, const std::string& v) { c.replica_id = v; }},
+    {"--lease-s", "ROLLRES_LEASE_S",
+     "a running shard's lease: a replica that dies loses its shards to the others after this long (default 10)",
+     [](Config& c, const std::string& v) { c.lease_s = to_double("lease-s", v, 1, 600); }},
 };
 
 }  // namespace
@@ -85,6 +106,11 @@ Config parse_config(const std::vector<std::string>& args) {
     std::string value;
     for (const Field& f : kFields) {
       const std::string flag = f.flag;
+      if (args[i] == flag && f.switch_only) {
+        match = &f;
+        value = "1";
+        break;
+      }
       if (args[i] == flag) {
         if (i + 1 >= args.size()) throw std::invalid_argument(flag + " needs a value");
         match = &f;
@@ -100,7 +126,7 @@ Config parse_config(const std::vector<std::string>& args) {
     if (!match) throw std::invalid_argument("unknown option '" + args[i] + "' (see rollres --help)");
     match->set(c, value);
   }
-  if (c.workers == 0) c.workers = std::max(1, int(std::thread::hardware_concurrency()));
+  if (c.workers < 0) c.workers = std::max(1, int(std::thread::hardware_concurrency()));
   return c;
 }
 

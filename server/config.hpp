@@ -11,7 +11,7 @@ struct Config {
   std::string host = "127.0.0.1";       // ROLLRES_HOST, --host
   int port = 8080;                      // ROLLRES_PORT, --port (0: pick a free port)
   std::string data_dir = "./data";      // ROLLRES_DATA_DIR, --data-dir
-  int workers = 0;                      // ROLLRES_WORKERS, --workers (0: the core count)
+  int workers = -1;                     // ROLLRES_WORKERS, --workers (-1: the core count; 0: no job shards)
   int http_threads = 8;                 // ROLLRES_HTTP_THREADS, --http-threads
   std::size_t max_body_bytes = 8u << 20;  // ROLLRES_MAX_BODY_BYTES, --max-body-bytes
   std::size_t queue_limit = 64;         // ROLLRES_QUEUE_LIMIT, --queue-limit: queued jobs before 429
@@ -22,6 +22,13 @@ struct Config {
   int keep_alive_max = 1000;            // ROLLRES_KEEP_ALIVE_MAX, --keep-alive-max
   int read_timeout_s = 30;              // ROLLRES_READ_TIMEOUT_S, --read-timeout-s
   std::string port_file;                // ROLLRES_PORT_FILE, --port-file: write the bound port here
+  // The job store and the job queue (server/jobs.hpp, server/store.hpp).
+  std::string store;                    // ROLLRES_STORE, --store: sqlite:PATH or postgresql://... ("": sqlite in data_dir)
+  bool init_store = false;              // ROLLRES_INIT_STORE, --init-store: accept a store file without a schema
+  double drain_timeout_s = 30;          // ROLLRES_DRAIN_TIMEOUT_S, --drain-timeout-s: SIGTERM to exit
+  int sync_reserved = -1;               // ROLLRES_SYNC_RESERVED_WORKERS, --sync-reserved-workers (-1: a quarter, rounded up)
+  std::string replica_id;               // ROLLRES_REPLICA_ID, --replica-id ("": the host name)
+  double lease_s = 10;                  // ROLLRES_LEASE_S, --lease-s: a shard's lease without renewal
 };
 
 // Parses argv after "serve". Throws std::invalid_argument with a sentence on a bad value.

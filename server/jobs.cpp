@@ -1,8 +1,10 @@
 #include "server/jobs.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <random>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
@@ -14,39 +16,41 @@ using api::ApiError;
 using api::ErrorCode;
 using nlohmann::json;
 using steady = std::chrono::steady_clock;
+using std::chrono::milliseconds;
 
-struct JobManager::Active {
-  JobRecord rec;
-  api::Plan plan;
-  std::vector<std::string> results;  // empty: not done
-  std::vector<char> done, in_flight;
-  std::size_t done_count = 0, running = 0;
-  std::size_t next = 0;  // shards below this are done or in flight (claims only move forward)
+// A shard this process runs.
+struct JobManager::Running {
+  Lease lease;
   std::atomic<bool> cancel{false};
-  Stop stop = Stop::none;
-  std::string error;  // problem+json when stop is failed
-  bool started = false, finalizing = false;
-  steady::time_point started_at{};  // the first shard in this process
-  double prior_run_s = 0.0;         // running time in earlier processes (from the store)
-  // Running time over every process so far.
-  double run_s(steady::time_point now) const {
-    return prior_run_s + (started ? std::chrono::duration<double>(now - started_at).count() : 0.0);
-  }
+  // Why cancel was set (guarded by the manager's mutex): the job was stopped, the lease was
+  // taken over (nothing may be written), or the drain.
+  bool job_stopped = false, lease_lost = false, shutdown = false;
+  bool limit_requested = false;
 };
 
-std::string new_job_id() {
+namespace {
+
+std::string random_hex(int words) {
   std::random_device rd;  // getrandom(2) on Linux
   static const char* hex = "0123456789abcdef";
-  std::string id;
-  for (int i = 0; i < 4; ++i) {
+  std::string out;
+  for (int i = 0; i < words; ++i) {
     const std::uint32_t r = rd();
-    for (int k = 0; k < 8; ++k) id += hex[(r >> (4 * k)) & 0xF];
+    for (int k = 0; k < 8; ++k) out += hex[(r >> (4 * k)) & 0xF];
   }
-  return id;
+  return out;
 }
+
+bool finished_state(const std::string& s) { return s == "succeeded" || s == "failed" || s == "cancelled"; }
+
+}  // namespace
+
+std::string new_job_id() { return random_hex(4); }
 
 std::string job_json(const JobRecord& j) {
   auto opt = [](const std::string& s) { return s.empty() ? json() : json(s); };
+  // A stop's cause is the job's error once it has failed; while it settles, none is shown.
+  const bool show_error = j.state == "failed" && !j.error.empty();
   json out = {{"id", j.id},
               {"analysis", j.analysis},
               {"state", j.state},
@@ -58,157 +62,189 @@ std::string job_json(const JobRecord& j) {
               {"partial", j.partial},
               {"run_s", j.run_s},
               {"interruptions", j.interruptions},
-              {"error", j.error.empty() ? json() : json::parse(j.error, nullptr, false)},
+              {"error", show_error ? json::parse(j.error, nullptr, false) : json()},
               {"links", {{"self", "/v1/jobs/" + j.id}, {"result", "/v1/jobs/" + j.id + "/result"}}}};
   if (!j.idempotency_key.empty()) out["idempotency_key"] = j.idempotency_key;
   return out.dump();
 }
 
 JobManager::JobManager(Store& store, Metrics& metrics, JobOptions options)
-    : store_(store), metrics_(metrics), options_(options) {
-  options_.workers = std::max<std::size_t>(1, options_.workers);
+    : store_(store), metrics_(metrics), options_(std::move(options)) {
+  tuning_.lease_s = options_.lease_s;
+  tuning_.max_interruptions = options_.max_interruptions;
+  threads_wanted_ = std::max<std::size_t>(1, options_.workers);
+  shard_capacity_ = options_.workers > options_.sync_reserved ? options_.workers - options_.sync_reserved : 0;
+  owner_ = options_.replica + "/" + random_hex(2);
 }
 
-JobManager::~JobManager() { shutdown(std::chrono::milliseconds(0)); }
+JobManager::~JobManager() {
+  if (!drain(steady::now())) {
+    // A computation ignored its cancel flag; its thread uses this object.
+    std::cerr << "rollres: a worker is still computing at exit\n";
+    std::_Exit(0);
+  }
+}
 
 void JobManager::start() {
-  std::vector<std::shared_ptr<Active>> resumed;
-  for (JobRecord& rec : store_.unfinished_jobs()) {
-    auto a = std::make_shared<Active>();
-    a->plan.analysis = rec.analysis;
-    a->plan.canonical_request = rec.request;
-    a->plan.request_sha256 = rec.request_sha256;
-    a->plan.shards = rec.shards;
-    a->results.assign(rec.shards, std::string());
-    a->done.assign(rec.shards, 0);
-    a->in_flight.assign(rec.shards, 0);
-    for (auto& [index, result] : store_.shards(rec.id)) {
-      if (index >= rec.shards || a->done[index]) continue;
-      a->results[index] = std::move(result);
-      a->done[index] = 1;
-      ++a->done_count;
-    }
-    if (rec.state == "running") rec.interruptions = store_.note_resume(rec.id);
-    a->prior_run_s = rec.run_s;
-    if (!api::find_analysis(rec.analysis)) {
-      a->stop = Stop::failed;
-      a->error = api::problem_json(ErrorCode::not_found, "the job's analysis '" + rec.analysis +
-                                                             "' is not available in this server; the job cannot resume");
-    } else if (options_.max_interruptions > 0 && rec.interruptions >= options_.max_interruptions) {
-      a->stop = Stop::interrupted;
-    }
-    a->rec = std::move(rec);
-    resumed.push_back(std::move(a));
-  }
-  std::unique_lock<std::mutex> lock(mutex_);
-  for (auto& a : resumed) active_.push_back(a);
-  for (auto& a : resumed) settle(lock, a);  // jobs whose every shard was persisted
-  for (std::size_t i = 0; i < options_.workers; ++i) threads_.emplace_back([this] { worker_loop(); });
-  watchdog_ = std::thread([this] { watchdog_loop(); });
-}
-
-std::size_t JobManager::queued_locked() const {
-  return static_cast<std::size_t>(
-      std::count_if(active_.begin(), active_.end(), [](const auto& a) { return !a->started && a->stop == Stop::none; }));
+  store_.set_event_handler([this](const StoreEvent& e) { on_event(e); });
+  store_.attach(owner_);
+  std::lock_guard<std::mutex> lock(mutex_);
+  for (std::size_t i = 0; i < threads_wanted_; ++i) threads_.emplace_back([this] { worker_loop(); });
+  keeper_ = std::thread([this] { keeper_loop(); });
 }
 
 Gauges JobManager::gauges() const {
-  std::lock_guard<std::mutex> lock(mutex_);
   Gauges g;
-  g.jobs_queued = queued_locked();
-  g.jobs_running = static_cast<std::size_t>(
-      std::count_if(active_.begin(), active_.end(), [](const auto& a) { return a->started; }));
+  try {
+    last_queued_ = store_.queued_jobs();
+  } catch (const std::exception&) {
+  }
+  g.jobs_queued = last_queued_.load();
+  std::lock_guard<std::mutex> lock(mutex_);
+  std::set<std::string> jobs;
+  for (const auto& r : running_) jobs.insert(r->lease.job_id);
+  g.jobs_running = jobs.size();
   g.sync_queued = sync_.size();
   g.workers = options_.workers;
   return g;
 }
 
-std::optional<double> JobManager::live_run_s(const std::string& id) const {
+std::string JobManager::metrics_text() const {
+  std::size_t running = 0;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    running = running_.size();
+  }
+  std::string out;
+  auto line = [&](const char* name, const char* type, const char* help, const std::string& value) {
+    out += std::string("# HELP ") + name + " " + help + "\n# TYPE " + name + " " + type + "\n" + name + " " + value + "\n";
+  };
+  line("rollres_store_up", "gauge", "1 when the job store could be reached and written at its last use.",
+       store_.healthy() ? "1" : "0");
+  line("rollres_shards_running", "gauge", "Job shards running in this process.", std::to_string(running));
+  line("rollres_shard_workers", "gauge", "Workers that may run job shards (the rest are reserved for synchronous requests).",
+       std::to_string(shard_capacity_));
+  line("rollres_shard_reclaims_total", "counter", "Shards claimed from a holder whose lease had expired (it died).",
+       std::to_string(reclaims_.load()));
+  line("rollres_shard_leases_lost_total", "counter",
+       "Shards this process stopped because another took their expired lease over (its result was not written).",
+       std::to_string(leases_lost_.load()));
+  line("rollres_store_errors_total", "counter", "Job store operations that failed (each retry counts).",
+       std::to_string(store_errors_.load()));
+  return out;
+}
+
+void JobManager::log_store_error(const char* what, const std::exception& e) {
+  store_errors_.fetch_add(1);
+  const auto now = steady::now();
+  std::lock_guard<std::mutex> lock(log_mutex_);
+  if (now - last_store_log_ < std::chrono::seconds(5)) return;  // one line per 5 s of trouble
+  last_store_log_ = now;
+  const auto* u = dynamic_cast<const StoreUnavailable*>(&e);
+  std::cerr << "rollres: " << what << ": " << (u ? u->cause() : std::string(e.what()))
+            << (u ? " (retrying with backoff)" : "") << "\n";
+}
+
+template <class Op>
+bool JobManager::with_retry(const char* what, Op op) {
+  milliseconds backoff(100);
+  for (;;) {
+    try {
+      op();
+      return true;
+    } catch (const StoreUnavailable& e) {
+      log_store_error(what, e);
+    } catch (const std::exception& e) {
+      log_store_error(what, e);
+      return false;
+    }
+    const auto until = steady::now() + backoff;
+    while (steady::now() < until) {
+      if (abandon_.load()) return false;
+      std::this_thread::sleep_for(milliseconds(20));
+    }
+    backoff = std::min(backoff * 2, milliseconds(5000));
+  }
+}
+
+void JobManager::on_event(const StoreEvent& e) {
   std::lock_guard<std::mutex> lock(mutex_);
-  for (const auto& a : active_)
-    if (a->rec.id == id && a->started) return a->run_s(steady::now());
-  return std::nullopt;
+  if (e.kind == StoreEvent::work) {
+    claim_hint_ = true;
+    work_cv_.notify_all();
+    return;
+  }
+  for (const auto& r : running_)
+    if (r->lease.job_id == e.job_id) {
+      r->job_stopped = true;
+      r->cancel = true;
+    }
+  settled_cv_.notify_all();
 }
 
 Submitted JobManager::submit(const api::Plan& plan, const std::string& key) {
-  std::unique_lock<std::mutex> lock(mutex_);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (draining_ || stopping_) throw ApiError(ErrorCode::not_ready, "the server is shutting down; retry shortly");
+  }
+  auto same = [&](const JobRecord& prior) {
+    if (prior.analysis == plan.analysis && prior.request_sha256 == plan.request_sha256) return;
+    throw ApiError(ErrorCode::idempotency_conflict,
+                   "Idempotency-Key '" + key + "' was first used for job " + prior.id + " with a different request (" +
+                       prior.analysis + ", SHA-256 " + prior.request_sha256 + ")");
+  };
   if (!key.empty()) {
     if (auto prior = store_.job_by_idempotency_key(key)) {
-      if (prior->analysis == plan.analysis && prior->request_sha256 == plan.request_sha256) return {*prior, true};
-      throw ApiError(ErrorCode::idempotency_conflict,
-                     "Idempotency-Key '" + key + "' was first used for job " + prior->id +
-                         " with a different request (" + prior->analysis + ", SHA-256 " + prior->request_sha256 + ")");
+      same(*prior);
+      return {*prior, true};
     }
   }
-  if (draining_ || stopping_) throw ApiError(ErrorCode::not_ready, "the server is shutting down; retry shortly");
-  if (queued_locked() >= options_.queue_limit)
+  if (store_.queued_jobs() >= options_.queue_limit)
     throw ApiError(ErrorCode::queue_full, "the job queue holds its limit of " + std::to_string(options_.queue_limit) +
                                               " jobs waiting to start; retry later");
-  auto a = std::make_shared<Active>();
-  a->plan = plan;
-  a->rec.id = new_job_id();
-  a->rec.analysis = plan.analysis;
-  a->rec.request = plan.canonical_request;
-  a->rec.request_sha256 = plan.request_sha256;
-  a->rec.shards = plan.shards;
-  a->rec.created_at = utc_now();
-  a->rec.idempotency_key = key;
-  a->results.assign(plan.shards, std::string());
-  a->done.assign(plan.shards, 0);
-  a->in_flight.assign(plan.shards, 0);
-  store_.insert_job(a->rec);
-  active_.push_back(a);
-  work_cv_.notify_all();
-  return {a->rec, false};
+  JobRecord rec;
+  rec.id = new_job_id();
+  rec.analysis = plan.analysis;
+  rec.request = plan.canonical_request;
+  rec.request_sha256 = plan.request_sha256;
+  rec.shards = plan.shards;
+  rec.created_at = utc_now();
+  rec.idempotency_key = key;
+  auto [stored, existing] = store_.insert_job(rec);
+  if (existing) same(stored);  // a concurrent submission with the key won
+  return {stored, existing};
 }
 
-std::optional<JobRecord> JobManager::cancel(const std::string& id, std::chrono::milliseconds wait) {
-  {
+std::optional<JobRecord> JobManager::cancel(const std::string& id, milliseconds wait) {
+  const auto deadline = steady::now() + wait;
+  std::optional<JobRecord> job = store_.job(id);
+  if (!job || finished_state(job->state)) return job;
+  store_.request_stop(id, "cancelled", "");
+  settle(id);  // nothing running: it finishes now
+  for (;;) {
+    job = store_.job(id);
+    if (!job || finished_state(job->state) || steady::now() >= deadline) return job;
     std::unique_lock<std::mutex> lock(mutex_);
-    auto it = std::find_if(active_.begin(), active_.end(), [&](const auto& a) { return a->rec.id == id; });
-    if (it != active_.end()) {
-      std::shared_ptr<Active> a = *it;
-      if (a->stop == Stop::none) {
-        a->stop = Stop::cancelled;
-        a->cancel = true;
-      }
-      settle(lock, a);
-      settled_cv_.wait_for(lock, wait, [&] {
-        return std::find(active_.begin(), active_.end(), a) == active_.end();
-      });
-    }
+    settled_cv_.wait_for(lock, milliseconds(20));
   }
-  return store_.job(id);
 }
 
 void JobManager::run_sync(std::function<void()> task) {
   std::lock_guard<std::mutex> lock(mutex_);
   sync_.push_back(std::move(task));
-  work_cv_.notify_all();  // the watchdog waits on this condition too
+  work_cv_.notify_all();
 }
 
-bool JobManager::claim(std::shared_ptr<Active>& job, std::size_t& index) {
-  if (draining_ || stopping_) return false;
-  for (const auto& a : active_) {
-    if (a->stop != Stop::none || a->finalizing) continue;
-    // A claimed shard is either persisted or, if its job is stopping, never claimed again
-    // in this process; so the scan resumes where the last claim left off.
-    while (a->next < a->done.size() && (a->done[a->next] || a->in_flight[a->next])) ++a->next;
-    if (a->next < a->done.size()) {
-      job = a;
-      index = a->next;
-      return true;
-    }
-  }
-  return false;
+bool JobManager::can_claim_locked() const {
+  return !draining_ && !stopping_ && !claiming_ && running_.size() < shard_capacity_;
 }
 
 void JobManager::worker_loop() {
+  // Idle workers wake on a store event (a new job, a released shard) and otherwise poll
+  // once a second, for leases that expired without an event (their holder died).
+  const milliseconds poll(1000);
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
-    std::shared_ptr<Active> job;
-    std::size_t index = 0;
-    work_cv_.wait(lock, [&] { return stopping_ || !sync_.empty() || claim(job, index); });
     if (!sync_.empty()) {
       auto task = std::move(sync_.front());
       sync_.pop_front();
@@ -217,116 +253,152 @@ void JobManager::worker_loop() {
       lock.lock();
       continue;
     }
-    if (!job) return;  // stopping
-    job->in_flight[index] = 1;
-    ++job->running;
-    ++in_flight_;
-    const bool first = !job->started;
-    if (first) {
-      job->started = true;
-      job->started_at = steady::now();
-      job->rec.state = "running";
-      if (job->rec.started_at.empty()) job->rec.started_at = utc_now();
+    if (stopping_) break;
+    if (!can_claim_locked() || (!claim_hint_ && steady::now() < next_poll_)) {
+      if (can_claim_locked()) work_cv_.wait_until(lock, next_poll_);
+      else work_cv_.wait(lock);
+      continue;
     }
+    claiming_ = true;
     lock.unlock();
-    bool marked = true;
-    if (first) {
-      try {
-        store_.mark_running(job->rec.id, job->rec.started_at);
-      } catch (const std::exception& e) {
-        marked = false;
-        std::lock_guard<std::mutex> guard(mutex_);
-        if (job->stop == Stop::none) {
-          job->stop = Stop::failed;
-          job->error = api::problem_json(ErrorCode::internal, std::string("cannot update the job store: ") + e.what());
-          job->cancel = true;
-        }
-      }
+    std::optional<ShardClaim> claim;
+    bool failed = false;
+    try {
+      claim = store_.claim_shard(owner_, tuning_);
+    } catch (const std::exception& e) {
+      log_store_error("claiming a shard failed", e);
+      failed = true;
     }
-    if (marked) run_claimed(job, index);
     lock.lock();
-    --job->running;
-    --in_flight_;
-    job->in_flight[index] = 0;
-    settle(lock, job);
+    claiming_ = false;
+    work_cv_.notify_all();
+    if (failed) {
+      claim_backoff_ = std::min(std::max(claim_backoff_ * 2, milliseconds(100)), milliseconds(5000));
+      claim_hint_ = false;
+      next_poll_ = steady::now() + claim_backoff_;
+      continue;
+    }
+    claim_backoff_ = milliseconds(0);
+    if (!claim) {
+      claim_hint_ = false;
+      next_poll_ = steady::now() + poll;
+      continue;
+    }
+    if (claim->reclaimed) reclaims_.fetch_add(1);
+    auto r = std::make_shared<Running>();
+    r->lease = claim->lease;
+    running_.push_back(r);
+    claim_hint_ = true;  // there may be more
+    lock.unlock();
+    run_claimed(r, claim->job);
+    lock.lock();
+    running_.erase(std::remove(running_.begin(), running_.end(), r), running_.end());
+    claim_hint_ = true;
     settled_cv_.notify_all();
   }
+  exited_.fetch_add(1);
 }
 
-void JobManager::run_claimed(const std::shared_ptr<Active>& job, std::size_t index) {
-  api::RunContext ctx;
-  ctx.cancel = &job->cancel;
-  ctx.integrator_steps = &metrics_.integrator_steps();
+void JobManager::run_claimed(const std::shared_ptr<Running>& r, const JobRecord& job) {
+  const Lease& lease = r->lease;
+  api::Plan plan;
+  plan.analysis = job.analysis;
+  plan.canonical_request = job.request;
+  plan.request_sha256 = job.request_sha256;
+  plan.shards = job.shards;
   std::string result, problem;
-  try {
-    result = api::run_shard(job->plan, index, ctx);
-  } catch (const ApiError& e) {
-    problem = api::problem_json(e);
-  } catch (const std::exception& e) {
-    problem = api::problem_json(ErrorCode::internal, "shard " + std::to_string(index) + " failed: " + e.what());
+  if (!api::find_analysis(job.analysis)) {
+    problem = api::problem_json(ErrorCode::not_found, "the job's analysis '" + job.analysis +
+                                                          "' is not available in this server; the job cannot run");
+  } else {
+    api::RunContext ctx;
+    ctx.cancel = &r->cancel;
+    ctx.integrator_steps = &metrics_.integrator_steps();
+    try {
+      result = api::run_shard(plan, lease.index, ctx);
+    } catch (const ApiError& e) {
+      problem = api::problem_json(e);
+    } catch (const std::exception& e) {
+      problem = api::problem_json(ErrorCode::internal, "shard " + std::to_string(lease.index) + " failed: " + e.what());
+    }
   }
-  // A shard that returns while its job is being stopped may be incomplete (analyses
-  // return early on RunContext::cancel): it is not kept, and is redone on resume.
-  if (job->cancel.load()) return;
-  if (!problem.empty()) {
+  bool lost = false;
+  {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (job->stop == Stop::none) {
-      job->stop = Stop::failed;
-      job->error = problem;
-      job->cancel = true;
+    lost = r->lease_lost;
+  }
+  // A shard that returns once cancelled may be incomplete (analyses return early on
+  // RunContext::cancel): it is not kept. Its lease goes back, unless it was taken over.
+  if (r->cancel.load()) {
+    if (!lost) {
+      with_retry("releasing a shard failed", [&] { store_.release(owner_, lease); });
+      settle(lease.job_id);
     }
     return;
   }
-  try {
-    store_.put_shard(job->rec.id, index, result, job->run_s(steady::now()));
-  } catch (const std::exception& e) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    if (job->stop == Stop::none) {
-      job->stop = Stop::failed;
-      job->error = api::problem_json(ErrorCode::internal, std::string("cannot persist a shard: ") + e.what());
-      job->cancel = true;
-    }
+  if (!problem.empty()) {
+    with_retry("failing a job failed", [&] { store_.request_stop(lease.job_id, "failed", problem); });
+    with_retry("releasing a shard failed", [&] { store_.release(owner_, lease); });
+    settle(lease.job_id);
+    return;
+  }
+  PutResult put;
+  if (!with_retry("writing a shard result failed", [&] { put = store_.put_shard(owner_, lease, result); })) return;
+  if (!put.written) {
+    leases_lost_.fetch_add(1);
+    std::cerr << "rollres: job " << lease.job_id << " shard " << lease.index
+              << ": the lease was taken over by another worker; this result is not written\n";
     return;
   }
   metrics_.shard_done();
-  std::lock_guard<std::mutex> lock(mutex_);
-  job->results[index] = std::move(result);
-  job->done[index] = 1;
-  ++job->done_count;
+  if (put.complete) settle(lease.job_id);
 }
 
-void JobManager::settle(std::unique_lock<std::mutex>& lock, const std::shared_ptr<Active>& job) {
-  if (job->running > 0 || job->finalizing || job->stop == Stop::shutdown) return;
-  const bool complete = job->done_count == job->done.size();
-  if (!complete && job->stop == Stop::none) {
-    work_cv_.notify_all();  // shards left to claim
+void JobManager::settle(const std::string& id) {
+  std::vector<JobRecord> ready;
+  try {
+    ready = store_.settle_candidates(id);
+  } catch (const std::exception& e) {
+    log_store_error("settling a job failed (the keeper retries)", e);
     return;
   }
-  job->finalizing = true;
+  for (const auto& job : ready) finalize(job);
+}
+
+void JobManager::finalize(const JobRecord& job) {
+  api::Plan plan;
+  plan.analysis = job.analysis;
+  plan.canonical_request = job.request;
+  plan.request_sha256 = job.request_sha256;
+  plan.shards = job.shards;
+  std::vector<std::string> results(job.shards);
+  std::size_t present = 0;
+  try {
+    for (auto& [index, text] : store_.shards(job.id))
+      if (index < results.size() && results[index].empty()) {
+        results[index] = std::move(text);
+        ++present;
+      }
+  } catch (const std::exception& e) {
+    log_store_error("reading a job's shards failed (the keeper retries)", e);
+    return;
+  }
+  const bool complete = present == job.shards;
+  if (job.stop.empty() && !complete) return;  // a damaged shard went back to be computed again
   // Every shard finished before the stop took effect: the result is whole.
-  const Stop stop = complete && job->stop != Stop::failed ? Stop::none : job->stop;
-  std::string state, result, error = job->error;
-  lock.unlock();
+  const std::string stop = complete && job.stop != "failed" ? std::string() : job.stop;
+  std::string state = stop.empty() ? "succeeded" : stop == "cancelled" ? "cancelled" : "failed";
+  std::string result, error = job.error;
   bool partial = false;
   try {
-    if (stop == Stop::none || stop == Stop::cancelled || stop == Stop::time_limit || stop == Stop::interrupted) {
-      partial = stop != Stop::none;
-      result = api::combine(job->plan, job->results, api::Format::json, partial).body;
+    if (stop != "failed") {
+      partial = !stop.empty();
+      result = api::combine(plan, results, api::Format::json, partial).body;
     }
-    state = stop == Stop::none ? "succeeded" : stop == Stop::cancelled ? "cancelled" : "failed";
-    if (stop == Stop::time_limit)
-      error = api::problem_json(
-          ErrorCode::time_limit,
-          "the job ran past its wall-clock limit of " + std::to_string(static_cast<long>(options_.job_wall_limit_s)) +
-              " s (--job-wall-limit-s, summed over restarts); its finished shards are kept: GET " +
-              "/v1/jobs/" + job->rec.id + "/result?partial=true");
-    if (stop == Stop::interrupted)
-      error = api::problem_json(
-          ErrorCode::internal,
-          "the server stopped without a clean shutdown " + std::to_string(job->rec.interruptions) +
-              " times while this job ran (a crash or SIGKILL), the limit of --job-max-interruptions; it is not "
-              "resumed again, so that it cannot keep the server in a crash loop. Its finished shards are kept: GET "
-              "/v1/jobs/" + job->rec.id + "/result?partial=true; submit it again to rerun it");
+    if (stop == "time_limit" && error.empty())
+      error = api::problem_json(ErrorCode::time_limit, "the job ran past its wall-clock limit");
+    if (stop == "interrupted" && error.empty()) error = interrupted_problem(job.id, 0, job.interruptions);
+    if (state != "failed") error.clear();
   } catch (const ApiError& e) {
     state = "failed";
     error = api::problem_json(e);
@@ -334,86 +406,177 @@ void JobManager::settle(std::unique_lock<std::mutex>& lock, const std::shared_pt
     state = "failed";
     error = api::problem_json(ErrorCode::internal, std::string("combining the shards failed: ") + e.what());
   }
-  const std::string finished = utc_now();
-  const double run_s = job->run_s(steady::now());
+  bool mine = false;
   try {
-    store_.finish(job->rec.id, state, result, state == "failed" ? error : std::string(), partial, finished, run_s);
-  } catch (const std::exception&) {
-    // The job stays unfinished in the store and resumes on restart; nothing else to do.
+    mine = store_.finish(job.id, state, result, error, partial);
+  } catch (const std::exception& e) {
+    log_store_error("finishing a job failed (the keeper retries)", e);
+    return;
   }
-  metrics_.job_finished(job->rec.analysis, state, run_s);
-  lock.lock();
-  active_.erase(std::remove(active_.begin(), active_.end(), job), active_.end());
+  if (!mine) return;  // another process finished it first
+  finished_here_.fetch_add(1);
+  metrics_.job_finished(job.analysis, state, job.run_s);
+  std::lock_guard<std::mutex> lock(mutex_);
   settled_cv_.notify_all();
 }
 
-void JobManager::watchdog_loop() {
-  std::unique_lock<std::mutex> lock(mutex_);
+void JobManager::renew_leases() {
+  std::vector<Lease> leases;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& r : running_)
+      if (!r->lease_lost) leases.push_back(r->lease);
+  }
+  if (leases.empty()) return;
+  std::vector<LeaseStatus> statuses;
+  try {
+    statuses = store_.renew(owner_, leases, tuning_);
+  } catch (const std::exception& e) {
+    log_store_error("renewing shard leases failed", e);
+    return;
+  }
+  std::vector<std::string> over_limit;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& s : statuses)
+      for (const auto& r : running_) {
+        if (r->lease.job_id != s.lease.job_id || r->lease.index != s.lease.index || r->lease.token != s.lease.token)
+          continue;
+        if (!s.held) {
+          r->lease_lost = true;
+          r->cancel = true;
+        } else if (!s.stop.empty()) {
+          r->job_stopped = true;
+          r->cancel = true;
+        } else if (s.run_s > options_.job_wall_limit_s && !r->limit_requested) {
+          r->limit_requested = true;
+          if (std::find(over_limit.begin(), over_limit.end(), s.lease.job_id) == over_limit.end())
+            over_limit.push_back(s.lease.job_id);
+        }
+      }
+  }
+  for (const auto& id : over_limit) {
+    const std::string problem = api::problem_json(
+        ErrorCode::time_limit,
+        "the job ran past its wall-clock limit of " + std::to_string(static_cast<long>(options_.job_wall_limit_s)) +
+            " s (--job-wall-limit-s, summed over restarts); its finished shards are kept: GET /v1/jobs/" + id +
+            "/result?partial=true");
+    try {
+      store_.request_stop(id, "time_limit", problem);
+    } catch (const std::exception& e) {
+      log_store_error("stopping a job at its time limit failed", e);
+    }
+    // The store's event reaches this process too; set the flags in case it is late.
+    std::lock_guard<std::mutex> lock(mutex_);
+    for (const auto& r : running_)
+      if (r->lease.job_id == id) {
+        r->job_stopped = true;
+        r->cancel = true;
+      }
+  }
+}
+
+void JobManager::keeper_loop() {
+  const auto tick = milliseconds(static_cast<long>(std::clamp(options_.lease_s / 4.0, 0.05, 0.25) * 1e3));
   // Retention: finished jobs older than retention_s are purged at start and then every
   // tenth of the retention period (at least every second, at most every minute).
-  const double purge_every_s = std::clamp(options_.retention_s / 10.0, 1.0, 60.0);
-  steady::time_point next_purge = steady::now();
+  const auto purge_every = milliseconds(static_cast<long>(std::clamp(options_.retention_s / 10.0, 1.0, 60.0) * 1e3));
+  auto next_purge = steady::now();
+  auto next_sweep = steady::now();
+  bool was_healthy = true;
+  std::unique_lock<std::mutex> lock(mutex_);
   while (!stopping_) {
+    lock.unlock();
+    renew_leases();
     const auto now = steady::now();
+    if (now >= next_sweep) {
+      // Jobs that are complete or stopped with nothing running, whose finisher died or
+      // failed to write: any process finishes them.
+      next_sweep = now + milliseconds(1000);
+      settle("");
+    }
     if (options_.retention_s > 0 && now >= next_purge) {
-      next_purge = now + std::chrono::milliseconds(static_cast<long>(purge_every_s * 1e3));
-      lock.unlock();  // the store has its own lock; submissions need not wait for the purge
+      next_purge = now + purge_every;
       try {
         metrics_.jobs_purged(store_.purge_finished_before(utc_from_now(-options_.retention_s)));
       } catch (const std::exception& e) {
-        std::cerr << "rollres: purging finished jobs failed: " << e.what() << "\n";
+        log_store_error("purging finished jobs failed", e);
       }
-      lock.lock();
-      continue;
     }
-    for (const auto& a : active_)
-      if (a->started && a->stop == Stop::none && a->run_s(now) > options_.job_wall_limit_s) {
-        a->stop = Stop::time_limit;
-        a->cancel = true;
+    if (!store_.healthy()) {
+      try {
+        store_.probe();
+      } catch (const std::exception& e) {
+        log_store_error("the job store is still unavailable", e);
       }
-    std::vector<std::shared_ptr<Active>> idle;
-    for (const auto& a : active_)
-      if (a->stop == Stop::time_limit && a->running == 0 && !a->finalizing) idle.push_back(a);
-    for (const auto& a : idle) settle(lock, a);
-    work_cv_.wait_for(lock, std::chrono::milliseconds(100));
+    }
+    const bool healthy = store_.healthy();
+    if (healthy != was_healthy)
+      std::cerr << "rollres: the job store " << store_.describe() << (healthy ? " is available again" : " is unavailable")
+                << "\n";
+    if (healthy && !was_healthy) {
+      std::lock_guard<std::mutex> relock(mutex_);
+      claim_hint_ = true;
+      work_cv_.notify_all();
+    }
+    was_healthy = healthy;
+    lock.lock();
+    keeper_cv_.wait_for(lock, tick);
   }
 }
 
 void JobManager::begin_drain() {
   std::lock_guard<std::mutex> lock(mutex_);
   draining_ = true;
+  work_cv_.notify_all();
 }
 
-void JobManager::shutdown(std::chrono::milliseconds grace) {
+bool JobManager::drain(steady::time_point deadline) {
+  std::vector<Lease> stuck;
   {
     std::unique_lock<std::mutex> lock(mutex_);
-    if (threads_.empty() && !watchdog_.joinable()) return;
+    if (threads_.empty() && !keeper_.joinable()) return true;
     draining_ = true;
-    settled_cv_.wait_for(lock, grace, [&] { return in_flight_ == 0; });
-    // Checkpoint: interrupt what still runs; the finished shards are in the store and the
-    // jobs stay queued/running there, so a restart resumes them.
-    for (const auto& a : active_)
-      if (!a->finalizing) {
-        if (a->stop == Stop::none) a->stop = Stop::shutdown;
-        a->cancel = true;
-      }
-    settled_cv_.wait(lock, [&] { return in_flight_ == 0; });
-    // A clean stop: the next start resumes these jobs without counting an interruption.
-    const auto now = steady::now();
-    for (const auto& a : active_)
-      if (!a->finalizing && (a->started || a->rec.state == "running")) {
-        try {
-          store_.checkpoint(a->rec.id, a->run_s(now));
-        } catch (const std::exception& e) {
-          std::cerr << "rollres: checkpointing job " << a->rec.id << " failed: " << e.what() << "\n";
-        }
-      }
+    work_cv_.notify_all();
+    const auto left = deadline - steady::now();
+    const auto margin = std::min<steady::duration>(milliseconds(500), left / 4);
+    settled_cv_.wait_until(lock, deadline - margin, [&] { return running_.empty(); });
+    // Checkpoint: interrupt what still runs. The finished shards are in the store; the
+    // interrupted ones give their leases back, so that any process resumes them at once.
+    for (const auto& r : running_) {
+      r->shutdown = true;
+      r->cancel = true;
+    }
+    settled_cv_.wait_until(lock, deadline - margin / 2, [&] { return running_.empty(); });
+    for (const auto& r : running_) stuck.push_back(r->lease);
+    abandon_ = true;
+  }
+  for (const auto& l : stuck) {
+    try {
+      store_.release(owner_, l);
+    } catch (const std::exception& e) {
+      std::cerr << "rollres: checkpointing job " << l.job_id << " shard " << l.index << " failed: " << e.what() << "\n";
+    }
+  }
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
     stopping_ = true;
     work_cv_.notify_all();
+    keeper_cv_.notify_all();
+  }
+  if (keeper_.joinable()) keeper_.join();
+  if (!stuck.empty()) {
+    std::cerr << "rollres: " << stuck.size()
+              << " shard(s) ignored cancellation past the drain deadline; they were checkpointed and resume elsewhere\n";
+    return false;
   }
   for (auto& t : threads_) t.join();
   threads_.clear();
-  if (watchdog_.joinable()) watchdog_.join();
+  return true;
+}
+
+void JobManager::shutdown(milliseconds grace) {
+  if (!drain(steady::now() + grace)) std::_Exit(0);
 }
 
 }  // namespace rollres::server

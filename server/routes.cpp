@@ -234,10 +234,7 @@ std::string no_job(const Config& config, const std::string& id) {
 void get_job(const ServerState& st, const std::string& id, Response& res) {
   auto job = st.store.job(id);
   if (!job) return problem(res, ErrorCode::not_found, no_job(st.config, id));
-  if (!finished(*job)) {
-    res.set_header("Retry-After", "1");
-    if (const auto live = st.jobs.live_run_s(id)) job->run_s = std::max(job->run_s, *live);
-  }
+  if (!finished(*job)) res.set_header("Retry-After", "1");
   json_reply(res, 200, job_json(*job));
 }
 
@@ -419,10 +416,11 @@ void install_routes(httplib::Server& svr, ServerState& st) {
   svr.Get("/livez", [](const Request&, Response& res) { json_reply(res, 200, R"({"status":"alive"})"); });
   svr.Get("/readyz", [&st](const Request&, Response& res) {
     if (!st.ready.load()) return problem(res, ErrorCode::not_ready, "the server is starting or draining");
+    if (!st.jobs.store_ready()) return problem(res, ErrorCode::not_ready, "the job store cannot be reached or written");
     json_reply(res, 200, R"({"status":"ready"})");
   });
   svr.Get("/metrics", [&st](const Request&, Response& res) {
-    res.set_content(st.metrics.render(st.jobs.gauges()), "text/plain; version=0.0.4; charset=utf-8");
+    res.set_content(st.metrics.render(st.jobs.gauges()) + st.jobs.metrics_text(), "text/plain; version=0.0.4; charset=utf-8");
   });
   svr.Get("/openapi.yaml", [](const Request&, Response& res) {
     res.set_content(std::string(openapi_yaml()), "application/yaml");

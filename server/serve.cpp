@@ -17,12 +17,11 @@
 #include "server/config.hpp"
 #include "server/jobs.hpp"
 #include "server/routes.hpp"
-#include "server/store_sqlite.hpp"
+#include "server/store.hpp"
+#include "server/worker.hpp"
 
 namespace rollres::server {
 namespace {
-
-constexpr auto kDrainGrace = std::chrono::seconds(5);  // running shards may finish this long
 
 class StartError : public std::runtime_error {
  public:
@@ -86,17 +85,18 @@ int run_serve(const std::vector<std::string>& args) {
   int lock_fd = -1;
   std::unique_ptr<Store> store;
   try {
-    lock_fd = claim_data_dir(config.data_dir);
-    store = std::make_unique<Store>(config.data_dir);
+    // An SQLite store is this process's alone: the data directory's lock says so. A
+    // PostgreSQL store is shared by every replica.
+    if (!is_postgres_spec(config.store)) lock_fd = claim_data_dir(config.data_dir);
+    store = open_store({config.store, config.data_dir, config.init_store});
   } catch (const std::exception& e) {
     std::cerr << "rollres serve: " << e.what() << "\n";
     return 1;
   }
 
   Metrics metrics;
-  JobManager jobs(*store, metrics,
-                  {static_cast<std::size_t>(config.workers), config.queue_limit, config.job_wall_limit_s,
-                   config.job_retention_s, config.job_max_interruptions});
+  const JobOptions job_opts = job_options(config, true);
+  JobManager jobs(*store, metrics, job_opts);
   ServerState state{config, *store, jobs, metrics, survey_examples()};
   httplib::Server svr;
   install_routes(svr, state);
@@ -122,8 +122,9 @@ int run_serve(const std::vector<std::string>& args) {
 
   jobs.start();
   state.ready = true;
-  std::cerr << "rollres serve: listening on http://" << config.host << ":" << port << " (" << config.workers
-            << " workers, store " << store->path() << ")\n";
+  std::cerr << "rollres serve: " << job_opts.replica << " listening on http://" << config.host << ":" << port << " ("
+            << config.workers << " workers, " << job_opts.sync_reserved << " reserved for synchronous requests, store "
+            << store->describe() << ")\n";
 
   std::atomic<bool> finished{false};
   std::atomic<int> caught{0};
@@ -133,11 +134,26 @@ int run_serve(const std::vector<std::string>& args) {
       const int sig = sigtimedwait(&stop_signals, nullptr, &tick);
       if (sig == SIGTERM || sig == SIGINT) {
         caught = sig;
+        // The drain (--drain-timeout-s): not ready from now on, no new shards, running ones
+        // finish or are checkpointed by the deadline, and the process exits 0 by then.
+        const auto deadline = std::chrono::steady_clock::now() +
+                              std::chrono::milliseconds(static_cast<long>(config.drain_timeout_s * 1e3));
         state.ready = false;
         jobs.begin_drain();
         // A signal just before listen_after_bind() starts: stop() would be a no-op then.
         while (!svr.is_running() && !finished.load()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
         svr.stop();
+        const bool clean = jobs.drain(deadline);
+        // The listener waits for its connection threads; one may wait for a synchronous
+        // computation that ignores cancellation.
+        while (!finished.load() && std::chrono::steady_clock::now() < deadline)
+          std::this_thread::sleep_for(std::chrono::milliseconds(10));
+        if (!clean || !finished.load()) {
+          std::cerr << "rollres serve: stopped on " << (sig == SIGTERM ? "SIGTERM" : "SIGINT")
+                    << " at the drain deadline (--drain-timeout-s " << config.drain_timeout_s
+                    << ") with work still running; unfinished jobs resume at the next start\n";
+          std::_Exit(0);
+        }
         return;
       }
     }
@@ -147,14 +163,14 @@ int run_serve(const std::vector<std::string>& args) {
   finished = true;
   signals.join();
   state.ready = false;
-  jobs.shutdown(kDrainGrace);
+  jobs.shutdown(std::chrono::seconds(5));  // a no-op after a drain
   if (caught.load() != 0) {
     std::cerr << "rollres serve: stopped on " << (caught.load() == SIGTERM ? "SIGTERM" : "SIGINT")
               << "; unfinished jobs resume at the next start\n";
-    ::close(lock_fd);
+    if (lock_fd >= 0) ::close(lock_fd);
     return 0;
   }
-  ::close(lock_fd);
+  if (lock_fd >= 0) ::close(lock_fd);
   if (!served) std::cerr << "rollres serve: the listener failed\n";
   return served ? 0 : 1;
 }

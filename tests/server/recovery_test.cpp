@@ -109,27 +109,29 @@ json kill_when_done(ServerProcess& s, const std::string& location, long at_least
   return mid;
 }
 
-TEST(Recovery, AJobThatKeepsKillingTheServerFailsInsteadOfLooping) {
-  // Two deaths while the job runs (--job-max-interruptions 2): the third start fails it,
-  // with the finished shards kept as a partial result.
+TEST(Recovery, AShardThatKeepsKillingTheServerFailsItsJobInsteadOfLooping) {
+  // Shard 0 (4 s) is running at both deaths (--job-max-interruptions 2): the third start
+  // fails the job rather than run it again, with the finished shards kept as a partial result.
   TempDir dir;
   const std::vector<std::string> flags = {"--workers", "1", "--job-max-interruptions", "2"};
-  const std::string slow = json{{"shards", 24}, {"shard_ms", 100}}.dump();
+  const std::string slow = json{{"shards", 2}, {"shard_ms", 4000}}.dump();
+  auto kill_while_running = [&](ServerProcess& s, const std::string& location) {
+    auto c = s.client();
+    const json seen = poll_job(c, location, [](const json& j) { return j["state"] == "running"; });
+    EXPECT_EQ(seen["progress"]["done"], 0) << seen.dump();
+    std::this_thread::sleep_for(200ms);
+    EXPECT_EQ(s.stop(SIGKILL), 128 + SIGKILL);
+  };
   std::string location;
-  long done = 0;
   {
     ServerProcess s(dir.path(), flags);
     location = start_with_job(s, slow);
-    done = kill_when_done(s, location, 2)["progress"]["done"];
+    kill_while_running(s, location);
   }
   {
     ServerProcess s(dir.path(), flags);
     s.start();
-    auto c = s.client();
-    const json resumed = json::parse(c.Get(location.c_str())->body);
-    EXPECT_EQ(resumed["interruptions"], 1) << resumed.dump();
-    EXPECT_EQ(resumed["state"], "running");
-    done = kill_when_done(s, location, done + 2)["progress"]["done"];
+    kill_while_running(s, location);
   }
   ServerProcess s(dir.path(), flags);
   s.start();
@@ -140,10 +142,11 @@ TEST(Recovery, AJobThatKeepsKillingTheServerFailsInsteadOfLooping) {
   EXPECT_EQ(j["partial"], true);
   const std::string detail = j["error"]["detail"];
   EXPECT_NE(detail.find("--job-max-interruptions"), std::string::npos) << detail;
+  EXPECT_NE(detail.find("shard 0"), std::string::npos) << detail;
   EXPECT_NE(detail.find("2 times"), std::string::npos) << detail;
-  // Nothing ran in the third process, and every shard persisted before the kills is kept.
+  // Nothing ran in the third process.
   EXPECT_EQ(metric(c.Get("/metrics")->body, "rollres_shards_completed_total"), 0);
-  // The result is the job's problem; ?partial=true gives the shards it finished.
+  // The result is the job's problem; ?partial=true gives the shards it finished (none).
   const auto failed = c.Get((location + "/result").c_str());
   EXPECT_EQ(failed->status, 500);
   EXPECT_EQ(json::parse(failed->body)["detail"], detail);
@@ -151,13 +154,30 @@ TEST(Recovery, AJobThatKeepsKillingTheServerFailsInsteadOfLooping) {
   ASSERT_EQ(part->status, 200) << part->body;
   const json result = json::parse(part->body);
   EXPECT_EQ(result["provenance"]["partial"], true);
-  long kept = 0;
-  for (std::size_t i = 0; i < 24; ++i)
-    if (!result["values"][i].is_null()) {
-      EXPECT_EQ(result["values"][i], sum_of_squares(static_cast<long long>(i)));
-      ++kept;
-    }
-  EXPECT_GE(kept, done);
+  EXPECT_EQ(result["values"], json::array({nullptr, nullptr}));
+}
+
+TEST(Recovery, DeathsOnDifferentShardsDoNotFailAJobThatIsNotTheirCause) {
+  // Three deaths with --job-max-interruptions 2, each while a different shard runs (as when
+  // other requests crash the server): no shard is a suspect twice, and the job finishes with
+  // the uninterrupted result.
+  TempDir dir;
+  const std::vector<std::string> flags = {"--workers", "1", "--job-max-interruptions", "2"};
+  std::string location;
+  long done = 0;
+  for (int death = 0; death < 3; ++death) {
+    ServerProcess s(dir.path(), flags);
+    if (death == 0) location = start_with_job(s, kSweep);
+    else s.start();
+    done = kill_when_done(s, location, done + 3)["progress"]["done"];
+  }
+  ServerProcess s(dir.path(), flags);
+  s.start();
+  auto c = s.client();
+  const json j = poll_job(c, location, is_finished, 8000ms);
+  ASSERT_EQ(j["state"], "succeeded") << j.dump() << s.stderr_text();
+  EXPECT_EQ(j["interruptions"], 3);
+  EXPECT_EQ(json::parse(c.Get((location + "/result").c_str())->body), uninterrupted_result());
 }
 
 TEST(Recovery, TheWallClockLimitCountsTheRunningTimeBeforeARestart) {
@@ -201,28 +221,105 @@ TEST(Recovery, TheWallClockLimitCountsTheRunningTimeBeforeARestart) {
   return ::testing::AssertionSuccess();
 }
 
-TEST(Recovery, AVersionOneStoreIsMigratedAndItsJobsResume) {
-  // A job in a store written by the first schema (no run_s, interruptions, checkpointed):
-  // made by killing a server mid-job and removing the new columns.
-  TempDir dir;
+// Reads rows from a store file outside the server.
+std::vector<std::vector<std::string>> query(const std::string& db_path, const std::string& sql) {
+  std::vector<std::vector<std::string>> rows;
+  sqlite3* db = nullptr;
+  if (sqlite3_open(db_path.c_str(), &db) != SQLITE_OK) return rows;
+  sqlite3_stmt* st = nullptr;
+  if (sqlite3_prepare_v2(db, sql.c_str(), -1, &st, nullptr) == SQLITE_OK)
+    while (sqlite3_step(st) == SQLITE_ROW) {
+      std::vector<std::string> row;
+      for (int i = 0; i < sqlite3_column_count(st); ++i) {
+        const unsigned char* t = sqlite3_column_text(st, i);
+        row.push_back(t ? reinterpret_cast<const char*>(t) : "");
+      }
+      rows.push_back(std::move(row));
+    }
+  sqlite3_finalize(st);
+  sqlite3_close(db);
+  return rows;
+}
+
+std::string quoted(const std::string& s) {
+  std::string out = "'";
+  for (char ch : s) out += ch == '\'' ? std::string("''") : std::string(1, ch);
+  return out + "'";
+}
+
+// The schemas of the earlier store versions, as those versions wrote them.
+const char* kSchemaV1 = R"sql(
+CREATE TABLE jobs (seq INTEGER PRIMARY KEY AUTOINCREMENT, id TEXT NOT NULL UNIQUE, analysis TEXT NOT NULL,
+  request TEXT NOT NULL, request_sha256 TEXT NOT NULL, shards INTEGER NOT NULL, state TEXT NOT NULL,
+  done INTEGER NOT NULL DEFAULT 0, created_at TEXT NOT NULL, started_at TEXT, finished_at TEXT, error TEXT,
+  result TEXT, partial INTEGER NOT NULL DEFAULT 0, idempotency_key TEXT UNIQUE);
+CREATE INDEX jobs_state ON jobs(state);
+CREATE TABLE shard_results (job_id TEXT NOT NULL, idx INTEGER NOT NULL, result TEXT NOT NULL,
+  PRIMARY KEY (job_id, idx)) WITHOUT ROWID;
+PRAGMA user_version = 1;
+)sql";
+const char* kSchemaV2Additions = R"sql(
+ALTER TABLE jobs ADD COLUMN run_s REAL NOT NULL DEFAULT 0;
+ALTER TABLE jobs ADD COLUMN interruptions INTEGER NOT NULL DEFAULT 0;
+ALTER TABLE jobs ADD COLUMN checkpointed INTEGER NOT NULL DEFAULT 0;
+PRAGMA user_version = 2;
+)sql";
+
+// A job stopped mid-run in an old-version store: the job and the finished shards of a real
+// run (killed after 3 shards), written as version 1 or 2 kept them.
+std::string old_store_with_job(const std::string& dir, int version, bool checkpointed) {
+  TempDir live;
   std::string location;
   {
-    ServerProcess s(dir.path(), {"--workers", "1"});
+    ServerProcess s(live.path(), {"--workers", "1"});
     location = start_with_job(s, kSweep);
     kill_when_done(s, location, 3);
   }
-  const std::string db = dir.path() + "/rollres.db";
-  ASSERT_TRUE(run_sql(db,
-                      "ALTER TABLE jobs DROP COLUMN run_s; ALTER TABLE jobs DROP COLUMN interruptions; "
-                      "ALTER TABLE jobs DROP COLUMN checkpointed; PRAGMA user_version = 1;"));
+  const std::string db = live / "rollres.db";
+  const auto job = query(db, "SELECT id, analysis, request, request_sha256, shards, created_at, started_at FROM jobs");
+  const auto shards = query(db, "SELECT idx, result FROM shards WHERE result IS NOT NULL");
+  EXPECT_EQ(job.size(), 1u);
+  EXPECT_GE(shards.size(), 3u);
+  std::string sql = kSchemaV1;
+  if (version >= 2) sql += kSchemaV2Additions;
+  const auto& j = job.at(0);
+  sql += "INSERT INTO jobs (id, analysis, request, request_sha256, shards, state, done, created_at, started_at) VALUES (" +
+         quoted(j[0]) + ", " + quoted(j[1]) + ", " + quoted(j[2]) + ", " + quoted(j[3]) + ", " + j[4] + ", 'running', " +
+         std::to_string(shards.size()) + ", " + quoted(j[5]) + ", " + quoted(j[6]) + ");";
+  for (const auto& r : shards)
+    sql += "INSERT INTO shard_results (job_id, idx, result) VALUES (" + quoted(j[0]) + ", " + r[0] + ", " + quoted(r[1]) +
+           ");";
+  if (checkpointed) sql += "UPDATE jobs SET checkpointed = 1;";
+  EXPECT_TRUE(run_sql(dir + "/rollres.db", sql.c_str()));
+  return location;
+}
+
+TEST(Recovery, AVersionOneStoreIsMigratedAndItsJobsResume) {
+  TempDir dir;
+  const std::string location = old_store_with_job(dir.path(), 1, false);
+  ServerProcess again(dir.path(), {"--workers", "2"});
+  again.start();
+  auto c = again.client();
+  const json mid = json::parse(c.Get(location.c_str())->body);
+  EXPECT_GE(mid["progress"]["done"], 3) << mid.dump();  // the version-1 shards were kept
+  const json j = poll_job(c, location, is_finished, 8000ms);
+  ASSERT_EQ(j["state"], "succeeded") << j.dump() << again.stderr_text();
+  EXPECT_EQ(j["interruptions"], 1);  // it was running without a clean stop: one shard run was lost
+  const json result = json::parse(c.Get((location + "/result").c_str())->body);
+  EXPECT_EQ(result, uninterrupted_result());
+  EXPECT_LE(metric(c.Get("/metrics")->body, "rollres_shards_completed_total"), 24 - mid["progress"]["done"].get<long>());
+}
+
+TEST(Recovery, AVersionTwoStoreKeepsItsCleanStop) {
+  TempDir dir;
+  const std::string location = old_store_with_job(dir.path(), 2, true);
   ServerProcess again(dir.path(), {"--workers", "2"});
   again.start();
   auto c = again.client();
   const json j = poll_job(c, location, is_finished, 8000ms);
   ASSERT_EQ(j["state"], "succeeded") << j.dump() << again.stderr_text();
-  EXPECT_EQ(j["interruptions"], 1);  // the kill, counted from the migrated default of 0
-  const json result = json::parse(c.Get((location + "/result").c_str())->body);
-  EXPECT_EQ(result, uninterrupted_result());
+  EXPECT_EQ(j["interruptions"], 0);  // checkpointed by a drain: not an interruption
+  EXPECT_EQ(json::parse(c.Get((location + "/result").c_str())->body), uninterrupted_result());
 }
 
 // Starts a server that must refuse to start; returns its exit code and stderr.
