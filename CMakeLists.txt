@@ -27,6 +27,7 @@ find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+pkg_check_modules(LIBPQ REQUIRED IMPORTED_TARGET libpq)  # the PostgreSQL job store
 
 # ---- core: physics; Eigen and SUNDIALS only -------------------------------------------
 file(GLOB_RECURSE ROLLRES_CORE_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.cpp)
@@ -72,7 +73,7 @@ add_custom_command(OUTPUT ${ROLLRES_OPENAPI_CPP}
   DEPENDS ${PROJECT_SOURCE_DIR}/openapi.yaml ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
   COMMENT "Embedding openapi.yaml")
 add_library(rollres_server STATIC ${ROLLRES_SERVER_SRC} ${ROLLRES_OPENAPI_CPP})
-target_link_libraries(rollres_server PUBLIC rollres_api PRIVATE PkgConfig::HTTPLIB SQLite::SQLite3
+target_link_libraries(rollres_server PUBLIC rollres_api PRIVATE PkgConfig::HTTPLIB SQLite::SQLite3 PkgConfig::LIBPQ
   nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(rollres_server PRIVATE ${ROLLRES_WARNINGS})
 

@@ -10,6 +10,7 @@ build_pkgs=(
   build-essential cmake pkg-config ninja-build
   libeigen3-dev libsundials-dev nlohmann-json3-dev libcpp-httplib-dev
   libgtest-dev libgmock-dev libbenchmark-dev libsqlite3-dev
+  libpq-dev postgresql
   libzip-dev libpugixml-dev
   libcli11-dev
   clang libclang-rt-14-dev
@@ -18,7 +19,7 @@ build_pkgs=(
 )
 runtime_pkgs=(
   libsundials-cvode6 libsundials-kinsol6 libsundials-nvecserial6 libsundials-sunlinsol3 libsundials-sunmatrix4
-  libcpp-httplib0.11 libsqlite3-0 ca-certificates
+  libcpp-httplib0.11 libsqlite3-0 libpq5 ca-certificates
   libzip4 libpugixml1v5
 )
 

@@ -138,7 +138,7 @@ std::string config_help() {
 
 std::vector<ConfigFlag> config_flags() {
   std::vector<ConfigFlag> out;
-  for (const Field& f : kFields) out.push_back({f.flag, f.env, f.help});
+  for (const Field& f : kFields) out.push_back({f.flag, f.env, f.help, f.switch_only});
   return out;
 }
 

@@ -39,6 +39,7 @@ std::string config_help();
 // with their help and environment variable; it hands them back to parse_config as "--flag=value".
 struct ConfigFlag {
   std::string flag, env, help;
+  bool switch_only = false;  // takes no value (--init-store)
 };
 std::vector<ConfigFlag> config_flags();
 

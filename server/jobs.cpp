@@ -134,6 +134,40 @@ std::string JobManager::metrics_text() const {
   return out;
 }
 
+std::string JobManager::label_metrics(const std::string& text) const {
+  if (!options_.label_metrics) return text;
+  std::string label = "replica=\"";
+  for (char ch : options_.replica) {
+    if (ch == '\\' || ch == '"') label += '\\';
+    label += ch == '\n' ? ' ' : ch;
+  }
+  label += "\"";
+  std::string out;
+  out.reserve(text.size() + text.size() / 4);
+  std::size_t at = 0;
+  while (at < text.size()) {
+    std::size_t end = text.find('\n', at);
+    if (end == std::string::npos) end = text.size();
+    const std::string line = text.substr(at, end - at);
+    at = end + 1;
+    if (line.empty() || line[0] == '#') {
+      out += line + "\n";
+      continue;
+    }
+    const std::size_t name_end = line.find_first_of("{ ");
+    if (name_end == std::string::npos) {
+      out += line + "\n";
+      continue;
+    }
+    if (line[name_end] == '{')
+      out += line.substr(0, name_end + 1) + label + (line[name_end + 1] == '}' ? "" : ",") + line.substr(name_end + 1);
+    else
+      out += line.substr(0, name_end) + "{" + label + "}" + line.substr(name_end);
+    out += "\n";
+  }
+  return out;
+}
+
 void JobManager::log_store_error(const char* what, const std::exception& e) {
   store_errors_.fetch_add(1);
   const auto now = steady::now();
@@ -241,8 +275,9 @@ bool JobManager::can_claim_locked() const {
 
 void JobManager::worker_loop() {
   // Idle workers wake on a store event (a new job, a released shard) and otherwise poll
-  // once a second, for leases that expired without an event (their holder died).
-  const milliseconds poll(1000);
+  // every quarter lease (0.25 to 2 s), for leases that expired without an event (their
+  // holder died).
+  const milliseconds poll(static_cast<long>(std::clamp(options_.lease_s / 4.0, 0.25, 2.0) * 1e3));
   std::unique_lock<std::mutex> lock(mutex_);
   for (;;) {
     if (!sync_.empty()) {
@@ -483,6 +518,7 @@ void JobManager::keeper_loop() {
   const auto purge_every = milliseconds(static_cast<long>(std::clamp(options_.retention_s / 10.0, 1.0, 60.0) * 1e3));
   auto next_purge = steady::now();
   auto next_sweep = steady::now();
+  auto next_probe = steady::now();
   bool was_healthy = true;
   std::unique_lock<std::mutex> lock(mutex_);
   while (!stopping_) {
@@ -503,7 +539,8 @@ void JobManager::keeper_loop() {
         log_store_error("purging finished jobs failed", e);
       }
     }
-    if (!store_.healthy()) {
+    if (!store_.healthy() || (store_.shared() && now >= next_probe)) {
+      next_probe = now + milliseconds(1000);
       try {
         store_.probe();
       } catch (const std::exception& e) {
@@ -511,10 +548,7 @@ void JobManager::keeper_loop() {
       }
     }
     const bool healthy = store_.healthy();
-    if (healthy != was_healthy)
-      std::cerr << "rollres: the job store " << store_.describe() << (healthy ? " is available again" : " is unavailable")
-                << "\n";
-    if (healthy && !was_healthy) {
+    if (healthy && !was_healthy) {  // claims that failed meanwhile back off: try now
       std::lock_guard<std::mutex> relock(mutex_);
       claim_hint_ = true;
       work_cv_.notify_all();

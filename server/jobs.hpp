@@ -46,6 +46,8 @@ struct JobOptions {
   int max_interruptions = 3;
   double lease_s = 10;             // a shard's lease, renewed every lease_s / 4 (at most 1 s)
   std::string replica = "local";   // this process's name (metrics, logs, lease owner prefix)
+  // Label every /metrics series with replica="<replica>" (a shared store: replicas exist).
+  bool label_metrics = false;
 };
 
 struct Submitted {
@@ -92,6 +94,9 @@ class JobManager {
   Gauges gauges() const;
   // Prometheus lines for the queue and the store (appended to /metrics).
   std::string metrics_text() const;
+  // `text` (Prometheus exposition) with replica="<replica>" on every sample when the
+  // store is shared; unchanged otherwise.
+  std::string label_metrics(const std::string& text) const;
   std::atomic<long>& integrator_steps() { return metrics_.integrator_steps(); }
   const std::string& replica() const { return options_.replica; }
 

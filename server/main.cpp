@@ -1,4 +1,4 @@
-// rollres: `serve` starts the service; `run ANALYSIS FILE` runs one analysis offline;
+// rollres: `serve` starts the service; `worker` runs job shards from a shared store; `run ANALYSIS FILE` runs one analysis offline;
 // `check DESIGN` gates a design. Parsed by CLI11: each command has its own --help, each
 // option its environment variable, and the exit status is 0 pass, 1 fail, 2 usage or
 // invalid input, for every command.
@@ -19,6 +19,7 @@
 #include "server/cli_check.hpp"
 #include "server/config.hpp"
 #include "server/serve.hpp"
+#include "server/worker.hpp"
 
 namespace {
 
@@ -32,12 +33,17 @@ std::string analysis_list() {
   return out;
 }
 
-// `rollres serve`: every flag of server/config.cpp, with its environment variable; the values
-// go back to parse_config() (flags override the environment, which overrides the defaults).
-void add_serve(CLI::App& app, int& exit_code) {
-  CLI::App* sub = app.add_subcommand("serve", "serve the HTTP API and the /ui page until SIGTERM or SIGINT");
+// Every flag of server/config.cpp on `sub`, with its environment variable; the values go
+// back to parse_config() (flags override the environment, which overrides the defaults).
+std::shared_ptr<std::vector<std::string>> add_config_options(CLI::App* sub) {
   auto args = std::make_shared<std::vector<std::string>>();
-  for (const rollres::server::ConfigFlag& f : rollres::server::config_flags())
+  for (const rollres::server::ConfigFlag& f : rollres::server::config_flags()) {
+    if (f.switch_only) {
+      sub->add_flag_function(
+             f.flag, [args, flag = f.flag](std::int64_t n) { if (n > 0) args->push_back(flag + "=1"); }, f.help)
+          ->envname(f.env);
+      continue;
+    }
     sub->add_option_function<std::string>(
            f.flag,
            [args, flag = f.flag](const std::string& v) {
@@ -46,8 +52,25 @@ void add_serve(CLI::App& app, int& exit_code) {
            f.help)
         ->envname(f.env)
         ->type_name("VALUE");
+  }
+  return args;
+}
+
+// `rollres serve`: the HTTP API and the /ui page.
+void add_serve(CLI::App& app, int& exit_code) {
+  CLI::App* sub = app.add_subcommand("serve", "serve the HTTP API and the /ui page until SIGTERM or SIGINT");
+  auto args = add_config_options(sub);
   sub->footer("exit status: 0 after a SIGTERM drain, 1 the data directory or port cannot be used, 2 a bad flag");
   sub->callback([args, &exit_code] { exit_code = rollres::server::run_serve(*args); });
+}
+
+// `rollres worker`: job shards from a shared (PostgreSQL) store, without HTTP.
+void add_worker(CLI::App& app, int& exit_code) {
+  CLI::App* sub = app.add_subcommand(
+      "worker", "run job shards from a shared PostgreSQL store (--store), without serving HTTP, until SIGTERM");
+  auto args = add_config_options(sub);
+  sub->footer("exit status: 0 after a SIGTERM drain, 1 the store cannot be used, 2 a bad flag or an SQLite store");
+  sub->callback([args, &exit_code] { exit_code = rollres::server::run_worker(*args); });
 }
 
 struct RunOptions {
@@ -167,6 +190,7 @@ int main(int argc, char** argv) {
   app.footer(analysis_list() + "\n`rollres COMMAND --help` describes each command.");
   int exit_code = 0;
   add_serve(app, exit_code);
+  add_worker(app, exit_code);
   add_run(app, exit_code);
   add_check(app, exit_code);
   try {

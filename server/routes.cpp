@@ -420,7 +420,8 @@ void install_routes(httplib::Server& svr, ServerState& st) {
     json_reply(res, 200, R"({"status":"ready"})");
   });
   svr.Get("/metrics", [&st](const Request&, Response& res) {
-    res.set_content(st.metrics.render(st.jobs.gauges()) + st.jobs.metrics_text(), "text/plain; version=0.0.4; charset=utf-8");
+    res.set_content(st.jobs.label_metrics(st.metrics.render(st.jobs.gauges()) + st.jobs.metrics_text()),
+                    "text/plain; version=0.0.4; charset=utf-8");
   });
   svr.Get("/openapi.yaml", [](const Request&, Response& res) {
     res.set_content(std::string(openapi_yaml()), "application/yaml");

@@ -5,18 +5,24 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <iostream>
 
+#include "server/store_postgres.hpp"
 #include "server/store_sqlite.hpp"
 
 namespace rollres::server {
+
+void Store::note(bool ok) {
+  if (healthy_.exchange(ok) != ok)
+    std::cerr << "rollres: the job store " << describe() << (ok ? " is available again" : " is unavailable") << "\n";
+}
 
 bool is_postgres_spec(const std::string& spec) {
   return spec.rfind("postgresql://", 0) == 0 || spec.rfind("postgres://", 0) == 0;
 }
 
 std::unique_ptr<Store> open_store(const StoreOptions& o) {
-  if (is_postgres_spec(o.spec))
-    throw StoreError("this rollres was built without the PostgreSQL store engine; use --store sqlite:PATH");
+  if (is_postgres_spec(o.spec)) return std::make_unique<PostgresStore>(o.spec, o.connections);
   std::string path;
   if (o.spec.empty()) {
     path = (std::filesystem::path(o.data_dir) / "rollres.db").string();

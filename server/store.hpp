@@ -117,6 +117,8 @@ class Store {
 
   // "sqlite:/path/rollres.db" or "postgresql://user@host:port/db" (no password), for logs.
   virtual std::string describe() const = 0;
+  // Other processes may use it (replicas): its reachability is checked every second.
+  virtual bool shared() const { return false; }
   // The events of this store (from any process) go to `handler`, on a store thread; set
   // before start, once. The handler must not call back into the store.
   virtual void set_event_handler(std::function<void(const StoreEvent&)> handler) = 0;
@@ -172,7 +174,8 @@ class Store {
   bool healthy() const { return healthy_.load(); }
 
  protected:
-  void note(bool ok) { healthy_.store(ok); }
+  // Records the outcome of an operation; a change is logged ("unavailable", "available again").
+  void note(bool ok);
 
  private:
   std::atomic<bool> healthy_{true};

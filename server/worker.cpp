@@ -22,6 +22,7 @@ JobOptions job_options(const Config& c, bool serve) {
   o.retention_s = c.job_retention_s;
   o.max_interruptions = c.job_max_interruptions;
   o.lease_s = c.lease_s;
+  o.label_metrics = is_postgres_spec(c.store);
   o.replica = c.replica_id;
   if (o.replica.empty()) {
     char host[256] = {};

@@ -29,7 +29,7 @@ endfunction()
 rollres_tests(core rollres_core)
 rollres_tests(api rollres_api nlohmann_json::nlohmann_json)
 rollres_tests(import rollres_import)
-rollres_tests(server rollres_server PkgConfig::HTTPLIB nlohmann_json::nlohmann_json SQLite::SQLite3)
+rollres_tests(server rollres_server PkgConfig::HTTPLIB nlohmann_json::nlohmann_json SQLite::SQLite3 PkgConfig::LIBPQ)
 
 # openapi.yaml checked by the pinned npm tools of tools/openapi: redocly lint, the TypeScript
 # types of openapi-typescript compiled with tsc, and the request examples (examples/*.json)

@@ -1,7 +1,10 @@
 // The job queue (issue 6) with the test-only `selftest` analysis: each shard sleeps
-// shard_ms and returns sum_{k<=i} k^2, which the tests compare with the closed form.
+// shard_ms and returns sum_{k<=i} k^2, which the tests compare with the closed form. One
+// test list, run against both store engines: SQLite (the default, under the data
+// directory) and PostgreSQL (a fresh database per test on the tests' own server).
 #include <set>
 
+#include "tests/server/postgres_process.hpp"
 #include "tests/server/server_process.hpp"
 #include "tests/server/wire_case.hpp"
 
@@ -18,6 +21,20 @@ httplib::Result submit(httplib::Client& c, const std::string& body, const std::s
   return c.Post("/v1/selftest", h, body, "application/json");
 }
 
+// A series' value whatever its labels (a shared store labels every series by replica);
+// -1 when absent.
+double unlabelled_metric(const std::string& text, const std::string& name) {
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.rfind(name, 0) != 0 || line.size() <= name.size()) continue;
+    const char next = line[name.size()];
+    if (next == ' ') return std::stod(line.substr(name.size() + 1));
+    if (next == '{') return std::stod(line.substr(line.find("} ") + 2));
+  }
+  return -1;
+}
+
 // The values a complete selftest result must hold, from the closed form.
 json expected_values(int shards) {
   json v = json::array();
@@ -25,15 +42,37 @@ json expected_values(int shards) {
   return v;
 }
 
-class Jobs : public ::testing::Test {
+enum class Engine { sqlite, postgresql };
+
+std::string engine_name(const ::testing::TestParamInfo<Engine>& info) {
+  return info.param == Engine::sqlite ? "sqlite" : "postgresql";
+}
+
+// `flags` plus what puts a server on the engine: nothing for SQLite (its default store in
+// the data directory), --store with a fresh database for PostgreSQL.
+std::vector<std::string> on_engine(Engine e, std::vector<std::string> flags) {
+  if (e == Engine::postgresql) {
+    flags.push_back("--store");
+    flags.push_back(shared_postgres().fresh_database());
+  }
+  return flags;
+}
+
+class Jobs : public ::testing::TestWithParam<Engine> {
  protected:
-  void SetUp() override { server_.start(); }
+  void SetUp() override {
+    server_ = std::make_unique<ServerProcess>(dir_.path(), on_engine(GetParam(), {"--workers", "2", "--queue-limit", "4"}));
+    server_->start();
+  }
   TempDir dir_;
-  ServerProcess server_{dir_.path(), {"--workers", "2", "--queue-limit", "4"}};
+  std::unique_ptr<ServerProcess> server_;
 };
 
-TEST_F(Jobs, AcceptedWithLocationAndRetryAfterThenProgressesToTheResult) {
-  auto c = server_.client();
+class JobLimits : public ::testing::TestWithParam<Engine> {};
+class JobRetention : public ::testing::TestWithParam<Engine> {};
+
+TEST_P(Jobs, AcceptedWithLocationAndRetryAfterThenProgressesToTheResult) {
+  auto c = server_->client();
   auto r = submit(c, selftest(6, 40));
   ASSERT_TRUE(r);
   ASSERT_EQ(r->status, 202) << r->body;
@@ -85,8 +124,8 @@ TEST_F(Jobs, AcceptedWithLocationAndRetryAfterThenProgressesToTheResult) {
   EXPECT_EQ(csv->body.rfind("index,value\n0,0\n1,1\n2,5\n", 0), 0u) << csv->body;
 }
 
-TEST_F(Jobs, IdempotencyKeyReturnsTheSameJobAndRejectsAnotherBody) {
-  auto c = server_.client();
+TEST_P(Jobs, IdempotencyKeyReturnsTheSameJobAndRejectsAnotherBody) {
+  auto c = server_->client();
   auto a = submit(c, selftest(2, 10), "key-1");
   ASSERT_TRUE(a);
   ASSERT_EQ(a->status, 202);
@@ -105,9 +144,9 @@ TEST_F(Jobs, IdempotencyKeyReturnsTheSameJobAndRejectsAnotherBody) {
   EXPECT_NE(fresh->get_header_value("Location"), a->get_header_value("Location"));
 }
 
-TEST_F(Jobs, RunSecondsAreLiveWhileTheJobRuns) {
+TEST_P(Jobs, RunSecondsAreLiveWhileTheJobRuns) {
   // One 3 s shard: nothing is persisted for 3 s, yet run_s counts from the start.
-  auto c = server_.client();
+  auto c = server_->client();
   auto r = submit(c, selftest(1, 3000));
   ASSERT_TRUE(r);
   const std::string location = r->get_header_value("Location");
@@ -123,8 +162,8 @@ TEST_F(Jobs, RunSecondsAreLiveWhileTheJobRuns) {
   EXPECT_GE(done["run_s"].get<double>(), 3.0);
 }
 
-TEST_F(Jobs, CancelStopsWithinASecondAndKeepsFinishedShards) {
-  auto c = server_.client();
+TEST_P(Jobs, CancelStopsWithinASecondAndKeepsFinishedShards) {
+  auto c = server_->client();
   auto r = submit(c, selftest(60, 50));
   ASSERT_TRUE(r);
   const std::string location = r->get_header_value("Location");
@@ -159,8 +198,8 @@ TEST_F(Jobs, CancelStopsWithinASecondAndKeepsFinishedShards) {
   EXPECT_EQ(present, done);
 }
 
-TEST_F(Jobs, AFloodBeyondTheQueueBoundGets429AndEveryAcceptedJobCompletes) {
-  auto c = server_.client();
+TEST_P(Jobs, AFloodBeyondTheQueueBoundGets429AndEveryAcceptedJobCompletes) {
+  auto c = server_->client();
   std::vector<std::string> accepted;
   int rejected = 0;
   for (int i = 0; i < 20; ++i) {
@@ -187,8 +226,8 @@ TEST_F(Jobs, AFloodBeyondTheQueueBoundGets429AndEveryAcceptedJobCompletes) {
   EXPECT_EQ(again->status, 202);
 }
 
-TEST_F(Jobs, AFailingShardFailsTheJobWithAProblem) {
-  auto c = server_.client();
+TEST_P(Jobs, AFailingShardFailsTheJobWithAProblem) {
+  auto c = server_->client();
   auto r = submit(c, json{{"shards", 4}, {"shard_ms", 5}, {"fail_shard", 2}}.dump());
   ASSERT_TRUE(r);
   const std::string location = r->get_header_value("Location");
@@ -202,8 +241,8 @@ TEST_F(Jobs, AFailingShardFailsTheJobWithAProblem) {
   EXPECT_EQ(result->get_header_value("Content-Type"), "application/problem+json");
 }
 
-TEST_F(Jobs, SelftestRequestsAreStrictlyValidated) {
-  auto c = server_.client();
+TEST_P(Jobs, SelftestRequestsAreStrictlyValidated) {
+  auto c = server_->client();
   auto r = submit(c, R"({"shards": 2})");
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 422);
@@ -218,8 +257,8 @@ TEST_F(Jobs, SelftestRequestsAreStrictlyValidated) {
   EXPECT_EQ(json::parse(r->body)["errors"].size(), 2u);
 }
 
-TEST_F(Jobs, ListingPagesThroughEveryJobNewestFirst) {
-  auto c = server_.client();
+TEST_P(Jobs, ListingPagesThroughEveryJobNewestFirst) {
+  auto c = server_->client();
   std::vector<std::string> ids;
   for (int i = 0; i < 5; ++i) {
     auto r = submit(c, selftest(1, i));
@@ -249,10 +288,10 @@ TEST_F(Jobs, ListingPagesThroughEveryJobNewestFirst) {
   EXPECT_EQ(bad->status, 422);
 }
 
-TEST_F(Jobs, AnyAnalysisRunsAsAJobWithTheSynchronousResult) {
+TEST_P(Jobs, AnyAnalysisRunsAsAJobWithTheSynchronousResult) {
   // motion (a real analysis) as a job equals the same request answered synchronously, the
   // whole document, provenance included.
-  auto c = server_.client();
+  auto c = server_->client();
   const std::string body = minimal_case().dump();
   auto sync = c.Post("/v1/motion", body, "application/json");
   ASSERT_TRUE(sync);
@@ -269,9 +308,10 @@ TEST_F(Jobs, AnyAnalysisRunsAsAJobWithTheSynchronousResult) {
   EXPECT_EQ(json::parse(result->body), json::parse(sync->body));
 }
 
-TEST(JobLimits, AJobPastItsWallClockLimitFailsAndKeepsItsShards) {
+TEST_P(JobLimits, AJobPastItsWallClockLimitFailsAndKeepsItsShards) {
   TempDir dir;
-  ServerProcess server(dir.path(), {"--workers", "1", "--job-wall-limit-s", "1", "--sync-wall-limit-s", "1"});
+  ServerProcess server(dir.path(),
+                       on_engine(GetParam(), {"--workers", "1", "--job-wall-limit-s", "1", "--sync-wall-limit-s", "1"}));
   server.start();
   auto c = server.client();
   auto r = submit(c, selftest(40, 100));  // 4 s of work against a 1 s limit
@@ -313,9 +353,9 @@ TEST(JobLimits, AJobPastItsWallClockLimitFailsAndKeepsItsShards) {
 // Retention: a finished job and its result go once --job-retention-s has passed since it
 // finished (with its Idempotency-Key, which then names a new job); a running job stays,
 // however old; the purge is counted in /metrics.
-TEST(JobRetention, FinishedJobsGoAfterTheRetentionRunningOnesStay) {
+TEST_P(JobRetention, FinishedJobsGoAfterTheRetentionRunningOnesStay) {
   TempDir dir;
-  ServerProcess server(dir.path(), {"--workers", "1", "--job-retention-s", "2"});
+  ServerProcess server(dir.path(), on_engine(GetParam(), {"--workers", "1", "--job-retention-s", "2"}));
   server.start();
   auto c = server.client();
   auto a = submit(c, selftest(1, 0), "retained-key");
@@ -347,9 +387,14 @@ TEST(JobRetention, FinishedJobsGoAfterTheRetentionRunningOnesStay) {
   EXPECT_NE(again->get_header_value("Location"), first);
   auto metrics = c.Get("/metrics");
   ASSERT_TRUE(metrics);
-  EXPECT_NE(metrics->body.find("rollres_jobs_purged_total 1\n"), std::string::npos) << metrics->body;
+  EXPECT_EQ(unlabelled_metric(metrics->body, "rollres_jobs_purged_total"), 1) << metrics->body;
   c.Delete(running.c_str());
 }
+
+const auto kEngines = ::testing::Values(Engine::sqlite, Engine::postgresql);
+INSTANTIATE_TEST_SUITE_P(Engines, Jobs, kEngines, engine_name);
+INSTANTIATE_TEST_SUITE_P(Engines, JobLimits, kEngines, engine_name);
+INSTANTIATE_TEST_SUITE_P(Engines, JobRetention, kEngines, engine_name);
 
 }  // namespace
 }  // namespace rollres::testing

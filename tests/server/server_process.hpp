@@ -93,6 +93,10 @@ class ServerProcess {
   // Starts the server and waits (up to 10 s) for it to be ready. Fails the test otherwise.
   void start() {
     spawn();
+    start_spawned();
+  }
+  // The waiting half of start(), after spawn(): several servers can then start together.
+  void start_spawned() {
     const std::string port_file = log_dir_ + "/port";
     const auto deadline = std::chrono::steady_clock::now() + 10s;
     while (std::chrono::steady_clock::now() < deadline) {
@@ -134,6 +138,7 @@ class ServerProcess {
   }
 
   int port() const { return port_; }
+  pid_t pid() const { return pid_; }
   httplib::Client client() const {
     httplib::Client c("127.0.0.1", port_);
     c.set_connection_timeout(2s);

@@ -1,0 +1,139 @@
+// The store engines' shard protocol, called directly (server/store.hpp), on SQLite and on
+// a real PostgreSQL: a result is written once, only by the current lease holder, so a
+// holder whose lease was taken over cannot overwrite the new holder's result.
+#include "server/store.hpp"
+
+#include <thread>
+
+#include "tests/server/postgres_process.hpp"
+
+namespace rollres::testing {
+namespace {
+
+using server::JobRecord;
+using server::Store;
+using server::StoreTuning;
+
+enum class Engine { sqlite, postgresql };
+
+std::string engine_name(const ::testing::TestParamInfo<Engine>& info) {
+  return info.param == Engine::sqlite ? "sqlite" : "postgresql";
+}
+
+class StoreProtocol : public ::testing::TestWithParam<Engine> {
+ protected:
+  void SetUp() override {
+    server::StoreOptions o;
+    o.data_dir = dir_.path();
+    if (GetParam() == Engine::postgresql) o.spec = shared_postgres().fresh_database();
+    store_ = server::open_store(o);
+    store_->attach("a/1");  // this test process is replica a; b is another
+    tuning_.lease_s = 1;
+  }
+  JobRecord new_job(std::size_t shards) {
+    JobRecord j;
+    j.id = "job" + std::to_string(++jobs_);
+    j.analysis = "selftest";
+    j.request = "{}";
+    j.request_sha256 = std::string(64, '0');
+    j.shards = shards;
+    j.created_at = server::utc_now();
+    return store_->insert_job(j).first;
+  }
+  // Makes a's lease stale: on PostgreSQL by letting it expire; on SQLite, whose leases are
+  // the one live process's, any other owner already sees it as a dead holder's.
+  void let_lease_expire() {
+    if (GetParam() == Engine::postgresql) std::this_thread::sleep_for(std::chrono::milliseconds(1300));
+  }
+  TempDir dir_;
+  std::unique_ptr<Store> store_;
+  StoreTuning tuning_;
+  int jobs_ = 0;
+};
+
+TEST_P(StoreProtocol, AStaleLeaseHolderCannotOverwriteTheResultOfTheOneThatTookItOver) {
+  const JobRecord job = new_job(1);
+  const auto a = store_->claim_shard("a/1", tuning_);
+  ASSERT_TRUE(a);
+  EXPECT_EQ(a->lease.job_id, job.id);
+  EXPECT_FALSE(a->reclaimed);
+  EXPECT_FALSE(store_->claim_shard("a/1", tuning_)) << "one shard, already leased";
+  let_lease_expire();
+  const auto b = store_->claim_shard("b/1", tuning_);
+  ASSERT_TRUE(b) << "the expired lease is reclaimed";
+  EXPECT_TRUE(b->reclaimed);
+  EXPECT_EQ(b->lease.index, a->lease.index);
+  EXPECT_GT(b->lease.token, a->lease.token);
+  EXPECT_EQ(b->job.interruptions, 1);
+
+  EXPECT_FALSE(store_->renew("a/1", {a->lease}, tuning_).at(0).held);
+  const auto put_b = store_->put_shard("b/1", b->lease, R"({"by":"b"})");
+  EXPECT_TRUE(put_b.written);
+  EXPECT_TRUE(put_b.complete);
+  const auto put_a = store_->put_shard("a/1", a->lease, R"({"by":"a"})");
+  EXPECT_FALSE(put_a.written);
+  // And b cannot write twice either.
+  EXPECT_FALSE(store_->put_shard("b/1", b->lease, R"({"by":"b again"})").written);
+  const auto shards = store_->shards(job.id);
+  ASSERT_EQ(shards.size(), 1u);
+  EXPECT_EQ(shards[0].second, R"({"by":"b"})");
+  EXPECT_EQ(store_->job(job.id)->done, 1u);
+}
+
+TEST_P(StoreProtocol, AReleasedLeaseIsClaimedAgainWithoutAnInterruptionAndItsHolderCannotWrite) {
+  const JobRecord job = new_job(2);
+  const auto a = store_->claim_shard("a/1", tuning_);
+  ASSERT_TRUE(a);
+  EXPECT_EQ(a->lease.index, 0u);
+  store_->release("a/1", a->lease);  // a drain's checkpoint
+  const auto b = store_->claim_shard("b/1", tuning_);
+  ASSERT_TRUE(b);
+  EXPECT_EQ(b->lease.index, 0u);
+  EXPECT_FALSE(b->reclaimed);
+  EXPECT_EQ(b->job.interruptions, 0);
+  EXPECT_FALSE(store_->put_shard("a/1", a->lease, "{}").written);
+  EXPECT_TRUE(store_->put_shard("b/1", b->lease, "{}").written);
+}
+
+TEST_P(StoreProtocol, AStopReachesTheHolderThroughTheRenewalAndSettlesOnceReleased) {
+  const JobRecord job = new_job(3);
+  const auto a = store_->claim_shard("a/1", tuning_);
+  ASSERT_TRUE(a);
+  EXPECT_TRUE(store_->settle_candidates(job.id).empty());
+  EXPECT_TRUE(store_->request_stop(job.id, "cancelled", ""));
+  EXPECT_FALSE(store_->request_stop(job.id, "failed", "{}")) << "the first stop stands";
+  const auto st = store_->renew("a/1", {a->lease}, tuning_);
+  ASSERT_EQ(st.size(), 1u);
+  EXPECT_TRUE(st[0].held);
+  EXPECT_EQ(st[0].stop, "cancelled");
+  EXPECT_FALSE(store_->claim_shard("b/1", tuning_)) << "a stopped job's shards are not claimed";
+  EXPECT_TRUE(store_->settle_candidates(job.id).empty()) << "a live lease: not yet";
+  store_->release("a/1", a->lease);
+  const auto ready = store_->settle_candidates(job.id);
+  ASSERT_EQ(ready.size(), 1u);
+  EXPECT_EQ(ready[0].stop, "cancelled");
+  EXPECT_TRUE(store_->finish(job.id, "cancelled", "{}", "", true));
+  EXPECT_FALSE(store_->finish(job.id, "failed", "", "{}", false)) << "finished once";
+  EXPECT_EQ(store_->job(job.id)->state, "cancelled");
+}
+
+TEST_P(StoreProtocol, TheIdempotencyKeyNamesOneJob) {
+  JobRecord j;
+  j.id = "first";
+  j.analysis = "selftest";
+  j.request = "{}";
+  j.request_sha256 = std::string(64, '1');
+  j.created_at = server::utc_now();
+  j.idempotency_key = "k";
+  EXPECT_FALSE(store_->insert_job(j).second);
+  j.id = "second";
+  const auto again = store_->insert_job(j);
+  EXPECT_TRUE(again.second);
+  EXPECT_EQ(again.first.id, "first");
+  EXPECT_FALSE(store_->job("second"));
+}
+
+INSTANTIATE_TEST_SUITE_P(Engines, StoreProtocol, ::testing::Values(Engine::sqlite, Engine::postgresql), engine_name);
+
+}  // namespace
+}  // namespace rollres::testing
