@@ -10,7 +10,7 @@ build_pkgs=(
   build-essential cmake pkg-config ninja-build
   libeigen3-dev libsundials-dev nlohmann-json3-dev libcpp-httplib-dev
   libgtest-dev libgmock-dev libbenchmark-dev libsqlite3-dev
-  libpq-dev postgresql
+  libpq-dev postgresql haproxy python3-yaml
   libzip-dev libpugixml-dev
   libcli11-dev
   clang libclang-rt-14-dev
