@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <optional>
 #include <random>
 #include <set>
 
@@ -29,6 +30,16 @@ struct JobManager::Running {
 };
 
 namespace {
+
+// An internal failure (a bug, a library's exception) of a job: the detail goes to the log
+// with the job id, the job keeps a generic sentence that names where to look (issue 14: no
+// internal message reaches a client).
+std::string internal_problem(const std::string& job_id, std::optional<std::size_t> shard, const char* what) {
+  const std::string where = shard ? "shard " + std::to_string(*shard) : std::string("combining the shards");
+  std::cerr << "rollres: job " << job_id << " " << where << " failed: " << what << "\n";
+  return api::problem_json(ErrorCode::internal, "the job failed with an internal error in " + where +
+                                                    "; the server log has the detail under job " + job_id);
+}
 
 std::string random_hex(int words) {
   std::random_device rd;  // getrandom(2) on Linux
@@ -352,9 +363,9 @@ void JobManager::run_claimed(const std::shared_ptr<Running>& r, const JobRecord&
     try {
       result = api::run_shard(plan, lease.index, ctx);
     } catch (const ApiError& e) {
-      problem = api::problem_json(e);
+      problem = e.code() == ErrorCode::internal ? internal_problem(lease.job_id, lease.index, e.what()) : api::problem_json(e);
     } catch (const std::exception& e) {
-      problem = api::problem_json(ErrorCode::internal, "shard " + std::to_string(lease.index) + " failed: " + e.what());
+      problem = internal_problem(lease.job_id, lease.index, e.what());
     }
   }
   bool lost = false;
@@ -436,10 +447,10 @@ void JobManager::finalize(const JobRecord& job) {
     if (state != "failed") error.clear();
   } catch (const ApiError& e) {
     state = "failed";
-    error = api::problem_json(e);
+    error = e.code() == ErrorCode::internal ? internal_problem(job.id, std::nullopt, e.what()) : api::problem_json(e);
   } catch (const std::exception& e) {
     state = "failed";
-    error = api::problem_json(ErrorCode::internal, std::string("combining the shards failed: ") + e.what());
+    error = internal_problem(job.id, std::nullopt, e.what());
   }
   bool mine = false;
   try {

@@ -234,7 +234,15 @@ TEST_P(Jobs, AFailingShardFailsTheJobWithAProblem) {
   const json j = poll_job(c, location, is_finished);
   ASSERT_EQ(j["state"], "failed");
   EXPECT_EQ(j["error"]["status"], 500);
-  EXPECT_NE(j["error"]["detail"].get<std::string>().find("fail_shard"), std::string::npos);
+  // The exception's text goes to the log with the job id; the client reads a generic sentence.
+  const std::string detail = j["error"]["detail"].get<std::string>();
+  EXPECT_EQ(detail.find("fail_shard"), std::string::npos) << detail;
+  EXPECT_NE(detail.find("internal error in shard 2"), std::string::npos) << detail;
+  EXPECT_NE(detail.find(j["id"].get<std::string>()), std::string::npos) << detail;
+  EXPECT_NE(server_->stderr_text().find("job " + j["id"].get<std::string>() +
+                                        " shard 2 failed: selftest shard 2 failed as asked (fail_shard)"),
+            std::string::npos)
+      << server_->stderr_text();
   auto result = c.Get((location + "/result").c_str());
   ASSERT_TRUE(result);
   EXPECT_EQ(result->status, 500);
