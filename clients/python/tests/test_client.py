@@ -358,7 +358,9 @@ class Jobs(unittest.TestCase):
         self.assertIsNotNone(final.error)
         with self.assertRaises(rollres.JobFailed) as cm:
             c.result(final)
-        self.assertIn("fail_shard", cm.exception.detail)
+        # The server keeps the exception's text in its log; the job names the failing shard.
+        self.assertIn("internal error in shard 1", cm.exception.detail)
+        self.assertIn(final.id, cm.exception.detail)
 
     def test_wait_timeout(self) -> None:
         c = client()
