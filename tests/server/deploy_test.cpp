@@ -141,6 +141,7 @@ TEST(Deploy, HaproxyCarriesASweepThroughAReplicasDrain) {
   poll_job(c, location, [](const json& j) { return j["progress"]["done"] >= 5; }, 10000ms);
   ::kill(replicas[1]->pid(), SIGTERM);
   int polls = 0, failed = 0;
+  std::string failures;
   json j;
   const auto deadline = std::chrono::steady_clock::now() + 30s;
   while (std::chrono::steady_clock::now() < deadline) {
@@ -148,13 +149,14 @@ TEST(Deploy, HaproxyCarriesASweepThroughAReplicasDrain) {
     ++polls;
     if (!g || g->status != 200) {
       ++failed;
+      failures += (g ? std::to_string(g->status) + " " + g->body : "no reply: " + httplib::to_string(g.error())) + "\n";
     } else {
       j = json::parse(g->body);
       if (is_finished(j)) break;
     }
     std::this_thread::sleep_for(20ms);
   }
-  EXPECT_EQ(failed, 0) << "of " << polls << " requests through HAProxy\n" << lb.log();
+  EXPECT_EQ(failed, 0) << "of " << polls << " requests through HAProxy\n" << failures << lb.log();
   ASSERT_EQ(j["state"], "succeeded") << j.dump();
   EXPECT_EQ(replicas[1]->wait_exit(10000ms), 0) << replicas[1]->stderr_text();
   const json values = json::parse(c.Get((location + "/result").c_str())->body)["values"];
