@@ -2,6 +2,9 @@
 // Plain structs in SI units and radians (docs/physics.md §0). Each part has a
 // validate() that lists every broken rule; the paths it reports are JSON Pointers into
 // the wire form of the case (api/ names fields the same, with angles in degrees).
+//
+// Thread safety: plain values. A const Case may be read from several threads at once;
+// the validate() functions are reentrant.
 #pragma once
 
 #include <optional>

@@ -46,6 +46,10 @@ struct Loads {
 };
 
 // The geometry and tables that do not change along the flight; built once per case.
+//
+// Thread safety: evaluate() and the accessors are const and touch no mutable state, so one
+// LoadModel may be evaluated from several threads at once. set_asymmetries() is not
+// thread-safe: call it only while no other thread uses the model.
 class LoadModel {
  public:
   LoadModel(const Vehicle& v, const Asymmetries& a, AeroModel model);

@@ -49,6 +49,11 @@ struct MotionState {
 //   dp/dt    = L / Ix            (0 with hold_spin)
 //   dphi/dt  = p
 //   d(theta_nr + i psi_nr)/dt = (q + i r) e^{i phi},  q + i r = -i w_c
+//
+// Thread safety: not thread-safe, although its methods are const. derivatives() and
+// loads() update mutable per-run caches (the clamp bits, the last flight condition) without
+// synchronization: one MotionModel belongs to one integration on one thread. The
+// FlightModel and LoadModel it refers to may be shared by models on other threads.
 class MotionModel {
  public:
   // Keeps references: flight and loads must outlive the model.

@@ -53,6 +53,8 @@ struct Stage {
 Issues validate(const std::vector<Stage>& stages, const std::string& prefix);
 
 // The stack as a function of time. Construct from validated stages (throws otherwise).
+// Thread safety: immutable after construction; at() and the accessors may be called from
+// several threads at once.
 class StageModel {
  public:
   explicit StageModel(std::vector<Stage> stages);

@@ -1,6 +1,9 @@
 // 1-D and 2-D lookup tables (the seed's TABLOK): linear / bilinear interpolation that
 // returns the value, the local slope, and whether the lookup was clamped at an edge.
 // Out-of-range arguments are clamped, never extrapolated; the caller reports the clamp.
+//
+// Thread safety: Grid, Table1D and Table2D are values, immutable after construction; their
+// const lookups may run on any number of threads at once. The free functions are reentrant.
 #pragma once
 
 #include <string>

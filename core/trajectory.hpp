@@ -85,6 +85,8 @@ const char* to_string(TrajectoryResult::Status s);
 // Generates the trajectory. The vehicle supplies the reference area and C_A(M) (its
 // aero.mach and aero.c_a); its mass and propulsion are not used (the stages are).
 // Throws std::invalid_argument on a spec that does not validate.
+// Thread safety: reentrant; every call owns its integrator (its own SUNContext), so
+// generations may run on several threads at once. spec.cancel may be set from any thread.
 TrajectoryResult generate_trajectory(const TrajectorySpec& spec, const Vehicle& vehicle);
 
 // The generated flight as the case's tables. The trajectory table (altitude form) runs

@@ -128,6 +128,12 @@ struct PlaneModes {
 };
 
 // The structure's beams and modes (independent of the flight condition), built once.
+//
+// Thread safety: immutable after construction. correct() and the accessors are const and
+// write nothing but their result, so one FlexModel may serve several threads at once (each
+// correct() then reads the same FlexOptions::cancel flag). The constructor and correct()
+// do their dense eigensolutions and factorizations on the calling thread (Eigen without
+// OpenMP: no threads of their own).
 class FlexModel {
  public:
   // `nozzle_x_m`: thrust application station (clamped to the body); `diameter_m`: the

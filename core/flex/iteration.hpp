@@ -140,6 +140,8 @@ struct IterationResult {
 };
 
 // `tolerance` defaults to single_point_tolerance with options.tolerance.
+// Thread safety: reentrant; runs on the calling thread and calls `tolerance` there, once per
+// pass. `flex` may be shared with other threads' iterations (FlexModel is immutable).
 IterationResult iterate_rpm_flexcor(const Case& rigid, AeroModel model, const FlexModel& flex,
                                     const IterationOptions& o, ToleranceFunction tolerance = {});
 
