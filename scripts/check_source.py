@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """The repository's source rules (issue 20), on the files git tracks. Exits 1 on any breach.
 
-- No function longer than MAX_LINES (80) lines in core/, api/ or server/, counted from the
+- No function longer than MAX_LINES (80) lines in core/, api/, server/ or import/, counted from the
   first line of its signature to its closing brace. Lambdas count with the function that
   holds them; a class's inline member functions count on their own.
 - No citation of the shared specs outside the repository (../shared/spec: a clone does not
@@ -21,7 +21,7 @@ import subprocess
 import sys
 
 MAX_LINES = 80
-FUNCTION_DIRS = ("core/", "api/", "server/")
+FUNCTION_DIRS = ("core/", "api/", "server/", "import/")
 SOURCE_EXT = (".cpp", ".hpp", ".h", ".cc")
 SPEC_CITATION = re.compile(r"shared/spec")
 BINARY_NAMES = re.compile(r"(^|/)(a\.out|.*\.(o|obj|a|so|so\.\d+|dylib|exe|dll|lib|pyc|class))$")
