@@ -104,6 +104,7 @@ class Haproxy {
     return c;
   }
   std::string log() const { return read_text(dir_ / "haproxy.log"); }
+  int port() const { return port_; }
 
  private:
   TempDir dir_;
@@ -162,6 +163,25 @@ TEST(Deploy, HaproxyCarriesASweepThroughAReplicasDrain) {
   const json values = json::parse(c.Get((location + "/result").c_str())->body)["values"];
   ASSERT_EQ(values.size(), 40u);
   for (int i = 0; i < 40; ++i) EXPECT_EQ(values[i], sum_of_squares(i));
+
+  // The README's sweep command, as written (but for the port), through HAProxy.
+  const std::string readme = read_text(std::string(ROLLRES_SOURCE_DIR) + "/README.md");
+  const std::size_t at = readme.find("    curl -s localhost:8080/v1/examples/aerobee150 | python3");
+  ASSERT_NE(at, std::string::npos) << "the README's sweep command";
+  std::string cmd = readme.substr(at + 4, readme.find('\n', at) - at - 4);
+  for (std::size_t p; (p = cmd.find("localhost:8080")) != std::string::npos;)
+    cmd.replace(p, 14, "127.0.0.1:" + std::to_string(lb.port()));
+  std::string out;
+  if (FILE* pipe = ::popen(("PATH=/usr/bin:/bin; " + cmd + " 2>&1").c_str(), "r")) {
+    char buf[4096];
+    while (std::size_t n = std::fread(buf, 1, sizeof buf, pipe)) out.append(buf, n);
+    ::pclose(pipe);
+  }
+  ASSERT_NE(out.find("HTTP/1.1 202"), std::string::npos) << cmd << "\n" << out;
+  const json sweep = json::parse(out.substr(out.find("\r\n\r\n") + 4));
+  EXPECT_EQ(sweep["progress"]["total"], 60);
+  const json swept = poll_job(c, sweep["links"]["self"].get<std::string>(), is_finished, 120000ms);
+  EXPECT_EQ(swept["state"], "succeeded") << swept.dump();
 }
 
 }  // namespace
