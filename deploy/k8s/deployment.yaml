@@ -49,6 +49,10 @@ spec:
             requests: {cpu: "1", memory: 512Mi}
             limits: {memory: 2Gi}
           securityContext:
+            # The image's USER is a name, which the kubelet cannot check against runAsNonRoot:
+            # a numeric user (nobody) it can. On PostgreSQL the server writes no file.
             runAsNonRoot: true
+            runAsUser: 65534
+            runAsGroup: 65534
             allowPrivilegeEscalation: false
             readOnlyRootFilesystem: true

@@ -72,6 +72,12 @@ TEST(Deploy, TheKubernetesManifestsProbeLivezAndReadyzAndTakeTheUriFromTheSecret
   EXPECT_TRUE(uri_from_secret) << ctr.dump();
   EXPECT_EQ(svc["spec"]["selector"], d["spec"]["template"]["metadata"]["labels"]);
   EXPECT_GT(d["spec"]["template"]["spec"]["terminationGracePeriodSeconds"].get<int>(), 30) << "past the drain timeout";
+  // runAsNonRoot needs a numeric user: the Dockerfile's USER is a name the kubelet cannot check.
+  const json& sc = ctr["securityContext"];
+  if (sc.value("runAsNonRoot", false)) {
+    ASSERT_TRUE(sc.contains("runAsUser") && sc["runAsUser"].is_number_integer()) << sc.dump();
+    EXPECT_GT(sc["runAsUser"].get<int>(), 0);
+  }
 }
 
 // Debian's haproxy running deploy/haproxy.cfg, with the addresses from the environment.
