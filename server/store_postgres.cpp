@@ -108,6 +108,7 @@ class Result {
   Result(const Result&) = delete;
   Result& operator=(const Result&) = delete;
   int rows() const { return PQntuples(r_); }
+  int columns() const { return PQnfields(r_); }
   bool null(int row, int col) const { return PQgetisnull(r_, row, col) != 0; }
   std::string text(int row, int col) const {
     return std::string(PQgetvalue(r_, row, col), static_cast<std::size_t>(PQgetlength(r_, row, col)));
@@ -517,6 +518,39 @@ bool PostgresStore::request_stop(const std::string& id, const std::string& reaso
 }
 
 std::optional<ShardClaim> PostgresStore::claim_shard(const std::string& replica, const StoreTuning& tuning) {
+  // The common case in one statement (one round trip): pick the next open shard, lease it and
+  // mark its job running. A reclaimed shard at the interruption limit is left to the
+  // transaction below, which fails its job and picks again.
+  std::optional<ShardClaim> fast;
+  const bool at_limit = with_session(true, [&](Session& s) {
+    const std::string one = "CASE WHEN p.reclaimed THEN 1 ELSE 0 END";
+    const Result r = s.exec(
+        "WITH pick AS (SELECT s.job_id, s.idx, s.lease_owner IS NOT NULL AS reclaimed, s.interruptions FROM shards s "
+        "JOIN jobs j ON j.id = s.job_id WHERE j.state IN ('queued', 'running') AND j.stop IS NULL "
+        "AND s.result IS NULL AND (s.lease_owner IS NULL OR s.lease_expires < " + std::string(kNow) +
+            ") ORDER BY j.seq, s.idx LIMIT 1 FOR UPDATE OF s SKIP LOCKED), "
+        "claimed AS (UPDATE shards s SET lease_owner = $1, lease_token = s.lease_token + 1, lease_expires = " + kNow +
+            " + $2::float8, interruptions = p.interruptions + " + one + " FROM pick p WHERE s.job_id = p.job_id AND "
+        "s.idx = p.idx AND NOT (p.reclaimed AND $3::integer > 0 AND p.interruptions + 1 >= $3::integer) "
+        "RETURNING s.job_id, s.lease_token), "
+        "job AS (UPDATE jobs SET state = 'running', started_at = COALESCE(started_at, $4), interruptions = "
+        "interruptions + (SELECT " + one + " FROM pick p), run_tick_at = CASE WHEN run_tick_at IS NULL OR " + kNow +
+            " - run_tick_at > " + std::to_string(kRunGapMax_s) + " OR " + kNow + " < run_tick_at THEN " + kNow +
+            " ELSE run_tick_at END WHERE id IN (SELECT job_id FROM claimed) RETURNING " + job_columns() + ") "
+        "SELECT job.*, claimed.lease_token, pick.idx, pick.reclaimed FROM pick LEFT JOIN claimed ON true "
+        "LEFT JOIN job ON true",
+        {replica, std::to_string(tuning.lease_s), std::to_string(tuning.max_interruptions), utc_now()});
+    if (r.rows() == 0) return false;
+    const int extra = r.columns() - 3;  // the job's columns come first
+    if (r.null(0, extra)) return true;
+    ShardClaim c;
+    c.job = read_job(r, 0);
+    c.lease = {c.job.id, static_cast<std::size_t>(r.integer(0, extra + 1)), r.integer(0, extra)};
+    c.reclaimed = r.boolean(0, extra + 2);
+    fast = std::move(c);
+    return false;
+  });
+  if (!at_limit) return fast;
   return with_session(true, [&](Session& s) {
     std::optional<ShardClaim> out;
     s.transaction([&] {

@@ -80,6 +80,30 @@ TEST_P(StoreProtocol, AStaleLeaseHolderCannotOverwriteTheResultOfTheOneThatTookI
   EXPECT_EQ(store_->job(job.id)->done, 1u);
 }
 
+TEST_P(StoreProtocol, AShardWhoseRunsKeepDyingFailsItsJobInsteadOfBeingClaimedAgain) {
+  tuning_.max_interruptions = 2;
+  const JobRecord job = new_job(2);
+  const auto a = store_->claim_shard("a/1", tuning_);
+  ASSERT_TRUE(a);
+  EXPECT_EQ(a->lease.index, 0u);
+  let_lease_expire();
+  const auto b = store_->claim_shard("b/1", tuning_);  // a died running shard 0
+  ASSERT_TRUE(b);
+  EXPECT_EQ(b->lease.index, 0u);
+  EXPECT_TRUE(b->reclaimed);
+  EXPECT_EQ(b->job.interruptions, 1);
+  let_lease_expire();
+  // b died running it too: the second lost run of shard 0 reaches the limit. Its job is
+  // stopped as interrupted, and shard 1, still open, is not handed out.
+  EXPECT_FALSE(store_->claim_shard("a/1", tuning_));
+  const auto after = store_->job(job.id);
+  ASSERT_TRUE(after);
+  EXPECT_EQ(after->stop, "interrupted");
+  EXPECT_EQ(after->interruptions, 2);
+  EXPECT_NE(after->error.find("shard 0"), std::string::npos) << after->error;
+  EXPECT_FALSE(store_->put_shard("b/1", b->lease, "{}").written);
+}
+
 TEST_P(StoreProtocol, AReleasedLeaseIsClaimedAgainWithoutAnInterruptionAndItsHolderCannotWrite) {
   const JobRecord job = new_job(2);
   const auto a = store_->claim_shard("a/1", tuning_);
