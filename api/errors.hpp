@@ -23,6 +23,7 @@ enum class ErrorCode {
   internal,           // 500: a bug
   time_limit,         // 503: a request or job ran past its wall-clock limit
   invalid_upload,     // 422: an uploaded file (a design, a motor) cannot be read
+  store_damaged,      // 500: a stored result failed its check on read
   bad_request,        // 400: the HTTP request itself (head, header, path, parameter)
   request_timeout,    // 408: the head or the body did not arrive in time
   length_required,    // 411: a body without Content-Length or chunked framing

@@ -174,10 +174,12 @@ void install_operation_routes(httplib::Server& svr, ServerState& st) {
   svr.Get("/livez", [](const Request&, Response& res) { json_reply(res, 200, R"({"status":"alive"})"); });
   svr.Get("/readyz", [&st](const Request&, Response& res) {
     if (!st.ready.load()) return problem(res, ErrorCode::not_ready, "the server is starting or draining");
+    if (!st.jobs.store_ready()) return problem(res, ErrorCode::not_ready, "the job store cannot be reached or written");
     json_reply(res, 200, R"({"status":"ready"})");
   });
   svr.Get("/metrics", [&st](const Request&, Response& res) {
-    res.set_content(st.metrics.render(st.jobs.gauges()), "text/plain; version=0.0.4; charset=utf-8");
+    res.set_content(st.jobs.label_metrics(st.metrics.render(st.jobs.gauges()) + st.jobs.metrics_text()),
+                    "text/plain; version=0.0.4; charset=utf-8");
   });
   svr.Get("/openapi.yaml", [](const Request&, Response& res) {
     res.set_content(std::string(openapi_yaml()), "application/yaml");

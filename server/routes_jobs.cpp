@@ -94,10 +94,7 @@ std::optional<JobRecord> find_job(const ServerState& st, const std::string& id) 
 void get_job(const ServerState& st, const std::string& id, Response& res) {
   auto job = find_job(st, id);
   if (!job) return problem(res, ErrorCode::not_found, no_job(st.config, id));
-  if (!finished(*job)) {
-    res.set_header("Retry-After", "1");
-    if (const auto live = st.jobs.live_run_s(id)) job->run_s = std::max(job->run_s, *live);
-  }
+  if (!finished(*job)) res.set_header("Retry-After", "1");
   json_reply(res, 200, job_json(for_client(*job)));
 }
 
