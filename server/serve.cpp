@@ -26,6 +26,10 @@
 namespace rollres::server {
 namespace {
 
+// After SIGTERM, synchronous requests already running may finish this long (within
+// --drain-timeout-s); then their waiters stop and their computations are cancelled.
+constexpr auto kSyncGrace = std::chrono::seconds(5);
+
 class StartError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
@@ -170,7 +174,7 @@ int run_serve(const std::vector<std::string>& args) {
         while (!svr.is_running() && !finished.load()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
         svr.stop_serving();
         // Synchronous requests already running may finish within the grace; then they stop.
-        const auto until = std::min(deadline, std::chrono::steady_clock::now() + kDrainGrace);
+        const auto until = std::min(deadline, std::chrono::steady_clock::now() + kSyncGrace);
         while (!finished.load() && std::chrono::steady_clock::now() < until)
           std::this_thread::sleep_for(std::chrono::milliseconds(20));
         state.stop_waiting = true;
