@@ -1001,6 +1001,7 @@ components:
           maxItems: 64
           description: 'rotations of every asymmetry about the axis; default five evenly over one fin period 360/N (0 without fins)'
         criterion: {type: string, enum: [minimum, gamma_intersection], default: minimum}
+        dcg_form: {type: string, enum: [self_trim, seed_linear], default: self_trim, description: '`self_trim`: L_cg = -K1 dcg + K2 dcg^2, the offset also trims the vehicle (i X Delta); it gives the dynamic lock-in threshold wherever it has a root. `seed_linear`: K2 = 0, dcg_req = D_t/K1, the seed''s text (seed 4.5), for comparison with the seed''s figures only: it does not match the dynamics (non-conservative in coast, and under thrust it predicts lock-in that does not happen); the result warns.'}
         window:
           type: object
           additionalProperties: false
@@ -1019,6 +1020,13 @@ components:
       properties:
         status: {type: string, enum: [ok, no_resonance, no_offset_holds]}
         message: {type: string}
+        dcg_form:
+          type: object
+          description: the DELCG form used (options.dcg_form) and what it means against the dynamics
+          properties:
+            form: {type: string, enum: [self_trim, seed_linear]}
+            matches_dynamics: {type: boolean}
+            note: {type: string}
         tolerance:
           type: [object, 'null']
           properties:
@@ -1750,6 +1758,7 @@ components:
         max_passes: {type: integer, minimum: 1, maximum: 20, default: 10, description: 'a cap: the passes stop as soon as the tolerance changes by less than convergence_fraction'}
         convergence_fraction: {type: number, minimum: 1.0e-9, maximum: 1, default: 0.05}
         relaxation: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1, description: 'weight of each new pass''s equivalent asymmetries against the previous pass''s (from pass 2); 1 is the seed''s plain passes'}
+        dcg_form: {type: string, enum: [self_trim, seed_linear], default: self_trim, description: 'the DELCG form of the `delcg` tolerance (as /v1/cg-tolerance options.dcg_form)'}
         tolerance: {type: string, enum: [auto, delcg, cg_offset, c_m0_intercept, eps_intercept], default: auto, description: '`auto` and `delcg`: the c.g. tolerance of /v1/cg-tolerance (minimum over the window, family {0}); the next pass evaluates FLEXCOR at the time that set it. `cg_offset`: the smallest offset at the one FLEXCOR time. `c_m0_intercept`, `eps_intercept`: the magnitude that holds resonance with no offset at that time (needs induced roll).'}
         shapes_reported: {type: integer, minimum: 0, maximum: 50, default: 4, description: mode shapes included per plane}
         rigid_state: {type: string, enum: [linear_trim, resonance], default: linear_trim, description: '`linear_trim`: the linear RPM resonant trim at p = p_res (with the c.g. offset). `resonance`: the state of /v1/resonance and /v1/cg-tolerance (closed form, or the seed''s p1/p2 point for nonlinear aerodynamics; without the c.g. offset)'}

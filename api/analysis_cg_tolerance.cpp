@@ -88,9 +88,13 @@ json result_json(const core::CgToleranceResult& r, const CgRequest& req) {
   }
   json warnings = json::array();
   for (const auto& w : core::describe_clamps(r.clamps)) warnings.push_back(w);
+  const core::DcgForm form = req.options.dcg_form;
+  if (form == core::DcgForm::seed_linear) warnings.push_back(std::string("dcg_form seed_linear: ") + core::describe(form));
   return {
       {"status", core::to_string(r.status)},
       {"message", r.message},
+      {"dcg_form", {{"form", core::to_string(form)}, {"matches_dynamics", form == core::DcgForm::self_trim},
+                    {"note", core::describe(form)}}},
       {"tolerance", std::move(tolerance)},
       {"criterion", {{"requested", core::to_string(req.options.criterion)},
                      {"used", core::to_string(r.criterion_used)},

@@ -215,6 +215,8 @@ class ContoursAnalysis final : public Analysis {
     const core::Case c = at_magnitude(r, magnitude);
     json per_variant = json::object();
     json warnings = json::array();
+    if (r.cg.dcg_form == core::DcgForm::seed_linear)
+      warnings.push_back(std::string("dcg_form seed_linear: ") + core::describe(r.cg.dcg_form));
     for (Variant v : r.variants) {
       const core::AeroModel m = r.model(v);
       core::Case vc = c;
@@ -222,6 +224,7 @@ class ContoursAnalysis final : public Analysis {
       if (v == Variant::elastic) {
         core::flex::IterationOptions io = r.passes;
         io.seed_p_res = r.cg.seed_p_res;
+        io.dcg_form = r.cg.dcg_form;
         io.tolerance = core::flex::ToleranceKind::delcg;
         const core::flex::ElasticCase e = core::flex::elastic_case(c, m, *r.structure, r.flex, io);
         vc = e.corrected;

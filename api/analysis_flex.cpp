@@ -9,6 +9,7 @@
 #include "api/analysis.hpp"
 #include "api/analysis_factories.hpp"
 #include "api/json_case.hpp"
+#include "api/json_cg_tolerance.hpp"
 #include "api/json_flex_options.hpp"
 #include "api/json_structure.hpp"
 #include "api/plots.hpp"
@@ -57,6 +58,7 @@ FlexRequest read_request(const json& request, json* echo_out) {
                    : tol == "c_m0_intercept" ? core::flex::ToleranceKind::c_m0_intercept
                    : tol == "eps_intercept"  ? core::flex::ToleranceKind::eps_intercept
                                              : core::flex::ToleranceKind::delcg;
+    it.dcg_form = read_dcg_form(o, echo);  // the delcg tolerance's form (api/json_cg_tolerance.hpp)
     out.shapes_reported = static_cast<int>(o.integer("shapes_reported", out.shapes_reported, 0, 50));
     if (case_ok && it.time_s) {
       const core::FlightModel fm(out.c);
@@ -266,6 +268,8 @@ class FlexAnalysis final : public Analysis {
     if (req.iterate) {
       const core::flex::IterationResult it = core::flex::iterate_rpm_flexcor(req.c, req.model, fm, req.iteration);
       for (const auto& w : it.warnings) warnings.push_back(w);
+      if (req.iteration.tolerance == core::flex::ToleranceKind::delcg && req.iteration.dcg_form == core::DcgForm::seed_linear)
+        warnings.push_back(std::string("dcg_form seed_linear: ") + core::describe(req.iteration.dcg_form));
       result["iteration"] = {{"status", it.status},
                              {"message", it.message},
                              {"converged_on", it.converged_on},

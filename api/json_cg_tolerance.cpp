@@ -23,6 +23,12 @@ std::vector<double> default_family_deg(int fins) {
 
 }  // namespace
 
+core::DcgForm read_dcg_form(Reader& o, json& echo) {
+  const std::string form = o.string("dcg_form", "self_trim", {"self_trim", "seed_linear"});
+  echo["dcg_form"] = form;
+  return form == "seed_linear" ? core::DcgForm::seed_linear : core::DcgForm::self_trim;
+}
+
 core::CgToleranceOptions read_cg_tolerance_options(Reader& o, const core::Case& c, bool case_ok,
                                                    const CommonOptions& common, json& echo) {
   Errors& errors = o.errors();
@@ -51,6 +57,7 @@ core::CgToleranceOptions read_cg_tolerance_options(Reader& o, const core::Case& 
   const std::string criterion = o.string("criterion", "minimum", {"minimum", "gamma_intersection"});
   g.criterion = criterion == "gamma_intersection" ? core::CgCriterion::gamma_intersection : core::CgCriterion::minimum;
   echo["criterion"] = criterion;
+  g.dcg_form = read_dcg_form(o, echo);
   {
     Reader w = o.object("window");
     g.window_start_s = w.optional_number("start_s");

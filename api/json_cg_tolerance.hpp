@@ -19,6 +19,10 @@ struct CgRequest {
 core::CgToleranceOptions read_cg_tolerance_options(Reader& options, const core::Case& c, bool case_ok,
                                                    const CommonOptions& common, json& echo);
 
+// options.dcg_form ("self_trim", the default, or "seed_linear"), echoed as "dcg_form".
+// Read by /v1/cg-tolerance, /v1/contours (options.cg_tolerance) and /v1/flex.
+core::DcgForm read_dcg_form(Reader& options, json& echo);
+
 // The whole /v1/cg-tolerance request. Throws ApiError(invalid_case) with every offending field.
 CgRequest read_cg_request(const json& request, json* echo_out);
 

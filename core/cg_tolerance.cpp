@@ -26,6 +26,17 @@ bool usable(CgPointStatus s) { return s == CgPointStatus::offset_required || s =
 
 const char* to_string(CgCriterion c) { return c == CgCriterion::minimum ? "minimum" : "gamma_intersection"; }
 
+const char* to_string(DcgForm f) { return f == DcgForm::self_trim ? "self_trim" : "seed_linear"; }
+
+const char* describe(DcgForm f) {
+  return f == DcgForm::self_trim
+             ? "self-trim form: the offset also trims the vehicle (i X Delta), L_cg = -K1 dcg + K2 dcg^2; it gives "
+               "the dynamic lock-in threshold wherever it has a root"
+             : "the seed's linear form (K2 = 0, dcg_req = D_t/K1), for comparison with the seed's figures: it does "
+               "not match the dynamics (non-conservative in coast, where offsets of 0.24-0.44 of it lock in; under "
+               "thrust it predicts lock-in that does not happen)";
+}
+
 const char* to_string(CgPointStatus s) {
   switch (s) {
     case CgPointStatus::offset_required: return "offset_required";
@@ -128,13 +139,15 @@ double smallest_positive_root(double k2, double k1, double d) {
   return 2.0 * d / q;
 }
 
-RequiredOffset required_offset(const ResonantState& s, const FlightCondition& fc, int samples) {
+RequiredOffset required_offset(const ResonantState& s, const FlightCondition& fc, int samples, DcgForm form) {
   RequiredOffset r;
   if (!s.ok) return r;
   const double qA = fc.qbar_pa * fc.area_m2;
   r.cg_angle_rad = worst_cg_orientation(s.force_n, s.sigma, samples);
   r.k1 = s.sigma * std::imag(std::polar(1.0, -r.cg_angle_rad) * s.force_n);
-  r.k2 = s.sigma * qA * s.c_n_slope * s.axial_n * std::imag(1.0 / s.den) / fc.pitch_inertia_kg_m2;
+  r.k2 = form == DcgForm::seed_linear
+             ? 0.0
+             : s.sigma * qA * s.c_n_slope * s.axial_n * std::imag(1.0 / s.den) / fc.pitch_inertia_kg_m2;
   // Torque surplus D_t = fins + damping + induced - Ix pdot_res, in the spin's sense.
   r.torque_surplus = s.sigma * (s.roll.fins_nm + s.roll.damping_nm + s.roll.induced_nm - fc.roll_inertia_kg_m2 * s.pdot);
   if (r.torque_surplus <= 0) {
@@ -257,7 +270,7 @@ CgTimePoint CgHistory::at(double t, const CgTimePoint* previous, const CgTimePoi
     const ResonantState s = resonant_state(members_[j], fc, sigma, p_res, pdot, options_.seed, hint, spread);
     pt.clamps |= s.clamps | fc.clamps;
     if (j == 0 && s.ok) pt.p_res = s.p;
-    v.offset = required_offset(s, fc, options_.orientation_samples);
+    v.offset = required_offset(s, fc, options_.orientation_samples, options_.dcg_form);
     if (!s.ok) {
       v.message = s.message;
     } else {

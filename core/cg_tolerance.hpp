@@ -33,6 +33,7 @@
 #include <vector>
 
 #include "core/case.hpp"
+#include "core/cg_tolerance_form.hpp"
 #include "core/flight_condition.hpp"
 #include "core/loads.hpp"
 #include "core/seed_resonance.hpp"
@@ -42,10 +43,12 @@ namespace rollres::core {
 enum class CgCriterion { minimum, gamma_intersection };
 const char* to_string(CgCriterion c);
 
+
 struct CgToleranceOptions {
   bool seed_p_res = false;              // p_res = omega (seed) for the linear model
   std::vector<double> gamma_family_rad; // rotations of every asymmetry about the axis; empty: {0}
   CgCriterion criterion = CgCriterion::minimum;
+  DcgForm dcg_form = DcgForm::self_trim;
   std::optional<double> window_start_s; // default: the nominal resonance crossing
   std::optional<double> window_end_s;   // default: the end of the trajectory
   std::vector<double> times_s;          // default: the trajectory's time points
@@ -91,12 +94,13 @@ struct RequiredOffset {
   CgPointStatus status = CgPointStatus::no_trim;
   double dcg_m = 0;            // valid for offset_required (> 0) and none_needed (0)
   double cg_angle_rad = 0;     // worst c.g. orientation (absolute, from +y toward +z)
-  double k1 = 0, k2 = 0;       // N and N/m
+  double k1 = 0, k2 = 0;       // N and N/m (k2 = 0 in the seed_linear form)
   double torque_surplus = 0;   // sigma D_t, N m
 };
 
 // The worst orientation of the offset and the smallest positive root.
-RequiredOffset required_offset(const ResonantState& s, const FlightCondition& fc, int orientation_samples = 16);
+RequiredOffset required_offset(const ResonantState& s, const FlightCondition& fc, int orientation_samples = 16,
+                               DcgForm form = DcgForm::self_trim);
 // The worst orientation alone: argmax over Gamma of sigma Im(e^{-i Gamma} F).
 double worst_cg_orientation(cplx force, double sigma, int samples = 16);
 // The smallest positive root of K2 x^2 - K1 x + D = 0 (NaN when there is none).

@@ -148,9 +148,10 @@ ResonanceTime nominal_resonance_time(const Case& c, bool seed) {
   return r;
 }
 
-ToleranceMeasure delcg_tolerance(const Case& c, AeroModel model, bool seed) {
+ToleranceMeasure delcg_tolerance(const Case& c, AeroModel model, bool seed, DcgForm form) {
   CgToleranceOptions o;
   o.seed_p_res = seed;
+  o.dcg_form = form;
   ToleranceMeasure m;
   CgToleranceResult r;
   try {
@@ -173,9 +174,9 @@ ToleranceMeasure delcg_tolerance(const Case& c, AeroModel model, bool seed) {
 }
 
 ToleranceMeasure single_point_tolerance(const Case& c, AeroModel model, ToleranceKind kind, double t, bool seed,
-                                        int family) {
+                                        int family, DcgForm form) {
   ToleranceMeasure m;
-  if (kind == ToleranceKind::delcg) return delcg_tolerance(c, model, seed);
+  if (kind == ToleranceKind::delcg) return delcg_tolerance(c, model, seed, form);
   const Asymmetries& a0 = c.asymmetries;
   if (kind == ToleranceKind::cg_offset) {
     const FlightModel fm(c);
@@ -333,7 +334,7 @@ IterationResult iterate_rpm_flexcor(const Case& rigid, AeroModel model, const Fl
   out.resonance = nominal_resonance_time(rigid, o.seed_p_res);
   out.time_s = o.time_s ? *o.time_s : out.resonance.time_s;
   const double t = out.time_s;
-  if (!tol) tol = [&](const Case& c, double tt) { return single_point_tolerance(c, model, o.tolerance, tt, o.seed_p_res); };
+  if (!tol) tol = [&](const Case& c, double tt) { return single_point_tolerance(c, model, o.tolerance, tt, o.seed_p_res, 24, o.dcg_form); };
   const bool intercept = o.tolerance == ToleranceKind::c_m0_intercept || o.tolerance == ToleranceKind::eps_intercept;
   const FlightModel rigid_flight(rigid);
 

@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "core/case.hpp"
+#include "core/cg_tolerance_form.hpp"
 #include "core/flex/aeroelastic.hpp"
 #include "core/flight_condition.hpp"
 #include "core/loads.hpp"
@@ -81,11 +82,12 @@ using ToleranceFunction = std::function<ToleranceMeasure(const Case&, double tim
 
 // DELCG over the trajectory (core::cg_tolerance with its default window, family {0} and the
 // `minimum` criterion); time_s is the time that set the tolerance.
-ToleranceMeasure delcg_tolerance(const Case& c, AeroModel model, bool seed_p_res);
+ToleranceMeasure delcg_tolerance(const Case& c, AeroModel model, bool seed_p_res,
+                                 DcgForm dcg_form = DcgForm::self_trim);
 
 // The single-point measure described above.
 ToleranceMeasure single_point_tolerance(const Case& c, AeroModel model, ToleranceKind kind, double time_s,
-                                        bool seed_p_res, int gamma_family = 24);
+                                        bool seed_p_res, int gamma_family = 24, DcgForm dcg_form = DcgForm::self_trim);
 
 // The magnitude (C_m0 or eps) at which the roll balance holds with dcg = 0, for the case
 // that at_magnitude(mag) builds.
@@ -106,6 +108,7 @@ struct IterationOptions {
   std::optional<double> time_s;    // default: the nominal resonance time
   ToleranceKind tolerance = ToleranceKind::delcg;
   bool seed_p_res = false;
+  DcgForm dcg_form = DcgForm::self_trim;  // the DELCG form of the delcg tolerance (core/cg_tolerance.hpp)
   // Weight of the new pass's equivalent asymmetries (dC_m0, d eps, d a_n) against the
   // previous pass's, from pass 2 on; 1 takes the new ones as they are (the seed's passes).
   double relaxation = 1.0;

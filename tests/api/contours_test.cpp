@@ -49,6 +49,30 @@ TEST(Contours, EveryPointEqualsTheCgToleranceAtThatMagnitude) {
   EXPECT_EQ(result.at("provenance").at("options").at("sweep").at("values").size(), 3u);
 }
 
+// options.cg_tolerance.dcg_form reaches the sweep: a point equals /v1/cg-tolerance with the
+// same form, and the seed's linear form is warned about.
+TEST(Contours, DcgFormReachesTheSweep) {
+  json req = sweep_case({{"parameter", "c_m0"}, {"values", {0.002, 0.006}}});
+  req["options"]["cg_tolerance"] = {{"dcg_form", "seed_linear"}, {"gamma_family_deg", {0}}};
+  req["options"]["aero_model"] = "linear";
+  const Reply r = run("contours", req.dump(), Format::json);
+  ASSERT_EQ(r.status, 200) << r.body.substr(0, 400);
+  const json result = json::parse(r.body);
+  EXPECT_EQ(result.at("provenance").at("options").at("cg_tolerance").at("dcg_form"), "seed_linear");
+  bool warned = false;
+  for (const auto& w : result.at("provenance").at("warnings")) warned |= w.get<std::string>().find("seed_linear") != std::string::npos;
+  EXPECT_TRUE(warned);
+  const json& p = result.at("contours").at("rigid_linear").at(1);
+  json cg = json::parse(example("aerobee150"));
+  cg["asymmetries"]["c_m0"] = p.at("magnitude");
+  cg["asymmetries"]["cg_offset_m"] = 0.0;
+  cg["options"] = {{"aero_model", "linear"}, {"dcg_form", "seed_linear"}, {"gamma_family_deg", {0}}};
+  const json t = json::parse(run("cg-tolerance", cg.dump(), Format::json).body);
+  EXPECT_EQ(p.at("status"), t.at("status"));
+  ASSERT_FALSE(t.at("tolerance").is_null());
+  EXPECT_DOUBLE_EQ(p.at("dcg_allow_m").get<double>(), t.at("tolerance").at("dcg_m").get<double>());
+}
+
 TEST(Contours, ShardsOneByOneCombineToTheSameResult) {
   const json req = sweep_case({{"parameter", "thrust_misalignment_deg"}, {"from", 0.0}, {"to", 0.3}, {"count", 4}});
   const Plan p = plan("contours", req.dump());

@@ -144,6 +144,25 @@ TEST(FlexApi, IteratesAndReportsEveryPass) {
   EXPECT_TRUE(it.at("passes").at(1).at("change_fraction").is_number());
 }
 
+// options.dcg_form reaches the delcg tolerance of the iteration: pass 0 (the rigid case)
+// equals /v1/cg-tolerance of the same case with the same form and family {0}.
+TEST(FlexApi, DcgFormReachesTheDelcgTolerance) {
+  for (const char* form : {"self_trim", "seed_linear"}) {
+    json body = flex_case();
+    body["options"]["iterate"] = true;
+    body["options"]["max_passes"] = 1;
+    body["options"]["dcg_form"] = form;
+    const json r = run_json("flex", body, 200);
+    EXPECT_EQ(r.at("provenance").at("options").at("dcg_form"), form);
+    json cg = flex_case();
+    cg["options"] = {{"dcg_form", form}, {"gamma_family_deg", {0}}};
+    const json t = run_json("cg-tolerance", cg, 200);
+    ASSERT_EQ(t.at("status"), "ok") << t.dump().substr(0, 300);
+    EXPECT_DOUBLE_EQ(r.at("iteration").at("passes").at(0).at("tolerance").get<double>(),
+                     t.at("tolerance").at("dcg_m").get<double>()) << form;
+  }
+}
+
 TEST(FlexApi, BadStructuresAre422WithPointers) {
   {
     json b = flex_case();

@@ -163,6 +163,32 @@ TEST(CgToleranceApi, AgreesWithTheCore) {
   EXPECT_NE(csv.body.find("dcg_req_m[gamma=18]"), std::string::npos);
 }
 
+// options.dcg_form: self_trim by default, in provenance and in the result's label; the
+// seed's linear form is labelled as not matching the dynamics and warned about; the value
+// equals the core's with the option; a bad value is a 422 at its pointer.
+TEST(CgToleranceApi, DcgFormIsAnOptionInProvenance) {
+  const json d = run_json("cg-tolerance", case_json(), 200);
+  EXPECT_EQ(d.at("provenance").at("options").at("dcg_form"), "self_trim");
+  EXPECT_EQ(d.at("dcg_form").at("form"), "self_trim");
+  EXPECT_EQ(d.at("dcg_form").at("matches_dynamics"), true);
+  json body = case_json();
+  body["options"] = {{"dcg_form", "seed_linear"}, {"gamma_family_deg", {0}}};
+  const json s = run_json("cg-tolerance", body, 200);
+  ASSERT_EQ(s.at("status"), "ok") << s.dump();
+  EXPECT_EQ(s.at("provenance").at("options").at("dcg_form"), "seed_linear");
+  EXPECT_EQ(s.at("dcg_form").at("matches_dynamics"), false);
+  EXPECT_NE(s.at("dcg_form").at("note").get<std::string>().find("does not match the dynamics"), std::string::npos);
+  bool warned = false;
+  for (const auto& w : s.at("provenance").at("warnings")) warned |= w.get<std::string>().find("seed_linear") != std::string::npos;
+  EXPECT_TRUE(warned);
+  core::CgToleranceOptions o;
+  o.dcg_form = core::DcgForm::seed_linear;
+  const core::CgToleranceResult c = core::cg_tolerance(core_case(), core::AeroModel::linear, o);
+  EXPECT_NEAR(s.at("tolerance").at("dcg_m").get<double>(), c.tolerance_m, 1e-12);
+  body["options"] = {{"dcg_form", "linear"}};
+  EXPECT_TRUE(has_pointer(run_json("cg-tolerance", body, 422), "/options/dcg_form"));
+}
+
 TEST(CgToleranceApi, NoResonanceIsAResult) {
   json body = case_json();
   body["vehicle"]["fins"]["cant_deg"] = 0.1;

@@ -479,3 +479,52 @@ TEST(CgTolerance, NonlinearPathOnLinearTablesMatchesLinear) {
   }
   EXPECT_NEAR(nl.p_res, lin.p_res, 1e-10 * lin.p_res);
 }
+
+// The seed's linear form (docs/physics.md §4, K2 = 0): dcg_req = D_t / K1, with K1 checked
+// against LoadModel::evaluate: the roll moment of the offset at the resonant trim WITHOUT
+// the offset's own trim (xi fixed at xi_R) cancels the surplus there. Against the self-trim
+// form: under drag (K2 < 0) the self-trim root is the smaller one; under thrust with no
+// real root the linear form still gives a number (the lock-in it predicts does not happen,
+// tests/core/steady_dynamics_test.cpp).
+TEST(CgTolerance, SeedLinearFormIsSurplusOverK1) {
+  for (double thrust : {0.0, 20000.0}) {
+    ConstantConditions cc;
+    cc.cant_deg = thrust > 0 ? 2.0 : 0.25;
+    cc.thrust_n = thrust;
+    if (thrust > 0) cc.c_mq = -2000.0;
+    rc::Case cs = resonant_case(cc, 0.8);
+    cs.asymmetries.c_m0 = thrust > 0 ? 0.002 : 0.01;
+    const rc::FlightCondition fc = rc::FlightModel(cs).at(0.0);
+    const rc::LoadModel l(cs.vehicle, cs.asymmetries, rc::AeroModel::linear);
+    const rc::ResonantState s = rc::resonant_state(l, fc, 1.0, fc.p_res(), 0.0);
+    const rc::RequiredOffset self = rc::required_offset(s, fc, 16, rc::DcgForm::self_trim);
+    const rc::RequiredOffset seed = rc::required_offset(s, fc, 16, rc::DcgForm::seed_linear);
+    ASSERT_EQ(seed.status, rc::CgPointStatus::offset_required) << "T = " << thrust;
+    EXPECT_EQ(seed.k2, 0.0);
+    EXPECT_DOUBLE_EQ(seed.k1, self.k1);
+    EXPECT_DOUBLE_EQ(seed.torque_surplus, self.torque_surplus);
+    EXPECT_NEAR(seed.dcg_m, seed.torque_surplus / seed.k1, 1e-15 * seed.dcg_m);
+    rc::Asymmetries a = cs.asymmetries;
+    a.cg_offset_m = seed.dcg_m;
+    a.cg_offset_angle_rad = seed.cg_angle_rad;
+    const rc::Loads at_xi_r = rc::LoadModel(cs.vehicle, a, rc::AeroModel::linear).evaluate(fc, {s.xi, cplx(0.0), s.p});
+    EXPECT_NEAR(at_xi_r.roll.cg_offset_nm + seed.torque_surplus, 0.0, 1e-9 * seed.torque_surplus);
+    if (thrust == 0.0) {
+      ASSERT_EQ(self.status, rc::CgPointStatus::offset_required);
+      EXPECT_LT(self.dcg_m, seed.dcg_m);
+    } else {
+      EXPECT_EQ(self.status, rc::CgPointStatus::no_offset_holds);
+    }
+  }
+  // The option reaches every time point of the history.
+  ConstantConditions cc;
+  cc.cant_deg = 0.5;
+  const rc::Case cs = resonant_case(cc, 0.8);
+  rc::CgToleranceOptions o;
+  o.dcg_form = rc::DcgForm::seed_linear;
+  const rc::CgToleranceResult seed = rc::cg_tolerance(cs, rc::AeroModel::linear, o);
+  const rc::CgToleranceResult self = rc::cg_tolerance(cs, rc::AeroModel::linear, {});
+  ASSERT_EQ(seed.status, rc::CgStatus::ok);
+  for (const auto& pt : seed.history) EXPECT_EQ(pt.family[0].offset.k2, 0.0);
+  EXPECT_GT(seed.tolerance_m, self.tolerance_m);
+}
