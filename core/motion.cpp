@@ -67,11 +67,12 @@ void MotionModel::derivatives(double t, const double* y, double* ydot) const {
   std::copy(ydot, ydot + MotionState::kSize, last_ydot_);
 }
 
-MotionState steady_resonant_state(const FlightCondition& fc, const Asymmetries& a, bool seed_p_res) {
+MotionState steady_resonant_state(const FlightCondition& fc, const Asymmetries& a, bool seed_p_res, double spin_sign,
+                                  double pdot) {
   MotionState s;
   const LinearTrimTerms t = linear_trim_terms(fc, a);
-  s.p = fc.p_res(seed_p_res);
-  s.xi = linear_steady_trim(t, s.p, 0.0);
+  s.p = (spin_sign < 0 ? -1.0 : 1.0) * fc.p_res(seed_p_res);
+  s.xi = linear_steady_trim(t, s.p, pdot);
   // d xi/dt = 0 with linear loads: w_c = (i p + a) xi - f.
   s.w_c = (kI * s.p + t.a) * s.xi - t.f;
   return s;
@@ -226,7 +227,13 @@ MotionState Runner::initial_state() const {
   const InitialState& in = o_.initial;
   MotionState s;
   if (in.start == StartMode::steady_resonant) {
-    s = steady_resonant_state(flight_.at(t0_), asym_, o_.seed_p_res);
+    // The spin's direction is that of p_ss; a released spin follows p_res(t) (docs/physics.md §4).
+    const FlightCondition fc = flight_.at(t0_);
+    const double p_ss = fc.p_ss(loads_.fins().cant_rad), sigma = std::isfinite(p_ss) && p_ss < 0 ? -1.0 : 1.0;
+    const double h = 0.01, t1 = std::min(t0_ + h, flight_.t_end());
+    const double pdot =
+        o_.hold_spin || !(t1 > t0_) ? 0.0 : sigma * (flight_.at(t1).p_res(o_.seed_p_res) - fc.p_res(o_.seed_p_res)) / (t1 - t0_);
+    s = steady_resonant_state(fc, asym_, o_.seed_p_res, sigma, pdot);
   } else {
     s.xi = cplx(in.beta_rad, in.alpha_rad);
     s.w_c = cplx(-in.r_rad_s, in.q_rad_s);

@@ -78,7 +78,7 @@ class MotionModel {
 
 enum class StartMode {
   given,            // the initial state below
-  steady_resonant,  // p = p_res(t0); xi = linear_steady_trim at that p; w_c = (i p + a) xi - f
+  steady_resonant,  // p = sign(p_ss) p_res(t0); xi = linear_steady_trim at that p; w_c = (i p + a) xi - f
 };
 
 struct InitialState {
@@ -161,7 +161,11 @@ struct MotionResult {
 // Integrates the case. Throws std::invalid_argument when the options do not validate.
 MotionResult simulate_motion(const Case& c, AeroModel model, const MotionOptions& options);
 
-// The steady resonant start of StartMode::steady_resonant at the condition fc (linear trim).
-MotionState steady_resonant_state(const FlightCondition& fc, const Asymmetries& a, bool seed_p_res);
+// The steady resonant start of StartMode::steady_resonant at the condition fc (linear trim):
+// p = sigma p_res with sigma the sign of p_ss (the spin's direction, as /v1/resonance and
+// /v1/cg-tolerance take it), and the trim at spin rate pdot (sigma dp_res/dt along the
+// trajectory for a released spin, 0 with the spin held).
+MotionState steady_resonant_state(const FlightCondition& fc, const Asymmetries& a, bool seed_p_res,
+                                  double spin_sign = 1.0, double pdot = 0.0);
 
 }  // namespace rollres::core
