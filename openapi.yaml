@@ -176,6 +176,15 @@ paths:
         axis by Gamma), with the c.g. orientation that retards the roll most, found
         numerically. dcg_req is the smallest positive root of K2 dcg^2 - K1 dcg + D_t = 0;
         `none_needed` when D_t <= 0; `no_offset_holds` (no number) when there is no real root.
+        Validity (docs/physics.md §4): a point whose steady solution does not hold is reported
+        with its reason and never sets a tolerance: `trim_out_of_range` (the resonant trim beyond
+        options.max_trim_deg, or beyond the nonlinear tables' range), `near_singular` (the
+        damping denominator p b + pdot near zero), `discontinuity` (near a jump in thrust or
+        mass). Each side of a jump is evaluated one-sidedly (history.side before/after). The
+        tolerance says what it rests on (count, fraction, the span within 10% of the minimum),
+        is refined around the minimizing time, and is flagged `fragile_tolerance` when it rests
+        on fewer than 3 samples or on one side of a jump. When no valid time holds an offset the
+        status is `no_offset_holds_anywhere`, with lock_in_margin.
 
         The window runs from the nominal resonance crossing (the quasi-steady spin of the
         symmetric vehicle first reaching p_res, or with `crossing_from: motion` its spin in a
@@ -1628,6 +1637,12 @@ components:
         crossing_from: {type: string, enum: [quasi_steady, motion], default: quasi_steady, description: 'the nominal crossing: where p_ss(t) first reaches p_res, or where a motion run of the symmetric vehicle spun up from rest first does'}
         derivative_step_s: {type: number, exclusiveMinimum: 0, maximum: 100, default: 0.01}
         orientation_samples: {type: integer, minimum: 3, maximum: 3600, default: 16, description: 'worst-orientation search, then bisection on the slope'}
+        validity_guards: {type: boolean, default: true, description: 'the validity rules of docs/physics.md §4: a point whose steady solution does not hold is reported with its reason (trim_out_of_range, near_singular, discontinuity) and never sets a tolerance; off only to compare'}
+        max_trim_deg: {type: number, exclusiveMinimum: 0, maximum: 90, default: 15, description: 'trim_out_of_range above this linear resonant trim; for nonlinear aerodynamics the tables'' angle range is the bound (and this one for any part still linear)'}
+        near_singular_fraction: {type: number, minimum: 0, maximum: 1, default: 0.1, description: 'near_singular when the damping denominator |p b + pdot_res| is below this fraction of |p b|'}
+        discontinuity_guard_s: {type: number, minimum: 0, maximum: 100, default: 0.05, description: 'discontinuity: a two-sided point within this of a jump in thrust or mass (at least derivative_step_s); each side of a jump is evaluated one-sidedly, with one-sided pdot_res'}
+        refine: {type: boolean, default: true, description: 'refine the time grid around the minimizing time (criterion minimum) until the tolerance changes by less than refine_change'}
+        refine_change: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.01}
     CgToleranceSeries:
       type: array
       items: {type: [number, 'null']}
@@ -1635,7 +1650,7 @@ components:
       type: object
       required: [status, message, tolerance, criterion, crossing, window, intersections, history, provenance]
       properties:
-        status: {type: string, enum: [ok, no_resonance, no_offset_holds]}
+        status: {type: string, enum: [ok, no_resonance, no_offset_holds_anywhere], description: '`no_offset_holds_anywhere`: no valid time in the window holds an offset; lock_in_margin says how close it came'}
         message: {type: string}
         dcg_form:
           type: object
@@ -1653,6 +1668,63 @@ components:
             cg_orientation_deg: {type: number, description: 'the worst c.g. orientation, from +y toward +z'}
             cg_orientation_relative_deg: {type: number, description: relative to the C_m0 direction of that member}
             point_status: {type: string, enum: [offset_required, none_needed]}
+            side: {type: string, enum: [two_sided, before, after], description: 'before/after: set on one side of a jump in thrust or mass'}
+            rests_on:
+              type: object
+              description: 'what the tolerance rests on, for the orientation that sets it: the samples that hold an offset and the span around the grid minimum where dcg_req stays within 10% of it'
+              properties:
+                samples_holding_offset: {type: integer}
+                fraction_holding_offset: {type: number}
+                span_samples: {type: integer}
+                span_s: {type: number}
+                span_start_s: {type: number}
+                span_end_s: {type: number}
+            fragile: {type: boolean, description: 'fragile_tolerance: it rests on fewer than 3 samples within 10% of the minimum, or on one side of a jump (also in the warnings)'}
+            fragile_reason: {type: [string, 'null']}
+            refinement:
+              type: object
+              description: 'the time grid refined around the minimizing time until the tolerance changes by less than refine_change'
+              properties:
+                grid_dcg_m: {type: [number, 'null'], description: 'the minimum on the history''s grid'}
+                passes: {type: integer}
+                converged: {type: boolean}
+                last_change: {type: number}
+                points: {type: array, items: {type: object, properties: {time_s: {type: number}, dcg_m: {type: [number, 'null']}}}}
+        lock_in_margin:
+          type: [object, 'null']
+          description: 'with no_offset_holds_anywhere: at the closest approach, the largest retarding torque any offset can give (K1^2/(4 K2)) against the fins'' surplus D_t (ratio < 1: no offset holds); null otherwise, or when no valid point bounds it'
+          properties:
+            time_s: {type: number}
+            side: {type: string}
+            gamma_deg: {type: number}
+            ratio: {type: number}
+            max_retarding_torque_nm: {type: number}
+            torque_surplus_nm: {type: number}
+        support:
+          type: array
+          description: per family member, what its minimum rests on
+          items:
+            type: object
+            properties:
+              gamma_deg: {type: number}
+              samples: {type: integer}
+              holding_offset: {type: integer}
+              fraction: {type: number}
+              status_counts: {type: object, additionalProperties: {type: integer}}
+              min_dcg_m: {type: [number, 'null']}
+              min_time_s: {type: [number, 'null']}
+              min_side: {type: string}
+              span_within_10_percent:
+                type: [object, 'null']
+                properties:
+                  start_s: {type: number}
+                  end_s: {type: number}
+                  duration_s: {type: number}
+                  samples: {type: integer}
+                  one_sided: {type: boolean}
+                  bounded_before_by: {type: string}
+                  bounded_after_by: {type: string}
+        jumps_s: {type: array, items: {type: number}, description: 'jumps in thrust or mass inside the window (each evaluated on both sides)'}
         criterion:
           type: object
           properties:
@@ -1688,6 +1760,7 @@ components:
           type: object
           properties:
             time_s: {type: array, items: {type: number}}
+            side: {type: array, items: {type: string, enum: [two_sided, before, after]}, description: 'before/after: the point is one side of a jump, evaluated with that side''s condition and one-sided pdot_res'}
             p_res_deg_s: {$ref: '#/components/schemas/CgToleranceSeries'}
             pdot_res_deg_s2: {$ref: '#/components/schemas/CgToleranceSeries'}
             p_ss_deg_s: {$ref: '#/components/schemas/CgToleranceSeries'}
@@ -1700,13 +1773,15 @@ components:
                 properties:
                   gamma_deg: {type: number}
                   dcg_req_m: {$ref: '#/components/schemas/CgToleranceSeries'}
-                  status: {type: array, items: {type: string, enum: [offset_required, none_needed, no_offset_holds, no_trim]}}
+                  status: {type: array, items: {type: string, enum: [offset_required, none_needed, no_offset_holds, no_trim, trim_out_of_range, near_singular, discontinuity]}}
                   cg_orientation_deg: {$ref: '#/components/schemas/CgToleranceSeries'}
                   alpha_r_deg: {$ref: '#/components/schemas/CgToleranceSeries'}
                   phase_deg: {$ref: '#/components/schemas/CgToleranceSeries'}
                   k1_n: {$ref: '#/components/schemas/CgToleranceSeries'}
                   k2_n_per_m: {$ref: '#/components/schemas/CgToleranceSeries'}
                   torque_surplus_nm: {$ref: '#/components/schemas/CgToleranceSeries'}
+                  max_retarding_torque_nm: {$ref: '#/components/schemas/CgToleranceSeries'}
+                  damping_ratio: {$ref: '#/components/schemas/CgToleranceSeries'}
                   induced_roll_nm: {$ref: '#/components/schemas/CgToleranceSeries'}
         provenance: {$ref: '#/components/schemas/Provenance'}
     MotionRequest:
@@ -1991,7 +2066,10 @@ components:
         [`from_s`, `to_s`] (default the whole run) is at most `max_alpha_t_deg`.
         `no_lock_in`: the motion run's lock-in verdict is `passes_through` or `no_resonance`.
         `cg_tolerance_margin`: the c.g. tolerance is at least `min_margin_factor` times
-        `expected_cg_offset_m` (a design that never reaches resonance, or where no offset can hold it, passes).
+        `expected_cg_offset_m` (a design that never reaches resonance passes; so does one where
+        no valid time holds an offset, `no_offset_holds_anywhere`, with its lock-in margin in the
+        figures, and without any valid time it is unavailable); a `fragile_tolerance` is reported
+        in the message and figures.
         `fin_divergence_margin`: the fins' smallest divergence margin over the trajectory,
         q_div/qbar - 1 as /v1/fins/stiffness reports it, is at least `min_margin` (fins that
         cannot diverge pass).

@@ -21,29 +21,21 @@ using units::rad_to_deg;
 json finite(double v) { return std::isfinite(v) ? json(v) : json(); }
 json deg(double rad) { return finite(rad_to_deg(rad)); }
 
-bool has_offset(core::CgPointStatus s) {
-  return s == core::CgPointStatus::offset_required || s == core::CgPointStatus::none_needed;
-}
-
-json result_json(const core::CgToleranceResult& r, const CgRequest& req) {
-  const auto& gam = req.options.gamma_family_rad;
-  auto theta_m = [&](std::size_t j) { return req.c.asymmetries.c_m0_angle_rad + gam[j]; };
-  json history = {{"time_s", json::array()},      {"p_res_deg_s", json::array()},   {"pdot_res_deg_s2", json::array()},
-                  {"p_ss_deg_s", json::array()},  {"p_over_p_res", json::array()},  {"alpha_star_deg", json::array()}};
+json history_json(const core::CgToleranceResult& r, const std::vector<double>& gam) {
+  json history = {{"time_s", json::array()},      {"side", json::array()},          {"p_res_deg_s", json::array()},
+                  {"pdot_res_deg_s2", json::array()}, {"p_ss_deg_s", json::array()},  {"p_over_p_res", json::array()},
+                  {"alpha_star_deg", json::array()}};
   json family = json::array();
-  for (std::size_t j = 0; j < gam.size(); ++j)
-    family.push_back({{"gamma_deg", rad_to_deg(gam[j])},
-                      {"dcg_req_m", json::array()},
-                      {"status", json::array()},
-                      {"cg_orientation_deg", json::array()},
-                      {"alpha_r_deg", json::array()},
-                      {"phase_deg", json::array()},
-                      {"k1_n", json::array()},
-                      {"k2_n_per_m", json::array()},
-                      {"torque_surplus_nm", json::array()},
-                      {"induced_roll_nm", json::array()}});
+  for (std::size_t j = 0; j < gam.size(); ++j) {
+    json f = {{"gamma_deg", rad_to_deg(gam[j])}};
+    for (const char* k : {"dcg_req_m", "status", "cg_orientation_deg", "alpha_r_deg", "phase_deg", "k1_n", "k2_n_per_m",
+                          "torque_surplus_nm", "max_retarding_torque_nm", "damping_ratio", "induced_roll_nm"})
+      f[k] = json::array();
+    family.push_back(std::move(f));
+  }
   for (const auto& pt : r.history) {
     history["time_s"].push_back(pt.time_s);
+    history["side"].push_back(core::to_string(pt.side));
     history["p_res_deg_s"].push_back(finite(rad_s_to_deg_s(pt.p_res)));
     history["pdot_res_deg_s2"].push_back(finite(rad_s_to_deg_s(pt.pdot_res)));
     history["p_ss_deg_s"].push_back(finite(rad_s_to_deg_s(pt.p_ss)));
@@ -53,19 +45,101 @@ json result_json(const core::CgToleranceResult& r, const CgRequest& req) {
       const core::CgFamilyValue& v = pt.family[j];
       json& f = family[j];
       const bool trim = v.offset.status != core::CgPointStatus::no_trim;
-      f["dcg_req_m"].push_back(has_offset(v.offset.status) ? finite(v.offset.dcg_m) : json());
+      auto put = [&](const char* k, double x) { f[k].push_back(trim ? finite(x) : json()); };
+      f["dcg_req_m"].push_back(core::holds_offset(v.offset.status) ? finite(v.offset.dcg_m) : json());
       f["status"].push_back(core::to_string(v.offset.status));
-      f["cg_orientation_deg"].push_back(trim ? deg(v.offset.cg_angle_rad) : json());
-      f["alpha_r_deg"].push_back(trim ? deg(v.alpha_r) : json());
-      f["phase_deg"].push_back(trim ? deg(v.phase) : json());
-      f["k1_n"].push_back(trim ? finite(v.offset.k1) : json());
-      f["k2_n_per_m"].push_back(trim ? finite(v.offset.k2) : json());
-      f["torque_surplus_nm"].push_back(trim ? finite(v.offset.torque_surplus) : json());
-      f["induced_roll_nm"].push_back(trim ? finite(v.induced_roll_nm) : json());
+      put("cg_orientation_deg", rad_to_deg(v.offset.cg_angle_rad));
+      put("alpha_r_deg", rad_to_deg(v.alpha_r));
+      put("phase_deg", rad_to_deg(v.phase));
+      put("k1_n", v.offset.k1);
+      put("k2_n_per_m", v.offset.k2);
+      put("torque_surplus_nm", v.offset.torque_surplus);
+      put("max_retarding_torque_nm", v.offset.max_retarding_nm);  // null when unbounded (K2 <= 0)
+      put("damping_ratio", v.offset.damping_ratio);
+      put("induced_roll_nm", v.induced_roll_nm);
     }
   }
   history["family"] = std::move(family);
+  return history;
+}
 
+json support_json(const core::CgToleranceResult& r, const std::vector<double>& gam) {
+  json out = json::array();
+  for (std::size_t j = 0; j < r.support.size(); ++j) {
+    const core::CgSupport& s = r.support[j];
+    json counts = json::object();
+    for (std::size_t k = 0; k < s.status_counts.size(); ++k)
+      if (s.status_counts[k]) counts[core::to_string(static_cast<core::CgPointStatus>(k))] = s.status_counts[k];
+    json span = nullptr;
+    if (s.holding > 0)
+      span = {{"start_s", s.span_start_s},
+              {"end_s", s.span_end_s},
+              {"duration_s", s.span_end_s - s.span_start_s},
+              {"samples", s.span_samples},
+              {"one_sided", s.span_one_sided},
+              {"bounded_before_by", s.open_before ? json("window_start") : json(core::to_string(s.bounded_before))},
+              {"bounded_after_by", s.open_after ? json("window_end") : json(core::to_string(s.bounded_after))}};
+    out.push_back({{"gamma_deg", rad_to_deg(gam[j])},
+                   {"samples", s.samples},
+                   {"holding_offset", s.holding},
+                   {"fraction", s.fraction},
+                   {"status_counts", std::move(counts)},
+                   {"min_dcg_m", finite(s.min_dcg_m)},
+                   {"min_time_s", s.holding > 0 ? json(s.min_time_s) : json()},
+                   {"min_side", core::to_string(s.min_side)},
+                   {"span_within_10_percent", std::move(span)}});
+  }
+  return out;
+}
+
+json tolerance_json(const core::CgToleranceResult& r, const CgRequest& req) {
+  if (r.status != core::CgStatus::ok) return nullptr;
+  const auto& gam = req.options.gamma_family_rad;
+  const std::size_t j = r.tolerance_gamma_index;
+  const double theta_m = req.c.asymmetries.c_m0_angle_rad + gam[j];
+  const core::CgSupport& s = r.support.at(j);
+  json points = json::array();
+  for (const auto& pt : r.refinement.points) {
+    double lowest = NAN;
+    for (const auto& v : pt.family)
+      if (core::holds_offset(v.offset.status) && !(v.offset.dcg_m >= lowest)) lowest = v.offset.dcg_m;
+    points.push_back({{"time_s", pt.time_s}, {"dcg_m", finite(lowest)}});
+  }
+  return {{"dcg_m", finite(r.tolerance_m)},
+          {"time_s", r.tolerance_time_s},
+          {"side", core::to_string(r.tolerance_side)},
+          {"gamma_deg", rad_to_deg(gam[j])},
+          {"cg_orientation_deg", deg(r.tolerance_cg_angle_rad)},
+          {"cg_orientation_relative_deg", deg(std::remainder(r.tolerance_cg_angle_rad - theta_m, 2 * units::kPi))},
+          {"point_status", core::to_string(r.tolerance_point_status)},
+          {"rests_on", {{"samples_holding_offset", s.holding},
+                        {"fraction_holding_offset", s.fraction},
+                        {"span_samples", s.span_samples},
+                        {"span_s", s.span_end_s - s.span_start_s},
+                        {"span_start_s", s.span_start_s},
+                        {"span_end_s", s.span_end_s}}},
+          {"fragile", r.fragile},
+          {"fragile_reason", r.fragile ? json(r.fragile_reason) : json()},
+          {"refinement", {{"grid_dcg_m", finite(r.refinement.grid_tolerance_m)},
+                          {"passes", r.refinement.passes},
+                          {"converged", r.refinement.converged},
+                          {"last_change", r.refinement.last_change},
+                          {"points", std::move(points)}}}};
+}
+
+json margin_json(const core::CgToleranceResult& r, const std::vector<double>& gam) {
+  if (r.status != core::CgStatus::no_offset_holds_anywhere || !r.margin.found) return nullptr;
+  const core::CgLockInMargin& m = r.margin;
+  return {{"time_s", m.time_s},
+          {"side", core::to_string(m.side)},
+          {"gamma_deg", rad_to_deg(gam[m.gamma_index])},
+          {"ratio", m.ratio},
+          {"max_retarding_torque_nm", m.max_retarding_nm},
+          {"torque_surplus_nm", m.torque_surplus_nm}};
+}
+
+json result_json(const core::CgToleranceResult& r, const CgRequest& req) {
+  const auto& gam = req.options.gamma_family_rad;
   json intersections = json::array();
   for (const auto& x : r.intersections)
     intersections.push_back({{"time_s", x.time_s},
@@ -75,27 +149,20 @@ json result_json(const core::CgToleranceResult& r, const CgRequest& req) {
                              {"family_spread_m", finite(x.family_spread_m)},
                              {"gamma_deg", rad_to_deg(gam[x.gamma_index])},
                              {"status", core::to_string(x.status)}});
-
-  json tolerance = nullptr;
-  if (r.status == core::CgStatus::ok) {
-    const std::size_t j = r.tolerance_gamma_index;
-    tolerance = {{"dcg_m", finite(r.tolerance_m)},
-                 {"time_s", r.tolerance_time_s},
-                 {"gamma_deg", rad_to_deg(gam[j])},
-                 {"cg_orientation_deg", deg(r.tolerance_cg_angle_rad)},
-                 {"cg_orientation_relative_deg", deg(std::remainder(r.tolerance_cg_angle_rad - theta_m(j), 2 * units::kPi))},
-                 {"point_status", core::to_string(r.tolerance_point_status)}};
-  }
   json warnings = json::array();
   for (const auto& w : core::describe_clamps(r.clamps)) warnings.push_back(w);
   const core::DcgForm form = req.options.dcg_form;
   if (form == core::DcgForm::seed_linear) warnings.push_back(std::string("dcg_form seed_linear: ") + core::describe(form));
+  if (r.fragile) warnings.push_back("fragile_tolerance: " + r.fragile_reason);
   return {
       {"status", core::to_string(r.status)},
       {"message", r.message},
       {"dcg_form", {{"form", core::to_string(form)}, {"matches_dynamics", form == core::DcgForm::self_trim},
                     {"note", core::describe(form)}}},
-      {"tolerance", std::move(tolerance)},
+      {"tolerance", tolerance_json(r, req)},
+      {"lock_in_margin", margin_json(r, gam)},
+      {"support", r.status == core::CgStatus::no_resonance ? json::array() : support_json(r, gam)},
+      {"jumps_s", r.jumps_s},
       {"criterion", {{"requested", core::to_string(req.options.criterion)},
                      {"used", core::to_string(r.criterion_used)},
                      {"fell_back", r.fell_back},
@@ -108,7 +175,7 @@ json result_json(const core::CgToleranceResult& r, const CgRequest& req) {
                      ? json()
                      : json{{"start_s", r.window_start_s}, {"end_s", r.window_end_s}}},
       {"intersections", std::move(intersections)},
-      {"history", std::move(history)},
+      {"history", history_json(r, gam)},
       {"warnings", std::move(warnings)},
   };
 }
@@ -136,7 +203,7 @@ class CgToleranceAnalysis final : public Analysis {
   std::string csv(const json& result) const override {
     const json& h = result.at("history");
     const json& fam = h.at("family");
-    std::string out = "time_s,p_res_deg_s,pdot_res_deg_s2,p_ss_deg_s,p_over_p_res,alpha_star_deg";
+    std::string out = "time_s,side,p_res_deg_s,pdot_res_deg_s2,p_ss_deg_s,p_over_p_res,alpha_star_deg";
     char buf[64];
     for (const json& f : fam) {
       std::snprintf(buf, sizeof buf, "%.6g", f.at("gamma_deg").get<double>());
@@ -155,6 +222,7 @@ class CgToleranceAnalysis final : public Analysis {
     for (std::size_t i = 0; i < n; ++i) {
       std::snprintf(buf, sizeof buf, "%.10g", h.at("time_s")[i].get<double>());
       out += buf;
+      out += ',' + h.at("side")[i].get<std::string>();
       for (const char* c : {"p_res_deg_s", "pdot_res_deg_s2", "p_ss_deg_s", "p_over_p_res", "alpha_star_deg"})
         num(h.at(c)[i]);
       for (const json& f : fam) {

@@ -110,6 +110,28 @@ json no_lock_in(const json& c, const json& r) {
 }
 
 // ---- c.g. tolerance ---------------------------------------------------------------------------
+// No resonance, or no valid time that holds an offset (with the lock-in margin): no steady
+// lock-in exists, so the criterion passes; without any valid time to vouch for that it is
+// unavailable. A tolerance is compared with the expected offset; a fragile one says so.
+json cg_no_offset_anywhere(const json& c, const json& r, json fig) {
+  const json* m = member(r, {"/lock_in_margin"});
+  if (!m || !m->is_object())
+    return outcome(c, "unavailable",
+                   "no valid time in the window gives a lock-in margin, so no verdict can be given: " +
+                       r.value("message", std::string()),
+                   fig);
+  const double ratio = m->value("ratio", kNaN);
+  fig["lock_in_margin_ratio"] = ratio;
+  fig["lock_in_margin_time_s"] = (*m)["time_s"];
+  fig["max_retarding_torque_nm"] = (*m)["max_retarding_torque_nm"];
+  fig["torque_surplus_nm"] = (*m)["torque_surplus_nm"];
+  return outcome(c, "pass",
+                 "no c.g. offset can hold steady resonance at any valid time in the window (no_offset_holds_anywhere), "
+                 "so no steady lock-in exists; closest approach: the largest retarding torque of any offset is " +
+                     fmt(ratio, 3) + " x the fins' surplus at t = " + fmt(m->value("time_s", kNaN)) + " s",
+                 fig);
+}
+
 json cg_tolerance_margin(const json& c, const json& r) {
   const double expected = c.at("expected_cg_offset_m"), factor = c.at("min_margin_factor");
   json fig = {{"expected_cg_offset_m", expected}, {"min_margin_factor", factor}, {"cg_tolerance_status", result_status(r)}};
@@ -119,11 +141,7 @@ json cg_tolerance_margin(const json& c, const json& r) {
                    "the spin never reaches resonance, so no steady lock-in exists at any c.g. offset: " +
                        r.value("message", std::string()),
                    fig);
-  if (status == "no_offset_holds")
-    return outcome(c, "pass",
-                   "no c.g. offset can hold steady resonance at any time in the window, so no steady lock-in exists: " +
-                       r.value("message", std::string()),
-                   fig);
+  if (status == "no_offset_holds_anywhere") return cg_no_offset_anywhere(c, r, std::move(fig));
   const json* tol = member(r, {"/tolerance/dcg_m"});
   if (!tol || !tol->is_number())
     return outcome(c, "unavailable",
@@ -135,8 +153,15 @@ json cg_tolerance_margin(const json& c, const json& r) {
   fig["tolerance_m"] = tolerance;
   if (const json* t = member(r, {"/tolerance/time_s"})) fig["tolerance_time_s"] = *t;
   fig["margin_factor"] = ratio;
-  const std::string figures = "tolerance " + fmt(tolerance) + " m is " + fmt(ratio, 3) + " x the expected offset " +
-                              fmt(expected) + " m (required " + fmt(factor, 3) + " x)";
+  std::string figures = "tolerance " + fmt(tolerance) + " m is " + fmt(ratio, 3) + " x the expected offset " +
+                        fmt(expected) + " m (required " + fmt(factor, 3) + " x)";
+  if (const json* f = member(r, {"/tolerance/fragile"}); f && f->is_boolean()) {
+    fig["fragile_tolerance"] = *f;
+    if (f->get<bool>()) {
+      const json* why = member(r, {"/tolerance/fragile_reason"});
+      figures += "; fragile_tolerance: " + (why && why->is_string() ? why->get<std::string>() : std::string("see the result"));
+    }
+  }
   return outcome(c, ratio >= factor ? "pass" : "fail", figures, fig);
 }
 

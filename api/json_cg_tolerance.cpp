@@ -23,6 +23,25 @@ std::vector<double> default_family_deg(int fins) {
 
 }  // namespace
 
+namespace {
+// The validity guards and the refinement (docs/physics.md §4, step 3; core/cg_tolerance.hpp).
+void read_validity_options(Reader& o, core::CgToleranceOptions& g, json& echo) {
+  g.validity_guards = o.boolean("validity_guards", g.validity_guards);
+  const double max_trim_deg = o.number("max_trim_deg", units::rad_to_deg(g.max_trim_rad), {0.0, 90.0, true});
+  g.max_trim_rad = deg_to_rad(max_trim_deg);
+  g.near_singular_fraction = o.number("near_singular_fraction", g.near_singular_fraction, Range::closed(0.0, 1.0));
+  g.discontinuity_guard_s = o.number("discontinuity_guard_s", g.discontinuity_guard_s, Range::closed(0.0, 100.0));
+  g.refine = o.boolean("refine", g.refine);
+  g.refine_change = o.number("refine_change", g.refine_change, {0.0, 1.0, true});
+  echo["validity_guards"] = g.validity_guards;
+  echo["max_trim_deg"] = max_trim_deg;
+  echo["near_singular_fraction"] = g.near_singular_fraction;
+  echo["discontinuity_guard_s"] = g.discontinuity_guard_s;
+  echo["refine"] = g.refine;
+  echo["refine_change"] = g.refine_change;
+}
+}  // namespace
+
 core::DcgForm read_dcg_form(Reader& o, json& echo) {
   const std::string form = o.string("dcg_form", "self_trim", {"self_trim", "seed_linear"});
   echo["dcg_form"] = form;
@@ -79,6 +98,7 @@ core::CgToleranceOptions read_cg_tolerance_options(Reader& o, const core::Case& 
   echo["derivative_step_s"] = g.derivative_step_s;
   g.orientation_samples = static_cast<int>(o.integer("orientation_samples", g.orientation_samples, 3, 3600));
   echo["orientation_samples"] = g.orientation_samples;
+  read_validity_options(o, g, echo);
   return g;
 }
 

@@ -92,10 +92,12 @@ rc::Case bench_case(bool nonlinear) {
   return c;
 }
 
-// The API's default family for four fins: five orientations over the fin period.
-rc::CgToleranceOptions family_options(int members = 5) {
+// The API's default family for four fins: five orientations over the fin period; the
+// validity guards (docs/physics.md §4: trim range, near-singular denominator, jumps) on or off.
+rc::CgToleranceOptions family_options(int members = 5, bool guards = true) {
   rc::CgToleranceOptions o;
   for (int j = 0; j < members; ++j) o.gamma_family_rad.push_back(deg_to_rad(18.0 * j));
+  o.validity_guards = guards;
   return o;
 }
 
@@ -105,10 +107,10 @@ void report(benchmark::State& state, std::size_t points_per_iteration) {
   state.counters["x_seed"] = benchmark::Counter(static_cast<double>(n) / kSeedPointsPerSecond, benchmark::Counter::kIsRate);
 }
 
-// state.range(0): orientations in the Gamma family.
+// state.range(0): orientations in the Gamma family; state.range(1): validity guards on (1) or off (0).
 void BM_LinearHistory(benchmark::State& state) {
   const rc::Case c = bench_case(false);
-  const rc::CgHistory h(c, rc::AeroModel::linear, family_options(static_cast<int>(state.range(0))));
+  const rc::CgHistory h(c, rc::AeroModel::linear, family_options(static_cast<int>(state.range(0)), state.range(1) != 0));
   const std::vector<double>& t = c.trajectory.time_s;
   for (auto _ : state)
     for (double ti : t) benchmark::DoNotOptimize(h.at(ti));
@@ -117,7 +119,7 @@ void BM_LinearHistory(benchmark::State& state) {
 
 void BM_NonlinearP1P2History(benchmark::State& state) {
   const rc::Case c = bench_case(true);
-  const rc::CgHistory h(c, rc::AeroModel::nonlinear, family_options(static_cast<int>(state.range(0))));
+  const rc::CgHistory h(c, rc::AeroModel::nonlinear, family_options(static_cast<int>(state.range(0)), state.range(1) != 0));
   const std::vector<double>& t = c.trajectory.time_s;
   for (auto _ : state) {
     // As the c.g.-tolerance analysis runs its history: each point starts from the two before.
@@ -146,7 +148,7 @@ void BM_NonlinearRebuildPerPoint(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_LinearHistory)->Arg(5)->Arg(1)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_NonlinearP1P2History)->Arg(5)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LinearHistory)->Args({5, 1})->Args({5, 0})->Args({1, 1})->Args({1, 0})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NonlinearP1P2History)->Args({5, 1})->Args({5, 0})->Args({1, 1})->Args({1, 0})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NonlinearRebuildPerPoint)->Arg(5)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -1,26 +1,26 @@
-#include "core/cg_tolerance.hpp"
-
+// DELCG at one time point (docs/physics.md §4, steps 1-4 and its validity rules): the
+// resonant state, the worst orientation, the root of the roll balance and the guards.
+// The history, its support and the tolerance are in cg_tolerance_summary.cpp.
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 
+#include "core/cg_tolerance.hpp"
 #include "core/linear_trim.hpp"
-#include "core/motion.hpp"
 #include "core/units.hpp"
 
 namespace rollres::core {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPi = units::kPi;
 
 double wrap(double a) {
   a = std::remainder(a, 2.0 * kPi);
   return a <= -kPi ? a + 2.0 * kPi : a;
 }
-
-bool usable(CgPointStatus s) { return s == CgPointStatus::offset_required || s == CgPointStatus::none_needed; }
 
 }  // namespace
 
@@ -37,21 +37,39 @@ const char* describe(DcgForm f) {
                "thrust it predicts lock-in that does not happen)";
 }
 
+const char* to_string(Side s) {
+  switch (s) {
+    case Side::two_sided: return "two_sided";
+    case Side::before: return "before";
+    case Side::after: return "after";
+  }
+  return "unknown";
+}
+
 const char* to_string(CgPointStatus s) {
   switch (s) {
     case CgPointStatus::offset_required: return "offset_required";
     case CgPointStatus::none_needed: return "none_needed";
     case CgPointStatus::no_offset_holds: return "no_offset_holds";
     case CgPointStatus::no_trim: return "no_trim";
+    case CgPointStatus::trim_out_of_range: return "trim_out_of_range";
+    case CgPointStatus::near_singular: return "near_singular";
+    case CgPointStatus::discontinuity: return "discontinuity";
   }
   return "unknown";
+}
+
+bool holds_offset(CgPointStatus s) { return s == CgPointStatus::offset_required || s == CgPointStatus::none_needed; }
+
+bool guarded(CgPointStatus s) {
+  return s == CgPointStatus::trim_out_of_range || s == CgPointStatus::near_singular || s == CgPointStatus::discontinuity;
 }
 
 const char* to_string(CgStatus s) {
   switch (s) {
     case CgStatus::ok: return "ok";
     case CgStatus::no_resonance: return "no_resonance";
-    case CgStatus::no_offset_holds: return "no_offset_holds";
+    case CgStatus::no_offset_holds_anywhere: return "no_offset_holds_anywhere";
   }
   return "unknown";
 }
@@ -75,6 +93,7 @@ ResonantState resonant_state(const LoadModel& loads, const FlightCondition& fc, 
     s.xi = linear_steady_trim(t, s.p, pdot);
     s.den = cplx(-t.omega_squared + (1.0 - t.k) * s.p * s.p + t.a * t.m_q, -(s.p * t.b + pdot));
     s.c_n_slope = fc.c_n_alpha;
+    s.damping_pb = s.p * t.b;
   } else {
     const SeedResonance b = seed_resonance(loads, fc, pdot, s.sigma, seed, alpha_hint, hint_spread);
     s.clamps |= b.clamps;
@@ -86,6 +105,7 @@ ResonantState resonant_state(const LoadModel& loads, const FlightCondition& fc, 
     s.xi = b.xi;
     s.den = -b.k_value;
     s.c_n_slope = b.c_n_slope;
+    s.damping_pb = b.p * b.damping_b;  // p B - nu: Im K without pdot
   }
   const Loads l = loads.evaluate(fc, {s.xi, cplx(0.0), s.p});
   s.clamps |= l.clamps;
@@ -141,13 +161,18 @@ double smallest_positive_root(double k2, double k1, double d) {
 
 RequiredOffset required_offset(const ResonantState& s, const FlightCondition& fc, int samples, DcgForm form) {
   RequiredOffset r;
-  if (!s.ok) return r;
+  if (!s.ok) {
+    r.dcg_m = kNaN;
+    return r;
+  }
   const double qA = fc.qbar_pa * fc.area_m2;
   r.cg_angle_rad = worst_cg_orientation(s.force_n, s.sigma, samples);
   r.k1 = s.sigma * std::imag(std::polar(1.0, -r.cg_angle_rad) * s.force_n);
   r.k2 = form == DcgForm::seed_linear
              ? 0.0
              : s.sigma * qA * s.c_n_slope * s.axial_n * std::imag(1.0 / s.den) / fc.pitch_inertia_kg_m2;
+  r.max_retarding_nm = r.k2 > 0 ? r.k1 * r.k1 / (4.0 * r.k2) : kInf;
+  r.damping_ratio = s.damping_pb != 0.0 ? -s.den.imag() / s.damping_pb : kNaN;
   // Torque surplus D_t = fins + damping + induced - Ix pdot_res, in the spin's sense.
   r.torque_surplus = s.sigma * (s.roll.fins_nm + s.roll.damping_nm + s.roll.induced_nm - fc.roll_inertia_kg_m2 * s.pdot);
   if (r.torque_surplus <= 0) {
@@ -166,10 +191,26 @@ RequiredOffset required_offset(const ResonantState& s, const FlightCondition& fc
   return r;
 }
 
+namespace {
+
+// The bound of trim_out_of_range: for nonlinear aerodynamics the smallest top angle of the
+// tables present (alpha_T bounds each plane's angle), and max_trim for any part that is
+// still linear (no principal C_N or C_m table); for linear aerodynamics max_trim.
+double trim_bound(const NonlinearAero& nl, bool nonlinear, double max_trim) {
+  if (!nonlinear) return max_trim;
+  double bound = (nl.c_n.present() && nl.c_m.present()) ? kInf : max_trim;
+  for (const CoefficientTable* t : {&nl.c_n, &nl.c_m, &nl.c_xi, &nl.c_ni, &nl.c_yi, &nl.c_mi, &nl.c_nyi, &nl.c_li})
+    if (t->present()) bound = std::min(bound, t->angle_rad.back());
+  return bound;
+}
+
+}  // namespace
+
 CgHistory::CgHistory(const Case& c, AeroModel model, const CgToleranceOptions& o)
     : flight_(c), options_(o), cant_(c.vehicle.fins.cant_rad), fins_(c.vehicle.fins.count) {
   gammas_ = o.gamma_family_rad.empty() ? std::vector<double>{0.0} : o.gamma_family_rad;
   nonlinear_ = model == AeroModel::nonlinear;
+  trim_bound_rad_ = trim_bound(c.vehicle.nonlinear, nonlinear_, o.max_trim_rad);
   // Linear loads are invariant under rotation about the axis (spec 9.3: rotating every
   // asymmetry rotates xi_ss), so the family members are rotations of member 0.
   rotation_invariant_ = !nonlinear_;
@@ -192,6 +233,10 @@ CgHistory::CgHistory(const Case& c, AeroModel model, const CgToleranceOptions& o
     members_.emplace_back(c.vehicle, a, model);
     if (rotation_invariant_) break;
   }
+}
+
+double CgHistory::discontinuity_guard_s() const {
+  return std::max(options_.discontinuity_guard_s, options_.derivative_step_s);
 }
 
 double CgHistory::alpha_star(const FlightCondition& fc) const {
@@ -218,283 +263,110 @@ double CgHistory::alpha_star(const FlightCondition& fc) const {
   return -1.0;
 }
 
-CgTimePoint CgHistory::at(double t, const CgTimePoint* previous, const CgTimePoint* before) const {
+// sigma dp_res/dt along the trajectory: central, or on one side of a jump (the condition
+// taken from that side), one-sided at the trajectory's ends.
+double CgHistory::pdot_res(double t, double sigma, Side side) const {
+  const double h = options_.derivative_step_s;
+  const Limit lim = side == Side::before ? Limit::before : Limit::after;
+  const double ta = side == Side::after ? t : std::max(t - h, flight_.t_begin());
+  const double tb = side == Side::before ? t : std::min(t + h, flight_.t_end());
+  if (!(tb > ta)) return 0.0;
+  const bool seed = options_.seed_p_res;
+  return sigma * (flight_.at(tb, lim).p_res(seed) - flight_.at(ta, lim).p_res(seed)) / (tb - ta);
+}
+
+// The validity guards (docs/physics.md §4, step 3), in order of precedence. They keep K1,
+// K2 and D_t for the report and drop the number.
+void CgHistory::apply_guards(RequiredOffset& o, double alpha_r, double t, Side side) const {
+  if (!options_.validity_guards || o.status == CgPointStatus::no_trim) return;
+  const double guard = discontinuity_guard_s();
+  bool near_jump = false;
+  if (side == Side::two_sided)
+    for (double b : flight_.jumps()) near_jump |= std::fabs(t - b) <= guard;
+  if (near_jump) o.status = CgPointStatus::discontinuity;
+  else if (!(std::fabs(o.damping_ratio) >= options_.near_singular_fraction)) o.status = CgPointStatus::near_singular;
+  else if (alpha_r > trim_bound_rad_) o.status = CgPointStatus::trim_out_of_range;
+  else return;
+  o.dcg_m = kNaN;
+}
+
+// One family member at one time. Hint for the seed's search: this member extrapolated from
+// the two previous times, else at the previous time, else the member before at this time;
+// the spread is its typical relative error on a smooth history (extrapolated ~0.03%,
+// previous ~1.4% on the benchmark's 0.1 s).
+CgFamilyValue CgHistory::member_value(std::size_t j, const FlightCondition& fc, double sigma, double p_res, double pdot,
+                                      const CgTimePoint& pt, const CgTimePoint* previous,
+                                      const CgTimePoint* before) const {
+  CgFamilyValue v;
+  v.gamma_rad = gammas_[j];
+  auto trimmed = [j](const CgTimePoint* q) {
+    return q && j < q->family.size() && q->family[j].offset.status != CgPointStatus::no_trim;
+  };
+  double hint = 0.0, spread = 0.02;
+  if (trimmed(previous)) {
+    hint = previous->family[j].alpha_r;
+    if (trimmed(before) && previous->time_s > before->time_s) {
+      const double slope = (hint - before->family[j].alpha_r) / (previous->time_s - before->time_s);
+      const double extrapolated = hint + slope * (pt.time_s - previous->time_s);
+      if (extrapolated > 0.5 * hint && extrapolated < 2.0 * hint) {
+        hint = extrapolated;
+        spread = 0.002;
+      }
+    }
+  } else if (j > 0 && pt.family[j - 1].offset.status != CgPointStatus::no_trim) {
+    hint = pt.family[j - 1].alpha_r;
+  }
+  const ResonantState s = resonant_state(members_[j], fc, sigma, p_res, pdot, options_.seed, hint, spread);
+  v.offset = required_offset(s, fc, options_.orientation_samples, options_.dcg_form);
+  if (!s.ok) {
+    v.message = s.message;
+  } else {
+    v.alpha_r = std::abs(s.xi);
+    v.phase = std::arg(s.xi / std::polar(1.0, theta_m_[j]));
+    v.induced_roll_nm = s.roll.induced_nm;
+    v.p_res = s.p;
+  }
+  v.clamps = s.clamps;
+  apply_guards(v.offset, v.alpha_r, pt.time_s, pt.side);
+  // The seed's search that found no trim inside the tables' angle range (it left them): the
+  // trim lies beyond the range the tables describe.
+  if (options_.validity_guards && !s.ok && nonlinear_ && (s.clamps & kClampNonlinearAngle)) {
+    v.offset.status = CgPointStatus::trim_out_of_range;
+    v.message += " (the search left the tables' angle range)";
+  }
+  return v;
+}
+
+CgTimePoint CgHistory::at(double t, const CgTimePoint* previous, const CgTimePoint* before, Side side) const {
   CgTimePoint pt;
   pt.time_s = t;
-  const FlightCondition fc = flight_.at(t);
+  pt.side = side;
+  const FlightCondition fc = flight_.at(t, side == Side::before ? Limit::before : Limit::after);
   const double p_ss = fc.p_ss(cant_);
   const double sigma = (std::isfinite(p_ss) && p_ss < 0) ? -1.0 : 1.0;
   const double p_res = fc.p_res(options_.seed_p_res);
   pt.p_ss = p_ss;
   pt.p_ratio = p_res > 0 ? std::fabs(p_ss) / p_res : kNaN;
-  // pdot_res: central difference of sigma p_res(t) along the trajectory, one-sided at its ends.
-  const double h = options_.derivative_step_s;
-  const double ta = std::max(t - h, flight_.t_begin()), tb = std::min(t + h, flight_.t_end());
-  const double pdot =
-      tb > ta ? sigma * (flight_.at(tb).p_res(options_.seed_p_res) - flight_.at(ta).p_res(options_.seed_p_res)) / (tb - ta)
-              : 0.0;
+  const double pdot = pdot_res(t, sigma, side);
   pt.pdot_res = pdot;
   pt.p_res = sigma * p_res;
+  pt.clamps = fc.clamps;
   if (options_.criterion == CgCriterion::gamma_intersection && has_c_li_) pt.alpha_star = alpha_star(fc);
   pt.family.reserve(gammas_.size());
   for (std::size_t j = 0; j < gammas_.size(); ++j) {
-    CgFamilyValue v;
-    v.gamma_rad = gammas_[j];
     if (rotation_invariant_ && j > 0) {
-      v = pt.family.front();
+      CgFamilyValue v = pt.family.front();
       v.gamma_rad = gammas_[j];
       v.offset.cg_angle_rad = wrap(v.offset.cg_angle_rad + gammas_[j] - gammas_[0]);
       pt.family.push_back(v);
       continue;
     }
-    // Hint: this member extrapolated from the two previous times, else at the previous
-    // time, else the member before at this time; the spread is its typical relative error
-    // on a smooth history (extrapolated ~0.03%, previous ~1.4% on the benchmark's 0.1 s).
-    auto trimmed = [j](const CgTimePoint* q) {
-      return q && j < q->family.size() && q->family[j].offset.status != CgPointStatus::no_trim;
-    };
-    double hint = 0.0, spread = 0.02;
-    if (trimmed(previous)) {
-      hint = previous->family[j].alpha_r;
-      if (trimmed(before) && previous->time_s > before->time_s) {
-        const double slope = (hint - before->family[j].alpha_r) / (previous->time_s - before->time_s);
-        const double extrapolated = hint + slope * (t - previous->time_s);
-        if (extrapolated > 0.5 * hint && extrapolated < 2.0 * hint) {
-          hint = extrapolated;
-          spread = 0.002;
-        }
-      }
-    } else if (j > 0 && pt.family[j - 1].offset.status != CgPointStatus::no_trim) {
-      hint = pt.family[j - 1].alpha_r;
-    }
-    const ResonantState s = resonant_state(members_[j], fc, sigma, p_res, pdot, options_.seed, hint, spread);
-    pt.clamps |= s.clamps | fc.clamps;
-    if (j == 0 && s.ok) pt.p_res = s.p;
-    v.offset = required_offset(s, fc, options_.orientation_samples, options_.dcg_form);
-    if (!s.ok) {
-      v.message = s.message;
-    } else {
-      v.alpha_r = std::abs(s.xi);
-      v.phase = std::arg(s.xi / std::polar(1.0, theta_m_[j]));
-      v.induced_roll_nm = s.roll.induced_nm;
-    }
-    pt.family.push_back(v);
+    pt.family.push_back(member_value(j, fc, sigma, p_res, pdot, pt, previous, before));
+    const CgFamilyValue& v = pt.family.back();
+    pt.clamps |= v.clamps;
+    if (j == 0 && v.offset.status != CgPointStatus::no_trim) pt.p_res = v.p_res;
   }
   return pt;
-}
-
-namespace {
-
-struct Best {
-  double dcg = std::numeric_limits<double>::infinity();
-  double time = 0, angle = 0;
-  std::size_t index = 0;
-  CgPointStatus status = CgPointStatus::no_trim;
-  bool found = false;
-};
-
-void consider(Best& b, const CgTimePoint& pt) {
-  for (std::size_t j = 0; j < pt.family.size(); ++j) {
-    const RequiredOffset& o = pt.family[j].offset;
-    if (!usable(o.status) || !(o.dcg_m < b.dcg)) continue;
-    b = {o.dcg_m, pt.time_s, o.cg_angle_rad, j, o.status, true};
-  }
-}
-
-}  // namespace
-
-namespace {
-
-// The nominal resonance crossing (docs/physics.md §4): where the spin of the vehicle without
-// asymmetries first reaches p_res, from p_ss(t) or from a motion run; and the closest
-// approach of |p|/p_res to 1.
-void find_crossing(const Case& c, AeroModel model, const CgToleranceOptions& o, const FlightModel& fm,
-                   CgToleranceResult& res) {
-  const double t0 = fm.t_begin(), t1 = fm.t_end();
-  auto ratio = [&](double t) {
-    const FlightCondition fc = fm.at(t);
-    const double pr = fc.p_res(o.seed_p_res), ps = fc.p_ss(c.vehicle.fins.cant_rad);
-    return (pr > 0 && std::isfinite(ps)) ? std::fabs(ps) / pr : kNaN;
-  };
-  if (o.crossing_from_motion) {
-    // The symmetric vehicle (no asymmetries) spun up from rest by the motion option; the
-    // first refined crossing of |p|/p_res through 1 is the nominal one.
-    Case sym = c;
-    sym.asymmetries = Asymmetries{};
-    MotionOptions mo;
-    mo.t_start_s = t0;
-    mo.t_end_s = t1;
-    mo.output_interval_s = std::max((t1 - t0) / 1000.0, 1e-3);
-    mo.seed_p_res = o.seed_p_res;
-    mo.max_simulated_time_s = std::max(mo.max_simulated_time_s, t1 - t0);
-    const MotionResult run = simulate_motion(sym, model, mo);
-    res.clamps |= run.clamps;
-    res.closest_ratio = run.lock_in.closest_ratio;
-    if (!run.lock_in.crossings_s.empty()) {
-      res.crossing_found = true;
-      res.crossing_time_s = run.lock_in.crossings_s.front();
-      res.closest_ratio = 1.0;
-      res.closest_time_s = res.crossing_time_s;
-    }
-  } else {
-    const std::vector<double>& tt = fm.trajectory_times();
-    double prev_t = tt.front(), prev_r = ratio(prev_t);
-    double closest = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < tt.size(); ++i) {
-      const double r = i == 0 ? prev_r : ratio(tt[i]);
-      if (std::isfinite(r) && std::fabs(r - 1.0) < closest) {
-        closest = std::fabs(r - 1.0);
-        res.closest_ratio = r;
-        res.closest_time_s = tt[i];
-      }
-      if (std::isfinite(r) && r >= 1.0) {
-        res.crossing_found = true;
-        if (i == 0 || !std::isfinite(prev_r)) {
-          res.crossing_time_s = tt[i];
-        } else {
-          double lo = prev_t, hi = tt[i];
-          for (int k = 0; k < 60; ++k) {
-            const double m = 0.5 * (lo + hi), rm = ratio(m);
-            if (std::isfinite(rm) && rm >= 1.0) hi = m; else lo = m;
-          }
-          res.crossing_time_s = hi;
-        }
-        res.closest_ratio = 1.0;
-        res.closest_time_s = res.crossing_time_s;
-        break;
-      }
-      prev_t = tt[i];
-      prev_r = r;
-    }
-  }
-}
-
-// The meetings of the family's curves, alpha_R(t) = alpha*(t) (seed 4.5), located on the
-// history and refined by bisection in t.
-void find_meetings(const CgHistory& hist, CgToleranceResult& res) {
-  // Meetings of the family: alpha_R(t) = alpha*(t), found on the history and refined.
-  auto g = [](const CgTimePoint& p) {
-    const auto& f = p.family.front();
-    return (p.alpha_star > 0 && f.offset.status != CgPointStatus::no_trim) ? f.alpha_r - p.alpha_star : kNaN;
-  };
-  for (std::size_t i = 0; i + 1 < res.history.size(); ++i) {
-    const double ga = g(res.history[i]), gb = g(res.history[i + 1]);
-    if (!std::isfinite(ga) || !std::isfinite(gb) || (ga < 0) == (gb < 0)) continue;
-    double lo = res.history[i].time_s, hi = res.history[i + 1].time_s, glo = ga;
-    CgTimePoint at = res.history[i];
-    for (int k = 0; k < 50 && hi - lo > 1e-10 * std::max(1.0, std::fabs(hi)); ++k) {
-      const double m = 0.5 * (lo + hi);
-      at = hist.at(m);
-      const double gm = g(at);
-      if (!std::isfinite(gm)) break;
-      if ((gm < 0) == (glo < 0)) { lo = m; glo = gm; } else { hi = m; }
-    }
-    CgIntersection x;
-    x.time_s = at.time_s;
-    x.alpha_r = at.family.front().alpha_r;
-    x.alpha_star = at.alpha_star;
-    double lo_d = std::numeric_limits<double>::infinity(), hi_d = -lo_d;
-    for (std::size_t j = 0; j < at.family.size(); ++j) {
-      const RequiredOffset& ro = at.family[j].offset;
-      if (!usable(ro.status)) continue;
-      if (ro.dcg_m < lo_d) {
-        lo_d = ro.dcg_m;
-        x.gamma_index = j;
-        x.status = ro.status;
-      }
-      hi_d = std::max(hi_d, ro.dcg_m);
-    }
-    x.dcg_m = std::isfinite(lo_d) ? lo_d : kNaN;
-    x.family_spread_m = std::isfinite(lo_d) ? hi_d - lo_d : kNaN;
-    if (!std::isfinite(lo_d)) x.status = at.family.front().offset.status;
-    res.intersections.push_back(x);
-  }
-}
-
-}  // namespace
-
-CgToleranceResult cg_tolerance(const Case& c, AeroModel model, const CgToleranceOptions& o) {
-  CgToleranceResult res;
-  const CgHistory hist(c, model, o);
-  const FlightModel& fm = hist.flight();
-  const double t0 = fm.t_begin(), t1 = fm.t_end();
-  std::vector<double> grid = o.times_s.empty() ? fm.trajectory_times() : o.times_s;
-  for (double t : grid)
-    if (!(t >= t0 && t <= t1)) throw std::invalid_argument("a time point lies outside the trajectory");
-  std::sort(grid.begin(), grid.end());
-  if (o.window_start_s && !(*o.window_start_s >= t0 && *o.window_start_s <= t1))
-    throw std::invalid_argument("the window start lies outside the trajectory");
-  if (o.window_end_s && !(*o.window_end_s >= t0 && *o.window_end_s <= t1))
-    throw std::invalid_argument("the window end lies outside the trajectory");
-
-  find_crossing(c, model, o, fm, res);
-  if (!res.crossing_found && !o.window_start_s) {
-    res.status = CgStatus::no_resonance;
-    res.message = std::string(o.crossing_from_motion ? "in the motion run" : "at its quasi-steady value") +
-                  " the spin never reaches p_res: no resonance (closest approach p/p_res = " +
-                  std::to_string(res.closest_ratio) + ")";
-    res.tolerance_m = kNaN;
-    return res;
-  }
-  res.window_start_s = o.window_start_s ? *o.window_start_s : res.crossing_time_s;
-  res.window_end_s = o.window_end_s ? *o.window_end_s : t1;
-  if (res.window_end_s < res.window_start_s) throw std::invalid_argument("the window ends before it starts");
-
-  std::vector<double> pts{res.window_start_s};
-  for (double t : grid)
-    if (t > res.window_start_s && t < res.window_end_s) pts.push_back(t);
-  if (res.window_end_s > res.window_start_s) pts.push_back(res.window_end_s);
-  res.history.reserve(pts.size());
-  for (double t : pts) {
-    const std::size_t n = res.history.size();
-    res.history.push_back(hist.at(t, n > 0 ? &res.history[n - 1] : nullptr, n > 1 ? &res.history[n - 2] : nullptr));
-    res.clamps |= res.history.back().clamps;
-  }
-
-  Best minimum;
-  for (const auto& pt : res.history) consider(minimum, pt);
-
-  Best chosen = minimum;
-  res.criterion_used = CgCriterion::minimum;
-  if (o.criterion == CgCriterion::gamma_intersection) {
-    find_meetings(hist, res);
-    Best meet;
-    for (const auto& x : res.intersections) {
-      if (!std::isfinite(x.dcg_m) || !(x.dcg_m < meet.dcg)) continue;
-      const CgTimePoint at = hist.at(x.time_s);
-      meet = {x.dcg_m, x.time_s, at.family[x.gamma_index].offset.cg_angle_rad, x.gamma_index, x.status, true};
-    }
-    if (meet.found) {
-      chosen = meet;
-      res.criterion_used = CgCriterion::gamma_intersection;
-      res.criterion_message = res.intersections.size() > 1
-                                  ? "the family's curves meet more than once; the lowest meeting sets the tolerance"
-                                  : "the family's curves meet where alpha_R = alpha*; that meeting sets the tolerance";
-    } else {
-      res.fell_back = true;
-      res.criterion_message = std::string(hist.has_c_li_ ? "alpha_R never equals alpha* in the window"
-                                                          : "there is no induced roll table (C_lI), so no alpha*") +
-                              ": no meeting of the family's curves; fell back to the minimum";
-    }
-  } else {
-    res.criterion_message = "the minimum of dcg_req over the family and the window";
-  }
-  if (!chosen.found) {
-    res.status = CgStatus::no_offset_holds;
-    res.message = "no c.g. offset can hold resonance at any time in the window";
-    res.tolerance_m = kNaN;
-    return res;
-  }
-  res.status = CgStatus::ok;
-  res.tolerance_m = chosen.dcg;
-  res.tolerance_time_s = chosen.time;
-  res.tolerance_gamma_index = chosen.index;
-  res.tolerance_cg_angle_rad = chosen.angle;
-  res.tolerance_point_status = chosen.status;
-  res.message = chosen.status == CgPointStatus::none_needed
-                    ? "the fins cannot drive the spin through resonance at some time in the window even without an offset: the tolerance is zero"
-                    : "the c.g. offset below which no steady resonance can be held in the window";
-  return res;
 }
 
 }  // namespace rollres::core

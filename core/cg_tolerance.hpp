@@ -12,7 +12,23 @@
 // numerically), and K2 = sigma qbar A C_Na X Im(1/den) / I, the offset's own trim
 // xi_Delta = X Delta / (I den) (den: the denominator of the closed form; for the seed
 // method den = -K at B). At exact resonance Im(1/den) = 1/(p b), which is the spec's
-// K2 = qbar A C_Na X / (I p b).
+// K2 = qbar A C_Na X / (I p b). The seed's linear form (DcgForm::seed_linear) takes K2 = 0.
+//
+// Validity (docs/physics.md §4, step 3): a point whose steady solution does not hold is
+// reported with a named status and never sets a tolerance: the resonant trim beyond
+// max_trim_rad (linear) or beyond the nonlinear tables' angle range (trim_out_of_range), a
+// damping denominator p b + pdot within near_singular_fraction of zero (near_singular), or a
+// point within discontinuity_guard_s of a jump in thrust or mass (discontinuity). Each side
+// of a jump is evaluated one-sidedly (Side::before, Side::after), with pdot_res taken on that
+// side only.
+//
+// The tolerance says what it rests on (CgSupport, per orientation): the samples that hold an
+// offset, and the span around the minimum where dcg_req stays within 10% of it. The grid is
+// refined around the minimizing time until the tolerance changes by less than
+// refine_change; fragile_tolerance is raised when it rests on fewer than 3 samples or on one
+// side of a discontinuity. When no valid time holds an offset the outcome is
+// no_offset_holds_anywhere, with the lock-in margin: the largest retarding torque any offset
+// can give, K1^2 / (4 K2), against the surplus D_t, at its closest approach.
 //
 // Reconstructed (the seed gives the structure, not the interior), each in one place:
 // - resonant_state(): for nonlinear aerodynamics the resonant spin is the seed's point B
@@ -37,6 +53,7 @@
 #include "core/flight_condition.hpp"
 #include "core/loads.hpp"
 #include "core/seed_resonance.hpp"
+#include "core/units.hpp"
 
 namespace rollres::core {
 
@@ -54,10 +71,23 @@ struct CgToleranceOptions {
   std::vector<double> times_s;          // default: the trajectory's time points
   bool crossing_from_motion = false;    // nominal crossing from a motion run of the symmetric
                                         // vehicle (spun up from rest) instead of p_ss(t)
-  double derivative_step_s = 0.01;      // central difference for pdot_res
+  double derivative_step_s = 0.01;      // central difference for pdot_res (one-sided at jumps)
   int orientation_samples = 16;         // worst-orientation search: samples, then golden section
   SeedOptions seed;                     // nonlinear: the p1/p2 method
+  // Validity guards (off only to measure what they cost, bench/bench_cg_tolerance).
+  bool validity_guards = true;
+  double max_trim_rad = units::deg_to_rad(15.0);  // linear resonant trim bound (trim_out_of_range)
+  double near_singular_fraction = 0.1;  // near_singular: |p b + pdot| < this |p b|
+  double discontinuity_guard_s = 0.05;  // discontinuity: within this of a jump (at least the derivative step)
+  // Refinement of the grid around the minimizing time (criterion minimum).
+  bool refine = true;
+  double refine_change = 0.01;          // until the tolerance changes by less than this fraction
+  int refine_max_passes = 30;
 };
+
+// Which side of a jump a time point is evaluated on (docs/physics.md §4 validity).
+enum class Side { two_sided, before, after };
+const char* to_string(Side s);
 
 // The resonant state at one time, without the c.g. offset.
 struct ResonantState {
@@ -71,6 +101,7 @@ struct ResonantState {
   cplx den;             // the closed form's denominator (or -K at B)
   double c_n_slope = 0; // per rad
   double axial_n = 0;   // X
+  double damping_pb = 0;  // p b (nonlinear: p b - nu at B), 1/s^2; -Im(den) = p b + pdot
   RollMoments roll;     // at xi_R and p (cg_offset_nm = 0)
   std::uint32_t clamps = 0;
 };
@@ -83,19 +114,30 @@ ResonantState resonant_state(const LoadModel& loads, const FlightCondition& fc, 
                              double hint_spread = 0.02);
 
 enum class CgPointStatus {
-  offset_required,  // dcg_req is the smallest positive root
-  none_needed,      // D_t <= 0: the fins cannot drive through resonance even without an offset
-  no_offset_holds,  // no real positive root: no offset can hold resonance at this time
-  no_trim,          // no resonant trim at this time (see message)
+  offset_required,    // dcg_req is the smallest positive root
+  none_needed,        // D_t <= 0: the fins cannot drive through resonance even without an offset
+  no_offset_holds,    // no real positive root: no offset can hold resonance at this time
+  no_trim,            // no resonant trim at this time (see message)
+  trim_out_of_range,  // validity: the resonant trim is beyond the bound (max_trim_rad, or the tables' range)
+  near_singular,      // validity: the damping denominator p b + pdot is near zero
+  discontinuity,      // validity: within discontinuity_guard_s of a jump in thrust or mass
 };
 const char* to_string(CgPointStatus s);
+// offset_required or none_needed: the point can set a tolerance.
+bool holds_offset(CgPointStatus s);
+// A validity guard set the point aside.
+bool guarded(CgPointStatus s);
 
 struct RequiredOffset {
   CgPointStatus status = CgPointStatus::no_trim;
-  double dcg_m = 0;            // valid for offset_required (> 0) and none_needed (0)
+  double dcg_m = 0;            // valid for offset_required (> 0) and none_needed (0); NaN otherwise
   double cg_angle_rad = 0;     // worst c.g. orientation (absolute, from +y toward +z)
   double k1 = 0, k2 = 0;       // N and N/m (k2 = 0 in the seed_linear form)
   double torque_surplus = 0;   // sigma D_t, N m
+  // The largest retarding torque any offset can give, K1^2 / (4 K2) (N m); +inf when K2 <= 0
+  // (the retarding torque grows without bound).
+  double max_retarding_nm = 0;
+  double damping_ratio = 1;    // (p b + pdot) / (p b)
 };
 
 // The worst orientation of the offset and the smallest positive root.
@@ -112,11 +154,14 @@ struct CgFamilyValue {
   double alpha_r = 0;     // rad
   double phase = 0;       // arg(xi_R / e^{i theta_m}) (rad)
   double induced_roll_nm = 0;
+  double p_res = 0;       // signed rad/s, the resonant spin (nonlinear: at point B)
   std::string message;    // for no_trim
+  std::uint32_t clamps = 0;
 };
 
 struct CgTimePoint {
   double time_s = 0;
+  Side side = Side::two_sided;
   double p_res = 0, pdot_res = 0;  // signed rad/s, rad/s^2 (family member 0)
   double p_ss = 0, p_ratio = 0;
   double alpha_star = -1;          // rad, where C_lI changes sign (-1: none)
@@ -134,11 +179,49 @@ struct CgIntersection {
 };
 
 enum class CgStatus {
-  ok,               // a tolerance was found
-  no_resonance,     // the spin never reaches p_res
-  no_offset_holds,  // at no time in the window can an offset hold resonance
+  ok,                        // a tolerance was found
+  no_resonance,              // the spin never reaches p_res
+  no_offset_holds_anywhere,  // at no valid time in the window can an offset hold resonance
 };
 const char* to_string(CgStatus s);
+
+// What one orientation's minimum rests on, over the history (docs/physics.md §4).
+struct CgSupport {
+  std::size_t samples = 0;     // history points
+  std::size_t holding = 0;     // valid points that hold an offset (offset_required, none_needed)
+  double fraction = 0;         // holding / samples
+  std::vector<std::size_t> status_counts;  // per CgPointStatus, indexed by its value
+  double min_dcg_m = 0;        // NaN when no point holds an offset
+  double min_time_s = 0;
+  Side min_side = Side::two_sided;
+  // The contiguous run of points around the minimum where dcg_req <= 1.1 min.
+  std::size_t span_samples = 0;
+  double span_start_s = 0, span_end_s = 0;
+  bool span_one_sided = false;  // the run holds a point evaluated on one side of a jump, or ends at
+                                // a point set aside as a discontinuity
+  CgPointStatus bounded_before = CgPointStatus::no_trim, bounded_after = CgPointStatus::no_trim;
+  bool open_before = true, open_after = true;  // the run reaches the window's edge
+};
+
+// The refinement of the grid around the minimizing time.
+struct CgRefinement {
+  int passes = 0;
+  bool converged = false;      // the last pass changed the tolerance by less than refine_change
+  double last_change = 0;      // relative
+  double grid_tolerance_m = 0; // the minimum on the history's grid, before refinement
+  std::vector<CgTimePoint> points;  // every point evaluated, in order
+};
+
+// The lock-in margin when no valid time holds an offset: at the closest approach, the largest
+// retarding torque any offset can give against the surplus (ratio < 1: none holds).
+struct CgLockInMargin {
+  bool found = false;          // some valid point had a finite K1^2/(4 K2) and D_t > 0
+  double time_s = 0;
+  Side side = Side::two_sided;
+  std::size_t gamma_index = 0;
+  double ratio = 0;            // max_retarding / D_t, the largest over valid points
+  double max_retarding_nm = 0, torque_surplus_nm = 0;
+};
 
 struct CgToleranceResult {
   CgStatus status = CgStatus::ok;
@@ -152,10 +235,17 @@ struct CgToleranceResult {
   std::string criterion_message;
   double tolerance_m = 0;
   double tolerance_time_s = 0;
+  Side tolerance_side = Side::two_sided;
   std::size_t tolerance_gamma_index = 0;
   double tolerance_cg_angle_rad = 0;
   CgPointStatus tolerance_point_status = CgPointStatus::offset_required;
+  bool fragile = false;           // fragile_tolerance
+  std::string fragile_reason;
+  std::vector<double> jumps_s;    // the jumps in thrust or mass inside the window
   std::vector<CgTimePoint> history;
+  std::vector<CgSupport> support;  // per family member
+  CgRefinement refinement;
+  CgLockInMargin margin;           // for no_offset_holds_anywhere
   std::vector<CgIntersection> intersections;
   std::uint32_t clamps = 0;
 };
@@ -170,9 +260,15 @@ class CgHistory {
   CgHistory(const Case& c, AeroModel model, const CgToleranceOptions& options);
   // `previous`: the point computed just before, whose alpha_R start the seed's search
   // (nonlinear); nullptr for none. With `before` (the point before that) as well, the
-  // start is their linear extrapolation to t, which is closer.
-  CgTimePoint at(double t, const CgTimePoint* previous = nullptr, const CgTimePoint* before = nullptr) const;
+  // start is their linear extrapolation to t, which is closer. `side`: at a jump, the
+  // one-sided evaluation (the condition and pdot_res from that side only).
+  CgTimePoint at(double t, const CgTimePoint* previous = nullptr, const CgTimePoint* before = nullptr,
+                 Side side = Side::two_sided) const;
   const FlightModel& flight() const { return flight_; }
+  // The distance from a jump within which a two-sided point is a discontinuity.
+  double discontinuity_guard_s() const;
+  const CgToleranceOptions& options() const { return options_; }
+  bool has_induced_roll() const { return has_c_li_; }
 
  private:
   FlightModel flight_;
@@ -183,8 +279,12 @@ class CgHistory {
   double cant_ = 0;
   int fins_ = 0;
   bool nonlinear_ = false, rotation_invariant_ = false, has_c_li_ = false;
-  friend CgToleranceResult cg_tolerance(const Case&, AeroModel, const CgToleranceOptions&);
+  double trim_bound_rad_ = 0;  // trim_out_of_range above this
   double alpha_star(const FlightCondition& fc) const;
+  double pdot_res(double t, double sigma, Side side) const;
+  CgFamilyValue member_value(std::size_t j, const FlightCondition& fc, double sigma, double p_res, double pdot,
+                             const CgTimePoint& pt, const CgTimePoint* previous, const CgTimePoint* before) const;
+  void apply_guards(RequiredOffset& o, double alpha_r, double t, Side side) const;
 };
 
 }  // namespace rollres::core

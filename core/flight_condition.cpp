@@ -1,5 +1,6 @@
 #include "core/flight_condition.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -77,11 +78,60 @@ FlightModel::FlightModel(const Case& c) {
   area_m2_ = c.vehicle.reference_area();
   t_begin_ = tr.time_s.front();
   t_end_ = tr.time_s.back();
+  find_jumps();
 }
+
+namespace {
+// The narrow segments of a table group (docs/physics.md §4 validity: jumps in thrust or mass)
+// where any column changes.
+std::vector<std::pair<double, double>> narrow_segments(const std::vector<const Table1D*>& cols) {
+  std::vector<std::pair<double, double>> out;
+  if (cols.empty() || cols.front()->empty()) return out;
+  const std::vector<double>& x = cols.front()->x();
+  for (std::size_t i = 0; i + 1 < x.size(); ++i) {
+    const double w = x[i + 1] - x[i];
+    const bool narrow = w <= kMaxJumpWidth_s && (i == 0 || w <= kJumpNarrowness * (x[i] - x[i - 1])) &&
+                        (i + 2 >= x.size() || w <= kJumpNarrowness * (x[i + 2] - x[i + 1]));
+    if (!narrow) continue;
+    bool changes = false;
+    for (const Table1D* c : cols) changes |= !c->empty() && c->y()[i + 1] != c->y()[i];
+    if (changes) out.emplace_back(x[i], x[i + 1]);
+  }
+  return out;
+}
+}  // namespace
+
+void FlightModel::find_jumps() {
+  mass_jumps_ = narrow_segments({&mass_, &pitch_inertia_, &roll_inertia_, &x_cg_});
+  propulsion_jumps_ = narrow_segments({&thrust_, &mass_flow_});
+  if (!thrust_.empty()) {
+    auto on = [&](std::size_t i) { return thrust_.y()[i] != 0.0 || (!mass_flow_.empty() && mass_flow_.y()[i] != 0.0); };
+    off_before_front_ = thrust_.front_x() > t_begin_ && on(0);
+    off_after_back_ = thrust_.back_x() < t_end_ && on(thrust_.size() - 1);
+    if (off_before_front_) jump_times_.push_back(thrust_.front_x());
+    if (off_after_back_) jump_times_.push_back(thrust_.back_x());
+  }
+  for (const auto* list : {&mass_jumps_, &propulsion_jumps_})
+    for (const auto& [l, r] : *list) jump_times_.push_back(l);
+  std::sort(jump_times_.begin(), jump_times_.end());
+  jump_times_.erase(std::unique(jump_times_.begin(), jump_times_.end()), jump_times_.end());
+  jump_times_.erase(std::remove_if(jump_times_.begin(), jump_times_.end(),
+                                   [&](double t) { return !(t > t_begin_ && t < t_end_); }),
+                    jump_times_.end());
+}
+
+namespace {
+// The time at which to read a table group at t: inside a jump segment, its left or right row.
+double table_time(const std::vector<std::pair<double, double>>& jumps, double t, Limit side) {
+  for (const auto& [l, r] : jumps)
+    if (t >= l && t <= r) return side == Limit::before ? l : r;
+  return t;
+}
+}  // namespace
 
 // The tables of one input table share its abscissa (the constructor builds them from the
 // same vector), so each group is searched once.
-FlightCondition FlightModel::at(double t) const {
+FlightCondition FlightModel::at(double t, Limit side) const {
   FlightCondition fc;
   fc.time_s = t;
   std::uint32_t cl = 0;
@@ -105,14 +155,17 @@ FlightCondition FlightModel::at(double t) const {
     fc.qbar_pa = qbar_.value_at(bt);
     fc.mach = mach_.value_at(bt);
   }
-  const Bracket bm = locate(mass_, t, kClampMass);
+  const Bracket bm = locate(mass_, mass_jumps_.empty() ? t : table_time(mass_jumps_, t, side), kClampMass);
   fc.mass_kg = mass_.value_at(bm);
   fc.pitch_inertia_kg_m2 = pitch_inertia_.value_at(bm);
   fc.roll_inertia_kg_m2 = roll_inertia_.value_at(bm);
   fc.x_cg_m = x_cg_.value_at(bm);
   // Propulsion tables end at burnout: past their ends the motor is off, which is not a clamp.
-  if (!thrust_.empty() && t >= thrust_.front_x() && t <= thrust_.back_x()) {
-    const Bracket bp = thrust_.locate(t);
+  // An end inside the trajectory is a jump: at its time, `side` says which limit.
+  const bool after = side == Limit::after;
+  if (!thrust_.empty() && (off_before_front_ && !after ? t > thrust_.front_x() : t >= thrust_.front_x()) &&
+      (off_after_back_ && after ? t < thrust_.back_x() : t <= thrust_.back_x())) {
+    const Bracket bp = thrust_.locate(propulsion_jumps_.empty() ? t : table_time(propulsion_jumps_, t, side));
     fc.thrust_n = thrust_.value_at(bp);
     fc.mass_flow_kg_s = take(mass_flow_, bp);
   }

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/case.hpp"
@@ -62,13 +63,30 @@ struct FlightCondition {
   double jet_radius_squared() const { return nozzle_arm_m * nozzle_arm_m - pitch_inertia_kg_m2 / mass_kg; }
 };
 
+// Which side of a jump in thrust or mass properties to take at its time.
+enum class Limit { after, before };
+
+// Jumps in thrust or mass properties (burnout, staging, ignition): a segment of the mass or
+// propulsion table no wider than kMaxJumpWidth_s (1 ms) and at most kJumpNarrowness times its
+// neighbours (the generated tables write a jump as two rows 1e-6 s apart), or an end of the
+// propulsion table with thrust or flow on that lies strictly inside the trajectory (the
+// motor is off past its ends).
+inline constexpr double kMaxJumpWidth_s = 1e-3;
+inline constexpr double kJumpNarrowness = 0.01;
+
 // Builds the interpolants once; at(t) is cheap and thread-safe.
 class FlightModel {
  public:
   // Throws std::invalid_argument on a case that does not validate (call validate first).
   explicit FlightModel(const Case& c);
 
-  FlightCondition at(double t) const;
+  // The condition at t. At a jump (and inside its narrow segment) `side` picks the limit:
+  // `after` (the default) is the state after the event, as the trajectory reports it at
+  // the event's time (at burnout, thrust 0); `before` the limit from before.
+  FlightCondition at(double t, Limit side = Limit::after) const;
+  // The times of the jumps strictly inside (t_begin, t_end), sorted and unique (a jump
+  // written as a narrow segment is at its first row).
+  const std::vector<double>& jumps() const { return jump_times_; }
   // The time span where every time table is defined (the trajectory's, within which
   // mass and propulsion are clamped and reported).
   double t_begin() const { return t_begin_; }
@@ -85,6 +103,11 @@ class FlightModel {
   Table1D c_n_alpha_, x_cp_, c_a_, c_mq_, c_lp_, c_l_delta_, c_npa_;
   double diameter_m_ = 0, area_m2_ = 0;
   double t_begin_ = 0, t_end_ = 0;
+  // Jump segments [left, right] of the mass and propulsion tables (table abscissae).
+  std::vector<std::pair<double, double>> mass_jumps_, propulsion_jumps_;
+  bool off_before_front_ = false, off_after_back_ = false;  // the propulsion table's ends are jumps
+  std::vector<double> jump_times_;
+  void find_jumps();
 };
 
 }  // namespace rollres::core

@@ -111,13 +111,29 @@ TEST(ChecksCriteria, CgToleranceMarginIsTheRatioToTheExpectedOffset) {
   const json dflt = normalized_criterion({{"kind", "cg_tolerance_margin"}, {"expected_cg_offset_m", 0.003}});
   EXPECT_EQ(dflt["min_margin_factor"], 1.0);
   EXPECT_EQ(checks::evaluate(dflt, &r, "")["status"], "fail");
-  // No resonance, or no offset that can hold it: no steady lock-in at any offset.
-  for (const char* st : {"no_resonance", "no_offset_holds"}) {
-    const json none = {{"status", st}, {"message", "m"}, {"tolerance", nullptr}};
-    EXPECT_EQ(checks::evaluate(dflt, &none, "")["status"], "pass") << st;
-  }
+  // No resonance, or no valid time where an offset can hold it (with its lock-in margin):
+  // no steady lock-in at any offset, so no failure on a tolerance that does not exist.
+  const json no_res = {{"status", "no_resonance"}, {"message", "m"}, {"tolerance", nullptr}};
+  EXPECT_EQ(checks::evaluate(dflt, &no_res, "")["status"], "pass");
+  const json margin = {{"time_s", 41.0}, {"ratio", 0.4}, {"max_retarding_torque_nm", 2.0}, {"torque_surplus_nm", 5.0}};
+  const json nowhere = {{"status", "no_offset_holds_anywhere"}, {"message", "m"}, {"tolerance", nullptr}, {"lock_in_margin", margin}};
+  const json e2 = checks::evaluate(dflt, &nowhere, "");
+  EXPECT_EQ(e2["status"], "pass");
+  EXPECT_DOUBLE_EQ(e2["figures"]["lock_in_margin_ratio"].get<double>(), 0.4);
+  EXPECT_DOUBLE_EQ(e2["figures"]["lock_in_margin_time_s"].get<double>(), 41.0);
+  EXPECT_NE(e2["message"].get<std::string>().find("no_offset_holds_anywhere"), std::string::npos);
+  // Without a valid time to give the margin, nothing vouches for the verdict.
+  const json unvouched = {{"status", "no_offset_holds_anywhere"}, {"message", "m"}, {"tolerance", nullptr}, {"lock_in_margin", nullptr}};
+  EXPECT_EQ(checks::evaluate(dflt, &unvouched, "")["status"], "unavailable");
   const json broken = {{"status", "ok"}, {"tolerance", nullptr}};
   EXPECT_EQ(checks::evaluate(dflt, &broken, "")["status"], "unavailable");
+  // A fragile tolerance is reported beside the verdict.
+  const json fragile = {{"status", "ok"},
+                        {"tolerance", {{"dcg_m", 0.002}, {"time_s", 43.0}, {"fragile", true}, {"fragile_reason", "it rests on 1 sample"}}}};
+  const json e3 = checks::evaluate(pass, &fragile, "");
+  EXPECT_EQ(e3["status"], "pass");
+  EXPECT_EQ(e3["figures"]["fragile_tolerance"], true);
+  EXPECT_NE(e3["message"].get<std::string>().find("fragile_tolerance: it rests on 1 sample"), std::string::npos);
 }
 
 TEST(ChecksCriteria, FinDivergenceMargin) {

@@ -4,7 +4,9 @@
 //   settles (1e-6);
 // - the c.g. tolerance is the condition for a steady lock-in: started in the steady
 //   resonant state and released, the spin stays locked 20% above dcg_req and breaks out
-//   to p_ss 20% below (drag, X < 0); under thrust with no real root no offset holds it.
+//   to p_ss 20% below (drag, X < 0); with the thrust barely above the drag it locks between
+//   the two roots and breaks out outside them; under thrust with no real root no offset
+//   holds it at any orientation.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -116,7 +118,7 @@ namespace {
 struct Released {
   double final_ratio = 0;  // |p| / p_res at the end
   double final_p = 0;
-  double worst_late_ratio_error = 0;  // max |ratio - 1| over t >= 50 s (after the release transient)
+  double worst_late_ratio_error = 0;  // max ||ratio| - 1| over t >= 50 s (after the release transient)
   rc::LockInVerdict verdict = rc::LockInVerdict::no_resonance;
 };
 
@@ -137,7 +139,8 @@ Released release(rc::Case cs, double dcg, double gamma, double duration) {
   out.final_p = r.samples.back().state.p;
   out.verdict = r.lock_in.verdict;
   for (const auto& smp : r.samples)
-    if (smp.time_s >= 50.0) out.worst_late_ratio_error = std::max(out.worst_late_ratio_error, std::fabs(smp.p_over_p_res - 1.0));
+    if (smp.time_s >= 50.0)
+      out.worst_late_ratio_error = std::max(out.worst_late_ratio_error, std::fabs(std::fabs(smp.p_over_p_res) - 1.0));
   return out;
 }
 
@@ -175,6 +178,9 @@ TEST(SteadyDynamics, CgToleranceHoldsTheLockInUnderDrag) {
   EXPECT_NEAR(below.final_p, p_ss, 0.05 * p_ss);
 }
 
+// X >> 0 (a thrust far above the drag): the quadratic has no real root, and no offset locks
+// in at any orientation: a sweep of offsets from a quarter to four times the most retarding
+// one, K1 / (2 K2), at eight orientations around the worst, all break out to p_ss.
 TEST(SteadyDynamics, UnderThrustWithNoRealRootNoOffsetHolds) {
   ConstantConditions cc;
   cc.cant_deg = 2.0;
@@ -184,14 +190,97 @@ TEST(SteadyDynamics, UnderThrustWithNoRealRootNoOffsetHolds) {
   cs.asymmetries.c_m0 = 0.002;
   cs.asymmetries.c_m0_angle_rad = 0.8;
   const rc::FlightCondition fc = rc::FlightModel(cs).at(0.0);
-  ASSERT_GT(fc.axial_force_n(), 0.0);
+  ASSERT_GT(fc.axial_force_n(), 20.0 * fc.qbar_pa * fc.area_m2 * cc.c_a);
   const rc::RequiredOffset req = requirement(cs);
   ASSERT_EQ(req.status, rc::CgPointStatus::no_offset_holds);
+  ASSERT_LT(req.max_retarding_nm, req.torque_surplus);
   const double p_ss = fc.p_ss(cs.vehicle.fins.cant_rad);
-  // The most retarding offset, K1 / (2 K2), and twice it: neither holds the spin.
-  for (double f : {1.0, 2.0}) {
-    const Released r = release(cs, f * req.k1 / (2 * req.k2), req.cg_angle_rad, 400.0);
-    EXPECT_EQ(r.verdict, rc::LockInVerdict::passes_through) << f;
-    EXPECT_NEAR(r.final_p, p_ss, 0.05 * p_ss) << f;
+  const double most = req.k1 / (2 * req.k2);
+  int runs = 0;
+  for (double f : {0.25, 0.5, 1.0, 2.0, 4.0})
+    for (int k = 0; k < 8; ++k) {
+      const double gamma = req.cg_angle_rad + k * rollres::units::kPi / 4;
+      const Released r = release(cs, f * most, gamma, 400.0);
+      EXPECT_EQ(r.verdict, rc::LockInVerdict::passes_through) << f << " x, orientation " << k;
+      EXPECT_NEAR(r.final_p, p_ss, 0.05 * p_ss) << f << " x, orientation " << k;
+      ++runs;
+    }
+  EXPECT_EQ(runs, 40);
+}
+
+// X barely above zero (thrust a little above the drag): K2 > 0 and small, the quadratic has
+// two positive roots x1 < x2, and the offset holds resonance between them: released from the
+// steady resonant state the spin stays locked at the roots' geometric mean and 20% inside
+// each root, and breaks out to p_ss 20% below x1 and 20% above x2.
+TEST(SteadyDynamics, ThrustBarelyAboveDragLocksBetweenTheTwoRoots) {
+  ConstantConditions cc;
+  cc.cant_deg = 0.5;
+  rc::Case cs = constant_case(cc);
+  const double drag = cc.qbar_pa * rc::FlightModel(cs).at(0.0).area_m2 * cc.c_a;
+  cc.thrust_n = 1.1 * drag;
+  cs = constant_case(cc);
+  cs.asymmetries.c_m0 = 0.03;
+  cs.asymmetries.c_m0_angle_rad = 0.8;
+  const rc::FlightCondition fc = rc::FlightModel(cs).at(0.0);
+  ASSERT_GT(fc.axial_force_n(), 0.0);
+  ASSERT_LT(fc.axial_force_n(), 0.2 * drag);
+  const rc::RequiredOffset req = requirement(cs);
+  ASSERT_EQ(req.status, rc::CgPointStatus::offset_required);
+  ASSERT_GT(req.k2, 0.0);
+  const double x1 = req.dcg_m, x2 = req.k1 / req.k2 - x1;  // the product of the roots is D/K2
+  ASSERT_GT(x2, 2.0 * x1);
+  EXPECT_NEAR(x1 * x2, req.torque_surplus / req.k2, 1e-9 * x1 * x2);
+  const double p_ss = fc.p_ss(cs.vehicle.fins.cant_rad);
+  for (double x : {1.2 * x1, std::sqrt(x1 * x2), x2 / 1.2}) {
+    const Released r = release(cs, x, req.cg_angle_rad, 400.0);
+    EXPECT_LT(r.worst_late_ratio_error, 0.05) << "dcg " << x;
+    EXPECT_NEAR(r.final_ratio, 1.0, 0.05) << "dcg " << x;
   }
+  for (double x : {0.8 * x1, 1.2 * x2}) {
+    const Released r = release(cs, x, req.cg_angle_rad, 400.0);
+    EXPECT_EQ(r.verdict, rc::LockInVerdict::passes_through) << "dcg " << x;
+    EXPECT_NEAR(r.final_p, p_ss, 0.05 * p_ss) << "dcg " << x;
+  }
+}
+
+// Negative cant (docs/physics.md §4 and the motion option's steady resonant start): the spin
+// direction follows p_ss < 0, so the start holds p = -p_res; with the spin held it is an
+// equilibrium (the closed form at -p_res), and released with the requirement found for
+// sigma = -1 the spin stays locked at -p_res 20% above it and breaks out to p_ss 20% below.
+TEST(SteadyDynamics, NegativeCantStartsAtMinusPresAndLocksThere) {
+  ConstantConditions cc;
+  cc.cant_deg = -0.5;
+  rc::Case cs = constant_case(cc);
+  cs.asymmetries.c_m0 = 0.01;
+  cs.asymmetries.c_m0_angle_rad = 0.8;
+  const rc::FlightCondition fc = rc::FlightModel(cs).at(0.0);
+  const double p_ss = fc.p_ss(cs.vehicle.fins.cant_rad);
+  ASSERT_LT(p_ss, -1.5 * fc.p_res());
+  // Held: the start is -p_res and stays at the closed-form trim there.
+  rc::MotionOptions held;
+  held.t_start_s = 0.0;
+  held.t_end_s = 50.0;
+  held.output_interval_s = 5.0;
+  held.hold_spin = true;
+  held.initial.start = rc::StartMode::steady_resonant;
+  held.integrator.rtol = 1e-12;
+  held.integrator.atol = 1e-14;
+  const rc::MotionResult h = rc::simulate_motion(cs, rc::AeroModel::linear, held);
+  ASSERT_EQ(h.status, rc::MotionStatus::completed) << h.message;
+  EXPECT_DOUBLE_EQ(h.samples.front().state.p, -fc.p_res());
+  const rc::cplx xi = rc::linear_steady_trim(fc, cs.asymmetries, -fc.p_res(), 0.0);
+  for (const auto& s : h.samples) ASSERT_LT(std::abs(s.state.xi - xi), 1e-9 * std::abs(xi)) << s.time_s;
+  // Released, against the requirement for the negative spin.
+  rc::Asymmetries a = cs.asymmetries;
+  a.cg_offset_m = 0.0;
+  const rc::LoadModel l(cs.vehicle, a, rc::AeroModel::linear);
+  const rc::RequiredOffset req = rc::required_offset(rc::resonant_state(l, fc, -1.0, fc.p_res(), 0.0), fc);
+  ASSERT_EQ(req.status, rc::CgPointStatus::offset_required);
+  const Released above = release(cs, 1.2 * req.dcg_m, req.cg_angle_rad, 400.0);
+  EXPECT_LT(above.worst_late_ratio_error, 0.05);
+  EXPECT_LT(above.final_p, 0.0);
+  EXPECT_NEAR(above.final_ratio, -1.0, 0.05);  // the sample's ratio is signed: p / p_res
+  const Released below = release(cs, 0.8 * req.dcg_m, req.cg_angle_rad, 400.0);
+  EXPECT_EQ(below.verdict, rc::LockInVerdict::passes_through);
+  EXPECT_NEAR(below.final_p, p_ss, 0.05 * std::fabs(p_ss));
 }
