@@ -72,10 +72,12 @@ ContinuationOptions sweep(const ResonanceOptions& o, const FlightCondition& fc, 
 
 }  // namespace
 
-ResonancePoint resonance_at(const ResonanceModel& m, double t, const ResonanceOptions& o) {
-  ResonancePoint r;
-  r.time_s = t;
-  const FlightCondition fc = m.flight().at(t);
+namespace {
+
+// The flight condition's figures and the checks before any trim: false when there is none
+// (r.status says why).
+bool condition_allows_trim(const ResonanceModel& m, const FlightCondition& fc, const ResonanceOptions& o,
+                           ResonancePoint& r) {
   r.clamps = fc.clamps;
   r.omega = fc.omega();
   r.p_res = fc.p_res(o.seed_p_res);
@@ -84,19 +86,86 @@ ResonancePoint resonance_at(const ResonanceModel& m, double t, const ResonanceOp
   if (!(fc.qbar_pa > 0) || !(fc.velocity_m_s > 0)) {
     r.status = PointStatus::no_aerodynamics;
     r.message = "no dynamic pressure at this time: no aerodynamic trim";
-    return r;
+    return false;
   }
   if (!(fc.omega_squared() > 0)) {
     r.status = PointStatus::statically_unstable;
     r.message = "statically unstable at this time (C_ma about the c.g. is not negative): no resonance";
-    return r;
+    return false;
   }
-  m.spin_at(t, o, r.p, r.pdot);
+  m.spin_at(r.time_s, o, r.p, r.pdot);
   if (!std::isfinite(r.p)) {
     r.status = PointStatus::no_aerodynamics;
     r.message = "the steady roll rate is undefined without roll damping (C_lp = 0)";
-    return r;
+    return false;
   }
+  return true;
+}
+
+// The curve from p = 0 did not reach the end of the sweep (it turned back, or a step failed):
+// trace from the end of the sweep back towards p = 0 as well, so that a branch not connected
+// to p = 0 is found too; its folds, new roots and a higher peak join r's.
+void trace_back_from_the_end(const SteadyEquations& eq, const FlightCondition& fc, const Asymmetries& as,
+                             const ContinuationOptions& up, double p_end, const ResonanceOptions& o, ResonancePoint& r) {
+  ContinuationOptions down = up;
+  down.p_start = p_end;
+  down.p_end = 0.0;
+  const cplx xi_end = linear_steady_trim(fc, as, p_end, r.pdot);
+  const ResponseCurve back = trace_response_curve(eq, r.pdot, {xi_end, eq.transverse_rate_for(xi_end, p_end)}, down);
+  r.clamps |= back.clamps;
+  for (const Fold& f : back.folds) r.folds.push_back(f);
+  for (const SteadyRoot& x : roots_at(eq, back, r.p, r.pdot, o.newton)) {
+    const bool dup = std::any_of(r.roots.begin(), r.roots.end(), [&](const SteadyRoot& q) {
+      return std::abs(q.state.xi - x.state.xi) <= 1e-7 * std::max(std::abs(x.state.xi), 1e-12);
+    });
+    if (!dup) r.roots.push_back({x.state, -1 - x.branch});  // negative: traced from the end
+  }
+  if (back.has_peak && (!r.has_peak || std::abs(back.peak_state.xi) > std::abs(r.peak_xi))) {
+    r.has_peak = true;
+    r.peak_p = back.peak_p;
+    r.peak_xi = back.peak_state.xi;
+  }
+}
+
+// Nonlinear, exact: Newton on the steady equations continued in p from p = 0 (and back from
+// the end of the sweep when needed); every root at the held spin. False when there is none.
+bool exact_trim(const ResonanceModel& m, const FlightCondition& fc, const ResonanceOptions& o, double sigma,
+                ResonancePoint& r) {
+  const Asymmetries& as = m.loads().asymmetries();
+  const SteadyEquations eq(m.loads(), fc);
+  const double p_end = sigma * o.sweep_end_ratio * std::max(std::fabs(r.p), r.p_res);
+  const cplx xi0 = linear_steady_trim(fc, as, 0.0, r.pdot);
+  const SteadyPoint guess{xi0, eq.transverse_rate_for(xi0, 0.0)};
+  const ContinuationOptions up = sweep(o, fc, as, p_end);
+  const ResponseCurve curve = trace_response_curve(eq, r.pdot, guess, up);
+  r.clamps |= curve.clamps;
+  r.curve_status = curve.status;
+  r.folds = curve.folds;
+  r.has_peak = curve.has_peak;
+  r.peak_p = curve.peak_p;
+  r.peak_xi = curve.peak_state.xi;
+  r.roots = roots_at(eq, curve, r.p, r.pdot, o.newton);
+  const bool reached_end = curve.status == CurveStatus::complete && !curve.points.empty() &&
+                           (curve.points.back().p - p_end) * sigma >= 0;
+  if (!reached_end) trace_back_from_the_end(eq, fc, as, up, p_end, o, r);
+  if (r.roots.empty()) {
+    r.status = PointStatus::not_converged;
+    r.message = "no steady trim found at this spin: " + curve.message;
+    return false;
+  }
+  r.xi_ss = r.roots.front().state.xi;
+  r.message = r.roots.size() > 1 ? "several steady trims at this spin (a fold of the response curve)"
+                                 : "Newton on the steady equations, continued in p";
+  return true;
+}
+
+}  // namespace
+
+ResonancePoint resonance_at(const ResonanceModel& m, double t, const ResonanceOptions& o) {
+  ResonancePoint r;
+  r.time_s = t;
+  const FlightCondition fc = m.flight().at(t);
+  if (!condition_allows_trim(m, fc, o, r)) return r;
   const Asymmetries& as = m.loads().asymmetries();
   r.xi_st = static_trim_or_zero_spin(fc, as);
   const double sigma = m.spin_sign(fc);
@@ -115,53 +184,7 @@ ResonancePoint resonance_at(const ResonanceModel& m, double t, const ResonanceOp
     r.clamps |= r.seed.clamps;
   }
   if (o.exact) {
-    const SteadyEquations eq(m.loads(), fc);
-    const double p_end = sigma * o.sweep_end_ratio * std::max(std::fabs(r.p), r.p_res);
-    const cplx xi0 = linear_steady_trim(fc, as, 0.0, r.pdot);
-    const SteadyPoint guess{xi0, eq.transverse_rate_for(xi0, 0.0)};
-    const ContinuationOptions up = sweep(o, fc, as, p_end);
-    const ResponseCurve curve = trace_response_curve(eq, r.pdot, guess, up);
-    r.clamps |= curve.clamps;
-    r.curve_status = curve.status;
-    r.folds = curve.folds;
-    r.has_peak = curve.has_peak;
-    r.peak_p = curve.peak_p;
-    r.peak_xi = curve.peak_state.xi;
-    r.roots = roots_at(eq, curve, r.p, r.pdot, o.newton);
-    const bool reached_end = curve.status == CurveStatus::complete && !curve.points.empty() &&
-                             (curve.points.back().p - p_end) * sigma >= 0;
-    if (!reached_end) {
-      // The curve from p = 0 did not reach the end of the sweep (it turned back, or a step
-      // failed): trace from the end of the sweep back towards p = 0 as well, so that a
-      // branch not connected to p = 0 is found too.
-      ContinuationOptions down = up;
-      down.p_start = p_end;
-      down.p_end = 0.0;
-      const cplx xi_end = linear_steady_trim(fc, as, p_end, r.pdot);
-      const ResponseCurve back =
-          trace_response_curve(eq, r.pdot, {xi_end, eq.transverse_rate_for(xi_end, p_end)}, down);
-      r.clamps |= back.clamps;
-      for (const Fold& f : back.folds) r.folds.push_back(f);
-      for (const SteadyRoot& x : roots_at(eq, back, r.p, r.pdot, o.newton)) {
-        const bool dup = std::any_of(r.roots.begin(), r.roots.end(), [&](const SteadyRoot& q) {
-          return std::abs(q.state.xi - x.state.xi) <= 1e-7 * std::max(std::abs(x.state.xi), 1e-12);
-        });
-        if (!dup) r.roots.push_back({x.state, -1 - x.branch});  // negative: traced from the end
-      }
-      if (back.has_peak && (!r.has_peak || std::abs(back.peak_state.xi) > std::abs(r.peak_xi))) {
-        r.has_peak = true;
-        r.peak_p = back.peak_p;
-        r.peak_xi = back.peak_state.xi;
-      }
-    }
-    if (r.roots.empty()) {
-      r.status = PointStatus::not_converged;
-      r.message = "no steady trim found at this spin: " + curve.message;
-      return r;
-    }
-    r.xi_ss = r.roots.front().state.xi;
-    r.message = r.roots.size() > 1 ? "several steady trims at this spin (a fold of the response curve)"
-                                   : "Newton on the steady equations, continued in p";
+    if (!exact_trim(m, fc, o, sigma, r)) return r;
   } else if (r.has_seed) {
     if (r.seed.status != SeedStatus::ok) {
       r.status = PointStatus::not_converged;

@@ -63,6 +63,159 @@ const char* to_string(CurveStatus s) {
   return "unknown";
 }
 
+namespace {
+
+// The pseudo-arclength corrector from the predictor z + ds t: Newton on [G(z); t.(z - z_pred)]
+// = 0, at most 10 iterations. ok when it converged with |G| <= 1e-9.
+struct Corrected {
+  bool ok = false;
+  int iters = 0;
+  std::uint32_t clamps = 0;
+  Vec5 z;
+  Eigen::Vector4d g;
+};
+
+Corrected correct(const Space& sp, const Vec5& z, const Vec5& t, double ds) {
+  constexpr double kCorrectorTol = 1e-10;
+  const Vec5 z_pred = z + ds * t;
+  Corrected c;
+  c.z = z_pred;
+  for (; c.iters < 10; ++c.iters) {
+    c.clamps = 0;
+    c.g = sp.g(c.z, &c.clamps);
+    const double arc = t.dot(c.z - z_pred);
+    const Eigen::Matrix<double, 4, 5> jc = sp.jac(c.z, c.g);
+    Mat5 a;
+    a.topRows<4>() = jc;
+    a.row(4) = t.transpose();
+    Vec5 rhs;
+    rhs << -c.g, -arc;
+    const Vec5 dz = a.fullPivLu().solve(rhs);
+    if (!dz.allFinite()) break;
+    c.z += dz;
+    if (dz.norm() <= kCorrectorTol * std::max(1.0, c.z.norm())) {
+      c.clamps = 0;
+      c.g = sp.g(c.z, &c.clamps);
+      c.ok = c.g.norm() <= 1e-9;
+      ++c.iters;
+      break;
+    }
+  }
+  return c;
+}
+
+// The continuation state between steps.
+struct Walk {
+  Vec5 z, t;
+  double ds = 0, s = 0;
+  int branch = 0;
+};
+
+// One accepted step: a fold where dp/ds changes sign, the new point, the step size adapted to
+// the corrector's work. Returns the curve's status when the step ends the sweep, else max_steps.
+CurveStatus accept_step(const SteadyEquations& eq, const Space& sp, const ContinuationOptions& o, const Corrected& c,
+                        const Vec5& t_new, double dir, Walk& w, ResponseCurve& out) {
+  const double lambda_end = o.p_end / sp.w, lambda_start = o.p_start / sp.w;
+  if (t_new(4) * w.t(4) < 0) {
+    const double f = w.t(4) / (w.t(4) - t_new(4));
+    const double lam = w.z(4) + f * (c.z(4) - w.z(4));
+    const SteadyPoint a = eq.unpack(sp.u_of(w.z)), b = eq.unpack(sp.u_of(c.z));
+    out.folds.push_back({lam * sp.w, alpha_t(a) + f * (alpha_t(b) - alpha_t(a))});
+    ++w.branch;
+  }
+  w.s += (c.z - w.z).norm();
+  w.z = c.z;
+  w.t = t_new;
+  out.clamps |= c.clamps;
+  const SteadyPoint st = eq.unpack(sp.u_of(w.z));
+  out.points.push_back({sp.p_of(w.z), st, w.branch, w.s});
+  if (c.iters <= 3) w.ds = std::min(w.ds * 1.5, o.step_max);
+  else if (c.iters >= 6) w.ds *= 0.7;
+  if ((w.z(4) - lambda_end) * dir >= 0) return CurveStatus::complete;
+  if ((w.z(4) - lambda_start) * dir < -0.05) {
+    out.message = "the curve turned back past the start of the sweep";
+    return CurveStatus::complete;
+  }
+  if (alpha_t(st) > o.alpha_max_rad) {
+    out.message = "alpha_T exceeded the limit of the sweep";
+    return CurveStatus::alpha_limit;
+  }
+  return CurveStatus::max_steps;
+}
+
+// The peak between three points of one branch: golden section on alpha_T(p), warm-started
+// Newton at each p.
+void peak_on_branch(const SteadyEquations& eq, double pdot, const ContinuationOptions& o, const CurvePoint& a,
+                    const CurvePoint& m, const CurvePoint& b, ResponseCurve& out) {
+  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
+  double lo = std::min(a.p, b.p), hi = std::max(a.p, b.p);
+  SteadyPoint warm = m.state;
+  auto f = [&](double p) {
+    const SteadySolution r = solve_steady(eq, p, pdot, warm, o.newton);
+    if (r.status != SteadyStatus::converged) return -1.0;
+    warm = r.state;
+    return alpha_t(r.state);
+  };
+  double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
+  double f1 = f(x1), f2 = f(x2);
+  for (int it = 0; it < 60 && hi - lo > 1e-13 * std::max(std::fabs(hi), 1.0); ++it) {
+    if (f1 > f2) {
+      hi = x2; x2 = x1; f2 = f1; x1 = hi - g * (hi - lo); f1 = f(x1);
+    } else {
+      lo = x1; x1 = x2; f1 = f2; x2 = lo + g * (hi - lo); f2 = f(x2);
+    }
+  }
+  const double pp = 0.5 * (lo + hi);
+  const SteadySolution r = solve_steady(eq, pp, pdot, m.state, o.newton);
+  if (r.status == SteadyStatus::converged && alpha_t(r.state) >= alpha_t(m.state)) {
+    out.peak_p = pp;
+    out.peak_state = r.state;
+  }
+}
+
+// The peak next to a fold: a parabola in arclength through the three points, then Newton.
+void peak_at_fold(const SteadyEquations& eq, double pdot, const ContinuationOptions& o, const CurvePoint& a,
+                  const CurvePoint& m, const CurvePoint& b, ResponseCurve& out) {
+  const double s0 = a.arclength, s1 = m.arclength, s2 = b.arclength;
+  const double y0 = alpha_t(a.state), y1 = alpha_t(m.state), y2 = alpha_t(b.state);
+  const double den = (s0 - s1) * (s0 - s2) * (s1 - s2);
+  const double A = (s2 * (y1 - y0) + s1 * (y0 - y2) + s0 * (y2 - y1)) / den;
+  const double B = (s2 * s2 * (y0 - y1) + s1 * s1 * (y2 - y0) + s0 * s0 * (y1 - y2)) / den;
+  if (!(A < 0)) return;
+  const double sx = std::clamp(-B / (2 * A), s0, s2);
+  auto lag = [&](double v0, double v1, double v2) {
+    return v0 * (sx - s1) * (sx - s2) / ((s0 - s1) * (s0 - s2)) + v1 * (sx - s0) * (sx - s2) / ((s1 - s0) * (s1 - s2)) +
+           v2 * (sx - s0) * (sx - s1) / ((s2 - s0) * (s2 - s1));
+  };
+  const double pp = lag(a.p, m.p, b.p);
+  const SteadyPoint guess_peak{cplx(lag(a.state.xi.real(), m.state.xi.real(), b.state.xi.real()),
+                                    lag(a.state.xi.imag(), m.state.xi.imag(), b.state.xi.imag())),
+                               m.state.w_c};
+  const SteadySolution r = solve_steady(eq, pp, pdot, guess_peak, o.newton);
+  if (r.status == SteadyStatus::converged && alpha_t(r.state) >= alpha_t(m.state)) {
+    out.peak_p = pp;
+    out.peak_state = r.state;
+  }
+}
+
+// The peak: the largest alpha_T on the curve, refined when interior.
+void find_peak(const SteadyEquations& eq, double pdot, const ContinuationOptions& o, ResponseCurve& out) {
+  const auto& pts = out.points;
+  std::size_t imax = 0;
+  for (std::size_t i = 1; i < pts.size(); ++i)
+    if (alpha_t(pts[i].state) > alpha_t(pts[imax].state)) imax = i;
+  if (!(imax > 0 && imax + 1 < pts.size())) return;
+  const CurvePoint &a = pts[imax - 1], &m = pts[imax], &b = pts[imax + 1];
+  out.has_peak = true;
+  out.peak_p = m.p;
+  out.peak_state = m.state;
+  out.peak_branch = m.branch;
+  if (a.branch == m.branch && b.branch == m.branch) peak_on_branch(eq, pdot, o, a, m, b, out);
+  else peak_at_fold(eq, pdot, o, a, m, b, out);
+}
+
+}  // namespace
+
 ResponseCurve trace_response_curve(const SteadyEquations& eq, double pdot, const SteadyPoint& guess,
                                    const ContinuationOptions& o) {
   ResponseCurve out;
@@ -75,167 +228,42 @@ ResponseCurve trace_response_curve(const SteadyEquations& eq, double pdot, const
   const double dir = o.p_end >= o.p_start ? 1.0 : -1.0;
   const double s_a = o.amplitude_scale_rad > 0 ? o.amplitude_scale_rad : std::max(10.0 * alpha_t(start.state), 1e-9);
   const Space sp{eq, pdot, s_a, eq.rate_scale()};
-  const double lambda_end = o.p_end / sp.w, lambda_start = o.p_start / sp.w;
-
-  Vec5 z = sp.z_of(eq.pack(start.state), o.p_start);
+  Walk w;
+  w.z = sp.z_of(eq.pack(start.state), o.p_start);
   out.clamps |= start.clamps;
   out.points.push_back({o.p_start, start.state, 0, 0.0});
-
-  // Initial tangent: J_u t_u = -J_p dir.
-  Eigen::Vector4d g0 = sp.g(z);
-  Eigen::Matrix<double, 4, 5> j = sp.jac(z, g0);
-  Vec5 t;
-  {
+  {  // Initial tangent: J_u t_u = -J_p dir.
+    const Eigen::Matrix<double, 4, 5> j = sp.jac(w.z, sp.g(w.z));
     const Eigen::Vector4d tu = j.leftCols<4>().fullPivLu().solve(-j.col(4) * dir);
-    t << tu, dir;
-    t /= t.norm();
+    w.t << tu, dir;
+    w.t /= w.t.norm();
   }
-  double ds = o.step_initial, s = 0.0;
-  int branch = 0;
-  const double corrector_tol = 1e-10;
+  w.ds = o.step_initial;
   out.status = CurveStatus::max_steps;
   for (int step = 0; step < o.max_steps; ++step) {
-    const Vec5 z_pred = z + ds * t;
-    Vec5 zc = z_pred;
-    bool ok = false;
-    int iters = 0;
-    std::uint32_t cl = 0;
-    Eigen::Vector4d gc;
-    for (; iters < 10; ++iters) {
-      cl = 0;
-      gc = sp.g(zc, &cl);
-      const double arc = t.dot(zc - z_pred);
-      const Eigen::Matrix<double, 4, 5> jc = sp.jac(zc, gc);
-      Mat5 a;
-      a.topRows<4>() = jc;
-      a.row(4) = t.transpose();
-      Vec5 rhs;
-      rhs << -gc, -arc;
-      const Vec5 dz = a.fullPivLu().solve(rhs);
-      if (!dz.allFinite()) break;
-      zc += dz;
-      if (dz.norm() <= corrector_tol * std::max(1.0, zc.norm())) {
-        cl = 0;
-        gc = sp.g(zc, &cl);
-        ok = gc.norm() <= 1e-9;
-        ++iters;
-        break;
-      }
-    }
+    const Corrected c = correct(sp, w.z, w.t, w.ds);
+    bool ok = c.ok;
     Vec5 t_new;
     if (ok) {
-      j = sp.jac(zc, gc);
-      t_new = sp.tangent(j, t);
+      t_new = sp.tangent(sp.jac(c.z, c.g), w.t);
       // Refuse steps that turn the tangent sharply: they can jump between branches.
-      if (t_new.dot(t) < 0.95 && ds > 4.0 * o.step_min) ok = false;
+      if (t_new.dot(w.t) < 0.95 && w.ds > 4.0 * o.step_min) ok = false;
     }
     if (!ok) {
-      ds *= 0.5;
-      if (ds < o.step_min) {
+      w.ds *= 0.5;
+      if (w.ds < o.step_min) {
         out.status = CurveStatus::step_too_small;
-        out.message = "the continuation step fell below its minimum at p = " +
-                      std::to_string(sp.p_of(z)) + " rad/s";
+        out.message = "the continuation step fell below its minimum at p = " + std::to_string(sp.p_of(w.z)) + " rad/s";
         break;
       }
       continue;
     }
-    // A fold: dp/ds changes sign.
-    if (t_new(4) * t(4) < 0) {
-      const double f = t(4) / (t(4) - t_new(4));
-      const double lam = z(4) + f * (zc(4) - z(4));
-      const SteadyPoint a = eq.unpack(sp.u_of(z)), b = eq.unpack(sp.u_of(zc));
-      out.folds.push_back({lam * sp.w, alpha_t(a) + f * (alpha_t(b) - alpha_t(a))});
-      ++branch;
-    }
-    s += (zc - z).norm();
-    z = zc;
-    t = t_new;
-    out.clamps |= cl;
-    const SteadyPoint st = eq.unpack(sp.u_of(z));
-    out.points.push_back({sp.p_of(z), st, branch, s});
-    if (iters <= 3) ds = std::min(ds * 1.5, o.step_max);
-    else if (iters >= 6) ds *= 0.7;
-    if ((z(4) - lambda_end) * dir >= 0) {
-      out.status = CurveStatus::complete;
-      break;
-    }
-    if ((z(4) - lambda_start) * dir < -0.05) {
-      out.status = CurveStatus::complete;
-      out.message = "the curve turned back past the start of the sweep";
-      break;
-    }
-    if (alpha_t(st) > o.alpha_max_rad) {
-      out.status = CurveStatus::alpha_limit;
-      out.message = "alpha_T exceeded the limit of the sweep";
-      break;
-    }
+    out.status = accept_step(eq, sp, o, c, t_new, dir, w, out);
+    if (out.status != CurveStatus::max_steps) break;
   }
   if (out.status == CurveStatus::complete && out.message.empty()) out.message = "the response curve reached the end of the sweep";
   if (out.status == CurveStatus::max_steps) out.message = "the continuation used its step budget";
-
-  // The peak: the largest alpha_T, refined when interior.
-  const auto& pts = out.points;
-  std::size_t imax = 0;
-  for (std::size_t i = 1; i < pts.size(); ++i)
-    if (alpha_t(pts[i].state) > alpha_t(pts[imax].state)) imax = i;
-  if (imax > 0 && imax + 1 < pts.size()) {
-    const CurvePoint &a = pts[imax - 1], &m = pts[imax], &b = pts[imax + 1];
-    out.has_peak = true;
-    out.peak_p = m.p;
-    out.peak_state = m.state;
-    out.peak_branch = m.branch;
-    if (a.branch == m.branch && b.branch == m.branch) {
-      // Golden section on alpha_T(p) along this branch, warm-started Newton.
-      const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-      double lo = std::min(a.p, b.p), hi = std::max(a.p, b.p);
-      SteadyPoint warm = m.state;
-      auto f = [&](double p) {
-        const SteadySolution r = solve_steady(eq, p, pdot, warm, o.newton);
-        if (r.status != SteadyStatus::converged) return -1.0;
-        warm = r.state;
-        return alpha_t(r.state);
-      };
-      double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
-      double f1 = f(x1), f2 = f(x2);
-      for (int it = 0; it < 60 && hi - lo > 1e-13 * std::max(std::fabs(hi), 1.0); ++it) {
-        if (f1 > f2) {
-          hi = x2; x2 = x1; f2 = f1; x1 = hi - g * (hi - lo); f1 = f(x1);
-        } else {
-          lo = x1; x1 = x2; f1 = f2; x2 = lo + g * (hi - lo); f2 = f(x2);
-        }
-      }
-      const double pp = 0.5 * (lo + hi);
-      const SteadySolution r = solve_steady(eq, pp, pdot, m.state, o.newton);
-      if (r.status == SteadyStatus::converged && alpha_t(r.state) >= alpha_t(m.state)) {
-        out.peak_p = pp;
-        out.peak_state = r.state;
-      }
-    } else {
-      // A fold next to the peak: parabola in arclength through the three points.
-      const double s0 = a.arclength, s1 = m.arclength, s2 = b.arclength;
-      const double y0 = alpha_t(a.state), y1 = alpha_t(m.state), y2 = alpha_t(b.state);
-      const double den = (s0 - s1) * (s0 - s2) * (s1 - s2);
-      const double A = (s2 * (y1 - y0) + s1 * (y0 - y2) + s0 * (y2 - y1)) / den;
-      const double B = (s2 * s2 * (y0 - y1) + s1 * s1 * (y2 - y0) + s0 * s0 * (y1 - y2)) / den;
-      if (A < 0) {
-        const double sx = std::clamp(-B / (2 * A), s0, s2);
-        auto lag = [&](double v0, double v1, double v2) {
-          return v0 * (sx - s1) * (sx - s2) / ((s0 - s1) * (s0 - s2)) +
-                 v1 * (sx - s0) * (sx - s2) / ((s1 - s0) * (s1 - s2)) +
-                 v2 * (sx - s0) * (sx - s1) / ((s2 - s0) * (s2 - s1));
-        };
-        const double pp = lag(a.p, m.p, b.p);
-        const SteadyPoint guess_peak{cplx(lag(a.state.xi.real(), m.state.xi.real(), b.state.xi.real()),
-                                          lag(a.state.xi.imag(), m.state.xi.imag(), b.state.xi.imag())),
-                                     m.state.w_c};
-        const SteadySolution r = solve_steady(eq, pp, pdot, guess_peak, o.newton);
-        if (r.status == SteadyStatus::converged && alpha_t(r.state) >= alpha_t(m.state)) {
-          out.peak_p = pp;
-          out.peak_state = r.state;
-        }
-      }
-    }
-  }
+  find_peak(eq, pdot, o, out);
   return out;
 }
 

@@ -168,70 +168,47 @@ class SeedProblem {
 
 }  // namespace
 
-SeedResonance seed_resonance(const LoadModel& loads, const FlightCondition& fc, double pdot, double spin_sign,
-                             const SeedOptions& o, double alpha_hint, double hint_spread) {
+namespace {
+
+// The bracket [lo, hi] of g = kappa (p1 - p2) from negative to positive, and f at its ends.
+struct SeedBracket {
+  double lo = 0, hi = 0;
+  Step s_lo, s_hi;
+};
+
+SeedResonance failed(SeedStatus st, const std::string& msg, const SeedProblem& sp) {
   SeedResonance out;
-  const double sigma = spin_sign < 0 ? -1.0 : 1.0;
-  if (!(fc.qbar_pa > 0) || !(fc.velocity_m_s > 0)) {
-    out.status = SeedStatus::no_aerodynamics;
-    out.message = "no dynamic pressure: no aerodynamic resonance";
-    return out;
-  }
-  if (!(fc.omega_squared() > 0)) {
-    out.status = SeedStatus::statically_unstable;
-    out.message = "statically unstable (C_ma >= 0 about the c.g.): no resonance";
-    return out;
-  }
-  SeedProblem sp(loads, fc, pdot, sigma, o.assembly);
-  const double p_lin = sigma * fc.p_res();
-  const cplx f0 = sp.forcing_at(p_lin);
-  if (std::abs(f0) == 0.0) {
-    out.status = SeedStatus::no_forcing;
-    out.message = "no asymmetry moment: the steady trim is zero";
-    return out;
-  }
-  const double b_lin = sp.terms().b;
-  if (!(b_lin > 0)) {
-    out.status = SeedStatus::negative_damping;
-    out.message = "the damping b is not positive: no bounded steady resonance";
-    return out;
-  }
-  // Step alpha_T upward from a small value until p1 > p2.
-  const double alpha_lin = std::abs(f0) / std::max(std::fabs(p_lin * b_lin + pdot), 1e-3 * std::fabs(p_lin) * b_lin);
-  // The sign of Im K at resonance, from the linear terms: p b + pdot, which turns negative
-  // when the resonant spin falls faster than the damping rate (the trim then leads by
-  // 90 deg). The trim direction at Re K = 0 is sign(Im K) F, and g = kappa (p1 - p2)
-  // (kappa = sigma sign(Im K)) goes from negative at small alpha_T to positive at B.
-  const double im_k = p_lin * b_lin + pdot;
-  const double tau = im_k < 0 ? -1.0 : 1.0;
-  const double kappa = sigma * tau;
-  sp.set_direction(tau * f0 / std::abs(f0), kappa, std::min(alpha_lin, 0.5 * o.alpha_max_rad));
+  out.status = st;
+  out.message = msg;
+  out.evaluations = sp.evaluations;
+  out.assembled = sp.fast();
+  out.clamps = sp.clamps;
+  return out;
+}
+
+double g_of(const Step& st, double kappa) { return kappa * (st.s1 - st.s2); }
+
+// Step alpha_T upward from a small value until p1 > p2 (the seed's stepping). A hint (a
+// neighbouring solution: the previous time point, or another orientation of the family) only
+// moves the start of the upward stepping to just below it, once p1 < p2 is confirmed there;
+// the steps then grow back to step_factor. Fills `out` and returns false on a failure.
+bool step_upward(SeedProblem& sp, const SeedOptions& o, double alpha_lin, double kappa, double alpha_hint,
+                 double hint_spread, SeedBracket& b, SeedResonance& out) {
   double lo = o.alpha_start_ratio * alpha_lin;
   Step s_lo = sp.at(lo);
-  auto g_of = [kappa](const Step& st) { return kappa * (st.s1 - st.s2); };
-  for (int i = 0; i < 60 && std::isfinite(s_lo.s1) && !std::isnan(s_lo.s2) && g_of(s_lo) >= 0; ++i) {
+  for (int i = 0; i < 60 && std::isfinite(s_lo.s1) && !std::isnan(s_lo.s2) && g_of(s_lo, kappa) >= 0; ++i) {
     lo *= 0.25;
     s_lo = sp.at(lo);
   }
-  auto fail = [&](SeedStatus st, const std::string& msg) {
-    out.status = st;
-    out.message = msg;
-    out.evaluations = sp.evaluations;
-    out.assembled = sp.fast();
-    out.clamps = sp.clamps;
-    return out;
-  };
-  if (!std::isfinite(s_lo.s1)) return fail(SeedStatus::statically_unstable, "no restoring moment at small alpha_T");
-  if (std::isnan(s_lo.s2)) return fail(SeedStatus::negative_damping, "the local damping b is not positive");
-  // A hint (a neighbouring solution: the previous time point, or another orientation of
-  // the family) only moves the start of the upward stepping to just below it, once p1 < p2
-  // is confirmed there; the steps then grow back to step_factor.
+  if (!std::isfinite(s_lo.s1))
+    return out = failed(SeedStatus::statically_unstable, "no restoring moment at small alpha_T", sp), false;
+  if (std::isnan(s_lo.s2)) return out = failed(SeedStatus::negative_damping, "the local damping b is not positive", sp), false;
   const double spread = std::clamp(hint_spread, 1e-4, 0.25);
   double factor = o.step_factor;
   if (alpha_hint > lo && alpha_hint < o.alpha_max_rad) {
     const double a = (1.0 - spread) * alpha_hint;
     const Step sa = sp.at(a);
-    if (std::isfinite(sa.s1) && !std::isnan(sa.s2) && g_of(sa) < 0) {
+    if (std::isfinite(sa.s1) && !std::isnan(sa.s2) && g_of(sa, kappa) < 0) {
       lo = a;
       s_lo = sa;
       factor = std::min(1.0 + 2.0 * spread, o.step_factor);
@@ -243,33 +220,41 @@ SeedResonance seed_resonance(const LoadModel& loads, const FlightCondition& fc, 
     hi = lo * factor;
     factor = std::min(1.0 + 2.0 * (factor - 1.0), o.step_factor);
     if (hi > o.alpha_max_rad)
-      return fail(SeedStatus::no_intersection, "p1 did not exceed p2 below the largest alpha_T searched");
+      return out = failed(SeedStatus::no_intersection, "p1 did not exceed p2 below the largest alpha_T searched", sp), false;
     s_hi = sp.at(hi);
     if (!std::isfinite(s_hi.s1))
-      return fail(SeedStatus::statically_unstable, "the restoring moment vanished before p1 met p2");
-    if (std::isnan(s_hi.s2)) return fail(SeedStatus::negative_damping, "the local damping b became negative");
-    if (g_of(s_hi) > 0) break;
+      return out = failed(SeedStatus::statically_unstable, "the restoring moment vanished before p1 met p2", sp), false;
+    if (std::isnan(s_hi.s2))
+      return out = failed(SeedStatus::negative_damping, "the local damping b became negative", sp), false;
+    if (g_of(s_hi, kappa) > 0) break;
     lo = hi;
     s_lo = s_hi;
   }
-  // Refine the crossing of g = p1 - p2 inside [lo, hi] (Dekker's scheme): a secant step
-  // through the last two evaluations when it falls inside the bracket, else regula falsi
-  // with the Anderson-Bjorck modification (when the new point falls on the same side
-  // twice, the far end's g is scaled by 1 - g_new / g_old, or halved if that is not
-  // positive); bisection where g is unbounded. Done when the bracket is within the
-  // tolerance, or when the next secant correction is (the iterates converge superlinearly,
-  // mostly from one side: the bracket would close only evaluations later).
-  double g_lo = g_of(s_lo), g_hi = g_of(s_hi);
+  b = {lo, hi, s_lo, s_hi};
+  return true;
+}
+
+// Refine the crossing of g = p1 - p2 inside [lo, hi] (Dekker's scheme): a secant step
+// through the last two evaluations when it falls inside the bracket, else regula falsi
+// with the Anderson-Bjorck modification (when the new point falls on the same side
+// twice, the far end's g is scaled by 1 - g_new / g_old, or halved if that is not
+// positive); bisection where g is unbounded. Done when the bracket is within the
+// tolerance, or when the next secant correction is (the iterates converge superlinearly,
+// mostly from one side: the bracket would close only evaluations later). Returns alpha_p
+// and its step in s_m.
+double refine_crossing(SeedProblem& sp, const SeedOptions& o, double kappa, SeedBracket b, Step& s_m) {
+  double lo = b.lo, hi = b.hi;
+  double g_lo = g_of(b.s_lo, kappa), g_hi = g_of(b.s_hi, kappa);
   double x_last = hi, g_last = g_hi, x_before = lo, g_before = g_lo;  // the two latest evaluations
   int side = 0;
-  Step s_m = s_hi;
+  s_m = b.s_hi;
   double m = hi;
   for (int it = 0; it < 100 && (hi - lo) > o.tolerance * hi; ++it) {
     m = x_last - g_last * (x_last - x_before) / (g_last - g_before);  // secant
     if (!(m > lo && m < hi)) m = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);  // regula falsi
     if (!(m > lo && m < hi)) m = 0.5 * (lo + hi);
     s_m = sp.at(m);
-    double g = g_of(s_m);
+    double g = g_of(s_m, kappa);
     if (std::isnan(g)) {  // the restoring moment vanished inside the bracket: keep below it
       hi = m;
       g_hi = 1.0;
@@ -302,6 +287,52 @@ SeedResonance seed_resonance(const LoadModel& loads, const FlightCondition& fc, 
     m = hi;
     s_m = sp.at(m);
   }
+  return m;
+}
+
+}  // namespace
+
+SeedResonance seed_resonance(const LoadModel& loads, const FlightCondition& fc, double pdot, double spin_sign,
+                             const SeedOptions& o, double alpha_hint, double hint_spread) {
+  SeedResonance out;
+  const double sigma = spin_sign < 0 ? -1.0 : 1.0;
+  if (!(fc.qbar_pa > 0) || !(fc.velocity_m_s > 0)) {
+    out.status = SeedStatus::no_aerodynamics;
+    out.message = "no dynamic pressure: no aerodynamic resonance";
+    return out;
+  }
+  if (!(fc.omega_squared() > 0)) {
+    out.status = SeedStatus::statically_unstable;
+    out.message = "statically unstable (C_ma >= 0 about the c.g.): no resonance";
+    return out;
+  }
+  SeedProblem sp(loads, fc, pdot, sigma, o.assembly);
+  const double p_lin = sigma * fc.p_res();
+  const cplx f0 = sp.forcing_at(p_lin);
+  if (std::abs(f0) == 0.0) {
+    out.status = SeedStatus::no_forcing;
+    out.message = "no asymmetry moment: the steady trim is zero";
+    return out;
+  }
+  const double b_lin = sp.terms().b;
+  if (!(b_lin > 0)) {
+    out.status = SeedStatus::negative_damping;
+    out.message = "the damping b is not positive: no bounded steady resonance";
+    return out;
+  }
+  const double alpha_lin = std::abs(f0) / std::max(std::fabs(p_lin * b_lin + pdot), 1e-3 * std::fabs(p_lin) * b_lin);
+  // The sign of Im K at resonance, from the linear terms: p b + pdot, which turns negative
+  // when the resonant spin falls faster than the damping rate (the trim then leads by
+  // 90 deg). The trim direction at Re K = 0 is sign(Im K) F, and g = kappa (p1 - p2)
+  // (kappa = sigma sign(Im K)) goes from negative at small alpha_T to positive at B.
+  const double im_k = p_lin * b_lin + pdot;
+  const double tau = im_k < 0 ? -1.0 : 1.0;
+  const double kappa = sigma * tau;
+  sp.set_direction(tau * f0 / std::abs(f0), kappa, std::min(alpha_lin, 0.5 * o.alpha_max_rad));
+  SeedBracket bracket;
+  if (!step_upward(sp, o, alpha_lin, kappa, alpha_hint, hint_spread, bracket, out)) return out;
+  Step s_m;
+  const double m = refine_crossing(sp, o, kappa, bracket, s_m);
   out.status = SeedStatus::ok;
   out.message = "p1 met p2 (the seed's point B)";
   out.alpha_p = m;
@@ -311,8 +342,7 @@ SeedResonance seed_resonance(const LoadModel& loads, const FlightCondition& fc, 
   out.forcing = std::abs(sp.forcing_at(out.p));
   out.xi = m * sp.direction();
   const double k = sp.terms().k;
-  out.k_value = cplx(s_m.omega2 - (1.0 - k) * out.p * out.p - s_m.a * sp.terms().m_q,
-                     out.p * s_m.big_b - s_m.nu + pdot);
+  out.k_value = cplx(s_m.omega2 - (1.0 - k) * out.p * out.p - s_m.a * sp.terms().m_q, out.p * s_m.big_b - s_m.nu + pdot);
   out.c_n_slope = s_m.c_n_slope;
   out.evaluations = sp.evaluations;
   out.assembled = sp.fast();
