@@ -650,50 +650,37 @@ components:
       value:
         vehicle:
           name: Aerobee 150 (flight 4.81 class)
-          source:
-            reference_diameter_m: "15 in: docs/physics.md §10 (Aerobee 150/150A, secondary sources, representative)"
-            length: about 303 in (docs/physics.md §10); the sustainer and payload, the booster adds a synthesized 80 in aft
-            fins: "four fins (150A, docs/physics.md §10); cant 0.15 deg: seed, flight 4.81 (docs/physics.md §10); fin 1 on +y (convention)"
-            geometry: "fin root 39 in, tip 27 in, span 16 in: docs/physics.md §10 (150A). Synthesized: leading-edge sweep 12 in (unswept trailing edge), root leading edge at 264 in (trailing edge at the tail, 303 in), tangent-ogive nose of 45 in (3 calibres)"
-            aero.c_n_alpha_per_rad: "measured C_Na (docs/physics.md §10): 0.30-0.33 /deg subsonic (0.30 assigned to M 0 and 0.33 to M 0.8: synthesized assignment), 0.42 at M 1.5, 0.26 at M 4, 0.22 at M 6; linear in Mach between, converted to per rad"
-            aero.x_cp_m: "synthesized: Barrowman estimate of `geometry` (rollres aero/estimate). Barrowman gives C_Na of about 0.23 /deg subsonic for this geometry, about 25% below the measured value: body lift and the synthesized geometry are the likely causes"
-            aero.c_l_delta_per_rad, aero.c_lp: "synthesized: strip theory on `geometry` (rollres aero/estimate, core/barrowman.hpp)"
-            aero.c_mq: "synthesized: quasi-steady Barrowman component sum (rollres aero/estimate) about the c.g. at 40 s, x_cg = 4.341 m"
-            aero.c_a: "synthesized: representative slender finned rocket values, not measured for this vehicle"
-            aero.c_npa: not estimated (0)
-            mass, propulsion: filled by the service from trajectory.generate.stages
-            structure: "12 joints (seed, flight 4.81, docs/physics.md §10). Synthesized: joint stations 30, 60, 90, 115, 140, 165, 190, 215, 240, 262, 280, 295 in; one point mass block per bay holding the bay's share of the component masses at 40 s (sustainer 72% burnt; fins lumped over 264-303 in); airframe EI = E pi R^3 t with E = 70 GPa and a 0.05 in wall, GJ = EI/1.3; joint stiffness EI / 1 m; slop 0.005 deg. Field names follow core/flex/structure.hpp (h/flex, dba3f9b); the flex wire reader did not exist when this file was built"
           reference_diameter_m: 0.381
           fins: { count: 4, cant_deg: 0.15, fin1_roll_deg: 0 }
           aero:
-            mach: [ 0, 0.5, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
-            c_n_alpha_per_rad: [ 17.1887, 18.263, 18.9076, 19.6443, 21.1176, 21.8542, 24.0642, 22.2308, 18.5638, 14.8969, 13.751, 12.6051 ]
-            x_cp_m: [ 6.0786, 6.09046, 6.10976, 6.1185, 6.38437, 6.46799, 6.62834, 6.41444, 6.06763, 5.77323, 5.51304, 5.27941 ]
-            c_a: [ 0.45, 0.45, 0.47, 0.55, 0.75, 0.74, 0.62, 0.5, 0.38, 0.32, 0.28, 0.26 ]
-            c_mq: [ -775.455, -783.741, -797.66, -804.153, -1081.83, -1220.67, -1637.19, -1127.62, -767.97, -614.73, -527.828, -471.431 ]
-            c_lp: [ -37.53, -38.0702, -38.9776, -39.4009, -57.5038, -66.5553, -93.7097, -60.4893, -37.042, -27.0516, -21.3862, -17.7095 ]
-            c_l_delta_per_rad: [ 17.1419, 17.3886, 17.8031, 17.9965, 26.265, 30.3993, 42.8021, 27.6286, 16.919, 12.3559, 9.7682, 8.08883 ]
-            c_npa: [ 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 ]
+            mach: [ 0, 0.3, 0.599, 0.609, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
+            c_n_alpha_per_rad: [ 30.4569, 31.2219, 32.2505, 18.4972, 18.9076, 19.6443, 21.1176, 21.8542, 24.0642, 22.2308, 18.5638, 14.8969, 13.751, 12.6051 ]
+            x_cp_m: [ 6.67582, 6.64715, 6.64489, 4.7442, 4.75369, 4.75977, 5.74916, 5.98123, 6.35554, 6.02948, 5.52984, 5.13156, 4.79768, 4.51134 ]
+            c_a: [ 0.45, 0.45, 0.4566, 0.457267, 0.47, 0.55, 0.75, 0.74, 0.62, 0.5, 0.38, 0.32, 0.28, 0.26 ]
+            c_mq: [ -2649.61, -2670.55, -2737.64, -389.453, -390.741, -391.572, -629.494, -748.455, -1105.34, -779.911, -550.221, -452.355, -396.856, -360.839 ]
+            c_lp: [ -54.487, -54.9396, -56.3895, -6.00893, -6.04723, -6.07193, -13.1461, -16.6831, -27.2943, -17.6184, -10.789, -7.87919, -6.22905, -5.15814 ]
+            c_l_delta_per_rad: [ 3.73821, 3.74591, 3.7693, 3.77036, 3.79439, 3.80989, 8.24862, 10.468, 17.1261, 11.0548, 6.76968, 4.94387, 3.90848, 3.23653 ]
+            c_npa: [ 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 ]
           geometry:
             reference_diameter_m: 0.381
             nose: { shape: ogive, length_m: 1.143 }
             fins:
-              - { count: 4, root_chord_m: 0.9906, tip_chord_m: 0.6858, span_m: 0.4064, sweep_m: 0.3048, root_le_x_m: 6.7056 }
+              - { count: 4, root_chord_m: 0.9906, tip_chord_m: 0.6858, span_m: 0.213335, sweep_m: 0.3048, root_le_x_m: 6.7056 }
           structure:
             blocks:
-              - { mass_kg: 22.6796, x_m: 0.381, length_m: 0, pitch_inertia_kg_m2: 1.30316, roll_inertia_kg_m2: 0.411525 }
-              - { mass_kg: 22.6796, x_m: 1.143, length_m: 0, pitch_inertia_kg_m2: 1.30316, roll_inertia_kg_m2: 0.411525 }
-              - { mass_kg: 22.6796, x_m: 1.905, length_m: 0, pitch_inertia_kg_m2: 1.30316, roll_inertia_kg_m2: 0.411525 }
-              - { mass_kg: 25.4313, x_m: 2.6434, length_m: 0, pitch_inertia_kg_m2: 1.08527, roll_inertia_kg_m2: 0.461454 }
-              - { mass_kg: 29.4266, x_m: 3.2385, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 3.8735, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 4.5085, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 5.1435, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 5.7785, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 25.8954, x_m: 6.3754, length_m: 0, pitch_inertia_kg_m2: 0.908775, roll_inertia_kg_m2: 0.469876 }
-              - { mass_kg: 25.3496, x_m: 6.90326, length_m: 0, pitch_inertia_kg_m2: 0.671559, roll_inertia_kg_m2: 0.459972 }
-              - { mass_kg: 24.8683, x_m: 7.3025, length_m: 0, pitch_inertia_kg_m2: 0.526444, roll_inertia_kg_m2: 0.451238 }
-              - { mass_kg: 13.2631, x_m: 7.5946, length_m: 0, pitch_inertia_kg_m2: 0.165966, roll_inertia_kg_m2: 0.24066 }
+              - { mass_kg: 34.0194, x_m: 0.381, length_m: 0, pitch_inertia_kg_m2: 1.95474, roll_inertia_kg_m2: 0.617287 }
+              - { mass_kg: 34.0194, x_m: 1.143, length_m: 0, pitch_inertia_kg_m2: 1.95474, roll_inertia_kg_m2: 0.617287 }
+              - { mass_kg: 26.2619, x_m: 1.92664, length_m: 0, pitch_inertia_kg_m2: 1.509, roll_inertia_kg_m2: 0.476526 }
+              - { mass_kg: 23.2167, x_m: 2.6035, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 3.2385, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 3.8735, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 4.5085, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 5.1435, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 16.8242, x_m: 5.69647, length_m: 0, pitch_inertia_kg_m2: 0.717965, roll_inertia_kg_m2: 0.305277 }
+              - { mass_kg: 2.85115, x_m: 6.3754, length_m: 0, pitch_inertia_kg_m2: 0.100058, roll_inertia_kg_m2: 0.0517345 }
+              - { mass_kg: 33.3359, x_m: 6.95747, length_m: 0, pitch_inertia_kg_m2: 0.883132, roll_inertia_kg_m2: 0.604885 }
+              - { mass_kg: 43.4243, x_m: 7.3025, length_m: 0, pitch_inertia_kg_m2: 0.919263, roll_inertia_kg_m2: 0.78794 }
+              - { mass_kg: 23.1596, x_m: 7.5946, length_m: 0, pitch_inertia_kg_m2: 0.289806, roll_inertia_kg_m2: 0.420235 }
             segments:
               - { x_start_m: 0, x_end_m: 0.762, ei_y_n_m2: 1930800, ei_z_n_m2: 1930800, gj_n_m2: 1485230 }
               - { x_start_m: 0.762, x_end_m: 1.524, ei_y_n_m2: 1930800, ei_z_n_m2: 1930800, gj_n_m2: 1485230 }
@@ -721,29 +708,231 @@ components:
               - { name: J10, x_m: 6.6548, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
               - { name: J11, x_m: 7.112, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
               - { name: J12, x_m: 7.493, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
+          nonlinear:
+            c_li:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ 0, 0 ]
+                - [ 0.000117187, 0.000117187 ]
+                - [ 0.00021875, 0.00021875 ]
+                - [ 0.000304687, 0.000304687 ]
+                - [ 0.000375, 0.000375 ]
+                - [ 0.000429688, 0.000429688 ]
+                - [ 0.00046875, 0.00046875 ]
+                - [ 0.000492188, 0.000492188 ]
+                - [ 0.0005, 0.0005 ]
+                - [ 0.000492188, 0.000492188 ]
+                - [ 0.00046875, 0.00046875 ]
+                - [ 0.000429687, 0.000429687 ]
+                - [ 0.000375, 0.000375 ]
+                - [ 0.000304688, 0.000304688 ]
+                - [ 0.00021875, 0.00021875 ]
+                - [ 0.000117188, 0.000117188 ]
+                - [ 0, 0 ]
+                - [ -0.000132813, -0.000132813 ]
+                - [ -0.00028125, -0.00028125 ]
+                - [ -0.000445312, -0.000445312 ]
+                - [ -0.000625, -0.000625 ]
+                - [ -0.000820313, -0.000820313 ]
+                - [ -0.00103125, -0.00103125 ]
+                - [ -0.00125781, -0.00125781 ]
+                - [ -0.0015, -0.0015 ]
+                - [ -0.00175781, -0.00175781 ]
+                - [ -0.00203125, -0.00203125 ]
+                - [ -0.00232031, -0.00232031 ]
+                - [ -0.002625, -0.002625 ]
+                - [ -0.00294531, -0.00294531 ]
+                - [ -0.00328125, -0.00328125 ]
+                - [ -0.00363281, -0.00363281 ]
+                - [ -0.004, -0.004 ]
+                - [ -0.00438281, -0.00438281 ]
+                - [ -0.00478125, -0.00478125 ]
+                - [ -0.00519531, -0.00519531 ]
+                - [ -0.005625, -0.005625 ]
+                - [ -0.00607031, -0.00607031 ]
+                - [ -0.00653125, -0.00653125 ]
+                - [ -0.00700781, -0.00700781 ]
+                - [ -0.0075, -0.0075 ]
+                - [ -0.00800781, -0.00800781 ]
+                - [ -0.00853125, -0.00853125 ]
+                - [ -0.00907031, -0.00907031 ]
+                - [ -0.009625, -0.009625 ]
+                - [ -0.0101953, -0.0101953 ]
+                - [ -0.0107812, -0.0107812 ]
+                - [ -0.0113828, -0.0113828 ]
+                - [ -0.012, -0.012 ]
+                - [ -0.0126328, -0.0126328 ]
+                - [ -0.0132813, -0.0132813 ]
+                - [ -0.0139453, -0.0139453 ]
+                - [ -0.014625, -0.014625 ]
+                - [ -0.0153203, -0.0153203 ]
+                - [ -0.0160313, -0.0160313 ]
+                - [ -0.0167578, -0.0167578 ]
+                - [ -0.0175, -0.0175 ]
+                - [ -0.0182578, -0.0182578 ]
+                - [ -0.0190313, -0.0190313 ]
+                - [ -0.0198203, -0.0198203 ]
+                - [ -0.020625, -0.020625 ]
+            c_yi:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ 0, 0 ]
+                - [ 0.00000380772, 0.00000380772 ]
+                - [ 0.0000152309, 0.0000152309 ]
+                - [ 0.0000342695, 0.0000342695 ]
+                - [ 0.0000609235, 0.0000609235 ]
+                - [ 0.0000951929, 0.0000951929 ]
+                - [ 0.000137078, 0.000137078 ]
+                - [ 0.000186578, 0.000186578 ]
+                - [ 0.000243694, 0.000243694 ]
+                - [ 0.000308425, 0.000308425 ]
+                - [ 0.000380772, 0.000380772 ]
+                - [ 0.000460734, 0.000460734 ]
+                - [ 0.000548311, 0.000548311 ]
+                - [ 0.000643504, 0.000643504 ]
+                - [ 0.000746313, 0.000746313 ]
+                - [ 0.000856736, 0.000856736 ]
+                - [ 0.000974776, 0.000974776 ]
+                - [ 0.00110043, 0.00110043 ]
+                - [ 0.0012337, 0.0012337 ]
+                - [ 0.00137459, 0.00137459 ]
+                - [ 0.00152309, 0.00152309 ]
+                - [ 0.0016792, 0.0016792 ]
+                - [ 0.00184294, 0.00184294 ]
+                - [ 0.00201428, 0.00201428 ]
+                - [ 0.00219325, 0.00219325 ]
+                - [ 0.00237982, 0.00237982 ]
+                - [ 0.00257402, 0.00257402 ]
+                - [ 0.00277583, 0.00277583 ]
+                - [ 0.00298525, 0.00298525 ]
+                - [ 0.00320229, 0.00320229 ]
+                - [ 0.00342695, 0.00342695 ]
+                - [ 0.00365922, 0.00365922 ]
+                - [ 0.0038991, 0.0038991 ]
+                - [ 0.0041466, 0.0041466 ]
+                - [ 0.00440172, 0.00440172 ]
+                - [ 0.00466445, 0.00466445 ]
+                - [ 0.0049348, 0.0049348 ]
+                - [ 0.00521277, 0.00521277 ]
+                - [ 0.00549834, 0.00549834 ]
+                - [ 0.00579154, 0.00579154 ]
+                - [ 0.00609235, 0.00609235 ]
+                - [ 0.00640077, 0.00640077 ]
+                - [ 0.00671681, 0.00671681 ]
+                - [ 0.00704047, 0.00704047 ]
+                - [ 0.00737174, 0.00737174 ]
+                - [ 0.00771063, 0.00771063 ]
+                - [ 0.00805713, 0.00805713 ]
+                - [ 0.00841125, 0.00841125 ]
+                - [ 0.00877298, 0.00877298 ]
+                - [ 0.00914233, 0.00914233 ]
+                - [ 0.00951929, 0.00951929 ]
+                - [ 0.00990387, 0.00990387 ]
+                - [ 0.0102961, 0.0102961 ]
+                - [ 0.0106959, 0.0106959 ]
+                - [ 0.0111033, 0.0111033 ]
+                - [ 0.0115183, 0.0115183 ]
+                - [ 0.011941, 0.011941 ]
+                - [ 0.0123713, 0.0123713 ]
+                - [ 0.0128092, 0.0128092 ]
+                - [ 0.0132547, 0.0132547 ]
+                - [ 0.0137078, 0.0137078 ]
+            c_nyi:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ -0, -0 ]
+                - [ -0.00000761544, -0.00000761544 ]
+                - [ -0.0000304617, -0.0000304617 ]
+                - [ -0.0000685389, -0.0000685389 ]
+                - [ -0.000121847, -0.000121847 ]
+                - [ -0.000190386, -0.000190386 ]
+                - [ -0.000274156, -0.000274156 ]
+                - [ -0.000373156, -0.000373156 ]
+                - [ -0.000487388, -0.000487388 ]
+                - [ -0.00061685, -0.00061685 ]
+                - [ -0.000761544, -0.000761544 ]
+                - [ -0.000921468, -0.000921468 ]
+                - [ -0.00109662, -0.00109662 ]
+                - [ -0.00128701, -0.00128701 ]
+                - [ -0.00149263, -0.00149263 ]
+                - [ -0.00171347, -0.00171347 ]
+                - [ -0.00194955, -0.00194955 ]
+                - [ -0.00220086, -0.00220086 ]
+                - [ -0.0024674, -0.0024674 ]
+                - [ -0.00274917, -0.00274917 ]
+                - [ -0.00304617, -0.00304617 ]
+                - [ -0.00335841, -0.00335841 ]
+                - [ -0.00368587, -0.00368587 ]
+                - [ -0.00402857, -0.00402857 ]
+                - [ -0.00438649, -0.00438649 ]
+                - [ -0.00475965, -0.00475965 ]
+                - [ -0.00514803, -0.00514803 ]
+                - [ -0.00555165, -0.00555165 ]
+                - [ -0.0059705, -0.0059705 ]
+                - [ -0.00640458, -0.00640458 ]
+                - [ -0.00685389, -0.00685389 ]
+                - [ -0.00731843, -0.00731843 ]
+                - [ -0.00779821, -0.00779821 ]
+                - [ -0.00829321, -0.00829321 ]
+                - [ -0.00880344, -0.00880344 ]
+                - [ -0.00932891, -0.00932891 ]
+                - [ -0.0098696, -0.0098696 ]
+                - [ -0.0104255, -0.0104255 ]
+                - [ -0.0109967, -0.0109967 ]
+                - [ -0.0115831, -0.0115831 ]
+                - [ -0.0121847, -0.0121847 ]
+                - [ -0.0128015, -0.0128015 ]
+                - [ -0.0134336, -0.0134336 ]
+                - [ -0.0140809, -0.0140809 ]
+                - [ -0.0147435, -0.0147435 ]
+                - [ -0.0154213, -0.0154213 ]
+                - [ -0.0161143, -0.0161143 ]
+                - [ -0.0168225, -0.0168225 ]
+                - [ -0.017546, -0.017546 ]
+                - [ -0.0182847, -0.0182847 ]
+                - [ -0.0190386, -0.0190386 ]
+                - [ -0.0198077, -0.0198077 ]
+                - [ -0.0205921, -0.0205921 ]
+                - [ -0.0213918, -0.0213918 ]
+                - [ -0.0222066, -0.0222066 ]
+                - [ -0.0230367, -0.0230367 ]
+                - [ -0.023882, -0.023882 ]
+                - [ -0.0247425, -0.0247425 ]
+                - [ -0.0256183, -0.0256183 ]
+                - [ -0.0265093, -0.0265093 ]
+                - [ -0.0274156, -0.0274156 ]
+          source:
+            reference_diameter_m: "15 in: docs/physics.md §10 (Aerobee 150/150A, secondary sources, representative)"
+            length: about 303 in (docs/physics.md §10); the sustainer and payload, the booster adds a synthesized 80 in aft
+            fins: "four fins (150A, docs/physics.md §10); cant 0.15 deg: seed, flight 4.81 (docs/physics.md §10); fin 1 on +y (convention)"
+            geometry: "fin root 39 in and tip 27 in: docs/physics.md §10 (150A). Calibrated to seed section 2.4: resonance near 58,000 ft, the fin span 8.40 in (the 150A's is about 16 in; flight 4.81 flew an Aerobee 150), solved by scripts/make_examples.py so that |p_ss|/p_res reaches 1 at 58,000 ft (57999 ft at 38.15 s). Synthesized: leading-edge sweep 12 in (unswept trailing edge), root leading edge at 264 in (trailing edge at the tail, 303 in), tangent-ogive nose of 45 in (3 calibres)"
+            aero.c_n_alpha_per_rad: "measured C_Na (docs/physics.md §10): 0.30-0.33 /deg subsonic (0.30 assigned to M 0 and 0.33 to M 0.8: synthesized assignment), 0.42 at M 1.5, 0.26 at M 4, 0.22 at M 6; linear in Mach between, converted to per rad. Up to M 0.599 (the boost, flown with the booster attached) the booster fins' Barrowman C_Na is added"
+            aero.x_cp_m: "synthesized: Barrowman estimate of `geometry` (rollres aero/estimate). Up to the separation Mach, the boost configuration: the sustainer's measured C_Na at its Barrowman x_cp and the booster's four uncanted fins (synthesized: root 36 in, tip 18 in, span 18 in, sweep 18 in, root leading edge at 347 in) at theirs"
+            aero.c_l_delta_per_rad, aero.c_lp: "synthesized: strip theory on `geometry` (rollres aero/estimate, core/barrowman.hpp); C_lp of the boost rows includes the booster fins (uncanted, so C_ld does not)"
+            aero.c_mq: "synthesized: quasi-steady Barrowman component sum (rollres aero/estimate) about the c.g. at 40 s, x_cg = 4.220 m (boost rows: with the booster fins)"
+            aero.c_a: "synthesized: representative slender finned rocket values, not measured for this vehicle"
+            aero.c_npa: not estimated (0)
+            nonlinear: "synthesized induced roll in the seed's form (docs/physics.md §2): C_lI(alpha_T) sin(4 phi_a) = 0.002 (a/a*)(1 - a/a*) sin(4 phi_a), changing sign at alpha* = 8 deg (peak 0.0005 at 4 deg: the seed scaled flight 4.81's induced roll data by 1/10), an induced side force C_YI = 0.05 a^2 sin(4 phi_a) and yaw moment C_nI = -0.1 a^2 sin(4 phi_a) (a in rad); tabulated every 0.5 deg to 30 deg; no Mach dependence; principal C_N, C_m linear (aero)"
+            mass, propulsion: filled by the service from trajectory.generate.stages
+            structure: "12 joints (seed, flight 4.81, docs/physics.md §10). Synthesized: joint stations 30, 60, 90, 115, 140, 165, 190, 215, 240, 262, 280, 295 in; one point mass block per bay holding the bay's share of the component masses at 40 s (sustainer 72% burnt; fins lumped over 264-303 in); airframe EI = E pi R^3 t with E = 70 GPa and a 0.05 in wall, GJ = EI/1.3; joint stiffness EI / 1 m; slop 0.005 deg"
         asymmetries:
-          source: "synthesized: small representative manufacturing asymmetries (not from flight 4.81); the c.g. offset lies along the trim direction, the worst orientation of docs/physics.md §4"
-          cg_offset_m: 0.0005
-          cg_offset_angle_deg: 0
+          cg_offset_m: 0.008
+          cg_offset_angle_deg: 107.9
           c_m0: 0.0005
           c_m0_angle_deg: 0
-          thrust_misalignment_deg: 0.05
+          thrust_misalignment_deg: 0.25
           thrust_misalignment_angle_deg: 90
           nozzle_offset_m: 0
           nozzle_offset_angle_deg: 0
+          source: "synthesized (not from flight 4.81). Thrust misalignment 0.25 deg at 90 deg: large enough that an offset can hold resonance under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4), so that the example has a real tolerance. Calibrated to seed section 2.4, for the rigid run lock-in around 40 s and breakout near 43 s: the c.g. offset of 8 mm, about ten times the tolerance, at the worst orientation where it is set (107.9 deg): the rigid run enters the +-5% band at 38.8 s and breaks out at 40.2 s (passes_through); a longer rigid capture was not found with a clean passage (the seed's 3 s). C_m0 0.0005 (representative)"
         trajectory:
-          source:
-            boost: "about 18,000 lbf for 2.5 s (docs/physics.md §10). Synthesized: booster 540 lb loaded, 315 lb burnt out (Isp 200 s gives the 225 lb of propellant from the 45,000 lbf s impulse), 80 in long aft of the sustainer; separation at burnout"
-            sustainer: "about 4,100 lbf for about 52 s, Isp about 198 s, propellant about 1,074 lb, dry mass about 278 lb (docs/physics.md §10). Ignition at boost burnout: docs/physics.md §10 says a boost of about 2.5 s, then a sustainer"
-            payload: "synthesized: 150 lb (the vehicle class), uniform over the first 90 in"
-            inertias: "synthesized from component masses (scripts/make_examples.py): payload 150 lb solid 0-90 in; tanks and airframe 150 lb shell 90-270 in; engine and tail 80 lb solid 270-303 in; fins 4 x 12 lb plates; propellant 1,074 lb solid 95-265 in; booster solid 303-383 in; all 15 in diameter"
-            launch: "synthesized: elevation 87 deg, rail (tower) 43 m, launch altitude 1,219 m (a White Sands-like site; flight 4.81's range is not given in the spec)"
-            nozzle_x_m: "synthesized: at the aft end of each stage (sustainer 303 in, booster 383 in)"
-            end, output_interval_s: "choices, not data: to apogee, sampled every 0.5 s"
           generate:
             launch_elevation_deg: 87
             rail_length_m: 43
-            launch_altitude_m: 1219
+            launch_altitude_m: 0
             end: apogee
             output_interval_s: 0.5
             stages:
@@ -761,9 +950,17 @@ components:
                 thrust_n: 18237.7
                 burn_time_s: 52
                 specific_impulse_s: 198
-                loaded: { mass_kg: 681.296, pitch_inertia_kg_m2: 2132.67, roll_inertia_kg_m2: 16.8761, x_cg_m: 4.45994 }
-                burnt_out: { mass_kg: 194.138, pitch_inertia_kg_m2: 1349.86, roll_inertia_kg_m2: 8.03654, x_cg_m: 4.17873 }
+                loaded: { mass_kg: 681.296, pitch_inertia_kg_m2: 2657.17, roll_inertia_kg_m2: 14.4662, x_cg_m: 3.96941 }
+                burnt_out: { mass_kg: 194.138, pitch_inertia_kg_m2: 1800.92, roll_inertia_kg_m2: 5.62668, x_cg_m: 4.56062 }
                 nozzle_x_m: 7.6962
+          source:
+            boost: "about 18,000 lbf for 2.5 s (docs/physics.md §10). Synthesized: booster 540 lb loaded, 315 lb burnt out (Isp 200 s gives the 225 lb of propellant from the 45,000 lbf s impulse), 80 in long aft of the sustainer, four fins; separation at burnout"
+            sustainer: "about 4,100 lbf for about 52 s, Isp about 198 s, propellant about 1,074 lb, dry mass about 278 lb (docs/physics.md §10). Ignition at boost burnout: docs/physics.md §10 says a boost of about 2.5 s, then a sustainer"
+            payload: "synthesized: 150 lb (the vehicle class), uniform over the first 60 in"
+            inertias: "synthesized from component masses (scripts/make_examples.py): payload 150 lb solid 0-60 in; propellant 1,074 lb solid 62-232 in (the tanks behind the payload); tanks and airframe 60 lb shell 60-270 in; engine and tail 170 lb solid 270-303 in (engine, thrust structure, pressurization: the dry mass's split is synthesized, so that the c.g. moves aft as the propellant burns); fins 4 x 12 lb plates; booster solid 303-383 in; all 15 in diameter"
+            launch: "synthesized: elevation 87 deg, rail (tower) 43 m, launch at sea level (flight 4.81's range is not given in the spec)"
+            nozzle_x_m: "synthesized: at the aft end of each stage (sustainer 303 in, booster 383 in)"
+            end, output_interval_s: "choices, not data: to apogee, sampled every 0.5 s"
         options: { aero_model: auto, p_res_form: exact }
     aerobee350:
       summary: examples/aerobee350.json, as GET /v1/examples/aerobee350 serves it
@@ -780,6 +977,7 @@ components:
             fins.cant_deg: "synthesized: 0.15 deg, as the Aerobee 150 of flight 4.81 (no public figure for the 350); four fins (spec 9.7), fin 1 on +y (convention)"
             aero.c_npa: not estimated (0)
             mass, propulsion: filled by the service from trajectory.generate.stages
+            nonlinear: "synthesized: C_N = C_Na a + 1.5 a^2 (a in rad; the body's crossflow lift, odd by symmetry) with the crossflow part at half the body length (225.2 in), C_m about the nose from the linear x_cp and that station, every 1 deg to 30 deg at the aero table's Mach numbers; induced roll in the seed's form, C_lI = 0.002 (a/a*)(1 - a/a*) sin(4 phi_a) changing sign at alpha* = 8 deg, induced side force C_YI = 0.05 a^2 sin(4 phi_a) and yaw moment C_nI = -0.1 a^2 sin(4 phi_a), every 0.5 deg to 30 deg, no Mach dependence"
           reference_diameter_m: 0.5588
           fins: { count: 4, cant_deg: 0.15, fin1_roll_deg: 0 }
           aero:
@@ -796,6 +994,273 @@ components:
             nose: { shape: ogive, length_m: 2.794 }
             fins:
               - { count: 4, root_chord_m: 1.27, tip_chord_m: 0.635, span_m: 0.86868, sweep_m: 0.86868, root_le_x_m: 10.1714 }
+          nonlinear:
+            moment_reference_x_m: 0
+            c_n:
+              angle_deg: [ 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30 ]
+              mach: [ 0, 0.5, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
+              values:
+                - [ 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 ]
+                - [ 0.374805, 0.389511, 0.418219, 0.433921, 0.475696, 0.496583, 0.559244, 0.373527, 0.242446, 0.186595, 0.154922, 0.134368 ]
+                - [ 0.750523, 0.779936, 0.837353, 0.868756, 0.952305, 0.994079, 1.1194, 0.747968, 0.485805, 0.374104, 0.310759, 0.269649 ]
+                - [ 1.12716, 1.17127, 1.2574, 1.30451, 1.42983, 1.49249, 1.68047, 1.12332, 0.730078, 0.562526, 0.467509, 0.405845 ]
+                - [ 1.5047, 1.56353, 1.67836, 1.74117, 1.90827, 1.99181, 2.24246, 1.49959, 0.975265, 0.751862, 0.625173, 0.542954 ]
+                - [ 1.88316, 1.95669, 2.10024, 2.17874, 2.38762, 2.49205, 2.80536, 1.87677, 1.22137, 0.942113, 0.78375, 0.680977 ]
+                - [ 2.26254, 2.35077, 2.52302, 2.61724, 2.86788, 2.9932, 3.36917, 2.25487, 1.46838, 1.13328, 0.943242, 0.819914 ]
+                - [ 2.64282, 2.74577, 2.94673, 3.05664, 3.34906, 3.49527, 3.9339, 2.63388, 1.71631, 1.32535, 1.10365, 0.959764 ]
+                - [ 3.02403, 3.14168, 3.37134, 3.49696, 3.83115, 3.99825, 4.49954, 3.0138, 1.96515, 1.51835, 1.26497, 1.10053 ]
+                - [ 3.40614, 3.5385, 3.79687, 3.93819, 4.31416, 4.50214, 5.0661, 3.39464, 2.21491, 1.71225, 1.4272, 1.24221 ]
+                - [ 3.78917, 3.93623, 4.22332, 4.38034, 4.79808, 5.00695, 5.63356, 3.77639, 2.46558, 1.90707, 1.59035, 1.3848 ]
+                - [ 4.17311, 4.33488, 4.65068, 4.8234, 5.28291, 5.51267, 6.20195, 4.15906, 2.71716, 2.1028, 1.75441, 1.52831 ]
+                - [ 4.55797, 4.73445, 5.07895, 5.26737, 5.76866, 6.01931, 6.77124, 4.54264, 2.96966, 2.29945, 1.91938, 1.67273 ]
+                - [ 4.94374, 5.13492, 5.50813, 5.71226, 6.25532, 6.52686, 7.34145, 4.92713, 3.22307, 2.49701, 2.08527, 1.81806 ]
+                - [ 5.33043, 5.53632, 5.93823, 6.15806, 6.7429, 7.03532, 7.91258, 5.31254, 3.4774, 2.69549, 2.25207, 1.96431 ]
+                - [ 5.71803, 5.93862, 6.36925, 6.60477, 7.23139, 7.5447, 8.48462, 5.69886, 3.73264, 2.89488, 2.41979, 2.11147 ]
+                - [ 6.10654, 6.34184, 6.80117, 7.0524, 7.72079, 8.05499, 9.05757, 6.08609, 3.98879, 3.09518, 2.58842, 2.25954 ]
+                - [ 6.49597, 6.74597, 7.23401, 7.50095, 8.21111, 8.56619, 9.63143, 6.47424, 4.24586, 3.2964, 2.75796, 2.40853 ]
+                - [ 6.88631, 7.15102, 7.66777, 7.9504, 8.70234, 9.07831, 10.2062, 6.86331, 4.50384, 3.49853, 2.92842, 2.55844 ]
+                - [ 7.27756, 7.55698, 8.10244, 8.40077, 9.19448, 9.59134, 10.7819, 7.25328, 4.76273, 3.70157, 3.09979, 2.70925 ]
+                - [ 7.66973, 7.96385, 8.53802, 8.85206, 9.68754, 10.1053, 11.3585, 7.64417, 5.02254, 3.90553, 3.27208, 2.86098 ]
+                - [ 8.06281, 8.37164, 8.97452, 9.30426, 10.1815, 10.6201, 11.936, 8.03598, 5.28326, 4.1104, 3.44528, 3.01363 ]
+                - [ 8.45681, 8.78034, 9.41193, 9.75737, 10.6764, 11.1359, 12.5145, 8.42869, 5.5449, 4.31619, 3.61939, 3.16719 ]
+                - [ 8.85171, 9.18996, 9.85025, 10.2114, 11.1722, 11.6526, 13.0938, 8.82233, 5.80745, 4.52289, 3.79442, 3.32166 ]
+                - [ 9.24754, 9.60049, 10.2895, 10.6663, 11.6689, 12.1702, 13.6741, 9.21687, 6.07092, 4.7305, 3.97036, 3.47705 ]
+                - [ 9.64428, 10.0119, 10.7296, 11.1222, 12.1665, 12.6887, 14.2553, 9.61233, 6.33529, 4.93903, 4.14721, 3.63335 ]
+                - [ 10.0419, 10.4243, 11.1707, 11.579, 12.6651, 13.2082, 14.8374, 10.0087, 6.60059, 5.14847, 4.32498, 3.79056 ]
+                - [ 10.4405, 10.8376, 11.6127, 12.0366, 13.1645, 13.7285, 15.4204, 10.406, 6.86679, 5.35882, 4.50367, 3.94869 ]
+                - [ 10.84, 11.2517, 12.0556, 12.4952, 13.6649, 14.2498, 16.0043, 10.8042, 7.13391, 5.57009, 4.68326, 4.10773 ]
+                - [ 11.2404, 11.6668, 12.4994, 12.9547, 14.1662, 14.7719, 16.5891, 11.2033, 7.40194, 5.78227, 4.86377, 4.26769 ]
+                - [ 11.6417, 12.0829, 12.9441, 13.4152, 14.6684, 15.295, 17.1749, 11.6033, 7.67089, 5.99537, 5.0452, 4.42856 ]
+            c_m:
+              angle_deg: [ 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30 ]
+              mach: [ 0, 0.5, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
+              values:
+                - [ -0, -0, -0, -0, -0, -0, -0, -0, -0, -0, -0, -0 ]
+                - [ -6.64914, -6.93349, -7.48857, -7.79217, -8.59988, -9.00373, -10.2153, -6.62444, -4.08996, -3.01008, -2.39769, -2.00027 ]
+                - [ -13.3076, -13.8763, -14.9865, -15.5937, -17.2091, -18.0168, -20.4399, -13.2582, -8.18928, -6.02952, -4.80474, -4.00989 ]
+                - [ -19.9755, -20.8285, -22.4938, -23.4046, -25.8277, -27.0393, -30.674, -19.9014, -12.298, -9.05832, -7.22114, -6.02886 ]
+                - [ -26.6527, -27.7901, -30.0104, -31.2248, -34.4556, -36.0711, -40.9173, -26.5539, -16.416, -12.0965, -9.6469, -8.05719 ]
+                - [ -33.3393, -34.761, -37.5364, -39.0544, -43.0929, -45.1122, -51.17, -33.2157, -20.5434, -15.144, -12.082, -10.0949 ]
+                - [ -40.0352, -41.7413, -45.0717, -46.8933, -51.7396, -54.1627, -61.4321, -39.8869, -24.6801, -18.2008, -14.5265, -12.1419 ]
+                - [ -46.7405, -48.7309, -52.6164, -54.7416, -60.3956, -63.2226, -71.7035, -46.5675, -28.8262, -21.267, -16.9803, -14.1983 ]
+                - [ -53.4551, -55.7299, -60.1705, -62.5993, -69.061, -72.2918, -81.9843, -53.2574, -32.9816, -24.3426, -19.4435, -16.2641 ]
+                - [ -60.1791, -62.7382, -67.7339, -70.4663, -77.7357, -81.3704, -92.2745, -59.9567, -37.1465, -27.4275, -21.916, -18.3392 ]
+                - [ -66.9124, -69.7559, -75.3067, -78.3427, -86.4198, -90.4583, -102.574, -66.6654, -41.3206, -30.5218, -24.3979, -20.4237 ]
+                - [ -73.6551, -76.7829, -82.8888, -86.2284, -95.1132, -99.5556, -112.883, -73.3833, -45.5041, -33.6255, -26.8892, -22.5175 ]
+                - [ -80.4072, -83.8193, -90.4803, -94.1234, -103.816, -108.662, -123.201, -80.1107, -49.697, -36.7385, -29.3898, -24.6206 ]
+                - [ -87.1686, -90.8651, -98.0811, -102.028, -112.528, -117.778, -133.529, -86.8474, -53.8992, -39.8608, -31.8997, -26.7332 ]
+                - [ -93.9393, -97.9202, -105.691, -109.942, -121.25, -126.904, -143.865, -93.5935, -58.1108, -42.9925, -34.4191, -28.8551 ]
+                - [ -100.719, -104.985, -113.311, -117.865, -129.98, -136.038, -154.212, -100.349, -62.3318, -46.1336, -36.9477, -30.9863 ]
+                - [ -107.509, -112.058, -120.94, -125.797, -138.721, -145.182, -164.567, -107.114, -66.5621, -49.284, -39.4857, -33.1269 ]
+                - [ -114.308, -119.142, -128.578, -133.739, -147.47, -154.336, -174.932, -113.888, -70.8017, -52.4438, -42.0331, -35.2769 ]
+                - [ -121.116, -126.234, -136.226, -141.69, -156.229, -163.499, -185.307, -120.671, -75.0507, -55.6129, -44.5899, -37.4362 ]
+                - [ -127.933, -133.336, -143.883, -149.651, -164.997, -172.671, -195.69, -127.464, -79.3091, -58.7914, -47.156, -39.6048 ]
+                - [ -134.76, -140.447, -151.549, -157.621, -173.775, -181.852, -206.083, -134.266, -83.5768, -61.9792, -49.7314, -41.7829 ]
+                - [ -141.597, -147.568, -159.225, -165.6, -182.562, -191.043, -216.486, -141.078, -87.8539, -65.1764, -52.3162, -43.9702 ]
+                - [ -148.442, -154.698, -166.91, -173.589, -191.358, -200.243, -226.898, -147.899, -92.1403, -68.383, -54.9104, -46.167 ]
+                - [ -155.297, -161.837, -174.604, -181.587, -200.164, -209.453, -237.319, -154.729, -96.4361, -71.5989, -57.5139, -48.3731 ]
+                - [ -162.162, -168.986, -182.308, -189.594, -208.979, -218.672, -247.749, -161.569, -100.741, -74.8241, -60.1268, -50.5885 ]
+                - [ -169.035, -176.144, -190.021, -197.611, -217.804, -227.9, -258.189, -168.418, -105.056, -78.0587, -62.749, -52.8133 ]
+                - [ -175.918, -183.311, -197.743, -205.637, -226.637, -237.138, -268.638, -175.276, -109.38, -81.3027, -65.3806, -55.0475 ]
+                - [ -182.811, -190.488, -205.475, -213.672, -235.48, -246.385, -279.097, -182.144, -113.713, -84.556, -68.0215, -57.291 ]
+                - [ -189.712, -197.674, -213.216, -221.717, -244.333, -255.641, -289.565, -189.021, -118.055, -87.8187, -70.6718, -59.5438 ]
+                - [ -196.623, -204.87, -220.967, -229.771, -253.195, -264.907, -300.042, -195.907, -122.407, -91.0908, -73.3314, -61.806 ]
+                - [ -203.544, -212.074, -228.727, -237.835, -262.066, -274.182, -310.529, -202.803, -126.769, -94.3722, -76.0004, -64.0776 ]
+            c_li:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ 0, 0 ]
+                - [ 0.000117187, 0.000117187 ]
+                - [ 0.00021875, 0.00021875 ]
+                - [ 0.000304687, 0.000304687 ]
+                - [ 0.000375, 0.000375 ]
+                - [ 0.000429688, 0.000429688 ]
+                - [ 0.00046875, 0.00046875 ]
+                - [ 0.000492188, 0.000492188 ]
+                - [ 0.0005, 0.0005 ]
+                - [ 0.000492188, 0.000492188 ]
+                - [ 0.00046875, 0.00046875 ]
+                - [ 0.000429687, 0.000429687 ]
+                - [ 0.000375, 0.000375 ]
+                - [ 0.000304688, 0.000304688 ]
+                - [ 0.00021875, 0.00021875 ]
+                - [ 0.000117188, 0.000117188 ]
+                - [ 0, 0 ]
+                - [ -0.000132813, -0.000132813 ]
+                - [ -0.00028125, -0.00028125 ]
+                - [ -0.000445312, -0.000445312 ]
+                - [ -0.000625, -0.000625 ]
+                - [ -0.000820313, -0.000820313 ]
+                - [ -0.00103125, -0.00103125 ]
+                - [ -0.00125781, -0.00125781 ]
+                - [ -0.0015, -0.0015 ]
+                - [ -0.00175781, -0.00175781 ]
+                - [ -0.00203125, -0.00203125 ]
+                - [ -0.00232031, -0.00232031 ]
+                - [ -0.002625, -0.002625 ]
+                - [ -0.00294531, -0.00294531 ]
+                - [ -0.00328125, -0.00328125 ]
+                - [ -0.00363281, -0.00363281 ]
+                - [ -0.004, -0.004 ]
+                - [ -0.00438281, -0.00438281 ]
+                - [ -0.00478125, -0.00478125 ]
+                - [ -0.00519531, -0.00519531 ]
+                - [ -0.005625, -0.005625 ]
+                - [ -0.00607031, -0.00607031 ]
+                - [ -0.00653125, -0.00653125 ]
+                - [ -0.00700781, -0.00700781 ]
+                - [ -0.0075, -0.0075 ]
+                - [ -0.00800781, -0.00800781 ]
+                - [ -0.00853125, -0.00853125 ]
+                - [ -0.00907031, -0.00907031 ]
+                - [ -0.009625, -0.009625 ]
+                - [ -0.0101953, -0.0101953 ]
+                - [ -0.0107812, -0.0107812 ]
+                - [ -0.0113828, -0.0113828 ]
+                - [ -0.012, -0.012 ]
+                - [ -0.0126328, -0.0126328 ]
+                - [ -0.0132813, -0.0132813 ]
+                - [ -0.0139453, -0.0139453 ]
+                - [ -0.014625, -0.014625 ]
+                - [ -0.0153203, -0.0153203 ]
+                - [ -0.0160313, -0.0160313 ]
+                - [ -0.0167578, -0.0167578 ]
+                - [ -0.0175, -0.0175 ]
+                - [ -0.0182578, -0.0182578 ]
+                - [ -0.0190313, -0.0190313 ]
+                - [ -0.0198203, -0.0198203 ]
+                - [ -0.020625, -0.020625 ]
+            c_yi:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ 0, 0 ]
+                - [ 0.00000380772, 0.00000380772 ]
+                - [ 0.0000152309, 0.0000152309 ]
+                - [ 0.0000342695, 0.0000342695 ]
+                - [ 0.0000609235, 0.0000609235 ]
+                - [ 0.0000951929, 0.0000951929 ]
+                - [ 0.000137078, 0.000137078 ]
+                - [ 0.000186578, 0.000186578 ]
+                - [ 0.000243694, 0.000243694 ]
+                - [ 0.000308425, 0.000308425 ]
+                - [ 0.000380772, 0.000380772 ]
+                - [ 0.000460734, 0.000460734 ]
+                - [ 0.000548311, 0.000548311 ]
+                - [ 0.000643504, 0.000643504 ]
+                - [ 0.000746313, 0.000746313 ]
+                - [ 0.000856736, 0.000856736 ]
+                - [ 0.000974776, 0.000974776 ]
+                - [ 0.00110043, 0.00110043 ]
+                - [ 0.0012337, 0.0012337 ]
+                - [ 0.00137459, 0.00137459 ]
+                - [ 0.00152309, 0.00152309 ]
+                - [ 0.0016792, 0.0016792 ]
+                - [ 0.00184294, 0.00184294 ]
+                - [ 0.00201428, 0.00201428 ]
+                - [ 0.00219325, 0.00219325 ]
+                - [ 0.00237982, 0.00237982 ]
+                - [ 0.00257402, 0.00257402 ]
+                - [ 0.00277583, 0.00277583 ]
+                - [ 0.00298525, 0.00298525 ]
+                - [ 0.00320229, 0.00320229 ]
+                - [ 0.00342695, 0.00342695 ]
+                - [ 0.00365922, 0.00365922 ]
+                - [ 0.0038991, 0.0038991 ]
+                - [ 0.0041466, 0.0041466 ]
+                - [ 0.00440172, 0.00440172 ]
+                - [ 0.00466445, 0.00466445 ]
+                - [ 0.0049348, 0.0049348 ]
+                - [ 0.00521277, 0.00521277 ]
+                - [ 0.00549834, 0.00549834 ]
+                - [ 0.00579154, 0.00579154 ]
+                - [ 0.00609235, 0.00609235 ]
+                - [ 0.00640077, 0.00640077 ]
+                - [ 0.00671681, 0.00671681 ]
+                - [ 0.00704047, 0.00704047 ]
+                - [ 0.00737174, 0.00737174 ]
+                - [ 0.00771063, 0.00771063 ]
+                - [ 0.00805713, 0.00805713 ]
+                - [ 0.00841125, 0.00841125 ]
+                - [ 0.00877298, 0.00877298 ]
+                - [ 0.00914233, 0.00914233 ]
+                - [ 0.00951929, 0.00951929 ]
+                - [ 0.00990387, 0.00990387 ]
+                - [ 0.0102961, 0.0102961 ]
+                - [ 0.0106959, 0.0106959 ]
+                - [ 0.0111033, 0.0111033 ]
+                - [ 0.0115183, 0.0115183 ]
+                - [ 0.011941, 0.011941 ]
+                - [ 0.0123713, 0.0123713 ]
+                - [ 0.0128092, 0.0128092 ]
+                - [ 0.0132547, 0.0132547 ]
+                - [ 0.0137078, 0.0137078 ]
+            c_nyi:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ -0, -0 ]
+                - [ -0.00000761544, -0.00000761544 ]
+                - [ -0.0000304617, -0.0000304617 ]
+                - [ -0.0000685389, -0.0000685389 ]
+                - [ -0.000121847, -0.000121847 ]
+                - [ -0.000190386, -0.000190386 ]
+                - [ -0.000274156, -0.000274156 ]
+                - [ -0.000373156, -0.000373156 ]
+                - [ -0.000487388, -0.000487388 ]
+                - [ -0.00061685, -0.00061685 ]
+                - [ -0.000761544, -0.000761544 ]
+                - [ -0.000921468, -0.000921468 ]
+                - [ -0.00109662, -0.00109662 ]
+                - [ -0.00128701, -0.00128701 ]
+                - [ -0.00149263, -0.00149263 ]
+                - [ -0.00171347, -0.00171347 ]
+                - [ -0.00194955, -0.00194955 ]
+                - [ -0.00220086, -0.00220086 ]
+                - [ -0.0024674, -0.0024674 ]
+                - [ -0.00274917, -0.00274917 ]
+                - [ -0.00304617, -0.00304617 ]
+                - [ -0.00335841, -0.00335841 ]
+                - [ -0.00368587, -0.00368587 ]
+                - [ -0.00402857, -0.00402857 ]
+                - [ -0.00438649, -0.00438649 ]
+                - [ -0.00475965, -0.00475965 ]
+                - [ -0.00514803, -0.00514803 ]
+                - [ -0.00555165, -0.00555165 ]
+                - [ -0.0059705, -0.0059705 ]
+                - [ -0.00640458, -0.00640458 ]
+                - [ -0.00685389, -0.00685389 ]
+                - [ -0.00731843, -0.00731843 ]
+                - [ -0.00779821, -0.00779821 ]
+                - [ -0.00829321, -0.00829321 ]
+                - [ -0.00880344, -0.00880344 ]
+                - [ -0.00932891, -0.00932891 ]
+                - [ -0.0098696, -0.0098696 ]
+                - [ -0.0104255, -0.0104255 ]
+                - [ -0.0109967, -0.0109967 ]
+                - [ -0.0115831, -0.0115831 ]
+                - [ -0.0121847, -0.0121847 ]
+                - [ -0.0128015, -0.0128015 ]
+                - [ -0.0134336, -0.0134336 ]
+                - [ -0.0140809, -0.0140809 ]
+                - [ -0.0147435, -0.0147435 ]
+                - [ -0.0154213, -0.0154213 ]
+                - [ -0.0161143, -0.0161143 ]
+                - [ -0.0168225, -0.0168225 ]
+                - [ -0.017546, -0.017546 ]
+                - [ -0.0182847, -0.0182847 ]
+                - [ -0.0190386, -0.0190386 ]
+                - [ -0.0198077, -0.0198077 ]
+                - [ -0.0205921, -0.0205921 ]
+                - [ -0.0213918, -0.0213918 ]
+                - [ -0.0222066, -0.0222066 ]
+                - [ -0.0230367, -0.0230367 ]
+                - [ -0.023882, -0.023882 ]
+                - [ -0.0247425, -0.0247425 ]
+                - [ -0.0256183, -0.0256183 ]
+                - [ -0.0265093, -0.0265093 ]
+                - [ -0.0274156, -0.0274156 ]
         asymmetries:
           source: "synthesized: small representative manufacturing asymmetries"
           cg_offset_m: 0.0005
@@ -843,50 +1308,37 @@ components:
       value:
         vehicle:
           name: Aerobee 150 (flight 4.81 class)
-          source:
-            reference_diameter_m: "15 in: docs/physics.md §10 (Aerobee 150/150A, secondary sources, representative)"
-            length: about 303 in (docs/physics.md §10); the sustainer and payload, the booster adds a synthesized 80 in aft
-            fins: "four fins (150A, docs/physics.md §10); cant 0.15 deg: seed, flight 4.81 (docs/physics.md §10); fin 1 on +y (convention)"
-            geometry: "fin root 39 in, tip 27 in, span 16 in: docs/physics.md §10 (150A). Synthesized: leading-edge sweep 12 in (unswept trailing edge), root leading edge at 264 in (trailing edge at the tail, 303 in), tangent-ogive nose of 45 in (3 calibres)"
-            aero.c_n_alpha_per_rad: "measured C_Na (docs/physics.md §10): 0.30-0.33 /deg subsonic (0.30 assigned to M 0 and 0.33 to M 0.8: synthesized assignment), 0.42 at M 1.5, 0.26 at M 4, 0.22 at M 6; linear in Mach between, converted to per rad"
-            aero.x_cp_m: "synthesized: Barrowman estimate of `geometry` (rollres aero/estimate). Barrowman gives C_Na of about 0.23 /deg subsonic for this geometry, about 25% below the measured value: body lift and the synthesized geometry are the likely causes"
-            aero.c_l_delta_per_rad, aero.c_lp: "synthesized: strip theory on `geometry` (rollres aero/estimate, core/barrowman.hpp)"
-            aero.c_mq: "synthesized: quasi-steady Barrowman component sum (rollres aero/estimate) about the c.g. at 40 s, x_cg = 4.341 m"
-            aero.c_a: "synthesized: representative slender finned rocket values, not measured for this vehicle"
-            aero.c_npa: not estimated (0)
-            mass, propulsion: filled by the service from trajectory.generate.stages
-            structure: "12 joints (seed, flight 4.81, docs/physics.md §10). Synthesized: joint stations 30, 60, 90, 115, 140, 165, 190, 215, 240, 262, 280, 295 in; one point mass block per bay holding the bay's share of the component masses at 40 s (sustainer 72% burnt; fins lumped over 264-303 in); airframe EI = E pi R^3 t with E = 70 GPa and a 0.05 in wall, GJ = EI/1.3; joint stiffness EI / 1 m; slop 0.005 deg. Field names follow core/flex/structure.hpp (h/flex, dba3f9b); the flex wire reader did not exist when this file was built"
           reference_diameter_m: 0.381
           fins: { count: 4, cant_deg: 0.15, fin1_roll_deg: 0 }
           aero:
-            mach: [ 0, 0.5, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
-            c_n_alpha_per_rad: [ 17.1887, 18.263, 18.9076, 19.6443, 21.1176, 21.8542, 24.0642, 22.2308, 18.5638, 14.8969, 13.751, 12.6051 ]
-            x_cp_m: [ 6.0786, 6.09046, 6.10976, 6.1185, 6.38437, 6.46799, 6.62834, 6.41444, 6.06763, 5.77323, 5.51304, 5.27941 ]
-            c_a: [ 0.45, 0.45, 0.47, 0.55, 0.75, 0.74, 0.62, 0.5, 0.38, 0.32, 0.28, 0.26 ]
-            c_mq: [ -775.455, -783.741, -797.66, -804.153, -1081.83, -1220.67, -1637.19, -1127.62, -767.97, -614.73, -527.828, -471.431 ]
-            c_lp: [ -37.53, -38.0702, -38.9776, -39.4009, -57.5038, -66.5553, -93.7097, -60.4893, -37.042, -27.0516, -21.3862, -17.7095 ]
-            c_l_delta_per_rad: [ 17.1419, 17.3886, 17.8031, 17.9965, 26.265, 30.3993, 42.8021, 27.6286, 16.919, 12.3559, 9.7682, 8.08883 ]
-            c_npa: [ 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 ]
+            mach: [ 0, 0.3, 0.599, 0.609, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
+            c_n_alpha_per_rad: [ 30.4569, 31.2219, 32.2505, 18.4972, 18.9076, 19.6443, 21.1176, 21.8542, 24.0642, 22.2308, 18.5638, 14.8969, 13.751, 12.6051 ]
+            x_cp_m: [ 6.67582, 6.64715, 6.64489, 4.7442, 4.75369, 4.75977, 5.74916, 5.98123, 6.35554, 6.02948, 5.52984, 5.13156, 4.79768, 4.51134 ]
+            c_a: [ 0.45, 0.45, 0.4566, 0.457267, 0.47, 0.55, 0.75, 0.74, 0.62, 0.5, 0.38, 0.32, 0.28, 0.26 ]
+            c_mq: [ -2649.61, -2670.55, -2737.64, -389.453, -390.741, -391.572, -629.494, -748.455, -1105.34, -779.911, -550.221, -452.355, -396.856, -360.839 ]
+            c_lp: [ -54.487, -54.9396, -56.3895, -6.00893, -6.04723, -6.07193, -13.1461, -16.6831, -27.2943, -17.6184, -10.789, -7.87919, -6.22905, -5.15814 ]
+            c_l_delta_per_rad: [ 3.73821, 3.74591, 3.7693, 3.77036, 3.79439, 3.80989, 8.24862, 10.468, 17.1261, 11.0548, 6.76968, 4.94387, 3.90848, 3.23653 ]
+            c_npa: [ 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 ]
           geometry:
             reference_diameter_m: 0.381
             nose: { shape: ogive, length_m: 1.143 }
             fins:
-              - { count: 4, root_chord_m: 0.9906, tip_chord_m: 0.6858, span_m: 0.4064, sweep_m: 0.3048, root_le_x_m: 6.7056 }
+              - { count: 4, root_chord_m: 0.9906, tip_chord_m: 0.6858, span_m: 0.213335, sweep_m: 0.3048, root_le_x_m: 6.7056 }
           structure:
             blocks:
-              - { mass_kg: 22.6796, x_m: 0.381, length_m: 0, pitch_inertia_kg_m2: 1.30316, roll_inertia_kg_m2: 0.411525 }
-              - { mass_kg: 22.6796, x_m: 1.143, length_m: 0, pitch_inertia_kg_m2: 1.30316, roll_inertia_kg_m2: 0.411525 }
-              - { mass_kg: 22.6796, x_m: 1.905, length_m: 0, pitch_inertia_kg_m2: 1.30316, roll_inertia_kg_m2: 0.411525 }
-              - { mass_kg: 25.4313, x_m: 2.6434, length_m: 0, pitch_inertia_kg_m2: 1.08527, roll_inertia_kg_m2: 0.461454 }
-              - { mass_kg: 29.4266, x_m: 3.2385, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 3.8735, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 4.5085, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 5.1435, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 5.7785, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 25.8954, x_m: 6.3754, length_m: 0, pitch_inertia_kg_m2: 0.908775, roll_inertia_kg_m2: 0.469876 }
-              - { mass_kg: 25.3496, x_m: 6.90326, length_m: 0, pitch_inertia_kg_m2: 0.671559, roll_inertia_kg_m2: 0.459972 }
-              - { mass_kg: 24.8683, x_m: 7.3025, length_m: 0, pitch_inertia_kg_m2: 0.526444, roll_inertia_kg_m2: 0.451238 }
-              - { mass_kg: 13.2631, x_m: 7.5946, length_m: 0, pitch_inertia_kg_m2: 0.165966, roll_inertia_kg_m2: 0.24066 }
+              - { mass_kg: 34.0194, x_m: 0.381, length_m: 0, pitch_inertia_kg_m2: 1.95474, roll_inertia_kg_m2: 0.617287 }
+              - { mass_kg: 34.0194, x_m: 1.143, length_m: 0, pitch_inertia_kg_m2: 1.95474, roll_inertia_kg_m2: 0.617287 }
+              - { mass_kg: 26.2619, x_m: 1.92664, length_m: 0, pitch_inertia_kg_m2: 1.509, roll_inertia_kg_m2: 0.476526 }
+              - { mass_kg: 23.2167, x_m: 2.6035, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 3.2385, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 3.8735, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 4.5085, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 5.1435, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 16.8242, x_m: 5.69647, length_m: 0, pitch_inertia_kg_m2: 0.717965, roll_inertia_kg_m2: 0.305277 }
+              - { mass_kg: 2.85115, x_m: 6.3754, length_m: 0, pitch_inertia_kg_m2: 0.100058, roll_inertia_kg_m2: 0.0517345 }
+              - { mass_kg: 33.3359, x_m: 6.95747, length_m: 0, pitch_inertia_kg_m2: 0.883132, roll_inertia_kg_m2: 0.604885 }
+              - { mass_kg: 43.4243, x_m: 7.3025, length_m: 0, pitch_inertia_kg_m2: 0.919263, roll_inertia_kg_m2: 0.78794 }
+              - { mass_kg: 23.1596, x_m: 7.5946, length_m: 0, pitch_inertia_kg_m2: 0.289806, roll_inertia_kg_m2: 0.420235 }
             segments:
               - { x_start_m: 0, x_end_m: 0.762, ei_y_n_m2: 1930800, ei_z_n_m2: 1930800, gj_n_m2: 1485230 }
               - { x_start_m: 0.762, x_end_m: 1.524, ei_y_n_m2: 1930800, ei_z_n_m2: 1930800, gj_n_m2: 1485230 }
@@ -914,29 +1366,231 @@ components:
               - { name: J10, x_m: 6.6548, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
               - { name: J11, x_m: 7.112, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
               - { name: J12, x_m: 7.493, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
+          nonlinear:
+            c_li:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ 0, 0 ]
+                - [ 0.000117187, 0.000117187 ]
+                - [ 0.00021875, 0.00021875 ]
+                - [ 0.000304687, 0.000304687 ]
+                - [ 0.000375, 0.000375 ]
+                - [ 0.000429688, 0.000429688 ]
+                - [ 0.00046875, 0.00046875 ]
+                - [ 0.000492188, 0.000492188 ]
+                - [ 0.0005, 0.0005 ]
+                - [ 0.000492188, 0.000492188 ]
+                - [ 0.00046875, 0.00046875 ]
+                - [ 0.000429687, 0.000429687 ]
+                - [ 0.000375, 0.000375 ]
+                - [ 0.000304688, 0.000304688 ]
+                - [ 0.00021875, 0.00021875 ]
+                - [ 0.000117188, 0.000117188 ]
+                - [ 0, 0 ]
+                - [ -0.000132813, -0.000132813 ]
+                - [ -0.00028125, -0.00028125 ]
+                - [ -0.000445312, -0.000445312 ]
+                - [ -0.000625, -0.000625 ]
+                - [ -0.000820313, -0.000820313 ]
+                - [ -0.00103125, -0.00103125 ]
+                - [ -0.00125781, -0.00125781 ]
+                - [ -0.0015, -0.0015 ]
+                - [ -0.00175781, -0.00175781 ]
+                - [ -0.00203125, -0.00203125 ]
+                - [ -0.00232031, -0.00232031 ]
+                - [ -0.002625, -0.002625 ]
+                - [ -0.00294531, -0.00294531 ]
+                - [ -0.00328125, -0.00328125 ]
+                - [ -0.00363281, -0.00363281 ]
+                - [ -0.004, -0.004 ]
+                - [ -0.00438281, -0.00438281 ]
+                - [ -0.00478125, -0.00478125 ]
+                - [ -0.00519531, -0.00519531 ]
+                - [ -0.005625, -0.005625 ]
+                - [ -0.00607031, -0.00607031 ]
+                - [ -0.00653125, -0.00653125 ]
+                - [ -0.00700781, -0.00700781 ]
+                - [ -0.0075, -0.0075 ]
+                - [ -0.00800781, -0.00800781 ]
+                - [ -0.00853125, -0.00853125 ]
+                - [ -0.00907031, -0.00907031 ]
+                - [ -0.009625, -0.009625 ]
+                - [ -0.0101953, -0.0101953 ]
+                - [ -0.0107812, -0.0107812 ]
+                - [ -0.0113828, -0.0113828 ]
+                - [ -0.012, -0.012 ]
+                - [ -0.0126328, -0.0126328 ]
+                - [ -0.0132813, -0.0132813 ]
+                - [ -0.0139453, -0.0139453 ]
+                - [ -0.014625, -0.014625 ]
+                - [ -0.0153203, -0.0153203 ]
+                - [ -0.0160313, -0.0160313 ]
+                - [ -0.0167578, -0.0167578 ]
+                - [ -0.0175, -0.0175 ]
+                - [ -0.0182578, -0.0182578 ]
+                - [ -0.0190313, -0.0190313 ]
+                - [ -0.0198203, -0.0198203 ]
+                - [ -0.020625, -0.020625 ]
+            c_yi:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ 0, 0 ]
+                - [ 0.00000380772, 0.00000380772 ]
+                - [ 0.0000152309, 0.0000152309 ]
+                - [ 0.0000342695, 0.0000342695 ]
+                - [ 0.0000609235, 0.0000609235 ]
+                - [ 0.0000951929, 0.0000951929 ]
+                - [ 0.000137078, 0.000137078 ]
+                - [ 0.000186578, 0.000186578 ]
+                - [ 0.000243694, 0.000243694 ]
+                - [ 0.000308425, 0.000308425 ]
+                - [ 0.000380772, 0.000380772 ]
+                - [ 0.000460734, 0.000460734 ]
+                - [ 0.000548311, 0.000548311 ]
+                - [ 0.000643504, 0.000643504 ]
+                - [ 0.000746313, 0.000746313 ]
+                - [ 0.000856736, 0.000856736 ]
+                - [ 0.000974776, 0.000974776 ]
+                - [ 0.00110043, 0.00110043 ]
+                - [ 0.0012337, 0.0012337 ]
+                - [ 0.00137459, 0.00137459 ]
+                - [ 0.00152309, 0.00152309 ]
+                - [ 0.0016792, 0.0016792 ]
+                - [ 0.00184294, 0.00184294 ]
+                - [ 0.00201428, 0.00201428 ]
+                - [ 0.00219325, 0.00219325 ]
+                - [ 0.00237982, 0.00237982 ]
+                - [ 0.00257402, 0.00257402 ]
+                - [ 0.00277583, 0.00277583 ]
+                - [ 0.00298525, 0.00298525 ]
+                - [ 0.00320229, 0.00320229 ]
+                - [ 0.00342695, 0.00342695 ]
+                - [ 0.00365922, 0.00365922 ]
+                - [ 0.0038991, 0.0038991 ]
+                - [ 0.0041466, 0.0041466 ]
+                - [ 0.00440172, 0.00440172 ]
+                - [ 0.00466445, 0.00466445 ]
+                - [ 0.0049348, 0.0049348 ]
+                - [ 0.00521277, 0.00521277 ]
+                - [ 0.00549834, 0.00549834 ]
+                - [ 0.00579154, 0.00579154 ]
+                - [ 0.00609235, 0.00609235 ]
+                - [ 0.00640077, 0.00640077 ]
+                - [ 0.00671681, 0.00671681 ]
+                - [ 0.00704047, 0.00704047 ]
+                - [ 0.00737174, 0.00737174 ]
+                - [ 0.00771063, 0.00771063 ]
+                - [ 0.00805713, 0.00805713 ]
+                - [ 0.00841125, 0.00841125 ]
+                - [ 0.00877298, 0.00877298 ]
+                - [ 0.00914233, 0.00914233 ]
+                - [ 0.00951929, 0.00951929 ]
+                - [ 0.00990387, 0.00990387 ]
+                - [ 0.0102961, 0.0102961 ]
+                - [ 0.0106959, 0.0106959 ]
+                - [ 0.0111033, 0.0111033 ]
+                - [ 0.0115183, 0.0115183 ]
+                - [ 0.011941, 0.011941 ]
+                - [ 0.0123713, 0.0123713 ]
+                - [ 0.0128092, 0.0128092 ]
+                - [ 0.0132547, 0.0132547 ]
+                - [ 0.0137078, 0.0137078 ]
+            c_nyi:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ -0, -0 ]
+                - [ -0.00000761544, -0.00000761544 ]
+                - [ -0.0000304617, -0.0000304617 ]
+                - [ -0.0000685389, -0.0000685389 ]
+                - [ -0.000121847, -0.000121847 ]
+                - [ -0.000190386, -0.000190386 ]
+                - [ -0.000274156, -0.000274156 ]
+                - [ -0.000373156, -0.000373156 ]
+                - [ -0.000487388, -0.000487388 ]
+                - [ -0.00061685, -0.00061685 ]
+                - [ -0.000761544, -0.000761544 ]
+                - [ -0.000921468, -0.000921468 ]
+                - [ -0.00109662, -0.00109662 ]
+                - [ -0.00128701, -0.00128701 ]
+                - [ -0.00149263, -0.00149263 ]
+                - [ -0.00171347, -0.00171347 ]
+                - [ -0.00194955, -0.00194955 ]
+                - [ -0.00220086, -0.00220086 ]
+                - [ -0.0024674, -0.0024674 ]
+                - [ -0.00274917, -0.00274917 ]
+                - [ -0.00304617, -0.00304617 ]
+                - [ -0.00335841, -0.00335841 ]
+                - [ -0.00368587, -0.00368587 ]
+                - [ -0.00402857, -0.00402857 ]
+                - [ -0.00438649, -0.00438649 ]
+                - [ -0.00475965, -0.00475965 ]
+                - [ -0.00514803, -0.00514803 ]
+                - [ -0.00555165, -0.00555165 ]
+                - [ -0.0059705, -0.0059705 ]
+                - [ -0.00640458, -0.00640458 ]
+                - [ -0.00685389, -0.00685389 ]
+                - [ -0.00731843, -0.00731843 ]
+                - [ -0.00779821, -0.00779821 ]
+                - [ -0.00829321, -0.00829321 ]
+                - [ -0.00880344, -0.00880344 ]
+                - [ -0.00932891, -0.00932891 ]
+                - [ -0.0098696, -0.0098696 ]
+                - [ -0.0104255, -0.0104255 ]
+                - [ -0.0109967, -0.0109967 ]
+                - [ -0.0115831, -0.0115831 ]
+                - [ -0.0121847, -0.0121847 ]
+                - [ -0.0128015, -0.0128015 ]
+                - [ -0.0134336, -0.0134336 ]
+                - [ -0.0140809, -0.0140809 ]
+                - [ -0.0147435, -0.0147435 ]
+                - [ -0.0154213, -0.0154213 ]
+                - [ -0.0161143, -0.0161143 ]
+                - [ -0.0168225, -0.0168225 ]
+                - [ -0.017546, -0.017546 ]
+                - [ -0.0182847, -0.0182847 ]
+                - [ -0.0190386, -0.0190386 ]
+                - [ -0.0198077, -0.0198077 ]
+                - [ -0.0205921, -0.0205921 ]
+                - [ -0.0213918, -0.0213918 ]
+                - [ -0.0222066, -0.0222066 ]
+                - [ -0.0230367, -0.0230367 ]
+                - [ -0.023882, -0.023882 ]
+                - [ -0.0247425, -0.0247425 ]
+                - [ -0.0256183, -0.0256183 ]
+                - [ -0.0265093, -0.0265093 ]
+                - [ -0.0274156, -0.0274156 ]
+          source:
+            reference_diameter_m: "15 in: docs/physics.md §10 (Aerobee 150/150A, secondary sources, representative)"
+            length: about 303 in (docs/physics.md §10); the sustainer and payload, the booster adds a synthesized 80 in aft
+            fins: "four fins (150A, docs/physics.md §10); cant 0.15 deg: seed, flight 4.81 (docs/physics.md §10); fin 1 on +y (convention)"
+            geometry: "fin root 39 in and tip 27 in: docs/physics.md §10 (150A). Calibrated to seed section 2.4: resonance near 58,000 ft, the fin span 8.40 in (the 150A's is about 16 in; flight 4.81 flew an Aerobee 150), solved by scripts/make_examples.py so that |p_ss|/p_res reaches 1 at 58,000 ft (57999 ft at 38.15 s). Synthesized: leading-edge sweep 12 in (unswept trailing edge), root leading edge at 264 in (trailing edge at the tail, 303 in), tangent-ogive nose of 45 in (3 calibres)"
+            aero.c_n_alpha_per_rad: "measured C_Na (docs/physics.md §10): 0.30-0.33 /deg subsonic (0.30 assigned to M 0 and 0.33 to M 0.8: synthesized assignment), 0.42 at M 1.5, 0.26 at M 4, 0.22 at M 6; linear in Mach between, converted to per rad. Up to M 0.599 (the boost, flown with the booster attached) the booster fins' Barrowman C_Na is added"
+            aero.x_cp_m: "synthesized: Barrowman estimate of `geometry` (rollres aero/estimate). Up to the separation Mach, the boost configuration: the sustainer's measured C_Na at its Barrowman x_cp and the booster's four uncanted fins (synthesized: root 36 in, tip 18 in, span 18 in, sweep 18 in, root leading edge at 347 in) at theirs"
+            aero.c_l_delta_per_rad, aero.c_lp: "synthesized: strip theory on `geometry` (rollres aero/estimate, core/barrowman.hpp); C_lp of the boost rows includes the booster fins (uncanted, so C_ld does not)"
+            aero.c_mq: "synthesized: quasi-steady Barrowman component sum (rollres aero/estimate) about the c.g. at 40 s, x_cg = 4.220 m (boost rows: with the booster fins)"
+            aero.c_a: "synthesized: representative slender finned rocket values, not measured for this vehicle"
+            aero.c_npa: not estimated (0)
+            nonlinear: "synthesized induced roll in the seed's form (docs/physics.md §2): C_lI(alpha_T) sin(4 phi_a) = 0.002 (a/a*)(1 - a/a*) sin(4 phi_a), changing sign at alpha* = 8 deg (peak 0.0005 at 4 deg: the seed scaled flight 4.81's induced roll data by 1/10), an induced side force C_YI = 0.05 a^2 sin(4 phi_a) and yaw moment C_nI = -0.1 a^2 sin(4 phi_a) (a in rad); tabulated every 0.5 deg to 30 deg; no Mach dependence; principal C_N, C_m linear (aero)"
+            mass, propulsion: filled by the service from trajectory.generate.stages
+            structure: "12 joints (seed, flight 4.81, docs/physics.md §10). Synthesized: joint stations 30, 60, 90, 115, 140, 165, 190, 215, 240, 262, 280, 295 in; one point mass block per bay holding the bay's share of the component masses at 40 s (sustainer 72% burnt; fins lumped over 264-303 in); airframe EI = E pi R^3 t with E = 70 GPa and a 0.05 in wall, GJ = EI/1.3; joint stiffness EI / 1 m; slop 0.005 deg"
         asymmetries:
-          source: "synthesized: small representative manufacturing asymmetries (not from flight 4.81); the c.g. offset lies along the trim direction, the worst orientation of docs/physics.md §4"
-          cg_offset_m: 0.0005
-          cg_offset_angle_deg: 0
+          cg_offset_m: 0.008
+          cg_offset_angle_deg: 107.9
           c_m0: 0.0005
           c_m0_angle_deg: 0
-          thrust_misalignment_deg: 0.05
+          thrust_misalignment_deg: 0.25
           thrust_misalignment_angle_deg: 90
           nozzle_offset_m: 0
           nozzle_offset_angle_deg: 0
+          source: "synthesized (not from flight 4.81). Thrust misalignment 0.25 deg at 90 deg: large enough that an offset can hold resonance under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4), so that the example has a real tolerance. Calibrated to seed section 2.4, for the rigid run lock-in around 40 s and breakout near 43 s: the c.g. offset of 8 mm, about ten times the tolerance, at the worst orientation where it is set (107.9 deg): the rigid run enters the +-5% band at 38.8 s and breaks out at 40.2 s (passes_through); a longer rigid capture was not found with a clean passage (the seed's 3 s). C_m0 0.0005 (representative)"
         trajectory:
-          source:
-            boost: "about 18,000 lbf for 2.5 s (docs/physics.md §10). Synthesized: booster 540 lb loaded, 315 lb burnt out (Isp 200 s gives the 225 lb of propellant from the 45,000 lbf s impulse), 80 in long aft of the sustainer; separation at burnout"
-            sustainer: "about 4,100 lbf for about 52 s, Isp about 198 s, propellant about 1,074 lb, dry mass about 278 lb (docs/physics.md §10). Ignition at boost burnout: docs/physics.md §10 says a boost of about 2.5 s, then a sustainer"
-            payload: "synthesized: 150 lb (the vehicle class), uniform over the first 90 in"
-            inertias: "synthesized from component masses (scripts/make_examples.py): payload 150 lb solid 0-90 in; tanks and airframe 150 lb shell 90-270 in; engine and tail 80 lb solid 270-303 in; fins 4 x 12 lb plates; propellant 1,074 lb solid 95-265 in; booster solid 303-383 in; all 15 in diameter"
-            launch: "synthesized: elevation 87 deg, rail (tower) 43 m, launch altitude 1,219 m (a White Sands-like site; flight 4.81's range is not given in the spec)"
-            nozzle_x_m: "synthesized: at the aft end of each stage (sustainer 303 in, booster 383 in)"
-            end, output_interval_s: "choices, not data: to apogee, sampled every 0.5 s"
           generate:
             launch_elevation_deg: 87
             rail_length_m: 43
-            launch_altitude_m: 1219
+            launch_altitude_m: 0
             end: apogee
             output_interval_s: 0.5
             stages:
@@ -954,9 +1608,17 @@ components:
                 thrust_n: 18237.7
                 burn_time_s: 52
                 specific_impulse_s: 198
-                loaded: { mass_kg: 681.296, pitch_inertia_kg_m2: 2132.67, roll_inertia_kg_m2: 16.8761, x_cg_m: 4.45994 }
-                burnt_out: { mass_kg: 194.138, pitch_inertia_kg_m2: 1349.86, roll_inertia_kg_m2: 8.03654, x_cg_m: 4.17873 }
+                loaded: { mass_kg: 681.296, pitch_inertia_kg_m2: 2657.17, roll_inertia_kg_m2: 14.4662, x_cg_m: 3.96941 }
+                burnt_out: { mass_kg: 194.138, pitch_inertia_kg_m2: 1800.92, roll_inertia_kg_m2: 5.62668, x_cg_m: 4.56062 }
                 nozzle_x_m: 7.6962
+          source:
+            boost: "about 18,000 lbf for 2.5 s (docs/physics.md §10). Synthesized: booster 540 lb loaded, 315 lb burnt out (Isp 200 s gives the 225 lb of propellant from the 45,000 lbf s impulse), 80 in long aft of the sustainer, four fins; separation at burnout"
+            sustainer: "about 4,100 lbf for about 52 s, Isp about 198 s, propellant about 1,074 lb, dry mass about 278 lb (docs/physics.md §10). Ignition at boost burnout: docs/physics.md §10 says a boost of about 2.5 s, then a sustainer"
+            payload: "synthesized: 150 lb (the vehicle class), uniform over the first 60 in"
+            inertias: "synthesized from component masses (scripts/make_examples.py): payload 150 lb solid 0-60 in; propellant 1,074 lb solid 62-232 in (the tanks behind the payload); tanks and airframe 60 lb shell 60-270 in; engine and tail 170 lb solid 270-303 in (engine, thrust structure, pressurization: the dry mass's split is synthesized, so that the c.g. moves aft as the propellant burns); fins 4 x 12 lb plates; booster solid 303-383 in; all 15 in diameter"
+            launch: "synthesized: elevation 87 deg, rail (tower) 43 m, launch at sea level (flight 4.81's range is not given in the spec)"
+            nozzle_x_m: "synthesized: at the aft end of each stage (sustainer 303 in, booster 383 in)"
+            end, output_interval_s: "choices, not data: to apogee, sampled every 0.5 s"
         options:
           aero_model: auto
           p_res_form: exact
@@ -967,50 +1629,37 @@ components:
       value:
         vehicle:
           name: Aerobee 150 (flight 4.81 class)
-          source:
-            reference_diameter_m: "15 in: docs/physics.md §10 (Aerobee 150/150A, secondary sources, representative)"
-            length: about 303 in (docs/physics.md §10); the sustainer and payload, the booster adds a synthesized 80 in aft
-            fins: "four fins (150A, docs/physics.md §10); cant 0.15 deg: seed, flight 4.81 (docs/physics.md §10); fin 1 on +y (convention)"
-            geometry: "fin root 39 in, tip 27 in, span 16 in: docs/physics.md §10 (150A). Synthesized: leading-edge sweep 12 in (unswept trailing edge), root leading edge at 264 in (trailing edge at the tail, 303 in), tangent-ogive nose of 45 in (3 calibres)"
-            aero.c_n_alpha_per_rad: "measured C_Na (docs/physics.md §10): 0.30-0.33 /deg subsonic (0.30 assigned to M 0 and 0.33 to M 0.8: synthesized assignment), 0.42 at M 1.5, 0.26 at M 4, 0.22 at M 6; linear in Mach between, converted to per rad"
-            aero.x_cp_m: "synthesized: Barrowman estimate of `geometry` (rollres aero/estimate). Barrowman gives C_Na of about 0.23 /deg subsonic for this geometry, about 25% below the measured value: body lift and the synthesized geometry are the likely causes"
-            aero.c_l_delta_per_rad, aero.c_lp: "synthesized: strip theory on `geometry` (rollres aero/estimate, core/barrowman.hpp)"
-            aero.c_mq: "synthesized: quasi-steady Barrowman component sum (rollres aero/estimate) about the c.g. at 40 s, x_cg = 4.341 m"
-            aero.c_a: "synthesized: representative slender finned rocket values, not measured for this vehicle"
-            aero.c_npa: not estimated (0)
-            mass, propulsion: filled by the service from trajectory.generate.stages
-            structure: "12 joints (seed, flight 4.81, docs/physics.md §10). Synthesized: joint stations 30, 60, 90, 115, 140, 165, 190, 215, 240, 262, 280, 295 in; one point mass block per bay holding the bay's share of the component masses at 40 s (sustainer 72% burnt; fins lumped over 264-303 in); airframe EI = E pi R^3 t with E = 70 GPa and a 0.05 in wall, GJ = EI/1.3; joint stiffness EI / 1 m; slop 0.005 deg. Field names follow core/flex/structure.hpp (h/flex, dba3f9b); the flex wire reader did not exist when this file was built"
           reference_diameter_m: 0.381
           fins: { count: 4, cant_deg: 0.15, fin1_roll_deg: 0 }
           aero:
-            mach: [ 0, 0.5, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
-            c_n_alpha_per_rad: [ 17.1887, 18.263, 18.9076, 19.6443, 21.1176, 21.8542, 24.0642, 22.2308, 18.5638, 14.8969, 13.751, 12.6051 ]
-            x_cp_m: [ 6.0786, 6.09046, 6.10976, 6.1185, 6.38437, 6.46799, 6.62834, 6.41444, 6.06763, 5.77323, 5.51304, 5.27941 ]
-            c_a: [ 0.45, 0.45, 0.47, 0.55, 0.75, 0.74, 0.62, 0.5, 0.38, 0.32, 0.28, 0.26 ]
-            c_mq: [ -775.455, -783.741, -797.66, -804.153, -1081.83, -1220.67, -1637.19, -1127.62, -767.97, -614.73, -527.828, -471.431 ]
-            c_lp: [ -37.53, -38.0702, -38.9776, -39.4009, -57.5038, -66.5553, -93.7097, -60.4893, -37.042, -27.0516, -21.3862, -17.7095 ]
-            c_l_delta_per_rad: [ 17.1419, 17.3886, 17.8031, 17.9965, 26.265, 30.3993, 42.8021, 27.6286, 16.919, 12.3559, 9.7682, 8.08883 ]
-            c_npa: [ 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 ]
+            mach: [ 0, 0.3, 0.599, 0.609, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
+            c_n_alpha_per_rad: [ 30.4569, 31.2219, 32.2505, 18.4972, 18.9076, 19.6443, 21.1176, 21.8542, 24.0642, 22.2308, 18.5638, 14.8969, 13.751, 12.6051 ]
+            x_cp_m: [ 6.67582, 6.64715, 6.64489, 4.7442, 4.75369, 4.75977, 5.74916, 5.98123, 6.35554, 6.02948, 5.52984, 5.13156, 4.79768, 4.51134 ]
+            c_a: [ 0.45, 0.45, 0.4566, 0.457267, 0.47, 0.55, 0.75, 0.74, 0.62, 0.5, 0.38, 0.32, 0.28, 0.26 ]
+            c_mq: [ -2649.61, -2670.55, -2737.64, -389.453, -390.741, -391.572, -629.494, -748.455, -1105.34, -779.911, -550.221, -452.355, -396.856, -360.839 ]
+            c_lp: [ -54.487, -54.9396, -56.3895, -6.00893, -6.04723, -6.07193, -13.1461, -16.6831, -27.2943, -17.6184, -10.789, -7.87919, -6.22905, -5.15814 ]
+            c_l_delta_per_rad: [ 3.73821, 3.74591, 3.7693, 3.77036, 3.79439, 3.80989, 8.24862, 10.468, 17.1261, 11.0548, 6.76968, 4.94387, 3.90848, 3.23653 ]
+            c_npa: [ 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 ]
           geometry:
             reference_diameter_m: 0.381
             nose: { shape: ogive, length_m: 1.143 }
             fins:
-              - { count: 4, root_chord_m: 0.9906, tip_chord_m: 0.6858, span_m: 0.4064, sweep_m: 0.3048, root_le_x_m: 6.7056 }
+              - { count: 4, root_chord_m: 0.9906, tip_chord_m: 0.6858, span_m: 0.213335, sweep_m: 0.3048, root_le_x_m: 6.7056 }
           structure:
             blocks:
-              - { mass_kg: 22.6796, x_m: 0.381, length_m: 0, pitch_inertia_kg_m2: 1.30316, roll_inertia_kg_m2: 0.411525 }
-              - { mass_kg: 22.6796, x_m: 1.143, length_m: 0, pitch_inertia_kg_m2: 1.30316, roll_inertia_kg_m2: 0.411525 }
-              - { mass_kg: 22.6796, x_m: 1.905, length_m: 0, pitch_inertia_kg_m2: 1.30316, roll_inertia_kg_m2: 0.411525 }
-              - { mass_kg: 25.4313, x_m: 2.6434, length_m: 0, pitch_inertia_kg_m2: 1.08527, roll_inertia_kg_m2: 0.461454 }
-              - { mass_kg: 29.4266, x_m: 3.2385, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 3.8735, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 4.5085, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 5.1435, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 5.7785, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 25.8954, x_m: 6.3754, length_m: 0, pitch_inertia_kg_m2: 0.908775, roll_inertia_kg_m2: 0.469876 }
-              - { mass_kg: 25.3496, x_m: 6.90326, length_m: 0, pitch_inertia_kg_m2: 0.671559, roll_inertia_kg_m2: 0.459972 }
-              - { mass_kg: 24.8683, x_m: 7.3025, length_m: 0, pitch_inertia_kg_m2: 0.526444, roll_inertia_kg_m2: 0.451238 }
-              - { mass_kg: 13.2631, x_m: 7.5946, length_m: 0, pitch_inertia_kg_m2: 0.165966, roll_inertia_kg_m2: 0.24066 }
+              - { mass_kg: 34.0194, x_m: 0.381, length_m: 0, pitch_inertia_kg_m2: 1.95474, roll_inertia_kg_m2: 0.617287 }
+              - { mass_kg: 34.0194, x_m: 1.143, length_m: 0, pitch_inertia_kg_m2: 1.95474, roll_inertia_kg_m2: 0.617287 }
+              - { mass_kg: 26.2619, x_m: 1.92664, length_m: 0, pitch_inertia_kg_m2: 1.509, roll_inertia_kg_m2: 0.476526 }
+              - { mass_kg: 23.2167, x_m: 2.6035, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 3.2385, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 3.8735, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 4.5085, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 5.1435, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 16.8242, x_m: 5.69647, length_m: 0, pitch_inertia_kg_m2: 0.717965, roll_inertia_kg_m2: 0.305277 }
+              - { mass_kg: 2.85115, x_m: 6.3754, length_m: 0, pitch_inertia_kg_m2: 0.100058, roll_inertia_kg_m2: 0.0517345 }
+              - { mass_kg: 33.3359, x_m: 6.95747, length_m: 0, pitch_inertia_kg_m2: 0.883132, roll_inertia_kg_m2: 0.604885 }
+              - { mass_kg: 43.4243, x_m: 7.3025, length_m: 0, pitch_inertia_kg_m2: 0.919263, roll_inertia_kg_m2: 0.78794 }
+              - { mass_kg: 23.1596, x_m: 7.5946, length_m: 0, pitch_inertia_kg_m2: 0.289806, roll_inertia_kg_m2: 0.420235 }
             segments:
               - { x_start_m: 0, x_end_m: 0.762, ei_y_n_m2: 1930800, ei_z_n_m2: 1930800, gj_n_m2: 1485230 }
               - { x_start_m: 0.762, x_end_m: 1.524, ei_y_n_m2: 1930800, ei_z_n_m2: 1930800, gj_n_m2: 1485230 }
@@ -1038,6 +1687,216 @@ components:
               - { name: J10, x_m: 6.6548, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
               - { name: J11, x_m: 7.112, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
               - { name: J12, x_m: 7.493, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
+          nonlinear:
+            c_li:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ 0, 0 ]
+                - [ 0.000117187, 0.000117187 ]
+                - [ 0.00021875, 0.00021875 ]
+                - [ 0.000304687, 0.000304687 ]
+                - [ 0.000375, 0.000375 ]
+                - [ 0.000429688, 0.000429688 ]
+                - [ 0.00046875, 0.00046875 ]
+                - [ 0.000492188, 0.000492188 ]
+                - [ 0.0005, 0.0005 ]
+                - [ 0.000492188, 0.000492188 ]
+                - [ 0.00046875, 0.00046875 ]
+                - [ 0.000429687, 0.000429687 ]
+                - [ 0.000375, 0.000375 ]
+                - [ 0.000304688, 0.000304688 ]
+                - [ 0.00021875, 0.00021875 ]
+                - [ 0.000117188, 0.000117188 ]
+                - [ 0, 0 ]
+                - [ -0.000132813, -0.000132813 ]
+                - [ -0.00028125, -0.00028125 ]
+                - [ -0.000445312, -0.000445312 ]
+                - [ -0.000625, -0.000625 ]
+                - [ -0.000820313, -0.000820313 ]
+                - [ -0.00103125, -0.00103125 ]
+                - [ -0.00125781, -0.00125781 ]
+                - [ -0.0015, -0.0015 ]
+                - [ -0.00175781, -0.00175781 ]
+                - [ -0.00203125, -0.00203125 ]
+                - [ -0.00232031, -0.00232031 ]
+                - [ -0.002625, -0.002625 ]
+                - [ -0.00294531, -0.00294531 ]
+                - [ -0.00328125, -0.00328125 ]
+                - [ -0.00363281, -0.00363281 ]
+                - [ -0.004, -0.004 ]
+                - [ -0.00438281, -0.00438281 ]
+                - [ -0.00478125, -0.00478125 ]
+                - [ -0.00519531, -0.00519531 ]
+                - [ -0.005625, -0.005625 ]
+                - [ -0.00607031, -0.00607031 ]
+                - [ -0.00653125, -0.00653125 ]
+                - [ -0.00700781, -0.00700781 ]
+                - [ -0.0075, -0.0075 ]
+                - [ -0.00800781, -0.00800781 ]
+                - [ -0.00853125, -0.00853125 ]
+                - [ -0.00907031, -0.00907031 ]
+                - [ -0.009625, -0.009625 ]
+                - [ -0.0101953, -0.0101953 ]
+                - [ -0.0107812, -0.0107812 ]
+                - [ -0.0113828, -0.0113828 ]
+                - [ -0.012, -0.012 ]
+                - [ -0.0126328, -0.0126328 ]
+                - [ -0.0132813, -0.0132813 ]
+                - [ -0.0139453, -0.0139453 ]
+                - [ -0.014625, -0.014625 ]
+                - [ -0.0153203, -0.0153203 ]
+                - [ -0.0160313, -0.0160313 ]
+                - [ -0.0167578, -0.0167578 ]
+                - [ -0.0175, -0.0175 ]
+                - [ -0.0182578, -0.0182578 ]
+                - [ -0.0190313, -0.0190313 ]
+                - [ -0.0198203, -0.0198203 ]
+                - [ -0.020625, -0.020625 ]
+            c_yi:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ 0, 0 ]
+                - [ 0.00000380772, 0.00000380772 ]
+                - [ 0.0000152309, 0.0000152309 ]
+                - [ 0.0000342695, 0.0000342695 ]
+                - [ 0.0000609235, 0.0000609235 ]
+                - [ 0.0000951929, 0.0000951929 ]
+                - [ 0.000137078, 0.000137078 ]
+                - [ 0.000186578, 0.000186578 ]
+                - [ 0.000243694, 0.000243694 ]
+                - [ 0.000308425, 0.000308425 ]
+                - [ 0.000380772, 0.000380772 ]
+                - [ 0.000460734, 0.000460734 ]
+                - [ 0.000548311, 0.000548311 ]
+                - [ 0.000643504, 0.000643504 ]
+                - [ 0.000746313, 0.000746313 ]
+                - [ 0.000856736, 0.000856736 ]
+                - [ 0.000974776, 0.000974776 ]
+                - [ 0.00110043, 0.00110043 ]
+                - [ 0.0012337, 0.0012337 ]
+                - [ 0.00137459, 0.00137459 ]
+                - [ 0.00152309, 0.00152309 ]
+                - [ 0.0016792, 0.0016792 ]
+                - [ 0.00184294, 0.00184294 ]
+                - [ 0.00201428, 0.00201428 ]
+                - [ 0.00219325, 0.00219325 ]
+                - [ 0.00237982, 0.00237982 ]
+                - [ 0.00257402, 0.00257402 ]
+                - [ 0.00277583, 0.00277583 ]
+                - [ 0.00298525, 0.00298525 ]
+                - [ 0.00320229, 0.00320229 ]
+                - [ 0.00342695, 0.00342695 ]
+                - [ 0.00365922, 0.00365922 ]
+                - [ 0.0038991, 0.0038991 ]
+                - [ 0.0041466, 0.0041466 ]
+                - [ 0.00440172, 0.00440172 ]
+                - [ 0.00466445, 0.00466445 ]
+                - [ 0.0049348, 0.0049348 ]
+                - [ 0.00521277, 0.00521277 ]
+                - [ 0.00549834, 0.00549834 ]
+                - [ 0.00579154, 0.00579154 ]
+                - [ 0.00609235, 0.00609235 ]
+                - [ 0.00640077, 0.00640077 ]
+                - [ 0.00671681, 0.00671681 ]
+                - [ 0.00704047, 0.00704047 ]
+                - [ 0.00737174, 0.00737174 ]
+                - [ 0.00771063, 0.00771063 ]
+                - [ 0.00805713, 0.00805713 ]
+                - [ 0.00841125, 0.00841125 ]
+                - [ 0.00877298, 0.00877298 ]
+                - [ 0.00914233, 0.00914233 ]
+                - [ 0.00951929, 0.00951929 ]
+                - [ 0.00990387, 0.00990387 ]
+                - [ 0.0102961, 0.0102961 ]
+                - [ 0.0106959, 0.0106959 ]
+                - [ 0.0111033, 0.0111033 ]
+                - [ 0.0115183, 0.0115183 ]
+                - [ 0.011941, 0.011941 ]
+                - [ 0.0123713, 0.0123713 ]
+                - [ 0.0128092, 0.0128092 ]
+                - [ 0.0132547, 0.0132547 ]
+                - [ 0.0137078, 0.0137078 ]
+            c_nyi:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ -0, -0 ]
+                - [ -0.00000761544, -0.00000761544 ]
+                - [ -0.0000304617, -0.0000304617 ]
+                - [ -0.0000685389, -0.0000685389 ]
+                - [ -0.000121847, -0.000121847 ]
+                - [ -0.000190386, -0.000190386 ]
+                - [ -0.000274156, -0.000274156 ]
+                - [ -0.000373156, -0.000373156 ]
+                - [ -0.000487388, -0.000487388 ]
+                - [ -0.00061685, -0.00061685 ]
+                - [ -0.000761544, -0.000761544 ]
+                - [ -0.000921468, -0.000921468 ]
+                - [ -0.00109662, -0.00109662 ]
+                - [ -0.00128701, -0.00128701 ]
+                - [ -0.00149263, -0.00149263 ]
+                - [ -0.00171347, -0.00171347 ]
+                - [ -0.00194955, -0.00194955 ]
+                - [ -0.00220086, -0.00220086 ]
+                - [ -0.0024674, -0.0024674 ]
+                - [ -0.00274917, -0.00274917 ]
+                - [ -0.00304617, -0.00304617 ]
+                - [ -0.00335841, -0.00335841 ]
+                - [ -0.00368587, -0.00368587 ]
+                - [ -0.00402857, -0.00402857 ]
+                - [ -0.00438649, -0.00438649 ]
+                - [ -0.00475965, -0.00475965 ]
+                - [ -0.00514803, -0.00514803 ]
+                - [ -0.00555165, -0.00555165 ]
+                - [ -0.0059705, -0.0059705 ]
+                - [ -0.00640458, -0.00640458 ]
+                - [ -0.00685389, -0.00685389 ]
+                - [ -0.00731843, -0.00731843 ]
+                - [ -0.00779821, -0.00779821 ]
+                - [ -0.00829321, -0.00829321 ]
+                - [ -0.00880344, -0.00880344 ]
+                - [ -0.00932891, -0.00932891 ]
+                - [ -0.0098696, -0.0098696 ]
+                - [ -0.0104255, -0.0104255 ]
+                - [ -0.0109967, -0.0109967 ]
+                - [ -0.0115831, -0.0115831 ]
+                - [ -0.0121847, -0.0121847 ]
+                - [ -0.0128015, -0.0128015 ]
+                - [ -0.0134336, -0.0134336 ]
+                - [ -0.0140809, -0.0140809 ]
+                - [ -0.0147435, -0.0147435 ]
+                - [ -0.0154213, -0.0154213 ]
+                - [ -0.0161143, -0.0161143 ]
+                - [ -0.0168225, -0.0168225 ]
+                - [ -0.017546, -0.017546 ]
+                - [ -0.0182847, -0.0182847 ]
+                - [ -0.0190386, -0.0190386 ]
+                - [ -0.0198077, -0.0198077 ]
+                - [ -0.0205921, -0.0205921 ]
+                - [ -0.0213918, -0.0213918 ]
+                - [ -0.0222066, -0.0222066 ]
+                - [ -0.0230367, -0.0230367 ]
+                - [ -0.023882, -0.023882 ]
+                - [ -0.0247425, -0.0247425 ]
+                - [ -0.0256183, -0.0256183 ]
+                - [ -0.0265093, -0.0265093 ]
+                - [ -0.0274156, -0.0274156 ]
+          source:
+            reference_diameter_m: "15 in: docs/physics.md §10 (Aerobee 150/150A, secondary sources, representative)"
+            length: about 303 in (docs/physics.md §10); the sustainer and payload, the booster adds a synthesized 80 in aft
+            fins: "four fins (150A, docs/physics.md §10); cant 0.15 deg: seed, flight 4.81 (docs/physics.md §10); fin 1 on +y (convention)"
+            geometry: "fin root 39 in and tip 27 in: docs/physics.md §10 (150A). Calibrated to seed section 2.4: resonance near 58,000 ft, the fin span 8.40 in (the 150A's is about 16 in; flight 4.81 flew an Aerobee 150), solved by scripts/make_examples.py so that |p_ss|/p_res reaches 1 at 58,000 ft (57999 ft at 38.15 s). Synthesized: leading-edge sweep 12 in (unswept trailing edge), root leading edge at 264 in (trailing edge at the tail, 303 in), tangent-ogive nose of 45 in (3 calibres)"
+            aero.c_n_alpha_per_rad: "measured C_Na (docs/physics.md §10): 0.30-0.33 /deg subsonic (0.30 assigned to M 0 and 0.33 to M 0.8: synthesized assignment), 0.42 at M 1.5, 0.26 at M 4, 0.22 at M 6; linear in Mach between, converted to per rad. Up to M 0.599 (the boost, flown with the booster attached) the booster fins' Barrowman C_Na is added"
+            aero.x_cp_m: "synthesized: Barrowman estimate of `geometry` (rollres aero/estimate). Up to the separation Mach, the boost configuration: the sustainer's measured C_Na at its Barrowman x_cp and the booster's four uncanted fins (synthesized: root 36 in, tip 18 in, span 18 in, sweep 18 in, root leading edge at 347 in) at theirs"
+            aero.c_l_delta_per_rad, aero.c_lp: "synthesized: strip theory on `geometry` (rollres aero/estimate, core/barrowman.hpp); C_lp of the boost rows includes the booster fins (uncanted, so C_ld does not)"
+            aero.c_mq: "synthesized: quasi-steady Barrowman component sum (rollres aero/estimate) about the c.g. at 40 s, x_cg = 4.220 m (boost rows: with the booster fins)"
+            aero.c_a: "synthesized: representative slender finned rocket values, not measured for this vehicle"
+            aero.c_npa: not estimated (0)
+            nonlinear: "synthesized induced roll in the seed's form (docs/physics.md §2): C_lI(alpha_T) sin(4 phi_a) = 0.002 (a/a*)(1 - a/a*) sin(4 phi_a), changing sign at alpha* = 8 deg (peak 0.0005 at 4 deg: the seed scaled flight 4.81's induced roll data by 1/10), an induced side force C_YI = 0.05 a^2 sin(4 phi_a) and yaw moment C_nI = -0.1 a^2 sin(4 phi_a) (a in rad); tabulated every 0.5 deg to 30 deg; no Mach dependence; principal C_N, C_m linear (aero)"
+            mass, propulsion: filled by the service from trajectory.generate.stages
+            structure: "12 joints (seed, flight 4.81, docs/physics.md §10). Synthesized: joint stations 30, 60, 90, 115, 140, 165, 190, 215, 240, 262, 280, 295 in; one point mass block per bay holding the bay's share of the component masses at 40 s (sustainer 72% burnt; fins lumped over 264-303 in); airframe EI = E pi R^3 t with E = 70 GPa and a 0.05 in wall, GJ = EI/1.3; joint stiffness EI / 1 m; slop 0.005 deg"
           fin_structure:
             source: "synthesized for this example, not Aerobee data: the planform of vehicle.geometry.fins, 12 mm thick, a 0.3 m wide solid torque box"
             root_chord_m: 0.9906
@@ -1049,28 +1908,20 @@ components:
             shear_modulus_pa: 26000000000
             torque_box: { root_width_m: 0.3, tip_width_m: 0.3, root_depth_m: 0.012, tip_depth_m: 0.012, gj_root_n_m2: 4000, ei_root_n_m2: 12000 }
         asymmetries:
-          source: "synthesized: small representative manufacturing asymmetries (not from flight 4.81); the c.g. offset lies along the trim direction, the worst orientation of docs/physics.md §4"
-          cg_offset_m: 0.0005
-          cg_offset_angle_deg: 0
+          cg_offset_m: 0.008
+          cg_offset_angle_deg: 107.9
           c_m0: 0.0005
           c_m0_angle_deg: 0
-          thrust_misalignment_deg: 0.05
+          thrust_misalignment_deg: 0.25
           thrust_misalignment_angle_deg: 90
           nozzle_offset_m: 0
           nozzle_offset_angle_deg: 0
+          source: "synthesized (not from flight 4.81). Thrust misalignment 0.25 deg at 90 deg: large enough that an offset can hold resonance under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4), so that the example has a real tolerance. Calibrated to seed section 2.4, for the rigid run lock-in around 40 s and breakout near 43 s: the c.g. offset of 8 mm, about ten times the tolerance, at the worst orientation where it is set (107.9 deg): the rigid run enters the +-5% band at 38.8 s and breaks out at 40.2 s (passes_through); a longer rigid capture was not found with a clean passage (the seed's 3 s). C_m0 0.0005 (representative)"
         trajectory:
-          source:
-            boost: "about 18,000 lbf for 2.5 s (docs/physics.md §10). Synthesized: booster 540 lb loaded, 315 lb burnt out (Isp 200 s gives the 225 lb of propellant from the 45,000 lbf s impulse), 80 in long aft of the sustainer; separation at burnout"
-            sustainer: "about 4,100 lbf for about 52 s, Isp about 198 s, propellant about 1,074 lb, dry mass about 278 lb (docs/physics.md §10). Ignition at boost burnout: docs/physics.md §10 says a boost of about 2.5 s, then a sustainer"
-            payload: "synthesized: 150 lb (the vehicle class), uniform over the first 90 in"
-            inertias: "synthesized from component masses (scripts/make_examples.py): payload 150 lb solid 0-90 in; tanks and airframe 150 lb shell 90-270 in; engine and tail 80 lb solid 270-303 in; fins 4 x 12 lb plates; propellant 1,074 lb solid 95-265 in; booster solid 303-383 in; all 15 in diameter"
-            launch: "synthesized: elevation 87 deg, rail (tower) 43 m, launch altitude 1,219 m (a White Sands-like site; flight 4.81's range is not given in the spec)"
-            nozzle_x_m: "synthesized: at the aft end of each stage (sustainer 303 in, booster 383 in)"
-            end, output_interval_s: "choices, not data: to apogee, sampled every 0.5 s"
           generate:
             launch_elevation_deg: 87
             rail_length_m: 43
-            launch_altitude_m: 1219
+            launch_altitude_m: 0
             end: apogee
             output_interval_s: 0.5
             stages:
@@ -1088,59 +1939,54 @@ components:
                 thrust_n: 18237.7
                 burn_time_s: 52
                 specific_impulse_s: 198
-                loaded: { mass_kg: 681.296, pitch_inertia_kg_m2: 2132.67, roll_inertia_kg_m2: 16.8761, x_cg_m: 4.45994 }
-                burnt_out: { mass_kg: 194.138, pitch_inertia_kg_m2: 1349.86, roll_inertia_kg_m2: 8.03654, x_cg_m: 4.17873 }
+                loaded: { mass_kg: 681.296, pitch_inertia_kg_m2: 2657.17, roll_inertia_kg_m2: 14.4662, x_cg_m: 3.96941 }
+                burnt_out: { mass_kg: 194.138, pitch_inertia_kg_m2: 1800.92, roll_inertia_kg_m2: 5.62668, x_cg_m: 4.56062 }
                 nozzle_x_m: 7.6962
+          source:
+            boost: "about 18,000 lbf for 2.5 s (docs/physics.md §10). Synthesized: booster 540 lb loaded, 315 lb burnt out (Isp 200 s gives the 225 lb of propellant from the 45,000 lbf s impulse), 80 in long aft of the sustainer, four fins; separation at burnout"
+            sustainer: "about 4,100 lbf for about 52 s, Isp about 198 s, propellant about 1,074 lb, dry mass about 278 lb (docs/physics.md §10). Ignition at boost burnout: docs/physics.md §10 says a boost of about 2.5 s, then a sustainer"
+            payload: "synthesized: 150 lb (the vehicle class), uniform over the first 60 in"
+            inertias: "synthesized from component masses (scripts/make_examples.py): payload 150 lb solid 0-60 in; propellant 1,074 lb solid 62-232 in (the tanks behind the payload); tanks and airframe 60 lb shell 60-270 in; engine and tail 170 lb solid 270-303 in (engine, thrust structure, pressurization: the dry mass's split is synthesized, so that the c.g. moves aft as the propellant burns); fins 4 x 12 lb plates; booster solid 303-383 in; all 15 in diameter"
+            launch: "synthesized: elevation 87 deg, rail (tower) 43 m, launch at sea level (flight 4.81's range is not given in the spec)"
+            nozzle_x_m: "synthesized: at the aft end of each stage (sustainer 303 in, booster 383 in)"
+            end, output_interval_s: "choices, not data: to apogee, sampled every 0.5 s"
         options: { aero_model: auto, p_res_form: exact }
     aerobee150_checks:
       summary: "examples/aerobee150.json with design criteria: the peak alpha_T, no lock-in, and a c.g. tolerance margin"
       value:
         vehicle:
           name: Aerobee 150 (flight 4.81 class)
-          source:
-            reference_diameter_m: "15 in: docs/physics.md §10 (Aerobee 150/150A, secondary sources, representative)"
-            length: about 303 in (docs/physics.md §10); the sustainer and payload, the booster adds a synthesized 80 in aft
-            fins: "four fins (150A, docs/physics.md §10); cant 0.15 deg: seed, flight 4.81 (docs/physics.md §10); fin 1 on +y (convention)"
-            geometry: "fin root 39 in, tip 27 in, span 16 in: docs/physics.md §10 (150A). Synthesized: leading-edge sweep 12 in (unswept trailing edge), root leading edge at 264 in (trailing edge at the tail, 303 in), tangent-ogive nose of 45 in (3 calibres)"
-            aero.c_n_alpha_per_rad: "measured C_Na (docs/physics.md §10): 0.30-0.33 /deg subsonic (0.30 assigned to M 0 and 0.33 to M 0.8: synthesized assignment), 0.42 at M 1.5, 0.26 at M 4, 0.22 at M 6; linear in Mach between, converted to per rad"
-            aero.x_cp_m: "synthesized: Barrowman estimate of `geometry` (rollres aero/estimate). Barrowman gives C_Na of about 0.23 /deg subsonic for this geometry, about 25% below the measured value: body lift and the synthesized geometry are the likely causes"
-            aero.c_l_delta_per_rad, aero.c_lp: "synthesized: strip theory on `geometry` (rollres aero/estimate, core/barrowman.hpp)"
-            aero.c_mq: "synthesized: quasi-steady Barrowman component sum (rollres aero/estimate) about the c.g. at 40 s, x_cg = 4.341 m"
-            aero.c_a: "synthesized: representative slender finned rocket values, not measured for this vehicle"
-            aero.c_npa: not estimated (0)
-            mass, propulsion: filled by the service from trajectory.generate.stages
-            structure: "12 joints (seed, flight 4.81, docs/physics.md §10). Synthesized: joint stations 30, 60, 90, 115, 140, 165, 190, 215, 240, 262, 280, 295 in; one point mass block per bay holding the bay's share of the component masses at 40 s (sustainer 72% burnt; fins lumped over 264-303 in); airframe EI = E pi R^3 t with E = 70 GPa and a 0.05 in wall, GJ = EI/1.3; joint stiffness EI / 1 m; slop 0.005 deg. Field names follow core/flex/structure.hpp (h/flex, dba3f9b); the flex wire reader did not exist when this file was built"
           reference_diameter_m: 0.381
           fins: { count: 4, cant_deg: 0.15, fin1_roll_deg: 0 }
           aero:
-            mach: [ 0, 0.5, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
-            c_n_alpha_per_rad: [ 17.1887, 18.263, 18.9076, 19.6443, 21.1176, 21.8542, 24.0642, 22.2308, 18.5638, 14.8969, 13.751, 12.6051 ]
-            x_cp_m: [ 6.0786, 6.09046, 6.10976, 6.1185, 6.38437, 6.46799, 6.62834, 6.41444, 6.06763, 5.77323, 5.51304, 5.27941 ]
-            c_a: [ 0.45, 0.45, 0.47, 0.55, 0.75, 0.74, 0.62, 0.5, 0.38, 0.32, 0.28, 0.26 ]
-            c_mq: [ -775.455, -783.741, -797.66, -804.153, -1081.83, -1220.67, -1637.19, -1127.62, -767.97, -614.73, -527.828, -471.431 ]
-            c_lp: [ -37.53, -38.0702, -38.9776, -39.4009, -57.5038, -66.5553, -93.7097, -60.4893, -37.042, -27.0516, -21.3862, -17.7095 ]
-            c_l_delta_per_rad: [ 17.1419, 17.3886, 17.8031, 17.9965, 26.265, 30.3993, 42.8021, 27.6286, 16.919, 12.3559, 9.7682, 8.08883 ]
-            c_npa: [ 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 ]
+            mach: [ 0, 0.3, 0.599, 0.609, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
+            c_n_alpha_per_rad: [ 30.4569, 31.2219, 32.2505, 18.4972, 18.9076, 19.6443, 21.1176, 21.8542, 24.0642, 22.2308, 18.5638, 14.8969, 13.751, 12.6051 ]
+            x_cp_m: [ 6.67582, 6.64715, 6.64489, 4.7442, 4.75369, 4.75977, 5.74916, 5.98123, 6.35554, 6.02948, 5.52984, 5.13156, 4.79768, 4.51134 ]
+            c_a: [ 0.45, 0.45, 0.4566, 0.457267, 0.47, 0.55, 0.75, 0.74, 0.62, 0.5, 0.38, 0.32, 0.28, 0.26 ]
+            c_mq: [ -2649.61, -2670.55, -2737.64, -389.453, -390.741, -391.572, -629.494, -748.455, -1105.34, -779.911, -550.221, -452.355, -396.856, -360.839 ]
+            c_lp: [ -54.487, -54.9396, -56.3895, -6.00893, -6.04723, -6.07193, -13.1461, -16.6831, -27.2943, -17.6184, -10.789, -7.87919, -6.22905, -5.15814 ]
+            c_l_delta_per_rad: [ 3.73821, 3.74591, 3.7693, 3.77036, 3.79439, 3.80989, 8.24862, 10.468, 17.1261, 11.0548, 6.76968, 4.94387, 3.90848, 3.23653 ]
+            c_npa: [ 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 ]
           geometry:
             reference_diameter_m: 0.381
             nose: { shape: ogive, length_m: 1.143 }
             fins:
-              - { count: 4, root_chord_m: 0.9906, tip_chord_m: 0.6858, span_m: 0.4064, sweep_m: 0.3048, root_le_x_m: 6.7056 }
+              - { count: 4, root_chord_m: 0.9906, tip_chord_m: 0.6858, span_m: 0.213335, sweep_m: 0.3048, root_le_x_m: 6.7056 }
           structure:
             blocks:
-              - { mass_kg: 22.6796, x_m: 0.381, length_m: 0, pitch_inertia_kg_m2: 1.30316, roll_inertia_kg_m2: 0.411525 }
-              - { mass_kg: 22.6796, x_m: 1.143, length_m: 0, pitch_inertia_kg_m2: 1.30316, roll_inertia_kg_m2: 0.411525 }
-              - { mass_kg: 22.6796, x_m: 1.905, length_m: 0, pitch_inertia_kg_m2: 1.30316, roll_inertia_kg_m2: 0.411525 }
-              - { mass_kg: 25.4313, x_m: 2.6434, length_m: 0, pitch_inertia_kg_m2: 1.08527, roll_inertia_kg_m2: 0.461454 }
-              - { mass_kg: 29.4266, x_m: 3.2385, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 3.8735, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 4.5085, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 5.1435, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 5.7785, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 25.8954, x_m: 6.3754, length_m: 0, pitch_inertia_kg_m2: 0.908775, roll_inertia_kg_m2: 0.469876 }
-              - { mass_kg: 25.3496, x_m: 6.90326, length_m: 0, pitch_inertia_kg_m2: 0.671559, roll_inertia_kg_m2: 0.459972 }
-              - { mass_kg: 24.8683, x_m: 7.3025, length_m: 0, pitch_inertia_kg_m2: 0.526444, roll_inertia_kg_m2: 0.451238 }
-              - { mass_kg: 13.2631, x_m: 7.5946, length_m: 0, pitch_inertia_kg_m2: 0.165966, roll_inertia_kg_m2: 0.24066 }
+              - { mass_kg: 34.0194, x_m: 0.381, length_m: 0, pitch_inertia_kg_m2: 1.95474, roll_inertia_kg_m2: 0.617287 }
+              - { mass_kg: 34.0194, x_m: 1.143, length_m: 0, pitch_inertia_kg_m2: 1.95474, roll_inertia_kg_m2: 0.617287 }
+              - { mass_kg: 26.2619, x_m: 1.92664, length_m: 0, pitch_inertia_kg_m2: 1.509, roll_inertia_kg_m2: 0.476526 }
+              - { mass_kg: 23.2167, x_m: 2.6035, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 3.2385, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 3.8735, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 4.5085, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 5.1435, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 16.8242, x_m: 5.69647, length_m: 0, pitch_inertia_kg_m2: 0.717965, roll_inertia_kg_m2: 0.305277 }
+              - { mass_kg: 2.85115, x_m: 6.3754, length_m: 0, pitch_inertia_kg_m2: 0.100058, roll_inertia_kg_m2: 0.0517345 }
+              - { mass_kg: 33.3359, x_m: 6.95747, length_m: 0, pitch_inertia_kg_m2: 0.883132, roll_inertia_kg_m2: 0.604885 }
+              - { mass_kg: 43.4243, x_m: 7.3025, length_m: 0, pitch_inertia_kg_m2: 0.919263, roll_inertia_kg_m2: 0.78794 }
+              - { mass_kg: 23.1596, x_m: 7.5946, length_m: 0, pitch_inertia_kg_m2: 0.289806, roll_inertia_kg_m2: 0.420235 }
             segments:
               - { x_start_m: 0, x_end_m: 0.762, ei_y_n_m2: 1930800, ei_z_n_m2: 1930800, gj_n_m2: 1485230 }
               - { x_start_m: 0.762, x_end_m: 1.524, ei_y_n_m2: 1930800, ei_z_n_m2: 1930800, gj_n_m2: 1485230 }
@@ -1168,29 +2014,231 @@ components:
               - { name: J10, x_m: 6.6548, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
               - { name: J11, x_m: 7.112, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
               - { name: J12, x_m: 7.493, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
+          nonlinear:
+            c_li:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ 0, 0 ]
+                - [ 0.000117187, 0.000117187 ]
+                - [ 0.00021875, 0.00021875 ]
+                - [ 0.000304687, 0.000304687 ]
+                - [ 0.000375, 0.000375 ]
+                - [ 0.000429688, 0.000429688 ]
+                - [ 0.00046875, 0.00046875 ]
+                - [ 0.000492188, 0.000492188 ]
+                - [ 0.0005, 0.0005 ]
+                - [ 0.000492188, 0.000492188 ]
+                - [ 0.00046875, 0.00046875 ]
+                - [ 0.000429687, 0.000429687 ]
+                - [ 0.000375, 0.000375 ]
+                - [ 0.000304688, 0.000304688 ]
+                - [ 0.00021875, 0.00021875 ]
+                - [ 0.000117188, 0.000117188 ]
+                - [ 0, 0 ]
+                - [ -0.000132813, -0.000132813 ]
+                - [ -0.00028125, -0.00028125 ]
+                - [ -0.000445312, -0.000445312 ]
+                - [ -0.000625, -0.000625 ]
+                - [ -0.000820313, -0.000820313 ]
+                - [ -0.00103125, -0.00103125 ]
+                - [ -0.00125781, -0.00125781 ]
+                - [ -0.0015, -0.0015 ]
+                - [ -0.00175781, -0.00175781 ]
+                - [ -0.00203125, -0.00203125 ]
+                - [ -0.00232031, -0.00232031 ]
+                - [ -0.002625, -0.002625 ]
+                - [ -0.00294531, -0.00294531 ]
+                - [ -0.00328125, -0.00328125 ]
+                - [ -0.00363281, -0.00363281 ]
+                - [ -0.004, -0.004 ]
+                - [ -0.00438281, -0.00438281 ]
+                - [ -0.00478125, -0.00478125 ]
+                - [ -0.00519531, -0.00519531 ]
+                - [ -0.005625, -0.005625 ]
+                - [ -0.00607031, -0.00607031 ]
+                - [ -0.00653125, -0.00653125 ]
+                - [ -0.00700781, -0.00700781 ]
+                - [ -0.0075, -0.0075 ]
+                - [ -0.00800781, -0.00800781 ]
+                - [ -0.00853125, -0.00853125 ]
+                - [ -0.00907031, -0.00907031 ]
+                - [ -0.009625, -0.009625 ]
+                - [ -0.0101953, -0.0101953 ]
+                - [ -0.0107812, -0.0107812 ]
+                - [ -0.0113828, -0.0113828 ]
+                - [ -0.012, -0.012 ]
+                - [ -0.0126328, -0.0126328 ]
+                - [ -0.0132813, -0.0132813 ]
+                - [ -0.0139453, -0.0139453 ]
+                - [ -0.014625, -0.014625 ]
+                - [ -0.0153203, -0.0153203 ]
+                - [ -0.0160313, -0.0160313 ]
+                - [ -0.0167578, -0.0167578 ]
+                - [ -0.0175, -0.0175 ]
+                - [ -0.0182578, -0.0182578 ]
+                - [ -0.0190313, -0.0190313 ]
+                - [ -0.0198203, -0.0198203 ]
+                - [ -0.020625, -0.020625 ]
+            c_yi:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ 0, 0 ]
+                - [ 0.00000380772, 0.00000380772 ]
+                - [ 0.0000152309, 0.0000152309 ]
+                - [ 0.0000342695, 0.0000342695 ]
+                - [ 0.0000609235, 0.0000609235 ]
+                - [ 0.0000951929, 0.0000951929 ]
+                - [ 0.000137078, 0.000137078 ]
+                - [ 0.000186578, 0.000186578 ]
+                - [ 0.000243694, 0.000243694 ]
+                - [ 0.000308425, 0.000308425 ]
+                - [ 0.000380772, 0.000380772 ]
+                - [ 0.000460734, 0.000460734 ]
+                - [ 0.000548311, 0.000548311 ]
+                - [ 0.000643504, 0.000643504 ]
+                - [ 0.000746313, 0.000746313 ]
+                - [ 0.000856736, 0.000856736 ]
+                - [ 0.000974776, 0.000974776 ]
+                - [ 0.00110043, 0.00110043 ]
+                - [ 0.0012337, 0.0012337 ]
+                - [ 0.00137459, 0.00137459 ]
+                - [ 0.00152309, 0.00152309 ]
+                - [ 0.0016792, 0.0016792 ]
+                - [ 0.00184294, 0.00184294 ]
+                - [ 0.00201428, 0.00201428 ]
+                - [ 0.00219325, 0.00219325 ]
+                - [ 0.00237982, 0.00237982 ]
+                - [ 0.00257402, 0.00257402 ]
+                - [ 0.00277583, 0.00277583 ]
+                - [ 0.00298525, 0.00298525 ]
+                - [ 0.00320229, 0.00320229 ]
+                - [ 0.00342695, 0.00342695 ]
+                - [ 0.00365922, 0.00365922 ]
+                - [ 0.0038991, 0.0038991 ]
+                - [ 0.0041466, 0.0041466 ]
+                - [ 0.00440172, 0.00440172 ]
+                - [ 0.00466445, 0.00466445 ]
+                - [ 0.0049348, 0.0049348 ]
+                - [ 0.00521277, 0.00521277 ]
+                - [ 0.00549834, 0.00549834 ]
+                - [ 0.00579154, 0.00579154 ]
+                - [ 0.00609235, 0.00609235 ]
+                - [ 0.00640077, 0.00640077 ]
+                - [ 0.00671681, 0.00671681 ]
+                - [ 0.00704047, 0.00704047 ]
+                - [ 0.00737174, 0.00737174 ]
+                - [ 0.00771063, 0.00771063 ]
+                - [ 0.00805713, 0.00805713 ]
+                - [ 0.00841125, 0.00841125 ]
+                - [ 0.00877298, 0.00877298 ]
+                - [ 0.00914233, 0.00914233 ]
+                - [ 0.00951929, 0.00951929 ]
+                - [ 0.00990387, 0.00990387 ]
+                - [ 0.0102961, 0.0102961 ]
+                - [ 0.0106959, 0.0106959 ]
+                - [ 0.0111033, 0.0111033 ]
+                - [ 0.0115183, 0.0115183 ]
+                - [ 0.011941, 0.011941 ]
+                - [ 0.0123713, 0.0123713 ]
+                - [ 0.0128092, 0.0128092 ]
+                - [ 0.0132547, 0.0132547 ]
+                - [ 0.0137078, 0.0137078 ]
+            c_nyi:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ -0, -0 ]
+                - [ -0.00000761544, -0.00000761544 ]
+                - [ -0.0000304617, -0.0000304617 ]
+                - [ -0.0000685389, -0.0000685389 ]
+                - [ -0.000121847, -0.000121847 ]
+                - [ -0.000190386, -0.000190386 ]
+                - [ -0.000274156, -0.000274156 ]
+                - [ -0.000373156, -0.000373156 ]
+                - [ -0.000487388, -0.000487388 ]
+                - [ -0.00061685, -0.00061685 ]
+                - [ -0.000761544, -0.000761544 ]
+                - [ -0.000921468, -0.000921468 ]
+                - [ -0.00109662, -0.00109662 ]
+                - [ -0.00128701, -0.00128701 ]
+                - [ -0.00149263, -0.00149263 ]
+                - [ -0.00171347, -0.00171347 ]
+                - [ -0.00194955, -0.00194955 ]
+                - [ -0.00220086, -0.00220086 ]
+                - [ -0.0024674, -0.0024674 ]
+                - [ -0.00274917, -0.00274917 ]
+                - [ -0.00304617, -0.00304617 ]
+                - [ -0.00335841, -0.00335841 ]
+                - [ -0.00368587, -0.00368587 ]
+                - [ -0.00402857, -0.00402857 ]
+                - [ -0.00438649, -0.00438649 ]
+                - [ -0.00475965, -0.00475965 ]
+                - [ -0.00514803, -0.00514803 ]
+                - [ -0.00555165, -0.00555165 ]
+                - [ -0.0059705, -0.0059705 ]
+                - [ -0.00640458, -0.00640458 ]
+                - [ -0.00685389, -0.00685389 ]
+                - [ -0.00731843, -0.00731843 ]
+                - [ -0.00779821, -0.00779821 ]
+                - [ -0.00829321, -0.00829321 ]
+                - [ -0.00880344, -0.00880344 ]
+                - [ -0.00932891, -0.00932891 ]
+                - [ -0.0098696, -0.0098696 ]
+                - [ -0.0104255, -0.0104255 ]
+                - [ -0.0109967, -0.0109967 ]
+                - [ -0.0115831, -0.0115831 ]
+                - [ -0.0121847, -0.0121847 ]
+                - [ -0.0128015, -0.0128015 ]
+                - [ -0.0134336, -0.0134336 ]
+                - [ -0.0140809, -0.0140809 ]
+                - [ -0.0147435, -0.0147435 ]
+                - [ -0.0154213, -0.0154213 ]
+                - [ -0.0161143, -0.0161143 ]
+                - [ -0.0168225, -0.0168225 ]
+                - [ -0.017546, -0.017546 ]
+                - [ -0.0182847, -0.0182847 ]
+                - [ -0.0190386, -0.0190386 ]
+                - [ -0.0198077, -0.0198077 ]
+                - [ -0.0205921, -0.0205921 ]
+                - [ -0.0213918, -0.0213918 ]
+                - [ -0.0222066, -0.0222066 ]
+                - [ -0.0230367, -0.0230367 ]
+                - [ -0.023882, -0.023882 ]
+                - [ -0.0247425, -0.0247425 ]
+                - [ -0.0256183, -0.0256183 ]
+                - [ -0.0265093, -0.0265093 ]
+                - [ -0.0274156, -0.0274156 ]
+          source:
+            reference_diameter_m: "15 in: docs/physics.md §10 (Aerobee 150/150A, secondary sources, representative)"
+            length: about 303 in (docs/physics.md §10); the sustainer and payload, the booster adds a synthesized 80 in aft
+            fins: "four fins (150A, docs/physics.md §10); cant 0.15 deg: seed, flight 4.81 (docs/physics.md §10); fin 1 on +y (convention)"
+            geometry: "fin root 39 in and tip 27 in: docs/physics.md §10 (150A). Calibrated to seed section 2.4: resonance near 58,000 ft, the fin span 8.40 in (the 150A's is about 16 in; flight 4.81 flew an Aerobee 150), solved by scripts/make_examples.py so that |p_ss|/p_res reaches 1 at 58,000 ft (57999 ft at 38.15 s). Synthesized: leading-edge sweep 12 in (unswept trailing edge), root leading edge at 264 in (trailing edge at the tail, 303 in), tangent-ogive nose of 45 in (3 calibres)"
+            aero.c_n_alpha_per_rad: "measured C_Na (docs/physics.md §10): 0.30-0.33 /deg subsonic (0.30 assigned to M 0 and 0.33 to M 0.8: synthesized assignment), 0.42 at M 1.5, 0.26 at M 4, 0.22 at M 6; linear in Mach between, converted to per rad. Up to M 0.599 (the boost, flown with the booster attached) the booster fins' Barrowman C_Na is added"
+            aero.x_cp_m: "synthesized: Barrowman estimate of `geometry` (rollres aero/estimate). Up to the separation Mach, the boost configuration: the sustainer's measured C_Na at its Barrowman x_cp and the booster's four uncanted fins (synthesized: root 36 in, tip 18 in, span 18 in, sweep 18 in, root leading edge at 347 in) at theirs"
+            aero.c_l_delta_per_rad, aero.c_lp: "synthesized: strip theory on `geometry` (rollres aero/estimate, core/barrowman.hpp); C_lp of the boost rows includes the booster fins (uncanted, so C_ld does not)"
+            aero.c_mq: "synthesized: quasi-steady Barrowman component sum (rollres aero/estimate) about the c.g. at 40 s, x_cg = 4.220 m (boost rows: with the booster fins)"
+            aero.c_a: "synthesized: representative slender finned rocket values, not measured for this vehicle"
+            aero.c_npa: not estimated (0)
+            nonlinear: "synthesized induced roll in the seed's form (docs/physics.md §2): C_lI(alpha_T) sin(4 phi_a) = 0.002 (a/a*)(1 - a/a*) sin(4 phi_a), changing sign at alpha* = 8 deg (peak 0.0005 at 4 deg: the seed scaled flight 4.81's induced roll data by 1/10), an induced side force C_YI = 0.05 a^2 sin(4 phi_a) and yaw moment C_nI = -0.1 a^2 sin(4 phi_a) (a in rad); tabulated every 0.5 deg to 30 deg; no Mach dependence; principal C_N, C_m linear (aero)"
+            mass, propulsion: filled by the service from trajectory.generate.stages
+            structure: "12 joints (seed, flight 4.81, docs/physics.md §10). Synthesized: joint stations 30, 60, 90, 115, 140, 165, 190, 215, 240, 262, 280, 295 in; one point mass block per bay holding the bay's share of the component masses at 40 s (sustainer 72% burnt; fins lumped over 264-303 in); airframe EI = E pi R^3 t with E = 70 GPa and a 0.05 in wall, GJ = EI/1.3; joint stiffness EI / 1 m; slop 0.005 deg"
         asymmetries:
-          source: "synthesized: small representative manufacturing asymmetries (not from flight 4.81); the c.g. offset lies along the trim direction, the worst orientation of docs/physics.md §4"
-          cg_offset_m: 0.0005
-          cg_offset_angle_deg: 0
+          cg_offset_m: 0.008
+          cg_offset_angle_deg: 107.9
           c_m0: 0.0005
           c_m0_angle_deg: 0
-          thrust_misalignment_deg: 0.05
+          thrust_misalignment_deg: 0.25
           thrust_misalignment_angle_deg: 90
           nozzle_offset_m: 0
           nozzle_offset_angle_deg: 0
+          source: "synthesized (not from flight 4.81). Thrust misalignment 0.25 deg at 90 deg: large enough that an offset can hold resonance under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4), so that the example has a real tolerance. Calibrated to seed section 2.4, for the rigid run lock-in around 40 s and breakout near 43 s: the c.g. offset of 8 mm, about ten times the tolerance, at the worst orientation where it is set (107.9 deg): the rigid run enters the +-5% band at 38.8 s and breaks out at 40.2 s (passes_through); a longer rigid capture was not found with a clean passage (the seed's 3 s). C_m0 0.0005 (representative)"
         trajectory:
-          source:
-            boost: "about 18,000 lbf for 2.5 s (docs/physics.md §10). Synthesized: booster 540 lb loaded, 315 lb burnt out (Isp 200 s gives the 225 lb of propellant from the 45,000 lbf s impulse), 80 in long aft of the sustainer; separation at burnout"
-            sustainer: "about 4,100 lbf for about 52 s, Isp about 198 s, propellant about 1,074 lb, dry mass about 278 lb (docs/physics.md §10). Ignition at boost burnout: docs/physics.md §10 says a boost of about 2.5 s, then a sustainer"
-            payload: "synthesized: 150 lb (the vehicle class), uniform over the first 90 in"
-            inertias: "synthesized from component masses (scripts/make_examples.py): payload 150 lb solid 0-90 in; tanks and airframe 150 lb shell 90-270 in; engine and tail 80 lb solid 270-303 in; fins 4 x 12 lb plates; propellant 1,074 lb solid 95-265 in; booster solid 303-383 in; all 15 in diameter"
-            launch: "synthesized: elevation 87 deg, rail (tower) 43 m, launch altitude 1,219 m (a White Sands-like site; flight 4.81's range is not given in the spec)"
-            nozzle_x_m: "synthesized: at the aft end of each stage (sustainer 303 in, booster 383 in)"
-            end, output_interval_s: "choices, not data: to apogee, sampled every 0.5 s"
           generate:
             launch_elevation_deg: 87
             rail_length_m: 43
-            launch_altitude_m: 1219
+            launch_altitude_m: 0
             end: apogee
             output_interval_s: 0.5
             stages:
@@ -1208,9 +2256,17 @@ components:
                 thrust_n: 18237.7
                 burn_time_s: 52
                 specific_impulse_s: 198
-                loaded: { mass_kg: 681.296, pitch_inertia_kg_m2: 2132.67, roll_inertia_kg_m2: 16.8761, x_cg_m: 4.45994 }
-                burnt_out: { mass_kg: 194.138, pitch_inertia_kg_m2: 1349.86, roll_inertia_kg_m2: 8.03654, x_cg_m: 4.17873 }
+                loaded: { mass_kg: 681.296, pitch_inertia_kg_m2: 2657.17, roll_inertia_kg_m2: 14.4662, x_cg_m: 3.96941 }
+                burnt_out: { mass_kg: 194.138, pitch_inertia_kg_m2: 1800.92, roll_inertia_kg_m2: 5.62668, x_cg_m: 4.56062 }
                 nozzle_x_m: 7.6962
+          source:
+            boost: "about 18,000 lbf for 2.5 s (docs/physics.md §10). Synthesized: booster 540 lb loaded, 315 lb burnt out (Isp 200 s gives the 225 lb of propellant from the 45,000 lbf s impulse), 80 in long aft of the sustainer, four fins; separation at burnout"
+            sustainer: "about 4,100 lbf for about 52 s, Isp about 198 s, propellant about 1,074 lb, dry mass about 278 lb (docs/physics.md §10). Ignition at boost burnout: docs/physics.md §10 says a boost of about 2.5 s, then a sustainer"
+            payload: "synthesized: 150 lb (the vehicle class), uniform over the first 60 in"
+            inertias: "synthesized from component masses (scripts/make_examples.py): payload 150 lb solid 0-60 in; propellant 1,074 lb solid 62-232 in (the tanks behind the payload); tanks and airframe 60 lb shell 60-270 in; engine and tail 170 lb solid 270-303 in (engine, thrust structure, pressurization: the dry mass's split is synthesized, so that the c.g. moves aft as the propellant burns); fins 4 x 12 lb plates; booster solid 303-383 in; all 15 in diameter"
+            launch: "synthesized: elevation 87 deg, rail (tower) 43 m, launch at sea level (flight 4.81's range is not given in the spec)"
+            nozzle_x_m: "synthesized: at the aft end of each stage (sustainer 303 in, booster 383 in)"
+            end, output_interval_s: "choices, not data: to apogee, sampled every 0.5 s"
         options: { aero_model: auto, p_res_form: exact }
         criteria:
           - { kind: max_alpha_t, max_alpha_t_deg: 5 }
@@ -1639,7 +2695,7 @@ components:
         orientation_samples: {type: integer, minimum: 3, maximum: 3600, default: 16, description: 'worst-orientation search, then bisection on the slope'}
         validity_guards: {type: boolean, default: true, description: 'the validity rules of docs/physics.md §4: a point whose steady solution does not hold is reported with its reason (trim_out_of_range, near_singular, discontinuity) and never sets a tolerance; off only to compare'}
         max_trim_deg: {type: number, exclusiveMinimum: 0, maximum: 90, default: 15, description: 'trim_out_of_range above this linear resonant trim; for nonlinear aerodynamics the tables'' angle range is the bound (and this one for any part still linear)'}
-        near_singular_fraction: {type: number, minimum: 0, maximum: 1, default: 0.1, description: 'near_singular when the damping denominator |p b + pdot_res| is below this fraction of |p b|'}
+        near_singular_fraction: {type: number, minimum: 0, maximum: 1, default: 0.1, description: 'near_singular when the damping denominator p b + pdot_res is below this fraction of p b: near zero, or past it (the spin''s rate of change overwhelms the damping, so no steady trim settles)'}
         discontinuity_guard_s: {type: number, minimum: 0, maximum: 100, default: 0.05, description: 'discontinuity: a two-sided point within this of a jump in thrust or mass (at least derivative_step_s); each side of a jump is evaluated one-sidedly, with one-sided pdot_res'}
         refine: {type: boolean, default: true, description: 'refine the time grid around the minimizing time (criterion minimum) until the tolerance changes by less than refine_change'}
         refine_change: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.01}
@@ -1671,15 +2727,19 @@ components:
             side: {type: string, enum: [two_sided, before, after], description: 'before/after: set on one side of a jump in thrust or mass'}
             rests_on:
               type: object
-              description: 'what the tolerance rests on, for the orientation that sets it: the samples that hold an offset and the span around the grid minimum where dcg_req stays within 10% of it'
+              description: 'what the tolerance rests on, for the orientation that sets it: the samples that hold an offset, the run of valid ones around the grid minimum (run_*), and the span inside it where dcg_req stays within 10% of the minimum (span_*)'
               properties:
                 samples_holding_offset: {type: integer}
                 fraction_holding_offset: {type: number}
+                run_samples: {type: integer}
+                run_s: {type: number}
+                run_start_s: {type: number}
+                run_end_s: {type: number}
                 span_samples: {type: integer}
                 span_s: {type: number}
                 span_start_s: {type: number}
                 span_end_s: {type: number}
-            fragile: {type: boolean, description: 'fragile_tolerance: it rests on fewer than 3 samples within 10% of the minimum, or on one side of a jump (also in the warnings)'}
+            fragile: {type: boolean, description: 'fragile_tolerance: its run holds fewer than 3 valid samples, or it rests on one side of a jump (also in the warnings)'}
             fragile_reason: {type: [string, 'null']}
             refinement:
               type: object
@@ -1714,8 +2774,9 @@ components:
               min_dcg_m: {type: [number, 'null']}
               min_time_s: {type: [number, 'null']}
               min_side: {type: string}
-              span_within_10_percent:
+              run:
                 type: [object, 'null']
+                description: 'the contiguous valid samples holding an offset around the minimum, and what bounds them (a status, or the window''s edge)'
                 properties:
                   start_s: {type: number}
                   end_s: {type: number}
@@ -1724,6 +2785,13 @@ components:
                   one_sided: {type: boolean}
                   bounded_before_by: {type: string}
                   bounded_after_by: {type: string}
+              span_within_10_percent:
+                type: [object, 'null']
+                properties:
+                  start_s: {type: number}
+                  end_s: {type: number}
+                  duration_s: {type: number}
+                  samples: {type: integer}
         jumps_s: {type: array, items: {type: number}, description: 'jumps in thrust or mass inside the window (each evaluated on both sides)'}
         criterion:
           type: object

@@ -70,15 +70,20 @@ json support_json(const core::CgToleranceResult& r, const std::vector<double>& g
     json counts = json::object();
     for (std::size_t k = 0; k < s.status_counts.size(); ++k)
       if (s.status_counts[k]) counts[core::to_string(static_cast<core::CgPointStatus>(k))] = s.status_counts[k];
-    json span = nullptr;
-    if (s.holding > 0)
+    json run = nullptr, span = nullptr;
+    if (s.holding > 0) {
+      run = {{"start_s", s.run_start_s},
+             {"end_s", s.run_end_s},
+             {"duration_s", s.run_end_s - s.run_start_s},
+             {"samples", s.run_samples},
+             {"one_sided", s.run_one_sided},
+             {"bounded_before_by", s.open_before ? json("window_start") : json(core::to_string(s.bounded_before))},
+             {"bounded_after_by", s.open_after ? json("window_end") : json(core::to_string(s.bounded_after))}};
       span = {{"start_s", s.span_start_s},
               {"end_s", s.span_end_s},
               {"duration_s", s.span_end_s - s.span_start_s},
-              {"samples", s.span_samples},
-              {"one_sided", s.span_one_sided},
-              {"bounded_before_by", s.open_before ? json("window_start") : json(core::to_string(s.bounded_before))},
-              {"bounded_after_by", s.open_after ? json("window_end") : json(core::to_string(s.bounded_after))}};
+              {"samples", s.span_samples}};
+    }
     out.push_back({{"gamma_deg", rad_to_deg(gam[j])},
                    {"samples", s.samples},
                    {"holding_offset", s.holding},
@@ -87,6 +92,7 @@ json support_json(const core::CgToleranceResult& r, const std::vector<double>& g
                    {"min_dcg_m", finite(s.min_dcg_m)},
                    {"min_time_s", s.holding > 0 ? json(s.min_time_s) : json()},
                    {"min_side", core::to_string(s.min_side)},
+                   {"run", std::move(run)},
                    {"span_within_10_percent", std::move(span)}});
   }
   return out;
@@ -114,6 +120,10 @@ json tolerance_json(const core::CgToleranceResult& r, const CgRequest& req) {
           {"point_status", core::to_string(r.tolerance_point_status)},
           {"rests_on", {{"samples_holding_offset", s.holding},
                         {"fraction_holding_offset", s.fraction},
+                        {"run_samples", s.run_samples},
+                        {"run_s", s.run_end_s - s.run_start_s},
+                        {"run_start_s", s.run_start_s},
+                        {"run_end_s", s.run_end_s},
                         {"span_samples", s.span_samples},
                         {"span_s", s.span_end_s - s.span_start_s},
                         {"span_start_s", s.span_start_s},

@@ -284,7 +284,9 @@ void CgHistory::apply_guards(RequiredOffset& o, double alpha_r, double t, Side s
   if (side == Side::two_sided)
     for (double b : flight_.jumps()) near_jump |= std::fabs(t - b) <= guard;
   if (near_jump) o.status = CgPointStatus::discontinuity;
-  else if (!(std::fabs(o.damping_ratio) >= options_.near_singular_fraction)) o.status = CgPointStatus::near_singular;
+  // The denominator p b + pdot within the fraction of zero, or past it (the spin's rate of change
+  // overwhelms the damping: the trim would lead instead of lag, and no steady trim settles).
+  else if (!(o.damping_ratio >= options_.near_singular_fraction)) o.status = CgPointStatus::near_singular;
   else if (alpha_r > trim_bound_rad_) o.status = CgPointStatus::trim_out_of_range;
   else return;
   o.dcg_m = kNaN;

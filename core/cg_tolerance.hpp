@@ -17,16 +17,17 @@
 // Validity (docs/physics.md §4, step 3): a point whose steady solution does not hold is
 // reported with a named status and never sets a tolerance: the resonant trim beyond
 // max_trim_rad (linear) or beyond the nonlinear tables' angle range (trim_out_of_range), a
-// damping denominator p b + pdot within near_singular_fraction of zero (near_singular), or a
+// damping denominator p b + pdot within near_singular_fraction of zero or past it, the spin's
+// rate of change overwhelming the damping (near_singular), or a
 // point within discontinuity_guard_s of a jump in thrust or mass (discontinuity). Each side
 // of a jump is evaluated one-sidedly (Side::before, Side::after), with pdot_res taken on that
 // side only.
 //
 // The tolerance says what it rests on (CgSupport, per orientation): the samples that hold an
-// offset, and the span around the minimum where dcg_req stays within 10% of it. The grid is
-// refined around the minimizing time until the tolerance changes by less than
-// refine_change; fragile_tolerance is raised when it rests on fewer than 3 samples or on one
-// side of a discontinuity. When no valid time holds an offset the outcome is
+// offset (count, fraction, and the run of valid ones around the minimum), and the span around
+// the minimum where dcg_req stays within 10% of it. The grid is refined around the
+// minimizing time until the tolerance changes by less than refine_change; fragile_tolerance
+// is raised when the run holds fewer than 3 samples or rests on one side of a discontinuity. When no valid time holds an offset the outcome is
 // no_offset_holds_anywhere, with the lock-in margin: the largest retarding torque any offset
 // can give, K1^2 / (4 K2), against the surplus D_t, at its closest approach.
 //
@@ -77,7 +78,7 @@ struct CgToleranceOptions {
   // Validity guards (off only to measure what they cost, bench/bench_cg_tolerance).
   bool validity_guards = true;
   double max_trim_rad = units::deg_to_rad(15.0);  // linear resonant trim bound (trim_out_of_range)
-  double near_singular_fraction = 0.1;  // near_singular: |p b + pdot| < this |p b|
+  double near_singular_fraction = 0.1;  // near_singular: (p b + pdot) / (p b) below this (near zero, or past it)
   double discontinuity_guard_s = 0.05;  // discontinuity: within this of a jump (at least the derivative step)
   // Refinement of the grid around the minimizing time (criterion minimum).
   bool refine = true;
@@ -194,13 +195,17 @@ struct CgSupport {
   double min_dcg_m = 0;        // NaN when no point holds an offset
   double min_time_s = 0;
   Side min_side = Side::two_sided;
-  // The contiguous run of points around the minimum where dcg_req <= 1.1 min.
-  std::size_t span_samples = 0;
-  double span_start_s = 0, span_end_s = 0;
-  bool span_one_sided = false;  // the run holds a point evaluated on one side of a jump, or ends at
-                                // a point set aside as a discontinuity
+  // The run: the contiguous valid points around the minimum that hold an offset (what the
+  // tolerance rests on), not crossing from one side of a jump to the other.
+  std::size_t run_samples = 0;
+  double run_start_s = 0, run_end_s = 0;
+  bool run_one_sided = false;  // the run holds a point evaluated on one side of a jump, or ends at
+                               // a point set aside as a discontinuity
   CgPointStatus bounded_before = CgPointStatus::no_trim, bounded_after = CgPointStatus::no_trim;
   bool open_before = true, open_after = true;  // the run reaches the window's edge
+  // The span: the part of the run where dcg_req stays within 10% of the minimum.
+  std::size_t span_samples = 0;
+  double span_start_s = 0, span_end_s = 0;
 };
 
 // The refinement of the grid around the minimizing time.

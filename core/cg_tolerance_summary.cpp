@@ -17,7 +17,7 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kSpanFraction = 1.1;    // the span around the minimum: dcg_req within 10% of it
-constexpr std::size_t kFewSamples = 3;  // fragile_tolerance below this many samples in the span
+constexpr std::size_t kFewSamples = 3;  // fragile_tolerance below this many samples in the run
 constexpr int kStatusCount = 7;          // CgPointStatus values
 
 struct Best {
@@ -178,27 +178,33 @@ void find_meetings(const CgHistory& hist, CgToleranceResult& res) {
   }
 }
 
-// The run of points around member j's minimum at i_min where dcg_req <= 1.1 min, not
-// crossing from one side of a jump to the other.
-void span_of(const std::vector<CgTimePoint>& h, std::size_t j, std::size_t i_min, CgSupport& s) {
-  auto in_span = [&](std::size_t i) {
-    const RequiredOffset& o = h[i].family[j].offset;
-    return holds_offset(o.status) && o.dcg_m <= kSpanFraction * s.min_dcg_m;
-  };
+// Around member j's minimum at i_min: the run of valid points holding an offset and, inside
+// it, the span where dcg_req <= 1.1 min; neither crosses from one side of a jump to the other.
+void run_and_span(const std::vector<CgTimePoint>& h, std::size_t j, std::size_t i_min, CgSupport& s) {
+  auto holds = [&](std::size_t i) { return holds_offset(h[i].family[j].offset.status); };
+  auto near_min = [&](std::size_t i) { return holds(i) && h[i].family[j].offset.dcg_m <= kSpanFraction * s.min_dcg_m; };
   auto across_jump = [&](std::size_t a) { return h[a].side == Side::before && h[a + 1].side == Side::after; };
-  std::size_t lo = i_min, hi = i_min;
-  while (lo > 0 && !across_jump(lo - 1) && in_span(lo - 1)) --lo;
-  while (hi + 1 < h.size() && !across_jump(hi) && in_span(hi + 1)) ++hi;
-  s.span_samples = hi - lo + 1;
-  s.span_start_s = h[lo].time_s;
-  s.span_end_s = h[hi].time_s;
-  for (std::size_t i = lo; i <= hi; ++i) s.span_one_sided |= h[i].side != Side::two_sided;
+  auto extent = [&](auto&& in) {
+    std::size_t lo = i_min, hi = i_min;
+    while (lo > 0 && !across_jump(lo - 1) && in(lo - 1)) --lo;
+    while (hi + 1 < h.size() && !across_jump(hi) && in(hi + 1)) ++hi;
+    return std::pair{lo, hi};
+  };
+  const auto [lo, hi] = extent(holds);
+  s.run_samples = hi - lo + 1;
+  s.run_start_s = h[lo].time_s;
+  s.run_end_s = h[hi].time_s;
+  for (std::size_t i = lo; i <= hi; ++i) s.run_one_sided |= h[i].side != Side::two_sided;
   s.open_before = lo == 0;
   s.open_after = hi + 1 == h.size();
   if (!s.open_before) s.bounded_before = h[lo - 1].family[j].offset.status;
   if (!s.open_after) s.bounded_after = h[hi + 1].family[j].offset.status;
-  s.span_one_sided |= (!s.open_before && (s.bounded_before == CgPointStatus::discontinuity || across_jump(lo - 1))) ||
-                      (!s.open_after && (s.bounded_after == CgPointStatus::discontinuity || across_jump(hi)));
+  s.run_one_sided |= (!s.open_before && (s.bounded_before == CgPointStatus::discontinuity || across_jump(lo - 1))) ||
+                     (!s.open_after && (s.bounded_after == CgPointStatus::discontinuity || across_jump(hi)));
+  const auto [a, b] = extent(near_min);
+  s.span_samples = b - a + 1;
+  s.span_start_s = h[a].time_s;
+  s.span_end_s = h[b].time_s;
 }
 
 // What member j's minimum over the history rests on.
@@ -222,7 +228,7 @@ CgSupport support_of(const std::vector<CgTimePoint>& h, std::size_t j) {
   if (s.holding == 0) return s;
   s.min_time_s = h[i_min].time_s;
   s.min_side = h[i_min].side;
-  span_of(h, j, i_min, s);
+  run_and_span(h, j, i_min, s);
   return s;
 }
 
@@ -312,10 +318,10 @@ void judge_fragility(CgToleranceResult& res) {
   if (res.criterion_used != CgCriterion::minimum) return;
   const CgSupport& s = res.support.at(res.tolerance_gamma_index);
   std::string why;
-  if (s.span_samples < kFewSamples)
-    why = "it rests on " + std::to_string(s.span_samples) + " sample" + (s.span_samples == 1 ? "" : "s") +
-          " within 10% of the grid minimum (fewer than " + std::to_string(kFewSamples) + ")";
-  if (s.span_one_sided)
+  if (s.run_samples < kFewSamples)
+    why = "it rests on " + std::to_string(s.run_samples) + " valid sample" + (s.run_samples == 1 ? "" : "s") +
+          " holding an offset (fewer than " + std::to_string(kFewSamples) + ")";
+  if (s.run_one_sided)
     why += std::string(why.empty() ? "it" : "; it") + " rests on one side of a jump in thrust or mass";
   res.fragile = !why.empty();
   res.fragile_reason = why;

@@ -7,6 +7,10 @@ file says which in its `source` members. Synthesized inertias come from componen
 x_cp, C_ld, C_lp and C_mq come from the service's own Barrowman estimate
 (`rollres run aero/estimate`, core/barrowman.hpp) of the geometry written in the file.
 
+Numbers chosen so that an example reproduces a statement of the seed are solved here, by
+running the service, and marked "calibrated to seed section N: <statement>" in the file:
+rerun this script after a change to the estimate or the analyses and they are solved again.
+
 Usage: scripts/make_examples.py [path/to/rollres]   (default build/release/rollres)
 """
 import json
@@ -69,21 +73,78 @@ def rounded(d, n=6):
     return d
 
 
-def estimate(geometry, x_cg_m):
-    req = {"geometry": geometry, "options": {"mach": MACH, "x_cg_m": x_cg_m}}
-    out = subprocess.run([ROLLRES, "run", "aero/estimate", "-"], input=json.dumps(req), capture_output=True, text=True, check=True)
-    res = json.loads(out.stdout)
+def service(analysis, request):
+    out = subprocess.run([ROLLRES, "run", analysis, "-"], input=json.dumps(request), capture_output=True, text=True)
+    try:
+        return json.loads(out.stdout)
+    except json.JSONDecodeError:
+        raise SystemExit("rollres run %s failed: %s %s" % (analysis, out.stdout[:400], out.stderr[:400]))
+
+
+def estimate(geometry, x_cg_m, mach=None):
+    res = service("aero/estimate", {"geometry": geometry, "options": {"mach": mach or MACH, "x_cg_m": x_cg_m}})
     if "aero" not in res:
-        raise SystemExit(out.stdout)
-    return res["aero"]
+        raise SystemExit(json.dumps(res)[:400])
+    aero = res["aero"]
+    aero["components"] = [{c["name"]: c for c in e["components"]} for e in res["estimates"]]
+    return aero
 
 
-def geometry(d_in, nose_in, fin):
+def fin_json(fin):
+    return {"count": 4, "root_chord_m": fin["root_in"] * IN, "tip_chord_m": fin["tip_in"] * IN,
+            "span_m": fin["span_in"] * IN, "sweep_m": fin["sweep_in"] * IN, "root_le_x_m": fin["le_in"] * IN}
+
+
+def geometry(d_in, nose_in, *fins):
     return {
         "reference_diameter_m": d_in * IN,
         "nose": {"shape": "ogive", "length_m": nose_in * IN},
-        "fins": [{"count": 4, "root_chord_m": fin["root_in"] * IN, "tip_chord_m": fin["tip_in"] * IN,
-                  "span_m": fin["span_in"] * IN, "sweep_m": fin["sweep_in"] * IN, "root_le_x_m": fin["le_in"] * IN}],
+        "fins": [fin_json(f) for f in fins],
+    }
+
+
+def bisect(f, lo, hi, n=40):
+    """The root of f on [lo, hi] (f(lo), f(hi) of opposite signs) by n bisections."""
+    f_lo = f(lo)
+    for _ in range(n):
+        m = 0.5 * (lo + hi)
+        if (f(m) > 0) == (f_lo > 0):
+            lo = m
+        else:
+            hi = m
+    return 0.5 * (lo + hi)
+
+
+def crossing(case):
+    """The nominal resonance crossing (cg-tolerance, linear model) and its altitude (trajectory)."""
+    cg = service("cg-tolerance", dict(case, options={"aero_model": "linear", "gamma_family_deg": [0]}))
+    t = cg["crossing"]["time_s"]
+    if t is None:
+        return None, None
+    s = service("trajectory", case)["series"]
+    return t, interp(t, s["time_s"], s["altitude_m"])
+
+
+def event(case, kind):
+    for e in service("trajectory", case)["events"]:
+        if e["kind"] == kind:
+            return e
+    raise SystemExit("no %s event" % kind)
+
+
+def induced_tables(alpha_star_deg, c_li_peak, c_yi_per_rad2, c_nyi_per_rad2, top_deg=30.0):
+    """Induced roll in the seed's form, C_lI(alpha_T, M) sin(N phi_a), changing sign at alpha*:
+    C_lI = 4 c_li_peak (a/a*)(1 - a/a*), peak c_li_peak at a*/2; an induced side force
+    C_YI = c_yi a^2 and yaw moment C_nI = c_nyi a^2 (also * sin(N phi_a)); one column per Mach
+    end (no Mach dependence). All synthesized."""
+    angles = [0.5 * k for k in range(int(2 * top_deg) + 1)]
+    a_star = math.radians(alpha_star_deg)
+    def table(fn):
+        return {"angle_deg": angles, "mach": [0.0, 6.0], "values": [[fn(math.radians(a))] * 2 for a in angles]}
+    return {
+        "c_li": table(lambda a: 4.0 * c_li_peak * (a / a_star) * (1.0 - a / a_star)),
+        "c_yi": table(lambda a: c_yi_per_rad2 * a * a),
+        "c_nyi": table(lambda a: c_nyi_per_rad2 * a * a),
     }
 
 
@@ -147,87 +208,164 @@ def representative_asymmetries(source):
     }
 
 
-def aerobee150():
+# Synthesized layout of the sustainer (component, weight lb, stations in): the public dry mass of
+# about 278 lb split between the tanks and airframe, the engine and tail, and the fins.
+A150_LAYOUT = {"payload": (150, 0, 60), "airframe": (60, 60, 270), "engine": (170, 270, 303), "fins": 48,
+               "propellant": (1074, 62, 232)}
+A150_BOOSTER_FIN = {"root_in": 36.0, "tip_in": 18.0, "span_in": 18.0, "sweep_in": 18.0, "le_in": 347.0}
+SEED_RESONANCE_FT = 58000.0  # seed 2.4 (docs/physics.md §10): roll resonance near 58,000 ft
+A150_ALPHA_STAR_DEG = 8.0    # where the synthesized C_lI changes sign
+A150_C_LI_PEAK = 0.0005      # its peak, at alpha*/2
+
+
+def aerobee150_parts(span_in):
     R = 7.5
-    fin = {"root_in": 39.0, "tip_in": 27.0, "span_in": 16.0, "sweep_in": 12.0, "le_in": 264.0}
-    payload = component("payload and nose", 150, 0, 90, R, "solid")
-    structure = component("tanks and airframe", 150, 90, 270, R, "shell")
-    engine = component("engine and tail", 80, 270, 303, R, "solid")
-    fins = component("fins", 48, 0, 0, R, "fins", fin)
-    prop = component("propellant", 1074, 95, 265, R, "solid")
-    sus_loaded = combine([payload, structure, engine, fins, prop])
-    sus_burnt = combine([payload, structure, engine, fins])
+    fin = {"root_in": 39.0, "tip_in": 27.0, "span_in": span_in, "sweep_in": 12.0, "le_in": 264.0}
+    L = A150_LAYOUT
+    payload = component("payload and nose", L["payload"][0], L["payload"][1], L["payload"][2], R, "solid")
+    airframe = component("tanks and airframe", L["airframe"][0], L["airframe"][1], L["airframe"][2], R, "shell")
+    engine = component("engine and tail", L["engine"][0], L["engine"][1], L["engine"][2], R, "solid")
+    fins = component("fins", L["fins"], 0, 0, R, "fins", fin)
+    prop = component("propellant", L["propellant"][0], L["propellant"][1], L["propellant"][2], R, "solid")
+    return fin, [payload, airframe, engine, fins], prop
+
+
+def aerobee150_aero(fin, x_cg_ref, mach_sep):
+    """The aero table: boost rows (the stack with the booster and its fins) up to the Mach at
+    separation, the sustainer's after it (the sustainer flies only faster than that)."""
+    lo = round(mach_sep, 3)
+    mach = [0.0, 0.3, lo, lo + 0.01] + [m for m in MACH if m > lo + 0.01]
+    est = estimate(geometry(15.0, 45.0, fin), x_cg_ref, mach)
+    cna = [180.0 / math.pi * interp(m, [0.0, 0.8, 1.5, 4.0, 6.0], [0.30, 0.33, 0.42, 0.26, 0.22]) for m in mach]
+    aero = {"mach": mach, "c_n_alpha_per_rad": cna, "x_cp_m": list(est["x_cp_m"]), "c_a": [interp(m, MACH, C_A) for m in mach],
+            "c_mq": list(est["c_mq"]), "c_lp": list(est["c_lp"]), "c_l_delta_per_rad": list(est["c_l_delta_per_rad"]),
+            "c_npa": [0.0] * len(mach)}
+    boost = estimate(geometry(15.0, 45.0, fin, A150_BOOSTER_FIN), x_cg_ref, mach)
+    for i, m in enumerate(mach):
+        if m > lo:
+            break
+        bf = boost["components"][i]["fins 2"]
+        total = cna[i] + bf["c_n_alpha_per_rad"]
+        aero["x_cp_m"][i] = (cna[i] * est["x_cp_m"][i] + bf["c_n_alpha_per_rad"] * bf["x_cp_m"]) / total
+        aero["c_n_alpha_per_rad"][i] = total
+        aero["c_lp"][i] = boost["c_lp"][i]  # both fin sets damp; only the sustainer's fins are canted
+        aero["c_mq"][i] = boost["c_mq"][i]
+    return aero, est
+
+
+def aerobee150_case(span_in, mach_sep=0.6, asym=None):
+    R = 7.5
+    fin, dry, prop = aerobee150_parts(span_in)
+    sus_loaded = combine(dry + [prop])
+    sus_burnt = combine(dry)
     boost_loaded = combine([component("booster loaded", 540, 303, 383, R, "solid")])
     boost_burnt = combine([component("booster burnt out", 315, 303, 383, R, "solid")])
     # C_mq about the c.g. at 40 s (sustainer 72% burnt), where the resonance is studied.
     f = (40.0 - 2.5) / 52.0
     x_cg_40 = (sus_loaded["x_cg_m"] * sus_loaded["mass_kg"] * (1 - f) + sus_burnt["x_cg_m"] * sus_burnt["mass_kg"] * f) / (
         sus_loaded["mass_kg"] * (1 - f) + sus_burnt["mass_kg"] * f)
-    geo = geometry(15.0, 45.0, fin)
-    est = estimate(geo, x_cg_40)
+    aero, est = aerobee150_aero(fin, x_cg_40, mach_sep)
+    L = A150_LAYOUT
+    prop_left = L["propellant"][0] * (1 - f)
+    parts_40 = [(L["payload"][0], L["payload"][1], L["payload"][2]), (L["airframe"][0], L["airframe"][1], L["airframe"][2]),
+                (L["engine"][0], L["engine"][1], L["engine"][2]), (L["fins"], 264, 303),
+                (prop_left, L["propellant"][1], L["propellant"][2])]
     joints_in = [30.0, 60.0, 90.0, 115.0, 140.0, 165.0, 190.0, 215.0, 240.0, 262.0, 280.0, 295.0]
-    parts_40 = [(150, 0, 90), (150, 90, 270), (80, 270, 303), (48, 264, 303), (1074 * (1 - f), 95, 265)]
-    structure = structure150(parts_40, 303.0, joints_in, R)
-    cna_deg = [interp(m, [0.0, 0.8, 1.5, 4.0, 6.0], [0.30, 0.33, 0.42, 0.26, 0.22]) for m in MACH]
+    stages = [stage_json("boost", 0.0, 18000.0, 2.5, 200.0, boost_loaded, boost_burnt, 383.0, separation=2.5),
+              stage_json("sustainer", 2.5, 4100.0, 52.0, 198.0, sus_loaded, sus_burnt, 303.0)]
     case = {
-        "vehicle": {
-            "name": "Aerobee 150 (flight 4.81 class)",
-            "source": {
-                "reference_diameter_m": "15 in: docs/physics.md §10 (Aerobee 150/150A, secondary sources, representative)",
-                "length": "about 303 in (docs/physics.md §10); the sustainer and payload, the booster adds a synthesized 80 in aft",
-                "fins": "four fins (150A, docs/physics.md §10); cant 0.15 deg: seed, flight 4.81 (docs/physics.md §10); fin 1 on +y (convention)",
-                "geometry": "fin root 39 in, tip 27 in, span 16 in: docs/physics.md §10 (150A). Synthesized: leading-edge sweep 12 in (unswept trailing edge), root leading edge at 264 in (trailing edge at the tail, 303 in), tangent-ogive nose of 45 in (3 calibres)",
-                "aero.c_n_alpha_per_rad": "measured C_Na (docs/physics.md §10): 0.30-0.33 /deg subsonic (0.30 assigned to M 0 and 0.33 to M 0.8: synthesized assignment), 0.42 at M 1.5, 0.26 at M 4, 0.22 at M 6; linear in Mach between, converted to per rad",
-                "aero.x_cp_m": "synthesized: Barrowman estimate of `geometry` (rollres aero/estimate). Barrowman gives C_Na of about 0.23 /deg subsonic for this geometry, about 25% below the measured value: body lift and the synthesized geometry are the likely causes",
-                "aero.c_l_delta_per_rad, aero.c_lp": "synthesized: strip theory on `geometry` (rollres aero/estimate, core/barrowman.hpp)",
-                "aero.c_mq": "synthesized: quasi-steady Barrowman component sum (rollres aero/estimate) about the c.g. at 40 s, x_cg = %.3f m" % x_cg_40,
-                "aero.c_a": "synthesized: representative slender finned rocket values, not measured for this vehicle",
-                "aero.c_npa": "not estimated (0)",
-                "mass, propulsion": "filled by the service from trajectory.generate.stages",
-                "structure": "12 joints (seed, flight 4.81, docs/physics.md §10). Synthesized: joint stations 30, 60, 90, 115, 140, 165, 190, 215, 240, 262, 280, 295 in; one point mass block per bay holding the bay's share of the component masses at 40 s (sustainer 72% burnt; fins lumped over 264-303 in); airframe EI = E pi R^3 t with E = 70 GPa and a 0.05 in wall, GJ = EI/1.3; joint stiffness EI / 1 m; slop 0.005 deg. Field names follow core/flex/structure.hpp (h/flex, dba3f9b); the flex wire reader did not exist when this file was built",
-            },
-            "reference_diameter_m": 15.0 * IN,
-            "fins": {"count": 4, "cant_deg": 0.15, "fin1_roll_deg": 0.0},
-            "aero": {
-                "mach": MACH,
-                "c_n_alpha_per_rad": [c * 180.0 / math.pi for c in cna_deg],
-                "x_cp_m": est["x_cp_m"],
-                "c_a": C_A,
-                "c_mq": est["c_mq"],
-                "c_lp": est["c_lp"],
-                "c_l_delta_per_rad": est["c_l_delta_per_rad"],
-                "c_npa": [0.0] * len(MACH),
-            },
-            "geometry": geo,
-            "structure": structure,
-        },
-        "asymmetries": representative_asymmetries(
-            "synthesized: small representative manufacturing asymmetries (not from flight 4.81); the c.g. offset lies along the trim direction, the worst orientation of docs/physics.md §4"),
-        "trajectory": {
-            "source": {
-                "boost": "about 18,000 lbf for 2.5 s (docs/physics.md §10). Synthesized: booster 540 lb loaded, 315 lb burnt out (Isp 200 s gives the 225 lb of propellant from the 45,000 lbf s impulse), 80 in long aft of the sustainer; separation at burnout",
-                "sustainer": "about 4,100 lbf for about 52 s, Isp about 198 s, propellant about 1,074 lb, dry mass about 278 lb (docs/physics.md §10). Ignition at boost burnout: docs/physics.md §10 says a boost of about 2.5 s, then a sustainer",
-                "payload": "synthesized: 150 lb (the vehicle class), uniform over the first 90 in",
-                "inertias": "synthesized from component masses (scripts/make_examples.py): payload 150 lb solid 0-90 in; tanks and airframe 150 lb shell 90-270 in; engine and tail 80 lb solid 270-303 in; fins 4 x 12 lb plates; propellant 1,074 lb solid 95-265 in; booster solid 303-383 in; all 15 in diameter",
-                "launch": "synthesized: elevation 87 deg, rail (tower) 43 m, launch altitude 1,219 m (a White Sands-like site; flight 4.81's range is not given in the spec)",
-                "nozzle_x_m": "synthesized: at the aft end of each stage (sustainer 303 in, booster 383 in)",
-                "end, output_interval_s": "choices, not data: to apogee, sampled every 0.5 s",
-            },
-            "generate": {
-                "launch_elevation_deg": 87.0,
-                "rail_length_m": 43.0,
-                "launch_altitude_m": 1219.0,
-                "end": "apogee",
-                "output_interval_s": 0.5,
-                "stages": [
-                    stage_json("boost", 0.0, 18000.0, 2.5, 200.0, boost_loaded, boost_burnt, 383.0, separation=2.5),
-                    stage_json("sustainer", 2.5, 4100.0, 52.0, 198.0, sus_loaded, sus_burnt, 303.0),
-                ],
-            },
-        },
+        "vehicle": {"name": "Aerobee 150 (flight 4.81 class)", "reference_diameter_m": 15.0 * IN,
+                    "fins": {"count": 4, "cant_deg": 0.15, "fin1_roll_deg": 0.0}, "aero": aero,
+                    "geometry": geometry(15.0, 45.0, fin), "structure": structure150(parts_40, 303.0, joints_in, R)},
+        "asymmetries": dict(A150_ASYMMETRIES, **(asym or {})),
+        "trajectory": {"generate": {"launch_elevation_deg": 87.0, "rail_length_m": 43.0, "launch_altitude_m": 0.0,
+                                    "end": "apogee", "output_interval_s": 0.5, "stages": stages}},
         "options": {"aero_model": "auto", "p_res_form": "exact"},
     }
+    return case, x_cg_40
+
+
+# Synthesized asymmetries of the Aerobee 150 example: a thrust misalignment large enough that an
+# offset can hold resonance under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4), and the c.g.
+# offset that gives the rigid run the seed's capture (both calibrated in aerobee150()).
+A150_ASYMMETRIES = {"cg_offset_m": 0.008, "cg_offset_angle_deg": 90.0, "c_m0": 0.0005, "c_m0_angle_deg": 0.0,
+                    "thrust_misalignment_deg": 0.25, "thrust_misalignment_angle_deg": 90.0,
+                    "nozzle_offset_m": 0.0, "nozzle_offset_angle_deg": 0.0}
+
+
+def aerobee150():
+    # Calibrated to seed section 2.4: resonance near 58,000 ft. The fin span is solved so that
+    # |p_ss|/p_res first reaches 1 at 58,000 ft (the boost-phase rows do not depend on it much).
+    sep = event(aerobee150_case(16.0)[0], "separation")["mach"]
+    def miss(span):
+        t, alt = crossing(aerobee150_case(span, sep)[0])
+        return (alt if t is not None else 1e6) - SEED_RESONANCE_FT * 0.3048
+    span = round(bisect(miss, 6.0, 16.0, 30), 3)
+    case, x_cg_40 = aerobee150_case(span, sep)
+    t_cross, alt_cross = crossing(case)
+    # Induced roll in the seed's form (synthesized, scaled by 1/10 as the seed scaled flight 4.81's).
+    case["vehicle"]["nonlinear"] = induced_tables(A150_ALPHA_STAR_DEG, A150_C_LI_PEAK, 0.05, -0.1)
+    # The example's offset at the worst orientation where the tolerance is set (docs/physics.md §4).
+    cg = service("cg-tolerance", case)
+    worst = cg["tolerance"]["cg_orientation_deg"] if cg["tolerance"] else 90.0
+    case["asymmetries"]["cg_offset_angle_deg"] = round(worst, 1)
+    motion = service("motion", dict(case, options={"output_interval_s": 0.5}))["summary"]
+    band = motion["near_resonance_intervals"][0] if motion["near_resonance_intervals"] else None
+    capture = ("the rigid run enters the +-5%% band at %.1f s and breaks out at %.1f s (%s)"
+               % (band["enter_s"], band["exit_s"], motion["verdict"])) if band else "no capture in the rigid run"
+    case["vehicle"]["source"] = {
+        "reference_diameter_m": "15 in: docs/physics.md §10 (Aerobee 150/150A, secondary sources, representative)",
+        "length": "about 303 in (docs/physics.md §10); the sustainer and payload, the booster adds a synthesized 80 in aft",
+        "fins": "four fins (150A, docs/physics.md §10); cant 0.15 deg: seed, flight 4.81 (docs/physics.md §10); fin 1 on +y (convention)",
+        "geometry": "fin root 39 in and tip 27 in: docs/physics.md §10 (150A). Calibrated to seed section 2.4: resonance near 58,000 ft, the fin span %.2f in (the 150A's is about 16 in; flight 4.81 flew an Aerobee 150), solved by scripts/make_examples.py so that |p_ss|/p_res reaches 1 at 58,000 ft (%.0f ft at %.2f s). Synthesized: leading-edge sweep 12 in (unswept trailing edge), root leading edge at 264 in (trailing edge at the tail, 303 in), tangent-ogive nose of 45 in (3 calibres)" % (span, alt_cross / 0.3048, t_cross),
+        "aero.c_n_alpha_per_rad": "measured C_Na (docs/physics.md §10): 0.30-0.33 /deg subsonic (0.30 assigned to M 0 and 0.33 to M 0.8: synthesized assignment), 0.42 at M 1.5, 0.26 at M 4, 0.22 at M 6; linear in Mach between, converted to per rad. Up to M %.3f (the boost, flown with the booster attached) the booster fins' Barrowman C_Na is added" % round(sep, 3),
+        "aero.x_cp_m": "synthesized: Barrowman estimate of `geometry` (rollres aero/estimate). Up to the separation Mach, the boost configuration: the sustainer's measured C_Na at its Barrowman x_cp and the booster's four uncanted fins (synthesized: root 36 in, tip 18 in, span 18 in, sweep 18 in, root leading edge at 347 in) at theirs",
+        "aero.c_l_delta_per_rad, aero.c_lp": "synthesized: strip theory on `geometry` (rollres aero/estimate, core/barrowman.hpp); C_lp of the boost rows includes the booster fins (uncanted, so C_ld does not)",
+        "aero.c_mq": "synthesized: quasi-steady Barrowman component sum (rollres aero/estimate) about the c.g. at 40 s, x_cg = %.3f m (boost rows: with the booster fins)" % x_cg_40,
+        "aero.c_a": "synthesized: representative slender finned rocket values, not measured for this vehicle",
+        "aero.c_npa": "not estimated (0)",
+        "nonlinear": "synthesized induced roll in the seed's form (docs/physics.md §2): C_lI(alpha_T) sin(4 phi_a) = 0.002 (a/a*)(1 - a/a*) sin(4 phi_a), changing sign at alpha* = 8 deg (peak 0.0005 at 4 deg: the seed scaled flight 4.81's induced roll data by 1/10), an induced side force C_YI = 0.05 a^2 sin(4 phi_a) and yaw moment C_nI = -0.1 a^2 sin(4 phi_a) (a in rad); tabulated every 0.5 deg to 30 deg; no Mach dependence; principal C_N, C_m linear (aero)",
+        "mass, propulsion": "filled by the service from trajectory.generate.stages",
+        "structure": "12 joints (seed, flight 4.81, docs/physics.md §10). Synthesized: joint stations 30, 60, 90, 115, 140, 165, 190, 215, 240, 262, 280, 295 in; one point mass block per bay holding the bay's share of the component masses at 40 s (sustainer 72% burnt; fins lumped over 264-303 in); airframe EI = E pi R^3 t with E = 70 GPa and a 0.05 in wall, GJ = EI/1.3; joint stiffness EI / 1 m; slop 0.005 deg",
+    }
+    case["asymmetries"]["source"] = (
+        "synthesized (not from flight 4.81). Thrust misalignment 0.25 deg at 90 deg: large enough that an offset can "
+        "hold resonance under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4), so that the example has a real "
+        "tolerance. Calibrated to seed section 2.4, for the rigid run lock-in around 40 s and breakout near 43 s: "
+        "the c.g. offset of 8 mm, about ten times the tolerance, at the worst orientation where it is set (%.1f deg): "
+        "%s; a longer rigid capture was not found with a clean passage (the seed's 3 s). C_m0 0.0005 "
+        "(representative)" % (worst, capture))
+    case["trajectory"]["source"] = {
+        "boost": "about 18,000 lbf for 2.5 s (docs/physics.md §10). Synthesized: booster 540 lb loaded, 315 lb burnt out (Isp 200 s gives the 225 lb of propellant from the 45,000 lbf s impulse), 80 in long aft of the sustainer, four fins; separation at burnout",
+        "sustainer": "about 4,100 lbf for about 52 s, Isp about 198 s, propellant about 1,074 lb, dry mass about 278 lb (docs/physics.md §10). Ignition at boost burnout: docs/physics.md §10 says a boost of about 2.5 s, then a sustainer",
+        "payload": "synthesized: 150 lb (the vehicle class), uniform over the first 60 in",
+        "inertias": "synthesized from component masses (scripts/make_examples.py): payload 150 lb solid 0-60 in; propellant 1,074 lb solid 62-232 in (the tanks behind the payload); tanks and airframe 60 lb shell 60-270 in; engine and tail 170 lb solid 270-303 in (engine, thrust structure, pressurization: the dry mass's split is synthesized, so that the c.g. moves aft as the propellant burns); fins 4 x 12 lb plates; booster solid 303-383 in; all 15 in diameter",
+        "launch": "synthesized: elevation 87 deg, rail (tower) 43 m, launch at sea level (flight 4.81's range is not given in the spec)",
+        "nozzle_x_m": "synthesized: at the aft end of each stage (sustainer 303 in, booster 383 in)",
+        "end, output_interval_s": "choices, not data: to apogee, sampled every 0.5 s",
+    }
     return rounded(case)
+
+
+def nonlinear_normal_force(aero, crossflow_x_m, d_m, k_cross=1.5, top_deg=30.0):
+    """Synthesized nonlinear C_N, C_m tables from the linear aero table: the body's crossflow
+    lift C_N = C_Na a + k_cross a^2 (a >= 0; odd by symmetry) acting at crossflow_x_m, with C_m
+    about the nose (moment_reference_x_m = 0): -(C_Na a x_cp + k_cross a^2 x_cross) / d."""
+    angles = [1.0 * k for k in range(int(top_deg) + 1)]
+    mach = aero["mach"]
+    c_n, c_m = [], []
+    for a_deg in angles:
+        a = math.radians(a_deg)
+        c_n.append([aero["c_n_alpha_per_rad"][j] * a + k_cross * a * a for j in range(len(mach))])
+        c_m.append([-(aero["c_n_alpha_per_rad"][j] * a * aero["x_cp_m"][j] + k_cross * a * a * crossflow_x_m) / d_m
+                    for j in range(len(mach))])
+    return {"moment_reference_x_m": 0.0,
+            "c_n": {"angle_deg": angles, "mach": mach, "values": c_n},
+            "c_m": {"angle_deg": angles, "mach": mach, "values": c_m}}
+
+
+A350_ALPHA_STAR_DEG = 8.0
+A350_C_LI_PEAK = 0.0005
 
 
 def aerobee350():
@@ -300,6 +438,18 @@ def aerobee350():
         "options": {"aero_model": "auto", "p_res_form": "exact"},
     }
     del case["trajectory"]["generate"]["stages"][0]["specific_impulse_s"]  # the flow follows the thrust
+    # Nonlinear C_N, C_m (the body's crossflow lift at half the body length) and induced roll in
+    # the seed's form, all synthesized: the seed's 4.5 runs the Aerobee 350 with both.
+    nl = nonlinear_normal_force(case["vehicle"]["aero"], 0.5 * 450.45 * IN, 22.0 * IN)
+    nl.update(induced_tables(A350_ALPHA_STAR_DEG, A350_C_LI_PEAK, 0.05, -0.1))
+    case["vehicle"]["nonlinear"] = nl
+    case["vehicle"]["source"]["nonlinear"] = (
+        "synthesized: C_N = C_Na a + 1.5 a^2 (a in rad; the body's crossflow lift, odd by symmetry) with the crossflow "
+        "part at half the body length (225.2 in), C_m about the nose from the linear x_cp and that station, every 1 deg "
+        "to 30 deg at the aero table's Mach numbers; induced roll in the seed's form, C_lI = %.4g (a/a*)(1 - a/a*) "
+        "sin(4 phi_a) changing sign at alpha* = %g deg, induced side force C_YI = 0.05 a^2 sin(4 phi_a) and yaw "
+        "moment C_nI = -0.1 a^2 sin(4 phi_a), every 0.5 deg to 30 deg, no Mach dependence"
+        % (4 * A350_C_LI_PEAK, A350_ALPHA_STAR_DEG))
     return rounded(case)
 
 

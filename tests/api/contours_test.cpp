@@ -121,10 +121,11 @@ TEST(Contours, VerificationRunsReportVerdicts) {
 }
 
 // A structure stiffened a million times with no slop has no elastic corrections to speak
-// of: the elastic contour equals the rigid one (FLEXCOR's infinitely-stiff limit).
+// of: the elastic contour equals the rigid one of the same aerodynamics (FLEXCOR's
+// infinitely-stiff limit; the example has induced tables, so both are nonlinear).
 TEST(Contours, ElasticVariantOfAStiffStructureEqualsTheRigidContour) {
   json req = sweep_case({{"parameter", "c_m0"}, {"values", {0.0, 0.002}}});
-  req["options"]["variants"] = {"rigid_linear", "elastic"};
+  req["options"]["variants"] = {"rigid_nonlinear", "elastic"};
   json& st = req["vehicle"]["structure"];
   for (json& seg : st["segments"])
     for (const char* k : {"ei_y_n_m2", "ei_z_n_m2", "gj_n_m2"}) seg[k] = seg[k].get<double>() * 1e6;
@@ -136,7 +137,7 @@ TEST(Contours, ElasticVariantOfAStiffStructureEqualsTheRigidContour) {
   const Reply r = run("contours", req.dump(), Format::json);
   ASSERT_EQ(r.status, 200) << r.body.substr(0, 400);
   const json res = json::parse(r.body);
-  const json& rigid = res.at("contours").at("rigid_linear");
+  const json& rigid = res.at("contours").at("rigid_nonlinear");
   const json& elastic = res.at("contours").at("elastic");
   ASSERT_EQ(rigid.size(), elastic.size());
   for (std::size_t i = 0; i < rigid.size(); ++i) {
@@ -165,21 +166,23 @@ TEST(Contours, ElasticVariantOfTheExampleStructureDiffersFromRigid) {
             1e-3 * a.at("dcg_allow_m").get<double>());
 }
 
-// The elastic variant's RPM-FLEXCOR passes run until the tolerance settles: on the
-// example they converge, and to the tolerance /v1/flex reports for the same case iterated
-// (the contour's magnitude, no c.g. offset).
-TEST(Contours, ElasticVariantConvergesOnTheExampleAsFlexDoes) {
+// The elastic variant runs the RPM-FLEXCOR passes of /v1/flex for the same case iterated
+// (the contour's magnitude, no c.g. offset) and ends where they end: the same status, number
+// of passes and last tolerance (the iteration's DELCG takes the family {0}, so the contour's
+// does too). On the recalibrated example the passes do not settle: FLEXCOR at the time that
+// sets the rigid tolerance (a resonant trim near its 15 deg bound) gives large slop corrections.
+TEST(Contours, ElasticVariantRunsTheIterationAsFlexDoes) {
   json req = sweep_case({{"parameter", "c_m0"}, {"values", {0.0005, 0.001}}});
   req["options"]["variants"] = {"elastic"};
+  req["options"]["cg_tolerance"] = {{"gamma_family_deg", {0}}};
   const json res = json::parse(run("contours", req.dump(), Format::json).body);
   const json& p = res.at("contours").at("elastic")[0];
-  ASSERT_EQ(p.at("flexcor").at("iteration_status"), "converged") << p.dump();
   json flex = json::parse(example("aerobee150"));
   flex["asymmetries"]["c_m0"] = 0.0005;
   flex["asymmetries"]["cg_offset_m"] = 0.0;
   flex["options"] = {{"iterate", true}};
   const json f = json::parse(run("flex", flex.dump(), Format::json).body);
-  ASSERT_EQ(f.at("iteration").at("status"), "converged") << f.at("iteration").dump();
+  EXPECT_EQ(p.at("flexcor").at("iteration_status"), f.at("iteration").at("status")) << p.dump();
   const double last = f.at("iteration").at("passes").back().at("tolerance").get<double>();
   EXPECT_EQ(p.at("flexcor").at("passes"), f.at("iteration").at("passes").size());
   EXPECT_NEAR(p.at("dcg_allow_m").get<double>(), last, 1e-9 * last);
@@ -196,6 +199,7 @@ TEST(Contours, ElasticVariantCouplesTheFinsAsFlexDoes) {
   })");
   json req = sweep_case({{"parameter", "c_m0"}, {"values", {0.0005, 0.001}}});
   req["options"]["variants"] = {"elastic"};
+  req["options"]["cg_tolerance"] = {{"gamma_family_deg", {0}}};  // as the iteration's DELCG
   const json plain = json::parse(run("contours", req.dump(), Format::json).body);
   req["vehicle"]["fin_structure"] = fins;
   const json res = json::parse(run("contours", req.dump(), Format::json).body);
@@ -234,6 +238,7 @@ TEST(Contours, FlexcorOptionsReachTheElasticVariantAsInFlex) {
   json req = sweep_case({{"parameter", "c_m0"}, {"values", {0.0005, 0.001}}});
   req["options"]["variants"] = {"elastic"};
   req["options"]["flexcor"] = {{"slop", false}, {"max_passes", 2}, {"min_elements", 40}};
+  req["options"]["cg_tolerance"] = {{"gamma_family_deg", {0}}};  // as the iteration's DELCG
   const json res = json::parse(run("contours", req.dump(), Format::json).body);
   const json& p = res.at("contours").at("elastic")[0];
   EXPECT_EQ(res.at("provenance").at("options").at("flexcor").at("slop"), false);

@@ -278,15 +278,17 @@ TEST(FlexApi, Aerobee150ExampleRunsWithItsTwelveJoints) {
   const json t = run_json("flex", tight, 200);
   EXPECT_GT(r.at("correction").at("equivalent_asymmetries").at("d_c_m0").get<double>(),
             t.at("correction").at("equivalent_asymmetries").at("d_c_m0").get<double>());
-  // With K_G the passes on this example do not settle: the time that sets the tolerance
-  // alternates between two points of the window, and the message says so with the range.
+  // On this example the passes do not settle, with K_G or without: the time that sets the
+  // tolerance alternates between points of the window (FLEXCOR at a resonant trim near its
+  // 15 deg bound gives large slop corrections), and the message says so with the range.
   json geometric = ex;
   geometric["options"]["geometric_stiffness"] = true;
   const json g = run_json("flex", geometric, 200);
-  EXPECT_EQ(g.at("iteration").at("status"), "not_converged");
-  const std::string why = g.at("iteration").at("message");
-  EXPECT_NE(why.find("the time that set the tolerance moved between passes"), std::string::npos) << why;
-  EXPECT_EQ(r.at("iteration").at("message").get<std::string>().find("moved between passes"), std::string::npos);
+  for (const json* it : {&g.at("iteration"), &r.at("iteration")}) {
+    EXPECT_EQ(it->at("status"), "not_converged");
+    const std::string why = it->at("message");
+    EXPECT_NE(why.find("the time that set the tolerance moved between passes"), std::string::npos) << why;
+  }
   // The derivative corrections do not depend on slop (it enters the constant column only).
   EXPECT_NEAR(r.at("correction").at("derivatives").at("d_c_m_alpha_per_rad").get<double>(),
               t.at("correction").at("derivatives").at("d_c_m_alpha_per_rad").get<double>(), 1e-9);

@@ -125,10 +125,13 @@ TEST(CgValidity, ThrustStepEachSideEqualsItsConstantConditionLimit) {
       EXPECT_EQ(pt.pdot_res, 0.0) << pt.time_s;
     }
   }
-  // The tolerance is the smaller side's, and it rests on one side of the jump.
+  // The tolerance is the smaller side's, and it rests on one side of the jump: fragile.
   const double lowest = std::min(before->family[0].offset.dcg_m, after->family[0].offset.dcg_m);
   ASSERT_EQ(r.status, rc::CgStatus::ok);
   EXPECT_NEAR(r.tolerance_m, lowest, 1e-12 * lowest);
+  EXPECT_NE(r.tolerance_side, rc::Side::two_sided);
+  EXPECT_TRUE(r.fragile);
+  EXPECT_NE(r.fragile_reason.find("one side of a jump"), std::string::npos) << r.fragile_reason;
 }
 
 // pdot_res one-sided at a jump in mass: the backward difference on the left, the forward one
@@ -234,8 +237,8 @@ TEST(CgValidity, NearSingularDenominatorIsSetAside) {
 }
 
 // What the tolerance rests on: on a smooth minimum (qbar dipping through a parabola) the span
-// within 10% covers several samples and the refinement converges on the closed-form minimum
-// of the history; a minimum on one sample of a sparse grid is fragile_tolerance.
+// within 10% covers several samples and the refinement converges on a dense scan's minimum;
+// a tolerance resting on two samples is fragile_tolerance.
 TEST(CgValidity, SpanRefinementAndFragility) {
   ConstantConditions cc;
   cc.cant_deg = 0.5;
@@ -262,6 +265,7 @@ TEST(CgValidity, SpanRefinementAndFragility) {
   const rc::CgSupport& s = r.support.at(0);
   EXPECT_EQ(s.samples, r.history.size());
   EXPECT_EQ(s.holding, s.samples);
+  EXPECT_EQ(s.run_samples, s.samples);  // every point holds an offset
   EXPECT_GE(s.span_samples, 3u);
   EXPECT_GT(s.span_end_s - s.span_start_s, 14.0);
   EXPECT_FALSE(r.fragile) << r.fragile_reason;
@@ -275,12 +279,15 @@ TEST(CgValidity, SpanRefinementAndFragility) {
   EXPECT_LT(r.tolerance_m, 1.01 * dense);
   EXPECT_TRUE(r.refinement.converged);
   EXPECT_NEAR(r.tolerance_time_s, 103.3, 3.5);
-  // On a sparse grid of 3 points the minimum rests on one sample: fragile.
-  o.times_s = {0.0, 98.0, 200.0};
+  // A window holding two samples: the tolerance rests on fewer than 3, fragile.
+  o.window_start_s = 98.0;
+  o.window_end_s = 98.5;
+  o.times_s = {98.0, 98.5};
   const rc::CgToleranceResult sparse = rc::cg_tolerance(cs, rc::AeroModel::linear, o);
   ASSERT_EQ(sparse.status, rc::CgStatus::ok);
+  EXPECT_EQ(sparse.support.at(0).run_samples, 2u);
   EXPECT_TRUE(sparse.fragile);
-  EXPECT_NE(sparse.fragile_reason.find("rests on 1 sample"), std::string::npos) << sparse.fragile_reason;
+  EXPECT_NE(sparse.fragile_reason.find("rests on 2 valid samples"), std::string::npos) << sparse.fragile_reason;
 }
 
 // No valid time holds an offset under a large thrust (X >> 0): no_offset_holds_anywhere, no
