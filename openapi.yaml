@@ -791,17 +791,17 @@ components:
           aero:
             mach: [ 0, 0.3, 0.599, 0.609, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
             c_n_alpha_per_rad: [ 30.4569, 31.2219, 32.2505, 18.4972, 18.9076, 19.6443, 21.1176, 21.8542, 24.0642, 22.2308, 18.5638, 14.8969, 13.751, 12.6051 ]
-            x_cp_m: [ 6.67582, 6.64715, 6.64489, 4.7442, 4.75369, 4.75977, 5.74916, 5.98123, 6.35554, 6.02948, 5.52984, 5.13156, 4.79768, 4.51134 ]
+            x_cp_m: [ 6.80861, 6.78166, 6.78015, 4.98034, 4.99046, 4.99696, 5.25089, 5.35827, 5.62433, 5.77142, 5.44525, 5.12091, 4.83087, 4.57355 ]
             c_a: [ 0.45, 0.45, 0.4566, 0.457267, 0.47, 0.55, 0.75, 0.74, 0.62, 0.5, 0.38, 0.32, 0.28, 0.26 ]
-            c_mq: [ -2649.61, -2670.55, -2737.64, -389.453, -390.741, -391.572, -629.494, -748.455, -1105.34, -779.911, -550.221, -452.355, -396.856, -360.839 ]
-            c_lp: [ -54.487, -54.9396, -56.3895, -6.00893, -6.04723, -6.07193, -13.1461, -16.6831, -27.2943, -17.6184, -10.789, -7.87919, -6.22905, -5.15814 ]
-            c_l_delta_per_rad: [ 3.73821, 3.74591, 3.7693, 3.77036, 3.79439, 3.80989, 8.24862, 10.468, 17.1261, 11.0548, 6.76968, 4.94387, 3.90848, 3.23653 ]
+            c_mq: [ -2685.24, -2706.31, -2773.81, -425.639, -427.346, -428.45, -478.592, -504.104, -582.42, -637.186, -531.231, -459.87, -412.426, -378.932 ]
+            c_lp: [ -56.1521, -56.61, -58.0763, -7.69639, -7.75162, -7.78734, -9.29475, -10.0485, -12.3096, -13.4934, -9.9644, -7.80639, -6.40884, -5.43458 ]
+            c_l_delta_per_rad: [ 4.60826, 4.61891, 4.6513, 4.65277, 4.68616, 4.70776, 5.61905, 6.07469, 7.44162, 8.15727, 6.02387, 4.71927, 3.8744, 3.28542 ]
             c_npa: [ 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 ]
           geometry:
             reference_diameter_m: 0.381
             nose: { shape: ogive, length_m: 1.143 }
             fins:
-              - { count: 4, root_chord_m: 0.9906, tip_chord_m: 0.6858, span_m: 0.213335, sweep_m: 0.3048, root_le_x_m: 6.7056 }
+              - { count: 4, root_chord_m: 0.9906, tip_chord_m: 0.6858, span_m: 0.233451, sweep_m: 0.3048, root_le_x_m: 6.7056 }
           structure:
             blocks:
               - { mass_kg: 34.0194, x_m: 0.381, length_m: 0, pitch_inertia_kg_m2: 1.95474, roll_inertia_kg_m2: 0.617287 }
@@ -1044,7 +1044,7 @@ components:
             reference_diameter_m: "15 in: docs/physics.md §10 (Aerobee 150/150A, secondary sources, representative)"
             length: about 303 in (docs/physics.md §10); the sustainer and payload, the booster adds a synthesized 80 in aft
             fins: "four fins (150A, docs/physics.md §10); cant 0.15 deg: seed, flight 4.81 (docs/physics.md §10); fin 1 on +y (convention)"
-            geometry: "fin root 39 in and tip 27 in: docs/physics.md §10 (150A). Calibrated to seed section 2.4: resonance near 58,000 ft, the fin span 8.40 in (the 150A's is about 16 in; flight 4.81 flew an Aerobee 150), solved by scripts/make_examples.py so that |p_ss|/p_res reaches 1 at 58,000 ft (57999 ft at 38.15 s). Synthesized: leading-edge sweep 12 in (unswept trailing edge), root leading edge at 264 in (trailing edge at the tail, 303 in), tangent-ogive nose of 45 in (3 calibres)"
+            geometry: "fin root 39 in and tip 27 in: docs/physics.md §10 (150A). Calibrated to seed section 2.4: resonance near 58,000 ft, the fin span 9.19 in (the 150A's is about 16 in; flight 4.81 flew an Aerobee 150), solved by scripts/make_examples.py so that |p_ss|/p_res reaches 1 at 58,000 ft (57999 ft at 38.15 s). Synthesized: leading-edge sweep 12 in (unswept trailing edge), root leading edge at 264 in (trailing edge at the tail, 303 in), tangent-ogive nose of 45 in (3 calibres)"
             aero.c_n_alpha_per_rad: "measured C_Na (docs/physics.md §10): 0.30-0.33 /deg subsonic (0.30 assigned to M 0 and 0.33 to M 0.8: synthesized assignment), 0.42 at M 1.5, 0.26 at M 4, 0.22 at M 6; linear in Mach between, converted to per rad. Up to M 0.599 (the boost, flown with the booster attached) the booster fins' Barrowman C_Na is added"
             aero.x_cp_m: "synthesized: Barrowman estimate of `geometry` (rollres aero/estimate). Up to the separation Mach, the boost configuration: the sustainer's measured C_Na at its Barrowman x_cp and the booster's four uncanted fins (synthesized: root 36 in, tip 18 in, span 18 in, sweep 18 in, root leading edge at 347 in) at theirs"
             aero.c_l_delta_per_rad, aero.c_lp: "synthesized: strip theory on `geometry` (rollres aero/estimate, core/barrowman.hpp); C_lp of the boost rows includes the booster fins (uncanted, so C_ld does not)"
@@ -1063,7 +1063,7 @@ components:
           thrust_misalignment_angle_deg: 90
           nozzle_offset_m: 0
           nozzle_offset_angle_deg: 0
-          source: "synthesized (not from flight 4.81). Thrust misalignment 0.25 deg at 90 deg: large enough that an offset can hold resonance under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4), so that the example has a real tolerance. Calibrated to seed section 2.4, for the rigid run lock-in around 40 s and breakout near 43 s: the c.g. offset of 8 mm, about ten times the tolerance, at the worst orientation where it is set (107.9 deg): the rigid run enters the +-5% band at 38.8 s and breaks out at 40.2 s (passes_through); a longer rigid capture was not found with a clean passage (the seed's 3 s). C_m0 0.0005 (representative)"
+          source: "synthesized (not from flight 4.81). Thrust misalignment 0.25 deg at 90 deg: large enough that an offset can hold resonance under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4), so that the example has a real tolerance. Calibrated to seed section 2.4, for the rigid run lock-in around 40 s and breakout near 43 s: the c.g. offset of 8 mm, about ten times the tolerance, at the worst orientation where it is set (107.9 deg): the rigid run enters the +-5% band at 39.0 s and breaks out at 40.6 s (passes_through); a longer rigid capture was not found with a clean passage (the seed's 3 s). C_m0 0.0005 (representative)"
         trajectory:
           generate:
             launch_elevation_deg: 87
@@ -1086,8 +1086,8 @@ components:
                 thrust_n: 18237.7
                 burn_time_s: 52
                 specific_impulse_s: 198
-                loaded: { mass_kg: 681.296, pitch_inertia_kg_m2: 2657.17, roll_inertia_kg_m2: 14.4662, x_cg_m: 3.96941 }
-                burnt_out: { mass_kg: 194.138, pitch_inertia_kg_m2: 1800.92, roll_inertia_kg_m2: 5.62668, x_cg_m: 4.56062 }
+                loaded: { mass_kg: 681.296, pitch_inertia_kg_m2: 2657.24, roll_inertia_kg_m2: 14.6149, x_cg_m: 3.96941 }
+                burnt_out: { mass_kg: 194.138, pitch_inertia_kg_m2: 1801, roll_inertia_kg_m2: 5.77535, x_cg_m: 4.56062 }
                 nozzle_x_m: 7.6962
           source:
             boost: "about 18,000 lbf for 2.5 s (docs/physics.md §10). Synthesized: booster 540 lb loaded, 315 lb burnt out (Isp 200 s gives the 225 lb of propellant from the 45,000 lbf s impulse), 80 in long aft of the sustainer, four fins; separation at burnout"
@@ -1118,12 +1118,12 @@ components:
           fins: { count: 4, cant_deg: 0.15, fin1_roll_deg: 0 }
           aero:
             mach: [ 0, 0.5, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
-            c_n_alpha_per_rad: [ 21.4486, 22.2912, 23.936, 24.8357, 27.2292, 28.4259, 32.0162, 21.3753, 13.8649, 10.6649, 8.85022, 7.67252 ]
-            x_cp_m: [ 9.91839, 9.95188, 10.0105, 10.0392, 10.1065, 10.1359, 10.2109, 9.91535, 9.43374, 9.02245, 8.65706, 8.32745 ]
+            c_n_alpha_per_rad: [ 21.4486, 22.2912, 23.936, 24.8357, 32.4646, 36.2791, 29.2377, 20.1531, 13.3876, 10.4058, 8.68657, 7.55954 ]
+            x_cp_m: [ 9.91816, 9.95166, 10.0103, 10.039, 10.3357, 10.4568, 10.3482, 10.06, 9.58037, 9.16709, 8.79854, 8.46535 ]
             c_a: [ 0.45, 0.45, 0.47, 0.55, 0.75, 0.74, 0.62, 0.5, 0.38, 0.32, 0.28, 0.26 ]
-            c_mq: [ -1165.58, -1207.5, -1289.33, -1334.08, -1453.15, -1512.68, -1691.29, -1161.94, -788.324, -629.134, -538.859, -480.272 ]
-            c_lp: [ -100.871, -105.241, -113.772, -118.438, -130.852, -137.059, -155.68, -100.491, -61.538, -44.941, -35.529, -29.4208 ]
-            c_l_delta_per_rad: [ 37.2562, 38.8703, 42.0212, 43.7446, 48.3297, 50.6222, 57.4997, 37.1159, 22.7288, 16.5987, 13.1225, 10.8664 ]
+            c_mq: [ -1165.75, -1207.67, -1289.5, -1334.25, -1810.98, -2068.87, -1700.11, -1205.26, -832.875, -667.666, -572.106, -509.339 ]
+            c_lp: [ -100.871, -105.241, -113.772, -118.438, -158.006, -177.79, -141.269, -94.1521, -59.0625, -43.5969, -34.6802, -28.8348 ]
+            c_l_delta_per_rad: [ 37.2562, 38.8703, 42.0212, 43.7446, 58.3589, 65.666, 52.1772, 34.7746, 21.8145, 16.1023, 12.809, 10.65 ]
             c_npa: [ 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 ]
           geometry:
             reference_diameter_m: 0.5588
@@ -1137,71 +1137,71 @@ components:
               mach: [ 0, 0.5, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
               values:
                 - [ 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 ]
-                - [ 0.374805, 0.389511, 0.418219, 0.433921, 0.475696, 0.496583, 0.559244, 0.373527, 0.242446, 0.186595, 0.154922, 0.134368 ]
-                - [ 0.750523, 0.779936, 0.837353, 0.868756, 0.952305, 0.994079, 1.1194, 0.747968, 0.485805, 0.374104, 0.310759, 0.269649 ]
-                - [ 1.12716, 1.17127, 1.2574, 1.30451, 1.42983, 1.49249, 1.68047, 1.12332, 0.730078, 0.562526, 0.467509, 0.405845 ]
-                - [ 1.5047, 1.56353, 1.67836, 1.74117, 1.90827, 1.99181, 2.24246, 1.49959, 0.975265, 0.751862, 0.625173, 0.542954 ]
-                - [ 1.88316, 1.95669, 2.10024, 2.17874, 2.38762, 2.49205, 2.80536, 1.87677, 1.22137, 0.942113, 0.78375, 0.680977 ]
-                - [ 2.26254, 2.35077, 2.52302, 2.61724, 2.86788, 2.9932, 3.36917, 2.25487, 1.46838, 1.13328, 0.943242, 0.819914 ]
-                - [ 2.64282, 2.74577, 2.94673, 3.05664, 3.34906, 3.49527, 3.9339, 2.63388, 1.71631, 1.32535, 1.10365, 0.959764 ]
-                - [ 3.02403, 3.14168, 3.37134, 3.49696, 3.83115, 3.99825, 4.49954, 3.0138, 1.96515, 1.51835, 1.26497, 1.10053 ]
-                - [ 3.40614, 3.5385, 3.79687, 3.93819, 4.31416, 4.50214, 5.0661, 3.39464, 2.21491, 1.71225, 1.4272, 1.24221 ]
-                - [ 3.78917, 3.93623, 4.22332, 4.38034, 4.79808, 5.00695, 5.63356, 3.77639, 2.46558, 1.90707, 1.59035, 1.3848 ]
-                - [ 4.17311, 4.33488, 4.65068, 4.8234, 5.28291, 5.51267, 6.20195, 4.15906, 2.71716, 2.1028, 1.75441, 1.52831 ]
-                - [ 4.55797, 4.73445, 5.07895, 5.26737, 5.76866, 6.01931, 6.77124, 4.54264, 2.96966, 2.29945, 1.91938, 1.67273 ]
-                - [ 4.94374, 5.13492, 5.50813, 5.71226, 6.25532, 6.52686, 7.34145, 4.92713, 3.22307, 2.49701, 2.08527, 1.81806 ]
-                - [ 5.33043, 5.53632, 5.93823, 6.15806, 6.7429, 7.03532, 7.91258, 5.31254, 3.4774, 2.69549, 2.25207, 1.96431 ]
-                - [ 5.71803, 5.93862, 6.36925, 6.60477, 7.23139, 7.5447, 8.48462, 5.69886, 3.73264, 2.89488, 2.41979, 2.11147 ]
-                - [ 6.10654, 6.34184, 6.80117, 7.0524, 7.72079, 8.05499, 9.05757, 6.08609, 3.98879, 3.09518, 2.58842, 2.25954 ]
-                - [ 6.49597, 6.74597, 7.23401, 7.50095, 8.21111, 8.56619, 9.63143, 6.47424, 4.24586, 3.2964, 2.75796, 2.40853 ]
-                - [ 6.88631, 7.15102, 7.66777, 7.9504, 8.70234, 9.07831, 10.2062, 6.86331, 4.50384, 3.49853, 2.92842, 2.55844 ]
-                - [ 7.27756, 7.55698, 8.10244, 8.40077, 9.19448, 9.59134, 10.7819, 7.25328, 4.76273, 3.70157, 3.09979, 2.70925 ]
-                - [ 7.66973, 7.96385, 8.53802, 8.85206, 9.68754, 10.1053, 11.3585, 7.64417, 5.02254, 3.90553, 3.27208, 2.86098 ]
-                - [ 8.06281, 8.37164, 8.97452, 9.30426, 10.1815, 10.6201, 11.936, 8.03598, 5.28326, 4.1104, 3.44528, 3.01363 ]
-                - [ 8.45681, 8.78034, 9.41193, 9.75737, 10.6764, 11.1359, 12.5145, 8.42869, 5.5449, 4.31619, 3.61939, 3.16719 ]
-                - [ 8.85171, 9.18996, 9.85025, 10.2114, 11.1722, 11.6526, 13.0938, 8.82233, 5.80745, 4.52289, 3.79442, 3.32166 ]
-                - [ 9.24754, 9.60049, 10.2895, 10.6663, 11.6689, 12.1702, 13.6741, 9.21687, 6.07092, 4.7305, 3.97036, 3.47705 ]
-                - [ 9.64428, 10.0119, 10.7296, 11.1222, 12.1665, 12.6887, 14.2553, 9.61233, 6.33529, 4.93903, 4.14721, 3.63335 ]
-                - [ 10.0419, 10.4243, 11.1707, 11.579, 12.6651, 13.2082, 14.8374, 10.0087, 6.60059, 5.14847, 4.32498, 3.79056 ]
-                - [ 10.4405, 10.8376, 11.6127, 12.0366, 13.1645, 13.7285, 15.4204, 10.406, 6.86679, 5.35882, 4.50367, 3.94869 ]
-                - [ 10.84, 11.2517, 12.0556, 12.4952, 13.6649, 14.2498, 16.0043, 10.8042, 7.13391, 5.57009, 4.68326, 4.10773 ]
-                - [ 11.2404, 11.6668, 12.4994, 12.9547, 14.1662, 14.7719, 16.5891, 11.2033, 7.40194, 5.78227, 4.86377, 4.26769 ]
-                - [ 11.6417, 12.0829, 12.9441, 13.4152, 14.6684, 15.295, 17.1749, 11.6033, 7.67089, 5.99537, 5.0452, 4.42856 ]
+                - [ 0.374805, 0.389511, 0.418219, 0.433921, 0.567072, 0.633647, 0.510751, 0.352195, 0.234115, 0.182072, 0.152066, 0.132396 ]
+                - [ 0.750523, 0.779936, 0.837353, 0.868756, 1.13506, 1.26821, 1.02242, 0.705305, 0.469144, 0.365058, 0.305046, 0.265705 ]
+                - [ 1.12716, 1.17127, 1.2574, 1.30451, 1.70396, 1.90368, 1.53499, 1.05933, 0.705088, 0.548957, 0.45894, 0.399929 ]
+                - [ 1.5047, 1.56353, 1.67836, 1.74117, 2.27377, 2.54007, 2.04849, 1.41427, 0.941944, 0.73377, 0.613748, 0.535066 ]
+                - [ 1.88316, 1.95669, 2.10024, 2.17874, 2.8445, 3.17737, 2.56289, 1.77012, 1.17972, 0.919498, 0.769469, 0.671118 ]
+                - [ 2.26254, 2.35077, 2.52302, 2.61724, 3.41614, 3.81559, 3.07821, 2.12688, 1.4184, 1.10614, 0.926105, 0.808083 ]
+                - [ 2.64282, 2.74577, 2.94673, 3.05664, 3.98869, 4.45472, 3.59445, 2.48456, 1.658, 1.29369, 1.08365, 0.945962 ]
+                - [ 3.02403, 3.14168, 3.37134, 3.49696, 4.56216, 5.09477, 4.11159, 2.84315, 1.89851, 1.48216, 1.24212, 1.08475 ]
+                - [ 3.40614, 3.5385, 3.79687, 3.93819, 5.13655, 5.73572, 4.62965, 3.20266, 2.13994, 1.67155, 1.40149, 1.22446 ]
+                - [ 3.78917, 3.93623, 4.22332, 4.38034, 5.71184, 6.3776, 5.14863, 3.56308, 2.38228, 1.86184, 1.56179, 1.36508 ]
+                - [ 4.17311, 4.33488, 4.65068, 4.8234, 6.28805, 7.02038, 5.66852, 3.92441, 2.62553, 2.05305, 1.72299, 1.50662 ]
+                - [ 4.55797, 4.73445, 5.07895, 5.26737, 6.86518, 7.66408, 6.18932, 4.28666, 2.8697, 2.24518, 1.88511, 1.64906 ]
+                - [ 4.94374, 5.13492, 5.50813, 5.71226, 7.44322, 8.30869, 6.71104, 4.64982, 3.11478, 2.43821, 2.04814, 1.79243 ]
+                - [ 5.33043, 5.53632, 5.93823, 6.15806, 8.02217, 8.95422, 7.23367, 5.0139, 3.36078, 2.63217, 2.21209, 1.9367 ]
+                - [ 5.71803, 5.93862, 6.36925, 6.60477, 8.60203, 9.60066, 7.75721, 5.37889, 3.60768, 2.82703, 2.37695, 2.08189 ]
+                - [ 6.10654, 6.34184, 6.80117, 7.0524, 9.18281, 10.248, 8.28167, 5.74479, 3.85551, 3.02281, 2.54272, 2.228 ]
+                - [ 6.49597, 6.74597, 7.23401, 7.50095, 9.76451, 10.8963, 8.80704, 6.11161, 4.10424, 3.21951, 2.70941, 2.37501 ]
+                - [ 6.88631, 7.15102, 7.66777, 7.9504, 10.3471, 11.5455, 9.33333, 6.47934, 4.3539, 3.41711, 2.87701, 2.52294 ]
+                - [ 7.27756, 7.55698, 8.10244, 8.40077, 10.9306, 12.1956, 9.86053, 6.84798, 4.60446, 3.61563, 3.04553, 2.67179 ]
+                - [ 7.66973, 7.96385, 8.53802, 8.85206, 11.5151, 12.8466, 10.3886, 7.21754, 4.85594, 3.81507, 3.21496, 2.82155 ]
+                - [ 8.06281, 8.37164, 8.97452, 9.30426, 12.1004, 13.4985, 10.9177, 7.58801, 5.10833, 4.01542, 3.3853, 2.97222 ]
+                - [ 8.45681, 8.78034, 9.41193, 9.75737, 12.6867, 14.1513, 11.4476, 7.9594, 5.36164, 4.21668, 3.55656, 3.12381 ]
+                - [ 8.85171, 9.18996, 9.85025, 10.2114, 13.2739, 14.8051, 11.9785, 8.3317, 5.61586, 4.41886, 3.72873, 3.27631 ]
+                - [ 9.24754, 9.60049, 10.2895, 10.6663, 13.8619, 15.4598, 12.5102, 8.70492, 5.87099, 4.62195, 3.90181, 3.42972 ]
+                - [ 9.64428, 10.0119, 10.7296, 11.1222, 14.451, 16.1153, 13.0429, 9.07904, 6.12704, 4.82595, 4.07581, 3.58405 ]
+                - [ 10.0419, 10.4243, 11.1707, 11.579, 15.0409, 16.7718, 13.5765, 9.45408, 6.384, 5.03087, 4.25072, 3.73929 ]
+                - [ 10.4405, 10.8376, 11.6127, 12.0366, 15.6317, 17.4292, 14.111, 9.83004, 6.64188, 5.2367, 4.42655, 3.89545 ]
+                - [ 10.84, 11.2517, 12.0556, 12.4952, 16.2234, 18.0876, 14.6465, 10.2069, 6.90067, 5.44345, 4.60329, 4.05252 ]
+                - [ 11.2404, 11.6668, 12.4994, 12.9547, 16.8161, 18.7468, 15.1828, 10.5847, 7.16037, 5.65111, 4.78094, 4.2105 ]
+                - [ 11.6417, 12.0829, 12.9441, 13.4152, 17.4097, 19.4069, 15.72, 10.9634, 7.42099, 5.85968, 4.95951, 4.3694 ]
             c_m:
               angle_deg: [ 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30 ]
               mach: [ 0, 0.5, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
               values:
                 - [ -0, -0, -0, -0, -0, -0, -0, -0, -0, -0, -0, -0 ]
-                - [ -6.64914, -6.93349, -7.48857, -7.79217, -8.59988, -9.00373, -10.2153, -6.62444, -4.08996, -3.01008, -2.39769, -2.00027 ]
-                - [ -13.3076, -13.8763, -14.9865, -15.5937, -17.2091, -18.0168, -20.4399, -13.2582, -8.18928, -6.02952, -4.80474, -4.00989 ]
-                - [ -19.9755, -20.8285, -22.4938, -23.4046, -25.8277, -27.0393, -30.674, -19.9014, -12.298, -9.05832, -7.22114, -6.02886 ]
-                - [ -26.6527, -27.7901, -30.0104, -31.2248, -34.4556, -36.0711, -40.9173, -26.5539, -16.416, -12.0965, -9.6469, -8.05719 ]
-                - [ -33.3393, -34.761, -37.5364, -39.0544, -43.0929, -45.1122, -51.17, -33.2157, -20.5434, -15.144, -12.082, -10.0949 ]
-                - [ -40.0352, -41.7413, -45.0717, -46.8933, -51.7396, -54.1627, -61.4321, -39.8869, -24.6801, -18.2008, -14.5265, -12.1419 ]
-                - [ -46.7405, -48.7309, -52.6164, -54.7416, -60.3956, -63.2226, -71.7035, -46.5675, -28.8262, -21.267, -16.9803, -14.1983 ]
-                - [ -53.4551, -55.7299, -60.1705, -62.5993, -69.061, -72.2918, -81.9843, -53.2574, -32.9816, -24.3426, -19.4435, -16.2641 ]
-                - [ -60.1791, -62.7382, -67.7339, -70.4663, -77.7357, -81.3704, -92.2745, -59.9567, -37.1465, -27.4275, -21.916, -18.3392 ]
-                - [ -66.9124, -69.7559, -75.3067, -78.3427, -86.4198, -90.4583, -102.574, -66.6654, -41.3206, -30.5218, -24.3979, -20.4237 ]
-                - [ -73.6551, -76.7829, -82.8888, -86.2284, -95.1132, -99.5556, -112.883, -73.3833, -45.5041, -33.6255, -26.8892, -22.5175 ]
-                - [ -80.4072, -83.8193, -90.4803, -94.1234, -103.816, -108.662, -123.201, -80.1107, -49.697, -36.7385, -29.3898, -24.6206 ]
-                - [ -87.1686, -90.8651, -98.0811, -102.028, -112.528, -117.778, -133.529, -86.8474, -53.8992, -39.8608, -31.8997, -26.7332 ]
-                - [ -93.9393, -97.9202, -105.691, -109.942, -121.25, -126.904, -143.865, -93.5935, -58.1108, -42.9925, -34.4191, -28.8551 ]
-                - [ -100.719, -104.985, -113.311, -117.865, -129.98, -136.038, -154.212, -100.349, -62.3318, -46.1336, -36.9477, -30.9863 ]
-                - [ -107.509, -112.058, -120.94, -125.797, -138.721, -145.182, -164.567, -107.114, -66.5621, -49.284, -39.4857, -33.1269 ]
-                - [ -114.308, -119.142, -128.578, -133.739, -147.47, -154.336, -174.932, -113.888, -70.8017, -52.4438, -42.0331, -35.2769 ]
-                - [ -121.116, -126.234, -136.226, -141.69, -156.229, -163.499, -185.307, -120.671, -75.0507, -55.6129, -44.5899, -37.4362 ]
-                - [ -127.933, -133.336, -143.883, -149.651, -164.997, -172.671, -195.69, -127.464, -79.3091, -58.7914, -47.156, -39.6048 ]
-                - [ -134.76, -140.447, -151.549, -157.621, -173.775, -181.852, -206.083, -134.266, -83.5768, -61.9792, -49.7314, -41.7829 ]
-                - [ -141.597, -147.568, -159.225, -165.6, -182.562, -191.043, -216.486, -141.078, -87.8539, -65.1764, -52.3162, -43.9702 ]
-                - [ -148.442, -154.698, -166.91, -173.589, -191.358, -200.243, -226.898, -147.899, -92.1403, -68.383, -54.9104, -46.167 ]
-                - [ -155.297, -161.837, -174.604, -181.587, -200.164, -209.453, -237.319, -154.729, -96.4361, -71.5989, -57.5139, -48.3731 ]
-                - [ -162.162, -168.986, -182.308, -189.594, -208.979, -218.672, -247.749, -161.569, -100.741, -74.8241, -60.1268, -50.5885 ]
-                - [ -169.035, -176.144, -190.021, -197.611, -217.804, -227.9, -258.189, -168.418, -105.056, -78.0587, -62.749, -52.8133 ]
-                - [ -175.918, -183.311, -197.743, -205.637, -226.637, -237.138, -268.638, -175.276, -109.38, -81.3027, -65.3806, -55.0475 ]
-                - [ -182.811, -190.488, -205.475, -213.672, -235.48, -246.385, -279.097, -182.144, -113.713, -84.556, -68.0215, -57.291 ]
-                - [ -189.712, -197.674, -213.216, -221.717, -244.333, -255.641, -289.565, -189.021, -118.055, -87.8187, -70.6718, -59.5438 ]
-                - [ -196.623, -204.87, -220.967, -229.771, -253.195, -264.907, -300.042, -195.907, -122.407, -91.0908, -73.3314, -61.806 ]
-                - [ -203.544, -212.074, -228.727, -237.835, -262.066, -274.182, -310.529, -202.803, -126.769, -94.3722, -76.0004, -64.0776 ]
+                - [ -6.64899, -6.93334, -7.48842, -7.79202, -10.4849, -11.8536, -9.45456, -6.33695, -4.01064, -2.98406, -2.39183, -2.00344 ]
+                - [ -13.3073, -13.876, -14.9862, -15.5934, -20.9792, -23.7165, -18.9185, -12.6833, -8.03064, -5.97748, -4.79301, -4.01624 ]
+                - [ -19.975, -20.8281, -22.4933, -23.4041, -31.4828, -35.5888, -28.3918, -19.0389, -12.06, -8.98026, -7.20355, -6.03839 ]
+                - [ -26.6521, -27.7895, -30.0098, -31.2242, -41.9957, -47.4705, -37.8744, -25.4039, -16.0987, -11.9924, -9.62345, -8.0699 ]
+                - [ -33.3385, -34.7603, -37.5357, -39.0536, -52.5181, -59.3615, -47.3664, -31.7783, -20.1468, -15.0139, -12.0527, -10.1108 ]
+                - [ -40.0343, -41.7404, -45.0708, -46.8924, -63.0498, -71.2619, -56.8677, -38.162, -24.2042, -18.0447, -14.4913, -12.161 ]
+                - [ -46.7394, -48.7298, -52.6154, -54.7406, -73.5908, -83.1716, -66.3784, -44.5551, -28.271, -21.0849, -16.9393, -14.2206 ]
+                - [ -53.4539, -55.7287, -60.1693, -62.5981, -84.1412, -95.0906, -75.8985, -50.9575, -32.3471, -24.1345, -19.3966, -16.2895 ]
+                - [ -60.1777, -62.7369, -67.7326, -70.4649, -94.7009, -107.019, -85.4279, -57.3693, -36.4326, -27.1934, -21.8633, -18.3678 ]
+                - [ -66.9109, -69.7544, -75.3052, -78.3412, -105.27, -118.957, -94.9666, -63.7905, -40.5274, -30.2616, -24.3393, -20.4554 ]
+                - [ -73.6535, -76.7813, -82.8872, -86.2267, -115.848, -130.904, -104.515, -70.221, -44.6316, -33.3393, -26.8247, -22.5524 ]
+                - [ -80.4054, -83.8175, -90.4785, -94.1217, -126.436, -142.861, -114.072, -76.6609, -48.7452, -36.4262, -29.3194, -24.6588 ]
+                - [ -87.1666, -90.8631, -98.0792, -102.026, -137.033, -154.826, -123.639, -83.1101, -52.8681, -39.5226, -31.8235, -26.7745 ]
+                - [ -93.9372, -97.9181, -105.689, -109.94, -147.64, -166.802, -133.215, -89.5686, -57.0004, -42.6282, -34.3369, -28.8995 ]
+                - [ -100.717, -104.982, -113.309, -117.863, -158.256, -178.786, -142.801, -96.0366, -61.142, -45.7433, -36.8598, -31.034 ]
+                - [ -107.507, -112.056, -120.937, -125.795, -168.881, -190.78, -152.396, -102.514, -65.293, -48.8677, -39.3919, -33.1777 ]
+                - [ -114.305, -119.139, -128.575, -133.737, -179.516, -202.783, -162, -109, -69.4533, -52.0014, -41.9334, -35.3309 ]
+                - [ -121.113, -126.232, -136.223, -141.688, -190.16, -214.796, -171.614, -115.496, -73.623, -55.1445, -44.4843, -37.4933 ]
+                - [ -127.931, -133.333, -143.88, -149.648, -200.813, -226.818, -181.237, -122.002, -77.802, -58.297, -47.0445, -39.6652 ]
+                - [ -134.757, -140.444, -151.546, -157.618, -211.476, -238.849, -190.869, -128.517, -81.9904, -61.4588, -49.6141, -41.8464 ]
+                - [ -141.594, -147.565, -159.221, -165.597, -222.148, -250.89, -200.51, -135.041, -86.1882, -64.63, -52.1931, -44.0369 ]
+                - [ -148.439, -154.695, -166.906, -173.585, -232.829, -262.94, -210.162, -141.574, -90.3953, -67.8105, -54.7814, -46.2368 ]
+                - [ -155.294, -161.834, -174.601, -181.583, -243.52, -274.999, -219.822, -148.117, -94.6118, -71.0004, -57.379, -48.4461 ]
+                - [ -162.158, -168.982, -182.304, -189.591, -254.22, -287.068, -229.492, -154.669, -98.8376, -74.1997, -59.986, -50.6647 ]
+                - [ -169.031, -176.14, -190.017, -197.607, -264.929, -299.146, -239.171, -161.23, -103.073, -77.4083, -62.6024, -52.8927 ]
+                - [ -175.914, -183.307, -197.739, -205.633, -275.648, -311.234, -248.859, -167.801, -107.317, -80.6262, -65.2281, -55.13 ]
+                - [ -182.807, -190.484, -205.471, -213.668, -286.376, -323.331, -258.557, -174.381, -111.571, -83.8535, -67.8632, -57.3767 ]
+                - [ -189.708, -197.67, -213.212, -221.713, -297.114, -335.437, -268.264, -180.971, -115.834, -87.0902, -70.5076, -59.6328 ]
+                - [ -196.619, -204.865, -220.963, -229.767, -307.861, -347.552, -277.981, -187.57, -120.107, -90.3362, -73.1614, -61.8982 ]
+                - [ -203.539, -212.07, -228.722, -237.83, -318.617, -359.677, -287.707, -194.178, -124.389, -93.5916, -75.8245, -64.1729 ]
             c_li:
               angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
               mach: [ 0, 6 ]
@@ -1449,17 +1449,17 @@ components:
           aero:
             mach: [ 0, 0.3, 0.599, 0.609, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
             c_n_alpha_per_rad: [ 30.4569, 31.2219, 32.2505, 18.4972, 18.9076, 19.6443, 21.1176, 21.8542, 24.0642, 22.2308, 18.5638, 14.8969, 13.751, 12.6051 ]
-            x_cp_m: [ 6.67582, 6.64715, 6.64489, 4.7442, 4.75369, 4.75977, 5.74916, 5.98123, 6.35554, 6.02948, 5.52984, 5.13156, 4.79768, 4.51134 ]
+            x_cp_m: [ 6.80861, 6.78166, 6.78015, 4.98034, 4.99046, 4.99696, 5.25089, 5.35827, 5.62433, 5.77142, 5.44525, 5.12091, 4.83087, 4.57355 ]
             c_a: [ 0.45, 0.45, 0.4566, 0.457267, 0.47, 0.55, 0.75, 0.74, 0.62, 0.5, 0.38, 0.32, 0.28, 0.26 ]
-            c_mq: [ -2649.61, -2670.55, -2737.64, -389.453, -390.741, -391.572, -629.494, -748.455, -1105.34, -779.911, -550.221, -452.355, -396.856, -360.839 ]
-            c_lp: [ -54.487, -54.9396, -56.3895, -6.00893, -6.04723, -6.07193, -13.1461, -16.6831, -27.2943, -17.6184, -10.789, -7.87919, -6.22905, -5.15814 ]
-            c_l_delta_per_rad: [ 3.73821, 3.74591, 3.7693, 3.77036, 3.79439, 3.80989, 8.24862, 10.468, 17.1261, 11.0548, 6.76968, 4.94387, 3.90848, 3.23653 ]
+            c_mq: [ -2685.24, -2706.31, -2773.81, -425.639, -427.346, -428.45, -478.592, -504.104, -582.42, -637.186, -531.231, -459.87, -412.426, -378.932 ]
+            c_lp: [ -56.1521, -56.61, -58.0763, -7.69639, -7.75162, -7.78734, -9.29475, -10.0485, -12.3096, -13.4934, -9.9644, -7.80639, -6.40884, -5.43458 ]
+            c_l_delta_per_rad: [ 4.60826, 4.61891, 4.6513, 4.65277, 4.68616, 4.70776, 5.61905, 6.07469, 7.44162, 8.15727, 6.02387, 4.71927, 3.8744, 3.28542 ]
             c_npa: [ 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 ]
           geometry:
             reference_diameter_m: 0.381
             nose: { shape: ogive, length_m: 1.143 }
             fins:
-              - { count: 4, root_chord_m: 0.9906, tip_chord_m: 0.6858, span_m: 0.213335, sweep_m: 0.3048, root_le_x_m: 6.7056 }
+              - { count: 4, root_chord_m: 0.9906, tip_chord_m: 0.6858, span_m: 0.233451, sweep_m: 0.3048, root_le_x_m: 6.7056 }
           structure:
             blocks:
               - { mass_kg: 34.0194, x_m: 0.381, length_m: 0, pitch_inertia_kg_m2: 1.95474, roll_inertia_kg_m2: 0.617287 }
@@ -1702,7 +1702,7 @@ components:
             reference_diameter_m: "15 in: docs/physics.md §10 (Aerobee 150/150A, secondary sources, representative)"
             length: about 303 in (docs/physics.md §10); the sustainer and payload, the booster adds a synthesized 80 in aft
             fins: "four fins (150A, docs/physics.md §10); cant 0.15 deg: seed, flight 4.81 (docs/physics.md §10); fin 1 on +y (convention)"
-            geometry: "fin root 39 in and tip 27 in: docs/physics.md §10 (150A). Calibrated to seed section 2.4: resonance near 58,000 ft, the fin span 8.40 in (the 150A's is about 16 in; flight 4.81 flew an Aerobee 150), solved by scripts/make_examples.py so that |p_ss|/p_res reaches 1 at 58,000 ft (57999 ft at 38.15 s). Synthesized: leading-edge sweep 12 in (unswept trailing edge), root leading edge at 264 in (trailing edge at the tail, 303 in), tangent-ogive nose of 45 in (3 calibres)"
+            geometry: "fin root 39 in and tip 27 in: docs/physics.md §10 (150A). Calibrated to seed section 2.4: resonance near 58,000 ft, the fin span 9.19 in (the 150A's is about 16 in; flight 4.81 flew an Aerobee 150), solved by scripts/make_examples.py so that |p_ss|/p_res reaches 1 at 58,000 ft (57999 ft at 38.15 s). Synthesized: leading-edge sweep 12 in (unswept trailing edge), root leading edge at 264 in (trailing edge at the tail, 303 in), tangent-ogive nose of 45 in (3 calibres)"
             aero.c_n_alpha_per_rad: "measured C_Na (docs/physics.md §10): 0.30-0.33 /deg subsonic (0.30 assigned to M 0 and 0.33 to M 0.8: synthesized assignment), 0.42 at M 1.5, 0.26 at M 4, 0.22 at M 6; linear in Mach between, converted to per rad. Up to M 0.599 (the boost, flown with the booster attached) the booster fins' Barrowman C_Na is added"
             aero.x_cp_m: "synthesized: Barrowman estimate of `geometry` (rollres aero/estimate). Up to the separation Mach, the boost configuration: the sustainer's measured C_Na at its Barrowman x_cp and the booster's four uncanted fins (synthesized: root 36 in, tip 18 in, span 18 in, sweep 18 in, root leading edge at 347 in) at theirs"
             aero.c_l_delta_per_rad, aero.c_lp: "synthesized: strip theory on `geometry` (rollres aero/estimate, core/barrowman.hpp); C_lp of the boost rows includes the booster fins (uncanted, so C_ld does not)"
@@ -1721,7 +1721,7 @@ components:
           thrust_misalignment_angle_deg: 90
           nozzle_offset_m: 0
           nozzle_offset_angle_deg: 0
-          source: "synthesized (not from flight 4.81). Thrust misalignment 0.25 deg at 90 deg: large enough that an offset can hold resonance under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4), so that the example has a real tolerance. Calibrated to seed section 2.4, for the rigid run lock-in around 40 s and breakout near 43 s: the c.g. offset of 8 mm, about ten times the tolerance, at the worst orientation where it is set (107.9 deg): the rigid run enters the +-5% band at 38.8 s and breaks out at 40.2 s (passes_through); a longer rigid capture was not found with a clean passage (the seed's 3 s). C_m0 0.0005 (representative)"
+          source: "synthesized (not from flight 4.81). Thrust misalignment 0.25 deg at 90 deg: large enough that an offset can hold resonance under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4), so that the example has a real tolerance. Calibrated to seed section 2.4, for the rigid run lock-in around 40 s and breakout near 43 s: the c.g. offset of 8 mm, about ten times the tolerance, at the worst orientation where it is set (107.9 deg): the rigid run enters the +-5% band at 39.0 s and breaks out at 40.6 s (passes_through); a longer rigid capture was not found with a clean passage (the seed's 3 s). C_m0 0.0005 (representative)"
         trajectory:
           generate:
             launch_elevation_deg: 87
@@ -1744,8 +1744,8 @@ components:
                 thrust_n: 18237.7
                 burn_time_s: 52
                 specific_impulse_s: 198
-                loaded: { mass_kg: 681.296, pitch_inertia_kg_m2: 2657.17, roll_inertia_kg_m2: 14.4662, x_cg_m: 3.96941 }
-                burnt_out: { mass_kg: 194.138, pitch_inertia_kg_m2: 1800.92, roll_inertia_kg_m2: 5.62668, x_cg_m: 4.56062 }
+                loaded: { mass_kg: 681.296, pitch_inertia_kg_m2: 2657.24, roll_inertia_kg_m2: 14.6149, x_cg_m: 3.96941 }
+                burnt_out: { mass_kg: 194.138, pitch_inertia_kg_m2: 1801, roll_inertia_kg_m2: 5.77535, x_cg_m: 4.56062 }
                 nozzle_x_m: 7.6962
           source:
             boost: "about 18,000 lbf for 2.5 s (docs/physics.md §10). Synthesized: booster 540 lb loaded, 315 lb burnt out (Isp 200 s gives the 225 lb of propellant from the 45,000 lbf s impulse), 80 in long aft of the sustainer, four fins; separation at burnout"
@@ -1770,17 +1770,17 @@ components:
           aero:
             mach: [ 0, 0.3, 0.599, 0.609, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
             c_n_alpha_per_rad: [ 30.4569, 31.2219, 32.2505, 18.4972, 18.9076, 19.6443, 21.1176, 21.8542, 24.0642, 22.2308, 18.5638, 14.8969, 13.751, 12.6051 ]
-            x_cp_m: [ 6.67582, 6.64715, 6.64489, 4.7442, 4.75369, 4.75977, 5.74916, 5.98123, 6.35554, 6.02948, 5.52984, 5.13156, 4.79768, 4.51134 ]
+            x_cp_m: [ 6.80861, 6.78166, 6.78015, 4.98034, 4.99046, 4.99696, 5.25089, 5.35827, 5.62433, 5.77142, 5.44525, 5.12091, 4.83087, 4.57355 ]
             c_a: [ 0.45, 0.45, 0.4566, 0.457267, 0.47, 0.55, 0.75, 0.74, 0.62, 0.5, 0.38, 0.32, 0.28, 0.26 ]
-            c_mq: [ -2649.61, -2670.55, -2737.64, -389.453, -390.741, -391.572, -629.494, -748.455, -1105.34, -779.911, -550.221, -452.355, -396.856, -360.839 ]
-            c_lp: [ -54.487, -54.9396, -56.3895, -6.00893, -6.04723, -6.07193, -13.1461, -16.6831, -27.2943, -17.6184, -10.789, -7.87919, -6.22905, -5.15814 ]
-            c_l_delta_per_rad: [ 3.73821, 3.74591, 3.7693, 3.77036, 3.79439, 3.80989, 8.24862, 10.468, 17.1261, 11.0548, 6.76968, 4.94387, 3.90848, 3.23653 ]
+            c_mq: [ -2685.24, -2706.31, -2773.81, -425.639, -427.346, -428.45, -478.592, -504.104, -582.42, -637.186, -531.231, -459.87, -412.426, -378.932 ]
+            c_lp: [ -56.1521, -56.61, -58.0763, -7.69639, -7.75162, -7.78734, -9.29475, -10.0485, -12.3096, -13.4934, -9.9644, -7.80639, -6.40884, -5.43458 ]
+            c_l_delta_per_rad: [ 4.60826, 4.61891, 4.6513, 4.65277, 4.68616, 4.70776, 5.61905, 6.07469, 7.44162, 8.15727, 6.02387, 4.71927, 3.8744, 3.28542 ]
             c_npa: [ 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 ]
           geometry:
             reference_diameter_m: 0.381
             nose: { shape: ogive, length_m: 1.143 }
             fins:
-              - { count: 4, root_chord_m: 0.9906, tip_chord_m: 0.6858, span_m: 0.213335, sweep_m: 0.3048, root_le_x_m: 6.7056 }
+              - { count: 4, root_chord_m: 0.9906, tip_chord_m: 0.6858, span_m: 0.233451, sweep_m: 0.3048, root_le_x_m: 6.7056 }
           structure:
             blocks:
               - { mass_kg: 34.0194, x_m: 0.381, length_m: 0, pitch_inertia_kg_m2: 1.95474, roll_inertia_kg_m2: 0.617287 }
@@ -2023,7 +2023,7 @@ components:
             reference_diameter_m: "15 in: docs/physics.md §10 (Aerobee 150/150A, secondary sources, representative)"
             length: about 303 in (docs/physics.md §10); the sustainer and payload, the booster adds a synthesized 80 in aft
             fins: "four fins (150A, docs/physics.md §10); cant 0.15 deg: seed, flight 4.81 (docs/physics.md §10); fin 1 on +y (convention)"
-            geometry: "fin root 39 in and tip 27 in: docs/physics.md §10 (150A). Calibrated to seed section 2.4: resonance near 58,000 ft, the fin span 8.40 in (the 150A's is about 16 in; flight 4.81 flew an Aerobee 150), solved by scripts/make_examples.py so that |p_ss|/p_res reaches 1 at 58,000 ft (57999 ft at 38.15 s). Synthesized: leading-edge sweep 12 in (unswept trailing edge), root leading edge at 264 in (trailing edge at the tail, 303 in), tangent-ogive nose of 45 in (3 calibres)"
+            geometry: "fin root 39 in and tip 27 in: docs/physics.md §10 (150A). Calibrated to seed section 2.4: resonance near 58,000 ft, the fin span 9.19 in (the 150A's is about 16 in; flight 4.81 flew an Aerobee 150), solved by scripts/make_examples.py so that |p_ss|/p_res reaches 1 at 58,000 ft (57999 ft at 38.15 s). Synthesized: leading-edge sweep 12 in (unswept trailing edge), root leading edge at 264 in (trailing edge at the tail, 303 in), tangent-ogive nose of 45 in (3 calibres)"
             aero.c_n_alpha_per_rad: "measured C_Na (docs/physics.md §10): 0.30-0.33 /deg subsonic (0.30 assigned to M 0 and 0.33 to M 0.8: synthesized assignment), 0.42 at M 1.5, 0.26 at M 4, 0.22 at M 6; linear in Mach between, converted to per rad. Up to M 0.599 (the boost, flown with the booster attached) the booster fins' Barrowman C_Na is added"
             aero.x_cp_m: "synthesized: Barrowman estimate of `geometry` (rollres aero/estimate). Up to the separation Mach, the boost configuration: the sustainer's measured C_Na at its Barrowman x_cp and the booster's four uncanted fins (synthesized: root 36 in, tip 18 in, span 18 in, sweep 18 in, root leading edge at 347 in) at theirs"
             aero.c_l_delta_per_rad, aero.c_lp: "synthesized: strip theory on `geometry` (rollres aero/estimate, core/barrowman.hpp); C_lp of the boost rows includes the booster fins (uncanted, so C_ld does not)"
@@ -2052,7 +2052,7 @@ components:
           thrust_misalignment_angle_deg: 90
           nozzle_offset_m: 0
           nozzle_offset_angle_deg: 0
-          source: "synthesized (not from flight 4.81). Thrust misalignment 0.25 deg at 90 deg: large enough that an offset can hold resonance under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4), so that the example has a real tolerance. Calibrated to seed section 2.4, for the rigid run lock-in around 40 s and breakout near 43 s: the c.g. offset of 8 mm, about ten times the tolerance, at the worst orientation where it is set (107.9 deg): the rigid run enters the +-5% band at 38.8 s and breaks out at 40.2 s (passes_through); a longer rigid capture was not found with a clean passage (the seed's 3 s). C_m0 0.0005 (representative)"
+          source: "synthesized (not from flight 4.81). Thrust misalignment 0.25 deg at 90 deg: large enough that an offset can hold resonance under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4), so that the example has a real tolerance. Calibrated to seed section 2.4, for the rigid run lock-in around 40 s and breakout near 43 s: the c.g. offset of 8 mm, about ten times the tolerance, at the worst orientation where it is set (107.9 deg): the rigid run enters the +-5% band at 39.0 s and breaks out at 40.6 s (passes_through); a longer rigid capture was not found with a clean passage (the seed's 3 s). C_m0 0.0005 (representative)"
         trajectory:
           generate:
             launch_elevation_deg: 87
@@ -2075,8 +2075,8 @@ components:
                 thrust_n: 18237.7
                 burn_time_s: 52
                 specific_impulse_s: 198
-                loaded: { mass_kg: 681.296, pitch_inertia_kg_m2: 2657.17, roll_inertia_kg_m2: 14.4662, x_cg_m: 3.96941 }
-                burnt_out: { mass_kg: 194.138, pitch_inertia_kg_m2: 1800.92, roll_inertia_kg_m2: 5.62668, x_cg_m: 4.56062 }
+                loaded: { mass_kg: 681.296, pitch_inertia_kg_m2: 2657.24, roll_inertia_kg_m2: 14.6149, x_cg_m: 3.96941 }
+                burnt_out: { mass_kg: 194.138, pitch_inertia_kg_m2: 1801, roll_inertia_kg_m2: 5.77535, x_cg_m: 4.56062 }
                 nozzle_x_m: 7.6962
           source:
             boost: "about 18,000 lbf for 2.5 s (docs/physics.md §10). Synthesized: booster 540 lb loaded, 315 lb burnt out (Isp 200 s gives the 225 lb of propellant from the 45,000 lbf s impulse), 80 in long aft of the sustainer, four fins; separation at burnout"
@@ -2097,17 +2097,17 @@ components:
           aero:
             mach: [ 0, 0.3, 0.599, 0.609, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
             c_n_alpha_per_rad: [ 30.4569, 31.2219, 32.2505, 18.4972, 18.9076, 19.6443, 21.1176, 21.8542, 24.0642, 22.2308, 18.5638, 14.8969, 13.751, 12.6051 ]
-            x_cp_m: [ 6.67582, 6.64715, 6.64489, 4.7442, 4.75369, 4.75977, 5.74916, 5.98123, 6.35554, 6.02948, 5.52984, 5.13156, 4.79768, 4.51134 ]
+            x_cp_m: [ 6.80861, 6.78166, 6.78015, 4.98034, 4.99046, 4.99696, 5.25089, 5.35827, 5.62433, 5.77142, 5.44525, 5.12091, 4.83087, 4.57355 ]
             c_a: [ 0.45, 0.45, 0.4566, 0.457267, 0.47, 0.55, 0.75, 0.74, 0.62, 0.5, 0.38, 0.32, 0.28, 0.26 ]
-            c_mq: [ -2649.61, -2670.55, -2737.64, -389.453, -390.741, -391.572, -629.494, -748.455, -1105.34, -779.911, -550.221, -452.355, -396.856, -360.839 ]
-            c_lp: [ -54.487, -54.9396, -56.3895, -6.00893, -6.04723, -6.07193, -13.1461, -16.6831, -27.2943, -17.6184, -10.789, -7.87919, -6.22905, -5.15814 ]
-            c_l_delta_per_rad: [ 3.73821, 3.74591, 3.7693, 3.77036, 3.79439, 3.80989, 8.24862, 10.468, 17.1261, 11.0548, 6.76968, 4.94387, 3.90848, 3.23653 ]
+            c_mq: [ -2685.24, -2706.31, -2773.81, -425.639, -427.346, -428.45, -478.592, -504.104, -582.42, -637.186, -531.231, -459.87, -412.426, -378.932 ]
+            c_lp: [ -56.1521, -56.61, -58.0763, -7.69639, -7.75162, -7.78734, -9.29475, -10.0485, -12.3096, -13.4934, -9.9644, -7.80639, -6.40884, -5.43458 ]
+            c_l_delta_per_rad: [ 4.60826, 4.61891, 4.6513, 4.65277, 4.68616, 4.70776, 5.61905, 6.07469, 7.44162, 8.15727, 6.02387, 4.71927, 3.8744, 3.28542 ]
             c_npa: [ 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 ]
           geometry:
             reference_diameter_m: 0.381
             nose: { shape: ogive, length_m: 1.143 }
             fins:
-              - { count: 4, root_chord_m: 0.9906, tip_chord_m: 0.6858, span_m: 0.213335, sweep_m: 0.3048, root_le_x_m: 6.7056 }
+              - { count: 4, root_chord_m: 0.9906, tip_chord_m: 0.6858, span_m: 0.233451, sweep_m: 0.3048, root_le_x_m: 6.7056 }
           structure:
             blocks:
               - { mass_kg: 34.0194, x_m: 0.381, length_m: 0, pitch_inertia_kg_m2: 1.95474, roll_inertia_kg_m2: 0.617287 }
@@ -2350,7 +2350,7 @@ components:
             reference_diameter_m: "15 in: docs/physics.md §10 (Aerobee 150/150A, secondary sources, representative)"
             length: about 303 in (docs/physics.md §10); the sustainer and payload, the booster adds a synthesized 80 in aft
             fins: "four fins (150A, docs/physics.md §10); cant 0.15 deg: seed, flight 4.81 (docs/physics.md §10); fin 1 on +y (convention)"
-            geometry: "fin root 39 in and tip 27 in: docs/physics.md §10 (150A). Calibrated to seed section 2.4: resonance near 58,000 ft, the fin span 8.40 in (the 150A's is about 16 in; flight 4.81 flew an Aerobee 150), solved by scripts/make_examples.py so that |p_ss|/p_res reaches 1 at 58,000 ft (57999 ft at 38.15 s). Synthesized: leading-edge sweep 12 in (unswept trailing edge), root leading edge at 264 in (trailing edge at the tail, 303 in), tangent-ogive nose of 45 in (3 calibres)"
+            geometry: "fin root 39 in and tip 27 in: docs/physics.md §10 (150A). Calibrated to seed section 2.4: resonance near 58,000 ft, the fin span 9.19 in (the 150A's is about 16 in; flight 4.81 flew an Aerobee 150), solved by scripts/make_examples.py so that |p_ss|/p_res reaches 1 at 58,000 ft (57999 ft at 38.15 s). Synthesized: leading-edge sweep 12 in (unswept trailing edge), root leading edge at 264 in (trailing edge at the tail, 303 in), tangent-ogive nose of 45 in (3 calibres)"
             aero.c_n_alpha_per_rad: "measured C_Na (docs/physics.md §10): 0.30-0.33 /deg subsonic (0.30 assigned to M 0 and 0.33 to M 0.8: synthesized assignment), 0.42 at M 1.5, 0.26 at M 4, 0.22 at M 6; linear in Mach between, converted to per rad. Up to M 0.599 (the boost, flown with the booster attached) the booster fins' Barrowman C_Na is added"
             aero.x_cp_m: "synthesized: Barrowman estimate of `geometry` (rollres aero/estimate). Up to the separation Mach, the boost configuration: the sustainer's measured C_Na at its Barrowman x_cp and the booster's four uncanted fins (synthesized: root 36 in, tip 18 in, span 18 in, sweep 18 in, root leading edge at 347 in) at theirs"
             aero.c_l_delta_per_rad, aero.c_lp: "synthesized: strip theory on `geometry` (rollres aero/estimate, core/barrowman.hpp); C_lp of the boost rows includes the booster fins (uncanted, so C_ld does not)"
@@ -2369,7 +2369,7 @@ components:
           thrust_misalignment_angle_deg: 90
           nozzle_offset_m: 0
           nozzle_offset_angle_deg: 0
-          source: "synthesized (not from flight 4.81). Thrust misalignment 0.25 deg at 90 deg: large enough that an offset can hold resonance under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4), so that the example has a real tolerance. Calibrated to seed section 2.4, for the rigid run lock-in around 40 s and breakout near 43 s: the c.g. offset of 8 mm, about ten times the tolerance, at the worst orientation where it is set (107.9 deg): the rigid run enters the +-5% band at 38.8 s and breaks out at 40.2 s (passes_through); a longer rigid capture was not found with a clean passage (the seed's 3 s). C_m0 0.0005 (representative)"
+          source: "synthesized (not from flight 4.81). Thrust misalignment 0.25 deg at 90 deg: large enough that an offset can hold resonance under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4), so that the example has a real tolerance. Calibrated to seed section 2.4, for the rigid run lock-in around 40 s and breakout near 43 s: the c.g. offset of 8 mm, about ten times the tolerance, at the worst orientation where it is set (107.9 deg): the rigid run enters the +-5% band at 39.0 s and breaks out at 40.6 s (passes_through); a longer rigid capture was not found with a clean passage (the seed's 3 s). C_m0 0.0005 (representative)"
         trajectory:
           generate:
             launch_elevation_deg: 87
@@ -2392,8 +2392,8 @@ components:
                 thrust_n: 18237.7
                 burn_time_s: 52
                 specific_impulse_s: 198
-                loaded: { mass_kg: 681.296, pitch_inertia_kg_m2: 2657.17, roll_inertia_kg_m2: 14.4662, x_cg_m: 3.96941 }
-                burnt_out: { mass_kg: 194.138, pitch_inertia_kg_m2: 1800.92, roll_inertia_kg_m2: 5.62668, x_cg_m: 4.56062 }
+                loaded: { mass_kg: 681.296, pitch_inertia_kg_m2: 2657.24, roll_inertia_kg_m2: 14.6149, x_cg_m: 3.96941 }
+                burnt_out: { mass_kg: 194.138, pitch_inertia_kg_m2: 1801, roll_inertia_kg_m2: 5.77535, x_cg_m: 4.56062 }
                 nozzle_x_m: 7.6962
           source:
             boost: "about 18,000 lbf for 2.5 s (docs/physics.md §10). Synthesized: booster 540 lb loaded, 315 lb burnt out (Isp 200 s gives the 225 lb of propellant from the 45,000 lbf s impulse), 80 in long aft of the sustainer, four fins; separation at burnout"
