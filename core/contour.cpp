@@ -9,8 +9,9 @@ std::optional<double> intercept(const Contour& c) {
   for (std::size_t i = 1; i < p.size(); ++i) {
     const auto& a = p[i - 1];
     const auto& b = p[i];
-    if (!a.dcg_allow_m || *a.dcg_allow_m <= 0) continue;
-    if (!b.dcg_allow_m) return b.magnitude;  // no offset holds resonance past here
+    // A magnitude without a value (no offset can hold resonance, or no resonance) has no
+    // steady lock-in at any offset: the allowable offset is unbounded there, not zero.
+    if (!a.dcg_allow_m || *a.dcg_allow_m <= 0 || !b.dcg_allow_m) continue;
     if (*b.dcg_allow_m <= 0) {
       const double fa = *a.dcg_allow_m, fb = *b.dcg_allow_m;
       return a.magnitude + (b.magnitude - a.magnitude) * fa / (fa - fb);

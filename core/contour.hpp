@@ -26,8 +26,9 @@ struct Contour {
 };
 
 // The magnitude where the allowable offset falls to zero, by linear interpolation between
-// the last point with dcg > 0 and the next with dcg <= 0 (or the next without any value);
-// none when the curve does not reach zero inside the sweep.
+// a point with dcg > 0 and the next with dcg <= 0; none when the curve does not reach zero
+// inside the sweep. A magnitude without a value (no offset can hold resonance there, or no
+// resonance) is not a zero: no steady lock-in exists at any offset, the allowable is unbounded.
 std::optional<double> intercept(const Contour& c);
 
 // 100 (x_variant - x_reference) / x_reference; none when either intercept is missing.

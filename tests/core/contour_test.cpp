@@ -22,10 +22,17 @@ TEST(Contour, NoInterceptInsideTheSweep) {
   EXPECT_FALSE(intercept(linear_contour(-0.1, 0.01, magnitude_grid(0.0, 0.05, 6))).has_value());
 }
 
-TEST(Contour, MissingValueEndsTheCurve) {
+// A magnitude where no offset can hold resonance has an unbounded allowable offset, not a
+// zero one: it is no intercept, and the curve resumes after it.
+TEST(Contour, MissingValueIsNoIntercept) {
   Contour c = linear_contour(-0.1, 0.01, {0.0, 0.01, 0.02});
   c.points[2].dcg_allow_m.reset();
-  EXPECT_DOUBLE_EQ(*intercept(c), 0.02);
+  c.points[2].status = "no_offset_holds_anywhere";
+  EXPECT_FALSE(intercept(c).has_value());
+  Contour d = linear_contour(-0.5, 0.01, magnitude_grid(0.0, 0.05, 11));  // zero at 0.02
+  d.points[1].dcg_allow_m.reset();
+  ASSERT_TRUE(intercept(d).has_value());
+  EXPECT_NEAR(*intercept(d), 0.02, 1e-15);
 }
 
 TEST(Contour, PercentChange) {
