@@ -99,6 +99,23 @@ json sample_json(const core::TrajectorySample& x) {
           {"x_cg_m", x.stack.x_cg_m}};
 }
 
+// The peak of qbar between output samples: the vertex of the parabola through the sample
+// maximum and its two neighbours, when it lies between them and above the sample.
+void refine_peak(const std::vector<core::TrajectorySample>& s, std::size_t i, double& peak, double& t_peak) {
+  if (i == 0 || i + 1 >= s.size()) return;
+  const double t0 = s[i - 1].time_s, t1 = s[i].time_s, t2 = s[i + 1].time_s;
+  const double y0 = s[i - 1].qbar_pa, y1 = s[i].qbar_pa, y2 = s[i + 1].qbar_pa;
+  const double d01 = (y1 - y0) / (t1 - t0), d12 = (y2 - y1) / (t2 - t1), a = (d12 - d01) / (t2 - t0);
+  if (!(a < 0)) return;
+  const double tv = 0.5 * (t0 + t1) - d01 / (2.0 * a);  // where the parabola's slope is zero
+  if (!(tv > t0 && tv < t2)) return;
+  const double yv = y1 + d01 * (tv - t1) + a * (tv - t0) * (tv - t1);
+  if (yv > peak) {
+    peak = yv;
+    t_peak = tv;
+  }
+}
+
 class TrajectoryAnalysis final : public Analysis {
  public:
   AnalysisInfo info() const override {
@@ -120,13 +137,17 @@ class TrajectoryAnalysis final : public Analysis {
     out["generate"] = trajectory_spec_json(p.spec);
     json events = json::array();
     double max_mach = 0, max_qbar = 0, t_max_qbar = 0;
-    for (const auto& s : r.samples) {
+    std::size_t i_max = 0;
+    for (std::size_t i = 0; i < r.samples.size(); ++i) {
+      const auto& s = r.samples[i];
       max_mach = std::max(max_mach, s.mach);
       if (s.qbar_pa > max_qbar) {
         max_qbar = s.qbar_pa;
         t_max_qbar = s.time_s;
+        i_max = i;
       }
     }
+    refine_peak(r.samples, i_max, max_qbar, t_max_qbar);  // between the output samples (issue 13)
     json summary = {{"max_mach", max_mach}, {"max_qbar_pa", max_qbar}, {"max_qbar_time_s", t_max_qbar}};
     for (const auto& e : r.events) {
       json j = sample_json(e.at);

@@ -46,6 +46,7 @@ LockInSummary diagnose_lock_in(const LockInInput& in) {
     const double r = in.ratio[i];
     if (std::isfinite(r) && !(std::fabs(r - 1.0) >= std::fabs(out.closest_ratio - 1.0))) out.closest_ratio = r;
   }
+  if (!out.crossings_s.empty()) out.closest_ratio = 1.0;  // a refined crossing reached p_res exactly
 
   // Band intervals.
   for (std::size_t i = 0; i < n; ++i) {

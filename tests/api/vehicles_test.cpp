@@ -85,8 +85,9 @@ TEST(Examples, GeneratedCaseCarriesTheStackAndTheFlight) {
 
 TEST(Examples, Aerobee150SteadyRollMeetsResonance) {
   // Spec 9.4 and section 10: the altitude where p_ss = -2 V C_ld delta / (d C_lp) meets
-  // p_res. The seed says about 58,000 ft. Nothing in the example is tuned to it; the test
-  // checks that the crossing exists and is computed consistently, and prints the figure.
+  // p_res. The seed says about 58,000 ft, and the example's fin span is calibrated to it
+  // (scripts/make_examples.py, through /v1/cg-tolerance's crossing): found again here from
+  // the definitions on the case's own flight model, it lies within 1% of 58,000 ft.
   const json ex = example_json("aerobee150");
   Errors errors;
   const core::Case c = read_example_case(ex, errors);
@@ -117,11 +118,32 @@ TEST(Examples, Aerobee150SteadyRollMeetsResonance) {
   const double p_res = omega / std::sqrt(1 - f.roll_inertia_kg_m2 / f.pitch_inertia_kg_m2);
   const double p_ss = -2 * f.velocity_m_s * f.c_l_delta * c.vehicle.fins.cant_rad / (f.diameter_m * f.c_lp);
   EXPECT_NEAR(p_ss, p_res, 1e-6 * p_res);
+  EXPECT_NEAR(units::m_to_ft(f.altitude_m), 58000.0, 580.0);
   const double alt_ft = units::m_to_ft(f.altitude_m);
   std::printf("Aerobee 150 example: p_ss meets p_res at t = %.2f s, altitude %.0f ft (seed: about 58,000 ft; gap %+.0f ft, %+.1f%%), "
               "p = %.2f Hz, Mach %.2f; %.0f ft above the launch site\n",
               t_cross, alt_ft, alt_ft - 58000.0, 100.0 * (alt_ft - 58000.0) / 58000.0, units::rad_s_to_hz(p_res), f.mach,
               units::m_to_ft(f.altitude_m - ex["trajectory"]["generate"]["launch_altitude_m"].get<double>()));
+}
+
+// The reported max qbar is refined between output samples: from the 0.5 s grid it is at
+// least the largest sample and agrees with the largest sample of a 0.01 s grid (a second
+// method) to 1e-4, which the 0.5 s sample alone does not reach.
+TEST(Trajectory, MaxQbarIsRefinedBetweenSamples) {
+  json coarse = example_json("aerobee150");
+  json fine = coarse;
+  fine["trajectory"]["generate"]["output_interval_s"] = 0.01;
+  const json a = json::parse(run("trajectory", coarse.dump(), Format::json).body);
+  const json b = json::parse(run("trajectory", fine.dump(), Format::json).body);
+  double sample_max = 0;
+  for (const auto& q : a["series"]["qbar_pa"]) sample_max = std::max(sample_max, q.get<double>());
+  double fine_max = 0;
+  for (const auto& q : b["series"]["qbar_pa"]) fine_max = std::max(fine_max, q.get<double>());
+  const double refined = a["summary"]["max_qbar_pa"];
+  EXPECT_GE(refined, sample_max);
+  EXPECT_NEAR(refined, fine_max, 1e-4 * fine_max);
+  EXPECT_GT(std::fabs(sample_max - fine_max), std::fabs(refined - fine_max));
+  EXPECT_NEAR(a["summary"]["max_qbar_time_s"].get<double>(), b["summary"]["max_qbar_time_s"].get<double>(), 0.05);
 }
 
 TEST(Trajectory, AnalysisReportsEventsAndContinuousMass) {

@@ -29,6 +29,14 @@ TEST(LockIn, FastPassageIsPassesThrough) {
   EXPECT_NEAR(*s.breakout_time_s, 11.0, 0.01);
 }
 
+// With a refined crossing the closest approach is exactly 1, not the nearest sample's ratio.
+TEST(LockIn, ClosestApproachIsOneWhenACrossingWasFound) {
+  const LockInSummary s = diagnose_lock_in(history([](double t) { return 0.5 + 0.0503 * t; }, 30, {9.94}));
+  EXPECT_EQ(s.closest_ratio, 1.0);
+  const LockInSummary none = diagnose_lock_in(history([](double t) { return 0.5 + 0.01 * t; }, 30, {}));
+  EXPECT_NEAR(none.closest_ratio, 0.8, 1e-9);
+}
+
 TEST(LockIn, HeldAtResonanceLongerThanTheDurationIsLockedIn) {
   auto r = [](double t) { return t < 10 ? 0.5 + 0.05 * t : (t < 25 ? 1.0 : 1.0 + 0.05 * (t - 25)); };
   EXPECT_EQ(diagnose_lock_in(history(r, 40, {10.0})).verdict, LockInVerdict::locked_in);
