@@ -127,12 +127,13 @@ TEST(Examples, Aerobee150SteadyRollMeetsResonance) {
 }
 
 // The reported max qbar is refined between output samples: from the 0.5 s grid it is at
-// least the largest sample and agrees with the largest sample of a 0.01 s grid (a second
+// least the largest sample and agrees with the largest sample of a 0.05 s grid (a second
 // method) to 1e-4, which the 0.5 s sample alone does not reach.
 TEST(Trajectory, MaxQbarIsRefinedBetweenSamples) {
   json coarse = example_json("aerobee150");
   json fine = coarse;
-  fine["trajectory"]["generate"]["output_interval_s"] = 0.01;
+  fine["trajectory"]["generate"]["output_interval_s"] = 0.05;
+  fine["trajectory"]["generate"]["max_time_s"] = 400.0;  // the sample cap counts max_time_s
   const json a = json::parse(run("trajectory", coarse.dump(), Format::json).body);
   const json b = json::parse(run("trajectory", fine.dump(), Format::json).body);
   double sample_max = 0;
