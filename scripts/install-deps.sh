@@ -13,7 +13,7 @@ build_pkgs=(
   libzip-dev libpugixml-dev
   libcli11-dev
   clang libclang-rt-14-dev
-  python3-scipy python3-numpy
+  python3-scipy python3-numpy python3-pandas
   curl chromium
 )
 runtime_pkgs=(

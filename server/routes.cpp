@@ -133,8 +133,10 @@ struct SyncCall {
   std::atomic<bool> abandoned{false};
 };
 
-void run_synchronously(ServerState& st, const api::Plan& plan, api::Format format, Response& res) {
-  run_on_worker(st, [plan, format](const api::RunContext& ctx) { return compute(plan, format, ctx); }, res);
+void run_synchronously(ServerState& st, const api::Plan& plan, api::Format format, api::Units units, Response& res) {
+  run_on_worker(
+      st, [plan, format, units](const api::RunContext& ctx) { return api::in_units(compute(plan, format, ctx), units); },
+      res);
 }
 
 }  // namespace
@@ -190,9 +192,10 @@ void post_analysis(ServerState& st, const api::AnalysisInfo& info, const Request
   if (!format)
     return problem(res, ErrorCode::not_acceptable, "Accept '" + req.get_header_value("Accept") +
                                                        "' names none of application/json, text/csv, image/svg+xml");
+  const auto units = api::parse_accept_units(req.get_header_value("Accept-Units"));  // 406 unless si or us
   const api::Plan plan = api::plan(info.name, body);  // parse + validate: 400/422
   if (info.always_job || prefers_async(req.get_header_value("Prefer"))) return submit_job(st, plan, req, res);
-  run_synchronously(st, plan, *format, res);
+  run_synchronously(st, plan, *format, units.value_or(api::result_units(plan)), res);
 }
 
 // ---- jobs ----------------------------------------------------------------------------------------
@@ -275,7 +278,8 @@ void get_result(const ServerState& st, const std::string& id, const Request& req
   if (!format) return problem(res, ErrorCode::not_acceptable, "Accept names no representation of this result");
   const auto result = store.result(id);
   if (!result) return problem(res, ErrorCode::internal, "job " + id + " finished without a stored result");
-  reply(res, api::render(job->analysis, *result, *format));
+  const auto units = api::parse_accept_units(req.get_header_value("Accept-Units"));
+  reply(res, api::in_units(api::render(job->analysis, *result, *format), units.value_or(api::result_units(*result))));
 }
 
 // ---- operations ------------------------------------------------------------------------------
