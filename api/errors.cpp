@@ -20,6 +20,7 @@ const ErrorInfo& info(ErrorCode code) {
       {500, "internal", "Internal error"},
       {503, "time-limit", "The computation ran past its wall-clock limit"},
       {422, "invalid-upload", "An uploaded file cannot be read as a design or a motor"},
+      {500, "stored-result-damaged", "The stored result is damaged"},
   };
   return kCatalog[static_cast<int>(code)];
 }
