@@ -23,7 +23,6 @@ inline constexpr double kKgPerPound = 0.45359237;
 inline constexpr double kNewtonPerPoundForce = 4.4482216152605;
 constexpr double inch_to_m(double in) { return in * kMetrePerInch; }
 constexpr double m_to_ft(double m) { return m / kMetrePerFoot; }
-constexpr double ft_to_m(double ft) { return ft * kMetrePerFoot; }
 
 // Physical constants (docs/physics.md §8).
 inline constexpr double kGasConstantAir = 287.0531;  // J/(kg K)

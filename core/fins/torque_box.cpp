@@ -28,12 +28,7 @@ GeneralizedStiffness generalized_stiffness(const TorqueBox& b) {
 }
 
 double twist_shape(double eta) { return eta - 0.5 * eta * eta; }
-double twist_shape_slope(double eta) { return 1.0 - eta; }
 double bending_shape(double eta) { return eta * eta - (2.0 / 3.0) * eta * eta * eta + eta * eta * eta * eta / 6.0; }
-double bending_shape_curvature(double eta) { return 2.0 - 4.0 * eta + 2.0 * eta * eta; }
-double stiffness_taper(const TaperFactors& t, double eta) {
-  return (1.0 - t.r_b * eta) * (1.0 - t.r_h * eta) * (1.0 - t.r_h * eta);
-}
 double elastic_axis_m(const GeneralizedStiffness& k, double eta) {
   return bending_shape(eta) / twist_shape(eta) * k.k_tb_n / k.k_bb_n_m;
 }

@@ -35,12 +35,9 @@ struct GeneralizedStiffness {
 };
 GeneralizedStiffness generalized_stiffness(const TorqueBox& b);
 
-// The assumed modes and the taper law (for quadrature checks and the aeroelastic model).
-double twist_shape(double eta);             // tau
-double twist_shape_slope(double eta);       // d tau / d eta
-double bending_shape(double eta);           // delta_b
-double bending_shape_curvature(double eta);  // d^2 delta_b / d eta^2
-double stiffness_taper(const TaperFactors& t, double eta);  // f(eta)
+// The assumed modes (for the aeroelastic model and the elastic axis).
+double twist_shape(double eta);    // tau
+double bending_shape(double eta);  // delta_b
 // X_EA(eta) for the coupling of b (eta in (0, 1]).
 double elastic_axis_m(const GeneralizedStiffness& k, double eta);
 
