@@ -23,6 +23,7 @@ enum class ErrorCode {
   internal,           // 500: a bug
   time_limit,         // 503: a request or job ran past its wall-clock limit
   invalid_upload,     // 422: an uploaded file (a design, a motor) cannot be read
+  store_damaged,      // 500: a stored result failed its check on read
 };
 
 struct ErrorInfo {
