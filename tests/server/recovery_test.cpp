@@ -3,6 +3,7 @@
 #include <sqlite3.h>
 
 #include <fstream>
+#include <memory>
 
 #include "tests/server/server_process.hpp"
 
@@ -158,25 +159,34 @@ TEST(Recovery, AShardThatKeepsKillingTheServerFailsItsJobInsteadOfLooping) {
 }
 
 TEST(Recovery, DeathsOnDifferentShardsDoNotFailAJobThatIsNotTheirCause) {
-  // Three deaths with --job-max-interruptions 2, each while a different shard runs (as when
-  // other requests crash the server): no shard is a suspect twice, and the job finishes with
-  // the uninterrupted result.
+  // Three counted deaths with --job-max-interruptions 2, each while a different shard runs (as
+  // when other requests crash the server): no shard is a suspect twice, and the job finishes
+  // with the uninterrupted result. A SIGKILL that lands between one shard's write and the next
+  // claim interrupts nothing and is not counted, so the test kills until the store has counted
+  // three (each restart's view of the job says how many it counted), at most six times.
   TempDir dir;
   const std::vector<std::string> flags = {"--workers", "1", "--job-max-interruptions", "2"};
   std::string location;
   long done = 0;
-  for (int death = 0; death < 3; ++death) {
-    ServerProcess s(dir.path(), flags);
-    if (death == 0) location = start_with_job(s, kSweep);
-    else s.start();
-    done = kill_when_done(s, location, done + 3)["progress"]["done"];
+  int deaths = 0;
+  std::unique_ptr<ServerProcess> s;
+  for (;;) {
+    s = std::make_unique<ServerProcess>(dir.path(), flags);
+    if (deaths == 0) location = start_with_job(*s, kSweep);
+    else s->start();
+    auto c = s->client();
+    const json mid = poll_job(c, location, [&](const json& j) { return j["progress"]["done"] >= done + 3; }, 8000ms);
+    if (mid["interruptions"] >= 3) break;
+    ASSERT_LT(deaths, 6) << "six SIGKILLs mid-sweep, yet the store counted " << mid["interruptions"];
+    EXPECT_EQ(s->stop(SIGKILL), 128 + SIGKILL);
+    ++deaths;
+    done = mid["progress"]["done"];
   }
-  ServerProcess s(dir.path(), flags);
-  s.start();
-  auto c = s.client();
+  auto c = s->client();
   const json j = poll_job(c, location, is_finished, 8000ms);
-  ASSERT_EQ(j["state"], "succeeded") << j.dump() << s.stderr_text();
-  EXPECT_EQ(j["interruptions"], 3);
+  ASSERT_EQ(j["state"], "succeeded") << j.dump() << s->stderr_text();
+  EXPECT_GE(j["interruptions"], 3);
+  EXPECT_LE(j["interruptions"], deaths);
   EXPECT_EQ(json::parse(c.Get((location + "/result").c_str())->body), uninterrupted_result());
 }
 
