@@ -65,8 +65,9 @@ add_custom_command(OUTPUT ${ROLLRES_UNITS_CPP}
   COMMENT "Embedding api/units_us.json")
 add_library(rollres_api STATIC ${ROLLRES_API_SRC} ${ROLLRES_EXAMPLES_CPP} ${ROLLRES_UNITS_CPP})
 target_link_libraries(rollres_api PUBLIC rollres_core rollres_import PRIVATE nlohmann_json::nlohmann_json)
-target_compile_definitions(rollres_api PUBLIC ROLLRES_VERSION="${PROJECT_VERSION}"
-  ROLLRES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# No source path here: it would differ per checkout and defeat a shared compiler cache.
+# Tests and benchmarks that read files from the tree define ROLLRES_SOURCE_DIR themselves.
+target_compile_definitions(rollres_api PUBLIC ROLLRES_VERSION="${PROJECT_VERSION}")
 target_compile_options(rollres_api PRIVATE ${ROLLRES_WARNINGS})
 
 # ---- server: HTTP, jobs, store, metrics ------------------------------------------------

@@ -235,10 +235,16 @@ TEST(SyncReservation, ARunningSweepLeavesAWorkerToSynchronousRequests) {
   ASSERT_TRUE(r && r->status == 202);
   const std::string location = r->get_header_value("Location");
   poll_job(c, location, [](const json& j) { return j["state"] == "running"; });
+  // The job is marked running when its first shard is claimed, a moment before that shard
+  // counts in rollres_shards_running: wait for the count, then check it never exceeds one.
+  const auto shards_running = [&c] { return metric(c.Get("/metrics")->body, "rollres_shards_running"); };
+  const auto deadline = std::chrono::steady_clock::now() + 2s;
+  while (shards_running() < 1 && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(10ms);
   const std::string metrics = c.Get("/metrics")->body;
   EXPECT_EQ(metric(metrics, "rollres_shard_workers"), 1) << metrics;
   EXPECT_EQ(metric(metrics, "rollres_shards_running"), 1) << metrics;
   for (int i = 0; i < 3; ++i) {
+    EXPECT_LE(shards_running(), 1) << "a second shard took the reserved worker";
     const auto t0 = std::chrono::steady_clock::now();
     auto sync = c.Post("/v1/selftest", json{{"shards", 1}, {"shard_ms", 0}}.dump(), "application/json");
     const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
