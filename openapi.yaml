@@ -221,6 +221,15 @@ paths:
         axis by Gamma), with the c.g. orientation that retards the roll most, found
         numerically. dcg_req is the smallest positive root of K2 dcg^2 - K1 dcg + D_t = 0;
         `none_needed` when D_t <= 0; `no_offset_holds` (no number) when there is no real root.
+        Validity (docs/physics.md §4): a point whose steady solution does not hold is reported
+        with its reason and never sets a tolerance: `trim_out_of_range` (the resonant trim beyond
+        options.max_trim_deg, or beyond the nonlinear tables' range), `near_singular` (the
+        damping denominator p b + pdot near zero), `discontinuity` (near a jump in thrust or
+        mass). Each side of a jump is evaluated one-sidedly (history.side before/after). The
+        tolerance says what it rests on (count, fraction, the span within 10% of the minimum),
+        is refined around the minimizing time, and is flagged `fragile_tolerance` when it rests
+        on fewer than 3 samples or on one side of a jump. When no valid time holds an offset the
+        status is `no_offset_holds_anywhere`, with lock_in_margin.
 
         The window runs from the nominal resonance crossing (the quasi-steady spin of the
         symmetric vehicle first reaching p_res, or with `crossing_from: motion` its spin in a
@@ -846,50 +855,37 @@ components:
       value:
         vehicle:
           name: Aerobee 150 (flight 4.81 class)
-          source:
-            reference_diameter_m: "15 in: docs/physics.md §10 (Aerobee 150/150A, secondary sources, representative)"
-            length: about 303 in (docs/physics.md §10); the sustainer and payload, the booster adds a synthesized 80 in aft
-            fins: "four fins (150A, docs/physics.md §10); cant 0.15 deg: seed, flight 4.81 (docs/physics.md §10); fin 1 on +y (convention)"
-            geometry: "fin root 39 in, tip 27 in, span 16 in: docs/physics.md §10 (150A). Synthesized: leading-edge sweep 12 in (unswept trailing edge), root leading edge at 264 in (trailing edge at the tail, 303 in), tangent-ogive nose of 45 in (3 calibres)"
-            aero.c_n_alpha_per_rad: "measured C_Na (docs/physics.md §10): 0.30-0.33 /deg subsonic (0.30 assigned to M 0 and 0.33 to M 0.8: synthesized assignment), 0.42 at M 1.5, 0.26 at M 4, 0.22 at M 6; linear in Mach between, converted to per rad"
-            aero.x_cp_m: "synthesized: Barrowman estimate of `geometry` (rollres aero/estimate). Barrowman gives C_Na of about 0.23 /deg subsonic for this geometry, about 25% below the measured value: body lift and the synthesized geometry are the likely causes"
-            aero.c_l_delta_per_rad, aero.c_lp: "synthesized: strip theory on `geometry` (rollres aero/estimate, core/barrowman.hpp)"
-            aero.c_mq: "synthesized: quasi-steady Barrowman component sum (rollres aero/estimate) about the c.g. at 40 s, x_cg = 4.341 m"
-            aero.c_a: "synthesized: representative slender finned rocket values, not measured for this vehicle"
-            aero.c_npa: not estimated (0)
-            mass, propulsion: filled by the service from trajectory.generate.stages
-            structure: "12 joints (seed, flight 4.81, docs/physics.md §10). Synthesized: joint stations 30, 60, 90, 115, 140, 165, 190, 215, 240, 262, 280, 295 in; one point mass block per bay holding the bay's share of the component masses at 40 s (sustainer 72% burnt; fins lumped over 264-303 in); airframe EI = E pi R^3 t with E = 70 GPa and a 0.05 in wall, GJ = EI/1.3; joint stiffness EI / 1 m; slop 0.005 deg. Field names follow core/flex/structure.hpp (h/flex, dba3f9b); the flex wire reader did not exist when this file was built"
           reference_diameter_m: 0.381
           fins: { count: 4, cant_deg: 0.15, fin1_roll_deg: 0 }
           aero:
-            mach: [ 0, 0.5, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
-            c_n_alpha_per_rad: [ 17.1887, 18.263, 18.9076, 19.6443, 21.1176, 21.8542, 24.0642, 22.2308, 18.5638, 14.8969, 13.751, 12.6051 ]
-            x_cp_m: [ 6.0786, 6.09046, 6.10976, 6.1185, 6.38437, 6.46799, 6.62834, 6.41444, 6.06763, 5.77323, 5.51304, 5.27941 ]
-            c_a: [ 0.45, 0.45, 0.47, 0.55, 0.75, 0.74, 0.62, 0.5, 0.38, 0.32, 0.28, 0.26 ]
-            c_mq: [ -775.455, -783.741, -797.66, -804.153, -1081.83, -1220.67, -1637.19, -1127.62, -767.97, -614.73, -527.828, -471.431 ]
-            c_lp: [ -37.53, -38.0702, -38.9776, -39.4009, -57.5038, -66.5553, -93.7097, -60.4893, -37.042, -27.0516, -21.3862, -17.7095 ]
-            c_l_delta_per_rad: [ 17.1419, 17.3886, 17.8031, 17.9965, 26.265, 30.3993, 42.8021, 27.6286, 16.919, 12.3559, 9.7682, 8.08883 ]
-            c_npa: [ 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 ]
+            mach: [ 0, 0.3, 0.599, 0.609, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
+            c_n_alpha_per_rad: [ 30.4569, 31.2219, 32.2505, 18.4972, 18.9076, 19.6443, 21.1176, 21.8542, 24.0642, 22.2308, 18.5638, 14.8969, 13.751, 12.6051 ]
+            x_cp_m: [ 6.80861, 6.78166, 6.78015, 4.98034, 4.99046, 4.99696, 5.25089, 5.35827, 5.62433, 5.77142, 5.44525, 5.12091, 4.83087, 4.57355 ]
+            c_a: [ 0.45, 0.45, 0.4566, 0.457267, 0.47, 0.55, 0.75, 0.74, 0.62, 0.5, 0.38, 0.32, 0.28, 0.26 ]
+            c_mq: [ -2685.24, -2706.31, -2773.81, -425.639, -427.346, -428.45, -478.592, -504.104, -582.42, -637.186, -531.231, -459.87, -412.426, -378.932 ]
+            c_lp: [ -56.1521, -56.61, -58.0763, -7.69639, -7.75162, -7.78734, -9.29475, -10.0485, -12.3096, -13.4934, -9.9644, -7.80639, -6.40884, -5.43458 ]
+            c_l_delta_per_rad: [ 4.60826, 4.61891, 4.6513, 4.65277, 4.68616, 4.70776, 5.61905, 6.07469, 7.44162, 8.15727, 6.02387, 4.71927, 3.8744, 3.28542 ]
+            c_npa: [ 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 ]
           geometry:
             reference_diameter_m: 0.381
             nose: { shape: ogive, length_m: 1.143 }
             fins:
-              - { count: 4, root_chord_m: 0.9906, tip_chord_m: 0.6858, span_m: 0.4064, sweep_m: 0.3048, root_le_x_m: 6.7056 }
+              - { count: 4, root_chord_m: 0.9906, tip_chord_m: 0.6858, span_m: 0.233451, sweep_m: 0.3048, root_le_x_m: 6.7056 }
           structure:
             blocks:
-              - { mass_kg: 22.6796, x_m: 0.381, length_m: 0, pitch_inertia_kg_m2: 1.30316, roll_inertia_kg_m2: 0.411525 }
-              - { mass_kg: 22.6796, x_m: 1.143, length_m: 0, pitch_inertia_kg_m2: 1.30316, roll_inertia_kg_m2: 0.411525 }
-              - { mass_kg: 22.6796, x_m: 1.905, length_m: 0, pitch_inertia_kg_m2: 1.30316, roll_inertia_kg_m2: 0.411525 }
-              - { mass_kg: 25.4313, x_m: 2.6434, length_m: 0, pitch_inertia_kg_m2: 1.08527, roll_inertia_kg_m2: 0.461454 }
-              - { mass_kg: 29.4266, x_m: 3.2385, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 3.8735, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 4.5085, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 5.1435, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 5.7785, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 25.8954, x_m: 6.3754, length_m: 0, pitch_inertia_kg_m2: 0.908775, roll_inertia_kg_m2: 0.469876 }
-              - { mass_kg: 25.3496, x_m: 6.90326, length_m: 0, pitch_inertia_kg_m2: 0.671559, roll_inertia_kg_m2: 0.459972 }
-              - { mass_kg: 24.8683, x_m: 7.3025, length_m: 0, pitch_inertia_kg_m2: 0.526444, roll_inertia_kg_m2: 0.451238 }
-              - { mass_kg: 13.2631, x_m: 7.5946, length_m: 0, pitch_inertia_kg_m2: 0.165966, roll_inertia_kg_m2: 0.24066 }
+              - { mass_kg: 34.0194, x_m: 0.381, length_m: 0, pitch_inertia_kg_m2: 1.95474, roll_inertia_kg_m2: 0.617287 }
+              - { mass_kg: 34.0194, x_m: 1.143, length_m: 0, pitch_inertia_kg_m2: 1.95474, roll_inertia_kg_m2: 0.617287 }
+              - { mass_kg: 26.2619, x_m: 1.92664, length_m: 0, pitch_inertia_kg_m2: 1.509, roll_inertia_kg_m2: 0.476526 }
+              - { mass_kg: 23.2167, x_m: 2.6035, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 3.2385, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 3.8735, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 4.5085, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 5.1435, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 16.8242, x_m: 5.69647, length_m: 0, pitch_inertia_kg_m2: 0.717965, roll_inertia_kg_m2: 0.305277 }
+              - { mass_kg: 2.85115, x_m: 6.3754, length_m: 0, pitch_inertia_kg_m2: 0.100058, roll_inertia_kg_m2: 0.0517345 }
+              - { mass_kg: 33.3359, x_m: 6.95747, length_m: 0, pitch_inertia_kg_m2: 0.883132, roll_inertia_kg_m2: 0.604885 }
+              - { mass_kg: 43.4243, x_m: 7.3025, length_m: 0, pitch_inertia_kg_m2: 0.919263, roll_inertia_kg_m2: 0.78794 }
+              - { mass_kg: 23.1596, x_m: 7.5946, length_m: 0, pitch_inertia_kg_m2: 0.289806, roll_inertia_kg_m2: 0.420235 }
             segments:
               - { x_start_m: 0, x_end_m: 0.762, ei_y_n_m2: 1930800, ei_z_n_m2: 1930800, gj_n_m2: 1485230 }
               - { x_start_m: 0.762, x_end_m: 1.524, ei_y_n_m2: 1930800, ei_z_n_m2: 1930800, gj_n_m2: 1485230 }
@@ -917,29 +913,231 @@ components:
               - { name: J10, x_m: 6.6548, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
               - { name: J11, x_m: 7.112, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
               - { name: J12, x_m: 7.493, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
+          nonlinear:
+            c_li:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ 0, 0 ]
+                - [ 0.000117187, 0.000117187 ]
+                - [ 0.00021875, 0.00021875 ]
+                - [ 0.000304687, 0.000304687 ]
+                - [ 0.000375, 0.000375 ]
+                - [ 0.000429688, 0.000429688 ]
+                - [ 0.00046875, 0.00046875 ]
+                - [ 0.000492188, 0.000492188 ]
+                - [ 0.0005, 0.0005 ]
+                - [ 0.000492188, 0.000492188 ]
+                - [ 0.00046875, 0.00046875 ]
+                - [ 0.000429687, 0.000429687 ]
+                - [ 0.000375, 0.000375 ]
+                - [ 0.000304688, 0.000304688 ]
+                - [ 0.00021875, 0.00021875 ]
+                - [ 0.000117188, 0.000117188 ]
+                - [ 0, 0 ]
+                - [ -0.000132813, -0.000132813 ]
+                - [ -0.00028125, -0.00028125 ]
+                - [ -0.000445312, -0.000445312 ]
+                - [ -0.000625, -0.000625 ]
+                - [ -0.000820313, -0.000820313 ]
+                - [ -0.00103125, -0.00103125 ]
+                - [ -0.00125781, -0.00125781 ]
+                - [ -0.0015, -0.0015 ]
+                - [ -0.00175781, -0.00175781 ]
+                - [ -0.00203125, -0.00203125 ]
+                - [ -0.00232031, -0.00232031 ]
+                - [ -0.002625, -0.002625 ]
+                - [ -0.00294531, -0.00294531 ]
+                - [ -0.00328125, -0.00328125 ]
+                - [ -0.00363281, -0.00363281 ]
+                - [ -0.004, -0.004 ]
+                - [ -0.00438281, -0.00438281 ]
+                - [ -0.00478125, -0.00478125 ]
+                - [ -0.00519531, -0.00519531 ]
+                - [ -0.005625, -0.005625 ]
+                - [ -0.00607031, -0.00607031 ]
+                - [ -0.00653125, -0.00653125 ]
+                - [ -0.00700781, -0.00700781 ]
+                - [ -0.0075, -0.0075 ]
+                - [ -0.00800781, -0.00800781 ]
+                - [ -0.00853125, -0.00853125 ]
+                - [ -0.00907031, -0.00907031 ]
+                - [ -0.009625, -0.009625 ]
+                - [ -0.0101953, -0.0101953 ]
+                - [ -0.0107812, -0.0107812 ]
+                - [ -0.0113828, -0.0113828 ]
+                - [ -0.012, -0.012 ]
+                - [ -0.0126328, -0.0126328 ]
+                - [ -0.0132813, -0.0132813 ]
+                - [ -0.0139453, -0.0139453 ]
+                - [ -0.014625, -0.014625 ]
+                - [ -0.0153203, -0.0153203 ]
+                - [ -0.0160313, -0.0160313 ]
+                - [ -0.0167578, -0.0167578 ]
+                - [ -0.0175, -0.0175 ]
+                - [ -0.0182578, -0.0182578 ]
+                - [ -0.0190313, -0.0190313 ]
+                - [ -0.0198203, -0.0198203 ]
+                - [ -0.020625, -0.020625 ]
+            c_yi:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ 0, 0 ]
+                - [ 0.00000380772, 0.00000380772 ]
+                - [ 0.0000152309, 0.0000152309 ]
+                - [ 0.0000342695, 0.0000342695 ]
+                - [ 0.0000609235, 0.0000609235 ]
+                - [ 0.0000951929, 0.0000951929 ]
+                - [ 0.000137078, 0.000137078 ]
+                - [ 0.000186578, 0.000186578 ]
+                - [ 0.000243694, 0.000243694 ]
+                - [ 0.000308425, 0.000308425 ]
+                - [ 0.000380772, 0.000380772 ]
+                - [ 0.000460734, 0.000460734 ]
+                - [ 0.000548311, 0.000548311 ]
+                - [ 0.000643504, 0.000643504 ]
+                - [ 0.000746313, 0.000746313 ]
+                - [ 0.000856736, 0.000856736 ]
+                - [ 0.000974776, 0.000974776 ]
+                - [ 0.00110043, 0.00110043 ]
+                - [ 0.0012337, 0.0012337 ]
+                - [ 0.00137459, 0.00137459 ]
+                - [ 0.00152309, 0.00152309 ]
+                - [ 0.0016792, 0.0016792 ]
+                - [ 0.00184294, 0.00184294 ]
+                - [ 0.00201428, 0.00201428 ]
+                - [ 0.00219325, 0.00219325 ]
+                - [ 0.00237982, 0.00237982 ]
+                - [ 0.00257402, 0.00257402 ]
+                - [ 0.00277583, 0.00277583 ]
+                - [ 0.00298525, 0.00298525 ]
+                - [ 0.00320229, 0.00320229 ]
+                - [ 0.00342695, 0.00342695 ]
+                - [ 0.00365922, 0.00365922 ]
+                - [ 0.0038991, 0.0038991 ]
+                - [ 0.0041466, 0.0041466 ]
+                - [ 0.00440172, 0.00440172 ]
+                - [ 0.00466445, 0.00466445 ]
+                - [ 0.0049348, 0.0049348 ]
+                - [ 0.00521277, 0.00521277 ]
+                - [ 0.00549834, 0.00549834 ]
+                - [ 0.00579154, 0.00579154 ]
+                - [ 0.00609235, 0.00609235 ]
+                - [ 0.00640077, 0.00640077 ]
+                - [ 0.00671681, 0.00671681 ]
+                - [ 0.00704047, 0.00704047 ]
+                - [ 0.00737174, 0.00737174 ]
+                - [ 0.00771063, 0.00771063 ]
+                - [ 0.00805713, 0.00805713 ]
+                - [ 0.00841125, 0.00841125 ]
+                - [ 0.00877298, 0.00877298 ]
+                - [ 0.00914233, 0.00914233 ]
+                - [ 0.00951929, 0.00951929 ]
+                - [ 0.00990387, 0.00990387 ]
+                - [ 0.0102961, 0.0102961 ]
+                - [ 0.0106959, 0.0106959 ]
+                - [ 0.0111033, 0.0111033 ]
+                - [ 0.0115183, 0.0115183 ]
+                - [ 0.011941, 0.011941 ]
+                - [ 0.0123713, 0.0123713 ]
+                - [ 0.0128092, 0.0128092 ]
+                - [ 0.0132547, 0.0132547 ]
+                - [ 0.0137078, 0.0137078 ]
+            c_nyi:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ -0, -0 ]
+                - [ -0.00000761544, -0.00000761544 ]
+                - [ -0.0000304617, -0.0000304617 ]
+                - [ -0.0000685389, -0.0000685389 ]
+                - [ -0.000121847, -0.000121847 ]
+                - [ -0.000190386, -0.000190386 ]
+                - [ -0.000274156, -0.000274156 ]
+                - [ -0.000373156, -0.000373156 ]
+                - [ -0.000487388, -0.000487388 ]
+                - [ -0.00061685, -0.00061685 ]
+                - [ -0.000761544, -0.000761544 ]
+                - [ -0.000921468, -0.000921468 ]
+                - [ -0.00109662, -0.00109662 ]
+                - [ -0.00128701, -0.00128701 ]
+                - [ -0.00149263, -0.00149263 ]
+                - [ -0.00171347, -0.00171347 ]
+                - [ -0.00194955, -0.00194955 ]
+                - [ -0.00220086, -0.00220086 ]
+                - [ -0.0024674, -0.0024674 ]
+                - [ -0.00274917, -0.00274917 ]
+                - [ -0.00304617, -0.00304617 ]
+                - [ -0.00335841, -0.00335841 ]
+                - [ -0.00368587, -0.00368587 ]
+                - [ -0.00402857, -0.00402857 ]
+                - [ -0.00438649, -0.00438649 ]
+                - [ -0.00475965, -0.00475965 ]
+                - [ -0.00514803, -0.00514803 ]
+                - [ -0.00555165, -0.00555165 ]
+                - [ -0.0059705, -0.0059705 ]
+                - [ -0.00640458, -0.00640458 ]
+                - [ -0.00685389, -0.00685389 ]
+                - [ -0.00731843, -0.00731843 ]
+                - [ -0.00779821, -0.00779821 ]
+                - [ -0.00829321, -0.00829321 ]
+                - [ -0.00880344, -0.00880344 ]
+                - [ -0.00932891, -0.00932891 ]
+                - [ -0.0098696, -0.0098696 ]
+                - [ -0.0104255, -0.0104255 ]
+                - [ -0.0109967, -0.0109967 ]
+                - [ -0.0115831, -0.0115831 ]
+                - [ -0.0121847, -0.0121847 ]
+                - [ -0.0128015, -0.0128015 ]
+                - [ -0.0134336, -0.0134336 ]
+                - [ -0.0140809, -0.0140809 ]
+                - [ -0.0147435, -0.0147435 ]
+                - [ -0.0154213, -0.0154213 ]
+                - [ -0.0161143, -0.0161143 ]
+                - [ -0.0168225, -0.0168225 ]
+                - [ -0.017546, -0.017546 ]
+                - [ -0.0182847, -0.0182847 ]
+                - [ -0.0190386, -0.0190386 ]
+                - [ -0.0198077, -0.0198077 ]
+                - [ -0.0205921, -0.0205921 ]
+                - [ -0.0213918, -0.0213918 ]
+                - [ -0.0222066, -0.0222066 ]
+                - [ -0.0230367, -0.0230367 ]
+                - [ -0.023882, -0.023882 ]
+                - [ -0.0247425, -0.0247425 ]
+                - [ -0.0256183, -0.0256183 ]
+                - [ -0.0265093, -0.0265093 ]
+                - [ -0.0274156, -0.0274156 ]
+          source:
+            reference_diameter_m: "15 in: docs/physics.md §10 (Aerobee 150/150A, secondary sources, representative)"
+            length: about 303 in (docs/physics.md §10); the sustainer and payload, the booster adds a synthesized 80 in aft
+            fins: "four fins (150A, docs/physics.md §10); cant 0.15 deg: seed, flight 4.81 (docs/physics.md §10); fin 1 on +y (convention)"
+            geometry: "fin root 39 in and tip 27 in: docs/physics.md §10 (150A). Calibrated to seed section 2.4: resonance near 58,000 ft, the fin span 9.19 in (the 150A's is about 16 in; flight 4.81 flew an Aerobee 150), solved by scripts/make_examples.py so that |p_ss|/p_res reaches 1 at 58,000 ft (57999 ft at 38.15 s). Synthesized: leading-edge sweep 12 in (unswept trailing edge), root leading edge at 264 in (trailing edge at the tail, 303 in), tangent-ogive nose of 45 in (3 calibres)"
+            aero.c_n_alpha_per_rad: "measured C_Na (docs/physics.md §10): 0.30-0.33 /deg subsonic (0.30 assigned to M 0 and 0.33 to M 0.8: synthesized assignment), 0.42 at M 1.5, 0.26 at M 4, 0.22 at M 6; linear in Mach between, converted to per rad. Up to M 0.599 (the boost, flown with the booster attached) the booster fins' Barrowman C_Na is added"
+            aero.x_cp_m: "synthesized: Barrowman estimate of `geometry` (rollres aero/estimate). Up to the separation Mach, the boost configuration: the sustainer's measured C_Na at its Barrowman x_cp and the booster's four uncanted fins (synthesized: root 36 in, tip 18 in, span 18 in, sweep 18 in, root leading edge at 347 in) at theirs"
+            aero.c_l_delta_per_rad, aero.c_lp: "synthesized: strip theory on `geometry` (rollres aero/estimate, core/barrowman.hpp); C_lp of the boost rows includes the booster fins (uncanted, so C_ld does not)"
+            aero.c_mq: "synthesized: quasi-steady Barrowman component sum (rollres aero/estimate) about the c.g. at 40 s, x_cg = 4.220 m (boost rows: with the booster fins)"
+            aero.c_a: "synthesized: representative slender finned rocket values, not measured for this vehicle"
+            aero.c_npa: not estimated (0)
+            nonlinear: "synthesized induced roll in the seed's form (docs/physics.md §2): C_lI(alpha_T) sin(4 phi_a) = 0.002 (a/a*)(1 - a/a*) sin(4 phi_a), changing sign at alpha* = 8 deg (peak 0.0005 at 4 deg: the seed scaled flight 4.81's induced roll data by 1/10), an induced side force C_YI = 0.05 a^2 sin(4 phi_a) and yaw moment C_nI = -0.1 a^2 sin(4 phi_a) (a in rad); tabulated every 0.5 deg to 30 deg; no Mach dependence; principal C_N, C_m linear (aero)"
+            mass, propulsion: filled by the service from trajectory.generate.stages
+            structure: "12 joints (seed, flight 4.81, docs/physics.md §10). Synthesized: joint stations 30, 60, 90, 115, 140, 165, 190, 215, 240, 262, 280, 295 in; one point mass block per bay holding the bay's share of the component masses at 40 s (sustainer 72% burnt; fins lumped over 264-303 in); airframe EI = E pi R^3 t with E = 70 GPa and a 0.05 in wall, GJ = EI/1.3; joint stiffness EI / 1 m; slop 0.005 deg"
         asymmetries:
-          source: "synthesized: small representative manufacturing asymmetries (not from flight 4.81); the c.g. offset lies along the trim direction, the worst orientation of docs/physics.md §4"
-          cg_offset_m: 0.0005
-          cg_offset_angle_deg: 0
+          cg_offset_m: 0.008
+          cg_offset_angle_deg: 107.9
           c_m0: 0.0005
           c_m0_angle_deg: 0
-          thrust_misalignment_deg: 0.05
+          thrust_misalignment_deg: 0.25
           thrust_misalignment_angle_deg: 90
           nozzle_offset_m: 0
           nozzle_offset_angle_deg: 0
+          source: "synthesized (not from flight 4.81). Thrust misalignment 0.25 deg at 90 deg: large enough that an offset can hold resonance under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4), so that the example has a real tolerance. Calibrated to seed section 2.4, for the rigid run lock-in around 40 s and breakout near 43 s: the c.g. offset of 8 mm, about ten times the tolerance, at the worst orientation where it is set (107.9 deg): the rigid run enters the +-5% band at 39.0 s and breaks out at 40.6 s (passes_through); a longer rigid capture was not found with a clean passage (the seed's 3 s). C_m0 0.0005 (representative)"
         trajectory:
-          source:
-            boost: "about 18,000 lbf for 2.5 s (docs/physics.md §10). Synthesized: booster 540 lb loaded, 315 lb burnt out (Isp 200 s gives the 225 lb of propellant from the 45,000 lbf s impulse), 80 in long aft of the sustainer; separation at burnout"
-            sustainer: "about 4,100 lbf for about 52 s, Isp about 198 s, propellant about 1,074 lb, dry mass about 278 lb (docs/physics.md §10). Ignition at boost burnout: docs/physics.md §10 says a boost of about 2.5 s, then a sustainer"
-            payload: "synthesized: 150 lb (the vehicle class), uniform over the first 90 in"
-            inertias: "synthesized from component masses (scripts/make_examples.py): payload 150 lb solid 0-90 in; tanks and airframe 150 lb shell 90-270 in; engine and tail 80 lb solid 270-303 in; fins 4 x 12 lb plates; propellant 1,074 lb solid 95-265 in; booster solid 303-383 in; all 15 in diameter"
-            launch: "synthesized: elevation 87 deg, rail (tower) 43 m, launch altitude 1,219 m (a White Sands-like site; flight 4.81's range is not given in the spec)"
-            nozzle_x_m: "synthesized: at the aft end of each stage (sustainer 303 in, booster 383 in)"
-            end, output_interval_s: "choices, not data: to apogee, sampled every 0.5 s"
           generate:
             launch_elevation_deg: 87
             rail_length_m: 43
-            launch_altitude_m: 1219
+            launch_altitude_m: 0
             end: apogee
             output_interval_s: 0.5
             stages:
@@ -957,9 +1155,17 @@ components:
                 thrust_n: 18237.7
                 burn_time_s: 52
                 specific_impulse_s: 198
-                loaded: { mass_kg: 681.296, pitch_inertia_kg_m2: 2132.67, roll_inertia_kg_m2: 16.8761, x_cg_m: 4.45994 }
-                burnt_out: { mass_kg: 194.138, pitch_inertia_kg_m2: 1349.86, roll_inertia_kg_m2: 8.03654, x_cg_m: 4.17873 }
+                loaded: { mass_kg: 681.296, pitch_inertia_kg_m2: 2657.24, roll_inertia_kg_m2: 14.6149, x_cg_m: 3.96941 }
+                burnt_out: { mass_kg: 194.138, pitch_inertia_kg_m2: 1801, roll_inertia_kg_m2: 5.77535, x_cg_m: 4.56062 }
                 nozzle_x_m: 7.6962
+          source:
+            boost: "about 18,000 lbf for 2.5 s (docs/physics.md §10). Synthesized: booster 540 lb loaded, 315 lb burnt out (Isp 200 s gives the 225 lb of propellant from the 45,000 lbf s impulse), 80 in long aft of the sustainer, four fins; separation at burnout"
+            sustainer: "about 4,100 lbf for about 52 s, Isp about 198 s, propellant about 1,074 lb, dry mass about 278 lb (docs/physics.md §10). Ignition at boost burnout: docs/physics.md §10 says a boost of about 2.5 s, then a sustainer"
+            payload: "synthesized: 150 lb (the vehicle class), uniform over the first 60 in"
+            inertias: "synthesized from component masses (scripts/make_examples.py): payload 150 lb solid 0-60 in; propellant 1,074 lb solid 62-232 in (the tanks behind the payload); tanks and airframe 60 lb shell 60-270 in; engine and tail 170 lb solid 270-303 in (engine, thrust structure, pressurization: the dry mass's split is synthesized, so that the c.g. moves aft as the propellant burns); fins 4 x 12 lb plates; booster solid 303-383 in; all 15 in diameter"
+            launch: "synthesized: elevation 87 deg, rail (tower) 43 m, launch at sea level (flight 4.81's range is not given in the spec)"
+            nozzle_x_m: "synthesized: at the aft end of each stage (sustainer 303 in, booster 383 in)"
+            end, output_interval_s: "choices, not data: to apogee, sampled every 0.5 s"
         options: { aero_model: auto, p_res_form: exact }
     aerobee350:
       summary: examples/aerobee350.json, as GET /v1/examples/aerobee350 serves it
@@ -976,22 +1182,290 @@ components:
             fins.cant_deg: "synthesized: 0.15 deg, as the Aerobee 150 of flight 4.81 (no public figure for the 350); four fins (spec 9.7), fin 1 on +y (convention)"
             aero.c_npa: not estimated (0)
             mass, propulsion: filled by the service from trajectory.generate.stages
+            nonlinear: "synthesized: C_N = C_Na a + 1.5 a^2 (a in rad; the body's crossflow lift, odd by symmetry) with the crossflow part at half the body length (225.2 in), C_m about the nose from the linear x_cp and that station, every 1 deg to 30 deg at the aero table's Mach numbers; induced roll in the seed's form, C_lI = 0.002 (a/a*)(1 - a/a*) sin(4 phi_a) changing sign at alpha* = 8 deg, induced side force C_YI = 0.05 a^2 sin(4 phi_a) and yaw moment C_nI = -0.1 a^2 sin(4 phi_a), every 0.5 deg to 30 deg, no Mach dependence"
           reference_diameter_m: 0.5588
           fins: { count: 4, cant_deg: 0.15, fin1_roll_deg: 0 }
           aero:
             mach: [ 0, 0.5, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
-            c_n_alpha_per_rad: [ 21.4486, 22.2912, 23.936, 24.8357, 27.2292, 28.4259, 32.0162, 21.3753, 13.8649, 10.6649, 8.85022, 7.67252 ]
-            x_cp_m: [ 9.91839, 9.95188, 10.0105, 10.0392, 10.1065, 10.1359, 10.2109, 9.91535, 9.43374, 9.02245, 8.65706, 8.32745 ]
+            c_n_alpha_per_rad: [ 21.4486, 22.2912, 23.936, 24.8357, 32.4646, 36.2791, 29.2377, 20.1531, 13.3876, 10.4058, 8.68657, 7.55954 ]
+            x_cp_m: [ 9.91816, 9.95166, 10.0103, 10.039, 10.3357, 10.4568, 10.3482, 10.06, 9.58037, 9.16709, 8.79854, 8.46535 ]
             c_a: [ 0.45, 0.45, 0.47, 0.55, 0.75, 0.74, 0.62, 0.5, 0.38, 0.32, 0.28, 0.26 ]
-            c_mq: [ -1165.58, -1207.5, -1289.33, -1334.08, -1453.15, -1512.68, -1691.29, -1161.94, -788.324, -629.134, -538.859, -480.272 ]
-            c_lp: [ -100.871, -105.241, -113.772, -118.438, -130.852, -137.059, -155.68, -100.491, -61.538, -44.941, -35.529, -29.4208 ]
-            c_l_delta_per_rad: [ 37.2562, 38.8703, 42.0212, 43.7446, 48.3297, 50.6222, 57.4997, 37.1159, 22.7288, 16.5987, 13.1225, 10.8664 ]
+            c_mq: [ -1165.75, -1207.67, -1289.5, -1334.25, -1810.98, -2068.87, -1700.11, -1205.26, -832.875, -667.666, -572.106, -509.339 ]
+            c_lp: [ -100.871, -105.241, -113.772, -118.438, -158.006, -177.79, -141.269, -94.1521, -59.0625, -43.5969, -34.6802, -28.8348 ]
+            c_l_delta_per_rad: [ 37.2562, 38.8703, 42.0212, 43.7446, 58.3589, 65.666, 52.1772, 34.7746, 21.8145, 16.1023, 12.809, 10.65 ]
             c_npa: [ 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 ]
           geometry:
             reference_diameter_m: 0.5588
             nose: { shape: ogive, length_m: 2.794 }
             fins:
               - { count: 4, root_chord_m: 1.27, tip_chord_m: 0.635, span_m: 0.86868, sweep_m: 0.86868, root_le_x_m: 10.1714 }
+          nonlinear:
+            moment_reference_x_m: 0
+            c_n:
+              angle_deg: [ 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30 ]
+              mach: [ 0, 0.5, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
+              values:
+                - [ 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 ]
+                - [ 0.374805, 0.389511, 0.418219, 0.433921, 0.567072, 0.633647, 0.510751, 0.352195, 0.234115, 0.182072, 0.152066, 0.132396 ]
+                - [ 0.750523, 0.779936, 0.837353, 0.868756, 1.13506, 1.26821, 1.02242, 0.705305, 0.469144, 0.365058, 0.305046, 0.265705 ]
+                - [ 1.12716, 1.17127, 1.2574, 1.30451, 1.70396, 1.90368, 1.53499, 1.05933, 0.705088, 0.548957, 0.45894, 0.399929 ]
+                - [ 1.5047, 1.56353, 1.67836, 1.74117, 2.27377, 2.54007, 2.04849, 1.41427, 0.941944, 0.73377, 0.613748, 0.535066 ]
+                - [ 1.88316, 1.95669, 2.10024, 2.17874, 2.8445, 3.17737, 2.56289, 1.77012, 1.17972, 0.919498, 0.769469, 0.671118 ]
+                - [ 2.26254, 2.35077, 2.52302, 2.61724, 3.41614, 3.81559, 3.07821, 2.12688, 1.4184, 1.10614, 0.926105, 0.808083 ]
+                - [ 2.64282, 2.74577, 2.94673, 3.05664, 3.98869, 4.45472, 3.59445, 2.48456, 1.658, 1.29369, 1.08365, 0.945962 ]
+                - [ 3.02403, 3.14168, 3.37134, 3.49696, 4.56216, 5.09477, 4.11159, 2.84315, 1.89851, 1.48216, 1.24212, 1.08475 ]
+                - [ 3.40614, 3.5385, 3.79687, 3.93819, 5.13655, 5.73572, 4.62965, 3.20266, 2.13994, 1.67155, 1.40149, 1.22446 ]
+                - [ 3.78917, 3.93623, 4.22332, 4.38034, 5.71184, 6.3776, 5.14863, 3.56308, 2.38228, 1.86184, 1.56179, 1.36508 ]
+                - [ 4.17311, 4.33488, 4.65068, 4.8234, 6.28805, 7.02038, 5.66852, 3.92441, 2.62553, 2.05305, 1.72299, 1.50662 ]
+                - [ 4.55797, 4.73445, 5.07895, 5.26737, 6.86518, 7.66408, 6.18932, 4.28666, 2.8697, 2.24518, 1.88511, 1.64906 ]
+                - [ 4.94374, 5.13492, 5.50813, 5.71226, 7.44322, 8.30869, 6.71104, 4.64982, 3.11478, 2.43821, 2.04814, 1.79243 ]
+                - [ 5.33043, 5.53632, 5.93823, 6.15806, 8.02217, 8.95422, 7.23367, 5.0139, 3.36078, 2.63217, 2.21209, 1.9367 ]
+                - [ 5.71803, 5.93862, 6.36925, 6.60477, 8.60203, 9.60066, 7.75721, 5.37889, 3.60768, 2.82703, 2.37695, 2.08189 ]
+                - [ 6.10654, 6.34184, 6.80117, 7.0524, 9.18281, 10.248, 8.28167, 5.74479, 3.85551, 3.02281, 2.54272, 2.228 ]
+                - [ 6.49597, 6.74597, 7.23401, 7.50095, 9.76451, 10.8963, 8.80704, 6.11161, 4.10424, 3.21951, 2.70941, 2.37501 ]
+                - [ 6.88631, 7.15102, 7.66777, 7.9504, 10.3471, 11.5455, 9.33333, 6.47934, 4.3539, 3.41711, 2.87701, 2.52294 ]
+                - [ 7.27756, 7.55698, 8.10244, 8.40077, 10.9306, 12.1956, 9.86053, 6.84798, 4.60446, 3.61563, 3.04553, 2.67179 ]
+                - [ 7.66973, 7.96385, 8.53802, 8.85206, 11.5151, 12.8466, 10.3886, 7.21754, 4.85594, 3.81507, 3.21496, 2.82155 ]
+                - [ 8.06281, 8.37164, 8.97452, 9.30426, 12.1004, 13.4985, 10.9177, 7.58801, 5.10833, 4.01542, 3.3853, 2.97222 ]
+                - [ 8.45681, 8.78034, 9.41193, 9.75737, 12.6867, 14.1513, 11.4476, 7.9594, 5.36164, 4.21668, 3.55656, 3.12381 ]
+                - [ 8.85171, 9.18996, 9.85025, 10.2114, 13.2739, 14.8051, 11.9785, 8.3317, 5.61586, 4.41886, 3.72873, 3.27631 ]
+                - [ 9.24754, 9.60049, 10.2895, 10.6663, 13.8619, 15.4598, 12.5102, 8.70492, 5.87099, 4.62195, 3.90181, 3.42972 ]
+                - [ 9.64428, 10.0119, 10.7296, 11.1222, 14.451, 16.1153, 13.0429, 9.07904, 6.12704, 4.82595, 4.07581, 3.58405 ]
+                - [ 10.0419, 10.4243, 11.1707, 11.579, 15.0409, 16.7718, 13.5765, 9.45408, 6.384, 5.03087, 4.25072, 3.73929 ]
+                - [ 10.4405, 10.8376, 11.6127, 12.0366, 15.6317, 17.4292, 14.111, 9.83004, 6.64188, 5.2367, 4.42655, 3.89545 ]
+                - [ 10.84, 11.2517, 12.0556, 12.4952, 16.2234, 18.0876, 14.6465, 10.2069, 6.90067, 5.44345, 4.60329, 4.05252 ]
+                - [ 11.2404, 11.6668, 12.4994, 12.9547, 16.8161, 18.7468, 15.1828, 10.5847, 7.16037, 5.65111, 4.78094, 4.2105 ]
+                - [ 11.6417, 12.0829, 12.9441, 13.4152, 17.4097, 19.4069, 15.72, 10.9634, 7.42099, 5.85968, 4.95951, 4.3694 ]
+            c_m:
+              angle_deg: [ 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30 ]
+              mach: [ 0, 0.5, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
+              values:
+                - [ -0, -0, -0, -0, -0, -0, -0, -0, -0, -0, -0, -0 ]
+                - [ -6.64899, -6.93334, -7.48842, -7.79202, -10.4849, -11.8536, -9.45456, -6.33695, -4.01064, -2.98406, -2.39183, -2.00344 ]
+                - [ -13.3073, -13.876, -14.9862, -15.5934, -20.9792, -23.7165, -18.9185, -12.6833, -8.03064, -5.97748, -4.79301, -4.01624 ]
+                - [ -19.975, -20.8281, -22.4933, -23.4041, -31.4828, -35.5888, -28.3918, -19.0389, -12.06, -8.98026, -7.20355, -6.03839 ]
+                - [ -26.6521, -27.7895, -30.0098, -31.2242, -41.9957, -47.4705, -37.8744, -25.4039, -16.0987, -11.9924, -9.62345, -8.0699 ]
+                - [ -33.3385, -34.7603, -37.5357, -39.0536, -52.5181, -59.3615, -47.3664, -31.7783, -20.1468, -15.0139, -12.0527, -10.1108 ]
+                - [ -40.0343, -41.7404, -45.0708, -46.8924, -63.0498, -71.2619, -56.8677, -38.162, -24.2042, -18.0447, -14.4913, -12.161 ]
+                - [ -46.7394, -48.7298, -52.6154, -54.7406, -73.5908, -83.1716, -66.3784, -44.5551, -28.271, -21.0849, -16.9393, -14.2206 ]
+                - [ -53.4539, -55.7287, -60.1693, -62.5981, -84.1412, -95.0906, -75.8985, -50.9575, -32.3471, -24.1345, -19.3966, -16.2895 ]
+                - [ -60.1777, -62.7369, -67.7326, -70.4649, -94.7009, -107.019, -85.4279, -57.3693, -36.4326, -27.1934, -21.8633, -18.3678 ]
+                - [ -66.9109, -69.7544, -75.3052, -78.3412, -105.27, -118.957, -94.9666, -63.7905, -40.5274, -30.2616, -24.3393, -20.4554 ]
+                - [ -73.6535, -76.7813, -82.8872, -86.2267, -115.848, -130.904, -104.515, -70.221, -44.6316, -33.3393, -26.8247, -22.5524 ]
+                - [ -80.4054, -83.8175, -90.4785, -94.1217, -126.436, -142.861, -114.072, -76.6609, -48.7452, -36.4262, -29.3194, -24.6588 ]
+                - [ -87.1666, -90.8631, -98.0792, -102.026, -137.033, -154.826, -123.639, -83.1101, -52.8681, -39.5226, -31.8235, -26.7745 ]
+                - [ -93.9372, -97.9181, -105.689, -109.94, -147.64, -166.802, -133.215, -89.5686, -57.0004, -42.6282, -34.3369, -28.8995 ]
+                - [ -100.717, -104.982, -113.309, -117.863, -158.256, -178.786, -142.801, -96.0366, -61.142, -45.7433, -36.8598, -31.034 ]
+                - [ -107.507, -112.056, -120.937, -125.795, -168.881, -190.78, -152.396, -102.514, -65.293, -48.8677, -39.3919, -33.1777 ]
+                - [ -114.305, -119.139, -128.575, -133.737, -179.516, -202.783, -162, -109, -69.4533, -52.0014, -41.9334, -35.3309 ]
+                - [ -121.113, -126.232, -136.223, -141.688, -190.16, -214.796, -171.614, -115.496, -73.623, -55.1445, -44.4843, -37.4933 ]
+                - [ -127.931, -133.333, -143.88, -149.648, -200.813, -226.818, -181.237, -122.002, -77.802, -58.297, -47.0445, -39.6652 ]
+                - [ -134.757, -140.444, -151.546, -157.618, -211.476, -238.849, -190.869, -128.517, -81.9904, -61.4588, -49.6141, -41.8464 ]
+                - [ -141.594, -147.565, -159.221, -165.597, -222.148, -250.89, -200.51, -135.041, -86.1882, -64.63, -52.1931, -44.0369 ]
+                - [ -148.439, -154.695, -166.906, -173.585, -232.829, -262.94, -210.162, -141.574, -90.3953, -67.8105, -54.7814, -46.2368 ]
+                - [ -155.294, -161.834, -174.601, -181.583, -243.52, -274.999, -219.822, -148.117, -94.6118, -71.0004, -57.379, -48.4461 ]
+                - [ -162.158, -168.982, -182.304, -189.591, -254.22, -287.068, -229.492, -154.669, -98.8376, -74.1997, -59.986, -50.6647 ]
+                - [ -169.031, -176.14, -190.017, -197.607, -264.929, -299.146, -239.171, -161.23, -103.073, -77.4083, -62.6024, -52.8927 ]
+                - [ -175.914, -183.307, -197.739, -205.633, -275.648, -311.234, -248.859, -167.801, -107.317, -80.6262, -65.2281, -55.13 ]
+                - [ -182.807, -190.484, -205.471, -213.668, -286.376, -323.331, -258.557, -174.381, -111.571, -83.8535, -67.8632, -57.3767 ]
+                - [ -189.708, -197.67, -213.212, -221.713, -297.114, -335.437, -268.264, -180.971, -115.834, -87.0902, -70.5076, -59.6328 ]
+                - [ -196.619, -204.865, -220.963, -229.767, -307.861, -347.552, -277.981, -187.57, -120.107, -90.3362, -73.1614, -61.8982 ]
+                - [ -203.539, -212.07, -228.722, -237.83, -318.617, -359.677, -287.707, -194.178, -124.389, -93.5916, -75.8245, -64.1729 ]
+            c_li:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ 0, 0 ]
+                - [ 0.000117187, 0.000117187 ]
+                - [ 0.00021875, 0.00021875 ]
+                - [ 0.000304687, 0.000304687 ]
+                - [ 0.000375, 0.000375 ]
+                - [ 0.000429688, 0.000429688 ]
+                - [ 0.00046875, 0.00046875 ]
+                - [ 0.000492188, 0.000492188 ]
+                - [ 0.0005, 0.0005 ]
+                - [ 0.000492188, 0.000492188 ]
+                - [ 0.00046875, 0.00046875 ]
+                - [ 0.000429687, 0.000429687 ]
+                - [ 0.000375, 0.000375 ]
+                - [ 0.000304688, 0.000304688 ]
+                - [ 0.00021875, 0.00021875 ]
+                - [ 0.000117188, 0.000117188 ]
+                - [ 0, 0 ]
+                - [ -0.000132813, -0.000132813 ]
+                - [ -0.00028125, -0.00028125 ]
+                - [ -0.000445312, -0.000445312 ]
+                - [ -0.000625, -0.000625 ]
+                - [ -0.000820313, -0.000820313 ]
+                - [ -0.00103125, -0.00103125 ]
+                - [ -0.00125781, -0.00125781 ]
+                - [ -0.0015, -0.0015 ]
+                - [ -0.00175781, -0.00175781 ]
+                - [ -0.00203125, -0.00203125 ]
+                - [ -0.00232031, -0.00232031 ]
+                - [ -0.002625, -0.002625 ]
+                - [ -0.00294531, -0.00294531 ]
+                - [ -0.00328125, -0.00328125 ]
+                - [ -0.00363281, -0.00363281 ]
+                - [ -0.004, -0.004 ]
+                - [ -0.00438281, -0.00438281 ]
+                - [ -0.00478125, -0.00478125 ]
+                - [ -0.00519531, -0.00519531 ]
+                - [ -0.005625, -0.005625 ]
+                - [ -0.00607031, -0.00607031 ]
+                - [ -0.00653125, -0.00653125 ]
+                - [ -0.00700781, -0.00700781 ]
+                - [ -0.0075, -0.0075 ]
+                - [ -0.00800781, -0.00800781 ]
+                - [ -0.00853125, -0.00853125 ]
+                - [ -0.00907031, -0.00907031 ]
+                - [ -0.009625, -0.009625 ]
+                - [ -0.0101953, -0.0101953 ]
+                - [ -0.0107812, -0.0107812 ]
+                - [ -0.0113828, -0.0113828 ]
+                - [ -0.012, -0.012 ]
+                - [ -0.0126328, -0.0126328 ]
+                - [ -0.0132813, -0.0132813 ]
+                - [ -0.0139453, -0.0139453 ]
+                - [ -0.014625, -0.014625 ]
+                - [ -0.0153203, -0.0153203 ]
+                - [ -0.0160313, -0.0160313 ]
+                - [ -0.0167578, -0.0167578 ]
+                - [ -0.0175, -0.0175 ]
+                - [ -0.0182578, -0.0182578 ]
+                - [ -0.0190313, -0.0190313 ]
+                - [ -0.0198203, -0.0198203 ]
+                - [ -0.020625, -0.020625 ]
+            c_yi:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ 0, 0 ]
+                - [ 0.00000380772, 0.00000380772 ]
+                - [ 0.0000152309, 0.0000152309 ]
+                - [ 0.0000342695, 0.0000342695 ]
+                - [ 0.0000609235, 0.0000609235 ]
+                - [ 0.0000951929, 0.0000951929 ]
+                - [ 0.000137078, 0.000137078 ]
+                - [ 0.000186578, 0.000186578 ]
+                - [ 0.000243694, 0.000243694 ]
+                - [ 0.000308425, 0.000308425 ]
+                - [ 0.000380772, 0.000380772 ]
+                - [ 0.000460734, 0.000460734 ]
+                - [ 0.000548311, 0.000548311 ]
+                - [ 0.000643504, 0.000643504 ]
+                - [ 0.000746313, 0.000746313 ]
+                - [ 0.000856736, 0.000856736 ]
+                - [ 0.000974776, 0.000974776 ]
+                - [ 0.00110043, 0.00110043 ]
+                - [ 0.0012337, 0.0012337 ]
+                - [ 0.00137459, 0.00137459 ]
+                - [ 0.00152309, 0.00152309 ]
+                - [ 0.0016792, 0.0016792 ]
+                - [ 0.00184294, 0.00184294 ]
+                - [ 0.00201428, 0.00201428 ]
+                - [ 0.00219325, 0.00219325 ]
+                - [ 0.00237982, 0.00237982 ]
+                - [ 0.00257402, 0.00257402 ]
+                - [ 0.00277583, 0.00277583 ]
+                - [ 0.00298525, 0.00298525 ]
+                - [ 0.00320229, 0.00320229 ]
+                - [ 0.00342695, 0.00342695 ]
+                - [ 0.00365922, 0.00365922 ]
+                - [ 0.0038991, 0.0038991 ]
+                - [ 0.0041466, 0.0041466 ]
+                - [ 0.00440172, 0.00440172 ]
+                - [ 0.00466445, 0.00466445 ]
+                - [ 0.0049348, 0.0049348 ]
+                - [ 0.00521277, 0.00521277 ]
+                - [ 0.00549834, 0.00549834 ]
+                - [ 0.00579154, 0.00579154 ]
+                - [ 0.00609235, 0.00609235 ]
+                - [ 0.00640077, 0.00640077 ]
+                - [ 0.00671681, 0.00671681 ]
+                - [ 0.00704047, 0.00704047 ]
+                - [ 0.00737174, 0.00737174 ]
+                - [ 0.00771063, 0.00771063 ]
+                - [ 0.00805713, 0.00805713 ]
+                - [ 0.00841125, 0.00841125 ]
+                - [ 0.00877298, 0.00877298 ]
+                - [ 0.00914233, 0.00914233 ]
+                - [ 0.00951929, 0.00951929 ]
+                - [ 0.00990387, 0.00990387 ]
+                - [ 0.0102961, 0.0102961 ]
+                - [ 0.0106959, 0.0106959 ]
+                - [ 0.0111033, 0.0111033 ]
+                - [ 0.0115183, 0.0115183 ]
+                - [ 0.011941, 0.011941 ]
+                - [ 0.0123713, 0.0123713 ]
+                - [ 0.0128092, 0.0128092 ]
+                - [ 0.0132547, 0.0132547 ]
+                - [ 0.0137078, 0.0137078 ]
+            c_nyi:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ -0, -0 ]
+                - [ -0.00000761544, -0.00000761544 ]
+                - [ -0.0000304617, -0.0000304617 ]
+                - [ -0.0000685389, -0.0000685389 ]
+                - [ -0.000121847, -0.000121847 ]
+                - [ -0.000190386, -0.000190386 ]
+                - [ -0.000274156, -0.000274156 ]
+                - [ -0.000373156, -0.000373156 ]
+                - [ -0.000487388, -0.000487388 ]
+                - [ -0.00061685, -0.00061685 ]
+                - [ -0.000761544, -0.000761544 ]
+                - [ -0.000921468, -0.000921468 ]
+                - [ -0.00109662, -0.00109662 ]
+                - [ -0.00128701, -0.00128701 ]
+                - [ -0.00149263, -0.00149263 ]
+                - [ -0.00171347, -0.00171347 ]
+                - [ -0.00194955, -0.00194955 ]
+                - [ -0.00220086, -0.00220086 ]
+                - [ -0.0024674, -0.0024674 ]
+                - [ -0.00274917, -0.00274917 ]
+                - [ -0.00304617, -0.00304617 ]
+                - [ -0.00335841, -0.00335841 ]
+                - [ -0.00368587, -0.00368587 ]
+                - [ -0.00402857, -0.00402857 ]
+                - [ -0.00438649, -0.00438649 ]
+                - [ -0.00475965, -0.00475965 ]
+                - [ -0.00514803, -0.00514803 ]
+                - [ -0.00555165, -0.00555165 ]
+                - [ -0.0059705, -0.0059705 ]
+                - [ -0.00640458, -0.00640458 ]
+                - [ -0.00685389, -0.00685389 ]
+                - [ -0.00731843, -0.00731843 ]
+                - [ -0.00779821, -0.00779821 ]
+                - [ -0.00829321, -0.00829321 ]
+                - [ -0.00880344, -0.00880344 ]
+                - [ -0.00932891, -0.00932891 ]
+                - [ -0.0098696, -0.0098696 ]
+                - [ -0.0104255, -0.0104255 ]
+                - [ -0.0109967, -0.0109967 ]
+                - [ -0.0115831, -0.0115831 ]
+                - [ -0.0121847, -0.0121847 ]
+                - [ -0.0128015, -0.0128015 ]
+                - [ -0.0134336, -0.0134336 ]
+                - [ -0.0140809, -0.0140809 ]
+                - [ -0.0147435, -0.0147435 ]
+                - [ -0.0154213, -0.0154213 ]
+                - [ -0.0161143, -0.0161143 ]
+                - [ -0.0168225, -0.0168225 ]
+                - [ -0.017546, -0.017546 ]
+                - [ -0.0182847, -0.0182847 ]
+                - [ -0.0190386, -0.0190386 ]
+                - [ -0.0198077, -0.0198077 ]
+                - [ -0.0205921, -0.0205921 ]
+                - [ -0.0213918, -0.0213918 ]
+                - [ -0.0222066, -0.0222066 ]
+                - [ -0.0230367, -0.0230367 ]
+                - [ -0.023882, -0.023882 ]
+                - [ -0.0247425, -0.0247425 ]
+                - [ -0.0256183, -0.0256183 ]
+                - [ -0.0265093, -0.0265093 ]
+                - [ -0.0274156, -0.0274156 ]
         asymmetries:
           source: "synthesized: small representative manufacturing asymmetries"
           cg_offset_m: 0.0005
@@ -1050,22 +1524,290 @@ components:
             fins.cant_deg: "synthesized: 0.15 deg, as the Aerobee 150 of flight 4.81 (no public figure for the 350); four fins (spec 9.7), fin 1 on +y (convention)"
             aero.c_npa: not estimated (0)
             mass, propulsion: filled by the service from trajectory.generate.stages
+            nonlinear: "synthesized: C_N = C_Na a + 1.5 a^2 (a in rad; the body's crossflow lift, odd by symmetry) with the crossflow part at half the body length (225.2 in), C_m about the nose from the linear x_cp and that station, every 1 deg to 30 deg at the aero table's Mach numbers; induced roll in the seed's form, C_lI = 0.002 (a/a*)(1 - a/a*) sin(4 phi_a) changing sign at alpha* = 8 deg, induced side force C_YI = 0.05 a^2 sin(4 phi_a) and yaw moment C_nI = -0.1 a^2 sin(4 phi_a), every 0.5 deg to 30 deg, no Mach dependence"
           reference_diameter_in: 22
           fins: { count: 4, cant_deg: 0.15, fin1_roll_deg: 0 }
           aero:
             mach: [ 0, 0.5, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
-            c_n_alpha_per_rad: [ 21.4486, 22.2912, 23.936, 24.8357, 27.2292, 28.4259, 32.0162, 21.3753, 13.8649, 10.6649, 8.85022, 7.67252 ]
-            x_cp_in: [ 390.487795276, 391.806299213, 394.114173228, 395.244094488, 397.893700787, 399.051181102, 402.003937008, 390.368110236, 371.407086614, 355.214566929, 340.829133858, 327.852362205 ]
+            c_n_alpha_per_rad: [ 21.4486, 22.2912, 23.936, 24.8357, 32.4646, 36.2791, 29.2377, 20.1531, 13.3876, 10.4058, 8.68657, 7.55954 ]
+            x_cp_in: [ 390.478740157, 391.797637795, 394.106299213, 395.236220472, 406.917322835, 411.68503937, 407.409448819, 396.062992126, 377.17992126, 360.909055118, 346.399212598, 333.281496063 ]
             c_a: [ 0.45, 0.45, 0.47, 0.55, 0.75, 0.74, 0.62, 0.5, 0.38, 0.32, 0.28, 0.26 ]
-            c_mq: [ -1165.58, -1207.5, -1289.33, -1334.08, -1453.15, -1512.68, -1691.29, -1161.94, -788.324, -629.134, -538.859, -480.272 ]
-            c_lp: [ -100.871, -105.241, -113.772, -118.438, -130.852, -137.059, -155.68, -100.491, -61.538, -44.941, -35.529, -29.4208 ]
-            c_l_delta_per_rad: [ 37.2562, 38.8703, 42.0212, 43.7446, 48.3297, 50.6222, 57.4997, 37.1159, 22.7288, 16.5987, 13.1225, 10.8664 ]
+            c_mq: [ -1165.75, -1207.67, -1289.5, -1334.25, -1810.98, -2068.87, -1700.11, -1205.26, -832.875, -667.666, -572.106, -509.339 ]
+            c_lp: [ -100.871, -105.241, -113.772, -118.438, -158.006, -177.79, -141.269, -94.1521, -59.0625, -43.5969, -34.6802, -28.8348 ]
+            c_l_delta_per_rad: [ 37.2562, 38.8703, 42.0212, 43.7446, 58.3589, 65.666, 52.1772, 34.7746, 21.8145, 16.1023, 12.809, 10.65 ]
             c_npa: [ 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 ]
           geometry:
             reference_diameter_in: 22
             nose: { shape: ogive, length_in: 110 }
             fins:
               - { count: 4, root_chord_in: 50, tip_chord_in: 25, span_in: 34.2, sweep_in: 34.2, root_le_x_in: 400.448818898 }
+          nonlinear:
+            moment_reference_x_in: 0
+            c_n:
+              angle_deg: [ 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30 ]
+              mach: [ 0, 0.5, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
+              values:
+                - [ 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 ]
+                - [ 0.374805, 0.389511, 0.418219, 0.433921, 0.567072, 0.633647, 0.510751, 0.352195, 0.234115, 0.182072, 0.152066, 0.132396 ]
+                - [ 0.750523, 0.779936, 0.837353, 0.868756, 1.13506, 1.26821, 1.02242, 0.705305, 0.469144, 0.365058, 0.305046, 0.265705 ]
+                - [ 1.12716, 1.17127, 1.2574, 1.30451, 1.70396, 1.90368, 1.53499, 1.05933, 0.705088, 0.548957, 0.45894, 0.399929 ]
+                - [ 1.5047, 1.56353, 1.67836, 1.74117, 2.27377, 2.54007, 2.04849, 1.41427, 0.941944, 0.73377, 0.613748, 0.535066 ]
+                - [ 1.88316, 1.95669, 2.10024, 2.17874, 2.8445, 3.17737, 2.56289, 1.77012, 1.17972, 0.919498, 0.769469, 0.671118 ]
+                - [ 2.26254, 2.35077, 2.52302, 2.61724, 3.41614, 3.81559, 3.07821, 2.12688, 1.4184, 1.10614, 0.926105, 0.808083 ]
+                - [ 2.64282, 2.74577, 2.94673, 3.05664, 3.98869, 4.45472, 3.59445, 2.48456, 1.658, 1.29369, 1.08365, 0.945962 ]
+                - [ 3.02403, 3.14168, 3.37134, 3.49696, 4.56216, 5.09477, 4.11159, 2.84315, 1.89851, 1.48216, 1.24212, 1.08475 ]
+                - [ 3.40614, 3.5385, 3.79687, 3.93819, 5.13655, 5.73572, 4.62965, 3.20266, 2.13994, 1.67155, 1.40149, 1.22446 ]
+                - [ 3.78917, 3.93623, 4.22332, 4.38034, 5.71184, 6.3776, 5.14863, 3.56308, 2.38228, 1.86184, 1.56179, 1.36508 ]
+                - [ 4.17311, 4.33488, 4.65068, 4.8234, 6.28805, 7.02038, 5.66852, 3.92441, 2.62553, 2.05305, 1.72299, 1.50662 ]
+                - [ 4.55797, 4.73445, 5.07895, 5.26737, 6.86518, 7.66408, 6.18932, 4.28666, 2.8697, 2.24518, 1.88511, 1.64906 ]
+                - [ 4.94374, 5.13492, 5.50813, 5.71226, 7.44322, 8.30869, 6.71104, 4.64982, 3.11478, 2.43821, 2.04814, 1.79243 ]
+                - [ 5.33043, 5.53632, 5.93823, 6.15806, 8.02217, 8.95422, 7.23367, 5.0139, 3.36078, 2.63217, 2.21209, 1.9367 ]
+                - [ 5.71803, 5.93862, 6.36925, 6.60477, 8.60203, 9.60066, 7.75721, 5.37889, 3.60768, 2.82703, 2.37695, 2.08189 ]
+                - [ 6.10654, 6.34184, 6.80117, 7.0524, 9.18281, 10.248, 8.28167, 5.74479, 3.85551, 3.02281, 2.54272, 2.228 ]
+                - [ 6.49597, 6.74597, 7.23401, 7.50095, 9.76451, 10.8963, 8.80704, 6.11161, 4.10424, 3.21951, 2.70941, 2.37501 ]
+                - [ 6.88631, 7.15102, 7.66777, 7.9504, 10.3471, 11.5455, 9.33333, 6.47934, 4.3539, 3.41711, 2.87701, 2.52294 ]
+                - [ 7.27756, 7.55698, 8.10244, 8.40077, 10.9306, 12.1956, 9.86053, 6.84798, 4.60446, 3.61563, 3.04553, 2.67179 ]
+                - [ 7.66973, 7.96385, 8.53802, 8.85206, 11.5151, 12.8466, 10.3886, 7.21754, 4.85594, 3.81507, 3.21496, 2.82155 ]
+                - [ 8.06281, 8.37164, 8.97452, 9.30426, 12.1004, 13.4985, 10.9177, 7.58801, 5.10833, 4.01542, 3.3853, 2.97222 ]
+                - [ 8.45681, 8.78034, 9.41193, 9.75737, 12.6867, 14.1513, 11.4476, 7.9594, 5.36164, 4.21668, 3.55656, 3.12381 ]
+                - [ 8.85171, 9.18996, 9.85025, 10.2114, 13.2739, 14.8051, 11.9785, 8.3317, 5.61586, 4.41886, 3.72873, 3.27631 ]
+                - [ 9.24754, 9.60049, 10.2895, 10.6663, 13.8619, 15.4598, 12.5102, 8.70492, 5.87099, 4.62195, 3.90181, 3.42972 ]
+                - [ 9.64428, 10.0119, 10.7296, 11.1222, 14.451, 16.1153, 13.0429, 9.07904, 6.12704, 4.82595, 4.07581, 3.58405 ]
+                - [ 10.0419, 10.4243, 11.1707, 11.579, 15.0409, 16.7718, 13.5765, 9.45408, 6.384, 5.03087, 4.25072, 3.73929 ]
+                - [ 10.4405, 10.8376, 11.6127, 12.0366, 15.6317, 17.4292, 14.111, 9.83004, 6.64188, 5.2367, 4.42655, 3.89545 ]
+                - [ 10.84, 11.2517, 12.0556, 12.4952, 16.2234, 18.0876, 14.6465, 10.2069, 6.90067, 5.44345, 4.60329, 4.05252 ]
+                - [ 11.2404, 11.6668, 12.4994, 12.9547, 16.8161, 18.7468, 15.1828, 10.5847, 7.16037, 5.65111, 4.78094, 4.2105 ]
+                - [ 11.6417, 12.0829, 12.9441, 13.4152, 17.4097, 19.4069, 15.72, 10.9634, 7.42099, 5.85968, 4.95951, 4.3694 ]
+            c_m:
+              angle_deg: [ 0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 29, 30 ]
+              mach: [ 0, 0.5, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
+              values:
+                - [ -0, -0, -0, -0, -0, -0, -0, -0, -0, -0, -0, -0 ]
+                - [ -6.64899, -6.93334, -7.48842, -7.79202, -10.4849, -11.8536, -9.45456, -6.33695, -4.01064, -2.98406, -2.39183, -2.00344 ]
+                - [ -13.3073, -13.876, -14.9862, -15.5934, -20.9792, -23.7165, -18.9185, -12.6833, -8.03064, -5.97748, -4.79301, -4.01624 ]
+                - [ -19.975, -20.8281, -22.4933, -23.4041, -31.4828, -35.5888, -28.3918, -19.0389, -12.06, -8.98026, -7.20355, -6.03839 ]
+                - [ -26.6521, -27.7895, -30.0098, -31.2242, -41.9957, -47.4705, -37.8744, -25.4039, -16.0987, -11.9924, -9.62345, -8.0699 ]
+                - [ -33.3385, -34.7603, -37.5357, -39.0536, -52.5181, -59.3615, -47.3664, -31.7783, -20.1468, -15.0139, -12.0527, -10.1108 ]
+                - [ -40.0343, -41.7404, -45.0708, -46.8924, -63.0498, -71.2619, -56.8677, -38.162, -24.2042, -18.0447, -14.4913, -12.161 ]
+                - [ -46.7394, -48.7298, -52.6154, -54.7406, -73.5908, -83.1716, -66.3784, -44.5551, -28.271, -21.0849, -16.9393, -14.2206 ]
+                - [ -53.4539, -55.7287, -60.1693, -62.5981, -84.1412, -95.0906, -75.8985, -50.9575, -32.3471, -24.1345, -19.3966, -16.2895 ]
+                - [ -60.1777, -62.7369, -67.7326, -70.4649, -94.7009, -107.019, -85.4279, -57.3693, -36.4326, -27.1934, -21.8633, -18.3678 ]
+                - [ -66.9109, -69.7544, -75.3052, -78.3412, -105.27, -118.957, -94.9666, -63.7905, -40.5274, -30.2616, -24.3393, -20.4554 ]
+                - [ -73.6535, -76.7813, -82.8872, -86.2267, -115.848, -130.904, -104.515, -70.221, -44.6316, -33.3393, -26.8247, -22.5524 ]
+                - [ -80.4054, -83.8175, -90.4785, -94.1217, -126.436, -142.861, -114.072, -76.6609, -48.7452, -36.4262, -29.3194, -24.6588 ]
+                - [ -87.1666, -90.8631, -98.0792, -102.026, -137.033, -154.826, -123.639, -83.1101, -52.8681, -39.5226, -31.8235, -26.7745 ]
+                - [ -93.9372, -97.9181, -105.689, -109.94, -147.64, -166.802, -133.215, -89.5686, -57.0004, -42.6282, -34.3369, -28.8995 ]
+                - [ -100.717, -104.982, -113.309, -117.863, -158.256, -178.786, -142.801, -96.0366, -61.142, -45.7433, -36.8598, -31.034 ]
+                - [ -107.507, -112.056, -120.937, -125.795, -168.881, -190.78, -152.396, -102.514, -65.293, -48.8677, -39.3919, -33.1777 ]
+                - [ -114.305, -119.139, -128.575, -133.737, -179.516, -202.783, -162, -109, -69.4533, -52.0014, -41.9334, -35.3309 ]
+                - [ -121.113, -126.232, -136.223, -141.688, -190.16, -214.796, -171.614, -115.496, -73.623, -55.1445, -44.4843, -37.4933 ]
+                - [ -127.931, -133.333, -143.88, -149.648, -200.813, -226.818, -181.237, -122.002, -77.802, -58.297, -47.0445, -39.6652 ]
+                - [ -134.757, -140.444, -151.546, -157.618, -211.476, -238.849, -190.869, -128.517, -81.9904, -61.4588, -49.6141, -41.8464 ]
+                - [ -141.594, -147.565, -159.221, -165.597, -222.148, -250.89, -200.51, -135.041, -86.1882, -64.63, -52.1931, -44.0369 ]
+                - [ -148.439, -154.695, -166.906, -173.585, -232.829, -262.94, -210.162, -141.574, -90.3953, -67.8105, -54.7814, -46.2368 ]
+                - [ -155.294, -161.834, -174.601, -181.583, -243.52, -274.999, -219.822, -148.117, -94.6118, -71.0004, -57.379, -48.4461 ]
+                - [ -162.158, -168.982, -182.304, -189.591, -254.22, -287.068, -229.492, -154.669, -98.8376, -74.1997, -59.986, -50.6647 ]
+                - [ -169.031, -176.14, -190.017, -197.607, -264.929, -299.146, -239.171, -161.23, -103.073, -77.4083, -62.6024, -52.8927 ]
+                - [ -175.914, -183.307, -197.739, -205.633, -275.648, -311.234, -248.859, -167.801, -107.317, -80.6262, -65.2281, -55.13 ]
+                - [ -182.807, -190.484, -205.471, -213.668, -286.376, -323.331, -258.557, -174.381, -111.571, -83.8535, -67.8632, -57.3767 ]
+                - [ -189.708, -197.67, -213.212, -221.713, -297.114, -335.437, -268.264, -180.971, -115.834, -87.0902, -70.5076, -59.6328 ]
+                - [ -196.619, -204.865, -220.963, -229.767, -307.861, -347.552, -277.981, -187.57, -120.107, -90.3362, -73.1614, -61.8982 ]
+                - [ -203.539, -212.07, -228.722, -237.83, -318.617, -359.677, -287.707, -194.178, -124.389, -93.5916, -75.8245, -64.1729 ]
+            c_li:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ 0, 0 ]
+                - [ 0.000117187, 0.000117187 ]
+                - [ 0.00021875, 0.00021875 ]
+                - [ 0.000304687, 0.000304687 ]
+                - [ 0.000375, 0.000375 ]
+                - [ 0.000429688, 0.000429688 ]
+                - [ 0.00046875, 0.00046875 ]
+                - [ 0.000492188, 0.000492188 ]
+                - [ 0.0005, 0.0005 ]
+                - [ 0.000492188, 0.000492188 ]
+                - [ 0.00046875, 0.00046875 ]
+                - [ 0.000429687, 0.000429687 ]
+                - [ 0.000375, 0.000375 ]
+                - [ 0.000304688, 0.000304688 ]
+                - [ 0.00021875, 0.00021875 ]
+                - [ 0.000117188, 0.000117188 ]
+                - [ 0, 0 ]
+                - [ -0.000132813, -0.000132813 ]
+                - [ -0.00028125, -0.00028125 ]
+                - [ -0.000445312, -0.000445312 ]
+                - [ -0.000625, -0.000625 ]
+                - [ -0.000820313, -0.000820313 ]
+                - [ -0.00103125, -0.00103125 ]
+                - [ -0.00125781, -0.00125781 ]
+                - [ -0.0015, -0.0015 ]
+                - [ -0.00175781, -0.00175781 ]
+                - [ -0.00203125, -0.00203125 ]
+                - [ -0.00232031, -0.00232031 ]
+                - [ -0.002625, -0.002625 ]
+                - [ -0.00294531, -0.00294531 ]
+                - [ -0.00328125, -0.00328125 ]
+                - [ -0.00363281, -0.00363281 ]
+                - [ -0.004, -0.004 ]
+                - [ -0.00438281, -0.00438281 ]
+                - [ -0.00478125, -0.00478125 ]
+                - [ -0.00519531, -0.00519531 ]
+                - [ -0.005625, -0.005625 ]
+                - [ -0.00607031, -0.00607031 ]
+                - [ -0.00653125, -0.00653125 ]
+                - [ -0.00700781, -0.00700781 ]
+                - [ -0.0075, -0.0075 ]
+                - [ -0.00800781, -0.00800781 ]
+                - [ -0.00853125, -0.00853125 ]
+                - [ -0.00907031, -0.00907031 ]
+                - [ -0.009625, -0.009625 ]
+                - [ -0.0101953, -0.0101953 ]
+                - [ -0.0107812, -0.0107812 ]
+                - [ -0.0113828, -0.0113828 ]
+                - [ -0.012, -0.012 ]
+                - [ -0.0126328, -0.0126328 ]
+                - [ -0.0132813, -0.0132813 ]
+                - [ -0.0139453, -0.0139453 ]
+                - [ -0.014625, -0.014625 ]
+                - [ -0.0153203, -0.0153203 ]
+                - [ -0.0160313, -0.0160313 ]
+                - [ -0.0167578, -0.0167578 ]
+                - [ -0.0175, -0.0175 ]
+                - [ -0.0182578, -0.0182578 ]
+                - [ -0.0190313, -0.0190313 ]
+                - [ -0.0198203, -0.0198203 ]
+                - [ -0.020625, -0.020625 ]
+            c_yi:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ 0, 0 ]
+                - [ 0.00000380772, 0.00000380772 ]
+                - [ 0.0000152309, 0.0000152309 ]
+                - [ 0.0000342695, 0.0000342695 ]
+                - [ 0.0000609235, 0.0000609235 ]
+                - [ 0.0000951929, 0.0000951929 ]
+                - [ 0.000137078, 0.000137078 ]
+                - [ 0.000186578, 0.000186578 ]
+                - [ 0.000243694, 0.000243694 ]
+                - [ 0.000308425, 0.000308425 ]
+                - [ 0.000380772, 0.000380772 ]
+                - [ 0.000460734, 0.000460734 ]
+                - [ 0.000548311, 0.000548311 ]
+                - [ 0.000643504, 0.000643504 ]
+                - [ 0.000746313, 0.000746313 ]
+                - [ 0.000856736, 0.000856736 ]
+                - [ 0.000974776, 0.000974776 ]
+                - [ 0.00110043, 0.00110043 ]
+                - [ 0.0012337, 0.0012337 ]
+                - [ 0.00137459, 0.00137459 ]
+                - [ 0.00152309, 0.00152309 ]
+                - [ 0.0016792, 0.0016792 ]
+                - [ 0.00184294, 0.00184294 ]
+                - [ 0.00201428, 0.00201428 ]
+                - [ 0.00219325, 0.00219325 ]
+                - [ 0.00237982, 0.00237982 ]
+                - [ 0.00257402, 0.00257402 ]
+                - [ 0.00277583, 0.00277583 ]
+                - [ 0.00298525, 0.00298525 ]
+                - [ 0.00320229, 0.00320229 ]
+                - [ 0.00342695, 0.00342695 ]
+                - [ 0.00365922, 0.00365922 ]
+                - [ 0.0038991, 0.0038991 ]
+                - [ 0.0041466, 0.0041466 ]
+                - [ 0.00440172, 0.00440172 ]
+                - [ 0.00466445, 0.00466445 ]
+                - [ 0.0049348, 0.0049348 ]
+                - [ 0.00521277, 0.00521277 ]
+                - [ 0.00549834, 0.00549834 ]
+                - [ 0.00579154, 0.00579154 ]
+                - [ 0.00609235, 0.00609235 ]
+                - [ 0.00640077, 0.00640077 ]
+                - [ 0.00671681, 0.00671681 ]
+                - [ 0.00704047, 0.00704047 ]
+                - [ 0.00737174, 0.00737174 ]
+                - [ 0.00771063, 0.00771063 ]
+                - [ 0.00805713, 0.00805713 ]
+                - [ 0.00841125, 0.00841125 ]
+                - [ 0.00877298, 0.00877298 ]
+                - [ 0.00914233, 0.00914233 ]
+                - [ 0.00951929, 0.00951929 ]
+                - [ 0.00990387, 0.00990387 ]
+                - [ 0.0102961, 0.0102961 ]
+                - [ 0.0106959, 0.0106959 ]
+                - [ 0.0111033, 0.0111033 ]
+                - [ 0.0115183, 0.0115183 ]
+                - [ 0.011941, 0.011941 ]
+                - [ 0.0123713, 0.0123713 ]
+                - [ 0.0128092, 0.0128092 ]
+                - [ 0.0132547, 0.0132547 ]
+                - [ 0.0137078, 0.0137078 ]
+            c_nyi:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ -0, -0 ]
+                - [ -0.00000761544, -0.00000761544 ]
+                - [ -0.0000304617, -0.0000304617 ]
+                - [ -0.0000685389, -0.0000685389 ]
+                - [ -0.000121847, -0.000121847 ]
+                - [ -0.000190386, -0.000190386 ]
+                - [ -0.000274156, -0.000274156 ]
+                - [ -0.000373156, -0.000373156 ]
+                - [ -0.000487388, -0.000487388 ]
+                - [ -0.00061685, -0.00061685 ]
+                - [ -0.000761544, -0.000761544 ]
+                - [ -0.000921468, -0.000921468 ]
+                - [ -0.00109662, -0.00109662 ]
+                - [ -0.00128701, -0.00128701 ]
+                - [ -0.00149263, -0.00149263 ]
+                - [ -0.00171347, -0.00171347 ]
+                - [ -0.00194955, -0.00194955 ]
+                - [ -0.00220086, -0.00220086 ]
+                - [ -0.0024674, -0.0024674 ]
+                - [ -0.00274917, -0.00274917 ]
+                - [ -0.00304617, -0.00304617 ]
+                - [ -0.00335841, -0.00335841 ]
+                - [ -0.00368587, -0.00368587 ]
+                - [ -0.00402857, -0.00402857 ]
+                - [ -0.00438649, -0.00438649 ]
+                - [ -0.00475965, -0.00475965 ]
+                - [ -0.00514803, -0.00514803 ]
+                - [ -0.00555165, -0.00555165 ]
+                - [ -0.0059705, -0.0059705 ]
+                - [ -0.00640458, -0.00640458 ]
+                - [ -0.00685389, -0.00685389 ]
+                - [ -0.00731843, -0.00731843 ]
+                - [ -0.00779821, -0.00779821 ]
+                - [ -0.00829321, -0.00829321 ]
+                - [ -0.00880344, -0.00880344 ]
+                - [ -0.00932891, -0.00932891 ]
+                - [ -0.0098696, -0.0098696 ]
+                - [ -0.0104255, -0.0104255 ]
+                - [ -0.0109967, -0.0109967 ]
+                - [ -0.0115831, -0.0115831 ]
+                - [ -0.0121847, -0.0121847 ]
+                - [ -0.0128015, -0.0128015 ]
+                - [ -0.0134336, -0.0134336 ]
+                - [ -0.0140809, -0.0140809 ]
+                - [ -0.0147435, -0.0147435 ]
+                - [ -0.0154213, -0.0154213 ]
+                - [ -0.0161143, -0.0161143 ]
+                - [ -0.0168225, -0.0168225 ]
+                - [ -0.017546, -0.017546 ]
+                - [ -0.0182847, -0.0182847 ]
+                - [ -0.0190386, -0.0190386 ]
+                - [ -0.0198077, -0.0198077 ]
+                - [ -0.0205921, -0.0205921 ]
+                - [ -0.0213918, -0.0213918 ]
+                - [ -0.0222066, -0.0222066 ]
+                - [ -0.0230367, -0.0230367 ]
+                - [ -0.023882, -0.023882 ]
+                - [ -0.0247425, -0.0247425 ]
+                - [ -0.0256183, -0.0256183 ]
+                - [ -0.0265093, -0.0265093 ]
+                - [ -0.0274156, -0.0274156 ]
         asymmetries:
           source: "synthesized: small representative manufacturing asymmetries"
           cg_offset_in: 0.0196850393701
@@ -1113,50 +1855,37 @@ components:
       value:
         vehicle:
           name: Aerobee 150 (flight 4.81 class)
-          source:
-            reference_diameter_m: "15 in: docs/physics.md §10 (Aerobee 150/150A, secondary sources, representative)"
-            length: about 303 in (docs/physics.md §10); the sustainer and payload, the booster adds a synthesized 80 in aft
-            fins: "four fins (150A, docs/physics.md §10); cant 0.15 deg: seed, flight 4.81 (docs/physics.md §10); fin 1 on +y (convention)"
-            geometry: "fin root 39 in, tip 27 in, span 16 in: docs/physics.md §10 (150A). Synthesized: leading-edge sweep 12 in (unswept trailing edge), root leading edge at 264 in (trailing edge at the tail, 303 in), tangent-ogive nose of 45 in (3 calibres)"
-            aero.c_n_alpha_per_rad: "measured C_Na (docs/physics.md §10): 0.30-0.33 /deg subsonic (0.30 assigned to M 0 and 0.33 to M 0.8: synthesized assignment), 0.42 at M 1.5, 0.26 at M 4, 0.22 at M 6; linear in Mach between, converted to per rad"
-            aero.x_cp_m: "synthesized: Barrowman estimate of `geometry` (rollres aero/estimate). Barrowman gives C_Na of about 0.23 /deg subsonic for this geometry, about 25% below the measured value: body lift and the synthesized geometry are the likely causes"
-            aero.c_l_delta_per_rad, aero.c_lp: "synthesized: strip theory on `geometry` (rollres aero/estimate, core/barrowman.hpp)"
-            aero.c_mq: "synthesized: quasi-steady Barrowman component sum (rollres aero/estimate) about the c.g. at 40 s, x_cg = 4.341 m"
-            aero.c_a: "synthesized: representative slender finned rocket values, not measured for this vehicle"
-            aero.c_npa: not estimated (0)
-            mass, propulsion: filled by the service from trajectory.generate.stages
-            structure: "12 joints (seed, flight 4.81, docs/physics.md §10). Synthesized: joint stations 30, 60, 90, 115, 140, 165, 190, 215, 240, 262, 280, 295 in; one point mass block per bay holding the bay's share of the component masses at 40 s (sustainer 72% burnt; fins lumped over 264-303 in); airframe EI = E pi R^3 t with E = 70 GPa and a 0.05 in wall, GJ = EI/1.3; joint stiffness EI / 1 m; slop 0.005 deg. Field names follow core/flex/structure.hpp (h/flex, dba3f9b); the flex wire reader did not exist when this file was built"
           reference_diameter_m: 0.381
           fins: { count: 4, cant_deg: 0.15, fin1_roll_deg: 0 }
           aero:
-            mach: [ 0, 0.5, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
-            c_n_alpha_per_rad: [ 17.1887, 18.263, 18.9076, 19.6443, 21.1176, 21.8542, 24.0642, 22.2308, 18.5638, 14.8969, 13.751, 12.6051 ]
-            x_cp_m: [ 6.0786, 6.09046, 6.10976, 6.1185, 6.38437, 6.46799, 6.62834, 6.41444, 6.06763, 5.77323, 5.51304, 5.27941 ]
-            c_a: [ 0.45, 0.45, 0.47, 0.55, 0.75, 0.74, 0.62, 0.5, 0.38, 0.32, 0.28, 0.26 ]
-            c_mq: [ -775.455, -783.741, -797.66, -804.153, -1081.83, -1220.67, -1637.19, -1127.62, -767.97, -614.73, -527.828, -471.431 ]
-            c_lp: [ -37.53, -38.0702, -38.9776, -39.4009, -57.5038, -66.5553, -93.7097, -60.4893, -37.042, -27.0516, -21.3862, -17.7095 ]
-            c_l_delta_per_rad: [ 17.1419, 17.3886, 17.8031, 17.9965, 26.265, 30.3993, 42.8021, 27.6286, 16.919, 12.3559, 9.7682, 8.08883 ]
-            c_npa: [ 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 ]
+            mach: [ 0, 0.3, 0.599, 0.609, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
+            c_n_alpha_per_rad: [ 30.4569, 31.2219, 32.2505, 18.4972, 18.9076, 19.6443, 21.1176, 21.8542, 24.0642, 22.2308, 18.5638, 14.8969, 13.751, 12.6051 ]
+            x_cp_m: [ 6.80861, 6.78166, 6.78015, 4.98034, 4.99046, 4.99696, 5.25089, 5.35827, 5.62433, 5.77142, 5.44525, 5.12091, 4.83087, 4.57355 ]
+            c_a: [ 0.45, 0.45, 0.4566, 0.457267, 0.47, 0.55, 0.75, 0.74, 0.62, 0.5, 0.38, 0.32, 0.28, 0.26 ]
+            c_mq: [ -2685.24, -2706.31, -2773.81, -425.639, -427.346, -428.45, -478.592, -504.104, -582.42, -637.186, -531.231, -459.87, -412.426, -378.932 ]
+            c_lp: [ -56.1521, -56.61, -58.0763, -7.69639, -7.75162, -7.78734, -9.29475, -10.0485, -12.3096, -13.4934, -9.9644, -7.80639, -6.40884, -5.43458 ]
+            c_l_delta_per_rad: [ 4.60826, 4.61891, 4.6513, 4.65277, 4.68616, 4.70776, 5.61905, 6.07469, 7.44162, 8.15727, 6.02387, 4.71927, 3.8744, 3.28542 ]
+            c_npa: [ 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 ]
           geometry:
             reference_diameter_m: 0.381
             nose: { shape: ogive, length_m: 1.143 }
             fins:
-              - { count: 4, root_chord_m: 0.9906, tip_chord_m: 0.6858, span_m: 0.4064, sweep_m: 0.3048, root_le_x_m: 6.7056 }
+              - { count: 4, root_chord_m: 0.9906, tip_chord_m: 0.6858, span_m: 0.233451, sweep_m: 0.3048, root_le_x_m: 6.7056 }
           structure:
             blocks:
-              - { mass_kg: 22.6796, x_m: 0.381, length_m: 0, pitch_inertia_kg_m2: 1.30316, roll_inertia_kg_m2: 0.411525 }
-              - { mass_kg: 22.6796, x_m: 1.143, length_m: 0, pitch_inertia_kg_m2: 1.30316, roll_inertia_kg_m2: 0.411525 }
-              - { mass_kg: 22.6796, x_m: 1.905, length_m: 0, pitch_inertia_kg_m2: 1.30316, roll_inertia_kg_m2: 0.411525 }
-              - { mass_kg: 25.4313, x_m: 2.6434, length_m: 0, pitch_inertia_kg_m2: 1.08527, roll_inertia_kg_m2: 0.461454 }
-              - { mass_kg: 29.4266, x_m: 3.2385, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 3.8735, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 4.5085, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 5.1435, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 5.7785, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 25.8954, x_m: 6.3754, length_m: 0, pitch_inertia_kg_m2: 0.908775, roll_inertia_kg_m2: 0.469876 }
-              - { mass_kg: 25.3496, x_m: 6.90326, length_m: 0, pitch_inertia_kg_m2: 0.671559, roll_inertia_kg_m2: 0.459972 }
-              - { mass_kg: 24.8683, x_m: 7.3025, length_m: 0, pitch_inertia_kg_m2: 0.526444, roll_inertia_kg_m2: 0.451238 }
-              - { mass_kg: 13.2631, x_m: 7.5946, length_m: 0, pitch_inertia_kg_m2: 0.165966, roll_inertia_kg_m2: 0.24066 }
+              - { mass_kg: 34.0194, x_m: 0.381, length_m: 0, pitch_inertia_kg_m2: 1.95474, roll_inertia_kg_m2: 0.617287 }
+              - { mass_kg: 34.0194, x_m: 1.143, length_m: 0, pitch_inertia_kg_m2: 1.95474, roll_inertia_kg_m2: 0.617287 }
+              - { mass_kg: 26.2619, x_m: 1.92664, length_m: 0, pitch_inertia_kg_m2: 1.509, roll_inertia_kg_m2: 0.476526 }
+              - { mass_kg: 23.2167, x_m: 2.6035, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 3.2385, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 3.8735, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 4.5085, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 5.1435, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 16.8242, x_m: 5.69647, length_m: 0, pitch_inertia_kg_m2: 0.717965, roll_inertia_kg_m2: 0.305277 }
+              - { mass_kg: 2.85115, x_m: 6.3754, length_m: 0, pitch_inertia_kg_m2: 0.100058, roll_inertia_kg_m2: 0.0517345 }
+              - { mass_kg: 33.3359, x_m: 6.95747, length_m: 0, pitch_inertia_kg_m2: 0.883132, roll_inertia_kg_m2: 0.604885 }
+              - { mass_kg: 43.4243, x_m: 7.3025, length_m: 0, pitch_inertia_kg_m2: 0.919263, roll_inertia_kg_m2: 0.78794 }
+              - { mass_kg: 23.1596, x_m: 7.5946, length_m: 0, pitch_inertia_kg_m2: 0.289806, roll_inertia_kg_m2: 0.420235 }
             segments:
               - { x_start_m: 0, x_end_m: 0.762, ei_y_n_m2: 1930800, ei_z_n_m2: 1930800, gj_n_m2: 1485230 }
               - { x_start_m: 0.762, x_end_m: 1.524, ei_y_n_m2: 1930800, ei_z_n_m2: 1930800, gj_n_m2: 1485230 }
@@ -1184,29 +1913,231 @@ components:
               - { name: J10, x_m: 6.6548, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
               - { name: J11, x_m: 7.112, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
               - { name: J12, x_m: 7.493, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
+          nonlinear:
+            c_li:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ 0, 0 ]
+                - [ 0.000117187, 0.000117187 ]
+                - [ 0.00021875, 0.00021875 ]
+                - [ 0.000304687, 0.000304687 ]
+                - [ 0.000375, 0.000375 ]
+                - [ 0.000429688, 0.000429688 ]
+                - [ 0.00046875, 0.00046875 ]
+                - [ 0.000492188, 0.000492188 ]
+                - [ 0.0005, 0.0005 ]
+                - [ 0.000492188, 0.000492188 ]
+                - [ 0.00046875, 0.00046875 ]
+                - [ 0.000429687, 0.000429687 ]
+                - [ 0.000375, 0.000375 ]
+                - [ 0.000304688, 0.000304688 ]
+                - [ 0.00021875, 0.00021875 ]
+                - [ 0.000117188, 0.000117188 ]
+                - [ 0, 0 ]
+                - [ -0.000132813, -0.000132813 ]
+                - [ -0.00028125, -0.00028125 ]
+                - [ -0.000445312, -0.000445312 ]
+                - [ -0.000625, -0.000625 ]
+                - [ -0.000820313, -0.000820313 ]
+                - [ -0.00103125, -0.00103125 ]
+                - [ -0.00125781, -0.00125781 ]
+                - [ -0.0015, -0.0015 ]
+                - [ -0.00175781, -0.00175781 ]
+                - [ -0.00203125, -0.00203125 ]
+                - [ -0.00232031, -0.00232031 ]
+                - [ -0.002625, -0.002625 ]
+                - [ -0.00294531, -0.00294531 ]
+                - [ -0.00328125, -0.00328125 ]
+                - [ -0.00363281, -0.00363281 ]
+                - [ -0.004, -0.004 ]
+                - [ -0.00438281, -0.00438281 ]
+                - [ -0.00478125, -0.00478125 ]
+                - [ -0.00519531, -0.00519531 ]
+                - [ -0.005625, -0.005625 ]
+                - [ -0.00607031, -0.00607031 ]
+                - [ -0.00653125, -0.00653125 ]
+                - [ -0.00700781, -0.00700781 ]
+                - [ -0.0075, -0.0075 ]
+                - [ -0.00800781, -0.00800781 ]
+                - [ -0.00853125, -0.00853125 ]
+                - [ -0.00907031, -0.00907031 ]
+                - [ -0.009625, -0.009625 ]
+                - [ -0.0101953, -0.0101953 ]
+                - [ -0.0107812, -0.0107812 ]
+                - [ -0.0113828, -0.0113828 ]
+                - [ -0.012, -0.012 ]
+                - [ -0.0126328, -0.0126328 ]
+                - [ -0.0132813, -0.0132813 ]
+                - [ -0.0139453, -0.0139453 ]
+                - [ -0.014625, -0.014625 ]
+                - [ -0.0153203, -0.0153203 ]
+                - [ -0.0160313, -0.0160313 ]
+                - [ -0.0167578, -0.0167578 ]
+                - [ -0.0175, -0.0175 ]
+                - [ -0.0182578, -0.0182578 ]
+                - [ -0.0190313, -0.0190313 ]
+                - [ -0.0198203, -0.0198203 ]
+                - [ -0.020625, -0.020625 ]
+            c_yi:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ 0, 0 ]
+                - [ 0.00000380772, 0.00000380772 ]
+                - [ 0.0000152309, 0.0000152309 ]
+                - [ 0.0000342695, 0.0000342695 ]
+                - [ 0.0000609235, 0.0000609235 ]
+                - [ 0.0000951929, 0.0000951929 ]
+                - [ 0.000137078, 0.000137078 ]
+                - [ 0.000186578, 0.000186578 ]
+                - [ 0.000243694, 0.000243694 ]
+                - [ 0.000308425, 0.000308425 ]
+                - [ 0.000380772, 0.000380772 ]
+                - [ 0.000460734, 0.000460734 ]
+                - [ 0.000548311, 0.000548311 ]
+                - [ 0.000643504, 0.000643504 ]
+                - [ 0.000746313, 0.000746313 ]
+                - [ 0.000856736, 0.000856736 ]
+                - [ 0.000974776, 0.000974776 ]
+                - [ 0.00110043, 0.00110043 ]
+                - [ 0.0012337, 0.0012337 ]
+                - [ 0.00137459, 0.00137459 ]
+                - [ 0.00152309, 0.00152309 ]
+                - [ 0.0016792, 0.0016792 ]
+                - [ 0.00184294, 0.00184294 ]
+                - [ 0.00201428, 0.00201428 ]
+                - [ 0.00219325, 0.00219325 ]
+                - [ 0.00237982, 0.00237982 ]
+                - [ 0.00257402, 0.00257402 ]
+                - [ 0.00277583, 0.00277583 ]
+                - [ 0.00298525, 0.00298525 ]
+                - [ 0.00320229, 0.00320229 ]
+                - [ 0.00342695, 0.00342695 ]
+                - [ 0.00365922, 0.00365922 ]
+                - [ 0.0038991, 0.0038991 ]
+                - [ 0.0041466, 0.0041466 ]
+                - [ 0.00440172, 0.00440172 ]
+                - [ 0.00466445, 0.00466445 ]
+                - [ 0.0049348, 0.0049348 ]
+                - [ 0.00521277, 0.00521277 ]
+                - [ 0.00549834, 0.00549834 ]
+                - [ 0.00579154, 0.00579154 ]
+                - [ 0.00609235, 0.00609235 ]
+                - [ 0.00640077, 0.00640077 ]
+                - [ 0.00671681, 0.00671681 ]
+                - [ 0.00704047, 0.00704047 ]
+                - [ 0.00737174, 0.00737174 ]
+                - [ 0.00771063, 0.00771063 ]
+                - [ 0.00805713, 0.00805713 ]
+                - [ 0.00841125, 0.00841125 ]
+                - [ 0.00877298, 0.00877298 ]
+                - [ 0.00914233, 0.00914233 ]
+                - [ 0.00951929, 0.00951929 ]
+                - [ 0.00990387, 0.00990387 ]
+                - [ 0.0102961, 0.0102961 ]
+                - [ 0.0106959, 0.0106959 ]
+                - [ 0.0111033, 0.0111033 ]
+                - [ 0.0115183, 0.0115183 ]
+                - [ 0.011941, 0.011941 ]
+                - [ 0.0123713, 0.0123713 ]
+                - [ 0.0128092, 0.0128092 ]
+                - [ 0.0132547, 0.0132547 ]
+                - [ 0.0137078, 0.0137078 ]
+            c_nyi:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ -0, -0 ]
+                - [ -0.00000761544, -0.00000761544 ]
+                - [ -0.0000304617, -0.0000304617 ]
+                - [ -0.0000685389, -0.0000685389 ]
+                - [ -0.000121847, -0.000121847 ]
+                - [ -0.000190386, -0.000190386 ]
+                - [ -0.000274156, -0.000274156 ]
+                - [ -0.000373156, -0.000373156 ]
+                - [ -0.000487388, -0.000487388 ]
+                - [ -0.00061685, -0.00061685 ]
+                - [ -0.000761544, -0.000761544 ]
+                - [ -0.000921468, -0.000921468 ]
+                - [ -0.00109662, -0.00109662 ]
+                - [ -0.00128701, -0.00128701 ]
+                - [ -0.00149263, -0.00149263 ]
+                - [ -0.00171347, -0.00171347 ]
+                - [ -0.00194955, -0.00194955 ]
+                - [ -0.00220086, -0.00220086 ]
+                - [ -0.0024674, -0.0024674 ]
+                - [ -0.00274917, -0.00274917 ]
+                - [ -0.00304617, -0.00304617 ]
+                - [ -0.00335841, -0.00335841 ]
+                - [ -0.00368587, -0.00368587 ]
+                - [ -0.00402857, -0.00402857 ]
+                - [ -0.00438649, -0.00438649 ]
+                - [ -0.00475965, -0.00475965 ]
+                - [ -0.00514803, -0.00514803 ]
+                - [ -0.00555165, -0.00555165 ]
+                - [ -0.0059705, -0.0059705 ]
+                - [ -0.00640458, -0.00640458 ]
+                - [ -0.00685389, -0.00685389 ]
+                - [ -0.00731843, -0.00731843 ]
+                - [ -0.00779821, -0.00779821 ]
+                - [ -0.00829321, -0.00829321 ]
+                - [ -0.00880344, -0.00880344 ]
+                - [ -0.00932891, -0.00932891 ]
+                - [ -0.0098696, -0.0098696 ]
+                - [ -0.0104255, -0.0104255 ]
+                - [ -0.0109967, -0.0109967 ]
+                - [ -0.0115831, -0.0115831 ]
+                - [ -0.0121847, -0.0121847 ]
+                - [ -0.0128015, -0.0128015 ]
+                - [ -0.0134336, -0.0134336 ]
+                - [ -0.0140809, -0.0140809 ]
+                - [ -0.0147435, -0.0147435 ]
+                - [ -0.0154213, -0.0154213 ]
+                - [ -0.0161143, -0.0161143 ]
+                - [ -0.0168225, -0.0168225 ]
+                - [ -0.017546, -0.017546 ]
+                - [ -0.0182847, -0.0182847 ]
+                - [ -0.0190386, -0.0190386 ]
+                - [ -0.0198077, -0.0198077 ]
+                - [ -0.0205921, -0.0205921 ]
+                - [ -0.0213918, -0.0213918 ]
+                - [ -0.0222066, -0.0222066 ]
+                - [ -0.0230367, -0.0230367 ]
+                - [ -0.023882, -0.023882 ]
+                - [ -0.0247425, -0.0247425 ]
+                - [ -0.0256183, -0.0256183 ]
+                - [ -0.0265093, -0.0265093 ]
+                - [ -0.0274156, -0.0274156 ]
+          source:
+            reference_diameter_m: "15 in: docs/physics.md §10 (Aerobee 150/150A, secondary sources, representative)"
+            length: about 303 in (docs/physics.md §10); the sustainer and payload, the booster adds a synthesized 80 in aft
+            fins: "four fins (150A, docs/physics.md §10); cant 0.15 deg: seed, flight 4.81 (docs/physics.md §10); fin 1 on +y (convention)"
+            geometry: "fin root 39 in and tip 27 in: docs/physics.md §10 (150A). Calibrated to seed section 2.4: resonance near 58,000 ft, the fin span 9.19 in (the 150A's is about 16 in; flight 4.81 flew an Aerobee 150), solved by scripts/make_examples.py so that |p_ss|/p_res reaches 1 at 58,000 ft (57999 ft at 38.15 s). Synthesized: leading-edge sweep 12 in (unswept trailing edge), root leading edge at 264 in (trailing edge at the tail, 303 in), tangent-ogive nose of 45 in (3 calibres)"
+            aero.c_n_alpha_per_rad: "measured C_Na (docs/physics.md §10): 0.30-0.33 /deg subsonic (0.30 assigned to M 0 and 0.33 to M 0.8: synthesized assignment), 0.42 at M 1.5, 0.26 at M 4, 0.22 at M 6; linear in Mach between, converted to per rad. Up to M 0.599 (the boost, flown with the booster attached) the booster fins' Barrowman C_Na is added"
+            aero.x_cp_m: "synthesized: Barrowman estimate of `geometry` (rollres aero/estimate). Up to the separation Mach, the boost configuration: the sustainer's measured C_Na at its Barrowman x_cp and the booster's four uncanted fins (synthesized: root 36 in, tip 18 in, span 18 in, sweep 18 in, root leading edge at 347 in) at theirs"
+            aero.c_l_delta_per_rad, aero.c_lp: "synthesized: strip theory on `geometry` (rollres aero/estimate, core/barrowman.hpp); C_lp of the boost rows includes the booster fins (uncanted, so C_ld does not)"
+            aero.c_mq: "synthesized: quasi-steady Barrowman component sum (rollres aero/estimate) about the c.g. at 40 s, x_cg = 4.220 m (boost rows: with the booster fins)"
+            aero.c_a: "synthesized: representative slender finned rocket values, not measured for this vehicle"
+            aero.c_npa: not estimated (0)
+            nonlinear: "synthesized induced roll in the seed's form (docs/physics.md §2): C_lI(alpha_T) sin(4 phi_a) = 0.002 (a/a*)(1 - a/a*) sin(4 phi_a), changing sign at alpha* = 8 deg (peak 0.0005 at 4 deg: the seed scaled flight 4.81's induced roll data by 1/10), an induced side force C_YI = 0.05 a^2 sin(4 phi_a) and yaw moment C_nI = -0.1 a^2 sin(4 phi_a) (a in rad); tabulated every 0.5 deg to 30 deg; no Mach dependence; principal C_N, C_m linear (aero)"
+            mass, propulsion: filled by the service from trajectory.generate.stages
+            structure: "12 joints (seed, flight 4.81, docs/physics.md §10). Synthesized: joint stations 30, 60, 90, 115, 140, 165, 190, 215, 240, 262, 280, 295 in; one point mass block per bay holding the bay's share of the component masses at 40 s (sustainer 72% burnt; fins lumped over 264-303 in); airframe EI = E pi R^3 t with E = 70 GPa and a 0.05 in wall, GJ = EI/1.3; joint stiffness EI / 1 m; slop 0.005 deg"
         asymmetries:
-          source: "synthesized: small representative manufacturing asymmetries (not from flight 4.81); the c.g. offset lies along the trim direction, the worst orientation of docs/physics.md §4"
-          cg_offset_m: 0.0005
-          cg_offset_angle_deg: 0
+          cg_offset_m: 0.008
+          cg_offset_angle_deg: 107.9
           c_m0: 0.0005
           c_m0_angle_deg: 0
-          thrust_misalignment_deg: 0.05
+          thrust_misalignment_deg: 0.25
           thrust_misalignment_angle_deg: 90
           nozzle_offset_m: 0
           nozzle_offset_angle_deg: 0
+          source: "synthesized (not from flight 4.81). Thrust misalignment 0.25 deg at 90 deg: large enough that an offset can hold resonance under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4), so that the example has a real tolerance. Calibrated to seed section 2.4, for the rigid run lock-in around 40 s and breakout near 43 s: the c.g. offset of 8 mm, about ten times the tolerance, at the worst orientation where it is set (107.9 deg): the rigid run enters the +-5% band at 39.0 s and breaks out at 40.6 s (passes_through); a longer rigid capture was not found with a clean passage (the seed's 3 s). C_m0 0.0005 (representative)"
         trajectory:
-          source:
-            boost: "about 18,000 lbf for 2.5 s (docs/physics.md §10). Synthesized: booster 540 lb loaded, 315 lb burnt out (Isp 200 s gives the 225 lb of propellant from the 45,000 lbf s impulse), 80 in long aft of the sustainer; separation at burnout"
-            sustainer: "about 4,100 lbf for about 52 s, Isp about 198 s, propellant about 1,074 lb, dry mass about 278 lb (docs/physics.md §10). Ignition at boost burnout: docs/physics.md §10 says a boost of about 2.5 s, then a sustainer"
-            payload: "synthesized: 150 lb (the vehicle class), uniform over the first 90 in"
-            inertias: "synthesized from component masses (scripts/make_examples.py): payload 150 lb solid 0-90 in; tanks and airframe 150 lb shell 90-270 in; engine and tail 80 lb solid 270-303 in; fins 4 x 12 lb plates; propellant 1,074 lb solid 95-265 in; booster solid 303-383 in; all 15 in diameter"
-            launch: "synthesized: elevation 87 deg, rail (tower) 43 m, launch altitude 1,219 m (a White Sands-like site; flight 4.81's range is not given in the spec)"
-            nozzle_x_m: "synthesized: at the aft end of each stage (sustainer 303 in, booster 383 in)"
-            end, output_interval_s: "choices, not data: to apogee, sampled every 0.5 s"
           generate:
             launch_elevation_deg: 87
             rail_length_m: 43
-            launch_altitude_m: 1219
+            launch_altitude_m: 0
             end: apogee
             output_interval_s: 0.5
             stages:
@@ -1224,9 +2155,17 @@ components:
                 thrust_n: 18237.7
                 burn_time_s: 52
                 specific_impulse_s: 198
-                loaded: { mass_kg: 681.296, pitch_inertia_kg_m2: 2132.67, roll_inertia_kg_m2: 16.8761, x_cg_m: 4.45994 }
-                burnt_out: { mass_kg: 194.138, pitch_inertia_kg_m2: 1349.86, roll_inertia_kg_m2: 8.03654, x_cg_m: 4.17873 }
+                loaded: { mass_kg: 681.296, pitch_inertia_kg_m2: 2657.24, roll_inertia_kg_m2: 14.6149, x_cg_m: 3.96941 }
+                burnt_out: { mass_kg: 194.138, pitch_inertia_kg_m2: 1801, roll_inertia_kg_m2: 5.77535, x_cg_m: 4.56062 }
                 nozzle_x_m: 7.6962
+          source:
+            boost: "about 18,000 lbf for 2.5 s (docs/physics.md §10). Synthesized: booster 540 lb loaded, 315 lb burnt out (Isp 200 s gives the 225 lb of propellant from the 45,000 lbf s impulse), 80 in long aft of the sustainer, four fins; separation at burnout"
+            sustainer: "about 4,100 lbf for about 52 s, Isp about 198 s, propellant about 1,074 lb, dry mass about 278 lb (docs/physics.md §10). Ignition at boost burnout: docs/physics.md §10 says a boost of about 2.5 s, then a sustainer"
+            payload: "synthesized: 150 lb (the vehicle class), uniform over the first 60 in"
+            inertias: "synthesized from component masses (scripts/make_examples.py): payload 150 lb solid 0-60 in; propellant 1,074 lb solid 62-232 in (the tanks behind the payload); tanks and airframe 60 lb shell 60-270 in; engine and tail 170 lb solid 270-303 in (engine, thrust structure, pressurization: the dry mass's split is synthesized, so that the c.g. moves aft as the propellant burns); fins 4 x 12 lb plates; booster solid 303-383 in; all 15 in diameter"
+            launch: "synthesized: elevation 87 deg, rail (tower) 43 m, launch at sea level (flight 4.81's range is not given in the spec)"
+            nozzle_x_m: "synthesized: at the aft end of each stage (sustainer 303 in, booster 383 in)"
+            end, output_interval_s: "choices, not data: to apogee, sampled every 0.5 s"
         options:
           aero_model: auto
           p_res_form: exact
@@ -1237,50 +2176,37 @@ components:
       value:
         vehicle:
           name: Aerobee 150 (flight 4.81 class)
-          source:
-            reference_diameter_m: "15 in: docs/physics.md §10 (Aerobee 150/150A, secondary sources, representative)"
-            length: about 303 in (docs/physics.md §10); the sustainer and payload, the booster adds a synthesized 80 in aft
-            fins: "four fins (150A, docs/physics.md §10); cant 0.15 deg: seed, flight 4.81 (docs/physics.md §10); fin 1 on +y (convention)"
-            geometry: "fin root 39 in, tip 27 in, span 16 in: docs/physics.md §10 (150A). Synthesized: leading-edge sweep 12 in (unswept trailing edge), root leading edge at 264 in (trailing edge at the tail, 303 in), tangent-ogive nose of 45 in (3 calibres)"
-            aero.c_n_alpha_per_rad: "measured C_Na (docs/physics.md §10): 0.30-0.33 /deg subsonic (0.30 assigned to M 0 and 0.33 to M 0.8: synthesized assignment), 0.42 at M 1.5, 0.26 at M 4, 0.22 at M 6; linear in Mach between, converted to per rad"
-            aero.x_cp_m: "synthesized: Barrowman estimate of `geometry` (rollres aero/estimate). Barrowman gives C_Na of about 0.23 /deg subsonic for this geometry, about 25% below the measured value: body lift and the synthesized geometry are the likely causes"
-            aero.c_l_delta_per_rad, aero.c_lp: "synthesized: strip theory on `geometry` (rollres aero/estimate, core/barrowman.hpp)"
-            aero.c_mq: "synthesized: quasi-steady Barrowman component sum (rollres aero/estimate) about the c.g. at 40 s, x_cg = 4.341 m"
-            aero.c_a: "synthesized: representative slender finned rocket values, not measured for this vehicle"
-            aero.c_npa: not estimated (0)
-            mass, propulsion: filled by the service from trajectory.generate.stages
-            structure: "12 joints (seed, flight 4.81, docs/physics.md §10). Synthesized: joint stations 30, 60, 90, 115, 140, 165, 190, 215, 240, 262, 280, 295 in; one point mass block per bay holding the bay's share of the component masses at 40 s (sustainer 72% burnt; fins lumped over 264-303 in); airframe EI = E pi R^3 t with E = 70 GPa and a 0.05 in wall, GJ = EI/1.3; joint stiffness EI / 1 m; slop 0.005 deg. Field names follow core/flex/structure.hpp (h/flex, dba3f9b); the flex wire reader did not exist when this file was built"
           reference_diameter_m: 0.381
           fins: { count: 4, cant_deg: 0.15, fin1_roll_deg: 0 }
           aero:
-            mach: [ 0, 0.5, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
-            c_n_alpha_per_rad: [ 17.1887, 18.263, 18.9076, 19.6443, 21.1176, 21.8542, 24.0642, 22.2308, 18.5638, 14.8969, 13.751, 12.6051 ]
-            x_cp_m: [ 6.0786, 6.09046, 6.10976, 6.1185, 6.38437, 6.46799, 6.62834, 6.41444, 6.06763, 5.77323, 5.51304, 5.27941 ]
-            c_a: [ 0.45, 0.45, 0.47, 0.55, 0.75, 0.74, 0.62, 0.5, 0.38, 0.32, 0.28, 0.26 ]
-            c_mq: [ -775.455, -783.741, -797.66, -804.153, -1081.83, -1220.67, -1637.19, -1127.62, -767.97, -614.73, -527.828, -471.431 ]
-            c_lp: [ -37.53, -38.0702, -38.9776, -39.4009, -57.5038, -66.5553, -93.7097, -60.4893, -37.042, -27.0516, -21.3862, -17.7095 ]
-            c_l_delta_per_rad: [ 17.1419, 17.3886, 17.8031, 17.9965, 26.265, 30.3993, 42.8021, 27.6286, 16.919, 12.3559, 9.7682, 8.08883 ]
-            c_npa: [ 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 ]
+            mach: [ 0, 0.3, 0.599, 0.609, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
+            c_n_alpha_per_rad: [ 30.4569, 31.2219, 32.2505, 18.4972, 18.9076, 19.6443, 21.1176, 21.8542, 24.0642, 22.2308, 18.5638, 14.8969, 13.751, 12.6051 ]
+            x_cp_m: [ 6.80861, 6.78166, 6.78015, 4.98034, 4.99046, 4.99696, 5.25089, 5.35827, 5.62433, 5.77142, 5.44525, 5.12091, 4.83087, 4.57355 ]
+            c_a: [ 0.45, 0.45, 0.4566, 0.457267, 0.47, 0.55, 0.75, 0.74, 0.62, 0.5, 0.38, 0.32, 0.28, 0.26 ]
+            c_mq: [ -2685.24, -2706.31, -2773.81, -425.639, -427.346, -428.45, -478.592, -504.104, -582.42, -637.186, -531.231, -459.87, -412.426, -378.932 ]
+            c_lp: [ -56.1521, -56.61, -58.0763, -7.69639, -7.75162, -7.78734, -9.29475, -10.0485, -12.3096, -13.4934, -9.9644, -7.80639, -6.40884, -5.43458 ]
+            c_l_delta_per_rad: [ 4.60826, 4.61891, 4.6513, 4.65277, 4.68616, 4.70776, 5.61905, 6.07469, 7.44162, 8.15727, 6.02387, 4.71927, 3.8744, 3.28542 ]
+            c_npa: [ 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 ]
           geometry:
             reference_diameter_m: 0.381
             nose: { shape: ogive, length_m: 1.143 }
             fins:
-              - { count: 4, root_chord_m: 0.9906, tip_chord_m: 0.6858, span_m: 0.4064, sweep_m: 0.3048, root_le_x_m: 6.7056 }
+              - { count: 4, root_chord_m: 0.9906, tip_chord_m: 0.6858, span_m: 0.233451, sweep_m: 0.3048, root_le_x_m: 6.7056 }
           structure:
             blocks:
-              - { mass_kg: 22.6796, x_m: 0.381, length_m: 0, pitch_inertia_kg_m2: 1.30316, roll_inertia_kg_m2: 0.411525 }
-              - { mass_kg: 22.6796, x_m: 1.143, length_m: 0, pitch_inertia_kg_m2: 1.30316, roll_inertia_kg_m2: 0.411525 }
-              - { mass_kg: 22.6796, x_m: 1.905, length_m: 0, pitch_inertia_kg_m2: 1.30316, roll_inertia_kg_m2: 0.411525 }
-              - { mass_kg: 25.4313, x_m: 2.6434, length_m: 0, pitch_inertia_kg_m2: 1.08527, roll_inertia_kg_m2: 0.461454 }
-              - { mass_kg: 29.4266, x_m: 3.2385, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 3.8735, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 4.5085, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 5.1435, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 5.7785, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 25.8954, x_m: 6.3754, length_m: 0, pitch_inertia_kg_m2: 0.908775, roll_inertia_kg_m2: 0.469876 }
-              - { mass_kg: 25.3496, x_m: 6.90326, length_m: 0, pitch_inertia_kg_m2: 0.671559, roll_inertia_kg_m2: 0.459972 }
-              - { mass_kg: 24.8683, x_m: 7.3025, length_m: 0, pitch_inertia_kg_m2: 0.526444, roll_inertia_kg_m2: 0.451238 }
-              - { mass_kg: 13.2631, x_m: 7.5946, length_m: 0, pitch_inertia_kg_m2: 0.165966, roll_inertia_kg_m2: 0.24066 }
+              - { mass_kg: 34.0194, x_m: 0.381, length_m: 0, pitch_inertia_kg_m2: 1.95474, roll_inertia_kg_m2: 0.617287 }
+              - { mass_kg: 34.0194, x_m: 1.143, length_m: 0, pitch_inertia_kg_m2: 1.95474, roll_inertia_kg_m2: 0.617287 }
+              - { mass_kg: 26.2619, x_m: 1.92664, length_m: 0, pitch_inertia_kg_m2: 1.509, roll_inertia_kg_m2: 0.476526 }
+              - { mass_kg: 23.2167, x_m: 2.6035, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 3.2385, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 3.8735, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 4.5085, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 5.1435, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 16.8242, x_m: 5.69647, length_m: 0, pitch_inertia_kg_m2: 0.717965, roll_inertia_kg_m2: 0.305277 }
+              - { mass_kg: 2.85115, x_m: 6.3754, length_m: 0, pitch_inertia_kg_m2: 0.100058, roll_inertia_kg_m2: 0.0517345 }
+              - { mass_kg: 33.3359, x_m: 6.95747, length_m: 0, pitch_inertia_kg_m2: 0.883132, roll_inertia_kg_m2: 0.604885 }
+              - { mass_kg: 43.4243, x_m: 7.3025, length_m: 0, pitch_inertia_kg_m2: 0.919263, roll_inertia_kg_m2: 0.78794 }
+              - { mass_kg: 23.1596, x_m: 7.5946, length_m: 0, pitch_inertia_kg_m2: 0.289806, roll_inertia_kg_m2: 0.420235 }
             segments:
               - { x_start_m: 0, x_end_m: 0.762, ei_y_n_m2: 1930800, ei_z_n_m2: 1930800, gj_n_m2: 1485230 }
               - { x_start_m: 0.762, x_end_m: 1.524, ei_y_n_m2: 1930800, ei_z_n_m2: 1930800, gj_n_m2: 1485230 }
@@ -1308,6 +2234,216 @@ components:
               - { name: J10, x_m: 6.6548, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
               - { name: J11, x_m: 7.112, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
               - { name: J12, x_m: 7.493, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
+          nonlinear:
+            c_li:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ 0, 0 ]
+                - [ 0.000117187, 0.000117187 ]
+                - [ 0.00021875, 0.00021875 ]
+                - [ 0.000304687, 0.000304687 ]
+                - [ 0.000375, 0.000375 ]
+                - [ 0.000429688, 0.000429688 ]
+                - [ 0.00046875, 0.00046875 ]
+                - [ 0.000492188, 0.000492188 ]
+                - [ 0.0005, 0.0005 ]
+                - [ 0.000492188, 0.000492188 ]
+                - [ 0.00046875, 0.00046875 ]
+                - [ 0.000429687, 0.000429687 ]
+                - [ 0.000375, 0.000375 ]
+                - [ 0.000304688, 0.000304688 ]
+                - [ 0.00021875, 0.00021875 ]
+                - [ 0.000117188, 0.000117188 ]
+                - [ 0, 0 ]
+                - [ -0.000132813, -0.000132813 ]
+                - [ -0.00028125, -0.00028125 ]
+                - [ -0.000445312, -0.000445312 ]
+                - [ -0.000625, -0.000625 ]
+                - [ -0.000820313, -0.000820313 ]
+                - [ -0.00103125, -0.00103125 ]
+                - [ -0.00125781, -0.00125781 ]
+                - [ -0.0015, -0.0015 ]
+                - [ -0.00175781, -0.00175781 ]
+                - [ -0.00203125, -0.00203125 ]
+                - [ -0.00232031, -0.00232031 ]
+                - [ -0.002625, -0.002625 ]
+                - [ -0.00294531, -0.00294531 ]
+                - [ -0.00328125, -0.00328125 ]
+                - [ -0.00363281, -0.00363281 ]
+                - [ -0.004, -0.004 ]
+                - [ -0.00438281, -0.00438281 ]
+                - [ -0.00478125, -0.00478125 ]
+                - [ -0.00519531, -0.00519531 ]
+                - [ -0.005625, -0.005625 ]
+                - [ -0.00607031, -0.00607031 ]
+                - [ -0.00653125, -0.00653125 ]
+                - [ -0.00700781, -0.00700781 ]
+                - [ -0.0075, -0.0075 ]
+                - [ -0.00800781, -0.00800781 ]
+                - [ -0.00853125, -0.00853125 ]
+                - [ -0.00907031, -0.00907031 ]
+                - [ -0.009625, -0.009625 ]
+                - [ -0.0101953, -0.0101953 ]
+                - [ -0.0107812, -0.0107812 ]
+                - [ -0.0113828, -0.0113828 ]
+                - [ -0.012, -0.012 ]
+                - [ -0.0126328, -0.0126328 ]
+                - [ -0.0132813, -0.0132813 ]
+                - [ -0.0139453, -0.0139453 ]
+                - [ -0.014625, -0.014625 ]
+                - [ -0.0153203, -0.0153203 ]
+                - [ -0.0160313, -0.0160313 ]
+                - [ -0.0167578, -0.0167578 ]
+                - [ -0.0175, -0.0175 ]
+                - [ -0.0182578, -0.0182578 ]
+                - [ -0.0190313, -0.0190313 ]
+                - [ -0.0198203, -0.0198203 ]
+                - [ -0.020625, -0.020625 ]
+            c_yi:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ 0, 0 ]
+                - [ 0.00000380772, 0.00000380772 ]
+                - [ 0.0000152309, 0.0000152309 ]
+                - [ 0.0000342695, 0.0000342695 ]
+                - [ 0.0000609235, 0.0000609235 ]
+                - [ 0.0000951929, 0.0000951929 ]
+                - [ 0.000137078, 0.000137078 ]
+                - [ 0.000186578, 0.000186578 ]
+                - [ 0.000243694, 0.000243694 ]
+                - [ 0.000308425, 0.000308425 ]
+                - [ 0.000380772, 0.000380772 ]
+                - [ 0.000460734, 0.000460734 ]
+                - [ 0.000548311, 0.000548311 ]
+                - [ 0.000643504, 0.000643504 ]
+                - [ 0.000746313, 0.000746313 ]
+                - [ 0.000856736, 0.000856736 ]
+                - [ 0.000974776, 0.000974776 ]
+                - [ 0.00110043, 0.00110043 ]
+                - [ 0.0012337, 0.0012337 ]
+                - [ 0.00137459, 0.00137459 ]
+                - [ 0.00152309, 0.00152309 ]
+                - [ 0.0016792, 0.0016792 ]
+                - [ 0.00184294, 0.00184294 ]
+                - [ 0.00201428, 0.00201428 ]
+                - [ 0.00219325, 0.00219325 ]
+                - [ 0.00237982, 0.00237982 ]
+                - [ 0.00257402, 0.00257402 ]
+                - [ 0.00277583, 0.00277583 ]
+                - [ 0.00298525, 0.00298525 ]
+                - [ 0.00320229, 0.00320229 ]
+                - [ 0.00342695, 0.00342695 ]
+                - [ 0.00365922, 0.00365922 ]
+                - [ 0.0038991, 0.0038991 ]
+                - [ 0.0041466, 0.0041466 ]
+                - [ 0.00440172, 0.00440172 ]
+                - [ 0.00466445, 0.00466445 ]
+                - [ 0.0049348, 0.0049348 ]
+                - [ 0.00521277, 0.00521277 ]
+                - [ 0.00549834, 0.00549834 ]
+                - [ 0.00579154, 0.00579154 ]
+                - [ 0.00609235, 0.00609235 ]
+                - [ 0.00640077, 0.00640077 ]
+                - [ 0.00671681, 0.00671681 ]
+                - [ 0.00704047, 0.00704047 ]
+                - [ 0.00737174, 0.00737174 ]
+                - [ 0.00771063, 0.00771063 ]
+                - [ 0.00805713, 0.00805713 ]
+                - [ 0.00841125, 0.00841125 ]
+                - [ 0.00877298, 0.00877298 ]
+                - [ 0.00914233, 0.00914233 ]
+                - [ 0.00951929, 0.00951929 ]
+                - [ 0.00990387, 0.00990387 ]
+                - [ 0.0102961, 0.0102961 ]
+                - [ 0.0106959, 0.0106959 ]
+                - [ 0.0111033, 0.0111033 ]
+                - [ 0.0115183, 0.0115183 ]
+                - [ 0.011941, 0.011941 ]
+                - [ 0.0123713, 0.0123713 ]
+                - [ 0.0128092, 0.0128092 ]
+                - [ 0.0132547, 0.0132547 ]
+                - [ 0.0137078, 0.0137078 ]
+            c_nyi:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ -0, -0 ]
+                - [ -0.00000761544, -0.00000761544 ]
+                - [ -0.0000304617, -0.0000304617 ]
+                - [ -0.0000685389, -0.0000685389 ]
+                - [ -0.000121847, -0.000121847 ]
+                - [ -0.000190386, -0.000190386 ]
+                - [ -0.000274156, -0.000274156 ]
+                - [ -0.000373156, -0.000373156 ]
+                - [ -0.000487388, -0.000487388 ]
+                - [ -0.00061685, -0.00061685 ]
+                - [ -0.000761544, -0.000761544 ]
+                - [ -0.000921468, -0.000921468 ]
+                - [ -0.00109662, -0.00109662 ]
+                - [ -0.00128701, -0.00128701 ]
+                - [ -0.00149263, -0.00149263 ]
+                - [ -0.00171347, -0.00171347 ]
+                - [ -0.00194955, -0.00194955 ]
+                - [ -0.00220086, -0.00220086 ]
+                - [ -0.0024674, -0.0024674 ]
+                - [ -0.00274917, -0.00274917 ]
+                - [ -0.00304617, -0.00304617 ]
+                - [ -0.00335841, -0.00335841 ]
+                - [ -0.00368587, -0.00368587 ]
+                - [ -0.00402857, -0.00402857 ]
+                - [ -0.00438649, -0.00438649 ]
+                - [ -0.00475965, -0.00475965 ]
+                - [ -0.00514803, -0.00514803 ]
+                - [ -0.00555165, -0.00555165 ]
+                - [ -0.0059705, -0.0059705 ]
+                - [ -0.00640458, -0.00640458 ]
+                - [ -0.00685389, -0.00685389 ]
+                - [ -0.00731843, -0.00731843 ]
+                - [ -0.00779821, -0.00779821 ]
+                - [ -0.00829321, -0.00829321 ]
+                - [ -0.00880344, -0.00880344 ]
+                - [ -0.00932891, -0.00932891 ]
+                - [ -0.0098696, -0.0098696 ]
+                - [ -0.0104255, -0.0104255 ]
+                - [ -0.0109967, -0.0109967 ]
+                - [ -0.0115831, -0.0115831 ]
+                - [ -0.0121847, -0.0121847 ]
+                - [ -0.0128015, -0.0128015 ]
+                - [ -0.0134336, -0.0134336 ]
+                - [ -0.0140809, -0.0140809 ]
+                - [ -0.0147435, -0.0147435 ]
+                - [ -0.0154213, -0.0154213 ]
+                - [ -0.0161143, -0.0161143 ]
+                - [ -0.0168225, -0.0168225 ]
+                - [ -0.017546, -0.017546 ]
+                - [ -0.0182847, -0.0182847 ]
+                - [ -0.0190386, -0.0190386 ]
+                - [ -0.0198077, -0.0198077 ]
+                - [ -0.0205921, -0.0205921 ]
+                - [ -0.0213918, -0.0213918 ]
+                - [ -0.0222066, -0.0222066 ]
+                - [ -0.0230367, -0.0230367 ]
+                - [ -0.023882, -0.023882 ]
+                - [ -0.0247425, -0.0247425 ]
+                - [ -0.0256183, -0.0256183 ]
+                - [ -0.0265093, -0.0265093 ]
+                - [ -0.0274156, -0.0274156 ]
+          source:
+            reference_diameter_m: "15 in: docs/physics.md §10 (Aerobee 150/150A, secondary sources, representative)"
+            length: about 303 in (docs/physics.md §10); the sustainer and payload, the booster adds a synthesized 80 in aft
+            fins: "four fins (150A, docs/physics.md §10); cant 0.15 deg: seed, flight 4.81 (docs/physics.md §10); fin 1 on +y (convention)"
+            geometry: "fin root 39 in and tip 27 in: docs/physics.md §10 (150A). Calibrated to seed section 2.4: resonance near 58,000 ft, the fin span 9.19 in (the 150A's is about 16 in; flight 4.81 flew an Aerobee 150), solved by scripts/make_examples.py so that |p_ss|/p_res reaches 1 at 58,000 ft (57999 ft at 38.15 s). Synthesized: leading-edge sweep 12 in (unswept trailing edge), root leading edge at 264 in (trailing edge at the tail, 303 in), tangent-ogive nose of 45 in (3 calibres)"
+            aero.c_n_alpha_per_rad: "measured C_Na (docs/physics.md §10): 0.30-0.33 /deg subsonic (0.30 assigned to M 0 and 0.33 to M 0.8: synthesized assignment), 0.42 at M 1.5, 0.26 at M 4, 0.22 at M 6; linear in Mach between, converted to per rad. Up to M 0.599 (the boost, flown with the booster attached) the booster fins' Barrowman C_Na is added"
+            aero.x_cp_m: "synthesized: Barrowman estimate of `geometry` (rollres aero/estimate). Up to the separation Mach, the boost configuration: the sustainer's measured C_Na at its Barrowman x_cp and the booster's four uncanted fins (synthesized: root 36 in, tip 18 in, span 18 in, sweep 18 in, root leading edge at 347 in) at theirs"
+            aero.c_l_delta_per_rad, aero.c_lp: "synthesized: strip theory on `geometry` (rollres aero/estimate, core/barrowman.hpp); C_lp of the boost rows includes the booster fins (uncanted, so C_ld does not)"
+            aero.c_mq: "synthesized: quasi-steady Barrowman component sum (rollres aero/estimate) about the c.g. at 40 s, x_cg = 4.220 m (boost rows: with the booster fins)"
+            aero.c_a: "synthesized: representative slender finned rocket values, not measured for this vehicle"
+            aero.c_npa: not estimated (0)
+            nonlinear: "synthesized induced roll in the seed's form (docs/physics.md §2): C_lI(alpha_T) sin(4 phi_a) = 0.002 (a/a*)(1 - a/a*) sin(4 phi_a), changing sign at alpha* = 8 deg (peak 0.0005 at 4 deg: the seed scaled flight 4.81's induced roll data by 1/10), an induced side force C_YI = 0.05 a^2 sin(4 phi_a) and yaw moment C_nI = -0.1 a^2 sin(4 phi_a) (a in rad); tabulated every 0.5 deg to 30 deg; no Mach dependence; principal C_N, C_m linear (aero)"
+            mass, propulsion: filled by the service from trajectory.generate.stages
+            structure: "12 joints (seed, flight 4.81, docs/physics.md §10). Synthesized: joint stations 30, 60, 90, 115, 140, 165, 190, 215, 240, 262, 280, 295 in; one point mass block per bay holding the bay's share of the component masses at 40 s (sustainer 72% burnt; fins lumped over 264-303 in); airframe EI = E pi R^3 t with E = 70 GPa and a 0.05 in wall, GJ = EI/1.3; joint stiffness EI / 1 m; slop 0.005 deg"
           fin_structure:
             source: "synthesized for this example, not Aerobee data: the planform of vehicle.geometry.fins, 12 mm thick, a 0.3 m wide solid torque box"
             root_chord_m: 0.9906
@@ -1319,28 +2455,20 @@ components:
             shear_modulus_pa: 26000000000
             torque_box: { root_width_m: 0.3, tip_width_m: 0.3, root_depth_m: 0.012, tip_depth_m: 0.012, gj_root_n_m2: 4000, ei_root_n_m2: 12000 }
         asymmetries:
-          source: "synthesized: small representative manufacturing asymmetries (not from flight 4.81); the c.g. offset lies along the trim direction, the worst orientation of docs/physics.md §4"
-          cg_offset_m: 0.0005
-          cg_offset_angle_deg: 0
+          cg_offset_m: 0.008
+          cg_offset_angle_deg: 107.9
           c_m0: 0.0005
           c_m0_angle_deg: 0
-          thrust_misalignment_deg: 0.05
+          thrust_misalignment_deg: 0.25
           thrust_misalignment_angle_deg: 90
           nozzle_offset_m: 0
           nozzle_offset_angle_deg: 0
+          source: "synthesized (not from flight 4.81). Thrust misalignment 0.25 deg at 90 deg: large enough that an offset can hold resonance under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4), so that the example has a real tolerance. Calibrated to seed section 2.4, for the rigid run lock-in around 40 s and breakout near 43 s: the c.g. offset of 8 mm, about ten times the tolerance, at the worst orientation where it is set (107.9 deg): the rigid run enters the +-5% band at 39.0 s and breaks out at 40.6 s (passes_through); a longer rigid capture was not found with a clean passage (the seed's 3 s). C_m0 0.0005 (representative)"
         trajectory:
-          source:
-            boost: "about 18,000 lbf for 2.5 s (docs/physics.md §10). Synthesized: booster 540 lb loaded, 315 lb burnt out (Isp 200 s gives the 225 lb of propellant from the 45,000 lbf s impulse), 80 in long aft of the sustainer; separation at burnout"
-            sustainer: "about 4,100 lbf for about 52 s, Isp about 198 s, propellant about 1,074 lb, dry mass about 278 lb (docs/physics.md §10). Ignition at boost burnout: docs/physics.md §10 says a boost of about 2.5 s, then a sustainer"
-            payload: "synthesized: 150 lb (the vehicle class), uniform over the first 90 in"
-            inertias: "synthesized from component masses (scripts/make_examples.py): payload 150 lb solid 0-90 in; tanks and airframe 150 lb shell 90-270 in; engine and tail 80 lb solid 270-303 in; fins 4 x 12 lb plates; propellant 1,074 lb solid 95-265 in; booster solid 303-383 in; all 15 in diameter"
-            launch: "synthesized: elevation 87 deg, rail (tower) 43 m, launch altitude 1,219 m (a White Sands-like site; flight 4.81's range is not given in the spec)"
-            nozzle_x_m: "synthesized: at the aft end of each stage (sustainer 303 in, booster 383 in)"
-            end, output_interval_s: "choices, not data: to apogee, sampled every 0.5 s"
           generate:
             launch_elevation_deg: 87
             rail_length_m: 43
-            launch_altitude_m: 1219
+            launch_altitude_m: 0
             end: apogee
             output_interval_s: 0.5
             stages:
@@ -1358,59 +2486,54 @@ components:
                 thrust_n: 18237.7
                 burn_time_s: 52
                 specific_impulse_s: 198
-                loaded: { mass_kg: 681.296, pitch_inertia_kg_m2: 2132.67, roll_inertia_kg_m2: 16.8761, x_cg_m: 4.45994 }
-                burnt_out: { mass_kg: 194.138, pitch_inertia_kg_m2: 1349.86, roll_inertia_kg_m2: 8.03654, x_cg_m: 4.17873 }
+                loaded: { mass_kg: 681.296, pitch_inertia_kg_m2: 2657.24, roll_inertia_kg_m2: 14.6149, x_cg_m: 3.96941 }
+                burnt_out: { mass_kg: 194.138, pitch_inertia_kg_m2: 1801, roll_inertia_kg_m2: 5.77535, x_cg_m: 4.56062 }
                 nozzle_x_m: 7.6962
+          source:
+            boost: "about 18,000 lbf for 2.5 s (docs/physics.md §10). Synthesized: booster 540 lb loaded, 315 lb burnt out (Isp 200 s gives the 225 lb of propellant from the 45,000 lbf s impulse), 80 in long aft of the sustainer, four fins; separation at burnout"
+            sustainer: "about 4,100 lbf for about 52 s, Isp about 198 s, propellant about 1,074 lb, dry mass about 278 lb (docs/physics.md §10). Ignition at boost burnout: docs/physics.md §10 says a boost of about 2.5 s, then a sustainer"
+            payload: "synthesized: 150 lb (the vehicle class), uniform over the first 60 in"
+            inertias: "synthesized from component masses (scripts/make_examples.py): payload 150 lb solid 0-60 in; propellant 1,074 lb solid 62-232 in (the tanks behind the payload); tanks and airframe 60 lb shell 60-270 in; engine and tail 170 lb solid 270-303 in (engine, thrust structure, pressurization: the dry mass's split is synthesized, so that the c.g. moves aft as the propellant burns); fins 4 x 12 lb plates; booster solid 303-383 in; all 15 in diameter"
+            launch: "synthesized: elevation 87 deg, rail (tower) 43 m, launch at sea level (flight 4.81's range is not given in the spec)"
+            nozzle_x_m: "synthesized: at the aft end of each stage (sustainer 303 in, booster 383 in)"
+            end, output_interval_s: "choices, not data: to apogee, sampled every 0.5 s"
         options: { aero_model: auto, p_res_form: exact }
     aerobee150_checks:
       summary: "examples/aerobee150.json with design criteria: the peak alpha_T, no lock-in, and a c.g. tolerance margin"
       value:
         vehicle:
           name: Aerobee 150 (flight 4.81 class)
-          source:
-            reference_diameter_m: "15 in: docs/physics.md §10 (Aerobee 150/150A, secondary sources, representative)"
-            length: about 303 in (docs/physics.md §10); the sustainer and payload, the booster adds a synthesized 80 in aft
-            fins: "four fins (150A, docs/physics.md §10); cant 0.15 deg: seed, flight 4.81 (docs/physics.md §10); fin 1 on +y (convention)"
-            geometry: "fin root 39 in, tip 27 in, span 16 in: docs/physics.md §10 (150A). Synthesized: leading-edge sweep 12 in (unswept trailing edge), root leading edge at 264 in (trailing edge at the tail, 303 in), tangent-ogive nose of 45 in (3 calibres)"
-            aero.c_n_alpha_per_rad: "measured C_Na (docs/physics.md §10): 0.30-0.33 /deg subsonic (0.30 assigned to M 0 and 0.33 to M 0.8: synthesized assignment), 0.42 at M 1.5, 0.26 at M 4, 0.22 at M 6; linear in Mach between, converted to per rad"
-            aero.x_cp_m: "synthesized: Barrowman estimate of `geometry` (rollres aero/estimate). Barrowman gives C_Na of about 0.23 /deg subsonic for this geometry, about 25% below the measured value: body lift and the synthesized geometry are the likely causes"
-            aero.c_l_delta_per_rad, aero.c_lp: "synthesized: strip theory on `geometry` (rollres aero/estimate, core/barrowman.hpp)"
-            aero.c_mq: "synthesized: quasi-steady Barrowman component sum (rollres aero/estimate) about the c.g. at 40 s, x_cg = 4.341 m"
-            aero.c_a: "synthesized: representative slender finned rocket values, not measured for this vehicle"
-            aero.c_npa: not estimated (0)
-            mass, propulsion: filled by the service from trajectory.generate.stages
-            structure: "12 joints (seed, flight 4.81, docs/physics.md §10). Synthesized: joint stations 30, 60, 90, 115, 140, 165, 190, 215, 240, 262, 280, 295 in; one point mass block per bay holding the bay's share of the component masses at 40 s (sustainer 72% burnt; fins lumped over 264-303 in); airframe EI = E pi R^3 t with E = 70 GPa and a 0.05 in wall, GJ = EI/1.3; joint stiffness EI / 1 m; slop 0.005 deg. Field names follow core/flex/structure.hpp (h/flex, dba3f9b); the flex wire reader did not exist when this file was built"
           reference_diameter_m: 0.381
           fins: { count: 4, cant_deg: 0.15, fin1_roll_deg: 0 }
           aero:
-            mach: [ 0, 0.5, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
-            c_n_alpha_per_rad: [ 17.1887, 18.263, 18.9076, 19.6443, 21.1176, 21.8542, 24.0642, 22.2308, 18.5638, 14.8969, 13.751, 12.6051 ]
-            x_cp_m: [ 6.0786, 6.09046, 6.10976, 6.1185, 6.38437, 6.46799, 6.62834, 6.41444, 6.06763, 5.77323, 5.51304, 5.27941 ]
-            c_a: [ 0.45, 0.45, 0.47, 0.55, 0.75, 0.74, 0.62, 0.5, 0.38, 0.32, 0.28, 0.26 ]
-            c_mq: [ -775.455, -783.741, -797.66, -804.153, -1081.83, -1220.67, -1637.19, -1127.62, -767.97, -614.73, -527.828, -471.431 ]
-            c_lp: [ -37.53, -38.0702, -38.9776, -39.4009, -57.5038, -66.5553, -93.7097, -60.4893, -37.042, -27.0516, -21.3862, -17.7095 ]
-            c_l_delta_per_rad: [ 17.1419, 17.3886, 17.8031, 17.9965, 26.265, 30.3993, 42.8021, 27.6286, 16.919, 12.3559, 9.7682, 8.08883 ]
-            c_npa: [ 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 ]
+            mach: [ 0, 0.3, 0.599, 0.609, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
+            c_n_alpha_per_rad: [ 30.4569, 31.2219, 32.2505, 18.4972, 18.9076, 19.6443, 21.1176, 21.8542, 24.0642, 22.2308, 18.5638, 14.8969, 13.751, 12.6051 ]
+            x_cp_m: [ 6.80861, 6.78166, 6.78015, 4.98034, 4.99046, 4.99696, 5.25089, 5.35827, 5.62433, 5.77142, 5.44525, 5.12091, 4.83087, 4.57355 ]
+            c_a: [ 0.45, 0.45, 0.4566, 0.457267, 0.47, 0.55, 0.75, 0.74, 0.62, 0.5, 0.38, 0.32, 0.28, 0.26 ]
+            c_mq: [ -2685.24, -2706.31, -2773.81, -425.639, -427.346, -428.45, -478.592, -504.104, -582.42, -637.186, -531.231, -459.87, -412.426, -378.932 ]
+            c_lp: [ -56.1521, -56.61, -58.0763, -7.69639, -7.75162, -7.78734, -9.29475, -10.0485, -12.3096, -13.4934, -9.9644, -7.80639, -6.40884, -5.43458 ]
+            c_l_delta_per_rad: [ 4.60826, 4.61891, 4.6513, 4.65277, 4.68616, 4.70776, 5.61905, 6.07469, 7.44162, 8.15727, 6.02387, 4.71927, 3.8744, 3.28542 ]
+            c_npa: [ 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 ]
           geometry:
             reference_diameter_m: 0.381
             nose: { shape: ogive, length_m: 1.143 }
             fins:
-              - { count: 4, root_chord_m: 0.9906, tip_chord_m: 0.6858, span_m: 0.4064, sweep_m: 0.3048, root_le_x_m: 6.7056 }
+              - { count: 4, root_chord_m: 0.9906, tip_chord_m: 0.6858, span_m: 0.233451, sweep_m: 0.3048, root_le_x_m: 6.7056 }
           structure:
             blocks:
-              - { mass_kg: 22.6796, x_m: 0.381, length_m: 0, pitch_inertia_kg_m2: 1.30316, roll_inertia_kg_m2: 0.411525 }
-              - { mass_kg: 22.6796, x_m: 1.143, length_m: 0, pitch_inertia_kg_m2: 1.30316, roll_inertia_kg_m2: 0.411525 }
-              - { mass_kg: 22.6796, x_m: 1.905, length_m: 0, pitch_inertia_kg_m2: 1.30316, roll_inertia_kg_m2: 0.411525 }
-              - { mass_kg: 25.4313, x_m: 2.6434, length_m: 0, pitch_inertia_kg_m2: 1.08527, roll_inertia_kg_m2: 0.461454 }
-              - { mass_kg: 29.4266, x_m: 3.2385, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 3.8735, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 4.5085, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 5.1435, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 29.4266, x_m: 5.7785, length_m: 0, pitch_inertia_kg_m2: 1.25577, roll_inertia_kg_m2: 0.53395 }
-              - { mass_kg: 25.8954, x_m: 6.3754, length_m: 0, pitch_inertia_kg_m2: 0.908775, roll_inertia_kg_m2: 0.469876 }
-              - { mass_kg: 25.3496, x_m: 6.90326, length_m: 0, pitch_inertia_kg_m2: 0.671559, roll_inertia_kg_m2: 0.459972 }
-              - { mass_kg: 24.8683, x_m: 7.3025, length_m: 0, pitch_inertia_kg_m2: 0.526444, roll_inertia_kg_m2: 0.451238 }
-              - { mass_kg: 13.2631, x_m: 7.5946, length_m: 0, pitch_inertia_kg_m2: 0.165966, roll_inertia_kg_m2: 0.24066 }
+              - { mass_kg: 34.0194, x_m: 0.381, length_m: 0, pitch_inertia_kg_m2: 1.95474, roll_inertia_kg_m2: 0.617287 }
+              - { mass_kg: 34.0194, x_m: 1.143, length_m: 0, pitch_inertia_kg_m2: 1.95474, roll_inertia_kg_m2: 0.617287 }
+              - { mass_kg: 26.2619, x_m: 1.92664, length_m: 0, pitch_inertia_kg_m2: 1.509, roll_inertia_kg_m2: 0.476526 }
+              - { mass_kg: 23.2167, x_m: 2.6035, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 3.2385, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 3.8735, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 4.5085, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 5.1435, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 16.8242, x_m: 5.69647, length_m: 0, pitch_inertia_kg_m2: 0.717965, roll_inertia_kg_m2: 0.305277 }
+              - { mass_kg: 2.85115, x_m: 6.3754, length_m: 0, pitch_inertia_kg_m2: 0.100058, roll_inertia_kg_m2: 0.0517345 }
+              - { mass_kg: 33.3359, x_m: 6.95747, length_m: 0, pitch_inertia_kg_m2: 0.883132, roll_inertia_kg_m2: 0.604885 }
+              - { mass_kg: 43.4243, x_m: 7.3025, length_m: 0, pitch_inertia_kg_m2: 0.919263, roll_inertia_kg_m2: 0.78794 }
+              - { mass_kg: 23.1596, x_m: 7.5946, length_m: 0, pitch_inertia_kg_m2: 0.289806, roll_inertia_kg_m2: 0.420235 }
             segments:
               - { x_start_m: 0, x_end_m: 0.762, ei_y_n_m2: 1930800, ei_z_n_m2: 1930800, gj_n_m2: 1485230 }
               - { x_start_m: 0.762, x_end_m: 1.524, ei_y_n_m2: 1930800, ei_z_n_m2: 1930800, gj_n_m2: 1485230 }
@@ -1438,29 +2561,231 @@ components:
               - { name: J10, x_m: 6.6548, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
               - { name: J11, x_m: 7.112, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
               - { name: J12, x_m: 7.493, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
+          nonlinear:
+            c_li:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ 0, 0 ]
+                - [ 0.000117187, 0.000117187 ]
+                - [ 0.00021875, 0.00021875 ]
+                - [ 0.000304687, 0.000304687 ]
+                - [ 0.000375, 0.000375 ]
+                - [ 0.000429688, 0.000429688 ]
+                - [ 0.00046875, 0.00046875 ]
+                - [ 0.000492188, 0.000492188 ]
+                - [ 0.0005, 0.0005 ]
+                - [ 0.000492188, 0.000492188 ]
+                - [ 0.00046875, 0.00046875 ]
+                - [ 0.000429687, 0.000429687 ]
+                - [ 0.000375, 0.000375 ]
+                - [ 0.000304688, 0.000304688 ]
+                - [ 0.00021875, 0.00021875 ]
+                - [ 0.000117188, 0.000117188 ]
+                - [ 0, 0 ]
+                - [ -0.000132813, -0.000132813 ]
+                - [ -0.00028125, -0.00028125 ]
+                - [ -0.000445312, -0.000445312 ]
+                - [ -0.000625, -0.000625 ]
+                - [ -0.000820313, -0.000820313 ]
+                - [ -0.00103125, -0.00103125 ]
+                - [ -0.00125781, -0.00125781 ]
+                - [ -0.0015, -0.0015 ]
+                - [ -0.00175781, -0.00175781 ]
+                - [ -0.00203125, -0.00203125 ]
+                - [ -0.00232031, -0.00232031 ]
+                - [ -0.002625, -0.002625 ]
+                - [ -0.00294531, -0.00294531 ]
+                - [ -0.00328125, -0.00328125 ]
+                - [ -0.00363281, -0.00363281 ]
+                - [ -0.004, -0.004 ]
+                - [ -0.00438281, -0.00438281 ]
+                - [ -0.00478125, -0.00478125 ]
+                - [ -0.00519531, -0.00519531 ]
+                - [ -0.005625, -0.005625 ]
+                - [ -0.00607031, -0.00607031 ]
+                - [ -0.00653125, -0.00653125 ]
+                - [ -0.00700781, -0.00700781 ]
+                - [ -0.0075, -0.0075 ]
+                - [ -0.00800781, -0.00800781 ]
+                - [ -0.00853125, -0.00853125 ]
+                - [ -0.00907031, -0.00907031 ]
+                - [ -0.009625, -0.009625 ]
+                - [ -0.0101953, -0.0101953 ]
+                - [ -0.0107812, -0.0107812 ]
+                - [ -0.0113828, -0.0113828 ]
+                - [ -0.012, -0.012 ]
+                - [ -0.0126328, -0.0126328 ]
+                - [ -0.0132813, -0.0132813 ]
+                - [ -0.0139453, -0.0139453 ]
+                - [ -0.014625, -0.014625 ]
+                - [ -0.0153203, -0.0153203 ]
+                - [ -0.0160313, -0.0160313 ]
+                - [ -0.0167578, -0.0167578 ]
+                - [ -0.0175, -0.0175 ]
+                - [ -0.0182578, -0.0182578 ]
+                - [ -0.0190313, -0.0190313 ]
+                - [ -0.0198203, -0.0198203 ]
+                - [ -0.020625, -0.020625 ]
+            c_yi:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ 0, 0 ]
+                - [ 0.00000380772, 0.00000380772 ]
+                - [ 0.0000152309, 0.0000152309 ]
+                - [ 0.0000342695, 0.0000342695 ]
+                - [ 0.0000609235, 0.0000609235 ]
+                - [ 0.0000951929, 0.0000951929 ]
+                - [ 0.000137078, 0.000137078 ]
+                - [ 0.000186578, 0.000186578 ]
+                - [ 0.000243694, 0.000243694 ]
+                - [ 0.000308425, 0.000308425 ]
+                - [ 0.000380772, 0.000380772 ]
+                - [ 0.000460734, 0.000460734 ]
+                - [ 0.000548311, 0.000548311 ]
+                - [ 0.000643504, 0.000643504 ]
+                - [ 0.000746313, 0.000746313 ]
+                - [ 0.000856736, 0.000856736 ]
+                - [ 0.000974776, 0.000974776 ]
+                - [ 0.00110043, 0.00110043 ]
+                - [ 0.0012337, 0.0012337 ]
+                - [ 0.00137459, 0.00137459 ]
+                - [ 0.00152309, 0.00152309 ]
+                - [ 0.0016792, 0.0016792 ]
+                - [ 0.00184294, 0.00184294 ]
+                - [ 0.00201428, 0.00201428 ]
+                - [ 0.00219325, 0.00219325 ]
+                - [ 0.00237982, 0.00237982 ]
+                - [ 0.00257402, 0.00257402 ]
+                - [ 0.00277583, 0.00277583 ]
+                - [ 0.00298525, 0.00298525 ]
+                - [ 0.00320229, 0.00320229 ]
+                - [ 0.00342695, 0.00342695 ]
+                - [ 0.00365922, 0.00365922 ]
+                - [ 0.0038991, 0.0038991 ]
+                - [ 0.0041466, 0.0041466 ]
+                - [ 0.00440172, 0.00440172 ]
+                - [ 0.00466445, 0.00466445 ]
+                - [ 0.0049348, 0.0049348 ]
+                - [ 0.00521277, 0.00521277 ]
+                - [ 0.00549834, 0.00549834 ]
+                - [ 0.00579154, 0.00579154 ]
+                - [ 0.00609235, 0.00609235 ]
+                - [ 0.00640077, 0.00640077 ]
+                - [ 0.00671681, 0.00671681 ]
+                - [ 0.00704047, 0.00704047 ]
+                - [ 0.00737174, 0.00737174 ]
+                - [ 0.00771063, 0.00771063 ]
+                - [ 0.00805713, 0.00805713 ]
+                - [ 0.00841125, 0.00841125 ]
+                - [ 0.00877298, 0.00877298 ]
+                - [ 0.00914233, 0.00914233 ]
+                - [ 0.00951929, 0.00951929 ]
+                - [ 0.00990387, 0.00990387 ]
+                - [ 0.0102961, 0.0102961 ]
+                - [ 0.0106959, 0.0106959 ]
+                - [ 0.0111033, 0.0111033 ]
+                - [ 0.0115183, 0.0115183 ]
+                - [ 0.011941, 0.011941 ]
+                - [ 0.0123713, 0.0123713 ]
+                - [ 0.0128092, 0.0128092 ]
+                - [ 0.0132547, 0.0132547 ]
+                - [ 0.0137078, 0.0137078 ]
+            c_nyi:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ -0, -0 ]
+                - [ -0.00000761544, -0.00000761544 ]
+                - [ -0.0000304617, -0.0000304617 ]
+                - [ -0.0000685389, -0.0000685389 ]
+                - [ -0.000121847, -0.000121847 ]
+                - [ -0.000190386, -0.000190386 ]
+                - [ -0.000274156, -0.000274156 ]
+                - [ -0.000373156, -0.000373156 ]
+                - [ -0.000487388, -0.000487388 ]
+                - [ -0.00061685, -0.00061685 ]
+                - [ -0.000761544, -0.000761544 ]
+                - [ -0.000921468, -0.000921468 ]
+                - [ -0.00109662, -0.00109662 ]
+                - [ -0.00128701, -0.00128701 ]
+                - [ -0.00149263, -0.00149263 ]
+                - [ -0.00171347, -0.00171347 ]
+                - [ -0.00194955, -0.00194955 ]
+                - [ -0.00220086, -0.00220086 ]
+                - [ -0.0024674, -0.0024674 ]
+                - [ -0.00274917, -0.00274917 ]
+                - [ -0.00304617, -0.00304617 ]
+                - [ -0.00335841, -0.00335841 ]
+                - [ -0.00368587, -0.00368587 ]
+                - [ -0.00402857, -0.00402857 ]
+                - [ -0.00438649, -0.00438649 ]
+                - [ -0.00475965, -0.00475965 ]
+                - [ -0.00514803, -0.00514803 ]
+                - [ -0.00555165, -0.00555165 ]
+                - [ -0.0059705, -0.0059705 ]
+                - [ -0.00640458, -0.00640458 ]
+                - [ -0.00685389, -0.00685389 ]
+                - [ -0.00731843, -0.00731843 ]
+                - [ -0.00779821, -0.00779821 ]
+                - [ -0.00829321, -0.00829321 ]
+                - [ -0.00880344, -0.00880344 ]
+                - [ -0.00932891, -0.00932891 ]
+                - [ -0.0098696, -0.0098696 ]
+                - [ -0.0104255, -0.0104255 ]
+                - [ -0.0109967, -0.0109967 ]
+                - [ -0.0115831, -0.0115831 ]
+                - [ -0.0121847, -0.0121847 ]
+                - [ -0.0128015, -0.0128015 ]
+                - [ -0.0134336, -0.0134336 ]
+                - [ -0.0140809, -0.0140809 ]
+                - [ -0.0147435, -0.0147435 ]
+                - [ -0.0154213, -0.0154213 ]
+                - [ -0.0161143, -0.0161143 ]
+                - [ -0.0168225, -0.0168225 ]
+                - [ -0.017546, -0.017546 ]
+                - [ -0.0182847, -0.0182847 ]
+                - [ -0.0190386, -0.0190386 ]
+                - [ -0.0198077, -0.0198077 ]
+                - [ -0.0205921, -0.0205921 ]
+                - [ -0.0213918, -0.0213918 ]
+                - [ -0.0222066, -0.0222066 ]
+                - [ -0.0230367, -0.0230367 ]
+                - [ -0.023882, -0.023882 ]
+                - [ -0.0247425, -0.0247425 ]
+                - [ -0.0256183, -0.0256183 ]
+                - [ -0.0265093, -0.0265093 ]
+                - [ -0.0274156, -0.0274156 ]
+          source:
+            reference_diameter_m: "15 in: docs/physics.md §10 (Aerobee 150/150A, secondary sources, representative)"
+            length: about 303 in (docs/physics.md §10); the sustainer and payload, the booster adds a synthesized 80 in aft
+            fins: "four fins (150A, docs/physics.md §10); cant 0.15 deg: seed, flight 4.81 (docs/physics.md §10); fin 1 on +y (convention)"
+            geometry: "fin root 39 in and tip 27 in: docs/physics.md §10 (150A). Calibrated to seed section 2.4: resonance near 58,000 ft, the fin span 9.19 in (the 150A's is about 16 in; flight 4.81 flew an Aerobee 150), solved by scripts/make_examples.py so that |p_ss|/p_res reaches 1 at 58,000 ft (57999 ft at 38.15 s). Synthesized: leading-edge sweep 12 in (unswept trailing edge), root leading edge at 264 in (trailing edge at the tail, 303 in), tangent-ogive nose of 45 in (3 calibres)"
+            aero.c_n_alpha_per_rad: "measured C_Na (docs/physics.md §10): 0.30-0.33 /deg subsonic (0.30 assigned to M 0 and 0.33 to M 0.8: synthesized assignment), 0.42 at M 1.5, 0.26 at M 4, 0.22 at M 6; linear in Mach between, converted to per rad. Up to M 0.599 (the boost, flown with the booster attached) the booster fins' Barrowman C_Na is added"
+            aero.x_cp_m: "synthesized: Barrowman estimate of `geometry` (rollres aero/estimate). Up to the separation Mach, the boost configuration: the sustainer's measured C_Na at its Barrowman x_cp and the booster's four uncanted fins (synthesized: root 36 in, tip 18 in, span 18 in, sweep 18 in, root leading edge at 347 in) at theirs"
+            aero.c_l_delta_per_rad, aero.c_lp: "synthesized: strip theory on `geometry` (rollres aero/estimate, core/barrowman.hpp); C_lp of the boost rows includes the booster fins (uncanted, so C_ld does not)"
+            aero.c_mq: "synthesized: quasi-steady Barrowman component sum (rollres aero/estimate) about the c.g. at 40 s, x_cg = 4.220 m (boost rows: with the booster fins)"
+            aero.c_a: "synthesized: representative slender finned rocket values, not measured for this vehicle"
+            aero.c_npa: not estimated (0)
+            nonlinear: "synthesized induced roll in the seed's form (docs/physics.md §2): C_lI(alpha_T) sin(4 phi_a) = 0.002 (a/a*)(1 - a/a*) sin(4 phi_a), changing sign at alpha* = 8 deg (peak 0.0005 at 4 deg: the seed scaled flight 4.81's induced roll data by 1/10), an induced side force C_YI = 0.05 a^2 sin(4 phi_a) and yaw moment C_nI = -0.1 a^2 sin(4 phi_a) (a in rad); tabulated every 0.5 deg to 30 deg; no Mach dependence; principal C_N, C_m linear (aero)"
+            mass, propulsion: filled by the service from trajectory.generate.stages
+            structure: "12 joints (seed, flight 4.81, docs/physics.md §10). Synthesized: joint stations 30, 60, 90, 115, 140, 165, 190, 215, 240, 262, 280, 295 in; one point mass block per bay holding the bay's share of the component masses at 40 s (sustainer 72% burnt; fins lumped over 264-303 in); airframe EI = E pi R^3 t with E = 70 GPa and a 0.05 in wall, GJ = EI/1.3; joint stiffness EI / 1 m; slop 0.005 deg"
         asymmetries:
-          source: "synthesized: small representative manufacturing asymmetries (not from flight 4.81); the c.g. offset lies along the trim direction, the worst orientation of docs/physics.md §4"
-          cg_offset_m: 0.0005
-          cg_offset_angle_deg: 0
+          cg_offset_m: 0.008
+          cg_offset_angle_deg: 107.9
           c_m0: 0.0005
           c_m0_angle_deg: 0
-          thrust_misalignment_deg: 0.05
+          thrust_misalignment_deg: 0.25
           thrust_misalignment_angle_deg: 90
           nozzle_offset_m: 0
           nozzle_offset_angle_deg: 0
+          source: "synthesized (not from flight 4.81). Thrust misalignment 0.25 deg at 90 deg: large enough that an offset can hold resonance under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4), so that the example has a real tolerance. Calibrated to seed section 2.4, for the rigid run lock-in around 40 s and breakout near 43 s: the c.g. offset of 8 mm, about ten times the tolerance, at the worst orientation where it is set (107.9 deg): the rigid run enters the +-5% band at 39.0 s and breaks out at 40.6 s (passes_through); a longer rigid capture was not found with a clean passage (the seed's 3 s). C_m0 0.0005 (representative)"
         trajectory:
-          source:
-            boost: "about 18,000 lbf for 2.5 s (docs/physics.md §10). Synthesized: booster 540 lb loaded, 315 lb burnt out (Isp 200 s gives the 225 lb of propellant from the 45,000 lbf s impulse), 80 in long aft of the sustainer; separation at burnout"
-            sustainer: "about 4,100 lbf for about 52 s, Isp about 198 s, propellant about 1,074 lb, dry mass about 278 lb (docs/physics.md §10). Ignition at boost burnout: docs/physics.md §10 says a boost of about 2.5 s, then a sustainer"
-            payload: "synthesized: 150 lb (the vehicle class), uniform over the first 90 in"
-            inertias: "synthesized from component masses (scripts/make_examples.py): payload 150 lb solid 0-90 in; tanks and airframe 150 lb shell 90-270 in; engine and tail 80 lb solid 270-303 in; fins 4 x 12 lb plates; propellant 1,074 lb solid 95-265 in; booster solid 303-383 in; all 15 in diameter"
-            launch: "synthesized: elevation 87 deg, rail (tower) 43 m, launch altitude 1,219 m (a White Sands-like site; flight 4.81's range is not given in the spec)"
-            nozzle_x_m: "synthesized: at the aft end of each stage (sustainer 303 in, booster 383 in)"
-            end, output_interval_s: "choices, not data: to apogee, sampled every 0.5 s"
           generate:
             launch_elevation_deg: 87
             rail_length_m: 43
-            launch_altitude_m: 1219
+            launch_altitude_m: 0
             end: apogee
             output_interval_s: 0.5
             stages:
@@ -1478,9 +2803,17 @@ components:
                 thrust_n: 18237.7
                 burn_time_s: 52
                 specific_impulse_s: 198
-                loaded: { mass_kg: 681.296, pitch_inertia_kg_m2: 2132.67, roll_inertia_kg_m2: 16.8761, x_cg_m: 4.45994 }
-                burnt_out: { mass_kg: 194.138, pitch_inertia_kg_m2: 1349.86, roll_inertia_kg_m2: 8.03654, x_cg_m: 4.17873 }
+                loaded: { mass_kg: 681.296, pitch_inertia_kg_m2: 2657.24, roll_inertia_kg_m2: 14.6149, x_cg_m: 3.96941 }
+                burnt_out: { mass_kg: 194.138, pitch_inertia_kg_m2: 1801, roll_inertia_kg_m2: 5.77535, x_cg_m: 4.56062 }
                 nozzle_x_m: 7.6962
+          source:
+            boost: "about 18,000 lbf for 2.5 s (docs/physics.md §10). Synthesized: booster 540 lb loaded, 315 lb burnt out (Isp 200 s gives the 225 lb of propellant from the 45,000 lbf s impulse), 80 in long aft of the sustainer, four fins; separation at burnout"
+            sustainer: "about 4,100 lbf for about 52 s, Isp about 198 s, propellant about 1,074 lb, dry mass about 278 lb (docs/physics.md §10). Ignition at boost burnout: docs/physics.md §10 says a boost of about 2.5 s, then a sustainer"
+            payload: "synthesized: 150 lb (the vehicle class), uniform over the first 60 in"
+            inertias: "synthesized from component masses (scripts/make_examples.py): payload 150 lb solid 0-60 in; propellant 1,074 lb solid 62-232 in (the tanks behind the payload); tanks and airframe 60 lb shell 60-270 in; engine and tail 170 lb solid 270-303 in (engine, thrust structure, pressurization: the dry mass's split is synthesized, so that the c.g. moves aft as the propellant burns); fins 4 x 12 lb plates; booster solid 303-383 in; all 15 in diameter"
+            launch: "synthesized: elevation 87 deg, rail (tower) 43 m, launch at sea level (flight 4.81's range is not given in the spec)"
+            nozzle_x_m: "synthesized: at the aft end of each stage (sustainer 303 in, booster 383 in)"
+            end, output_interval_s: "choices, not data: to apogee, sampled every 0.5 s"
         options: { aero_model: auto, p_res_form: exact }
         criteria:
           - { kind: max_alpha_t, max_alpha_t_deg: 5 }
@@ -2466,7 +3799,10 @@ components:
         [`from_s`, `to_s`] (default the whole run) is at most `max_alpha_t_deg`.
         `no_lock_in`: the motion run's lock-in verdict is `passes_through` or `no_resonance`.
         `cg_tolerance_margin`: the c.g. tolerance is at least `min_margin_factor` times
-        `expected_cg_offset_m` (a design that never reaches resonance, or where no offset can hold it, passes).
+        `expected_cg_offset_m` (a design that never reaches resonance passes; so does one where
+        no valid time holds an offset, `no_offset_holds_anywhere`, with its lock-in margin in the
+        figures, and without any valid time it is unavailable); a `fragile_tolerance` is reported
+        in the message and figures.
         `fin_divergence_margin`: the fins' smallest divergence margin over the trajectory,
         q_div/qbar - 1 as /v1/fins/stiffness reports it, is at least `min_margin` (fins that
         cannot diverge pass).
@@ -2882,6 +4218,7 @@ components:
           maxItems: 64
           description: 'rotations of every asymmetry about the axis; default five evenly over one fin period 360/N (0 without fins)'
         criterion: {type: string, enum: [minimum, gamma_intersection], default: minimum}
+        dcg_form: {type: string, enum: [self_trim, seed_linear], default: self_trim, description: '`self_trim`: L_cg = -K1 dcg + K2 dcg^2, the offset also trims the vehicle (i X Delta); it gives the dynamic lock-in threshold wherever it has a root. `seed_linear`: K2 = 0, dcg_req = D_t/K1, the seed''s text (seed 4.5), for comparison with the seed''s figures only: it does not match the dynamics (non-conservative in coast, and under thrust it predicts lock-in that does not happen); the result warns.'}
         window:
           type: object
           additionalProperties: false
@@ -2891,6 +4228,12 @@ components:
         crossing_from: {type: string, enum: [quasi_steady, motion], default: quasi_steady, description: 'the nominal crossing: where p_ss(t) first reaches p_res, or where a motion run of the symmetric vehicle spun up from rest first does'}
         derivative_step_s: {type: number, exclusiveMinimum: 0, maximum: 100, default: 0.01}
         orientation_samples: {type: integer, minimum: 3, maximum: 3600, default: 16, description: 'worst-orientation search, then bisection on the slope'}
+        validity_guards: {type: boolean, default: true, description: 'the validity rules of docs/physics.md §4: a point whose steady solution does not hold is reported with its reason (trim_out_of_range, near_singular, discontinuity) and never sets a tolerance; off only to compare'}
+        max_trim_deg: {type: number, exclusiveMinimum: 0, maximum: 90, default: 15, description: 'trim_out_of_range above this linear resonant trim; for nonlinear aerodynamics the tables'' angle range is the bound (and this one for any part still linear)'}
+        near_singular_fraction: {type: number, minimum: 0, maximum: 1, default: 0.1, description: 'near_singular when the damping denominator p b + pdot_res is below this fraction of p b: near zero, or past it (the spin''s rate of change overwhelms the damping, so no steady trim settles)'}
+        discontinuity_guard_s: {type: number, minimum: 0, maximum: 100, default: 0.05, description: 'discontinuity: a two-sided point within this of a jump in thrust or mass (at least derivative_step_s); each side of a jump is evaluated one-sidedly, with one-sided pdot_res'}
+        refine: {type: boolean, default: true, description: 'refine the time grid around the minimizing time (criterion minimum) until the tolerance changes by less than refine_change'}
+        refine_change: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.01}
     CgToleranceSeries:
       type: array
       items: {type: [number, 'null']}
@@ -2898,8 +4241,15 @@ components:
       type: object
       required: [status, message, tolerance, criterion, crossing, window, intersections, history, provenance]
       properties:
-        status: {type: string, enum: [ok, no_resonance, no_offset_holds]}
+        status: {type: string, enum: [ok, no_resonance, no_offset_holds_anywhere], description: '`no_offset_holds_anywhere`: no valid time in the window holds an offset; lock_in_margin says how close it came'}
         message: {type: string}
+        dcg_form:
+          type: object
+          description: the DELCG form used (options.dcg_form) and what it means against the dynamics
+          properties:
+            form: {type: string, enum: [self_trim, seed_linear]}
+            matches_dynamics: {type: boolean}
+            note: {type: string}
         tolerance:
           type: [object, 'null']
           properties:
@@ -2909,6 +4259,75 @@ components:
             cg_orientation_deg: {type: number, description: 'the worst c.g. orientation, from +y toward +z'}
             cg_orientation_relative_deg: {type: number, description: relative to the C_m0 direction of that member}
             point_status: {type: string, enum: [offset_required, none_needed]}
+            side: {type: string, enum: [two_sided, before, after], description: 'before/after: set on one side of a jump in thrust or mass'}
+            rests_on:
+              type: object
+              description: 'what the tolerance rests on, for the orientation that sets it: the samples that hold an offset, the run of valid ones around the grid minimum (run_*), and the span inside it where dcg_req stays within 10% of the minimum (span_*)'
+              properties:
+                samples_holding_offset: {type: integer}
+                fraction_holding_offset: {type: number}
+                run_samples: {type: integer}
+                run_s: {type: number}
+                run_start_s: {type: number}
+                run_end_s: {type: number}
+                span_samples: {type: integer}
+                span_s: {type: number}
+                span_start_s: {type: number}
+                span_end_s: {type: number}
+            fragile: {type: boolean, description: 'fragile_tolerance: its run holds fewer than 3 valid samples, or it rests on one side of a jump (also in the warnings)'}
+            fragile_reason: {type: [string, 'null']}
+            refinement:
+              type: object
+              description: 'the time grid refined around the minimizing time until the tolerance changes by less than refine_change'
+              properties:
+                grid_dcg_m: {type: [number, 'null'], description: 'the minimum on the history''s grid'}
+                passes: {type: integer}
+                converged: {type: boolean}
+                last_change: {type: number}
+                points: {type: array, items: {type: object, properties: {time_s: {type: number}, dcg_m: {type: [number, 'null']}}}}
+        lock_in_margin:
+          type: [object, 'null']
+          description: 'with no_offset_holds_anywhere: at the closest approach, the largest retarding torque any offset can give (K1^2/(4 K2)) against the fins'' surplus D_t (ratio < 1: no offset holds); null otherwise, or when no valid point bounds it'
+          properties:
+            time_s: {type: number}
+            side: {type: string}
+            gamma_deg: {type: number}
+            ratio: {type: number}
+            max_retarding_torque_nm: {type: number}
+            torque_surplus_nm: {type: number}
+        support:
+          type: array
+          description: per family member, what its minimum rests on
+          items:
+            type: object
+            properties:
+              gamma_deg: {type: number}
+              samples: {type: integer}
+              holding_offset: {type: integer}
+              fraction: {type: number}
+              status_counts: {type: object, additionalProperties: {type: integer}}
+              min_dcg_m: {type: [number, 'null']}
+              min_time_s: {type: [number, 'null']}
+              min_side: {type: string}
+              run:
+                type: [object, 'null']
+                description: 'the contiguous valid samples holding an offset around the minimum, and what bounds them (a status, or the window''s edge)'
+                properties:
+                  start_s: {type: number}
+                  end_s: {type: number}
+                  duration_s: {type: number}
+                  samples: {type: integer}
+                  one_sided: {type: boolean}
+                  bounded_before_by: {type: string}
+                  bounded_after_by: {type: string}
+              span_within_10_percent:
+                type: [object, 'null']
+                properties:
+                  start_s: {type: number}
+                  end_s: {type: number}
+                  duration_s: {type: number}
+                  samples: {type: integer}
+        jumps_s: {type: array, items: {type: number}, description: 'jumps in thrust or mass inside the window (each evaluated on both sides)'}
         criterion:
           type: object
           properties:
@@ -2944,6 +4363,7 @@ components:
           type: object
           properties:
             time_s: {type: array, items: {type: number}}
+            side: {type: array, items: {type: string, enum: [two_sided, before, after]}, description: 'before/after: the point is one side of a jump, evaluated with that side''s condition and one-sided pdot_res'}
             p_res_deg_s: {$ref: '#/components/schemas/CgToleranceSeries'}
             pdot_res_deg_s2: {$ref: '#/components/schemas/CgToleranceSeries'}
             p_ss_deg_s: {$ref: '#/components/schemas/CgToleranceSeries'}
@@ -2956,13 +4376,15 @@ components:
                 properties:
                   gamma_deg: {type: number}
                   dcg_req_m: {$ref: '#/components/schemas/CgToleranceSeries'}
-                  status: {type: array, items: {type: string, enum: [offset_required, none_needed, no_offset_holds, no_trim]}}
+                  status: {type: array, items: {type: string, enum: [offset_required, none_needed, no_offset_holds, no_trim, trim_out_of_range, near_singular, discontinuity]}}
                   cg_orientation_deg: {$ref: '#/components/schemas/CgToleranceSeries'}
                   alpha_r_deg: {$ref: '#/components/schemas/CgToleranceSeries'}
                   phase_deg: {$ref: '#/components/schemas/CgToleranceSeries'}
                   k1_n: {$ref: '#/components/schemas/CgToleranceSeries'}
                   k2_n_per_m: {$ref: '#/components/schemas/CgToleranceSeries'}
                   torque_surplus_nm: {$ref: '#/components/schemas/CgToleranceSeries'}
+                  max_retarding_torque_nm: {$ref: '#/components/schemas/CgToleranceSeries'}
+                  damping_ratio: {$ref: '#/components/schemas/CgToleranceSeries'}
                   induced_roll_nm: {$ref: '#/components/schemas/CgToleranceSeries'}
         provenance: {$ref: '#/components/schemas/Provenance'}
     MotionRequest:
@@ -3269,7 +4691,10 @@ components:
         [`from_s`, `to_s`] (default the whole run) is at most `max_alpha_t_deg`.
         `no_lock_in`: the motion run's lock-in verdict is `passes_through` or `no_resonance`.
         `cg_tolerance_margin`: the c.g. tolerance is at least `min_margin_factor` times
-        `expected_cg_offset_m` (a design that never reaches resonance, or where no offset can hold it, passes).
+        `expected_cg_offset_m` (a design that never reaches resonance passes; so does one where
+        no valid time holds an offset, `no_offset_holds_anywhere`, with its lock-in margin in the
+        figures, and without any valid time it is unavailable); a `fragile_tolerance` is reported
+        in the message and figures.
         `fin_divergence_margin`: the fins' smallest divergence margin over the trajectory,
         q_div/qbar - 1 as /v1/fins/stiffness reports it, is at least `min_margin` (fins that
         cannot diverge pass).
@@ -3737,6 +5162,7 @@ components:
         max_passes: {type: integer, minimum: 1, maximum: 20, default: 10, description: 'a cap: the passes stop as soon as the tolerance changes by less than convergence_fraction'}
         convergence_fraction: {type: number, minimum: 1.0e-9, maximum: 1, default: 0.05}
         relaxation: {type: number, exclusiveMinimum: 0, maximum: 1, default: 1, description: 'weight of each new pass''s equivalent asymmetries against the previous pass''s (from pass 2); 1 is the seed''s plain passes'}
+        dcg_form: {type: string, enum: [self_trim, seed_linear], default: self_trim, description: 'the DELCG form of the `delcg` tolerance (as /v1/cg-tolerance options.dcg_form)'}
         tolerance: {type: string, enum: [auto, delcg, cg_offset, c_m0_intercept, eps_intercept], default: auto, description: '`auto` and `delcg`: the c.g. tolerance of /v1/cg-tolerance (minimum over the window, family {0}); the next pass evaluates FLEXCOR at the time that set it. `cg_offset`: the smallest offset at the one FLEXCOR time. `c_m0_intercept`, `eps_intercept`: the magnitude that holds resonance with no offset at that time (needs induced roll).'}
         shapes_reported: {type: integer, minimum: 0, maximum: 50, default: 4, description: mode shapes included per plane}
         rigid_state: {type: string, enum: [linear_trim, resonance], default: linear_trim, description: '`linear_trim`: the linear RPM resonant trim at p = p_res (with the c.g. offset). `resonance`: the state of /v1/resonance and /v1/cg-tolerance (closed form, or the seed''s p1/p2 point for nonlinear aerodynamics; without the c.g. offset)'}
