@@ -162,7 +162,10 @@ void post_analysis(ServerState& st, const api::AnalysisInfo& info, const Request
     if (auto r = on_worker(st, work, res)) reply(res, *r);
     return;
   }
-  // A job: validated on a worker, then submitted here.
+  // A job: validated on a worker, then submitted here. While the store cannot write (/readyz
+  // 503) it is refused at once: with no worker reserved (--workers 1), the validation would
+  // wait behind a shard that retries its write until the store returns.
+  if (!st.jobs.store_ready()) return problem(res, ErrorCode::not_ready, "the job store is unavailable; retry shortly");
   auto plan = std::make_shared<std::optional<api::Plan>>();
   const auto r = on_worker(st, [name, body, plan](const api::RunContext&) {
     *plan = api::plan(name, *body);

@@ -239,14 +239,17 @@ TEST_F(Hardening, ARunningSweepOutlivesRequestsThatUsedToCrashTheServer) {
 
 TEST_F(Hardening, AFineOutputGridOnAGeneratedTrajectoryIsAnsweredNotA500) {
   // The valid request: output_interval_s = 0.001 with max_time_s = 20 used to fail
-  // in CVodeGetDky (a grid time a rounding error before a reset).
+  // in CVodeGetDky (a grid time a rounding error before a reset) on trajectory, motion and
+  // resonance, which generate the trajectory with the same function. Resonance is not sent
+  // here: it solves a steady trim at each of the 20,000 output points (about 5 ms each on a
+  // loaded 2-core machine), so it runs into --sync-wall-limit-s (a 503, not a 500).
   auto c = server_->client();
   auto ex = c.Get("/v1/examples/aerobee150");
   ASSERT_TRUE(ex);
   json request = json::parse(ex->body);
   request["trajectory"]["generate"]["output_interval_s"] = 0.001;
   request["trajectory"]["generate"]["max_time_s"] = 20;
-  for (const char* path : {"/v1/trajectory", "/v1/resonance"}) {
+  for (const char* path : {"/v1/trajectory", "/v1/motion"}) {
     auto r = c.Post(path, request.dump(), "application/json");
     ASSERT_TRUE(r) << path;
     EXPECT_EQ(r->status, 200) << path << ": " << r->body.substr(0, 400);
