@@ -721,6 +721,7 @@ components:
         service: {type: string}
         service_version: {type: string}
         analysis: {type: string}
+        case_name: {type: string, description: "the vehicle's name (vehicle.name), named on every plot; empty when the request has none"}
         request_sha256: {type: string, pattern: '^[0-9a-f]{64}$'}
         model_variant: {type: string, enum: [linear, nonlinear]}
         options: {type: object, description: the options used, with defaults filled in}

@@ -5,6 +5,7 @@
 
 #include "api/analysis.hpp"
 #include "api/analysis_factories.hpp"
+#include "api/plots.hpp"
 #include "api/json_reader.hpp"
 #include "core/barrowman.hpp"
 #include "core/table.hpp"
@@ -162,6 +163,8 @@ class AeroEstimateAnalysis final : public Analysis {
   }
 
   // One row per Mach number: the totals, then each component's C_Na and x_cp.
+  std::string svg(const json& result) const override { return plots::aero_estimate_svg(result); }
+
   std::string csv(const json& result) const override {
     std::ostringstream out;
     out.precision(10);

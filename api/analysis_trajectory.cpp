@@ -8,6 +8,7 @@
 #include "api/analysis_factories.hpp"
 #include "api/json_case.hpp"
 #include "api/json_trajectory.hpp"
+#include "api/plots.hpp"
 #include "core/units.hpp"
 
 namespace rollres::api {
@@ -161,6 +162,8 @@ class TrajectoryAnalysis final : public Analysis {
     }
     return out;
   }
+
+  std::string svg(const json& result) const override { return plots::trajectory_svg(result); }
 
   std::string csv(const json& result) const override {
     const json& s = result.at("series");

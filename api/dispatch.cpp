@@ -67,6 +67,7 @@ Reply combine(const Plan& p, const std::vector<std::string>& shard_results, Form
       {"service", "rollres"},
       {"service_version", version()},
       {"analysis", p.analysis},
+      {"case_name", normalized.value("/vehicle/name"_json_pointer, normalized.value("name", std::string()))},
       {"request_sha256", p.request_sha256},
       {"model_variant", normalized.value("/options/aero_model"_json_pointer, std::string("linear"))},
       {"options", normalized.value("options", json::object())},

@@ -35,4 +35,12 @@ std::string flex_svg(const json& result);
 // divergence and flutter margins against time, the least margins marked.
 std::string fins_svg(const json& result);
 
+// Trajectory: altitude and downrange, Mach, dynamic pressure, thrust and drag against time,
+// the flight events marked.
+std::string trajectory_svg(const json& result);
+
+// Aero estimate: C_Na and x_cp (total and per component), C_ld and C_lp against Mach, the
+// transonic blend's edges marked.
+std::string aero_estimate_svg(const json& result);
+
 }  // namespace rollres::api::plots

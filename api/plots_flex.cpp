@@ -21,7 +21,7 @@ std::string flex_svg(const json& r) {
   std::vector<svg::Plot> plots;
 
   svg::Plot modes = titled("pitch bending mode shapes, each scaled to a largest deflection of 1",
-                           "station from the nose (m)", "deflection (-)");
+                           "station x from the nose (m)", "deflection (-)");
   if (r.contains("/modes/pitch"_json_pointer) && r["modes"]["pitch"].is_array())
     for (const auto& m : r["modes"]["pitch"]) {
       if (modes.series.size() == kModesShown) break;
@@ -37,7 +37,7 @@ std::string flex_svg(const json& r) {
     }
   if (!modes.series.empty()) plots.push_back(std::move(modes));
 
-  svg::Plot def = titled("steady aeroelastic deflection at the resonant state", "station from the nose (m)", "deflection (mm)");
+  svg::Plot def = titled("steady aeroelastic deflection at the resonant state", "station x from the nose (m)", "deflection (mm)");
   const std::vector<double> at = column(r, "/correction/deflection/station_m");
   for (const auto& [pointer, name] : {std::pair<const char*, const char*>{"/correction/deflection/w_m", "w (pitch plane)"},
                                       {"/correction/deflection/v_m", "v (yaw plane)"}}) {
@@ -54,7 +54,7 @@ std::string flex_svg(const json& r) {
   if (!ax.empty() && compression.size() == ax.size() &&
       std::any_of(compression.begin(), compression.end(), [](double v) { return v != 0.0; })) {
     svg::Plot axial = titled("axial load at the resonant state (thrust against inertia and drag)",
-                             "station from the nose (m)", "compression (kN)");
+                             "station x from the nose (m)", "compression (kN)");
     for (double& v : compression) v *= kKilonewtonsPerNewton;
     axial.series.push_back({"compression", ax, std::move(compression), svg::Style::line, false});
     plots.push_back(std::move(axial));
@@ -74,7 +74,7 @@ std::string flex_svg(const json& r) {
     plots.push_back(std::move(it));
   }
   if (plots.empty()) throw ApiError(ErrorCode::not_acceptable, "no mode shapes or deflection to plot: " + text(r, "/message"));
-  return svg::render(plots, "FLEXCOR: " + text(r, "/status", "unknown"));
+  return svg::render(plots, heading(r, "FLEXCOR", text(r, "/status", "unknown")), provenance_of(r));
 }
 
 }  // namespace rollres::api::plots

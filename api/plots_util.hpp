@@ -45,6 +45,19 @@ inline svg::Plot titled(std::string title, std::string x_label, std::string y_la
   return p;
 }
 
+// The case, the analysis and the provenance of a combined result, for every plot's caption
+// and the document's footer.
+inline svg::Provenance provenance_of(const nlohmann::json& r) {
+  return {text(r, "/provenance/case_name"), text(r, "/provenance/analysis"), text(r, "/provenance/service_version"),
+          text(r, "/provenance/request_sha256")};
+}
+
+// The document heading: the analysis and the case, then what the result says.
+inline std::string heading(const nlohmann::json& r, const std::string& analysis, const std::string& outcome) {
+  const std::string name = text(r, "/provenance/case_name");
+  return analysis + (name.empty() ? "" : " of " + name) + (outcome.empty() ? "" : ": " + outcome);
+}
+
 inline std::string format(double v, int digits = 4) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.*g", digits, v);

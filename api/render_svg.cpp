@@ -1,37 +1,16 @@
+// The page of plots: axes and ticks, the frame with its data, then the labels (placed by
+// render_svg_labels.cpp so that none overlaps a line or another label), the caption naming
+// the case, the analysis and the provenance, and the document's footer.
 #include "api/render_svg.hpp"
 
 #include <algorithm>
-#include <cmath>
-#include <cstdio>
-#include <limits>
-#include <sstream>
+
+#include "api/render_svg_internal.hpp"
 
 namespace rollres::api::svg {
 namespace {
 
-// Page geometry (px).
-constexpr double kWidth = 760;
-constexpr double kLeft = 84;       // room for the y tick labels and the y label
-constexpr double kRight = 28;
-constexpr double kTop = 48;        // room for the title
-constexpr double kPlotHeight = 300;
-constexpr double kAxisBelow = 58;  // x tick labels and the x label
-constexpr double kLegendRow = 20;
-constexpr double kNoteRow = 18;
-constexpr double kHeading = 34;
-constexpr double kCharWidth = 7.0;  // a sans-serif 12 px character, for the legend layout
-
-const char* const kPalette[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7",
-                                "#E69F00", "#56B4E9", "#222222", "#8C564B"};
-constexpr std::size_t kPaletteSize = sizeof(kPalette) / sizeof(kPalette[0]);
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  std::string s(buf);
-  if (s == "-0.00") s = "0.00";
-  return s;
-}
+using namespace detail;
 
 struct Range {
   double lo = std::numeric_limits<double>::infinity();
@@ -56,14 +35,6 @@ void widen(Range& r) {
   }
 }
 
-// An axis: data [lo, hi] onto pixels [p0, p1], and its ticks.
-struct Axis {
-  double lo = 0, hi = 1, p0 = 0, p1 = 1;
-  std::vector<double> ticks;
-  double step = 1;
-  double px(double v) const { return p0 + (v - lo) / (hi - lo) * (p1 - p0); }
-};
-
 Axis make_axis(Range r, double p0, double p1, bool snap_to_ticks, int target) {
   Axis a;
   a.p0 = p0;
@@ -84,30 +55,99 @@ Axis make_axis(Range r, double p0, double p1, bool snap_to_ticks, int target) {
   return a;
 }
 
-std::string color(std::size_t i) { return kPalette[i % kPaletteSize]; }
-bool dashed(const Series& s, std::size_t i) { return s.dashed || (i / kPaletteSize) % 2 == 1; }
-
-// Polyline runs of finite points; points closer than a third of a pixel to the last one
-// kept are dropped (invisible, and keeps 20000-point histories small).
-std::vector<std::vector<std::pair<double, double>>> runs(const Series& s, const Axis& ax, const Axis& ay) {
-  std::vector<std::vector<std::pair<double, double>>> out;
-  std::vector<std::pair<double, double>> cur;
+bool has_finite_point(const Series& s) {
   const std::size_t n = std::min(s.x.size(), s.y.size());
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
-      if (!cur.empty()) out.push_back(std::move(cur));
-      cur.clear();
-      continue;
-    }
-    const std::pair<double, double> p{ax.px(s.x[i]), ay.px(s.y[i])};
-    const bool last = i + 1 == n || !std::isfinite(s.x[i + 1]) || !std::isfinite(s.y[i + 1]);
-    if (!cur.empty() && !last && std::fabs(p.first - cur.back().first) < 0.33 &&
-        std::fabs(p.second - cur.back().second) < 0.33)
-      continue;
-    cur.push_back(p);
+  for (std::size_t i = 0; i < n; ++i)
+    if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) return true;
+  return false;
+}
+
+// The axes of a plot: the data, markers and reference lines in range; one scale on both for loci.
+std::pair<Axis, Axis> axes_for(const Plot& plot, bool no_data) {
+  Range rx, ry;
+  for (const Series& s : plot.series)
+    for (std::size_t i = 0; i < std::min(s.x.size(), s.y.size()); ++i)
+      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) rx.add(s.x[i]), ry.add(s.y[i]);
+  if (!no_data) {
+    for (const Marker& m : plot.markers) rx.add(m.x);
+    for (const RefLine& l : plot.reflines) ry.add(l.y);
   }
-  if (!cur.empty()) out.push_back(std::move(cur));
-  return out;
+  if (plot.include_zero_y) ry.add(0.0);
+  if (std::isfinite(plot.y_clip_max) && !ry.empty() && ry.hi > plot.y_clip_max) ry.hi = std::max(plot.y_clip_max, ry.lo);
+  widen(rx);
+  widen(ry);
+  if (!plot.equal_aspect) return {make_axis(rx, kLeft, kFrameRight, true, 8), make_axis(ry, kBottom, kTop, true, 5)};
+  // Pad by 5%, then grow the narrower range so that both axes have one scale.
+  const double pw = kFrameRight - kLeft, ph = kBottom - kTop;
+  const double cx = 0.5 * (rx.lo + rx.hi), cy = 0.5 * (ry.lo + ry.hi);
+  double hx = 0.55 * (rx.hi - rx.lo), hy = 0.55 * (ry.hi - ry.lo);
+  if (hx / pw > hy / ph) hy = hx * ph / pw; else hx = hy * pw / ph;
+  return {make_axis({cx - hx, cx + hx}, kLeft, kFrameRight, false, 8), make_axis({cy - hy, cy + hy}, kBottom, kTop, false, 5)};
+}
+
+void tick(std::ostringstream& o, bool x_axis, double v, double p, double step, bool grid) {
+  if (grid)
+    o << "<line class=\"grid\" x1=\"" << num(x_axis ? p : kLeft) << "\" y1=\"" << num(x_axis ? kTop : p) << "\" x2=\""
+      << num(x_axis ? p : kFrameRight) << "\" y2=\"" << num(x_axis ? kBottom : p) << "\" stroke=\"#e4e4e4\"/>";
+  o << "<line class=\"tick\" x1=\"" << num(x_axis ? p : kLeft - 5) << "\" y1=\"" << num(x_axis ? kBottom : p) << "\" x2=\""
+    << num(x_axis ? p : kLeft) << "\" y2=\"" << num(x_axis ? kBottom + 5 : p) << "\" stroke=\"#444\"/>";
+  std::ostringstream data;
+  data.precision(12);
+  data << "data-value=\"" << v << "\" data-px=\"" << num(p) << "\"";
+  o << text_element("tick-label", x_axis ? p : kLeft - 8, x_axis ? kBottom + 17 : p + 4, x_axis ? "middle" : "end",
+                    kFontSize, tick_label(v, step), data.str())
+    << "\n";
+}
+
+std::string axes_element(const Plot& plot, const Axis& ax, const Axis& ay, bool grid) {
+  std::ostringstream o;
+  o << "<g class=\"axis x\" data-label=\"" << escape(plain(plot.x_label)) << "\">\n";
+  for (double t : ax.ticks) tick(o, true, t, ax.px(t), ax.step, grid);
+  o << text_element("axis-label", 0.5 * (kLeft + kFrameRight), kBottom + 38, "middle", 13, plot.x_label) << "\n</g>\n";
+  o << "<g class=\"axis y\" data-label=\"" << escape(plain(plot.y_label)) << "\">\n";
+  for (double t : ay.ticks) tick(o, false, t, ay.px(t), ay.step, grid);
+  o << text_element("axis-label", 0, 0, "middle", 13, plot.y_label,
+                    "transform=\"translate(20," + num(0.5 * (kTop + kBottom)) + ") rotate(-90)\"")
+    << "\n</g>\n";
+  return o.str();
+}
+
+// Inside the frame: the reference and marker lines, then the series, clipped to the frame.
+std::string data_element(const Plot& plot, std::size_t id, const Axis& ax, const Axis& ay) {
+  std::ostringstream o;
+  o.precision(12);
+  o << "<g clip-path=\"url(#clip" << id << ")\">\n";
+  for (const RefLine& l : plot.reflines)
+    o << "<g class=\"refline\" data-y=\"" << l.y << "\" data-label=\"" << escape(plain(l.label)) << "\"><line x1=\""
+      << num(kLeft) << "\" y1=\"" << num(ay.px(l.y)) << "\" x2=\"" << num(kFrameRight) << "\" y2=\"" << num(ay.px(l.y))
+      << "\" stroke=\"#b00020\" stroke-width=\"1.2\" stroke-dasharray=\"7,4\"/></g>\n";
+  for (const Marker& m : plot.markers)
+    o << "<g class=\"marker\" data-x=\"" << m.x << "\" data-label=\"" << escape(plain(m.label)) << "\"><line x1=\""
+      << num(ax.px(m.x)) << "\" y1=\"" << num(kTop) << "\" x2=\"" << num(ax.px(m.x)) << "\" y2=\"" << num(kBottom)
+      << "\" stroke=\"#555\" stroke-dasharray=\"3,3\"/></g>\n";
+  for (std::size_t i = 0; i < plot.series.size(); ++i) o << series_element(plot.series[i], i, ax, ay);
+  o << "</g>\n";
+  return o.str();
+}
+
+// The reason there is nothing to draw, wrapped in the middle of the empty frame.
+std::string no_data_element(const Plot& plot) {
+  std::ostringstream o;
+  const std::vector<std::string> lines = wrap("no data: " + plot.no_data_reason, kFrameRight - kLeft - 40, 13);
+  double y = 0.5 * (kTop + kBottom) - 8.0 * double(lines.size() - 1);
+  for (const std::string& l : lines) {
+    o << text_element("no-data", 0.5 * (kLeft + kFrameRight), y, "middle", 13, l, "fill=\"#666\"") << "\n";
+    y += 16;
+  }
+  return o.str();
+}
+
+std::string caption(const Provenance& p) {
+  std::string c;
+  for (const std::string& part : {p.case_name, p.analysis, p.version.empty() ? "" : "rollres " + p.version,
+                                  p.request_sha256.empty() ? "" : "request " + p.request_sha256.substr(0, 12)})
+    if (!part.empty()) c += (c.empty() ? "" : " · ") + part;
+  return c;
 }
 
 struct Rendered {
@@ -115,180 +155,35 @@ struct Rendered {
   double height = 0;
 };
 
-// Legend entries laid out left to right, wrapping at the plot width.
-struct LegendItem {
-  double x, y;
-};
-std::vector<LegendItem> legend_layout(const Plot& plot, double top, double* rows_out) {
-  std::vector<LegendItem> items;
-  double x = kLeft, y = top;
-  int rows = plot.series.empty() ? 0 : 1;
-  for (const Series& s : plot.series) {
-    const double w = 36 + kCharWidth * static_cast<double>(s.name.size()) + 18;
-    if (x > kLeft && x + w > kWidth - kRight) {
-      x = kLeft;
-      y += kLegendRow;
-      ++rows;
-    }
-    items.push_back({x, y});
-    x += w;
-  }
-  *rows_out = rows;
-  return items;
-}
-
-Rendered render_one(const Plot& plot, std::size_t id) {
-  const double left = kLeft, right = kWidth - kRight, top = kTop, bottom = kTop + kPlotHeight;
-
-  Range rx, ry;
-  for (const Series& s : plot.series) {
-    const std::size_t n = std::min(s.x.size(), s.y.size());
-    for (std::size_t i = 0; i < n; ++i)
-      if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) {
-        rx.add(s.x[i]);
-        ry.add(s.y[i]);
-      }
-  }
-  const bool no_data = rx.empty();
-  for (const Marker& m : plot.markers) rx.add(m.x);
-  for (const RefLine& l : plot.reflines) ry.add(l.y);
-  if (plot.include_zero_y) ry.add(0.0);
-  if (std::isfinite(plot.y_clip_max) && !ry.empty() && ry.hi > plot.y_clip_max)
-    ry.hi = std::max(plot.y_clip_max, ry.lo);
-  widen(rx);
-  widen(ry);
-
-  Axis ax, ay;
-  if (plot.equal_aspect) {
-    // Pad by 5%, then grow the narrower range so that both axes have one scale.
-    const double pw = right - left, ph = bottom - top;
-    double cx = 0.5 * (rx.lo + rx.hi), cy = 0.5 * (ry.lo + ry.hi);
-    double hx = 0.55 * (rx.hi - rx.lo), hy = 0.55 * (ry.hi - ry.lo);
-    if (hx / pw > hy / ph) hy = hx * ph / pw; else hx = hy * pw / ph;
-    ax = make_axis({cx - hx, cx + hx}, left, right, false, 8);
-    ay = make_axis({cy - hy, cy + hy}, bottom, top, false, 5);
-  } else {
-    ax = make_axis(rx, left, right, true, 9);
-    ay = make_axis(ry, bottom, top, true, 5);
-  }
+Rendered render_one(Plot plot, std::size_t id, const Provenance& prov) {
+  std::vector<std::string> empty_series;
+  for (const Series& s : plot.series)
+    if (!has_finite_point(s)) empty_series.push_back(plain(s.name));
+  plot.series.erase(std::remove_if(plot.series.begin(), plot.series.end(), [](const Series& s) { return !has_finite_point(s); }),
+                    plot.series.end());
+  const bool no_data = plot.series.empty();
+  if (no_data) plot.markers.clear(), plot.reflines.clear();
+  const auto [ax, ay] = axes_for(plot, no_data);
 
   std::ostringstream o;
-  o.precision(12);
-  o << "<g class=\"plot\" data-title=\"" << escape(plot.title) << "\">\n";
-  o << "<text class=\"title\" x=\"" << num(kWidth / 2) << "\" y=\"26\" text-anchor=\"middle\" "
-       "font-size=\"15\" font-weight=\"bold\">" << escape(plot.title) << "</text>\n";
-  o << "<clipPath id=\"clip" << id << "\"><rect x=\"" << num(left) << "\" y=\"" << num(top) << "\" width=\""
-    << num(right - left) << "\" height=\"" << num(bottom - top) << "\"/></clipPath>\n";
-  o << "<rect class=\"frame\" x=\"" << num(left) << "\" y=\"" << num(top) << "\" width=\"" << num(right - left)
-    << "\" height=\"" << num(bottom - top) << "\" fill=\"none\" stroke=\"#444\"/>\n";
-
-  // Grid, ticks and tick labels.
-  o << "<g class=\"axis x\" data-label=\"" << escape(plot.x_label) << "\">\n";
-  for (double t : ax.ticks) {
-    const double p = ax.px(t);
-    o << "<line class=\"grid\" x1=\"" << num(p) << "\" y1=\"" << num(top) << "\" x2=\"" << num(p) << "\" y2=\""
-      << num(bottom) << "\" stroke=\"#e4e4e4\"/>";
-    o << "<line class=\"tick\" x1=\"" << num(p) << "\" y1=\"" << num(bottom) << "\" x2=\"" << num(p)
-      << "\" y2=\"" << num(bottom + 5) << "\" stroke=\"#444\"/>";
-    o << "<text class=\"tick-label\" data-value=\"" << t << "\" data-px=\"" << num(p) << "\" x=\"" << num(p)
-      << "\" y=\"" << num(bottom + 19) << "\" text-anchor=\"middle\">" << tick_label(t, ax.step) << "</text>\n";
+  o << "<g class=\"plot\" data-title=\"" << escape(plain(plot.title)) << "\">\n"
+    << text_element("title", kWidth / 2, kTitleY, "middle", 15, plot.title, "font-weight=\"bold\"") << "\n";
+  if (!caption(prov).empty()) o << text_element("caption", kWidth / 2, kCaptionY, "middle", kSmallFont, caption(prov), "fill=\"#666\"") << "\n";
+  o << "<clipPath id=\"clip" << id << "\"><rect x=\"" << num(kLeft) << "\" y=\"" << num(kTop) << "\" width=\""
+    << num(kFrameRight - kLeft) << "\" height=\"" << num(kPlotHeight) << "\"/></clipPath>\n"
+    << "<rect class=\"frame\" x=\"" << num(kLeft) << "\" y=\"" << num(kTop) << "\" width=\"" << num(kFrameRight - kLeft)
+    << "\" height=\"" << num(kPlotHeight) << "\" fill=\"none\" stroke=\"#444\"/>\n"
+    << axes_element(plot, ax, ay, !no_data) << data_element(plot, id, ax, ay);
+  if (no_data) o << no_data_element(plot);
+  Labels labels = event_labels(plot, ax, ay);
+  if (!empty_series.empty() && !no_data) {
+    std::string names;
+    for (const std::string& n : empty_series) names += (names.empty() ? "" : ", ") + n;
+    labels.key.push_back("not drawn, no finite values: " + names);
   }
-  o << "<text class=\"axis-label\" x=\"" << num(0.5 * (left + right)) << "\" y=\"" << num(bottom + 42)
-    << "\" text-anchor=\"middle\" font-size=\"13\">" << escape(plot.x_label) << "</text>\n</g>\n";
-  o << "<g class=\"axis y\" data-label=\"" << escape(plot.y_label) << "\">\n";
-  for (double t : ay.ticks) {
-    const double p = ay.px(t);
-    o << "<line class=\"grid\" x1=\"" << num(left) << "\" y1=\"" << num(p) << "\" x2=\"" << num(right)
-      << "\" y2=\"" << num(p) << "\" stroke=\"#e4e4e4\"/>";
-    o << "<line class=\"tick\" x1=\"" << num(left - 5) << "\" y1=\"" << num(p) << "\" x2=\"" << num(left)
-      << "\" y2=\"" << num(p) << "\" stroke=\"#444\"/>";
-    o << "<text class=\"tick-label\" data-value=\"" << t << "\" data-px=\"" << num(p) << "\" x=\"" << num(left - 8)
-      << "\" y=\"" << num(p + 4) << "\" text-anchor=\"end\">" << tick_label(t, ay.step) << "</text>\n";
-  }
-  o << "<text class=\"axis-label\" transform=\"translate(18," << num(0.5 * (top + bottom))
-    << ") rotate(-90)\" text-anchor=\"middle\" font-size=\"13\">" << escape(plot.y_label) << "</text>\n</g>\n";
-
-  // Data, clipped to the plot area.
-  o << "<g clip-path=\"url(#clip" << id << ")\">\n";
-  // Labels of lines closer than a text height apart are moved aside, not overprinted.
-  std::vector<double> ref_px, ref_shift, marker_px;
-  for (const RefLine& l : plot.reflines) {
-    const double p = ay.px(l.y);
-    double shift = 0;
-    for (std::size_t k = 0; k < ref_px.size(); ++k)
-      if (std::fabs(ref_px[k] - p) < 13 && ref_shift[k] >= shift) shift = ref_shift[k] + 90;
-    ref_px.push_back(p);
-    ref_shift.push_back(shift);
-    o << "<g class=\"refline\" data-y=\"" << l.y << "\"><line x1=\"" << num(left) << "\" y1=\"" << num(p)
-      << "\" x2=\"" << num(right) << "\" y2=\"" << num(p)
-      << "\" stroke=\"#b00020\" stroke-width=\"1.2\" stroke-dasharray=\"7,4\"/>"
-      << "<text x=\"" << num(right - 4 - shift) << "\" y=\"" << num(p - 4) << "\" text-anchor=\"end\" fill=\"#b00020\">"
-      << escape(l.label) << "</text></g>\n";
-  }
-  for (const Marker& m : plot.markers) {
-    const double p = ax.px(m.x);
-    // A label right of the line when another marker's label is already left of it here.
-    bool crowded = false;
-    for (double q : marker_px) crowded = crowded || std::fabs(q - p) < 14;
-    marker_px.push_back(p);
-    const double label_x = crowded ? p + 13 : p - 4;
-    o << "<g class=\"marker\" data-x=\"" << m.x << "\"><line x1=\"" << num(p) << "\" y1=\"" << num(top)
-      << "\" x2=\"" << num(p) << "\" y2=\"" << num(bottom) << "\" stroke=\"#555\" stroke-dasharray=\"3,3\"/>"
-      << "<text transform=\"translate(" << num(label_x) << "," << num(top + 6)
-      << ") rotate(-90)\" text-anchor=\"end\" fill=\"#333\" font-size=\"11\">" << escape(m.label)
-      << "</text></g>\n";
-  }
-  for (std::size_t i = 0; i < plot.series.size(); ++i) {
-    const Series& s = plot.series[i];
-    o << "<g class=\"series\" data-name=\"" << escape(s.name) << "\" stroke=\"" << color(i) << "\" fill=\""
-      << color(i) << "\">\n";
-    for (const auto& run : runs(s, ax, ay)) {
-      if (s.style != Style::points) {
-        o << "<polyline fill=\"none\" stroke-width=\"1.6\"" << (dashed(s, i) ? " stroke-dasharray=\"6,3\"" : "")
-          << " points=\"";
-        for (std::size_t k = 0; k < run.size(); ++k) o << (k ? " " : "") << num(run[k].first) << "," << num(run[k].second);
-        o << "\"/>\n";
-      }
-      if (s.style != Style::line || run.size() == 1)
-        for (const auto& p : run)
-          o << "<circle cx=\"" << num(p.first) << "\" cy=\"" << num(p.second) << "\" r=\"2.8\" stroke=\"none\"/>";
-      if (s.style != Style::line || run.size() == 1) o << "\n";
-    }
-    o << "</g>\n";
-  }
-  o << "</g>\n";
-  if (no_data)
-    o << "<text class=\"no-data\" x=\"" << num(0.5 * (left + right)) << "\" y=\"" << num(0.5 * (top + bottom))
-      << "\" text-anchor=\"middle\" fill=\"#777\">no data to plot</text>\n";
-
-  // Legend, then the note.
-  double rows = 0;
-  const double legend_top = bottom + kAxisBelow + 4;
-  const std::vector<LegendItem> items = legend_layout(plot, legend_top, &rows);
-  if (!items.empty()) {
-    o << "<g class=\"legend\">\n";
-    for (std::size_t i = 0; i < items.size(); ++i) {
-      const Series& s = plot.series[i];
-      const double x = items[i].x, y = items[i].y;
-      o << "<g class=\"legend-item\" data-name=\"" << escape(s.name) << "\">";
-      if (s.style != Style::points)
-        o << "<line x1=\"" << num(x) << "\" y1=\"" << num(y) << "\" x2=\"" << num(x + 28) << "\" y2=\"" << num(y)
-          << "\" stroke=\"" << color(i) << "\" stroke-width=\"2\"" << (dashed(s, i) ? " stroke-dasharray=\"6,3\"" : "")
-          << "/>";
-      if (s.style != Style::line)
-        o << "<circle cx=\"" << num(x + 14) << "\" cy=\"" << num(y) << "\" r=\"3\" fill=\"" << color(i) << "\"/>";
-      o << "<text x=\"" << num(x + 34) << "\" y=\"" << num(y + 4) << "\">" << escape(s.name) << "</text></g>\n";
-    }
-    o << "</g>\n";
-  }
-  double height = legend_top + rows * kLegendRow;
-  if (!plot.note.empty()) {
-    o << "<text class=\"note\" x=\"" << num(kLeft) << "\" y=\"" << num(height + 6) << "\" fill=\"#444\">"
-      << escape(plot.note) << "</text>\n";
-    height += kNoteRow;
-  }
-  o << "</g>\n";
-  return {o.str(), height + 8};
+  double bottom = 0;
+  o << labels.svg << legend_key_note(plot, labels.key, kBottom + kAxisBelow, &bottom) << "</g>\n";
+  return {o.str(), bottom + 10};
 }
 
 }  // namespace
@@ -333,43 +228,32 @@ std::string tick_label(double value, double step) {
   return s;
 }
 
-std::string escape(const std::string& text) {
-  std::string out;
-  out.reserve(text.size());
-  for (char ch : text) {
-    const auto c = static_cast<unsigned char>(ch);
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default:
-        if (c < 0x20 && c != '\t' && c != '\n' && c != '\r') break;  // not allowed in XML 1.0
-        out += ch;
-    }
-  }
-  return out;
+std::string render(const Plot& plot, const Provenance& provenance) {
+  return render(std::vector<Plot>{plot}, {}, provenance);
 }
 
-std::string render(const Plot& plot) { return render(std::vector<Plot>{plot}); }
-
-std::string render(const std::vector<Plot>& plots, const std::string& heading) {
+std::string render(const std::vector<Plot>& plots, const std::string& heading, const Provenance& provenance) {
   std::ostringstream body;
   double y = 0;
-  if (!heading.empty()) {
-    body << "<text class=\"heading\" x=\"" << num(kLeft) << "\" y=\"24\" font-size=\"17\" font-weight=\"bold\">"
-         << escape(heading) << "</text>\n";
-    y = kHeading;
+  for (const std::string& line : wrap(heading, kWidth - 2 * 8, 17)) {
+    body << text_element("heading", 8, y + 24, "start", 17, line, "font-weight=\"bold\"") << "\n";
+    y += kHeading - 10;
   }
+  if (!heading.empty()) y += 10;
   for (std::size_t i = 0; i < plots.size(); ++i) {
-    const Rendered r = render_one(plots[i], i);
+    const Rendered r = render_one(plots[i], i, provenance);
     body << "<g transform=\"translate(0," << num(y) << ")\">\n" << r.body << "</g>\n";
     y += r.height;
   }
+  const std::string footer = caption({provenance.case_name, provenance.analysis, provenance.version, {}}) +
+                             (provenance.request_sha256.empty() ? "" : " · request SHA-256 " + provenance.request_sha256);
+  if (!footer.empty()) {
+    body << text_element("footer", 8, y + 12, "start", 9, footer, "fill=\"#666\"") << "\n";
+    y += kFooter;
+  }
   std::ostringstream o;
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << num(kWidth) << "\" height=\""
-    << num(y) << "\" viewBox=\"0 0 " << num(kWidth) << " " << num(y)
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" << num(kWidth) << "\" height=\"" << num(y)
+    << "\" viewBox=\"0 0 " << num(kWidth) << " " << num(y)
     << "\" font-family=\"DejaVu Sans, Helvetica, Arial, sans-serif\" font-size=\"12\">\n"
     << "<rect width=\"100%\" height=\"100%\" fill=\"#ffffff\"/>\n"
     << body.str() << "</svg>\n";

@@ -12,7 +12,7 @@ build_pkgs=(
   libgtest-dev libgmock-dev libbenchmark-dev libsqlite3-dev
   libcli11-dev
   clang libclang-rt-14-dev
-  python3-scipy python3-numpy
+  python3-scipy python3-numpy python3-pil fonts-dejavu-core
   curl chromium
 )
 runtime_pkgs=(

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
 
 #include "api/dispatch.hpp"
 #include "api/errors.hpp"
@@ -82,22 +83,22 @@ TEST(MotionPlots, FivePlotsWithAxesSeriesAndMarkedEvents) {
   ASSERT_EQ(s["plots"].size(), 5u);
   for (const auto& p : s["plots"]) expect_axes_with_units(p);
   const json& ab = s["plots"][0];
-  EXPECT_NE(ab["title"].get<std::string>().find("alpha-beta"), std::string::npos);
-  EXPECT_EQ(ab["series"][0]["name"], "xi = beta + i alpha");
+  EXPECT_NE(ab["title"].get<std::string>().find("α-β"), std::string::npos);
+  EXPECT_EQ(ab["series"][0]["name"], "ξ = β + iα");
   EXPECT_GE(points_of(ab["series"][0]), 300u);  // thinning keeps the curve
   EXPECT_NE(s["plots"][1]["title"].get<std::string>().find("inertial attitude"), std::string::npos);
 
   const json& at = s["plots"][2];
-  EXPECT_EQ(at["y"]["label"], "alpha_T (deg)");
+  EXPECT_EQ(at["y"]["label"], "αT (deg)");  // α with a subscript T
   ASSERT_EQ(at["markers"].size(), 2u);  // the crossing and the peak
   EXPECT_DOUBLE_EQ(at["markers"][0]["x"].get<double>(), 20.0);
-  EXPECT_NE(at["markers"][0]["label"].get<std::string>().find("p = p_res"), std::string::npos);
+  EXPECT_NE(at["markers"][0]["label"].get<std::string>().find("p = pres"), std::string::npos);
   EXPECT_TRUE(at["reflines"].empty());  // a 30 deg limit would flatten a 3 deg curve
 
   const json& spin = s["plots"][3];
   ASSERT_EQ(spin["series"].size(), 2u);  // p never negative: no -p_res
   EXPECT_EQ(spin["series"][0]["name"], "p");
-  EXPECT_EQ(spin["series"][1]["name"], "p_res");
+  EXPECT_EQ(spin["series"][1]["name"], "pres");
   EXPECT_EQ(spin["markers"].size(), 1u);
   // Where p meets p_res the two lines share a pixel: p = 300 deg/s at t = 20 s.
   const json& ratio = s["plots"][4];
@@ -112,7 +113,7 @@ TEST(MotionPlots, NegativeSpinAddsMinusPresAndAResultWithoutHistoryStillRenders)
   for (auto& v : r["series"]["p_deg_s"]) v = -v.get<double>();
   const json s = svg_summary(motion_svg(r));
   EXPECT_EQ(s["plots"][3]["series"].size(), 3u);
-  EXPECT_EQ(s["plots"][3]["series"][2]["name"], "-p_res");
+  EXPECT_EQ(s["plots"][3]["series"][2]["name"], "−pres");
   // A result with no series (a failed run) gives well-formed "no data" plots, not a crash.
   const json empty = svg_summary(motion_svg({{"status", "integrator_failed"}, {"message", "CVODE error"}}));
   ASSERT_EQ(empty["plots"].size(), 5u);
@@ -147,7 +148,7 @@ TEST(ResonancePlots, ResponseCurveWithPresPeakAndFoldsAndTheRatioAgainstTime) {
   const json s = svg_summary(resonance_svg(resonance_result()));
   ASSERT_EQ(s["plots"].size(), 3u);
   for (const auto& p : s["plots"]) expect_axes_with_units(p);
-  const json& c = s["plots"][0];
+  const json& c = s["plots"][2];  // the curve last: the trajectory plots lead
   EXPECT_NE(c["title"].get<std::string>().find("t = 40 s"), std::string::npos);
   EXPECT_EQ(c["x"]["label"], "spin p (deg/s)");
   ASSERT_EQ(c["series"].size(), 3u);  // the curve, the peak, the folds
@@ -155,15 +156,16 @@ TEST(ResonancePlots, ResponseCurveWithPresPeakAndFoldsAndTheRatioAgainstTime) {
   EXPECT_EQ(points_of(c["series"][2]), 2u);
   ASSERT_EQ(c["markers"].size(), 2u);  // p_res and omega
   EXPECT_DOUBLE_EQ(c["markers"][0]["x"].get<double>(), 400.0);
-  const json& ratio = s["plots"][1];
+  const json& ratio = s["plots"][0];
   EXPECT_EQ(points_of(ratio["series"][0]), 2u * 21u);  // a line through 21 points, and their dots
   EXPECT_DOUBLE_EQ(ratio["reflines"][0]["y"].get<double>(), 1.0);
-  // Without a requested curve the first plot says how to get one.
+  // Without a requested curve the last plot says, in the plot, how to get one.
   json r = resonance_result();
   r["response_curve"] = nullptr;
   const json s2 = svg_summary(resonance_svg(r));
-  EXPECT_TRUE(s2["plots"][0]["no_data"]);
-  EXPECT_NE(s2["plots"][0]["note"].get<std::string>().find("options.response_curve"), std::string::npos);
+  EXPECT_FALSE(s2["plots"][0]["no_data"]);
+  EXPECT_TRUE(s2["plots"][2]["no_data"]);
+  EXPECT_NE(s2["plots"][2]["no_data_text"].get<std::string>().find("options.response_curve.time_s"), std::string::npos);
 }
 
 // A c.g.-tolerance result as api/analysis_cg_tolerance.cpp writes it: three orientations.
@@ -190,9 +192,9 @@ TEST(CgTolerancePlots, FamilyInMillimetresWithTheToleranceAndCrossingMarked) {
   ASSERT_EQ(s["plots"].size(), 2u);
   for (const auto& p : s["plots"]) expect_axes_with_units(p);
   const json& f = s["plots"][0];
-  EXPECT_EQ(f["y"]["label"], "dcg_req (mm)");
+  EXPECT_EQ(f["y"]["label"], "Δcgreq (mm)");
   ASSERT_EQ(f["series"].size(), 3u);
-  EXPECT_EQ(f["series"][1]["name"], "Gamma = 45 deg");
+  EXPECT_EQ(f["series"][1]["name"], "Γ = 45°");
   EXPECT_EQ(points_of(f["series"][0]), 46u);  // the 5 nulls (no offset holds) are a gap
   ASSERT_EQ(f["reflines"].size(), 1u);
   EXPECT_DOUBLE_EQ(f["reflines"][0]["y"].get<double>(), 20.5);  // 0.0205 m in mm
@@ -286,7 +288,7 @@ TEST(FinsPlots, EffectivenessTwistAndMarginsAgainstTime) {
   ASSERT_EQ(sum["plots"].size(), 3u);
   for (const auto& p : sum["plots"]) expect_axes_with_units(p);
   EXPECT_EQ(points_of(sum["plots"][0]["series"][0]), 31u);
-  EXPECT_EQ(sum["plots"][1]["y"]["label"], "tip twist (deg)");
+  EXPECT_EQ(sum["plots"][1]["y"]["label"], "tip twist θtip (deg)");
   const json& m = sum["plots"][2];
   EXPECT_EQ(points_of(m["series"][0]), 28u);  // the three nulls are a gap
   ASSERT_EQ(m["reflines"].size(), 1u);
@@ -307,11 +309,11 @@ TEST(RealPlots, ResonanceAndCgToleranceOnTheAerobeeExample) {
     ASSERT_FALSE(r.is_null());
     ASSERT_EQ(sum["plots"].size(), 3u);
     for (const auto& p : sum["plots"]) expect_axes_with_units(p);
-    const json& curve = sum["plots"][0];
+    const json& curve = sum["plots"][2];
     EXPECT_GE(points_of(curve["series"][0]), 50u);
     ASSERT_FALSE(curve["markers"].empty());
     EXPECT_NEAR(curve["markers"][0]["x"].get<double>(), r["response_curve"]["p_res_deg_s"].get<double>(), 1e-9);
-    EXPECT_EQ(points_of(sum["plots"][1]["series"][0]), 2 * r["points"].size());
+    EXPECT_EQ(points_of(sum["plots"][0]["series"][0]), 2 * r["points"].size());
   }
   {
     const auto [r, sum] = json_and_svg("cg-tolerance", c.dump());
@@ -330,6 +332,45 @@ TEST(RealPlots, ResonanceAndCgToleranceOnTheAerobeeExample) {
   }
 }
 
+// The trajectory of the Aerobee 150 example: altitude, Mach, q̄ and thrust against time, the
+// flight events marked (events at one instant share a marker), the case named on every plot.
+TEST(RealPlots, TrajectoryWithItsEventsMarked) {
+  const auto [r, sum] = json_and_svg("trajectory", example("aerobee150"));
+  ASSERT_FALSE(r.is_null());
+  ASSERT_EQ(sum["plots"].size(), 4u);
+  std::set<double> event_times;
+  for (const auto& e : r["events"]) event_times.insert(e["time_s"].get<double>());
+  const std::string name = r["provenance"]["case_name"];
+  EXPECT_FALSE(name.empty());
+  for (const auto& p : sum["plots"]) {
+    expect_axes_with_units(p);
+    EXPECT_EQ(p["series"][0]["polylines"][0].size(), r["series"]["time_s"].size()) << p["title"];
+    ASSERT_EQ(p["markers"].size(), event_times.size()) << p["title"];
+    EXPECT_NE(p["caption"].get<std::string>().find(name), std::string::npos);
+    EXPECT_NE(p["caption"].get<std::string>().find("trajectory"), std::string::npos);
+  }
+  // The altitude axis reaches the apogee, in km.
+  const double apogee_km = 1e-3 * r["summary"]["apogee_altitude_m"].get<double>();
+  EXPECT_GE(sum["plots"][0]["y"]["ticks"].back()[0].get<double>(), apogee_km);
+  EXPECT_LT(sum["plots"][0]["y"]["ticks"].back()[0].get<double>(), 2 * apogee_km);
+}
+
+// The aerodynamic estimate of the Aerobee 350: C_Nα, x_cp (total and per component) and the
+// roll coefficients against Mach, the transonic blend's edges marked.
+TEST(RealPlots, AeroEstimateAgainstMach) {
+  const auto [r, sum] = json_and_svg("aero/estimate", example("aerobee350"));
+  ASSERT_FALSE(r.is_null());
+  ASSERT_EQ(sum["plots"].size(), 3u);
+  for (const auto& p : sum["plots"]) expect_axes_with_units(p);
+  const std::size_t n = r["aero"]["mach"].size();
+  EXPECT_EQ(sum["plots"][0]["y"]["label"], "CNα (1/rad)");
+  EXPECT_EQ(sum["plots"][0]["series"].size(), 1 + r["estimates"][0]["components"].size());
+  EXPECT_EQ(sum["plots"][0]["series"][0]["circles"].size(), n);
+  ASSERT_EQ(sum["plots"][0]["markers"].size(), 2u);
+  EXPECT_DOUBLE_EQ(sum["plots"][0]["markers"][0]["x"].get<double>(), r["validity"]["subsonic_max_mach"].get<double>());
+  EXPECT_EQ(sum["plots"][2]["series"][1]["name"], "Clp");
+}
+
 // The real contour sweep (with the motion verification) on the Aerobee 150 example: one
 // curve per variant, its points where the JSON puts them, the verification runs as points.
 TEST(RealPlots, ContoursPerVariantWithVerificationPoints) {
@@ -341,7 +382,7 @@ TEST(RealPlots, ContoursPerVariantWithVerificationPoints) {
   ASSERT_EQ(sum["plots"].size(), 1u);
   const json& p = sum["plots"][0];
   expect_axes_with_units(p);
-  EXPECT_NE(p["x"]["label"].get<std::string>().find("C_m0"), std::string::npos);
+  EXPECT_NE(p["x"]["label"].get<std::string>().find("Cm0"), std::string::npos);
   std::size_t variants = 0, verified = 0;
   for (const auto& [name, points] : r["contours"].items()) {
     ASSERT_LT(variants, p["series"].size());
@@ -356,7 +397,7 @@ TEST(RealPlots, ContoursPerVariantWithVerificationPoints) {
   }
   std::size_t drawn = 0;
   for (std::size_t i = variants; i < p["series"].size(); ++i) {
-    EXPECT_EQ(p["series"][i]["name"].get<std::string>().rfind("motion check: ", 0), 0u);
+    EXPECT_EQ(p["series"][i]["name"].get<std::string>().rfind("motion run ", 0), 0u);
     drawn += p["series"][i]["circles"].size();
   }
   EXPECT_EQ(drawn, verified);

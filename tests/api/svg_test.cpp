@@ -4,8 +4,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <limits>
+#include <set>
 
 #include "tests/support/xml_summary.hpp"
 
@@ -182,6 +185,132 @@ TEST(SvgPlot, PointsStyleAndHostileText) {
   EXPECT_EQ(g["series"][1]["circles"].size(), 3u);
   EXPECT_EQ(g["series"][1]["polylines"].size(), 1u);
   EXPECT_EQ(g["legend"], json({"rigid <linear>", "elastic & slop"}));
+}
+
+// "_{...}" is a subscript: a smaller tspan below the baseline, and back up after it.
+TEST(SvgText, SubscriptsAndGreekLetters) {
+  Plot p = sample_plot();
+  p.y_label = "α_{T} (deg)";
+  p.series[0].name = "C_{mα}";
+  const std::string doc = render(p);
+  const json g = svg_summary(doc)["plots"][0];
+  EXPECT_EQ(g["y"]["label"], "αT (deg)");
+  EXPECT_EQ(g["series"][0]["name"], "Cmα");
+  EXPECT_NE(doc.find(">α<tspan dy=\"3.90\" font-size=\"9.75\">T</tspan><tspan dy=\"-3.90\"> (deg)</tspan>"),
+            std::string::npos);
+  EXPECT_EQ(plain("p_{res}/p^{2} and_under_scores"), "pres/p2 and_under_scores");  // bare underscores stay
+}
+
+// The layout checker's own truth: a label drawn across a line, or over another label, is found.
+TEST(SvgLayout, TheCheckerFindsALabelStruckThroughByItsLine) {
+  const std::string path = ::testing::TempDir() + "/struck.svg";
+  std::ofstream(path) << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"300\" height=\"100\">"
+                         "<line x1=\"0\" y1=\"50\" x2=\"300\" y2=\"50\"/>"
+                         "<text x=\"100\" y=\"54\" font-size=\"12\">resonance</text>"
+                         "<text x=\"10\" y=\"20\" font-size=\"12\">first</text>"
+                         "<text x=\"20\" y=\"22\" font-size=\"12\">second</text>"
+                         "<text x=\"200\" y=\"90\" font-size=\"12\">clear</text></svg>";
+  int status = 0;
+  const json r = json::parse(rollres::testing::run_command(
+      std::string("/usr/bin/python3 ") + ROLLRES_SOURCE_DIR + "/tests/support/svg_layout.py " + path, &status));
+  ASSERT_EQ(status, 0);
+  ASSERT_EQ(r["collisions"].size(), 2u) << r.dump();
+  EXPECT_EQ(r["collisions"][0]["text"], "resonance");
+  EXPECT_EQ(r["collisions"][1]["other_text"], "second");
+}
+
+// The case that used to strike labels through: a band of reference lines 5% apart around 1
+// on a 0..3 axis, and markers a fraction of a second apart. Every label is drawn clear of
+// every line (svg_summary fails the test otherwise), and what does not fit is in the key.
+TEST(SvgLayout, CrowdedMarkersAndReferenceLinesStayClear) {
+  Plot p = sample_plot();
+  p.y_clip_max = 3.0;
+  p.reflines = {{1.0, "resonance"}, {1.05, "+5% band"}, {0.95, "−5% band"},
+                {2.0, "a reference line whose label is far too long for the margin"}};
+  p.markers.clear();
+  for (int i = 0; i < 8; ++i) p.markers.push_back({20.0 + 0.3 * i, "p = p_{res} at " + std::to_string(20 + i) + " s"});
+  const json g = svg_summary(render(p))["plots"][0];
+  EXPECT_EQ(g["reflines"].size(), 4u);
+  EXPECT_EQ(g["markers"].size(), 8u);
+  std::size_t labelled = 0;
+  for (const auto& m : g["markers"]) {
+    const std::string full = m["label"];
+    bool found = false;
+    for (const auto& l : g["labels"]) found = found || l == full;
+    for (const auto& k : g["key"]) found = found || k.get<std::string>().find(full) != std::string::npos;
+    EXPECT_TRUE(found) << full << " is neither drawn nor in the key: " << g.dump().substr(0, 600);
+    labelled += found;
+  }
+  EXPECT_EQ(labelled, 8u);
+  bool long_in_key = false;
+  for (const auto& k : g["key"]) long_in_key = long_in_key || k.get<std::string>().find("far too long") != std::string::npos;
+  EXPECT_TRUE(long_in_key);
+}
+
+// A long locus (20000 points, 60 turns) is decimated to far fewer points, none of the data
+// further than a third of a pixel from the drawn line, and coloured along time.
+TEST(SvgLocus, LongLociAreDecimatedInvisiblyAndColouredByTime) {
+  Plot p;
+  p.title = "locus";
+  p.x_label = "β (deg)";
+  p.y_label = "α (deg)";
+  p.equal_aspect = true;
+  Series s{"ξ", {}, {}};
+  for (int i = 0; i < 20000; ++i) {
+    const double th = 2 * M_PI * 60 * i / 20000.0, r = 1.0 + 0.5 * i / 20000.0;
+    s.x.push_back(r * std::cos(th));
+    s.y.push_back(r * std::sin(th));
+    s.colour_by.push_back(0.01 * i);
+  }
+  s.colour_label = "time (s)";
+  p.series = {s};
+  const json g = svg_summary(render(p))["plots"][0];
+  const auto [x0, x1] = axis_map(g["x"]);
+  const auto [y0, y1] = axis_map(g["y"]);
+  std::vector<std::pair<double, double>> drawn;
+  std::set<std::string> colours;
+  for (const auto& line : g["series"][0]["polylines"])
+    for (const auto& pt : line) drawn.push_back({pt[0].get<double>(), pt[1].get<double>()});
+  EXPECT_LT(drawn.size(), 20000u / 3) << "not decimated";
+  EXPECT_GE(g["series"][0]["polylines"].size(), 24u) << "one colour for the whole locus";
+  // Each data point against the drawn polyline (its segments near the point's own order).
+  double worst = 0;
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < s.x.size(); i += 7) {
+    const double px = x0 + x1 * s.x[i], py = y0 + y1 * s.y[i];
+    double best = 1e9;
+    for (std::size_t j = k > 40 ? k - 40 : 0; j + 1 < drawn.size() && j < k + 400; ++j) {
+      const double dx = drawn[j + 1].first - drawn[j].first, dy = drawn[j + 1].second - drawn[j].second;
+      const double len2 = dx * dx + dy * dy;
+      const double u = len2 > 0 ? std::clamp(((px - drawn[j].first) * dx + (py - drawn[j].second) * dy) / len2, 0.0, 1.0) : 0.0;
+      const double d = std::hypot(px - drawn[j].first - u * dx, py - drawn[j].second - u * dy);
+      if (d < best) best = d, k = j;
+    }
+    worst = std::max(worst, best);
+  }
+  EXPECT_LT(worst, 0.3 + 0.02) << "px";  // the decimation tolerance, plus the 0.01 px rounding
+}
+
+// A plot with no data says why inside its frame, and draws nothing else there.
+TEST(SvgPlot, NoDataSaysWhyInThePlot) {
+  Plot p = sample_plot();
+  for (auto& s : p.series) std::fill(s.y.begin(), s.y.end(), std::numeric_limits<double>::quiet_NaN());
+  p.no_data_reason = "not requested; set options.response_curve.time_s to trace it";
+  const json g = svg_summary(render(p))["plots"][0];
+  EXPECT_TRUE(g["no_data"]);
+  EXPECT_NE(g["no_data_text"].get<std::string>().find("options.response_curve.time_s"), std::string::npos);
+  EXPECT_TRUE(g["reflines"].empty());
+  EXPECT_TRUE(g["markers"].empty());
+}
+
+// Every plot's caption names the case, the analysis and the provenance; the footer has the whole hash.
+TEST(SvgPlot, CaptionAndFooterCarryTheProvenance) {
+  const std::string sha(64, 'a');
+  const json s = svg_summary(render({sample_plot(), sample_plot()}, "motion of X", {"Aerobee 150", "motion", "0.1.0", sha}));
+  for (const auto& g : s["plots"])
+    EXPECT_EQ(g["caption"], "Aerobee 150 · motion · rollres 0.1.0 · request aaaaaaaaaaaa") << g.dump().substr(0, 300);
+  ASSERT_EQ(s["footer"].size(), 1u);
+  EXPECT_NE(s["footer"][0].get<std::string>().find(sha), std::string::npos);
 }
 
 TEST(SvgPlot, MalformedXmlIsDetected) {

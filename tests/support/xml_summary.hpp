@@ -1,6 +1,7 @@
 // Test helper: parses SVG text with Python's standard XML parser (tests/support/svg_summary.py)
 // and returns its JSON summary. Throws when the document is not well-formed XML, so a test
-// that calls it fails on any malformed SVG.
+// that calls it fails on any malformed SVG; and fails the test when a label overlaps a line or
+// another label, or leaves the page (tests/support/svg_layout.py, real DejaVu Sans metrics).
 #pragma once
 
 #include <unistd.h>
@@ -11,6 +12,7 @@
 #include <stdexcept>
 #include <string>
 
+#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 namespace rollres::testing {
@@ -41,7 +43,11 @@ inline nlohmann::json svg_summary(const std::string& svg_text, const std::string
                                       &status);
   std::remove(path.c_str());
   if (status != 0) throw std::runtime_error("the SVG is not well-formed XML: " + out);
-  return nlohmann::json::parse(out);
+  nlohmann::json summary = nlohmann::json::parse(out);
+  // Every document any test renders is laid out cleanly: no label over a line or another label.
+  EXPECT_TRUE(summary["collisions"].empty()) << tag << ": labels collide: " << summary["collisions"].dump();
+  EXPECT_TRUE(summary["outside_page"].empty()) << tag << ": labels leave the page: " << summary["outside_page"].dump();
+  return summary;
 }
 
 }  // namespace rollres::testing
