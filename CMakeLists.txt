@@ -27,6 +27,7 @@ find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0 cairo-pdf)  # PNG and PDF plots
 
 # ---- core: physics; Eigen and SUNDIALS only -------------------------------------------
 file(GLOB_RECURSE ROLLRES_CORE_SRC CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.cpp)
@@ -47,7 +48,8 @@ add_custom_command(OUTPUT ${ROLLRES_EXAMPLES_CPP}
   DEPENDS ${ROLLRES_EXAMPLES} ${PROJECT_SOURCE_DIR}/cmake/embed_examples.cmake
   COMMENT "Embedding examples/*.json")
 add_library(rollres_api STATIC ${ROLLRES_API_SRC} ${ROLLRES_EXAMPLES_CPP})
-target_link_libraries(rollres_api PUBLIC rollres_core PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(rollres_api PUBLIC rollres_core PRIVATE nlohmann_json::nlohmann_json PkgConfig::RSVG)
+target_include_directories(rollres_api SYSTEM PRIVATE ${RSVG_INCLUDE_DIRS})
 target_compile_definitions(rollres_api PUBLIC ROLLRES_VERSION="${PROJECT_VERSION}"
   ROLLRES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_compile_options(rollres_api PRIVATE ${ROLLRES_WARNINGS})
@@ -63,7 +65,44 @@ add_custom_command(OUTPUT ${ROLLRES_OPENAPI_CPP}
           -P ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
   DEPENDS ${PROJECT_SOURCE_DIR}/openapi.yaml ${PROJECT_SOURCE_DIR}/cmake/embed_text.cmake
   COMMENT "Embedding openapi.yaml")
-add_library(rollres_server STATIC ${ROLLRES_SERVER_SRC} ${ROLLRES_OPENAPI_CPP})
+# The /ui page: ui/*.html and ui/*.js, uPlot from npm (ui/package-lock.json, `npm ci` at build
+# time, or an installed node_modules given as ROLLRES_UI_NODE_MODULES), and the case's form
+# description read from openapi.yaml (ui/form_schema.mjs).
+set(ROLLRES_UI_NODE_MODULES "" CACHE PATH "an installed ui/node_modules; empty: npm ci into the build tree")
+find_program(ROLLRES_NODE node REQUIRED)
+set(ROLLRES_UI_BUILD ${PROJECT_BINARY_DIR}/ui)
+if(ROLLRES_UI_NODE_MODULES)
+  set(ROLLRES_UI_MODULES ${ROLLRES_UI_NODE_MODULES})
+  set(ROLLRES_UI_STAMP ${ROLLRES_UI_MODULES}/uplot/package.json)
+else()
+  find_program(ROLLRES_NPM npm REQUIRED)
+  set(ROLLRES_UI_MODULES ${ROLLRES_UI_BUILD}/node_modules)
+  set(ROLLRES_UI_STAMP ${ROLLRES_UI_BUILD}/npm-ci.stamp)
+  add_custom_command(OUTPUT ${ROLLRES_UI_STAMP}
+    COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/ui/package.json ${PROJECT_SOURCE_DIR}/ui/package-lock.json ${ROLLRES_UI_BUILD}/
+    COMMAND ${ROLLRES_NPM} ci --prefix ${ROLLRES_UI_BUILD} --no-audit --no-fund --ignore-scripts --loglevel=error
+    COMMAND ${CMAKE_COMMAND} -E touch ${ROLLRES_UI_STAMP}
+    DEPENDS ${PROJECT_SOURCE_DIR}/ui/package.json ${PROJECT_SOURCE_DIR}/ui/package-lock.json
+    COMMENT "npm ci: the page's uPlot (ui/package-lock.json)")
+endif()
+set(ROLLRES_FORM_SCHEMA ${PROJECT_BINARY_DIR}/generated/form_schema.json)
+add_custom_command(OUTPUT ${ROLLRES_FORM_SCHEMA}
+  COMMAND ${CMAKE_COMMAND} -E env NODE_PATH=${ROLLRES_UI_MODULES} ${ROLLRES_NODE} ${PROJECT_SOURCE_DIR}/ui/form_schema.mjs
+          ${PROJECT_SOURCE_DIR}/openapi.yaml ${ROLLRES_FORM_SCHEMA} ${ROLLRES_UI_MODULES}
+  DEPENDS ${PROJECT_SOURCE_DIR}/openapi.yaml ${PROJECT_SOURCE_DIR}/ui/form_schema.mjs ${ROLLRES_UI_STAMP}
+  COMMENT "The case's form description from openapi.yaml")
+set(ROLLRES_UI_ASSETS page=${PROJECT_SOURCE_DIR}/ui/index.html form_js=${PROJECT_SOURCE_DIR}/ui/form.js
+  charts_js=${PROJECT_SOURCE_DIR}/ui/charts.js app_js=${PROJECT_SOURCE_DIR}/ui/app.js
+  uplot_js=${ROLLRES_UI_MODULES}/uplot/dist/uPlot.iife.min.js uplot_css=${ROLLRES_UI_MODULES}/uplot/dist/uPlot.min.css
+  uplot_licence=${ROLLRES_UI_MODULES}/uplot/LICENSE form_schema=${ROLLRES_FORM_SCHEMA})
+set(ROLLRES_UI_CPP ${PROJECT_BINARY_DIR}/generated/ui_assets.cpp)
+string(REPLACE ";" "|" ROLLRES_UI_ASSET_LIST "${ROLLRES_UI_ASSETS}")
+add_custom_command(OUTPUT ${ROLLRES_UI_CPP}
+  COMMAND ${CMAKE_COMMAND} -DASSETS=${ROLLRES_UI_ASSET_LIST} -DOUT=${ROLLRES_UI_CPP} -P ${PROJECT_SOURCE_DIR}/cmake/embed_ui.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/ui/index.html ${PROJECT_SOURCE_DIR}/ui/form.js ${PROJECT_SOURCE_DIR}/ui/charts.js
+          ${PROJECT_SOURCE_DIR}/ui/app.js ${ROLLRES_FORM_SCHEMA} ${ROLLRES_UI_STAMP} ${PROJECT_SOURCE_DIR}/cmake/embed_ui.cmake
+  COMMENT "Embedding the /ui page" VERBATIM)
+add_library(rollres_server STATIC ${ROLLRES_SERVER_SRC} ${ROLLRES_OPENAPI_CPP} ${ROLLRES_UI_CPP})
 target_link_libraries(rollres_server PUBLIC rollres_api PRIVATE PkgConfig::HTTPLIB SQLite::SQLite3
   nlohmann_json::nlohmann_json Threads::Threads)
 target_compile_options(rollres_server PRIVATE ${ROLLRES_WARNINGS})

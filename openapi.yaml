@@ -92,6 +92,10 @@ paths:
               schema: {$ref: '#/components/schemas/MotionResult'}
             text/csv:
               schema: {type: string}
+            image/png:
+              schema: {type: string, format: binary, description: the same plots rendered by librsvg (2 device px per SVG px)}
+            application/pdf:
+              schema: {type: string, format: binary, description: the same plots as a one-page vector PDF}
             image/svg+xml:
               schema:
                 type: string
@@ -140,6 +144,10 @@ paths:
               schema: {$ref: '#/components/schemas/ResonanceResult'}
             text/csv:
               schema: {type: string}
+            image/png:
+              schema: {type: string, format: binary, description: the same plots rendered by librsvg (2 device px per SVG px)}
+            application/pdf:
+              schema: {type: string, format: binary, description: the same plots as a one-page vector PDF}
             image/svg+xml:
               schema:
                 type: string
@@ -188,6 +196,10 @@ paths:
               schema: {$ref: '#/components/schemas/CgToleranceResult'}
             text/csv:
               schema: {type: string}
+            image/png:
+              schema: {type: string, format: binary, description: the same plots rendered by librsvg (2 device px per SVG px)}
+            application/pdf:
+              schema: {type: string, format: binary, description: the same plots as a one-page vector PDF}
             image/svg+xml:
               schema:
                 type: string
@@ -272,6 +284,10 @@ paths:
               schema: {$ref: '#/components/schemas/FlexResult'}
             text/csv:
               schema: {type: string}
+            image/png:
+              schema: {type: string, format: binary, description: the same plots rendered by librsvg (2 device px per SVG px)}
+            application/pdf:
+              schema: {type: string, format: binary, description: the same plots as a one-page vector PDF}
             image/svg+xml:
               schema:
                 type: string
@@ -310,6 +326,10 @@ paths:
               schema: {$ref: '#/components/schemas/FinsResult'}
             text/csv:
               schema: {type: string}
+            image/png:
+              schema: {type: string, format: binary, description: the same plots rendered by librsvg (2 device px per SVG px)}
+            application/pdf:
+              schema: {type: string, format: binary, description: the same plots as a one-page vector PDF}
             image/svg+xml:
               schema:
                 type: string
@@ -352,6 +372,12 @@ paths:
               schema: {$ref: '#/components/schemas/TrajectoryResult'}
             text/csv:
               schema: {type: string}
+            image/svg+xml:
+              schema: {type: string, description: 'altitude and downrange, Mach, dynamic pressure, thrust and drag against time; the flight events marked'}
+            image/png:
+              schema: {type: string, format: binary, description: the same plots rendered by librsvg}
+            application/pdf:
+              schema: {type: string, format: binary, description: the same plots as a one-page vector PDF}
         '202': {$ref: '#/components/responses/Accepted'}
         '400': {$ref: '#/components/responses/Problem'}
         '413': {$ref: '#/components/responses/Problem'}
@@ -388,6 +414,12 @@ paths:
               schema: {$ref: '#/components/schemas/AeroEstimateResult'}
             text/csv:
               schema: {type: string, description: 'one row per Mach number: totals, then each component''s C_Na and x_cp'}
+            image/svg+xml:
+              schema: {type: string, description: 'C_Na and x_cp (total and per component), C_ld and C_lp against Mach; the transonic blend''s edges marked'}
+            image/png:
+              schema: {type: string, format: binary, description: the same plots rendered by librsvg}
+            application/pdf:
+              schema: {type: string, format: binary, description: the same plots as a one-page vector PDF}
         '202': {$ref: '#/components/responses/Accepted'}
         '400': {$ref: '#/components/responses/Problem'}
         '413': {$ref: '#/components/responses/Problem'}
@@ -631,6 +663,10 @@ components:
           schema: {$ref: '#/components/schemas/Result'}
         text/csv:
           schema: {type: string}
+        image/png:
+          schema: {type: string, format: binary, description: the same plots rendered by librsvg (2 device px per SVG px)}
+        application/pdf:
+          schema: {type: string, format: binary, description: the same plots as a one-page vector PDF}
         image/svg+xml:
           schema: {type: string}
     Accepted:

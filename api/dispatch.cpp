@@ -3,6 +3,7 @@
 #include "api/analysis.hpp"
 #include "api/examples_data.hpp"
 #include "api/json_reader.hpp"
+#include "api/render_raster.hpp"
 #include "api/sha256.hpp"
 
 namespace rollres::api {
@@ -45,6 +46,8 @@ Reply render(std::string_view analysis, const std::string& result_json, Format f
     if (format == Format::json) return {200, "application/json", result_json};
     const json result = json::parse(result_json);
     if (format == Format::csv) return {200, "text/csv; charset=utf-8", a.csv(result)};
+    if (format == Format::png) return {200, "image/png", raster::png_from_svg(a.svg(result))};
+    if (format == Format::pdf) return {200, "application/pdf", raster::pdf_from_svg(a.svg(result))};
     return {200, "image/svg+xml", a.svg(result)};
   } catch (const ApiError& e) {
     return error_reply(e);

@@ -15,7 +15,8 @@
 
 namespace rollres::api {
 
-enum class Format { json, csv, svg };
+// png and pdf are the SVG plots rendered by librsvg (api/render_raster.hpp).
+enum class Format { json, csv, svg, png, pdf };
 
 struct Reply {
   int status = 200;
@@ -56,7 +57,7 @@ std::string run_shard(const Plan& plan, std::size_t index, const RunContext& ctx
 // into the final result document, with provenance, rendered in the format asked for.
 Reply combine(const Plan& plan, const std::vector<std::string>& shard_results, Format format,
               bool partial = false);
-// Renders an already-combined JSON result in another format (CSV, SVG).
+// Renders an already-combined JSON result in another format (CSV, SVG, PNG, PDF).
 Reply render(std::string_view analysis, const std::string& result_json, Format format);
 
 // plan + all shards + combine; errors become problem+json replies, never exceptions.

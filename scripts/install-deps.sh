@@ -3,6 +3,7 @@
 # packages already present are skipped, so a second run costs a few seconds.
 # Used by README.md, .ci/run and the Dockerfile.
 #   scripts/install-deps.sh          build + test dependencies
+#   scripts/install-deps.sh --build    only what building the rollres target needs (the Dockerfile)
 #   scripts/install-deps.sh --runtime  only what the binary needs at run time
 set -euo pipefail
 
@@ -10,17 +11,31 @@ build_pkgs=(
   build-essential cmake pkg-config ninja-build
   libeigen3-dev libsundials-dev nlohmann-json3-dev libcpp-httplib-dev
   libgtest-dev libgmock-dev libbenchmark-dev libsqlite3-dev
-  libcli11-dev
+  libcli11-dev librsvg2-dev
   clang libclang-rt-14-dev
   python3-scipy python3-numpy python3-pil fonts-dejavu-core
   curl chromium
 )
 runtime_pkgs=(
   libsundials-cvode6 libsundials-kinsol6 libsundials-nvecserial6 libsundials-sunlinsol3 libsundials-sunmatrix4
-  libcpp-httplib0.11 libsqlite3-0 ca-certificates
+  libcpp-httplib0.11 libsqlite3-0 ca-certificates librsvg2-2 libcairo2 fonts-dejavu-core
 )
 
+# What only the tests, benchmarks and fuzzing need (left out by --build).
+test_only_pkgs=(libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev python3-scipy python3-numpy
+  python3-pil curl chromium)
+
 if [[ "${1:-}" == "--runtime" ]]; then pkgs=("${runtime_pkgs[@]}"); else pkgs=("${build_pkgs[@]}"); fi
+if [[ "${1:-}" == "--build" ]]; then
+  pkgs=()
+  for p in "${build_pkgs[@]}"; do [[ " ${test_only_pkgs[*]} " == *" $p "* ]] || pkgs+=("$p"); done
+fi
+# The page's plotting library comes from npm at build time (ui/package-lock.json): Debian's
+# npm where no node is installed already.
+if [[ "${1:-}" != "--runtime" ]] && ! command -v npm >/dev/null; then pkgs+=(nodejs npm); fi
+
+# INSTALL_DEPS_LIST=1: print the package list of this mode and stop (tests/support/dockerfile_check.py).
+if [[ -n "${INSTALL_DEPS_LIST:-}" ]]; then printf '%s\n' "${pkgs[@]}"; exit 0; fi
 
 missing=()
 for p in "${pkgs[@]}"; do

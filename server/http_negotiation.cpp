@@ -32,6 +32,8 @@ std::optional<api::Format> format_of(const std::string& media) {
     return api::Format::json;
   if (media == "text/csv" || media == "text/*") return api::Format::csv;
   if (media == "image/svg+xml" || media == "image/*") return api::Format::svg;
+  if (media == "image/png") return api::Format::png;
+  if (media == "application/pdf") return api::Format::pdf;
   return std::nullopt;
 }
 

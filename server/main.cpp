@@ -1,5 +1,5 @@
 // rollres: `serve` starts the service; `run ANALYSIS FILE` runs one analysis offline;
-// `check DESIGN` gates a design. Parsed by CLI11: each command has its own --help, each
+// `check DESIGN` gates a design; `health` asks a running server's /livez. Parsed by CLI11: each command has its own --help, each
 // option its environment variable, and the exit status is 0 pass, 1 fail, 2 usage or
 // invalid input, for every command.
 //
@@ -17,6 +17,7 @@
 
 #include "api/dispatch.hpp"
 #include "server/cli_check.hpp"
+#include "server/cli_health.hpp"
 #include "server/config.hpp"
 #include "server/serve.hpp"
 
@@ -56,7 +57,7 @@ struct RunOptions {
 
 const std::map<std::string, Format>& formats() {
   static const std::map<std::string, Format> m{
-      {"json", Format::json}, {"csv", Format::csv}, {"svg", Format::svg}};
+      {"json", Format::json}, {"csv", Format::csv}, {"svg", Format::svg}, {"png", Format::png}, {"pdf", Format::pdf}};
   return m;
 }
 
@@ -147,6 +148,17 @@ void add_check(CLI::App& app, int& exit_code) {
   sub->callback([o, &exit_code] { exit_code = rollres::server::run_check(*o); });
 }
 
+// `rollres health`: the container's HEALTHCHECK (GET /livez of a running server).
+void add_health(CLI::App& app, int& exit_code) {
+  CLI::App* sub = app.add_subcommand("health", "ask a running server's /livez (the container's HEALTHCHECK)");
+  auto url = std::make_shared<std::string>(rollres::server::default_health_url());
+  auto timeout_s = std::make_shared<int>(5);
+  sub->add_option("--url", *url, "what to ask")->envname("ROLLRES_HEALTH_URL")->capture_default_str()->type_name("URL");
+  sub->add_option("--timeout-s", *timeout_s, "connection and read timeout")->check(CLI::Range(1, 600))->capture_default_str();
+  sub->footer("exit status: 0 the server answered 200, 1 it did not, 2 usage");
+  sub->callback([url, timeout_s, &exit_code] { exit_code = rollres::server::run_health(*url, *timeout_s); });
+}
+
 // A usage error of `check` still leaves the JUnit file the CI report step looks for.
 void junit_for_usage_error(CLI::App& app, const std::string& message) {
   CLI::App* check = app.get_subcommand("check");
@@ -169,6 +181,7 @@ int main(int argc, char** argv) {
   add_serve(app, exit_code);
   add_run(app, exit_code);
   add_check(app, exit_code);
+  add_health(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

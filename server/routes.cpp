@@ -179,7 +179,7 @@ void post_analysis(ServerState& st, const api::AnalysisInfo& info, const Request
   const auto format = negotiate(req.get_header_value("Accept"));
   if (!format)
     return problem(res, ErrorCode::not_acceptable, "Accept '" + req.get_header_value("Accept") +
-                                                       "' names none of application/json, text/csv, image/svg+xml");
+                                                       "' names none of application/json, text/csv, image/svg+xml, image/png, application/pdf");
   const api::Plan plan = api::plan(info.name, body);  // parse + validate: 400/422
   if (info.always_job || prefers_async(req.get_header_value("Prefer"))) return submit_job(st, plan, req, res);
   run_synchronously(st, plan, *format, res);

@@ -33,3 +33,7 @@ rollres_tests(server rollres_server PkgConfig::HTTPLIB nlohmann_json::nlohmann_j
 # `cmake --install` into a prefix gives a working rollres (tests/support/install_check.cmake).
 add_test(NAME install_prefix COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
   -DPREFIX=${PROJECT_BINARY_DIR}/install-test -P ${CMAKE_CURRENT_SOURCE_DIR}/support/install_check.cmake)
+
+# The Dockerfile's requirements, without a Docker engine (tests/support/dockerfile_check.py).
+add_test(NAME dockerfile_check COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/support/dockerfile_check.py
+  ${PROJECT_SOURCE_DIR} $<TARGET_FILE:rollres>)

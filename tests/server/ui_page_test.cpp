@@ -1,7 +1,9 @@
-// The web page at /ui in headless Chromium, against a real `rollres serve` on a free port:
-// load it, run the Aerobee 150 example through the motion analysis as a job, and check
-// that the plots appear with their axes and series. A screenshot goes to artifacts/.
-// If Chromium cannot run, this test FAILS (it never skips).
+// The web page at /ui in headless Chromium, against a real `rollres serve` on a free port, in
+// every state a user meets: empty, an example loaded (the form), a run (charts, figures,
+// downloads, an overlay of a second run), a job with progress, an error shown at its field, a
+// cancelled job, and a narrow window. Each state's screenshot is kept in artifacts/ui_*.png and
+// the page's elements are checked for presence (not pixels). If Chromium cannot run, these
+// tests FAIL (they never skip).
 #include <gtest/gtest.h>
 #include <httplib.h>
 #include <signal.h>
@@ -11,6 +13,7 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -89,83 +92,209 @@ TEST(UiPage, IsOneSelfContainedHtmlDocument) {
   EXPECT_EQ(r->get_header_value("Content-Type").rfind("text/html", 0), 0u) << r->get_header_value("Content-Type");
   const std::string& page = r->body;
   EXPECT_EQ(page.rfind("<!doctype html>", 0), 0u);
-  // Works offline: nothing is fetched from elsewhere.
-  for (const char* external : {"http://", "https://", "<link", "src=", "@import", "url(http"})
+  // Works offline: nothing is loaded from elsewhere (the vendored uPlot is inline; its banner
+  // comment names its home page, which is text, not a request).
+  for (const char* external : {"<link", "src=", "@import", "url(http", "fetch(\"http", "fetch('http"})
     EXPECT_EQ(page.find(external), std::string::npos) << external;
   // The registry's analyses are all offered.
   for (const char* a : {"\"motion\"", "\"resonance\"", "\"cg-tolerance\"", "\"contours\"", "\"checks\""})
     EXPECT_NE(page.find(a), std::string::npos) << a;
+  // uPlot is vendored with its licence; the form description came from openapi.yaml.
+  EXPECT_NE(page.find("uPlot"), std::string::npos);
+  EXPECT_NE(page.find("The MIT License"), std::string::npos);
+  EXPECT_NE(page.find("\"reference_diameter_m\":{\"type\":\"number\",\"exclusiveMinimum\":0}"), std::string::npos);
+}
+
+// Runs ui_browser.py on /ui<hash> with its extra arguments; the screenshot is
+// artifacts/ui_<name>.png. Fails the test (never skips) when Chromium cannot drive the page.
+json browse(const Server& server, const std::string& hash, const std::string& name, const std::string& extra = {}) {
+  const std::string artifacts = std::string(ROLLRES_SOURCE_DIR) + "/artifacts";
+  const std::string shot = artifacts + "/ui_" + name + ".png";
+  std::remove(shot.c_str());
+  int status = 0;
+  const std::string err_path = ::testing::TempDir() + "/rollres_ui_browser_" + name + ".err";
+  const std::string cmd = std::string("/usr/bin/python3 ") + ROLLRES_SOURCE_DIR + "/tests/support/ui_browser.py '" +
+                          server.url("/ui" + hash) + "' '" + shot + "' 150 " + extra;
+  const std::string out = rollres::testing::run_command(cmd + " 2>'" + err_path + "'", &status);
+  std::ifstream errf(err_path);
+  const std::string err((std::istreambuf_iterator<char>(errf)), {});
+  EXPECT_EQ(status, 0) << "headless Chromium could not drive the page (this is a failure, not a skip):\n" << err;
+  if (status != 0) return json();
+  const json s = json::parse(out);
+  std::cout << "[ page " << name << " ] " << s.dump().substr(0, 900) << "\n";
+  EXPECT_FALSE(s["timed_out"]) << name << ": the page did not reach its state: " << s["status"] << " " << s["summary"];
+  EXPECT_TRUE(s["exceptions"].empty()) << name << ": " << s["exceptions"].dump();
+  std::ifstream png(shot, std::ios::binary);
+  char sig[8] = {};
+  png.read(sig, 8);
+  EXPECT_EQ(std::string(sig, 8), std::string("\x89PNG\r\n\x1a\n", 8)) << "no screenshot at " << shot;
+  return s;
+}
+
+// A shell-quoted step for ui_browser.py: wait until `cond`, then run `action`.
+std::string step(const std::string& cond, const std::string& action) { return "--step '" + cond + ";;" + action + "' "; }
+std::string final_state(const std::string& cond) { return "--final '" + cond + "' "; }
+const std::string kReady = "document.body.dataset.state === \"ready\"";
+
+// A contour sweep with the motion verification: a job of 10 shards that takes seconds.
+std::string slow_contours_request() {
+  json c = json::parse(std::ifstream(std::string(ROLLRES_SOURCE_DIR) + "/examples/aerobee150.json"));
+  c["options"] = {{"sweep", {{"parameter", "c_m0"}, {"values", {0.0, 2e-4, 4e-4, 6e-4, 8e-4, 1e-3, 1.2e-3, 1.4e-3, 1.6e-3, 1.8e-3}}}},
+                  {"verify", {{"enabled", true}, {"output_interval_s", 0.5}}}};
+  return c.dump();
+}
+// The JS that puts a request in the JSON view and runs `analysis` (single quotes kept out: the
+// step is shell-quoted with them).
+std::string run_request_js(const std::string& analysis, const std::string& body) {
+  std::string literal = json(body).dump();
+  std::string escaped;
+  for (char c : literal) escaped += c == '\'' ? std::string("\\u0027") : std::string(1, c);
+  return "showTab(\"json\"); document.getElementById(\"case\").value = " + escaped +
+         "; document.getElementById(\"analysis\").value = \"" + analysis +
+         "\"; describeAnalysis(); document.getElementById(\"run\").click(); true";
+}
+
+TEST(UiPage, EmptyShowsTheFormWithNothingToDownload) {
+  Server server;
+  const json s = browse(server, "#example=none", "empty", final_state(kReady));
+  ASSERT_FALSE(s.is_null());
+  EXPECT_TRUE(s["form_visible"]);
+  EXPECT_EQ(s["form_groups"], json({"vehicle", "asymmetries", "trajectory", "options"}));
+  EXPECT_GT(s["form_fields"].get<int>(), 20);
+  EXPECT_EQ(s["case_length"], 0);
+  EXPECT_TRUE(s["downloads_enabled"].empty());
+  EXPECT_TRUE(s["charts"].empty());
+  EXPECT_EQ(s["svg_count"], 0);
+}
+
+TEST(UiPage, AnExampleLoadedFillsTheFormWithUnitsAndBounds) {
+  Server server;
+  const json s = browse(server, "#example=aerobee150", "example", final_state(kReady));
+  ASSERT_FALSE(s.is_null());
+  EXPECT_EQ(s["example"], "aerobee150");
+  EXPECT_GT(s["case_length"].get<int>(), 100);
+  EXPECT_GT(s["form_fields"].get<int>(), 50);
+  for (const char* unit : {"(m)", "(deg)", "(kg·m²)", "(1/rad)"})
+    EXPECT_NE(s["form_units"].dump().find(unit), std::string::npos) << unit << " in " << s["form_units"];
 }
 
 TEST(UiPage, RunsTheAerobeeExampleInChromiumAndShowsThePlots) {
   Server server;
-  httplib::Client cli("127.0.0.1", server.port());
-  const auto ex = cli.Get("/v1/examples");
-  ASSERT_TRUE(ex && ex->status == 200) << "GET /v1/examples failed";
-  const json list = json::parse(ex->body);
-  const json& items = list.is_array() ? list : list.at("examples");
-  std::vector<std::string> names;
-  for (const auto& e : items) names.push_back(e.is_string() ? e.get<std::string>() : e.at("name").get<std::string>());
-  ASSERT_FALSE(names.empty()) << "the server lists no examples";
-  // The Aerobee 150 example; any listed example if it is missing (said in the output).
-  std::string example = names.front();
-  for (const auto& n : names)
-    if (n == "aerobee150") example = n;
-  if (example != "aerobee150") std::cout << "[ note ] no aerobee150 example; using " << example << "\n";
-
-  const std::string artifacts = std::string(ROLLRES_SOURCE_DIR) + "/artifacts";
-  const std::string shot = artifacts + "/ui_motion_" + example + ".png";
-  std::remove(shot.c_str());
-  int status = 0;
-  const std::string cmd = std::string("/usr/bin/python3 ") + ROLLRES_SOURCE_DIR + "/tests/support/ui_browser.py '" +
-                          server.url("/ui#example=" + example + "&analysis=motion&run=1") + "' '" + shot + "' 120";
-  const std::string err_path = ::testing::TempDir() + "/rollres_ui_browser.err";
-  const std::string out = rollres::testing::run_command(cmd + " 2>'" + err_path + "'", &status);
-  std::ifstream errf(err_path);
-  const std::string err((std::istreambuf_iterator<char>(errf)), {});
-  ASSERT_EQ(status, 0) << "headless Chromium could not drive the page (this is a failure, not a skip):\n" << err;
-  const json s = json::parse(out);
-  std::cout << "[ page ] " << s.dump().substr(0, 1500) << "\n";
-
-  EXPECT_FALSE(s["timed_out"]) << "the page did not finish: " << s["status"];
+  // Run motion as a job, then again with a 20% larger c.g. offset, set through the form: the
+  // charts overlay the two runs.
+  const std::string second =
+      "var f = document.querySelector(\"[data-pointer=\\\"/asymmetries/cg_offset_m\\\"] input\"); "
+      "f.value = String(1.2 * Number(f.value)); f.dispatchEvent(new Event(\"change\")); "
+      "document.getElementById(\"run\").click(); true";
+  const std::string png_size =
+      "rollresUi.fetchRendering(\"image/png\", true).then(r => { window.__png = r.blob ? r.blob.size : r.error; "
+      "return rollresUi.fetchRendering(\"application/pdf\", true); }).then(r => { window.__pdf = r.blob ? r.blob.size : "
+      "r.error; return true; })";
+  const json s = browse(server, "#example=aerobee150&analysis=motion&run=1", "run",
+                        step("document.body.dataset.state === \"done\" && rollresUi.runs.length === 1", second) +
+                            step("document.body.dataset.state === \"done\" && rollresUi.runs.length === 2", png_size) +
+                            final_state("window.__pdf !== undefined"));
+  ASSERT_FALSE(s.is_null());
   ASSERT_EQ(s["state"], "done") << "status line: " << s["status"] << "\nsummary: " << s["summary"];
-  EXPECT_TRUE(s["exceptions"].empty()) << s["exceptions"].dump();
-  EXPECT_EQ(s["example"], example);
-  EXPECT_GT(s["case_length"].get<int>(), 100);
   EXPECT_TRUE(s["job_url"].is_string()) << "the run should have gone through a job";
   EXPECT_TRUE(s["result_keys"].dump().find("provenance") != std::string::npos);
 
-  // The motion plots: the alpha-beta locus, the inertial attitude locus, alpha_T(t), p(t)
-  // with p_res. Each with both axes labelled with units, ticks, and drawn series.
-  ASSERT_GE(s["plots"].size(), 4u) << s["plots"].dump();
+  // The figures: the motion plots with both axes labelled with units, ticks, and drawn series.
+  ASSERT_GE(s["plots"].size(), 5u) << s["plots"].dump();
   for (const auto& p : s["plots"]) {
-    EXPECT_TRUE(p["title"].is_string());
     EXPECT_NE(p["x_label"].get<std::string>().find('('), std::string::npos) << p.dump();  // a unit
     EXPECT_NE(p["y_label"].get<std::string>().find('('), std::string::npos) << p.dump();
     EXPECT_GE(p["x_ticks"].get<int>(), 3);
     EXPECT_GE(p["y_ticks"].get<int>(), 3);
     ASSERT_FALSE(p["series"].empty()) << p.dump();
     EXPECT_EQ(p["legend"].size(), p["series"].size());
-    // The main curve is drawn; the others (p_res, the start and end dots of a locus) too.
-    EXPECT_GE(p["series"][0]["points"].get<int>(), 100) << p.dump();
-    for (const auto& ser : p["series"]) EXPECT_GE(ser["points"].get<int>(), 1) << p.dump();
+    // The main curve is drawn (long ones decimated to what can be seen, so not point for point).
+    EXPECT_GE(p["series"][0]["points"].get<int>(), 10) << p.dump();
     EXPECT_GT(p["width"].get<double>(), 300) << "the plot is not laid out visibly";
   }
-  const std::string titles = s["plots"].dump();
-  EXPECT_NE(titles.find("alpha_T"), std::string::npos);
-  EXPECT_NE(titles.find("p_res"), std::string::npos);
-  EXPECT_EQ(s["downloads_enabled"].size(), 3u) << s["downloads_enabled"].dump();
-  // The CSV download is the motion time histories (the columns of `series`).
+  EXPECT_NE(s["plots"].dump().find("αT"), std::string::npos);  // α with a subscript T
+
+  // The interactive charts (uPlot canvases), each overlaying the two runs.
+  ASSERT_GE(s["charts"].size(), 2u) << s["charts"].dump();
+  for (const auto& c : s["charts"]) EXPECT_TRUE(c["canvas"]) << c.dump();
+  EXPECT_EQ(s["charts"][0]["series"], 2) << "the α_T chart should overlay both runs";
+  EXPECT_EQ(s["charts"][1]["series"], 4) << "p and p_res of both runs";
+
+  // Figures are numbers to 4 significant digits with their units, not 16-digit floats.
+  ASSERT_FALSE(s["values"].empty());
+  bool with_unit = false;
+  for (const auto& v : s["values"]) {
+    const std::string text = v;
+    EXPECT_FALSE(std::regex_search(text, std::regex("[0-9]\\.[0-9]{6,}"))) << text;
+    with_unit = with_unit || std::regex_match(text, std::regex("[-0-9.e]+ (s|deg|deg/s)"));
+  }
+  EXPECT_TRUE(with_unit) << s["values"].dump();
+
+  // Every download is offered and the server renders each: CSV, PNG and PDF.
+  EXPECT_EQ(s["downloads_enabled"].size(), 5u) << s["downloads_enabled"].dump();
   ASSERT_TRUE(s["csv_header"].is_string()) << s.dump().substr(0, 300);
   EXPECT_EQ(s["csv_header"].get<std::string>().rfind("time_s,alpha_deg,beta_deg,alpha_t_deg", 0), 0u) << s["csv_header"];
-
-  // The screenshot is a PNG of the whole page.
-  std::ifstream png(shot, std::ios::binary);
-  ASSERT_TRUE(png) << "no screenshot at " << shot;
-  char sig[8] = {};
-  png.read(sig, 8);
-  EXPECT_EQ(std::string(sig, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  EXPECT_GT(s["extra"]["png"].get<double>(), 10000) << s["extra"];
+  EXPECT_GT(s["extra"]["pdf"].get<double>(), 5000) << s["extra"];
+  EXPECT_FALSE(s["progress"]["indeterminate"]);
   EXPECT_GT(s["screenshot"]["height"].get<int>(), 900);
+}
+
+TEST(UiPage, AJobShowsItsProgress) {
+  Server server;
+  const std::string mid = "document.body.dataset.state === \"running\" && rollresUi.progress && "
+                          "rollresUi.progress.done >= 1 && rollresUi.progress.done < rollresUi.progress.total";
+  const json s = browse(server, "#example=aerobee150", "job_progress",
+                        step(kReady, run_request_js("contours", slow_contours_request())) + final_state(mid));
+  ASSERT_FALSE(s.is_null());
+  EXPECT_EQ(s["state"], "running");
+  EXPECT_TRUE(s["job_url"].is_string());
+  EXPECT_FALSE(s["progress"]["indeterminate"]);
+  EXPECT_EQ(s["progress"]["max"], 10);
+  EXPECT_GE(s["progress"]["value"].get<double>(), 1);
+  EXPECT_NE(s["status"].get<std::string>().find("/10"), std::string::npos) << s["status"];
+}
+
+TEST(UiPage, ACancelledJobSaysSoAndStopsItsProgressBar) {
+  Server server;
+  const std::string running = "document.body.dataset.state === \"running\" && rollresUi.jobUrl && "
+                              "!document.getElementById(\"cancel\").disabled";
+  const json s = browse(server, "#example=aerobee150", "cancelled",
+                        step(kReady, run_request_js("contours", slow_contours_request())) +
+                            step(running, "document.getElementById(\"cancel\").click(); true") +
+                            final_state("document.body.dataset.state === \"cancelled\""));
+  ASSERT_FALSE(s.is_null());
+  EXPECT_EQ(s["state"], "cancelled");
+  EXPECT_NE(s["status"].get<std::string>().find("cancelled"), std::string::npos) << s["status"];
+  EXPECT_FALSE(s["progress"]["indeterminate"]) << "the progress bar keeps animating";
+}
+
+TEST(UiPage, AnErrorIsShownAtItsFieldAndTheProgressBarStops) {
+  Server server;
+  const std::string bad =
+      "var f = document.querySelector(\"[data-pointer=\\\"/vehicle/reference_diameter_m\\\"] input\"); f.value = \"-1\"; "
+      "f.dispatchEvent(new Event(\"change\")); document.getElementById(\"async\").checked = false; "
+      "document.getElementById(\"run\").click(); true";
+  const json s = browse(server, "#example=aerobee150&analysis=motion", "error",
+                        step(kReady, bad) + final_state("document.body.dataset.state === \"error\""));
+  ASSERT_FALSE(s.is_null());
+  EXPECT_EQ(s["state"], "error");
+  ASSERT_EQ(s["field_errors"].size(), 1u) << s["field_errors"].dump();
+  EXPECT_EQ(s["field_errors"][0]["pointer"], "/vehicle/reference_diameter_m");
+  EXPECT_FALSE(s["field_errors"][0]["text"].get<std::string>().empty());
+  EXPECT_TRUE(s["form_visible"]);
+  EXPECT_FALSE(s["progress"]["indeterminate"]) << "the progress bar keeps animating after the error";
+  EXPECT_EQ(s["progress"]["value"], 0);
+}
+
+TEST(UiPage, ANarrowWindowHasNoSidewaysScroll) {
+  Server server;
+  const json s = browse(server, "#example=aerobee150&analysis=motion&run=1&async=0", "narrow", "--width 420");
+  ASSERT_FALSE(s.is_null());
+  EXPECT_EQ(s["state"], "done") << s["status"];
+  EXPECT_LE(s["scroll_width"].get<int>(), s["inner_width"].get<int>() + 1) << "the page scrolls sideways";
+  EXPECT_GE(s["charts"].size(), 2u);
+  EXPECT_GE(s["plots"].size(), 5u);
 }
 
 }  // namespace

@@ -2,11 +2,14 @@
 """Drives headless Chromium over the DevTools protocol (--remote-debugging-pipe, standard
 library only) for tests/server/ui_page_test:
 
-    ui_browser.py URL SCREENSHOT.png [TIMEOUT_S]
+    ui_browser.py URL SCREENSHOT.png [TIMEOUT_S] [--width PX] [--step 'COND_JS;;ACTION_JS']...
+                  [--final COND_JS]
 
-loads URL, waits until the page's <body data-state> is "done" or "error", takes a full-page
-screenshot, and prints a JSON summary of what the page shows (the state, the status line,
-the plots and their series, uncaught exceptions). Exits non-zero, loudly, when Chromium cannot
+loads URL in a window PX wide (default 1200), for each --step waits until COND_JS is true and
+runs ACTION_JS, then waits until --final holds (default: <body data-state> is "done", "error"
+or "cancelled"), takes a full-page screenshot, and prints a JSON summary of what the page
+shows (the state, the status line, the form and its field errors, the charts, the plots and
+their series, the progress bar, the downloads, uncaught exceptions). Exits non-zero, loudly, when Chromium cannot
 be started or does not answer: the test must fail then, never skip."""
 import base64
 import json
@@ -46,7 +49,21 @@ SUMMARY_JS = r"""
     case_length: document.getElementById('case').value.length,
     result_keys: window.rollresUi && window.rollresUi.result ? Object.keys(window.rollresUi.result) : [],
     job_url: window.rollresUi ? window.rollresUi.jobUrl : null,
-    downloads_enabled: ['dl-json', 'dl-csv', 'dl-svg'].filter(id => !document.getElementById(id).disabled),
+    downloads_enabled: ['dl-json', 'dl-csv', 'dl-svg', 'dl-png', 'dl-pdf'].filter(id => !document.getElementById(id).disabled),
+    form_visible: !document.getElementById('form').hidden,
+    form_groups: q('#form > fieldset').map(f => f.querySelector('legend').textContent),
+    form_fields: q('#form .field').length,
+    form_units: q('#form .field .unit').map(u => u.textContent).filter((v, i, a) => a.indexOf(v) === i),
+    field_errors: q('#form .invalid').map(e => ({pointer: e.dataset.pointer,
+                                                 text: (e.querySelector('.field-error') || {}).textContent})),
+    charts: q('#charts .chart').map(c => ({title: c.querySelector('h3').textContent, series: Number(c.dataset.series),
+                                           canvas: !!c.querySelector('canvas')})),
+    values: q('#summary td.value').map(td => td.textContent),
+    progress: {value: document.getElementById('progress').value, max: document.getElementById('progress').max,
+               indeterminate: !document.getElementById('progress').hasAttribute('value')},
+    scroll_width: document.documentElement.scrollWidth, inner_width: window.innerWidth,
+    licence: (document.querySelector('.licence') || {}).textContent || '',
+    extra: {png: window.__png === undefined ? null : window.__png, pdf: window.__pdf === undefined ? null : window.__pdf},
   });
 })()
 """
@@ -131,12 +148,32 @@ class Browser:
         shutil.rmtree(self.profile, ignore_errors=True)
 
 
+FINAL = "['done', 'error', 'cancelled'].includes(document.body ? document.body.dataset.state : '')"
+
+
+def wait_for(b, session, cond, deadline):
+    while time.time() < deadline:
+        r = b.send("Runtime.evaluate", {"expression": "!!(" + cond + ")", "returnByValue": True}, session=session)
+        if r.get("result", {}).get("value"):
+            return True
+        time.sleep(0.1)
+    return False
+
+
 def main():
-    if len(sys.argv) < 3:
-        print("usage: ui_browser.py URL SCREENSHOT.png [TIMEOUT_S]", file=sys.stderr)
+    args = sys.argv[1:]
+    width, steps, final = 1200, [], FINAL
+    while "--width" in args:
+        i = args.index("--width"); width = int(args[i + 1]); del args[i:i + 2]
+    while "--step" in args:
+        i = args.index("--step"); steps.append(args[i + 1].split(";;", 1)); del args[i:i + 2]
+    while "--final" in args:
+        i = args.index("--final"); final = args[i + 1]; del args[i:i + 2]
+    if len(args) < 2:
+        print(__doc__, file=sys.stderr)
         return 2
-    url, shot = sys.argv[1], sys.argv[2]
-    timeout = float(sys.argv[3]) if len(sys.argv) > 3 else 180.0
+    url, shot = args[0], args[1]
+    timeout = float(args[2]) if len(args) > 2 else 180.0
     exe = shutil.which("chromium") or shutil.which("chromium-browser") or shutil.which("google-chrome")
     if not exe:
         print("ui_browser: Chromium is not installed (scripts/install-deps.sh installs it)", file=sys.stderr)
@@ -148,22 +185,28 @@ def main():
         b.send("Runtime.enable", session=session)
         b.send("Page.enable", session=session)
         b.send("Emulation.setDeviceMetricsOverride",
-               {"width": 1200, "height": 900, "deviceScaleFactor": 1, "mobile": False}, session=session)
+               {"width": width, "height": 900, "deviceScaleFactor": 1, "mobile": width < 700}, session=session)
         b.send("Page.navigate", {"url": url}, session=session)
         deadline = time.time() + timeout
-        state = ""
-        while time.time() < deadline:
-            r = b.send("Runtime.evaluate", {"expression": "document.body ? document.body.dataset.state : ''",
-                                            "returnByValue": True}, session=session)
-            state = r.get("result", {}).get("value", "")
-            if state in ("done", "error"):
+        steps_done = 0
+        for cond, action in steps:
+            if not wait_for(b, session, cond, deadline):
                 break
-            time.sleep(0.25)
+            r = b.send("Runtime.evaluate", {"expression": action, "awaitPromise": True, "returnByValue": True},
+                       session=session)
+            if "exceptionDetails" in r:
+                raise RuntimeError("step '" + action + "' failed: " + json.dumps(r["exceptionDetails"])[:600])
+            steps_done += 1
+        reached = steps_done == len(steps) and wait_for(b, session, final, deadline)
+        r = b.send("Runtime.evaluate", {"expression": "document.body ? document.body.dataset.state : ''",
+                                        "returnByValue": True}, session=session)
+        state = r.get("result", {}).get("value", "")
         r = b.send("Runtime.evaluate", {"expression": SUMMARY_JS, "returnByValue": True}, session=session)
         if "exceptionDetails" in r:
             raise RuntimeError("the summary script failed: " + json.dumps(r["exceptionDetails"])[:800])
         summary = json.loads(r["result"]["value"])
-        summary["timed_out"] = state not in ("done", "error")
+        summary["timed_out"] = not reached
+        summary["steps_done"] = steps_done
         # What "Download CSV" would save: the first line of the CSV rendering of the result.
         if state == "done":
             r = b.send("Runtime.evaluate", {"expression": "window.rollresUi.fetchRendering('text/csv').then(r => "
@@ -172,7 +215,7 @@ def main():
             summary["csv_header"] = r.get("result", {}).get("value")
         metrics = b.send("Page.getLayoutMetrics", session=session)
         size = metrics.get("cssContentSize") or metrics.get("contentSize")
-        width, height = min(int(size["width"]), 1600), min(int(size["height"]), 12000)
+        width, height = min(int(size["width"]), 1600), min(int(size["height"]), 16000)
         shotr = b.send("Page.captureScreenshot", {"format": "png", "captureBeyondViewport": True,
                                                    "clip": {"x": 0, "y": 0, "width": width, "height": height, "scale": 1}},
                        session=session, timeout=60)

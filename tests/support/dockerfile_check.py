@@ -1,0 +1,151 @@
+#!/usr/bin/python3
+"""Checks the Dockerfile's requirements without a Docker engine (none runs on these machines,
+and hadolint is in neither Debian nor npm). Parses the Dockerfile into stages and instructions
+and checks each requirement of the image, then checks the runtime package list against the
+shared libraries the built binary really needs (readelf NEEDED, resolved by ldd, owned per
+dpkg -S): each must be in `install-deps.sh --runtime` or a direct dependency of a package there.
+
+    dockerfile_check.py REPO_DIR ROLLRES_BINARY
+
+Prints one line per failed requirement and exits 1 when any failed."""
+import os
+import re
+import subprocess
+import sys
+
+BASE_PACKAGES = {"libc6", "libstdc++6", "libgcc-s1"}  # in every Debian image
+
+
+def instructions(path):
+    text = open(path).read()
+    text = re.sub(r"\\\n", " ", text)  # continuation lines
+    out = []
+    for line in text.splitlines():
+        line = line.strip()
+        if line and not line.startswith("#"):
+            word, _, rest = line.partition(" ")
+            out.append((word.upper(), rest.strip()))
+    return out
+
+
+def stages(ins):
+    out = []
+    for word, rest in ins:
+        if word == "FROM":
+            out.append({"from": rest, "ins": []})
+        elif out:
+            out[-1]["ins"].append((word, rest))
+    return out
+
+
+def packages(repo, mode):
+    env = dict(os.environ, INSTALL_DEPS_LIST="1")
+    r = subprocess.run(["bash", os.path.join(repo, "scripts/install-deps.sh"), mode], env=env,
+                       capture_output=True, text=True, check=True)
+    return set(r.stdout.split())
+
+
+def owner(path):
+    r = subprocess.run(["dpkg", "-S", os.path.realpath(path)], capture_output=True, text=True)
+    if r.returncode != 0:
+        r = subprocess.run(["dpkg", "-S", path], capture_output=True, text=True)
+    return r.stdout.split(":")[0].strip() if r.returncode == 0 else None
+
+
+def depends(pkg):
+    r = subprocess.run(["dpkg-query", "-W", "-f=${Depends},${Pre-Depends}", pkg], capture_output=True, text=True)
+    return {d.strip().split(" ")[0].split(":")[0] for alt in r.stdout.split(",") for d in alt.split("|") if d.strip()}
+
+
+def needed_libraries(binary):
+    """(soname, resolved path) of the binary's direct NEEDED entries."""
+    dyn = subprocess.run(["readelf", "-d", binary], capture_output=True, text=True, check=True).stdout
+    needed = re.findall(r"\(NEEDED\).*\[(.*)\]", dyn)
+    ldd = subprocess.run(["ldd", binary], capture_output=True, text=True, check=True).stdout
+    paths = dict(re.findall(r"^\s*(\S+) => (\S+)", ldd, re.M))
+    return [(n, paths.get(n)) for n in needed]
+
+
+def check(repo, binary):
+    failures = []
+    st = stages(instructions(os.path.join(repo, "Dockerfile")))
+    if len(st) < 2:
+        return ["the Dockerfile has no separate build and runtime stages"]
+    build, runtime = st[0], st[-1]
+    runs = lambda s: " ".join(r for w, r in s["ins"] if w == "RUN")  # noqa: E731
+    words = lambda s: [w for w, _ in s["ins"]]  # noqa: E731
+    # Runtime: only runtime libraries, a HEALTHCHECK on /livez, a non-root user.
+    if "install-deps.sh --runtime" not in runs(runtime):
+        failures.append("the runtime stage does not install with install-deps.sh --runtime")
+    if re.search(r"apt-get install|-dev\b|build-essential", runs(runtime)):
+        failures.append("the runtime stage installs build packages")
+    dev = [p for p in packages(repo, "--runtime") if p.endswith("-dev") or p in ("cmake", "build-essential", "npm")]
+    if dev:
+        failures.append("install-deps.sh --runtime lists build packages: " + " ".join(dev))
+    hc = [r for w, r in runtime["ins"] if w == "HEALTHCHECK"]
+    if not hc or "NONE" in hc[0].upper():
+        failures.append("the runtime stage has no HEALTHCHECK")
+    elif "rollres\", \"health\"" not in hc[0] and "/livez" not in hc[0]:
+        failures.append("the HEALTHCHECK does not ask /livez: " + hc[0])
+    users = [r for w, r in runtime["ins"] if w == "USER"]
+    if not users or users[-1] in ("root", "0"):
+        failures.append("the runtime stage runs as root")
+    elif "CMD" in words(runtime) and words(runtime).index("USER") > words(runtime).index("CMD"):
+        failures.append("USER comes after CMD")
+    if "--from=" not in " ".join(r for w, r in runtime["ins"] if w == "COPY"):
+        failures.append("the runtime stage does not take the binary from the build stage")
+    # Build: only the rollres target, without the test, benchmark and browser packages.
+    b = runs(build)
+    if "install-deps.sh --build" not in b:
+        failures.append("the build stage does not install with install-deps.sh --build")
+    for p in ("chromium", "clang", "python3-scipy", "libgtest-dev", "libbenchmark-dev"):
+        if p in packages(repo, "--build"):
+            failures.append("install-deps.sh --build installs " + p)
+    if not re.search(r"cmake --build \S+ --target rollres\b", b):
+        failures.append("the build stage does not build only the rollres target")
+    if "-DROLLRES_TESTS=OFF" not in b or "-DROLLRES_BENCH=OFF" not in b:
+        failures.append("the build stage configures the tests or benchmarks")
+    # Layers: no whole-tree COPY; what changes most comes last; docs and tests stay out.
+    copies = [r for w, r in build["ins"] if w == "COPY"]
+    for c in copies:
+        srcs = c.split()[:-1]
+        if "." in srcs or "./" in srcs:
+            failures.append("COPY of the whole tree (a doc edit rebuilds): COPY " + c)
+        for s in srcs:
+            if re.match(r"(docs|tests|bench|fuzz|README)", s):
+                failures.append("the build stage copies " + s)
+    order = [w for w, r in build["ins"]]
+    first_copy_src = next((i for i, (w, r) in enumerate(build["ins"]) if w == "COPY" and "install-deps" not in r), None)
+    deps_run = next((i for i, (w, r) in enumerate(build["ins"]) if w == "RUN" and "install-deps" in r), None)
+    if deps_run is None or first_copy_src is None or deps_run > first_copy_src:
+        failures.append("the package layer does not come before the sources")
+    ignore = open(os.path.join(repo, ".dockerignore")).read().split() if os.path.exists(os.path.join(repo, ".dockerignore")) else []
+    for p in ("docs/", "tests/", "README.md"):
+        if p not in ignore:
+            failures.append(".dockerignore does not keep out " + p)
+    del order
+    # The runtime packages cover every shared library the binary needs.
+    runtime_pkgs = packages(repo, "--runtime")
+    allowed = runtime_pkgs | BASE_PACKAGES
+    for p in runtime_pkgs:
+        allowed |= depends(p)
+    for soname, path in needed_libraries(binary):
+        pkg = owner(path) if path else None
+        if pkg is None:
+            failures.append("no Debian package owns " + soname)
+        elif pkg not in allowed:
+            failures.append(soname + " (" + pkg + ") is missing from install-deps.sh --runtime")
+    return failures
+
+
+def main():
+    failures = check(sys.argv[1], sys.argv[2])
+    for f in failures:
+        print("dockerfile_check: " + f)
+    if not failures:
+        print("dockerfile_check: every requirement holds")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
