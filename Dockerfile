@@ -19,6 +19,7 @@ RUN npm ci --prefix ui --no-audit --no-fund --ignore-scripts
 COPY CMakeLists.txt CMakePresets.json ./
 COPY cmake/ cmake/
 COPY core/ core/
+COPY import/ import/
 COPY api/ api/
 COPY examples/ examples/
 COPY openapi.yaml ./

@@ -11,6 +11,7 @@ build_pkgs=(
   build-essential cmake pkg-config ninja-build
   libeigen3-dev libsundials-dev nlohmann-json3-dev libcpp-httplib-dev
   libgtest-dev libgmock-dev libbenchmark-dev libsqlite3-dev
+  libzip-dev libpugixml-dev
   libcli11-dev librsvg2-dev
   clang libclang-rt-14-dev
   python3-scipy python3-numpy python3-pil fonts-dejavu-core
@@ -19,6 +20,7 @@ build_pkgs=(
 runtime_pkgs=(
   libsundials-cvode6 libsundials-kinsol6 libsundials-nvecserial6 libsundials-sunlinsol3 libsundials-sunmatrix4
   libcpp-httplib0.11 libsqlite3-0 ca-certificates librsvg2-2 libcairo2 fonts-dejavu-core
+  libzip4 libpugixml1v5
 )
 
 # What only the tests, benchmarks and fuzzing need (left out by --build).

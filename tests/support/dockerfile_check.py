@@ -114,6 +114,12 @@ def check(repo, binary):
         for s in srcs:
             if re.match(r"(docs|tests|bench|fuzz|README)", s):
                 failures.append("the build stage copies " + s)
+    # Every source directory or file the build reads (${PROJECT_SOURCE_DIR}/X in CMakeLists.txt) is copied.
+    cmake = open(os.path.join(repo, "CMakeLists.txt")).read()
+    copied = {src.rstrip("/") for c in copies for src in c.split()[:-1]}
+    for used in sorted(set(re.findall(r"\$\{PROJECT_SOURCE_DIR\}/([A-Za-z0-9_.-]+)", cmake))):
+        if used not in copied and os.path.exists(os.path.join(repo, used)):
+            failures.append("the build reads " + used + " but the build stage does not copy it")
     order = [w for w, r in build["ins"]]
     first_copy_src = next((i for i, (w, r) in enumerate(build["ins"]) if w == "COPY" and "install-deps" not in r), None)
     deps_run = next((i for i, (w, r) in enumerate(build["ins"]) if w == "RUN" and "install-deps" in r), None)
