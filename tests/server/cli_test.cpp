@@ -46,6 +46,23 @@ TEST(Cli, FormatCsvAndSvg) {
   ASSERT_EQ(svg.code, 0);
   EXPECT_EQ(svg.out.rfind("<svg", 0), 0u);
   EXPECT_EQ(sh("run motion " + kExample + " --format xml").code, 2);
+  // PNG and PDF through librsvg: a real PNG of the page's size (760 px wide at 2x) and a PDF.
+  const std::string png = ::testing::TempDir() + "/motion.png";
+  ASSERT_EQ(sh("run motion " + kExample + " --format png -o " + png).code, 0);
+  std::ifstream in(png, std::ios::binary);
+  std::string head(24, '\0');
+  in.read(head.data(), 24);
+  EXPECT_EQ(head.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  const auto be32 = [&](std::size_t at) {
+    return (unsigned(static_cast<unsigned char>(head[at])) << 24) | (unsigned(static_cast<unsigned char>(head[at + 1])) << 16) |
+           (unsigned(static_cast<unsigned char>(head[at + 2])) << 8) | unsigned(static_cast<unsigned char>(head[at + 3]));
+  };
+  EXPECT_EQ(be32(16), 1520u);  // IHDR width: 760 SVG px at scale 2
+  EXPECT_GT(be32(20), 1520u);  // five plots stacked
+  const Output pdf = sh("run motion " + kExample + " --format pdf");
+  ASSERT_EQ(pdf.code, 0);
+  EXPECT_EQ(pdf.out.rfind("%PDF-", 0), 0u);
+  EXPECT_NE(pdf.out.find("/Count 1"), std::string::npos);  // one page
 }
 
 TEST(Cli, InvalidCaseExitsTwoWithProblemJson) {

@@ -165,9 +165,19 @@ TEST_F(HttpErrors, WrongMediaTypesAre415And406) {
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 415);
   auto c = server_->client();
-  r = c.Post("/v1/motion", {{"Accept", "application/pdf"}}, minimal_case().dump(), "application/json");
+  r = c.Post("/v1/motion", {{"Accept", "application/xml"}}, minimal_case().dump(), "application/json");
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 406);
+  // The plots as PNG and PDF (librsvg) are representations like the others.
+  r = c.Post("/v1/motion", {{"Accept", "application/pdf"}}, minimal_case().dump(), "application/json");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200);
+  EXPECT_EQ(r->get_header_value("Content-Type"), "application/pdf");
+  EXPECT_EQ(r->body.rfind("%PDF-", 0), 0u);
+  r = c.Post("/v1/motion", {{"Accept", "image/png"}}, minimal_case().dump(), "application/json");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200);
+  EXPECT_EQ(r->body.rfind("\x89PNG\r\n\x1a\n", 0), 0u);
 }
 
 TEST_F(HttpErrors, AValidCaseIsComputedOrOnlyTheAnalysisOwnPartsAreMissing) {
