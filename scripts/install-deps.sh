@@ -14,11 +14,11 @@ build_pkgs=(
   libzip-dev libpugixml-dev
   libcli11-dev librsvg2-dev
   clang libclang-rt-14-dev
-  python3-scipy python3-numpy python3-pil fonts-dejavu-core
+  python3-scipy python3-numpy python3-pandas python3-pil fonts-dejavu-core
   curl chromium
 )
 runtime_pkgs=(
-  libsundials-cvode6 libsundials-kinsol6 libsundials-nvecserial6 libsundials-sunlinsol3 libsundials-sunmatrix4
+  libsundials-cvode6 libsundials-arkode5 libsundials-kinsol6 libsundials-nvecserial6 libsundials-sunlinsol3 libsundials-sunmatrix4
   libcpp-httplib0.11 libsqlite3-0 ca-certificates librsvg2-2 libcairo2 fonts-dejavu-core
   libzip4 libpugixml1v5
 )
