@@ -25,16 +25,20 @@ runtime_pkgs=(
 
 # What only the tests, benchmarks and fuzzing need (left out by --build).
 test_only_pkgs=(libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev python3-scipy python3-numpy
-  python3-pil curl chromium)
+  python3-pandas python3-pil curl chromium)
 
 if [[ "${1:-}" == "--runtime" ]]; then pkgs=("${runtime_pkgs[@]}"); else pkgs=("${build_pkgs[@]}"); fi
 if [[ "${1:-}" == "--build" ]]; then
   pkgs=()
   for p in "${build_pkgs[@]}"; do [[ " ${test_only_pkgs[*]} " == *" $p "* ]] || pkgs+=("$p"); done
 fi
-# The page's plotting library comes from npm at build time (ui/package-lock.json): Debian's
-# npm where no node is installed already.
-if [[ "${1:-}" != "--runtime" ]] && ! command -v npm >/dev/null; then pkgs+=(nodejs npm); fi
+# The page's plotting library comes from npm at build time (ui/package-lock.json; it works
+# with Debian's node 18 and npm 9): Debian's nodejs and npm where no node is installed, Debian's
+# npm where a node without npm is.
+if [[ "${1:-}" != "--runtime" ]]; then
+  if ! command -v node >/dev/null; then pkgs+=(nodejs npm)
+  elif ! command -v npm >/dev/null; then pkgs+=(npm); fi
+fi
 
 # INSTALL_DEPS_LIST=1: print the package list of this mode and stop (tests/support/dockerfile_check.py).
 if [[ -n "${INSTALL_DEPS_LIST:-}" ]]; then printf '%s\n' "${pkgs[@]}"; exit 0; fi

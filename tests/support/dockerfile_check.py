@@ -38,9 +38,11 @@ def stages(ins):
     return out
 
 
-def packages(repo, mode):
+def packages(repo, mode, path=None):
     env = dict(os.environ, INSTALL_DEPS_LIST="1")
-    r = subprocess.run(["bash", os.path.join(repo, "scripts/install-deps.sh"), mode], env=env,
+    if path is not None:
+        env["PATH"] = path
+    r = subprocess.run(["/bin/bash", os.path.join(repo, "scripts/install-deps.sh"), mode], env=env,
                        capture_output=True, text=True, check=True)
     return set(r.stdout.split())
 
@@ -101,6 +103,11 @@ def check(repo, binary):
     for p in ("chromium", "clang", "python3-scipy", "libgtest-dev", "libbenchmark-dev"):
         if p in packages(repo, "--build"):
             failures.append("install-deps.sh --build installs " + p)
+    # A Debian image (as a fresh CI machine) has no node: install-deps must bring Debian's.
+    for mode in ("--build", ""):
+        bare = packages(repo, mode, path="/nonexistent")
+        if not {"nodejs", "npm"} <= bare:
+            failures.append("install-deps.sh " + (mode or "(default)") + " without node installs no nodejs and npm")
     if not re.search(r"cmake --build \S+ --target rollres\b", b):
         failures.append("the build stage does not build only the rollres target")
     if "-DROLLRES_TESTS=OFF" not in b or "-DROLLRES_BENCH=OFF" not in b:
