@@ -58,6 +58,9 @@ FlexRequest read_request(const json& request, json* echo_out) {
                    : tol == "eps_intercept"  ? core::flex::ToleranceKind::eps_intercept
                                              : core::flex::ToleranceKind::delcg;
     out.shapes_reported = static_cast<int>(o.integer("shapes_reported", out.shapes_reported, 0, 50));
+    if (case_ok && !out.structure.segments.empty())
+      check_flex_mesh(out.structure, f, out.c.vehicle.reference_diameter_m, out.c.vehicle.propulsion.nozzle_x_m, errors,
+                      o.child("min_elements"));
     if (case_ok && it.time_s) {
       const core::FlightModel fm(out.c);
       if (*it.time_s < fm.t_begin() || *it.time_s > fm.t_end())
@@ -197,6 +200,64 @@ json passes_json(const core::flex::IterationResult& it) {
   return arr;
 }
 
+// RPM's resonant state at t, from the requested source (the linear trim, with a warning, when
+// the resonance analysis finds no trim).
+core::flex::ResonantState rigid_state(const FlexRequest& req, double t, json& warnings) {
+  if (req.iteration.rigid_state == core::flex::RigidStateSource::resonance) {
+    const auto r = core::flex::resonance_analysis_state(req.c, req.model, t, req.iteration.seed_p_res);
+    if (r.ok) return r.state;
+    warnings.push_back("the resonance analysis found no resonant trim (" + r.message + "); the linear trim was used");
+  }
+  return core::flex::linear_resonant_state(req.c, req.model, t, req.iteration.seed_p_res);
+}
+
+// What the user should know about the model behind the corrections.
+void model_warnings(const FlexRequest& req, const core::flex::FlexModel& fm, const core::flex::FlexCorrection& k,
+                    const core::flex::ResonantState& state, json& warnings) {
+  if (k.fins && !k.fins->applied) warnings.push_back(k.fins->message + "; dC_ld and dC_lp left at zero");
+  const auto& rp = fm.plane(core::flex::Plane::pitch).modes.rigid;
+  if (std::fabs(rp.mass_kg - state.condition.mass_kg) > 0.05 * state.condition.mass_kg)
+    warnings.push_back("the structure's mass (" + std::to_string(rp.mass_kg) + " kg) differs by more than 5% from the vehicle's at t (" +
+                       std::to_string(state.condition.mass_kg) + " kg)");
+  if (fm.default_distribution())
+    warnings.push_back("no normal_force_distribution given: C_Na is split into a nose lump and a fin lump (reconstructed)");
+  if (const double contrast = core::flex::stiffness_contrast(req.structure, fm.plane(core::flex::Plane::pitch).beam);
+      contrast > 1e6)
+    warnings.push_back("the stiffest elastic element (EI / length) is " + core::format_number(contrast, 3) +
+                       " times the softest joint spring: round-off in the stiffness matrix may cost the lowest modes "
+                       "their accuracy; declare very stiff segments rigid (segments[].rigid) or use fewer elements");
+  for (const auto& w : core::describe_clamps(state.condition.clamps)) warnings.push_back(w);
+}
+
+// The rigid properties, the bending modes of both planes and the twist modes.
+json all_modes_json(const FlexRequest& req, const core::flex::FlexModel& fm) {
+  const auto& rp = fm.plane(core::flex::Plane::pitch).modes.rigid;
+  const core::flex::TwistModes tw = core::flex::twist_modes(req.structure, req.flex.beam, 6);
+  json twist = json::array();
+  for (std::size_t i = 0; i < tw.omega_rad_s.size(); ++i)
+    twist.push_back({{"omega_rad_s", tw.omega_rad_s[i]}, {"frequency_hz", units::rad_s_to_hz(tw.omega_rad_s[i])},
+                     {"generalized_inertia_kg_m2", tw.generalized_inertia[i]}});
+  return {{"rigid", {{"mass_kg", rp.mass_kg}, {"x_cg_m", rp.x_cg_m}, {"pitch_inertia_kg_m2", rp.pitch_inertia_kg_m2}}},
+          {"station_m", fm.plane(core::flex::Plane::pitch).beam.station_m},
+          {"pitch", modes_json(fm.plane(core::flex::Plane::pitch), req.shapes_reported)},
+          {"yaw", modes_json(fm.plane(core::flex::Plane::yaw), req.shapes_reported)},
+          {"twist", std::move(twist)}};
+}
+
+json iteration_json(const core::flex::IterationResult& it, core::flex::ToleranceKind kind) {
+  using core::flex::ToleranceKind;
+  const char* units = kind == ToleranceKind::cg_offset || kind == ToleranceKind::delcg ? "m"
+                      : kind == ToleranceKind::c_m0_intercept                          ? "c_m0"
+                                                                                       : "rad";
+  return {{"status", it.status},
+          {"message", it.message},
+          {"converged_on", it.converged_on},
+          {"tolerance", core::flex::to_string(kind)},
+          {"tolerance_units", units},
+          {"time_s", it.time_s},
+          {"passes", passes_json(it)}};
+}
+
 class FlexAnalysis final : public Analysis {
  public:
   AnalysisInfo info() const override { return {"flex", "/v1/flex", "FLEXCOR elastic corrections", false}; }
@@ -207,8 +268,10 @@ class FlexAnalysis final : public Analysis {
     return canonical_request(request, std::move(echo));
   }
 
-  json run_shard(const json& normalized, std::size_t, const RunContext&) const override {
-    const FlexRequest req = read_request(normalized, nullptr);
+  json run_shard(const json& normalized, std::size_t, const RunContext& ctx) const override {
+    FlexRequest req = read_request(normalized, nullptr);
+    req.flex.cancel = ctx.cancel;  // a cancelled job or an abandoned request stops between eigensolutions
+    req.iteration.cancel = ctx.cancel;
     json warnings = json::array();
     std::optional<core::flex::FlexModel> built;
     try {
@@ -217,67 +280,30 @@ class FlexAnalysis final : public Analysis {
       throw ApiError(ErrorCode::invalid_case, "the structure has no free-free modes", {{"/vehicle/structure", e.what()}});
     }
     const core::flex::FlexModel& fm = *built;
+    if (fm.cancelled()) return cancelled_result();
     const auto res = core::flex::nominal_resonance_time(req.c, req.iteration.seed_p_res);
     const double t = req.iteration.time_s ? *req.iteration.time_s : res.time_s;
     if (!req.iteration.time_s && !res.crossed)
       warnings.push_back("the spin p_ss never reaches p_res; FLEXCOR is evaluated at the closest approach (p_ss/p_res = " +
                          std::to_string(res.closest_ratio) + ")");
-    core::flex::ResonantState state;
-    if (req.iteration.rigid_state == core::flex::RigidStateSource::resonance) {
-      const auto r = core::flex::resonance_analysis_state(req.c, req.model, t, req.iteration.seed_p_res);
-      if (r.ok) state = r.state;
-      else warnings.push_back("the resonance analysis found no resonant trim (" + r.message + "); the linear trim was used");
-      if (!r.ok) state = core::flex::linear_resonant_state(req.c, req.model, t, req.iteration.seed_p_res);
-    } else {
-      state = core::flex::linear_resonant_state(req.c, req.model, t, req.iteration.seed_p_res);
-    }
+    const core::flex::ResonantState state = rigid_state(req, t, warnings);
     core::flex::FlexCorrection k = fm.correct(state.condition, req.c.asymmetries, state.gamma);
-    if (k.fins && !k.fins->applied) warnings.push_back(k.fins->message + "; dC_ld and dC_lp left at zero");
-    const auto& rp = fm.plane(core::flex::Plane::pitch).modes.rigid;
-    if (std::fabs(rp.mass_kg - state.condition.mass_kg) > 0.05 * state.condition.mass_kg)
-      warnings.push_back("the structure's mass (" + std::to_string(rp.mass_kg) + " kg) differs by more than 5% from the vehicle's at t (" +
-                         std::to_string(state.condition.mass_kg) + " kg)");
-    if (fm.default_distribution())
-      warnings.push_back("no normal_force_distribution given: C_Na is split into a nose lump and a fin lump (reconstructed)");
-    if (const double contrast = core::flex::stiffness_contrast(req.structure, fm.plane(core::flex::Plane::pitch).beam);
-        contrast > 1e6)
-      warnings.push_back("the stiffest elastic element (EI / length) is " + core::format_number(contrast, 3) +
-                         " times the softest joint spring: round-off in the stiffness matrix may cost the lowest modes "
-                         "their accuracy; declare very stiff segments rigid (segments[].rigid) or use fewer elements");
-    for (const auto& w : core::describe_clamps(state.condition.clamps)) warnings.push_back(w);
-    const core::flex::TwistModes tw = core::flex::twist_modes(req.structure, req.flex.beam, 6);
-    json twist = json::array();
-    for (std::size_t i = 0; i < tw.omega_rad_s.size(); ++i)
-      twist.push_back({{"omega_rad_s", tw.omega_rad_s[i]}, {"frequency_hz", units::rad_s_to_hz(tw.omega_rad_s[i])},
-                       {"generalized_inertia_kg_m2", tw.generalized_inertia[i]}});
+    if (k.status == core::flex::FlexStatus::cancelled) return cancelled_result();
+    model_warnings(req, fm, k, state, warnings);
+    if (ctx.cancel && ctx.cancel->load()) return cancelled_result();
     json result = {
         {"status", core::flex::to_string(k.status)},
         {"message", k.message.empty() ? "elastic corrections at the resonant state" : k.message},
         {"resonance", {{"time_s", t}, {"crossed", res.crossed}, {"closest_p_ss_over_p_res", res.closest_ratio}}},
         {"rigid_state", state_json(state)},
-        {"modes",
-         {{"rigid", {{"mass_kg", rp.mass_kg}, {"x_cg_m", rp.x_cg_m}, {"pitch_inertia_kg_m2", rp.pitch_inertia_kg_m2}}},
-          {"station_m", fm.plane(core::flex::Plane::pitch).beam.station_m},
-          {"pitch", modes_json(fm.plane(core::flex::Plane::pitch), req.shapes_reported)},
-          {"yaw", modes_json(fm.plane(core::flex::Plane::yaw), req.shapes_reported)},
-          {"twist", std::move(twist)}}},
+        {"modes", all_modes_json(req, fm)},
         {"correction", correction_json(k, fm, state.condition)},
     };
     if (req.iterate) {
       const core::flex::IterationResult it = core::flex::iterate_rpm_flexcor(req.c, req.model, fm, req.iteration);
+      if (it.status == "cancelled") return cancelled_result();
       for (const auto& w : it.warnings) warnings.push_back(w);
-      result["iteration"] = {{"status", it.status},
-                             {"message", it.message},
-                             {"converged_on", it.converged_on},
-                             {"tolerance", core::flex::to_string(req.iteration.tolerance)},
-                             {"tolerance_units", req.iteration.tolerance == core::flex::ToleranceKind::cg_offset ||
-                                                         req.iteration.tolerance == core::flex::ToleranceKind::delcg
-                                                     ? "m"
-                                                 : req.iteration.tolerance == core::flex::ToleranceKind::c_m0_intercept
-                                                     ? "c_m0"
-                                                     : "rad"},
-                             {"time_s", it.time_s},
-                             {"passes", passes_json(it)}};
+      result["iteration"] = iteration_json(it, req.iteration.tolerance);
     }
     result["warnings"] = std::move(warnings);
     return result;
@@ -285,8 +311,19 @@ class FlexAnalysis final : public Analysis {
 
   std::string svg(const json& result) const override { return plots::flex_svg(result); }
 
+ private:
+  // A cancelled run keeps nothing worth returning (a job discards a cancelled shard; an
+  // abandoned synchronous request has no reader): the outcome only.
+  static json cancelled_result() {
+    return {{"status", "cancelled"}, {"message", "the FLEXCOR run was cancelled before it finished"}, {"warnings", json::array()}};
+  }
+
+ public:
+
   // The solved deflection, one row per node: station_m, v_m, w_m.
   std::string csv(const json& result) const override {
+    if (!result.contains("correction"))
+      throw ApiError(ErrorCode::not_acceptable, "no deflection to render: " + result.value("message", std::string()));
     const json& c = result.at("correction");
     if (!c.contains("deflection"))
       throw ApiError(ErrorCode::not_acceptable, "no deflection to render: " + c.value("message", std::string()));
