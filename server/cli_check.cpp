@@ -48,16 +48,32 @@ std::string trim(std::string s) {
   return s;
 }
 
-// POST /v1/checks on a running server. A transport failure is a 503-like reply of our own.
+// The token of a token file written as the server's --auth-token-file is: the first line
+// that is neither blank nor a '#' comment, without its surrounding blanks. Empty when none.
+std::string first_token(const std::string& text) {
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    const std::size_t a = line.find_first_not_of(" \t\r");
+    if (a == std::string::npos || line[a] == '#') continue;
+    return line.substr(a, line.find_last_not_of(" \t\r") + 1 - a);
+  }
+  return "";
+}
+
+// POST /v1/checks on a running server. A transport failure is a 503-like reply of our own;
+// an unusable token file a 400-like one (a usage error, exit 2).
 api::Reply post_to_server(const CheckOptions& o, const std::string& body) {
-  std::string token;
-  if (!o.token_file.empty() && !read_input(o.token_file, &token))
-    return {400, "text/plain", "cannot read the token file " + o.token_file};
+  std::string text, token;
+  if (!o.token_file.empty()) {
+    if (!read_input(o.token_file, &text)) return {400, "text/plain", "cannot read the token file " + o.token_file};
+    token = first_token(text);
+    if (token.empty()) return {400, "text/plain", "the token file " + o.token_file + " holds no token"};
+  }
   httplib::Client cli(o.server);
   cli.set_connection_timeout(10);
   cli.set_read_timeout(3600);
   httplib::Headers headers{{"Accept", "application/json"}};
-  if (!token.empty()) headers.emplace("Authorization", "Bearer " + trim(token));
+  if (!token.empty()) headers.emplace("Authorization", "Bearer " + token);
   const auto r = cli.Post("/v1/checks", headers, body, "application/json");
   if (!r) return {503, "text/plain", "no answer from " + o.server + " (" + httplib::to_string(r.error()) + ")"};
   return {r->status, r->get_header_value("Content-Type"), r->body};
@@ -102,7 +118,10 @@ int run_check(const CheckOptions& o) {
   if (reply.status != 200) {
     // An invalid design (4xx: the problem names every offending field), or no server answer.
     const std::string why = problem_text(reply);
-    std::cerr << "rollres check: " << suite << (reply.status < 500 ? " is not a valid design: " : " was not checked: ")
+    const bool refused = reply.status == 401 || reply.status == 403;  // the token, not the design
+    std::cerr << "rollres check: " << suite
+              << (refused ? " was not checked, the server refused the request: "
+                          : reply.status < 500 ? " is not a valid design: " : " was not checked: ")
               << why << "\n";
     write_check_junit_error(o.junit, o.design, why);
     return reply.status < 500 ? 2 : 1;

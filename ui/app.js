@@ -32,16 +32,34 @@ async function problemText(resp) {
     ui.problem = p;
     let s = resp.status + " " + (p.title || "") + (p.detail ? ": " + p.detail : "");
     if (Array.isArray(p.errors)) s += "\n" + p.errors.map((e) => (e.pointer || "/") + ": " + e.detail).join("\n");
-    return s;
+    return s + tokenHint(resp.status);
   } catch (e) {
-    return resp.status + " " + text.slice(0, 400);
+    return resp.status + " " + text.slice(0, 400) + tokenHint(resp.status);
   }
 }
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
+// Every request to the API goes through here: with the server's --auth-token-file, /v1/*
+// needs `Authorization: Bearer <token>`, taken from the token field (kept for this tab only,
+// in sessionStorage). A 401 points at the field.
+function apiFetch(url, init) {
+  const opts = Object.assign({}, init || {});
+  opts.headers = Object.assign({}, opts.headers || {});
+  const token = $("token").value.trim();
+  if (token) opts.headers.Authorization = "Bearer " + token;
+  return fetch(url, opts).then((r) => {
+    ui.unauthorized = r.status === 401;
+    $("token-row").classList.toggle("needed", r.status === 401);
+    return r;
+  });
+}
+function tokenHint(status) {
+  return status === 401 ? "\nThis server needs an API token: enter it in the token field at the top and try again." : "";
+}
+
 // ---- examples and analyses ---------------------------------------------------------------
 async function loadExamples() {
-  const r = await fetch("/v1/examples", { headers: { Accept: "application/json" } });
+  const r = await apiFetch("/v1/examples", { headers: { Accept: "application/json" } });
   if (!r.ok) throw new Error("GET /v1/examples: " + (await problemText(r)));
   const j = await r.json();
   const list = Array.isArray(j) ? j : (j.examples || j.items || []);
@@ -59,7 +77,7 @@ async function loadExamples() {
   return names;
 }
 async function loadExample(name) {
-  const r = await fetch("/v1/examples/" + encodeURIComponent(name), { headers: { Accept: "application/json" } });
+  const r = await apiFetch("/v1/examples/" + encodeURIComponent(name), { headers: { Accept: "application/json" } });
   if (!r.ok) throw new Error("GET /v1/examples/" + name + ": " + (await problemText(r)));
   const text = await r.text();
   try { $("case").value = JSON.stringify(JSON.parse(text), null, 2); } catch (e) { $("case").value = text; }
@@ -108,7 +126,7 @@ async function run() {
   const headers = { "Content-Type": "application/json", Accept: "application/json" };
   if (asJob) headers.Prefer = "respond-async";
   let r;
-  try { r = await fetch(a.path, { method: "POST", headers, body }); } catch (e) { fail("POST " + a.path + ": " + e.message); return; }
+  try { r = await apiFetch(a.path, { method: "POST", headers, body }); } catch (e) { fail("POST " + a.path + ": " + e.message); return; }
   if (r.status === 202) {
     let loc = r.headers.get("Location");
     const text = await r.text();
@@ -129,7 +147,7 @@ async function poll(loc) {
   let delay = 200;
   for (;;) {
     let r;
-    try { r = await fetch(loc, { headers: { Accept: "application/json" } }); } catch (e) { fail("GET " + loc + ": " + e.message); return; }
+    try { r = await apiFetch(loc, { headers: { Accept: "application/json" } }); } catch (e) { fail("GET " + loc + ": " + e.message); return; }
     if (!r.ok) { fail(await problemText(r)); return; }
     const job = await r.json();
     const state = job.state || state;
@@ -142,7 +160,7 @@ async function poll(loc) {
     setState("running", "job " + (state || "?") + frac);
     if (state === "succeeded" || state === "cancelled") {
       $("cancel").disabled = true;
-      const rr = await fetch(resultUrl, { headers: { Accept: "application/json" } });
+      const rr = await apiFetch(resultUrl, { headers: { Accept: "application/json" } });
       if (!rr.ok) {
         if (state !== "cancelled") { fail(await problemText(rr)); return; }
         ui.cancelled = true;
@@ -167,7 +185,7 @@ async function poll(loc) {
 async function cancelJob() {
   if (!ui.jobUrl) return;
   $("cancel").disabled = true;
-  const r = await fetch(ui.jobUrl, { method: "DELETE" });
+  const r = await apiFetch(ui.jobUrl, { method: "DELETE" });
   if (!r.ok && r.status !== 202 && r.status !== 204) $("dl-status").textContent = "cancel: " + (await problemText(r));
 }
 
@@ -176,9 +194,9 @@ async function cancelJob() {
 async function fetchRendering(accept, asBlob) {
   let r;
   if (ui.jobUrl) {
-    r = await fetch(ui.resultUrl || ui.jobUrl + "/result", { headers: { Accept: accept } });
+    r = await apiFetch(ui.resultUrl || ui.jobUrl + "/result", { headers: { Accept: accept } });
   } else {
-    r = await fetch(ui.analysis.path, { method: "POST", headers: { "Content-Type": "application/json", Accept: accept }, body: ui.body });
+    r = await apiFetch(ui.analysis.path, { method: "POST", headers: { "Content-Type": "application/json", Accept: accept }, body: ui.body });
   }
   const type = r.headers.get("Content-Type") || "";
   if (r.ok && type.indexOf(accept.split(";")[0]) === 0) return asBlob ? { blob: await r.blob() } : { text: await r.text() };
@@ -317,9 +335,15 @@ async function start() {
   $("clear-runs").addEventListener("click", () => { ui.runs = []; drawCharts(); });
   window.addEventListener("resize", () => { if (ui.runs && ui.runs.length) drawCharts(); });
   ui.charts = [];
+  $("token").value = sessionStorage.getItem("rollres-token") || "";
+  $("token").addEventListener("change", () => {
+    sessionStorage.setItem("rollres-token", $("token").value.trim());
+    if (ui.state === "error" && ui.unauthorized && !ui.examplesListed) location.reload();  // start again, with it
+  });
   fetch("/livez").then((r) => r.json()).then((j) => { if (j && j.version) $("version").textContent = "v" + j.version; }).catch(() => {});
   let names = [];
   try { names = await loadExamples(); } catch (e) { fail(e.message); return; }
+  ui.examplesListed = true;
   const params = new URLSearchParams(location.hash.slice(1));
   const wanted = params.get("example");
   if (wanted && wanted !== "none" && names.indexOf(wanted) < 0) { fail("no example named " + wanted); return; }

@@ -1,7 +1,7 @@
 // The web page at /ui in headless Chromium, against a real `rollres serve` on a free port, in
 // every state a user meets: empty, an example loaded (the form), a run (charts, figures,
 // downloads, an overlay of a second run), a job with progress, an error shown at its field, a
-// cancelled job, and a narrow window. Each state's screenshot is kept in artifacts/ui_*.png and
+// cancelled job, a narrow window, and a server that asks for a bearer token. Each state's screenshot is kept in artifacts/ui_*.png and
 // the page's elements are checked for presence (not pixels). If Chromium cannot run, these
 // tests FAIL (they never skip).
 #include <gtest/gtest.h>
@@ -15,6 +15,7 @@
 #include <fstream>
 #include <regex>
 #include <thread>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -24,21 +25,29 @@ namespace {
 
 using json = nlohmann::json;
 
-// `rollres serve --port 0 --port-file F --data-dir D`, stopped with SIGTERM at the end.
+// `rollres serve --port 0 --port-file F --data-dir D` in a directory of its own, stopped with
+// SIGTERM at the end; with a token, the server runs with --auth-token-file holding it.
 class Server {
  public:
-  Server() {
+  explicit Server(const std::string& token = "") {
     char dir[] = "/tmp/rollres_ui_test_XXXXXX";
     if (!mkdtemp(dir)) throw std::runtime_error("mkdtemp failed");
     dir_ = dir;
-    const std::string port_file = dir_ + "/port";
+    const std::string port_file = dir_ + "/port", data = dir_ + "/data", log = dir_ + "/server.log";
+    std::vector<std::string> args = {ROLLRES_BINARY, "serve", "--host", "127.0.0.1", "--port", "0", "--port-file",
+                                     port_file, "--data-dir", data, "--workers", "1"};
+    if (!token.empty()) {
+      std::ofstream(dir_ + "/tokens") << "# the page's test\n" << token << "\n";
+      args.insert(args.end(), {"--auth-token-file", dir_ + "/tokens"});
+    }
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
     pid_ = fork();
     if (pid_ == 0) {
-      const std::string data = dir_ + "/data", log = dir_ + "/server.log";
       FILE* f = std::freopen(log.c_str(), "w", stderr);
       (void)f;
-      execl(ROLLRES_BINARY, ROLLRES_BINARY, "serve", "--host", "127.0.0.1", "--port", "0", "--port-file",
-            port_file.c_str(), "--data-dir", data.c_str(), "--workers", "1", static_cast<char*>(nullptr));
+      execv(ROLLRES_BINARY, argv.data());
       _exit(127);
     }
     for (int i = 0; i < 300 && port_ == 0; ++i) {
@@ -76,6 +85,7 @@ class Server {
   }
   int port() const { return port_; }
   std::string url(const std::string& path) const { return "http://127.0.0.1:" + std::to_string(port_) + path; }
+  const std::string& dir() const { return dir_; }  // this test's own: /tmp is shared by every test process
 
  private:
   std::string dir_;
@@ -112,7 +122,7 @@ json browse(const Server& server, const std::string& hash, const std::string& na
   const std::string shot = artifacts + "/ui_" + name + ".png";
   std::remove(shot.c_str());
   int status = 0;
-  const std::string err_path = ::testing::TempDir() + "/rollres_ui_browser_" + name + ".err";
+  const std::string err_path = server.dir() + "/ui_browser_" + name + ".err";
   const std::string cmd = std::string("/usr/bin/python3 ") + ROLLRES_SOURCE_DIR + "/tests/support/ui_browser.py '" +
                           server.url("/ui" + hash) + "' '" + shot + "' 150 " + extra;
   const std::string out = rollres::testing::run_command(cmd + " 2>'" + err_path + "'", &status);
@@ -295,6 +305,33 @@ TEST(UiPage, ANarrowWindowHasNoSidewaysScroll) {
   EXPECT_LE(s["scroll_width"].get<int>(), s["inner_width"].get<int>() + 1) << "the page scrolls sideways";
   EXPECT_GE(s["charts"].size(), 2u);
   EXPECT_GE(s["plots"].size(), 5u);
+}
+
+// A server with --auth-token-file: the page loads (it is open), its API calls answer 401 and
+// the page says to enter the token at the token field; once entered, the page starts again
+// with it and runs (every call, the downloads too, carries the token).
+TEST(UiPage, AServerWithATokenAsksForItAtTheTokenField) {
+  Server server("ui-test-token.1");
+  const std::string enter =
+      "window.name = JSON.stringify({status: document.getElementById(\"status\").textContent, "
+      "needed: document.getElementById(\"token-row\").classList.contains(\"needed\")}); "
+      "var t = document.getElementById(\"token\"); t.value = \"ui-test-token.1\"; "
+      "t.dispatchEvent(new Event(\"change\")); true";
+  const std::string csv =
+      "rollresUi.fetchRendering(\"text/csv\").then(r => { window.__png = r.text ? r.text.length : r.error; return true; })";
+  const json s = browse(server, "#example=aerobee150&analysis=motion&run=1&async=0", "token",
+                        step("document.body.dataset.state === \"error\" && rollresUi.unauthorized", enter) +
+                            step("document.body.dataset.state === \"done\"", csv) +
+                            final_state("window.__png !== undefined"));
+  ASSERT_FALSE(s.is_null());
+  const json before = json::parse(s["window_name"].get<std::string>());
+  EXPECT_NE(before["status"].get<std::string>().find("401"), std::string::npos) << before;
+  EXPECT_NE(before["status"].get<std::string>().find("token field"), std::string::npos) << before;
+  EXPECT_TRUE(before["needed"]) << "the token field is not marked";
+  EXPECT_EQ(s["state"], "done") << s["status"];
+  EXPECT_FALSE(s["token_needed"]);
+  EXPECT_GE(s["plots"].size(), 5u);
+  EXPECT_GT(s["extra"]["png"].get<double>(), 1000) << "the CSV download (with the token): " << s["extra"];
 }
 
 }  // namespace

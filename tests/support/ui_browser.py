@@ -63,6 +63,8 @@ SUMMARY_JS = r"""
                indeterminate: !document.getElementById('progress').hasAttribute('value')},
     scroll_width: document.documentElement.scrollWidth, inner_width: window.innerWidth,
     licence: (document.querySelector('.licence') || {}).textContent || '',
+    window_name: window.name,
+    token_needed: document.getElementById('token-row').classList.contains('needed'),
     extra: {png: window.__png === undefined ? null : window.__png, pdf: window.__pdf === undefined ? null : window.__pdf},
   });
 })()
@@ -153,7 +155,12 @@ FINAL = "['done', 'error', 'cancelled'].includes(document.body ? document.body.d
 
 def wait_for(b, session, cond, deadline):
     while time.time() < deadline:
-        r = b.send("Runtime.evaluate", {"expression": "!!(" + cond + ")", "returnByValue": True}, session=session)
+        try:
+            r = b.send("Runtime.evaluate", {"expression": "!!(" + cond + ")", "returnByValue": True}, session=session)
+        except RuntimeError as e:  # the page is navigating (a step reloaded it): ask the new one
+            if "context" not in str(e).lower():
+                raise
+            r = {}
         if r.get("result", {}).get("value"):
             return True
         time.sleep(0.1)
