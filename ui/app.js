@@ -102,6 +102,7 @@ function describeAnalysis() {
   $("analysis-summary").textContent = a.summary + (a.always_job ? " (always runs as a job)" : "");
   $("async").disabled = a.always_job;
   if (a.always_job) $("async").checked = true;
+  if (!$("form").hidden) renderForm();  // this analysis's own options
 }
 
 // ---- running ---------------------------------------------------------------------------------

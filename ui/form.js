@@ -1,10 +1,26 @@
-// ---- the case as a form (FORM_SCHEMA: openapi.yaml's CaseRequest, read at build time) --------
+// ---- the case as a form (FORM_SCHEMA: each analysis's request from openapi.yaml, read at build
+// time: {parts, requests: {path: [SI, US]}}) ------------------------------------------------------
 // Every scalar field is an input with its unit (from the field name's suffix), default and
-// bounds; tables and alternatives stay in the JSON view. The JSON text is the one truth: the
-// form writes into it on every edit and is redrawn from it when shown.
-const UNITS = [["_kg_m2", "kg·m²"], ["_deg_s", "deg/s"], ["_kg_s", "kg/s"], ["_m_s", "m/s"], ["_per_rad", "1/rad"],
-               ["_m2", "m²"], ["_deg", "deg"], ["_rad", "rad"], ["_kg", "kg"], ["_pa", "Pa"], ["_hz", "Hz"],
-               ["_n", "N"], ["_s", "s"], ["_m", "m"], ["_percent", "%"]];
+// bounds; tables and alternatives stay in the JSON view. The fields are those of the chosen
+// analysis's request (its own options too), in the case's unit system ("units": "us" shows
+// the US customary names). The JSON text is the one truth: the form writes into it on every
+// edit and is redrawn from it when shown.
+const UNITS = [["_n_m_per_rad", "N·m/rad"], ["_in_lbf_per_rad", "in·lbf/rad"], ["_n_m_rad", "N·m/rad"],
+               ["_in_lbf_rad", "in·lbf/rad"], ["_n_per_m", "N/m"], ["_lbf_per_in", "lbf/in"], ["_n_m2", "N·m²"],
+               ["_lbf_in2", "lbf·in²"], ["_kg_m2", "kg·m²"], ["_slug_ft2", "slug·ft²"], ["_kg_m", "kg/m"],
+               ["_lbm_in", "lbm/in"], ["_deg_s", "deg/s"], ["_kg_s", "kg/s"], ["_lbm_s", "lbm/s"], ["_m_s", "m/s"],
+               ["_ft_s", "ft/s"], ["_n_s", "N·s"], ["_lbf_s", "lbf·s"], ["_in_lbf", "in·lbf"], ["_per_rad", "1/rad"],
+               ["_m2", "m²"], ["_in2", "in²"], ["_deg", "deg"], ["_rad", "rad"], ["_kg", "kg"], ["_lbm", "lbm"],
+               ["_pa", "Pa"], ["_psf", "psf"], ["_hz", "Hz"], ["_nm", "N·m"], ["_lbf", "lbf"], ["_n", "N"],
+               ["_s", "s"], ["_ft", "ft"], ["_in", "in"], ["_m", "m"], ["_percent", "%"]];
+// The form description of a request: the analysis's SI or US request, its parts resolved.
+function requestSchema(path, us) {
+  const alternatives = FORM_SCHEMA.requests[path] || Object.values(FORM_SCHEMA.requests)[0];
+  const props = alternatives[us && alternatives.length > 1 ? 1 : 0];
+  const properties = {};
+  for (const [name, i] of Object.entries(props)) properties[name] = FORM_SCHEMA.parts[i];
+  return { type: "object", properties };
+}
 function unitOf(name) {
   for (const [suffix, unit] of UNITS) if (name.endsWith(suffix)) return { label: name.slice(0, -suffix.length), unit };
   return { label: name, unit: "" };
@@ -31,8 +47,9 @@ function readCase() { try { return JSON.parse($("case").value || "{}"); } catch 
 function boundsText(s) {
   const parts = [];
   if (s.default !== undefined) parts.push("default " + (typeof s.default === "number" ? formatNumber(s.default) : JSON.stringify(s.default)));
-  const lo = s.minimum !== undefined ? "≥ " + s.minimum : s.exclusiveMinimum !== undefined ? "> " + s.exclusiveMinimum : "";
-  const hi = s.maximum !== undefined ? "≤ " + s.maximum : s.exclusiveMaximum !== undefined ? "< " + s.exclusiveMaximum : "";
+  const f = formatNumber;  // a US bound is a converted SI one (39.37007874 in): 4 digits
+  const lo = s.minimum !== undefined ? "≥ " + f(s.minimum) : s.exclusiveMinimum !== undefined ? "> " + f(s.exclusiveMinimum) : "";
+  const hi = s.maximum !== undefined ? "≤ " + f(s.maximum) : s.exclusiveMaximum !== undefined ? "< " + f(s.exclusiveMaximum) : "";
   if (lo || hi) parts.push([lo, hi].filter(Boolean).join(", "));
   return parts.join(" · ");
 }
@@ -129,7 +146,9 @@ function renderForm() {
   box.innerHTML = "";
   const c = readCase();
   if (c === null) { box.textContent = "The JSON view holds no valid JSON: fix it there first."; return; }
-  for (const [name, s] of Object.entries(FORM_SCHEMA.properties || {})) box.appendChild(groupFor(name, s, c[name], [name]));
+  const schema = requestSchema(currentAnalysis().path, c.units === "us");
+  ui.formSystem = c.units === "us" ? "us" : "si";
+  for (const [name, s] of Object.entries(schema.properties)) box.appendChild(groupFor(name, s, c[name], [name]));
   ui.formFields = box.querySelectorAll(".field").length;
 }
 function editField(path, value) {
@@ -137,6 +156,7 @@ function editField(path, value) {
   if (c === null) return;
   setAt(c, path, value);
   $("case").value = JSON.stringify(c, null, 2);
+  if (path.length === 1 && path[0] === "units") { renderForm(); return; }  // the other system's fields
   const f = document.querySelector('[data-pointer="' + pointerOf(path) + '"]');
   if (f) { f.classList.remove("invalid"); const e = f.querySelector(".field-error"); if (e) e.textContent = ""; }
 }

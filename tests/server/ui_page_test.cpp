@@ -169,7 +169,7 @@ TEST(UiPage, EmptyShowsTheFormWithNothingToDownload) {
   const json s = browse(server, "#example=none", "empty", final_state(kReady));
   ASSERT_FALSE(s.is_null());
   EXPECT_TRUE(s["form_visible"]);
-  EXPECT_EQ(s["form_groups"], json({"vehicle", "asymmetries", "trajectory", "options"}));
+  EXPECT_EQ(s["form_groups"], json({"units", "vehicle", "asymmetries", "trajectory", "options"}));
   EXPECT_GT(s["form_fields"].get<int>(), 20);
   EXPECT_EQ(s["case_length"], 0);
   EXPECT_TRUE(s["downloads_enabled"].empty());
@@ -186,6 +186,35 @@ TEST(UiPage, AnExampleLoadedFillsTheFormWithUnitsAndBounds) {
   EXPECT_GT(s["form_fields"].get<int>(), 50);
   for (const char* unit : {"(m)", "(deg)", "(kg·m²)", "(1/rad)"})
     EXPECT_NE(s["form_units"].dump().find(unit), std::string::npos) << unit << " in " << s["form_units"];
+  // The form is the chosen analysis's request: motion's own options are fields.
+  const std::string pointers = s["form_pointers"].dump();
+  for (const char* p : {"\"/options/t_end_s\"", "\"/options/alpha_t_limit_deg\"", "\"/vehicle/reference_diameter_m\""})
+    EXPECT_NE(pointers.find(p), std::string::npos) << p << " in " << pointers;
+  EXPECT_EQ(s["form_system"], "si");
+}
+
+// Another analysis shows its own options; a case switched to US customary units ("units":
+// "us" in the form) shows the US names and units.
+TEST(UiPage, TheFormFollowsTheAnalysisAndTheUnitSystem) {
+  Server server;
+  const std::string to_us =
+      "document.getElementById(\"analysis\").value = \"contours\"; describeAnalysis(); "
+      "window.name = JSON.stringify(Array.from(document.querySelectorAll(\"#form .field\")).map(f => f.dataset.pointer)); "
+      "var f = document.querySelector(\"[data-pointer=\\\"/units\\\"] select\"); f.value = JSON.stringify(\"us\"); "
+      "f.dispatchEvent(new Event(\"change\")); window.__png = 1; true";
+  const json s = browse(server, "#example=none", "form_us", step(kReady, to_us) + final_state("window.__png === 1"));
+  ASSERT_FALSE(s.is_null());
+  const std::string contours = s["window_name"].get<std::string>();
+  EXPECT_NE(contours.find("\"/options/sweep/parameter\""), std::string::npos) << contours;
+  EXPECT_EQ(contours.find("\"/options/t_end_s\""), std::string::npos) << "motion's options on the contours form";
+  EXPECT_EQ(s["form_system"], "us");
+  const std::string pointers = s["form_pointers"].dump();
+  EXPECT_NE(pointers.find("\"/vehicle/reference_diameter_in\""), std::string::npos) << pointers;
+  EXPECT_EQ(pointers.find("\"/vehicle/reference_diameter_m\""), std::string::npos) << pointers;
+  EXPECT_NE(s["form_units"].dump().find("(in)"), std::string::npos) << s["form_units"];
+  ASSERT_FALSE(s["form_hints"].empty());
+  for (const auto& h : s["form_hints"])  // converted bounds (1 m = 39.37007874 in) to 4 digits
+    EXPECT_FALSE(std::regex_search(h.get<std::string>(), std::regex("[0-9]\\.[0-9]{5,}"))) << h;
 }
 
 TEST(UiPage, RunsTheAerobeeExampleInChromiumAndShowsThePlots) {
