@@ -4,7 +4,7 @@
 # The build stage installs only what building the rollres target needs
 # (scripts/install-deps.sh --build: no test, benchmark or browser packages) and builds only
 # that target; the runtime stage has only the runtime libraries (scripts/install-deps.sh
-# --runtime), a non-root user, and a HEALTHCHECK on /livez through `rollres health`.
+# --runtime), a non-root numeric user (10001), and a HEALTHCHECK on /livez through `rollres health`.
 # Layers go from the least to the most often changed; docs/, tests/, bench/ and README.md are
 # not copied (.dockerignore), so editing them rebuilds nothing.
 # Checked without a Docker engine by tests/support/dockerfile_check.py (ctest dockerfile_check).
@@ -32,11 +32,13 @@ RUN cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DROLLRES_TESTS=OFF 
 
 FROM debian:bookworm-slim AS runtime
 COPY scripts/install-deps.sh /tmp/install-deps.sh
+# A numeric USER, so that Kubernetes' runAsNonRoot can verify it (a name it cannot).
 RUN /tmp/install-deps.sh --runtime && rm -rf /var/lib/apt/lists/* /tmp/install-deps.sh \
- && useradd --system --home-dir /data --shell /usr/sbin/nologin rollres \
- && mkdir -p /data && chown rollres:rollres /data
+ && groupadd --system --gid 10001 rollres \
+ && useradd --system --uid 10001 --gid 10001 --home-dir /data --shell /usr/sbin/nologin rollres \
+ && mkdir -p /data && chown 10001:10001 /data
 COPY --from=build /opt/rollres/ /usr/local/
-USER rollres
+USER 10001:10001
 WORKDIR /data
 # The job store (SQLite, WAL) lives in the volume; jobs resume after a restart.
 ENV ROLLRES_DATA_DIR=/data ROLLRES_PORT=8080

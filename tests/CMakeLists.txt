@@ -52,6 +52,9 @@ add_test(NAME install_prefix COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINA
 # The Dockerfile's requirements, without a Docker engine (tests/support/dockerfile_check.py).
 add_test(NAME dockerfile_check COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/support/dockerfile_check.py
   ${PROJECT_SOURCE_DIR} $<TARGET_FILE:rollres>)
+# ... and each of its checks fails on a Dockerfile that breaks the requirement.
+add_test(NAME dockerfile_check_self_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/support/dockerfile_check.py
+  --self-test ${PROJECT_SOURCE_DIR})
 
 # The Python client (clients/python) against a real `rollres serve`, with Debian's python3
 # (and its python3-pandas for the DataFrame extra).

@@ -49,10 +49,10 @@ spec:
             requests: {cpu: "1", memory: 512Mi}
             limits: {memory: 2Gi}
           securityContext:
-            # The image's USER is a name, which the kubelet cannot check against runAsNonRoot:
-            # a numeric user (nobody) it can. On PostgreSQL the server writes no file.
+            # The image's USER is numeric (10001:10001, created in the Dockerfile), which the
+            # kubelet checks against runAsNonRoot; said here too. On PostgreSQL no file is written.
             runAsNonRoot: true
-            runAsUser: 65534
-            runAsGroup: 65534
+            runAsUser: 10001
+            runAsGroup: 10001
             allowPrivilegeEscalation: false
             readOnlyRootFilesystem: true
