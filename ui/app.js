@@ -2,7 +2,8 @@
 const $ = (id) => document.getElementById(id);
 // State visible to tests and to the console: window.rollresUi.
 const ui = { state: "idle", analysis: null, body: null, jobUrl: null, resultUrl: null, resultText: null, result: null,
-             svgText: null, plotCount: 0, error: null, cancelled: false };
+             svgText: null, plotCount: 0, error: null, cancelled: false,
+             tablePages: {}, alternatives: {}, alternativeValues: {} };  // the form's tables and oneOf choices
 window.rollresUi = ui;
 
 function setState(state, message, isError) {

@@ -1,7 +1,8 @@
 // Build step: reads openapi.yaml and writes the form description of every analysis's request
 // (SI and US, with every $ref and allOf resolved) as JSON, for the /ui page's form view: each field's type,
 // default, bounds, enum and description. Units are the field names' suffixes (the page
-// reads them); arrays and alternatives (oneOf) are left to the JSON view.
+// reads them). Columns (Series) and row tables are described for the form's tables, object
+// alternatives (oneOf) each; 2-D tables and free-form members are left to the JSON view.
 //   node form_schema.mjs openapi.yaml OUT.json [NODE_MODULES]
 import { readFileSync, writeFileSync } from "node:fs";
 import { createRequire } from "node:module";
@@ -33,20 +34,54 @@ function deref(s) {
   return s || {};
 }
 
+const SCALAR = new Set(["number", "integer", "string", "boolean"]);
+// Tables the form edits: a column (an array of numbers, a Series) and rows (an array of
+// objects; its scalar fields, and those of its objects as a stage's loaded/burnt_out, are the
+// columns; other members stay in the JSON view).
+function rowsOf(item) {
+  return item.type === "object" && item.properties && Object.values(item.properties).some((p) =>
+    SCALAR.has(p.type) || (p.type === "object" && Object.values(p.properties || {}).some((q) => SCALAR.has(q.type))));
+}
+
+function describeArray(s, node, depth) {
+  const item = describe(s.items || {}, depth + 1);
+  if (item.type === "number" || item.type === "integer" || rowsOf(item)) {
+    node.items = item;
+    if (s.minItems !== undefined) node.minItems = s.minItems;
+    if (s.maxItems !== undefined) node.maxItems = s.maxItems;
+  } else {
+    node.type = "json";  // arrays of arrays (a 2-D table), free-form items
+  }
+}
+// Alternatives (oneOf) of objects, as the trajectory's table or generate: the page shows the
+// one the value has (by its required members), or offers the choice when there is none.
+function describeAlternatives(s, node, depth) {
+  const alts = (s.oneOf || s.anyOf).map((a) => ({ name: a.$ref ? a.$ref.split("/").pop() : "", ...describe(a, depth) }));
+  if (alts.every((a) => a.type === "object")) { node.type = "oneOf"; node.alternatives = alts; } else node.type = "json";
+}
+
 function describe(raw, depth) {
   const s = deref(raw);
   const node = {};
   for (const k of KEEP) if (s[k] !== undefined) node[k] = s[k];
   if (Array.isArray(node.type)) node.type = node.type.find((t) => t !== "null") || node.type[0];
-  if (s.oneOf || s.anyOf) node.type = "json";
+  if (s.oneOf || s.anyOf) {
+    if (depth < 7) describeAlternatives(s, node, depth); else node.type = "json";
+    return node;
+  }
   if (node.type === undefined) node.type = s.properties ? "object" : "json";
-  if (node.type === "object" && s.properties && depth < 5) {
+  if (node.type === "object" && s.properties && depth < 7) {
     node.properties = {};
     for (const [name, sub] of Object.entries(s.properties)) node.properties[name] = describe(sub, depth + 1);
     if (s.required) node.required = s.required;
+    // A 2-D table (Table2D: a grid of values against two axes) stays in the JSON view whole.
+    if (Object.values(s.properties).some((sub) => deref(deref(sub).items).type === "array")) node.type = "json";
+  } else if (node.type === "array" && depth < 7) {
+    describeArray(s, node, depth);
   } else if (node.type === "object" || node.type === "array") {
     node.type = "json";
   }
+  if (node.type === "json") { delete node.properties; delete node.required; }
   return node;
 }
 

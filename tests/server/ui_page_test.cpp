@@ -1,5 +1,5 @@
 // The web page at /ui in headless Chromium, against a real `rollres serve` on a free port, in
-// every state a user meets: empty, an example loaded (the form), a run (charts, figures,
+// every state a user meets: empty, an example loaded (the form, its tables), a run (charts, figures,
 // downloads, an overlay of a second run), a job with progress, an error shown at its field, a
 // cancelled job, and a narrow window. Each state's screenshot is kept in artifacts/ui_*.png and
 // the page's elements are checked for presence (not pixels). If Chromium cannot run, these
@@ -10,6 +10,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -191,6 +192,11 @@ TEST(UiPage, AnExampleLoadedFillsTheFormWithUnitsAndBounds) {
   for (const char* p : {"\"/options/t_end_s\"", "\"/options/alpha_t_limit_deg\"", "\"/vehicle/reference_diameter_m\""})
     EXPECT_NE(pointers.find(p), std::string::npos) << p << " in " << pointers;
   EXPECT_EQ(s["form_system"], "si");
+  // A coefficient's name is no unit: c_n is "c n", not a force "c (N)", nor c_m a length.
+  const std::string labels = s["form_labels"].dump();
+  EXPECT_NE(labels.find("\"c n\""), std::string::npos) << labels;
+  EXPECT_EQ(labels.find("\"c (N)\""), std::string::npos) << labels;
+  EXPECT_EQ(labels.find("\"c (m)\""), std::string::npos) << labels;
 }
 
 // Another analysis shows its own options; a case switched to US customary units ("units":
@@ -215,6 +221,109 @@ TEST(UiPage, TheFormFollowsTheAnalysisAndTheUnitSystem) {
   ASSERT_FALSE(s["form_hints"].empty());
   for (const auto& h : s["form_hints"])  // converted bounds (1 m = 39.37007874 in) to 4 digits
     EXPECT_FALSE(std::regex_search(h.get<std::string>(), std::regex("[0-9]\\.[0-9]{5,}"))) << h;
+}
+
+// The summary's table at `pointer` (null when the form has none).
+json table_at(const json& s, const std::string& pointer) {
+  for (const auto& t : s["tables"])
+    if (t["pointer"] == pointer) return t;
+  return json();
+}
+bool has(const json& list, const std::string& v) { return std::find(list.begin(), list.end(), json(v)) != list.end(); }
+// JS that clicks the button labelled `label` in the controls of the table at `pointer`.
+std::string click_table_button(const std::string& pointer, const std::string& label) {
+  return "Array.from(document.querySelectorAll(\"[data-pointer=\\\"" + pointer + "#table\\\"] .table-controls button\"))"
+         ".find(b => b.textContent === \"" + label + "\").click(); ";
+}
+const std::string kCase = "JSON.parse(document.getElementById(\"case\").value)";
+
+// Tables in the form: the aero columns against Mach, the mass blocks and the stages as rows
+// (a stage's loaded/burnt_out members as columns); a row added and deleted again changes every
+// column of the JSON; a cell edited is in the JSON, and the server's 422 for it is shown at it.
+TEST(UiPage, TheFormEditsTablesAndShowsAnErrorAtItsCell) {
+  Server server;
+  const std::string add = click_table_button("/vehicle/aero", "+ row") +
+                          "window.__probe = {added: " + kCase + ".vehicle.aero.c_lp.length}; true";
+  const std::string del =
+      "var aeroRows = document.querySelectorAll(\"[data-pointer=\\\"/vehicle/aero#table\\\"] tbody tr\"); "
+      "aeroRows[aeroRows.length - 1].querySelector(\"button\").click(); "
+      "window.__probe.deleted = " + kCase + ".vehicle.aero.mach.length; true";
+  const std::string edit =
+      "var c = document.querySelector(\"td[data-pointer=\\\"/trajectory/generate/stages/0/thrust_n\\\"] input\"); "
+      "c.value = \"-5\"; c.dispatchEvent(new Event(\"change\")); "
+      "window.__probe.thrust = " + kCase + ".trajectory.generate.stages[0].thrust_n; "
+      "document.getElementById(\"async\").checked = false; document.getElementById(\"run\").click(); true";
+  const std::string tables_drawn = kReady + " && !!document.querySelector(\"[data-pointer=\\\"/vehicle/aero#table\\\"]\")";
+  const json s = browse(server, "#example=aerobee150&analysis=motion", "form_tables",
+                        step(tables_drawn, add) + step("true", del) + step("true", edit) +
+                            final_state("document.body.dataset.state === \"error\""));
+  ASSERT_FALSE(s.is_null());
+  const json aero = table_at(s, "/vehicle/aero"), blocks = table_at(s, "/vehicle/structure/blocks"),
+             stages = table_at(s, "/trajectory/generate/stages");
+  ASSERT_FALSE(aero.is_null() || blocks.is_null() || stages.is_null()) << s["tables"].dump();
+  EXPECT_EQ(aero["rows"], 14);  // the example's 14 Mach numbers, in every column
+  EXPECT_EQ(aero["shown"], 14);
+  for (const char* c : {"mach", "c n alpha (1/rad)", "x cp (m)", "c l delta (1/rad)"}) EXPECT_TRUE(has(aero["columns"], c)) << c << aero;
+  EXPECT_EQ(blocks["rows"], 13);
+  EXPECT_TRUE(has(blocks["columns"], "mass (kg)")) << blocks;
+  EXPECT_TRUE(has(blocks["columns"], "pitch inertia (kg·m²)")) << blocks;
+  EXPECT_EQ(stages["rows"], 2);
+  EXPECT_TRUE(has(stages["columns"], "loaded mass (kg)")) << stages;
+  EXPECT_TRUE(has(stages["columns"], "burnt out x cg (m)")) << stages;
+  EXPECT_NE(stages["note"].get<std::string>().find("thrust"), std::string::npos) << stages;  // the thrust table: JSON view
+  ASSERT_EQ(s["alternatives"].size(), 1u) << s["alternatives"];
+  EXPECT_EQ(s["alternatives"][0]["chosen"], "TrajectoryGenerated");
+  EXPECT_EQ(s["probe"]["added"], 15);
+  EXPECT_EQ(s["probe"]["deleted"], 14);
+  EXPECT_EQ(s["probe"]["thrust"], -5);
+  EXPECT_EQ(s["state"], "error");
+  ASSERT_EQ(s["field_errors"].size(), 1u) << s["field_errors"].dump();
+  EXPECT_EQ(s["field_errors"][0]["pointer"], "/trajectory/generate/stages/0/thrust_n");
+  EXPECT_NE(s["field_errors"][0]["text"].get<std::string>().find("must be > 0"), std::string::npos) << s["field_errors"];
+  EXPECT_LE(s["scroll_width"].get<int>(), s["inner_width"].get<int>() + 1) << "the tables widen the page";
+}
+
+// A trajectory given as a table: the form recognises the alternative, pages its 60 rows, adds
+// an absent column (mach) to the JSON at the table's length, and switching to the other
+// alternative and back restores the table.
+TEST(UiPage, ALongTableIsPagedAndAnAlternativeSwitchedBackIsRestored) {
+  Server server;
+  json c = json::parse(std::ifstream(std::string(ROLLRES_SOURCE_DIR) + "/examples/aerobee150.json"));
+  json t = {{"time_s", json::array()}, {"velocity_m_s", json::array()}, {"altitude_m", json::array()}};
+  for (int i = 0; i < 60; ++i) {
+    t["time_s"].push_back(0.5 * i);
+    t["velocity_m_s"].push_back(50.0 + 10.0 * i);
+    t["altitude_m"].push_back(100.0 * i);
+  }
+  c["trajectory"] = t;
+  std::string literal;
+  for (char ch : json(c.dump()).dump()) literal += ch == '\'' ? std::string("\\u0027") : std::string(1, ch);
+  const std::string load = "showTab(\"json\"); document.getElementById(\"case\").value = " + literal +
+                           "; showTab(\"form\"); true";
+  const std::string turn = click_table_button("/trajectory", "▶") + click_table_button("/trajectory", "+ mach") +
+                           "window.__probe = {mach: " + kCase + ".trajectory.mach.length}; true";
+  const std::string sel = "document.querySelector(\"#form .alternatives > select\")";
+  const std::string away = "var s = " + sel + "; s.value = \"1\"; s.dispatchEvent(new Event(\"change\")); "
+                           "window.__probe.away = " + kCase + ".trajectory; true";
+  const std::string back = "var s = " + sel + "; s.value = \"0\"; s.dispatchEvent(new Event(\"change\")); "
+                           "window.__probe.back = " + kCase + ".trajectory.time_s.length; window.__png = 1; true";
+  const json s = browse(server, "#example=none", "form_pager",
+                        step(kReady, load) + step("true", turn) + step("true", away) + step("true", back) +
+                            final_state("window.__png === 1"));
+  ASSERT_FALSE(s.is_null());
+  const json traj = table_at(s, "/trajectory");
+  ASSERT_FALSE(traj.is_null()) << s["tables"].dump();
+  EXPECT_EQ(traj["rows"], 60);
+  EXPECT_EQ(traj["shown"], 25);
+  EXPECT_EQ(traj["pager"], "rows 26–50 of 60");  // the page turned to stays turned
+  EXPECT_TRUE(has(traj["columns"], "mach")) << traj;
+  EXPECT_TRUE(has(traj["add_columns"], "+ qbar pa")) << traj;
+  EXPECT_FALSE(has(traj["add_columns"], "+ mach")) << traj;
+  EXPECT_EQ(s["probe"]["mach"], 60);
+  EXPECT_EQ(s["probe"]["away"], json::object());
+  EXPECT_EQ(s["probe"]["back"], 60);
+  ASSERT_EQ(s["alternatives"].size(), 1u);
+  EXPECT_EQ(s["alternatives"][0]["chosen"], "TrajectoryTable");
 }
 
 TEST(UiPage, RunsTheAerobeeExampleInChromiumAndShowsThePlots) {
