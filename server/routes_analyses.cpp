@@ -132,7 +132,7 @@ Asked check_headers(const ServerState& st, const Request& req) {
   if (!format)
     throw ApiError(ErrorCode::not_acceptable,
                    "Accept '" + api::printable(req.get_header_value("Accept")) +
-                       "' names none of application/json, text/csv, image/svg+xml",
+                       "' names none of application/json, text/csv, image/svg+xml, image/png, application/pdf",
                    {{"Accept", "names no representation served here", "header"}});
   Asked asked;
   asked.format = *format;
