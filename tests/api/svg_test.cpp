@@ -4,8 +4,12 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <limits>
 #include <set>
@@ -203,7 +207,12 @@ TEST(SvgText, SubscriptsAndGreekLetters) {
 
 // The layout checker's own truth: a label drawn across a line, or over another label, is found.
 TEST(SvgLayout, TheCheckerFindsALabelStruckThroughByItsLine) {
-  const std::string path = ::testing::TempDir() + "/struck.svg";
+  // A name of its own: /tmp is shared by every test process on the machine (other checkouts too).
+  char name[] = "/tmp/rollres_struck_XXXXXX";
+  const int fd = mkstemp(name);
+  ASSERT_GE(fd, 0);
+  close(fd);
+  const std::string path = name;
   std::ofstream(path) << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"300\" height=\"100\">"
                          "<line x1=\"0\" y1=\"50\" x2=\"300\" y2=\"50\"/>"
                          "<text x=\"100\" y=\"54\" font-size=\"12\">resonance</text>"
@@ -213,6 +222,7 @@ TEST(SvgLayout, TheCheckerFindsALabelStruckThroughByItsLine) {
   int status = 0;
   const json r = json::parse(rollres::testing::run_command(
       std::string("/usr/bin/python3 ") + ROLLRES_SOURCE_DIR + "/tests/support/svg_layout.py " + path, &status));
+  std::remove(path.c_str());
   ASSERT_EQ(status, 0);
   ASSERT_EQ(r["collisions"].size(), 2u) << r.dump();
   EXPECT_EQ(r["collisions"][0]["text"], "resonance");

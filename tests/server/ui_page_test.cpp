@@ -451,7 +451,7 @@ TEST(UiPage, AMissingChromiumIsAFailureNotASkip) {
   int status = 0;
   const std::string out = rollres::testing::run_command(
       std::string("env PATH=/nonexistent /usr/bin/python3 ") + ROLLRES_SOURCE_DIR +
-          "/tests/support/ui_browser.py http://127.0.0.1:9/ui /tmp/rollres_ui_no_chromium.png 5 2>&1",
+          "/tests/support/ui_browser.py http://127.0.0.1:9/ui /nonexistent/no_chromium.png 5 2>&1",
       &status);
   EXPECT_NE(status, 0) << out;
   EXPECT_NE(out.find("Chromium is not installed"), std::string::npos) << out;
