@@ -117,14 +117,21 @@ std::string data_element(const Plot& plot, std::size_t id, const Axis& ax, const
   std::ostringstream o;
   o.precision(12);
   o << "<g clip-path=\"url(#clip" << id << ")\">\n";
-  for (const RefLine& l : plot.reflines)
+  // Lines off the axes are not drawn (the key names them): far off, their coordinates would
+  // overflow cairo's fixed point in PNG and PDF and wrap back into the frame.
+  const auto on_axis = [](double p, double a, double b) { return p >= std::min(a, b) - 1 && p <= std::max(a, b) + 1; };
+  for (const RefLine& l : plot.reflines) {
+    if (!on_axis(ay.px(l.y), ay.p0, ay.p1)) continue;
     o << "<g class=\"refline\" data-y=\"" << l.y << "\" data-label=\"" << escape(plain(l.label)) << "\"><line x1=\""
       << num(kLeft) << "\" y1=\"" << num(ay.px(l.y)) << "\" x2=\"" << num(kFrameRight) << "\" y2=\"" << num(ay.px(l.y))
       << "\" stroke=\"#b00020\" stroke-width=\"1.2\" stroke-dasharray=\"7,4\"/></g>\n";
-  for (const Marker& m : plot.markers)
+  }
+  for (const Marker& m : plot.markers) {
+    if (!on_axis(ax.px(m.x), ax.p0, ax.p1)) continue;
     o << "<g class=\"marker\" data-x=\"" << m.x << "\" data-label=\"" << escape(plain(m.label)) << "\"><line x1=\""
       << num(ax.px(m.x)) << "\" y1=\"" << num(kTop) << "\" x2=\"" << num(ax.px(m.x)) << "\" y2=\"" << num(kBottom)
       << "\" stroke=\"#555\" stroke-dasharray=\"3,3\"/></g>\n";
+  }
   for (std::size_t i = 0; i < plot.series.size(); ++i) o << series_element(plot.series[i], i, ax, ay);
   o << "</g>\n";
   return o.str();

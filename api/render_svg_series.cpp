@@ -66,21 +66,76 @@ std::vector<std::size_t> decimate(const std::vector<Pt>& pts) {
   return out;
 }
 
-// Runs of finite points in pixels, each with the index of its points in the series.
+// Runs of finite points in pixels, each with the index of its points in the series, clipped
+// to the frame grown by kClipMarginPx: a point far off the axes (a ratio of 2e5 on an axis to 3
+// lies 2e7 px away) would overflow cairo's fixed-point coordinates in PNG and PDF and wrap
+// back into the frame as stray lines. What is cut lies outside the frame's clip path anyway.
 struct PixelRun {
   std::vector<Pt> px;
   std::vector<std::size_t> index;
 };
+constexpr double kClipMarginPx = 20;  // beyond a symbol's size and a stroke's width
+
+struct ClipBox {
+  double x0, y0, x1, y1;
+  bool inside(const Pt& p) const { return p.first >= x0 && p.first <= x1 && p.second >= y0 && p.second <= y1; }
+};
+
+// Liang-Barsky: the part [t0, t1] of the segment a->b inside the box; false when none is.
+bool clip_segment(const ClipBox& box, const Pt& a, const Pt& b, double& t0, double& t1) {
+  const double dx = b.first - a.first, dy = b.second - a.second;
+  const double p[4] = {-dx, dx, -dy, dy};
+  const double q[4] = {a.first - box.x0, box.x1 - a.first, a.second - box.y0, box.y1 - a.second};
+  t0 = 0, t1 = 1;
+  for (int k = 0; k < 4; ++k) {
+    if (p[k] == 0) {
+      if (q[k] < 0) return false;
+      continue;
+    }
+    const double t = q[k] / p[k];
+    if (p[k] < 0) t0 = std::max(t0, t);
+    else t1 = std::min(t1, t);
+  }
+  return t0 <= t1;
+}
+
+Pt along(const Pt& a, const Pt& b, double t) { return {a.first + t * (b.first - a.first), a.second + t * (b.second - a.second)}; }
+
+// Adds the segment from point i-1 (a) to point i (b) to the runs, clipped to the box.
+void add_clipped(std::vector<PixelRun>& out, const ClipBox& box, const Pt& a, const Pt& b, std::size_t i) {
+  double t0 = 0, t1 = 1;
+  if (!clip_segment(box, a, b, t0, t1)) {
+    if (!out.back().px.empty()) out.emplace_back();
+    return;
+  }
+  if (t0 > 0 || out.back().px.empty()) {  // entering the box (or a run's first segment)
+    if (!out.back().px.empty()) out.emplace_back();
+    out.back().px.push_back(along(a, b, t0));
+    out.back().index.push_back(i - 1);
+  }
+  out.back().px.push_back(along(a, b, t1));
+  out.back().index.push_back(t1 < 1 ? i - 1 : i);
+  if (t1 < 1) out.emplace_back();  // leaving it
+}
+
 std::vector<PixelRun> pixel_runs(const Series& s, const Axis& ax, const Axis& ay) {
+  const ClipBox box{std::min(ax.p0, ax.p1) - kClipMarginPx, std::min(ay.p0, ay.p1) - kClipMarginPx,
+                    std::max(ax.p0, ax.p1) + kClipMarginPx, std::max(ay.p0, ay.p1) + kClipMarginPx};
   std::vector<PixelRun> out(1);
   const std::size_t n = std::min(s.x.size(), s.y.size());
   for (std::size_t i = 0; i < n; ++i) {
-    if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i])) {
+    if (!finite_at(s, i)) {
       if (!out.back().px.empty()) out.emplace_back();
       continue;
     }
-    out.back().px.push_back({ax.px(s.x[i]), ay.px(s.y[i])});
-    out.back().index.push_back(i);
+    const Pt b{ax.px(s.x[i]), ay.px(s.y[i])};
+    if (i > 0 && finite_at(s, i - 1)) {
+      add_clipped(out, box, Pt{ax.px(s.x[i - 1]), ay.px(s.y[i - 1])}, b, i);
+    } else if (box.inside(b)) {  // a run's first point, or an isolated one
+      if (!out.back().px.empty()) out.emplace_back();
+      out.back().px.push_back(b);
+      out.back().index.push_back(i);
+    }
   }
   if (out.back().px.empty()) out.pop_back();
   return out;

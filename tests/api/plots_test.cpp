@@ -313,7 +313,19 @@ TEST(RealPlots, ResonanceAndCgToleranceOnTheAerobeeExample) {
     EXPECT_GE(points_of(curve["series"][0]), 50u);
     ASSERT_FALSE(curve["markers"].empty());
     EXPECT_NEAR(curve["markers"][0]["x"].get<double>(), r["response_curve"]["p_res_deg_s"].get<double>(), 1e-9);
-    EXPECT_EQ(points_of(sum["plots"][0]["series"][0]), 2 * r["points"].size());
+    // Every point on the axis (|p_ss|/p_res <= 3) is drawn, as a vertex and a symbol, in the
+    // frame; the points off it (p_res -> 0 above the atmosphere) are clipped away.
+    std::size_t on_axis = 0, circles = 0, vertices = 0;
+    for (const auto& pt : r["points"])
+      if (pt["p_over_p_res"].is_number() && std::fabs(pt["p_over_p_res"].get<double>()) <= 3.0) ++on_axis;
+    const auto in_frame = [](double y) { return y >= 72 - 0.5 && y <= 372 + 0.5; };  // kTop, kTop + kPlotHeight
+    const json& ratio = sum["plots"][0]["series"][0];
+    for (const auto& dot : ratio["circles"]) circles += in_frame(dot[1].get<double>());
+    for (const auto& l : ratio["polylines"])
+      for (const auto& v : l) vertices += in_frame(v[1].get<double>());
+    EXPECT_GT(on_axis, 50u);
+    EXPECT_EQ(circles, on_axis);
+    EXPECT_EQ(vertices, on_axis);
   }
   {
     const auto [r, sum] = json_and_svg("cg-tolerance", c.dump());

@@ -12,8 +12,14 @@
 #include <cstdlib>
 #include <fstream>
 #include <limits>
+#include <regex>
 #include <set>
+#include <sstream>
+#include <string>
+#include <vector>
 
+#include "api/render_raster.hpp"
+#include "api/render_svg_internal.hpp"
 #include "tests/support/xml_summary.hpp"
 
 namespace rollres::api::svg {
@@ -321,6 +327,69 @@ TEST(SvgPlot, CaptionAndFooterCarryTheProvenance) {
     EXPECT_EQ(g["caption"], "Aerobee 150 · motion · rollres 0.1.0 · request aaaaaaaaaaaa") << g.dump().substr(0, 300);
   ASSERT_EQ(s["footer"].size(), 1u);
   EXPECT_NE(s["footer"][0].get<std::string>().find(sha), std::string::npos);
+}
+
+// A series that leaves the axis for values far off it (a spin ratio of 1e7 on an axis to 3):
+// the SVG keeps every coordinate within a few pixels of the frame, the visible part is exact
+// (the line leaves the frame where it really does), and the PNG shows nothing where the data
+// are off the axis (cairo's fixed point wrapped such coordinates back into the frame).
+TEST(SvgPlot, DataFarOffTheAxisAreClippedExactlyAndDoNotWrapInThePng) {
+  Plot p;
+  p.title = "far off";
+  p.x_label = "time t (s)";
+  p.y_label = "ratio (-)";
+  p.include_zero_y = true;
+  p.y_clip_max = 3.0;
+  Series s{"ratio", {}, {}, Style::line, false};
+  for (int i = 0; i <= 100; ++i) {
+    s.x.push_back(i);
+    s.y.push_back(i <= 30 ? 1.0 : 1e7 * (i - 30));
+  }
+  p.series = {s};
+  const std::string doc = render(p);
+  svg_summary(doc);  // well-formed, and its labels clear
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(doc, m, std::regex("<polyline[^>]*points=\"([^\"]*)\"")));
+  std::vector<std::pair<double, double>> pts;
+  std::istringstream in(m[1].str());
+  for (std::string xy; in >> xy;) pts.push_back({std::stod(xy.substr(0, xy.find(','))), std::stod(xy.substr(xy.find(',') + 1))});
+  EXPECT_FALSE(std::regex_search(m.suffix().str(), std::regex("<polyline"))) << "one run: the rest is off the axis";
+  EXPECT_EQ(pts.size(), 32u);  // the 31 points at 1, and where the rise leaves the clip box
+  ASSERT_GE(pts.size(), 31u);
+  const double margin = 20;    // the clip box: the frame grown by 20 px
+  for (const auto& [x, y] : pts) {
+    EXPECT_GE(x, detail::kLeft - margin - 1e-6);
+    EXPECT_LE(x, detail::kFrameRight + margin + 1e-6);
+    EXPECT_GE(y, detail::kTop - margin - 1e-6);
+    EXPECT_LE(y, detail::kBottom + margin + 1e-6);
+  }
+  // From (30, 1) to (31, 1e7) the line reaches the box's top (y = 3.2 on the axis, 20 px above
+  // 3) after 2.2 / (1e7 - 1) of the step: 1.3e-4 px to the right of the point at 30.
+  EXPECT_NEAR(pts.back().second, detail::kTop - margin, 0.01);
+  EXPECT_NEAR(pts.back().first, pts[30].first + 2.2 / (1e7 - 1) * (pts[30].first - pts[29].first), 0.01);
+  // The PNG (2 px per SVG px): the series' blue is on the line at 1 and nowhere right of t = 35.
+  char name[] = "/tmp/rollres_far_off_XXXXXX";
+  const int fd = mkstemp(name);
+  ASSERT_GE(fd, 0);
+  close(fd);
+  { std::ofstream(name, std::ios::binary) << raster::png_from_svg(doc, 2.0); }
+  const double right_of = pts[30].first + 5 * (pts[30].first - pts[29].first);
+  std::ostringstream cmd;
+  cmd << "/usr/bin/python3 -c \"from PIL import Image; im = Image.open('" << name << "').convert('RGB'); "
+      << "blue = lambda p: abs(p[0] - 0) + abs(p[1] - 114) + abs(p[2] - 178) < 60; "
+      << "print(sum(blue(im.getpixel((x, y))) for x in range(" << int(2 * right_of) << ", " << int(2 * detail::kFrameRight)
+      << ") for y in range(" << int(2 * detail::kTop) << ", " << int(2 * detail::kBottom) << ")), "
+      << "sum(blue(im.getpixel((x, " << int(2 * pts[10].second) << "))) for x in range(" << int(2 * pts[1].first) << ", "
+      << int(2 * pts[29].first) << ")))\"";
+  int status = 0;
+  const std::string out = rollres::testing::run_command(cmd.str(), &status);
+  std::remove(name);
+  ASSERT_EQ(status, 0) << out;
+  std::istringstream counts(out);
+  int stray = -1, on_line = -1;
+  counts >> stray >> on_line;
+  EXPECT_EQ(stray, 0) << "series pixels where the data are off the axis";
+  EXPECT_GT(on_line, 100) << "the check does not see the series' colour at all";
 }
 
 TEST(SvgPlot, MalformedXmlIsDetected) {
