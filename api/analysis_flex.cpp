@@ -234,7 +234,12 @@ void model_warnings(const FlexRequest& req, const core::flex::FlexModel& fm, con
 // The rigid properties, the bending modes of both planes and the twist modes.
 json all_modes_json(const FlexRequest& req, const core::flex::FlexModel& fm) {
   const auto& rp = fm.plane(core::flex::Plane::pitch).modes.rigid;
-  const core::flex::TwistModes tw = core::flex::twist_modes(req.structure, req.flex.beam, 6);
+  core::flex::TwistModes tw;
+  try {
+    tw = core::flex::twist_modes(req.structure, req.flex.beam, 6);
+  } catch (const std::runtime_error& e) {  // as for the bending modes (run_shard)
+    throw ApiError(ErrorCode::invalid_case, "the structure has no twist modes", {{"/vehicle/structure", e.what()}});
+  }
   json twist = json::array();
   for (std::size_t i = 0; i < tw.omega_rad_s.size(); ++i)
     twist.push_back({{"omega_rad_s", tw.omega_rad_s[i]}, {"frequency_hz", units::rad_s_to_hz(tw.omega_rad_s[i])},

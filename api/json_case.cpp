@@ -1,6 +1,7 @@
 #include "api/json_case.hpp"
 
 #include "api/json_trajectory.hpp"
+#include "api/physical_limits.hpp"
 #include "core/units.hpp"
 
 namespace rollres::api {
@@ -33,11 +34,9 @@ core::CoefficientTable read_table2d(Reader& parent, const char* key) {
         break;
       }
       for (std::size_t j = 0; j < row.size(); ++j) {
-        if (!row[j].is_number() || !std::isfinite(row[j].get<double>())) {
-          r.errors().add(p + "/" + std::to_string(j), "must be a finite number");
-          return t;
-        }
-        t.values.push_back(row[j].get<double>());
+        double x = 0.0;
+        if (!r.check_number(row[j], p + "/" + std::to_string(j), physical::aero_coefficient(), &x)) return t;
+        t.values.push_back(x);
       }
     }
   }
@@ -91,10 +90,10 @@ core::Vehicle read_vehicle(Reader& r, bool stack_generated) {
     Reader a = r.object("aero", true);
     v.aero.mach = a.numbers("mach");
     const std::size_t n = v.aero.mach.size();
-    v.aero.c_n_alpha = a.numbers("c_n_alpha_per_rad");
+    v.aero.c_n_alpha = a.numbers("c_n_alpha_per_rad", 1, physical::aero_coefficient());
     v.aero.x_cp_m = a.numbers("x_cp_m");
     auto optional_column = [&](const char* key) {
-      std::vector<double> c = a.numbers(key, 0);
+      std::vector<double> c = a.numbers(key, 0, physical::aero_coefficient());
       if (c.empty() && !a.has(key)) c.assign(n, 0.0);
       return c;
     };
@@ -161,7 +160,7 @@ core::Trajectory read_trajectory(Reader& r, std::optional<core::TrajectorySpec>*
   t.time_s = r.numbers("time_s", 2);
   t.velocity_m_s = r.numbers("velocity_m_s");
   t.altitude_m = r.numbers("altitude_m", 0);
-  t.qbar_pa = r.numbers("qbar_pa", 0);
+  t.qbar_pa = r.numbers("qbar_pa", 0, physical::dynamic_pressure_pa());
   t.mach = r.numbers("mach", 0);
   r.raw("source");
   return t;

@@ -154,12 +154,13 @@ bool Reader::check_number(const json& v, const std::string& p, Range r, double* 
     err_->add(p, "must be a finite number");
     return false;
   }
+  const std::string why = r.rule ? std::string(": ") + r.rule : std::string();
   if (r.lo_open ? !(x > r.lo) : x < r.lo) {
-    err_->add(p, "must be " + std::string(r.lo_open ? "> " : ">= ") + num(r.lo) + ", is " + num(x));
+    err_->add(p, "must be " + std::string(r.lo_open ? "> " : ">= ") + num(r.lo) + ", is " + num(x) + why);
     return false;
   }
   if (x > r.hi) {
-    err_->add(p, "must be <= " + num(r.hi) + ", is " + num(x));
+    err_->add(p, "must be <= " + num(r.hi) + ", is " + num(x) + why);
     return false;
   }
   *out = x;

@@ -44,6 +44,9 @@ struct Range {
   double lo = -std::numeric_limits<double>::infinity();
   double hi = std::numeric_limits<double>::infinity();
   bool lo_open = false;  // lo < v rather than lo <= v
+  // Why the bounds are what they are, appended to the error ("must be <= 1e+07, is 9e+15:
+  // <rule>"); api/physical_limits.hpp gives the physical ones.
+  const char* rule = nullptr;
   static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true}; }
   static Range non_negative() { return {0.0, std::numeric_limits<double>::infinity(), false}; }
   static Range closed(double lo, double hi) { return {lo, hi, false}; }
@@ -83,10 +86,12 @@ class Reader {
   Reader object(const char* key, bool required = false);
   // An array member; nullptr when absent (error if required) or not an array.
   const json* array(const char* key, bool required, std::size_t max_size = Limits::kMaxTablePoints);
+  // One number `v` at pointer `p` (an element of a table this reader walks itself): false,
+  // with the error recorded, unless it is a finite number within `r`.
+  bool check_number(const json& v, const std::string& p, Range r, double* out);
 
  private:
   const json* get(const char* key);
-  bool check_number(const json& v, const std::string& p, Range r, double* out);
   static const json& empty_object();
 
   const json* obj_ = nullptr;

@@ -1,5 +1,7 @@
 #include "api/json_structure.hpp"
 
+#include "api/physical_limits.hpp"
+
 #include "core/units.hpp"
 
 namespace rollres::api {
@@ -57,10 +59,11 @@ std::optional<core::flex::Structure> read_structure(const json& request, Errors&
       seg.x_end_m = g.number("x_end_m");
       seg.rigid = g.boolean("rigid", false);
       // A rigid segment needs no EI (one given is kept, unused).
-      seg.ei_y_n_m2 = seg.rigid ? g.optional_number("ei_y_n_m2").value_or(0.0) : g.number("ei_y_n_m2");
-      seg.ei_z_n_m2 = seg.rigid ? g.optional_number("ei_z_n_m2").value_or(seg.ei_y_n_m2)
-                                : g.number("ei_z_n_m2", seg.ei_y_n_m2);
-      seg.gj_n_m2 = g.number("gj_n_m2");
+      const Range ei = physical::section_stiffness_n_m2();
+      seg.ei_y_n_m2 = seg.rigid ? g.optional_number("ei_y_n_m2", ei).value_or(0.0) : g.number("ei_y_n_m2", ei);
+      seg.ei_z_n_m2 = seg.rigid ? g.optional_number("ei_z_n_m2", ei).value_or(seg.ei_y_n_m2)
+                                : g.number("ei_z_n_m2", seg.ei_y_n_m2, ei);
+      seg.gj_n_m2 = g.number("gj_n_m2", ei);
       seg.mass_per_length_kg_m = g.number("mass_per_length_kg_m", 0.0);
       seg.roll_inertia_per_length_kg_m = g.number("roll_inertia_per_length_kg_m", 0.0);
       g.raw("source");
@@ -70,8 +73,8 @@ std::optional<core::flex::Structure> read_structure(const json& request, Errors&
       core::flex::Joint jt;
       if (auto n = jr.optional_string("name")) jt.name = *n;
       jt.x_m = jr.number("x_m");
-      jt.k_y_n_m_rad = jr.number("k_y_n_m_rad");
-      jt.k_z_n_m_rad = jr.number("k_z_n_m_rad", jt.k_y_n_m_rad);
+      jt.k_y_n_m_rad = jr.number("k_y_n_m_rad", physical::joint_stiffness_n_m_rad());
+      jt.k_z_n_m_rad = jr.number("k_z_n_m_rad", jt.k_y_n_m_rad, physical::joint_stiffness_n_m_rad());
       jt.slop_rad = units::deg_to_rad(jr.number("slop_deg", 0.0, Range::closed(0.0, 10.0)));
       jr.raw("source");
       s.joints.push_back(jt);
@@ -138,8 +141,8 @@ std::optional<FinStructure> read_fin_structure(const json& request, Errors& erro
     f.box.tip_width_m = b.number("tip_width_m", Range::positive());
     f.box.root_depth_m = b.number("root_depth_m", Range::positive());
     f.box.tip_depth_m = b.number("tip_depth_m", Range::positive());
-    f.box.ei_root_n_m2 = b.number("ei_root_n_m2", Range::positive());
-    const auto gj = b.optional_number("gj_root_n_m2", Range::positive());
+    f.box.ei_root_n_m2 = b.number("ei_root_n_m2", physical::section_stiffness_n_m2());
+    const auto gj = b.optional_number("gj_root_n_m2", physical::section_stiffness_n_m2());
     f.box.elastic_axis_tip_m = b.number("elastic_axis_tip_m", 0.0);
     if (errors.list().size() == before) {
       if (f.cells) {

@@ -239,6 +239,7 @@ class Runner {
   void on_resonance(double t_prev, double t, double f);
   void emit_grid(double t_upto);
   void fail(MotionResult& r, double t_prev, const double* y_prev, bool too_many);
+  bool beyond_budget(MotionResult& r, double t, const double* y);
   void finish(MotionResult& r, double t_stop, const double* y_stop);
 
   const MotionOptions& o_;
@@ -249,6 +250,7 @@ class Runner {
   double t0_ = 0, t1_ = 0, limit2_ = 0;
   std::vector<Breakpoint> breaks_;
   std::size_t next_break_ = 0;  // the breakpoint that ends the current segment
+  long next_projection_ = 0;    // the step count of beyond_budget's next look
   // The right-hand side is evaluated within the current segment's open interval (lo, hi):
   // one-sided limits at its breakpoints.
   double lo_ = -std::numeric_limits<double>::infinity(), hi_ = std::numeric_limits<double>::infinity();
@@ -473,6 +475,31 @@ void Runner::fail(MotionResult& r, double t_prev, const double* y_prev, bool too
   finish(r, t_prev, y_prev);
 }
 
+// The step budget's early stop. A step size that collapses (stiff roll damping, a pitch
+// frequency far beyond any flight's) would spend all of max_steps before failing. Looking at
+// 1%, 2%, 4%, ... of max_steps, the run stops as soon as the pace so far would need more
+// than kBudgetMargin times max_steps for the whole window; the margin leaves room for steps
+// that grow later (the pace of a run is not uniform), so a run this stops would have failed
+// at max_steps.
+bool Runner::beyond_budget(MotionResult& r, double t, const double* y) {
+  constexpr double kBudgetMargin = 10.0;
+  const long steps = ode_->steps(), max_steps = o_.integrator.max_steps;
+  if (next_projection_ == 0) next_projection_ = std::max(1000L, max_steps / 100);
+  if (steps < next_projection_) return false;
+  next_projection_ = 2 * steps;
+  const double covered = (t - t0_) / (t1_ - t0_);
+  const double needed = covered > 0 ? static_cast<double>(steps) / covered : std::numeric_limits<double>::infinity();
+  if (needed <= kBudgetMargin * static_cast<double>(max_steps)) return false;
+  r.status = MotionStatus::integrator_failed;
+  r.message = "The integrator stopped at t = " + num(t) + " s: " + std::to_string(steps) + " steps covered " +
+              num(100.0 * covered) + "% of the window, a pace that needs about " + num(needed) +
+              " steps for all of it, over " + num(kBudgetMargin) + " times max_steps = " + std::to_string(max_steps) +
+              " (the step size collapsed: the motion is stiff or very fast; check the magnitudes of the inputs, "
+              "or use integrator.method bdf for stiff roll damping).";
+  finish(r, t, y);
+  return true;
+}
+
 MotionResult Runner::run() {
   MotionResult r;
   double y[kN], y_prev[kN];
@@ -511,6 +538,7 @@ MotionResult Runner::run() {
       r.message = "The run was cancelled at t = " + num(t) + " s; the result so far is kept.";
       break;
     }
+    if (beyond_budget(r, t, y_prev)) return r;
     if (t >= t1_) {
       r.status = MotionStatus::completed;
       r.message = "The run reached the end of the window at t = " + num(t) + " s" +
