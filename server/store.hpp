@@ -176,6 +176,14 @@ class Store {
  protected:
   // Records the outcome of an operation; a change is logged ("unavailable", "available again").
   void note(bool ok);
+  // Stored results are checked on read against the SHA-256 written with them (issue 14), by
+  // one check for every engine. A job's result: its text when it matches; otherwise the log
+  // says why and this throws api::ApiError(store_damaged).
+  std::string verified_result(const std::string& job_id, std::string text, const std::string& sha256) const;
+  // A shard's result: true when it matches; otherwise the log says it is computed again (the
+  // engine then opens the shard again).
+  bool verified_shard(const std::string& job_id, std::int64_t index, const std::string& text,
+                      const std::string& sha256) const;
 
  private:
   std::atomic<bool> healthy_{true};

@@ -669,12 +669,10 @@ std::vector<std::pair<std::size_t, std::string>> PostgresStore::shards(const std
         s.exec("SELECT idx, result, result_sha256 FROM shards WHERE job_id = $1 AND result IS NOT NULL ORDER BY idx", {id});
     for (int i = 0; i < r.rows(); ++i) {
       std::string text = r.text(i, 1);
-      if (api::sha256_hex(text) == r.text(i, 2)) {
+      if (verified_shard(id, r.integer(i, 0), text, r.text(i, 2))) {
         out.emplace_back(static_cast<std::size_t>(r.integer(i, 0)), std::move(text));
         continue;
       }
-      std::cerr << "rollres: job " << id << " shard " << r.integer(i, 0) << ": its stored result in " << described_
-                << " does not match its SHA-256 (the row was damaged); the shard is computed again\n";
       s.transaction([&] {
         const Result u = s.exec(
             "UPDATE shards SET result = NULL, result_sha256 = NULL WHERE job_id = $1 AND idx = $2 AND result IS NOT NULL",
@@ -722,16 +720,7 @@ std::optional<std::string> PostgresStore::result(const std::string& id) {
     return std::make_pair(r.text(0, 0), r.text(0, 1));
   });
   if (!row) return std::nullopt;
-  if (api::sha256_hex(row->first) != row->second) {
-    std::cerr << "rollres: job " << id << ": the stored result in " << described_ << " (" << row->first.size()
-              << " bytes) does not match its SHA-256 " << row->second.substr(0, 16)
-              << "...: the row was damaged or edited; restore it from a backup or submit the job again\n";
-    throw api::ApiError(api::ErrorCode::store_damaged,
-                        "the stored result of job " + id +
-                            " failed its integrity check (SHA-256); the server log has the details. Submit the job "
-                            "again to recompute it");
-  }
-  return std::move(row->first);
+  return verified_result(id, std::move(row->first), row->second);
 }
 
 std::size_t PostgresStore::purge_finished_before(const std::string& cutoff) {

@@ -609,7 +609,7 @@ std::vector<std::pair<std::size_t, std::string>> SqliteStore::shards(const std::
       s.bind(1, id);
       while (s.step()) {
         std::string text = s.text(1);
-        if (api::sha256_hex(text) != s.text(2)) {
+        if (!verified_shard(id, s.integer(0), text, s.text(2))) {
           damaged.push_back(s.integer(0));
           continue;
         }
@@ -618,8 +618,6 @@ std::vector<std::pair<std::size_t, std::string>> SqliteStore::shards(const std::
     }
     for (const std::int64_t idx : damaged) {
       // Computed again: the shard goes back to open.
-      std::cerr << "rollres: job " << id << " shard " << idx << ": its stored result in " << path_
-                << " does not match its SHA-256 (the file was damaged); the shard is computed again\n";
       Stmt u(db_, "UPDATE shards SET result = NULL, result_sha256 = NULL WHERE job_id = ?1 AND idx = ?2");
       u.bind(1, id).bind(2, idx);
       u.step();
@@ -677,16 +675,7 @@ std::optional<std::string> SqliteStore::result(const std::string& id) {
     return std::make_pair(s.text(0), s.text(1));
   });
   if (!row) return std::nullopt;
-  if (api::sha256_hex(row->first) != row->second) {
-    std::cerr << "rollres: job " << id << ": the stored result in " << path_ << " (" << row->first.size()
-              << " bytes) does not match its SHA-256 " << row->second.substr(0, 16)
-              << "...: the store file was damaged or edited; restore it from a backup or submit the job again\n";
-    throw api::ApiError(api::ErrorCode::store_damaged,
-                        "the stored result of job " + id +
-                            " failed its integrity check (SHA-256); the server log has the details. Submit the job "
-                            "again to recompute it");
-  }
-  return std::move(row->first);
+  return verified_result(id, std::move(row->first), row->second);
 }
 
 std::size_t SqliteStore::purge_finished_before(const std::string& cutoff) {

@@ -5,6 +5,8 @@
 
 #include <thread>
 
+#include <sqlite3.h>
+
 #include "tests/server/postgres_process.hpp"
 
 namespace rollres::testing {
@@ -29,6 +31,22 @@ class StoreProtocol : public ::testing::TestWithParam<Engine> {
     store_ = server::open_store(o);
     store_->attach("a/1");  // this test process is replica a; b is another
     tuning_.lease_s = 1;
+    uri_ = o.spec;
+  }
+  // Runs `sql` on the store's database behind the store's back (a damaged or edited row).
+  void tamper(const std::string& sql) {
+    if (GetParam() == Engine::postgresql) {
+      shared_postgres().sql(PostgresProcess::database_of(uri_), sql);
+      return;
+    }
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open((dir_ / "rollres.db").c_str(), &db), SQLITE_OK);
+    char* msg = nullptr;
+    const int rc = sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &msg);
+    const std::string why = msg ? msg : "";
+    sqlite3_free(msg);
+    sqlite3_close(db);
+    ASSERT_EQ(rc, SQLITE_OK) << why;
   }
   JobRecord new_job(std::size_t shards) {
     JobRecord j;
@@ -48,6 +66,7 @@ class StoreProtocol : public ::testing::TestWithParam<Engine> {
   TempDir dir_;
   std::unique_ptr<Store> store_;
   StoreTuning tuning_;
+  std::string uri_;
   int jobs_ = 0;
 };
 
@@ -155,6 +174,41 @@ TEST_P(StoreProtocol, TheIdempotencyKeyNamesOneJob) {
   EXPECT_TRUE(again.second);
   EXPECT_EQ(again.first.id, "first");
   EXPECT_FALSE(store_->job("second"));
+}
+
+// Stored results are checked on read against the SHA-256 written with them, by one check
+// for both engines (Store::verified_shard, Store::verified_result): a damaged shard result is
+// left out and its shard opened again; a damaged job result is refused as store_damaged.
+TEST_P(StoreProtocol, StoredResultsAreCheckedOnReadOnEveryEngine) {
+  const JobRecord job = new_job(2);
+  for (int i = 0; i < 2; ++i) {
+    const auto c = store_->claim_shard("a/1", tuning_);
+    ASSERT_TRUE(c);
+    ASSERT_TRUE(store_->put_shard("a/1", c->lease, "{\"i\":" + std::to_string(c->lease.index) + "}").written);
+  }
+  ASSERT_EQ(store_->shards(job.id).size(), 2u);
+  tamper("UPDATE shards SET result = '{\"i\":9}' WHERE job_id = '" + job.id + "' AND idx = 1");
+  const auto kept = store_->shards(job.id);
+  ASSERT_EQ(kept.size(), 1u);
+  EXPECT_EQ(kept[0].first, 0u);
+  EXPECT_EQ(kept[0].second, R"({"i":0})");
+  EXPECT_EQ(store_->job(job.id)->done, 1u);
+  const auto again = store_->claim_shard("a/1", tuning_);
+  ASSERT_TRUE(again) << "the damaged shard is open again";
+  EXPECT_EQ(again->lease.index, 1u);
+  ASSERT_TRUE(store_->put_shard("a/1", again->lease, R"({"i":1})").written);
+  EXPECT_EQ(store_->shards(job.id).size(), 2u);
+
+  ASSERT_TRUE(store_->finish(job.id, "succeeded", R"({"values":[0,1]})", "", false));
+  EXPECT_EQ(store_->result(job.id).value_or(""), R"({"values":[0,1]})");
+  tamper("UPDATE jobs SET result = '{\"values\":[0,2]}' WHERE id = '" + job.id + "'");
+  try {
+    store_->result(job.id);
+    ADD_FAILURE() << "a damaged result was served";
+  } catch (const api::ApiError& e) {
+    EXPECT_EQ(e.code(), api::ErrorCode::store_damaged);
+    EXPECT_NE(std::string(e.what()).find(job.id), std::string::npos) << e.what();
+  }
 }
 
 INSTANTIATE_TEST_SUITE_P(Engines, StoreProtocol, ::testing::Values(Engine::sqlite, Engine::postgresql), engine_name);
