@@ -287,7 +287,7 @@ class FlexAnalysis final : public Analysis {
       throw ApiError(ErrorCode::invalid_case, "the structure has no free-free modes", {{"/vehicle/structure", e.what()}});
     }
     const core::flex::FlexModel& fm = *built;
-    if (fm.cancelled()) return cancelled_result();
+    if (fm.cancelled()) return cancelled_result("while the modes were built");
     const auto res = core::flex::nominal_resonance_time(req.c, req.iteration.seed_p_res);
     const double t = req.iteration.time_s ? *req.iteration.time_s : res.time_s;
     if (!req.iteration.time_s && !res.crossed)
@@ -295,9 +295,9 @@ class FlexAnalysis final : public Analysis {
                          std::to_string(res.closest_ratio) + ")");
     const core::flex::ResonantState state = rigid_state(req, t, warnings);
     core::flex::FlexCorrection k = fm.correct(state.condition, req.c.asymmetries, state.gamma);
-    if (k.status == core::flex::FlexStatus::cancelled) return cancelled_result();
+    if (k.status == core::flex::FlexStatus::cancelled) return cancelled_result("in the correction at the resonant state");
     model_warnings(req, fm, k, state, warnings);
-    if (ctx.cancel && ctx.cancel->load()) return cancelled_result();
+    if (ctx.cancel && ctx.cancel->load()) return cancelled_result("after the correction at the resonant state");
     json result = {
         {"status", core::flex::to_string(k.status)},
         {"message", k.message.empty() ? "elastic corrections at the resonant state" : k.message},
@@ -308,7 +308,7 @@ class FlexAnalysis final : public Analysis {
     };
     if (req.iterate) {
       const core::flex::IterationResult it = core::flex::iterate_rpm_flexcor(req.c, req.model, fm, req.iteration);
-      if (it.status == "cancelled") return cancelled_result();
+      if (it.status == "cancelled") return cancelled_result("in the RPM-FLEXCOR iteration: " + it.message);
       for (const auto& w : it.warnings) warnings.push_back(w);
       if (req.iteration.tolerance == core::flex::ToleranceKind::delcg && req.iteration.dcg_form == core::DcgForm::seed_linear)
         warnings.push_back(std::string("dcg_form seed_linear: ") + core::describe(req.iteration.dcg_form));
@@ -323,8 +323,9 @@ class FlexAnalysis final : public Analysis {
  private:
   // A cancelled run keeps nothing worth returning (a job discards a cancelled shard; an
   // abandoned synchronous request has no reader): the outcome only.
-  static json cancelled_result() {
-    return {{"status", "cancelled"}, {"message", "the FLEXCOR run was cancelled before it finished"}, {"warnings", json::array()}};
+  // `where` says where the flag was seen.
+  static json cancelled_result(const std::string& where) {
+    return {{"status", "cancelled"}, {"message", "the FLEXCOR run was cancelled " + where}, {"warnings", json::array()}};
   }
 
  public:

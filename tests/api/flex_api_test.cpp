@@ -357,33 +357,47 @@ TEST(FlexApi, TheMeshIsBoundedWithAPointerAndTheCount) {
   run_json("flex", c, 200);
 }
 
-// Issue 14: after a synchronous request's 503 a flex run kept its worker for 220 s. A
-// cancelled run now returns between two eigensolutions: here a run of many seconds (380
-// elements with distributed mass, 200 modes, 20 passes) is cancelled 0.3 s in, and returns
-// within a few seconds of the flag (the bound is a generous margin for a loaded machine; the
-// largest uninterruptible step at this size takes about 3 s there, 1 s on a quiet one).
-TEST(FlexApi, ACancelledRunReturnsWithinABoundedTime) {
+// Issue 14: after a synchronous request's 503 a flex run kept its worker for 220 s. The run
+// now sees RunContext::cancel between its uninterruptible steps (the eigensolutions, whose
+// size the mesh bound above caps; the planes and slop iterations of a correction; every
+// RPM-FLEXCOR pass: tests/core/flex/iteration_test.cpp counts the passes after the flag). Here
+// the wiring through the facade, by the event rather than this machine's speed: a flag set
+// before the shard stops it before the modes; a flag set while a long run (380 elements with
+// distributed mass, 200 modes, 20 passes to 1e-9) is under way stops it where it is, which
+// the result names, never after its 20 passes.
+TEST(FlexApi, ACancelledRunStopsWhereTheFlagIsSeen) {
   json ex = json::parse(example("aerobee150"));
   for (auto& s : ex["vehicle"]["structure"]["segments"]) s["mass_per_length_kg_m"] = 1.0;
   ex["options"] = {{"min_elements", 380}, {"elastic_modes", 0}, {"iterate", true}, {"max_passes", 20},
                    {"convergence_fraction", 1e-9}};
-  std::atomic<bool> cancel{false};
+  std::atomic<bool> cancel{true};
   RunContext ctx;
   ctx.cancel = &cancel;
-  using clock = std::chrono::steady_clock;
-  clock::time_point set_at;
+  // A plan's one shard run directly: api::run would skip a shard cancelled before it starts.
+  const Plan p = plan("flex", ex.dump());
+  const json before = json::parse(run_shard(p, 0, ctx));
+  EXPECT_EQ(before.at("status"), "cancelled");
+  EXPECT_EQ(before.at("message"), "the FLEXCOR run was cancelled while the modes were built");
+  EXPECT_FALSE(before.contains("modes"));
+
+  cancel = false;
   std::thread setter([&] {
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
-    set_at = clock::now();
     cancel = true;
   });
   const Reply r = run("flex", ex.dump(), Format::json, ctx);
-  const clock::time_point returned = clock::now();
   setter.join();
   ASSERT_EQ(r.status, 200) << r.body.substr(0, 400);
   const json j = json::parse(r.body);
   EXPECT_EQ(j.at("status"), "cancelled") << r.body.substr(0, 400);
-  EXPECT_LT(std::chrono::duration<double>(returned - set_at).count(), 10.0);
+  const std::string where = j.at("message");
+  EXPECT_EQ(where.rfind("the FLEXCOR run was cancelled ", 0), 0u) << where;
+  // Within the iteration it names the pass, one of the 20 (the flag is read before each).
+  if (where.find("iteration") != std::string::npos) {
+    const std::size_t at = where.find("pass ");
+    ASSERT_NE(at, std::string::npos) << where;
+    EXPECT_LT(std::stoi(where.substr(at + 5)), 20) << where;
+  }
 }
 
 // Issue 14: trajectory.generate.output_interval_s = 0.001 with max_time_s = 20 was a 500

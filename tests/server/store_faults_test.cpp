@@ -225,13 +225,14 @@ TEST(StoreFaults, ADamagedShardResultIsComputedAgain) {
 
 TEST(SyncReservation, ARunningSweepLeavesAWorkerToSynchronousRequests) {
   // Two workers: one is reserved for synchronous requests (the default, a quarter rounded
-  // up), so a sweep of 2 s shards runs one at a time and a small request is answered at once
-  // instead of after a shard.
+  // up), so a sweep of 30 s shards runs one at a time and a small request is answered at
+  // once instead of after a shard. By the event, not this machine's speed: a request that
+  // waited for a shard would wait some 25 s or more, and the bound (10 s) is far from both.
   TempDir dir;
   ServerProcess server(dir.path(), {"--workers", "2"});
   server.start();
   auto c = server.client();
-  auto r = submit(c, json{{"shards", 4}, {"shard_ms", 2000}}.dump());
+  auto r = submit(c, json{{"shards", 4}, {"shard_ms", 30000}}.dump());
   ASSERT_TRUE(r && r->status == 202);
   const std::string location = r->get_header_value("Location");
   poll_job(c, location, [](const json& j) { return j["state"] == "running"; });
@@ -250,7 +251,7 @@ TEST(SyncReservation, ARunningSweepLeavesAWorkerToSynchronousRequests) {
     const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ASSERT_TRUE(sync);
     EXPECT_EQ(sync->status, 200);
-    EXPECT_LT(waited, 1.0) << "a synchronous request waited for a 2 s shard";
+    EXPECT_LT(waited, 10.0) << "a synchronous request waited for a 30 s shard";
     std::this_thread::sleep_for(300ms);
   }
   c.Delete(location.c_str());
