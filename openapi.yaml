@@ -119,6 +119,10 @@ paths:
               schema: {$ref: '#/components/schemas/MotionResult'}
             text/csv:
               schema: {type: string}
+            image/png:
+              schema: {type: string, format: binary, description: the same plots rendered by librsvg (2 device px per SVG px)}
+            application/pdf:
+              schema: {type: string, format: binary, description: the same plots as a one-page vector PDF}
             image/svg+xml:
               schema:
                 type: string
@@ -172,6 +176,10 @@ paths:
               schema: {$ref: '#/components/schemas/ResonanceResult'}
             text/csv:
               schema: {type: string}
+            image/png:
+              schema: {type: string, format: binary, description: the same plots rendered by librsvg (2 device px per SVG px)}
+            application/pdf:
+              schema: {type: string, format: binary, description: the same plots as a one-page vector PDF}
             image/svg+xml:
               schema:
                 type: string
@@ -234,6 +242,10 @@ paths:
               schema: {$ref: '#/components/schemas/CgToleranceResult'}
             text/csv:
               schema: {type: string}
+            image/png:
+              schema: {type: string, format: binary, description: the same plots rendered by librsvg (2 device px per SVG px)}
+            application/pdf:
+              schema: {type: string, format: binary, description: the same plots as a one-page vector PDF}
             image/svg+xml:
               schema:
                 type: string
@@ -326,6 +338,10 @@ paths:
               schema: {$ref: '#/components/schemas/FlexResult'}
             text/csv:
               schema: {type: string}
+            image/png:
+              schema: {type: string, format: binary, description: the same plots rendered by librsvg (2 device px per SVG px)}
+            application/pdf:
+              schema: {type: string, format: binary, description: the same plots as a one-page vector PDF}
             image/svg+xml:
               schema:
                 type: string
@@ -368,6 +384,10 @@ paths:
               schema: {$ref: '#/components/schemas/FinsResult'}
             text/csv:
               schema: {type: string}
+            image/png:
+              schema: {type: string, format: binary, description: the same plots rendered by librsvg (2 device px per SVG px)}
+            application/pdf:
+              schema: {type: string, format: binary, description: the same plots as a one-page vector PDF}
             image/svg+xml:
               schema:
                 type: string
@@ -415,6 +435,12 @@ paths:
               schema: {$ref: '#/components/schemas/TrajectoryResult'}
             text/csv:
               schema: {type: string}
+            image/svg+xml:
+              schema: {type: string, description: 'altitude and downrange, Mach, dynamic pressure, thrust and drag against time; the flight events marked'}
+            image/png:
+              schema: {type: string, format: binary, description: the same plots rendered by librsvg}
+            application/pdf:
+              schema: {type: string, format: binary, description: the same plots as a one-page vector PDF}
         '202': {$ref: '#/components/responses/Accepted'}
         '400': {$ref: '#/components/responses/Problem'}
         '413': {$ref: '#/components/responses/Problem'}
@@ -462,6 +488,12 @@ paths:
               schema: {$ref: '#/components/schemas/AeroEstimateResult'}
             text/csv:
               schema: {type: string, description: 'one row per Mach number: totals, then each component''s C_Na and x_cp'}
+            image/svg+xml:
+              schema: {type: string, description: 'C_Na and x_cp (total and per component), C_ld and C_lp against Mach; the transonic blend''s edges marked'}
+            image/png:
+              schema: {type: string, format: binary, description: the same plots rendered by librsvg}
+            application/pdf:
+              schema: {type: string, format: binary, description: the same plots as a one-page vector PDF}
         '202': {$ref: '#/components/responses/Accepted'}
         '400': {$ref: '#/components/responses/Problem'}
         '413': {$ref: '#/components/responses/Problem'}
@@ -2830,6 +2862,10 @@ components:
               - {$ref: '#/components/schemas/Result'}
         text/csv:
           schema: {type: string}
+        image/png:
+          schema: {type: string, format: binary, description: the same plots rendered by librsvg (2 device px per SVG px)}
+        application/pdf:
+          schema: {type: string, format: binary, description: the same plots as a one-page vector PDF}
         image/svg+xml:
           schema: {type: string}
     Accepted:
@@ -3890,6 +3926,7 @@ components:
         service: {type: string}
         service_version: {type: string}
         analysis: {type: string}
+        case_name: {type: string, description: "the vehicle's name (vehicle.name), named on every plot; empty when the request has none"}
         request_sha256: {type: string, pattern: '^[0-9a-f]{64}$'}
         model_variant: {type: string, enum: [linear, nonlinear]}
         options: {type: object, description: 'the options used, with defaults filled in'}
