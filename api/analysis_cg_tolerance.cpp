@@ -202,8 +202,9 @@ class CgToleranceAnalysis final : public Analysis {
     return canonical_request(request, std::move(echo));
   }
 
-  json run_shard(const json& normalized, std::size_t, const RunContext&) const override {
-    const CgRequest req = read_cg_request(normalized, nullptr);
+  json run_shard(const json& normalized, std::size_t, const RunContext& ctx) const override {
+    CgRequest req = read_cg_request(normalized, nullptr);
+    req.options.cancel = ctx.cancel;  // a cancelled job stops within a history point
     return result_json(core::cg_tolerance(req.c, req.model, req.options), req);
   }
 

@@ -213,7 +213,8 @@ class ContoursAnalysis final : public Analysis {
 
   // One magnitude: the tolerance of every variant (and the verification runs).
   json run_shard(const json& normalized, std::size_t index, const RunContext& ctx) const override {
-    const ContourRequest r = read_request(normalized, nullptr);
+    ContourRequest r = read_request(normalized, nullptr);
+    r.cg.cancel = ctx.cancel;  // a cancelled job stops within a history point
     const double magnitude = r.magnitudes.at(index);
     const core::Case c = at_magnitude(r, magnitude);
     json per_variant = json::object();

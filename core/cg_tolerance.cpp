@@ -70,6 +70,7 @@ const char* to_string(CgStatus s) {
     case CgStatus::ok: return "ok";
     case CgStatus::no_resonance: return "no_resonance";
     case CgStatus::no_offset_holds_anywhere: return "no_offset_holds_anywhere";
+    case CgStatus::cancelled: return "cancelled";
   }
   return "unknown";
 }

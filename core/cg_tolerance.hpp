@@ -44,6 +44,7 @@
 // - alpha* (CgHistory::alpha_star): the first sign change of C_lI(alpha_T, M) above zero.
 #pragma once
 
+#include <atomic>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -84,6 +85,9 @@ struct CgToleranceOptions {
   bool refine = true;
   double refine_change = 0.01;          // until the tolerance changes by less than this fraction
   int refine_max_passes = 30;
+  // Set: stop soon (read before each history, refinement or meeting point, and by the
+  // motion run of crossing_from_motion); the result is CgStatus::cancelled. Not owned.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 // Which side of a jump a time point is evaluated on (docs/physics.md §4 validity).
@@ -183,6 +187,7 @@ enum class CgStatus {
   ok,                        // a tolerance was found
   no_resonance,              // the spin never reaches p_res
   no_offset_holds_anywhere,  // at no valid time in the window can an offset hold resonance
+  cancelled,                 // CgToleranceOptions::cancel was set: no tolerance, the history so far is kept
 };
 const char* to_string(CgStatus s);
 

@@ -40,6 +40,8 @@ bool consider(Best& b, const CgTimePoint& pt) {
   return better;
 }
 
+bool stop(const CgToleranceOptions& o) { return o.cancel && o.cancel->load(std::memory_order_relaxed); }
+
 bool same_time(double a, double b) { return std::fabs(a - b) <= 1e-9 * (1.0 + std::fabs(b)); }
 
 // The nominal resonance crossing from a motion run of the symmetric vehicle (no
@@ -55,6 +57,7 @@ void crossing_from_motion(const Case& c, AeroModel model, const CgToleranceOptio
   mo.output_interval_s = std::max((t1 - t0) / 1000.0, 1e-3);
   mo.seed_p_res = o.seed_p_res;
   mo.max_simulated_time_s = std::max(mo.max_simulated_time_s, t1 - t0);
+  mo.cancel = o.cancel;
   const MotionResult run = simulate_motion(sym, model, mo);
   res.clamps |= run.clamps;
   res.closest_ratio = run.lock_in.closest_ratio;
@@ -143,13 +146,13 @@ void find_meetings(const CgHistory& hist, CgToleranceResult& res) {
     const bool valid = f.offset.status != CgPointStatus::no_trim && !guarded(f.offset.status);
     return (p.alpha_star > 0 && valid) ? f.alpha_r - p.alpha_star : kNaN;
   };
-  for (std::size_t i = 0; i + 1 < res.history.size(); ++i) {
+  for (std::size_t i = 0; i + 1 < res.history.size() && !stop(hist.options()); ++i) {
     const double ga = g(res.history[i]), gb = g(res.history[i + 1]);
     if (!std::isfinite(ga) || !std::isfinite(gb) || (ga < 0) == (gb < 0)) continue;
     double lo = res.history[i].time_s, hi = res.history[i + 1].time_s, glo = ga;
     if (!(hi > lo)) continue;  // the two sides of a jump
     CgTimePoint at = res.history[i];
-    for (int k = 0; k < 50 && hi - lo > 1e-10 * std::max(1.0, std::fabs(hi)); ++k) {
+    for (int k = 0; k < 50 && hi - lo > 1e-10 * std::max(1.0, std::fabs(hi)) && !stop(hist.options()); ++k) {
       const double m = 0.5 * (lo + hi);
       at = hist.at(m);
       const double gm = g(at);
@@ -244,7 +247,7 @@ void refine(const CgHistory& hist, Best& best, std::size_t history_index, CgTole
   if (!o.refine || !(best.dcg > 0)) return;
   double lo = history_index > 0 && best.side != Side::after ? h[history_index - 1].time_s : best.time;
   double hi = history_index + 1 < h.size() && best.side != Side::before ? h[history_index + 1].time_s : best.time;
-  for (int pass = 1; pass <= o.refine_max_passes; ++pass) {
+  for (int pass = 1; pass <= o.refine_max_passes && !stop(o); ++pass) {
     const double before = best.dcg, t_best = best.time;
     int evaluated = 0;
     double moved_to = t_best;
@@ -379,6 +382,7 @@ bool run_history(const Case& c, AeroModel model, const CgToleranceOptions& o, co
   const auto pts = history_times(grid, jumps, res.window_start_s, res.window_end_s);
   res.history.reserve(pts.size());
   for (const auto& [t, side] : pts) {
+    if (stop(o)) break;
     const std::size_t n = res.history.size();
     res.history.push_back(hist.at(t, n > 0 ? &res.history[n - 1] : nullptr, n > 1 ? &res.history[n - 2] : nullptr, side));
     res.clamps |= res.history.back().clamps;
@@ -386,12 +390,27 @@ bool run_history(const Case& c, AeroModel model, const CgToleranceOptions& o, co
   return true;
 }
 
+// The run was cancelled (CgToleranceOptions::cancel): no tolerance from a partial history.
+void cancelled(CgToleranceResult& res) {
+  res.status = CgStatus::cancelled;
+  res.tolerance_m = kNaN;
+  res.support.clear();
+  res.intersections.clear();
+  res.message = "the run was cancelled after " + std::to_string(res.history.size()) +
+                " history points; a partial history gives no tolerance";
+}
+
 }  // namespace
 
 CgToleranceResult cg_tolerance(const Case& c, AeroModel model, const CgToleranceOptions& o) {
   CgToleranceResult res;
   const CgHistory hist(c, model, o);
-  if (!run_history(c, model, o, hist, res)) {
+  const bool resonance = run_history(c, model, o, hist, res);
+  if (stop(o)) {
+    cancelled(res);
+    return res;
+  }
+  if (!resonance) {
     res.status = CgStatus::no_resonance;
     res.message = std::string(o.crossing_from_motion ? "in the motion run" : "at its quasi-steady value") +
                   " the spin never reaches p_res: no resonance (closest approach p/p_res = " +
@@ -407,11 +426,19 @@ CgToleranceResult cg_tolerance(const Case& c, AeroModel model, const CgTolerance
     if (consider(minimum, res.history[i])) min_index = i;
   Best chosen = minimum;
   choose_criterion(hist, o, chosen, res);
+  if (stop(o)) {
+    cancelled(res);
+    return res;
+  }
   if (!chosen.found) {
     no_offset_anywhere(res);
     return res;
   }
   if (res.criterion_used == CgCriterion::minimum) refine(hist, chosen, min_index, res);
+  if (stop(o)) {
+    cancelled(res);
+    return res;
+  }
   res.status = CgStatus::ok;
   res.tolerance_m = chosen.dcg;
   res.tolerance_time_s = chosen.time;

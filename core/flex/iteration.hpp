@@ -82,13 +82,15 @@ struct ToleranceMeasure {
 using ToleranceFunction = std::function<ToleranceMeasure(const Case&, double time_s)>;
 
 // DELCG over the trajectory (core::cg_tolerance with its default window, family {0} and the
-// `minimum` criterion); time_s is the time that set the tolerance.
+// `minimum` criterion); time_s is the time that set the tolerance. `cancel` (not owned) stops
+// the run within a history point (status "cancelled", no value).
 ToleranceMeasure delcg_tolerance(const Case& c, AeroModel model, bool seed_p_res,
-                                 DcgForm dcg_form = DcgForm::self_trim);
+                                 DcgForm dcg_form = DcgForm::self_trim, const std::atomic<bool>* cancel = nullptr);
 
 // The single-point measure described above.
 ToleranceMeasure single_point_tolerance(const Case& c, AeroModel model, ToleranceKind kind, double time_s,
-                                        bool seed_p_res, int gamma_family = 24, DcgForm dcg_form = DcgForm::self_trim);
+                                        bool seed_p_res, int gamma_family = 24, DcgForm dcg_form = DcgForm::self_trim,
+                                        const std::atomic<bool>* cancel = nullptr);
 
 // The magnitude (C_m0 or eps) at which the roll balance holds with dcg = 0, for the case
 // that at_magnitude(mag) builds.

@@ -4,6 +4,7 @@
 // that point at the offending field.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -187,6 +188,22 @@ TEST(CgToleranceApi, DcgFormIsAnOptionInProvenance) {
   EXPECT_NEAR(s.at("tolerance").at("dcg_m").get<double>(), c.tolerance_m, 1e-12);
   body["options"] = {{"dcg_form", "linear"}};
   EXPECT_TRUE(has_pointer(run_json("cg-tolerance", body, 422), "/options/dcg_form"));
+}
+
+// RunContext::cancel reaches the c.g.-tolerance run (CgToleranceOptions::cancel): a shard
+// run with the flag set is cancelled, with no tolerance and no support.
+TEST(CgToleranceApi, TheJobsCancelFlagReachesTheRun) {
+  const Plan p = plan("cg-tolerance", case_json().dump());
+  std::atomic<bool> flag{true};
+  RunContext ctx;
+  ctx.cancel = &flag;
+  const json r = json::parse(run_shard(p, 0, ctx));
+  EXPECT_EQ(r.at("status"), "cancelled");
+  EXPECT_TRUE(r.at("tolerance").is_null());
+  EXPECT_TRUE(r.at("support").empty());
+  EXPECT_NE(r.at("message").get<std::string>().find("cancelled"), std::string::npos);
+  flag = false;
+  EXPECT_EQ(json::parse(run_shard(p, 0, ctx)).at("status"), "ok");
 }
 
 TEST(CgToleranceApi, NoResonanceIsAResult) {

@@ -4,10 +4,15 @@
 // - out-of-range trims (linear bound and the nonlinear tables' range), a near-singular damping
 //   denominator: named statuses, never a number;
 // - the span and count a tolerance rests on, the refinement around the minimum against a
-//   closed form, fragile_tolerance, and no_offset_holds_anywhere with its lock-in margin.
+//   closed form, fragile_tolerance, and no_offset_holds_anywhere with its lock-in margin;
+// - the cancel flag (before the run and from another thread during it).
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
 #include <cmath>
+#include <future>
+#include <string>
 
 #include "core/cg_tolerance.hpp"
 #include "core/flight_condition.hpp"
@@ -315,4 +320,39 @@ TEST(CgValidity, NoOffsetHoldsAnywhereGivesTheLockInMargin) {
   EXPECT_DOUBLE_EQ(r.margin.ratio, best);
   EXPECT_LT(r.margin.ratio, 1.0);
   EXPECT_NE(r.message.find("closest approach"), std::string::npos) << r.message;
+}
+
+// CgToleranceOptions::cancel (docs/service.md, cancellation): a flag set before the run
+// gives CgStatus::cancelled with no history and no tolerance; a flag set from another thread
+// while a long history runs stops it within a history point (the history is kept, shorter
+// than the full run's), never a tolerance from the partial history.
+TEST(CgValidity, CancelFlagStopsTheRun) {
+  ConstantConditions cc;
+  cc.cant_deg = 0.5;
+  rc::Case cs = constant_case(cc);
+  cs.asymmetries.c_m0 = 0.002;
+  cs.asymmetries.c_m0_angle_rad = 0.8;
+  std::atomic<bool> flag{true};
+  rc::CgToleranceOptions o;
+  o.cancel = &flag;
+  const rc::CgToleranceResult pre = rc::cg_tolerance(cs, rc::AeroModel::linear, o);
+  EXPECT_EQ(pre.status, rc::CgStatus::cancelled);
+  EXPECT_STREQ(rc::to_string(pre.status), "cancelled");
+  EXPECT_TRUE(pre.history.empty());
+  EXPECT_TRUE(std::isnan(pre.tolerance_m));
+  EXPECT_NE(pre.message.find("cancelled"), std::string::npos) << pre.message;
+
+  // 200,001 points over the window, 24 orientations: far longer than setting the flag.
+  for (int i = 0; i <= 200000; ++i) o.times_s.push_back(cc.time_span_s * i / 200000.0);
+  for (int j = 0; j < 24; ++j) o.gamma_family_rad.push_back(deg_to_rad(3.75 * j));
+  flag = false;
+  auto run = std::async(std::launch::async, [&] { return rc::cg_tolerance(cs, rc::AeroModel::linear, o); });
+  flag = true;
+  const auto set_at = std::chrono::steady_clock::now();
+  const rc::CgToleranceResult mid = run.get();
+  const double latency_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - set_at).count();
+  RecordProperty("return_after_flag_s", std::to_string(latency_s));
+  EXPECT_EQ(mid.status, rc::CgStatus::cancelled);
+  EXPECT_TRUE(std::isnan(mid.tolerance_m));
+  EXPECT_LT(mid.history.size(), o.times_s.size() / 2);
 }
