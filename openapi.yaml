@@ -204,6 +204,7 @@ paths:
         is refined around the minimizing time, and is flagged `fragile_tolerance` when it rests
         on fewer than 3 samples or on one side of a jump. When no valid time holds an offset the
         status is `no_offset_holds_anywhere`, with lock_in_margin.
+        A cancelled job's shard has `status: cancelled` and no tolerance.
 
         The window runs from the nominal resonance crossing (the quasi-steady spin of the
         symmetric vehicle first reaching p_res, or with `crossing_from: motion` its spin in a
@@ -4202,7 +4203,7 @@ components:
       type: object
       required: [status, message, tolerance, criterion, crossing, window, intersections, history, provenance]
       properties:
-        status: {type: string, enum: [ok, no_resonance, no_offset_holds_anywhere], description: '`no_offset_holds_anywhere`: no valid time in the window holds an offset; lock_in_margin says how close it came'}
+        status: {type: string, enum: [ok, no_resonance, no_offset_holds_anywhere, cancelled], description: '`no_offset_holds_anywhere`: no valid time in the window holds an offset; lock_in_margin says how close it came. `cancelled`: the job was cancelled during the run; no tolerance from the partial history'}
         message: {type: string}
         dcg_form:
           type: object

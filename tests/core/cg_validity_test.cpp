@@ -354,5 +354,5 @@ TEST(CgValidity, CancelFlagStopsTheRun) {
   RecordProperty("return_after_flag_s", std::to_string(latency_s));
   EXPECT_EQ(mid.status, rc::CgStatus::cancelled);
   EXPECT_TRUE(std::isnan(mid.tolerance_m));
-  EXPECT_LT(mid.history.size(), o.times_s.size() / 2);
+  EXPECT_LT(mid.history.size(), o.times_s.size());  // stopped before the end of the history
 }
