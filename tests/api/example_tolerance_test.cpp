@@ -1,0 +1,269 @@
+// What the c.g. tolerance of the bundled examples rests on (issue 13, docs/physics.md §4),
+// checked against the per-point history rather than the summary that reports it, and against
+// a second method, the motion option (an independent time integration of the same equations):
+// - every example gives either a tolerance resting on a run of at least 3 valid samples over
+//   more than 0.5 s, or no_offset_holds_anywhere with the lock-in margin the history implies;
+//   at least one gives a tolerance;
+// - Aerobee 150 (a tolerance): an offset inside it passes through resonance along the
+//   trajectory; with the flight frozen at a sample of the run, released from the steady
+//   resonant state, 10% above the steady requirement locks in and 10% below breaks out;
+// - Aerobee 350 (no offset holds): no offset locks in, over a sweep of offsets around the most
+//   retarding one, along the trajectory and in the frozen flight of the closest approach.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "api/dispatch.hpp"
+#include "tests/support/facade_calls.hpp"
+
+namespace rollres::api {
+namespace {
+
+using json = nlohmann::json;
+using rollres::testing::run_json;
+
+bool holds_offset(const json& status) { return status == "offset_required" || status == "none_needed"; }
+
+// Linear interpolation of the series y(t) at `at` (inside the series).
+double interp(const json& t, const json& y, double at) {
+  std::size_t i = 1;
+  while (i + 1 < t.size() && t[i].get<double>() < at) ++i;
+  const double t0 = t[i - 1].get<double>(), t1 = t[i].get<double>(), y0 = y[i - 1].get<double>(), y1 = y[i].get<double>();
+  return y0 + (y1 - y0) * (at - t0) / (t1 - t0);
+}
+
+// The example's flight frozen at time t: the generated trajectory's mass, inertias, c.g.,
+// thrust and mass flow, and its dynamic pressure, Mach and speed there, held for 2000 s (the
+// aerodynamic and nonlinear tables unchanged, no c.g. offset).
+json frozen_at(const json& example, const json& series, double t) {
+  const double span = 2000.0;
+  auto held = [&](const char* key, int n) { return json(std::vector<double>(n, interp(series.at("time_s"), series.at(key), t))); };
+  double nozzle_x_m = 0;
+  for (const json& st : example.at("trajectory").at("generate").at("stages"))
+    if (st.at("ignition_s").get<double>() <= t) nozzle_x_m = st.at("nozzle_x_m").get<double>();
+  json c;
+  c["vehicle"] = example.at("vehicle");
+  c["vehicle"]["mass"] = {{"time_s", {0.0, span}}, {"mass_kg", held("mass_kg", 2)},
+                          {"pitch_inertia_kg_m2", held("pitch_inertia_kg_m2", 2)},
+                          {"roll_inertia_kg_m2", held("roll_inertia_kg_m2", 2)}, {"x_cg_m", held("x_cg_m", 2)}};
+  c["vehicle"]["propulsion"] = {{"time_s", {0.0, span}}, {"thrust_n", held("thrust_n", 2)},
+                                {"mass_flow_kg_s", held("mass_flow_kg_s", 2)}, {"nozzle_x_m", nozzle_x_m}};
+  c["asymmetries"] = example.at("asymmetries");
+  c["asymmetries"]["cg_offset_m"] = 0.0;
+  c["trajectory"] = {{"time_s", {0.0, span / 2, span}}, {"velocity_m_s", held("velocity_m_s", 3)},
+                     {"qbar_pa", held("qbar_pa", 3)}, {"mach", held("mach", 3)}};
+  c["options"] = example.value("options", json::object());
+  return c;
+}
+
+struct Requirement {
+  std::string status;
+  double dcg_m = 0, most_retarding_m = 0, cg_orientation_deg = 0;
+};
+
+// The steady requirement at the frozen flight, for the family member gamma_deg (its first
+// history point).
+Requirement frozen_requirement(const json& frozen, double gamma_deg) {
+  json body = frozen;
+  body["options"]["gamma_family_deg"] = {gamma_deg};
+  body["options"]["window"] = {{"start_s", 0.0}, {"end_s", 10.0}};
+  const json r = run_json("cg-tolerance", body, 200);
+  const json& f = r.at("history").at("family").at(0);
+  Requirement q;
+  q.status = f.at("status").at(0);
+  q.dcg_m = f.at("dcg_req_m").at(0).is_number() ? f.at("dcg_req_m").at(0).get<double>() : 0.0;
+  q.most_retarding_m = f.at("k1_n").at(0).get<double>() / (2 * f.at("k2_n_per_m").at(0).get<double>());
+  q.cg_orientation_deg = f.at("cg_orientation_deg").at(0);
+  return q;
+}
+
+// Started in the steady resonant state of the frozen flight with the offset dcg at
+// orientation angle_deg, released for 300 s: the motion summary.
+json release(json frozen, double dcg_m, double angle_deg) {
+  frozen["asymmetries"]["cg_offset_m"] = dcg_m;
+  frozen["asymmetries"]["cg_offset_angle_deg"] = angle_deg;
+  frozen["options"].update(json{{"t_start_s", 0.0}, {"t_end_s", 300.0}, {"output_interval_s", 1.0},
+                                {"initial", {{"start", "steady_resonant"}}}});
+  const json m = run_json("motion", frozen, 200);
+  EXPECT_EQ(m.at("status"), "completed") << m.at("message");
+  return m.at("summary");
+}
+
+// Along the example's trajectory with the offset dcg at orientation angle_deg: the verdict.
+std::string trajectory_verdict(json example, double dcg_m, double angle_deg) {
+  example["asymmetries"]["cg_offset_m"] = dcg_m;
+  example["asymmetries"]["cg_offset_angle_deg"] = angle_deg;
+  example["options"]["output_interval_s"] = 1.0;
+  const json m = run_json("motion", example, 200);
+  EXPECT_EQ(m.at("status"), "completed") << m.at("message");
+  return m.at("summary").at("verdict");
+}
+
+std::size_t member(const json& history, double gamma_deg) {
+  const json& fam = history.at("family");
+  for (std::size_t j = 0; j < fam.size(); ++j)
+    if (std::fabs(fam[j].at("gamma_deg").get<double>() - gamma_deg) < 1e-9) return j;
+  ADD_FAILURE() << "no family member at gamma " << gamma_deg;
+  return 0;
+}
+
+std::size_t nearest(const json& times, double t) {
+  std::size_t best = 0;
+  for (std::size_t i = 1; i < times.size(); ++i)
+    if (std::fabs(times[i].get<double>() - t) < std::fabs(times[best].get<double>() - t)) best = i;
+  return best;
+}
+
+// The run recounted from the history's per-point statuses: the contiguous points around the
+// grid minimum of the tolerance's family member that hold an offset, on one side of any jump.
+struct ValidRun {
+  std::size_t samples = 0;
+  double start_s = 0, end_s = 0;
+};
+ValidRun recount_run(const json& r) {
+  const json& h = r.at("history");
+  const json& tol = r.at("tolerance");
+  const std::size_t j = member(h, tol.at("gamma_deg"));
+  const json& status = h.at("family")[j].at("status");
+  const json& t = h.at("time_s");
+  const json& side = h.at("side");
+  double min_time = 0;
+  for (const json& s : r.at("support"))
+    if (s.at("gamma_deg") == tol.at("gamma_deg")) min_time = s.at("min_time_s");
+  const std::size_t m = nearest(t, min_time);
+  EXPECT_TRUE(holds_offset(status[m])) << "the grid minimum at " << min_time << " s is " << status[m];
+  auto same_piece = [&](std::size_t a, std::size_t b) {  // no jump between them
+    return t[a].get<double>() < t[b].get<double>() && side[a] != "before" && side[b] != "after";
+  };
+  std::size_t lo = m, hi = m;
+  while (lo > 0 && holds_offset(status[lo - 1]) && same_piece(lo - 1, lo)) --lo;
+  while (hi + 1 < t.size() && holds_offset(status[hi + 1]) && same_piece(hi, hi + 1)) ++hi;
+  return {hi - lo + 1, t[lo].get<double>(), t[hi].get<double>()};
+}
+
+TEST(ExampleTolerance, RestsOnARunOfValidSamplesOrSaysNoOffsetHoldsAnywhere) {
+  int tolerances = 0;
+  for (const std::string& name : example_names()) {
+    SCOPED_TRACE(name);
+    const json r = run_json("cg-tolerance", json::parse(example(name)), 200);
+    const std::string status = r.at("status");
+    ASSERT_TRUE(status == "ok" || status == "no_offset_holds_anywhere") << status << ": " << r.at("message");
+    const json& fam = r.at("history").at("family");
+    if (status == "ok") {
+      ++tolerances;
+      const json& tol = r.at("tolerance");
+      const ValidRun run = recount_run(r);
+      EXPECT_GE(run.samples, 3u);
+      EXPECT_GT(run.end_s - run.start_s, 0.5);
+      EXPECT_EQ(tol.at("rests_on").at("run_samples").get<std::size_t>(), run.samples);
+      EXPECT_NEAR(tol.at("rests_on").at("run_s").get<double>(), run.end_s - run.start_s, 1e-9);
+      EXPECT_FALSE(tol.at("fragile").get<bool>()) << tol.at("fragile_reason");
+      EXPECT_TRUE(holds_offset(tol.at("point_status")));
+      // The tolerance is no larger than any valid grid point of the run (the refinement only
+      // adds points between them).
+      const json& dcg = fam[member(r.at("history"), tol.at("gamma_deg"))].at("dcg_req_m");
+      const json& t = r.at("history").at("time_s");
+      for (std::size_t i = 0; i < t.size(); ++i) {
+        if (t[i].get<double>() < run.start_s || t[i].get<double>() > run.end_s) continue;
+        EXPECT_LE(tol.at("dcg_m").get<double>(), dcg[i].get<double>() * (1 + 1e-12)) << "t = " << t[i];
+      }
+    } else {
+      // No point of any member holds an offset, and the margin is the largest ratio of the
+      // most retarding torque to the surplus over the valid (no_offset_holds) points.
+      double ratio = 0;
+      for (const json& f : fam)
+        for (std::size_t i = 0; i < f.at("status").size(); ++i) {
+          EXPECT_FALSE(holds_offset(f.at("status")[i])) << "gamma " << f.at("gamma_deg") << ", point " << i;
+          if (f.at("status")[i] == "no_offset_holds")
+            ratio = std::max(ratio, f.at("max_retarding_torque_nm")[i].get<double>() / f.at("torque_surplus_nm")[i].get<double>());
+        }
+      const json& margin = r.at("lock_in_margin");
+      ASSERT_TRUE(margin.is_object()) << r.at("message");
+      EXPECT_GT(ratio, 0.0);
+      EXPECT_LT(ratio, 1.0);
+      EXPECT_NEAR(margin.at("ratio").get<double>(), ratio, 1e-12 * ratio);
+    }
+  }
+  EXPECT_GE(tolerances, 1);
+}
+
+// Aerobee 150. Inside the tolerance (0.9 of it, at the orientation that sets it) the spin
+// passes through resonance along the trajectory. The threshold itself, by the motion: with the
+// flight frozen at the middle of the run the tolerance rests on, released from the steady
+// resonant state, 1.1 x the steady requirement there locks in and 0.9 x breaks out (the
+// dynamic threshold is between 0.95 and 0.98 x); frozen at the tolerance's own time, 0.9 x
+// breaks out too.
+// Measured, not asserted (docs/physics.md §4): along the trajectory no offset locks in, up to
+// 40 x the tolerance (the spin crosses p_res at 38-40 s, the minimum is at 46.4 s); frozen at
+// t >= 44 s (p_ss/p_res >= 2, trims of 5-15 deg) the steady state above the requirement
+// exists but does not hold: released 1.2 x above it, the spin breaks out after 4-8 s.
+TEST(ExampleTolerance, Aerobee150InsideTheTolerancePassesThroughAndFrozenFlightLocksAboveTheRequirement) {
+  const json ex = json::parse(example("aerobee150"));
+  const json r = run_json("cg-tolerance", ex, 200);
+  ASSERT_EQ(r.at("status"), "ok") << r.at("message");
+  const json& tol = r.at("tolerance");
+  const double dcg = tol.at("dcg_m"), gamma = tol.at("gamma_deg");
+  EXPECT_EQ(trajectory_verdict(ex, 0.9 * dcg, tol.at("cg_orientation_deg")), "passes_through");
+
+  const json series = run_json("trajectory", ex, 200).at("series");
+  const ValidRun run = recount_run(r);
+  const json& t = r.at("history").at("time_s");
+  const double middle = t[nearest(t, 0.5 * (run.start_s + run.end_s))];
+  {
+    SCOPED_TRACE("frozen at the middle of the run, t = " + std::to_string(middle));
+    const json frozen = frozen_at(ex, series, middle);
+    const Requirement q = frozen_requirement(frozen, gamma);
+    ASSERT_EQ(q.status, "offset_required");
+    const json above = release(frozen, 1.1 * q.dcg_m, q.cg_orientation_deg);
+    EXPECT_EQ(above.at("verdict"), "locked_in") << above.dump();
+    const json below = release(frozen, 0.9 * q.dcg_m, q.cg_orientation_deg);
+    EXPECT_EQ(below.at("verdict"), "passes_through") << below.dump();
+  }
+  {
+    const double at = tol.at("time_s");
+    SCOPED_TRACE("frozen at the tolerance's time, t = " + std::to_string(at));
+    const json frozen = frozen_at(ex, series, at);
+    const Requirement q = frozen_requirement(frozen, gamma);
+    ASSERT_EQ(q.status, "offset_required");
+    const json below = release(frozen, 0.9 * q.dcg_m, q.cg_orientation_deg);
+    EXPECT_EQ(below.at("verdict"), "passes_through") << below.dump();
+  }
+}
+
+// Aerobee 350 (no_offset_holds_anywhere): offsets of 0.5 to 4 x the most retarding one,
+// K1 / (2 K2) at the closest approach, at its orientation and half a fin period from it, all
+// pass through along the trajectory; frozen at the closest approach, the steady solve finds
+// no offset either, and released from the steady resonant state 0.5 to 2 x the most
+// retarding offset break out.
+TEST(ExampleTolerance, Aerobee350NoOffsetLocksIn) {
+  const json ex = json::parse(example("aerobee350"));
+  const json r = run_json("cg-tolerance", ex, 200);
+  ASSERT_EQ(r.at("status"), "no_offset_holds_anywhere") << r.at("message");
+  const json& margin = r.at("lock_in_margin");
+  const json& h = r.at("history");
+  const json& f = h.at("family")[member(h, margin.at("gamma_deg"))];
+  const std::size_t i = nearest(h.at("time_s"), margin.at("time_s"));
+  const double most = f.at("k1_n")[i].get<double>() / (2 * f.at("k2_n_per_m")[i].get<double>());
+  const double angle = f.at("cg_orientation_deg")[i];
+  const double half_fin_period_deg = 180.0 / ex.at("vehicle").at("fins").at("count").get<double>();
+  for (double k : {0.5, 1.0, 2.0, 4.0})
+    for (double a : {angle, angle + half_fin_period_deg})
+      EXPECT_EQ(trajectory_verdict(ex, k * most, a), "passes_through") << k << " x at " << a << " deg";
+
+  const json series = run_json("trajectory", ex, 200).at("series");
+  const json frozen = frozen_at(ex, series, margin.at("time_s"));
+  const Requirement q = frozen_requirement(frozen, margin.at("gamma_deg"));
+  EXPECT_EQ(q.status, "no_offset_holds");
+  for (double k : {0.5, 1.0, 2.0}) {
+    const json s = release(frozen, k * q.most_retarding_m, q.cg_orientation_deg);
+    EXPECT_EQ(s.at("verdict"), "passes_through") << k << " x: " << s.dump();
+  }
+}
+
+}  // namespace
+}  // namespace rollres::api
