@@ -63,95 +63,113 @@ struct ContourRequest {
   }
 };
 
+// options.sweep: the swept parameter and its magnitudes (eps in rad inside).
+void read_sweep(Reader& o, ContourRequest& out, json& echo) {
+  Errors& errors = o.errors();
+  Reader s = o.object("sweep", true);
+  const std::string p = s.string("parameter", "c_m0", {"c_m0", "thrust_misalignment_deg"});
+  out.parameter = p == "c_m0" ? core::SweepParameter::c_m0 : core::SweepParameter::thrust_misalignment;
+  const Range bounds = out.parameter == core::SweepParameter::c_m0 ? Range::closed(0.0, 1.0) : Range::closed(0.0, 10.0);
+  json s_echo = {{"parameter", p}};
+  if (s.has("values")) {
+    out.magnitudes = s.numbers("values", 2, bounds, kMaxMagnitudes);
+    for (std::size_t i = 1; i < out.magnitudes.size(); ++i)
+      if (!(out.magnitudes[i] > out.magnitudes[i - 1])) {
+        errors.add(s.child("values") + "/" + std::to_string(i), "must be strictly increasing");
+        break;
+      }
+  } else {
+    s.raw("values");
+    const double from = s.number("from", bounds);
+    const double to = s.number("to", bounds);
+    const long count = s.integer("count", 21, 2, kMaxMagnitudes);
+    if (s.has("to") && !(to > from)) errors.add(s.child("to"), "must be greater than from");
+    if (errors.empty()) out.magnitudes = core::magnitude_grid(from, to, static_cast<int>(count));
+  }
+  s_echo["values"] = out.magnitudes;
+  echo["sweep"] = std::move(s_echo);
+  if (out.parameter == core::SweepParameter::thrust_misalignment)
+    for (double& m : out.magnitudes) m = deg_to_rad(m);
+}
+
+// options.variants (default rigid_linear, and rigid_nonlinear with aero_model nonlinear); the
+// elastic variant reads the request's structure and fin structure.
+void read_variants(const json& request, Reader& o, const CommonOptions& common, ContourRequest& out, json& echo) {
+  Errors& errors = o.errors();
+  const bool tables = out.c.vehicle.nonlinear.any_present();
+  out.nonlinear_if_tables = tables ? core::AeroModel::nonlinear : core::AeroModel::linear;
+  if (const json* v = o.array("variants", false, 3)) {
+    for (std::size_t i = 0; i < v->size(); ++i) {
+      const std::string p = o.child("variants") + "/" + std::to_string(i);
+      const json& x = (*v)[i];
+      if (x == "rigid_linear") out.variants.push_back(Variant::rigid_linear);
+      else if (x == "rigid_nonlinear") {
+        if (!tables) errors.add(p, "rigid_nonlinear needs nonlinear or induced tables in the vehicle");
+        out.variants.push_back(Variant::rigid_nonlinear);
+      } else if (x == "elastic") {
+        // FLEXCOR corrections (RPM-FLEXCOR iteration) applied at every magnitude.
+        out.structure = read_structure(request, errors, true);
+        if (auto f = read_fin_structure(request, errors, false, out.c.vehicle.reference_diameter_m))
+          out.flex.fins = fin_coupling(*f);
+        out.variants.push_back(Variant::elastic);
+      } else {
+        errors.add(p, "must be one of rigid_linear, rigid_nonlinear, elastic");
+      }
+    }
+    if (v->empty()) errors.add(o.child("variants"), "is empty; name at least one variant");
+  } else {
+    out.variants.push_back(Variant::rigid_linear);
+    if (common.aero_model == core::AeroModel::nonlinear) out.variants.push_back(Variant::rigid_nonlinear);
+  }
+  json v_echo = json::array();
+  for (Variant v : out.variants) v_echo.push_back(name(v));
+  echo["variants"] = v_echo;
+}
+
+// options.flexcor: the elastic variant's FLEXCOR model and passes (an error without it).
+void read_flexcor(Reader& o, bool case_ok, ContourRequest& out, json& echo) {
+  Errors& errors = o.errors();
+  if (std::find(out.variants.begin(), out.variants.end(), Variant::elastic) != out.variants.end()) {
+    Reader fx = o.object("flexcor");
+    json fx_echo = json::object();
+    read_flex_model_options(fx, out.flex, fx_echo);
+    read_flex_pass_options(fx, out.passes, fx_echo);
+    if (case_ok && out.structure && !out.structure->segments.empty())
+      check_flex_mesh(*out.structure, out.flex, out.c.vehicle.reference_diameter_m, out.c.vehicle.propulsion.nozzle_x_m,
+                      errors, fx.child("min_elements"));
+    echo["flexcor"] = std::move(fx_echo);
+  } else if (o.raw("flexcor")) {
+    errors.add(o.child("flexcor"), "applies to the elastic variant only; add \"elastic\" to options.variants");
+  }
+}
+
+// options.verify: the dynamic verification runs.
+void read_verify(Reader& o, ContourRequest& out, json& echo) {
+  Reader v = o.object("verify");
+  out.verify.enabled = v.boolean("enabled", false);
+  out.verify.inside_factor = v.number("inside_factor", 0.8, {0.0, 1.0, true});
+  out.verify.outside_factor = v.number("outside_factor", 1.2, Range::closed(1.0, 100.0));
+  out.verify.output_interval_s = v.number("output_interval_s", 0.5, {0.0, 100.0, true});
+  echo["verify"] = {{"enabled", out.verify.enabled},
+                    {"inside_factor", out.verify.inside_factor},
+                    {"outside_factor", out.verify.outside_factor},
+                    {"output_interval_s", out.verify.output_interval_s}};
+}
+
 ContourRequest read_request(const json& request, json* echo_out) {
   ContourRequest out;
   json echo = json::object();
-  read_case_request(request, echo, out.c,
-                    [&](Reader& o, [[maybe_unused]] bool case_ok, [[maybe_unused]] const CommonOptions& common) {
-    [[maybe_unused]] Errors& errors = o.errors();
+  read_case_request(request, echo, out.c, [&](Reader& o, bool case_ok, const CommonOptions& common) {
     {
       Reader cg = o.object("cg_tolerance");
       json cg_echo = json::object();
       out.cg = read_cg_tolerance_options(cg, out.c, case_ok, common, cg_echo);
       echo["cg_tolerance"] = std::move(cg_echo);
     }
-    {
-      Reader s = o.object("sweep", true);
-      const std::string p = s.string("parameter", "c_m0", {"c_m0", "thrust_misalignment_deg"});
-      out.parameter = p == "c_m0" ? core::SweepParameter::c_m0 : core::SweepParameter::thrust_misalignment;
-      const Range bounds = out.parameter == core::SweepParameter::c_m0 ? Range::closed(0.0, 1.0) : Range::closed(0.0, 10.0);
-      json s_echo = {{"parameter", p}};
-      if (s.has("values")) {
-        out.magnitudes = s.numbers("values", 2, bounds, kMaxMagnitudes);
-        for (std::size_t i = 1; i < out.magnitudes.size(); ++i)
-          if (!(out.magnitudes[i] > out.magnitudes[i - 1])) {
-            errors.add(s.child("values") + "/" + std::to_string(i), "must be strictly increasing");
-            break;
-          }
-      } else {
-        s.raw("values");
-        const double from = s.number("from", bounds);
-        const double to = s.number("to", bounds);
-        const long count = s.integer("count", 21, 2, kMaxMagnitudes);
-        if (s.has("to") && !(to > from)) errors.add(s.child("to"), "must be greater than from");
-        if (errors.empty()) out.magnitudes = core::magnitude_grid(from, to, static_cast<int>(count));
-      }
-      s_echo["values"] = out.magnitudes;
-      echo["sweep"] = std::move(s_echo);
-      if (out.parameter == core::SweepParameter::thrust_misalignment)
-        for (double& m : out.magnitudes) m = deg_to_rad(m);
-    }
-    const bool tables = out.c.vehicle.nonlinear.any_present();
-    out.nonlinear_if_tables = tables ? core::AeroModel::nonlinear : core::AeroModel::linear;
-    if (const json* v = o.array("variants", false, 3)) {
-      for (std::size_t i = 0; i < v->size(); ++i) {
-        const std::string p = o.child("variants") + "/" + std::to_string(i);
-        const json& x = (*v)[i];
-        if (x == "rigid_linear") out.variants.push_back(Variant::rigid_linear);
-        else if (x == "rigid_nonlinear") {
-          if (!tables) errors.add(p, "rigid_nonlinear needs nonlinear or induced tables in the vehicle");
-          out.variants.push_back(Variant::rigid_nonlinear);
-        } else if (x == "elastic") {
-          // FLEXCOR corrections (RPM-FLEXCOR iteration) applied at every magnitude.
-          out.structure = read_structure(request, errors, true);
-          if (auto f = read_fin_structure(request, errors, false, out.c.vehicle.reference_diameter_m))
-            out.flex.fins = fin_coupling(*f);
-          out.variants.push_back(Variant::elastic);
-        } else {
-          errors.add(p, "must be one of rigid_linear, rigid_nonlinear, elastic");
-        }
-      }
-      if (v->empty()) errors.add(o.child("variants"), "is empty; name at least one variant");
-    } else {
-      out.variants.push_back(Variant::rigid_linear);
-      if (common.aero_model == core::AeroModel::nonlinear) out.variants.push_back(Variant::rigid_nonlinear);
-    }
-    if (std::find(out.variants.begin(), out.variants.end(), Variant::elastic) != out.variants.end()) {
-      Reader fx = o.object("flexcor");
-      json fx_echo = json::object();
-      read_flex_model_options(fx, out.flex, fx_echo);
-      read_flex_pass_options(fx, out.passes, fx_echo);
-      if (case_ok && out.structure && !out.structure->segments.empty())
-        check_flex_mesh(*out.structure, out.flex, out.c.vehicle.reference_diameter_m, out.c.vehicle.propulsion.nozzle_x_m,
-                        errors, fx.child("min_elements"));
-      echo["flexcor"] = std::move(fx_echo);
-    } else if (o.raw("flexcor")) {
-      errors.add(o.child("flexcor"), "applies to the elastic variant only; add \"elastic\" to options.variants");
-    }
-    json v_echo = json::array();
-    for (Variant v : out.variants) v_echo.push_back(name(v));
-    echo["variants"] = v_echo;
-    {
-      Reader v = o.object("verify");
-      out.verify.enabled = v.boolean("enabled", false);
-      out.verify.inside_factor = v.number("inside_factor", 0.8, {0.0, 1.0, true});
-      out.verify.outside_factor = v.number("outside_factor", 1.2, Range::closed(1.0, 100.0));
-      out.verify.output_interval_s = v.number("output_interval_s", 0.5, {0.0, 100.0, true});
-      echo["verify"] = {{"enabled", out.verify.enabled},
-                        {"inside_factor", out.verify.inside_factor},
-                        {"outside_factor", out.verify.outside_factor},
-                        {"output_interval_s", out.verify.output_interval_s}};
-    }
+    read_sweep(o, out, echo);
+    read_variants(request, o, common, out, echo);
+    read_flexcor(o, case_ok, out, echo);
+    read_verify(o, out, echo);
   });
   if (echo_out) *echo_out = std::move(echo);
   return out;

@@ -49,6 +49,66 @@ FinsRequest read_request(const json& request, json* echo_out) {
 
 json finite(double v) { return std::isfinite(v) ? json(v) : json(); }
 
+// The figures over the trajectory (every point, or times_s) and their least margins.
+struct FinSeries {
+  json series;
+  std::size_t rows = 0;
+  double min_div = 0, min_flut = 0, t_div = 0, t_flut = 0;
+  std::uint32_t clamps = 0;
+};
+
+FinSeries fin_series(const FinsRequest& req, const core::fins::GeneralizedStiffness& k) {
+  const FinStructure& f = req.fins;
+  const core::FlightModel fm(req.c);
+  const std::vector<double> times = req.times_s.empty() ? fm.trajectory_times() : req.times_s;
+  json series = {{"time_s", json::array()}, {"qbar_pa", json::array()}, {"mach", json::array()},
+                 {"fin_lift_slope_per_rad", json::array()}, {"effectiveness", json::array()},
+                 {"roll_damping_effectiveness", json::array()}, {"tip_twist_deg", json::array()},
+                 {"tip_twist_at_cant_deg", json::array()}, {"divergence_qbar_pa", json::array()},
+                 {"divergence_margin", json::array()}, {"flutter_velocity_m_s", json::array()},
+                 {"flutter_margin", json::array()}};
+  double min_div = std::numeric_limits<double>::infinity(), min_flut = min_div, t_div = 0, t_flut = 0;
+  std::uint32_t clamps = 0;
+  const double cant_deg = units::rad_to_deg(req.c.vehicle.fins.cant_rad);
+  for (double t : times) {
+    const core::FlightCondition fc = fm.at(t);
+    clamps |= fc.clamps;
+    const auto aero = core::fins::estimate_fin_aero(f.planform, fc.mach);
+    const auto r = core::fins::fin_static_aeroelastic(f.planform, k, aero, fc.qbar_pa);
+    const double div_margin = r.can_diverge && fc.qbar_pa > 0 ? r.divergence_qbar_pa / fc.qbar_pa - 1.0
+                                                              : std::numeric_limits<double>::infinity();
+    // Static pressure and speed of sound: US76 at altitude, or from qbar and Mach.
+    double pressure = 0, sound = 0;
+    if (std::isfinite(fc.altitude_m)) {
+      const core::AtmosphereState atm = core::us76(fc.altitude_m);
+      pressure = atm.pressure_pa;
+      sound = atm.speed_of_sound_m_s;
+    } else if (fc.mach > 0) {
+      pressure = 2.0 * fc.qbar_pa / (units::kGammaAir * fc.mach * fc.mach);
+      sound = fc.velocity_m_s / fc.mach;
+    }
+    const double vf = f.shear_modulus_pa > 0 ? core::fins::flutter_velocity_tn4197(f.planform, f.shear_modulus_pa, pressure, sound)
+                                             : std::numeric_limits<double>::quiet_NaN();
+    const double flut_margin = fc.velocity_m_s > 0 ? vf / fc.velocity_m_s - 1.0 : std::numeric_limits<double>::infinity();
+    series["time_s"].push_back(t);
+    series["qbar_pa"].push_back(fc.qbar_pa);
+    series["mach"].push_back(fc.mach);
+    series["fin_lift_slope_per_rad"].push_back(aero.lift_slope_per_rad);
+    series["effectiveness"].push_back(r.diverged ? json() : json(r.effectiveness_uniform));
+    series["roll_damping_effectiveness"].push_back(r.diverged ? json() : json(r.effectiveness_roll));
+    // tip_twist_per_incidence is rad per rad: the same ratio in degrees.
+    series["tip_twist_deg"].push_back(r.diverged ? json() : json(r.tip_twist_per_incidence * req.incidence_deg));
+    series["tip_twist_at_cant_deg"].push_back(r.diverged ? json() : json(r.tip_twist_per_incidence * cant_deg));
+    series["divergence_qbar_pa"].push_back(finite(r.divergence_qbar_pa));
+    series["divergence_margin"].push_back(finite(div_margin));
+    series["flutter_velocity_m_s"].push_back(finite(vf));
+    series["flutter_margin"].push_back(finite(flut_margin));
+    if (div_margin < min_div) min_div = div_margin, t_div = t;
+    if (std::isfinite(flut_margin) && flut_margin < min_flut) min_flut = flut_margin, t_flut = t;
+  }
+  return {std::move(series), times.size(), min_div, min_flut, t_div, t_flut, clamps};
+}
+
 class FinsStiffnessAnalysis final : public Analysis {
  public:
   AnalysisInfo info() const override {
@@ -68,53 +128,9 @@ class FinsStiffnessAnalysis final : public Analysis {
     const core::fins::GeneralizedStiffness k = core::fins::generalized_stiffness(f.box);
     json ea = json::array();
     for (double eta : {0.25, 0.5, 0.75, 1.0}) ea.push_back({{"eta", eta}, {"x_ea_m", core::fins::elastic_axis_m(k, eta)}});
-    const core::FlightModel fm(req.c);
-    const std::vector<double> times = req.times_s.empty() ? fm.trajectory_times() : req.times_s;
-    json series = {{"time_s", json::array()}, {"qbar_pa", json::array()}, {"mach", json::array()},
-                   {"fin_lift_slope_per_rad", json::array()}, {"effectiveness", json::array()},
-                   {"roll_damping_effectiveness", json::array()}, {"tip_twist_deg", json::array()},
-                   {"tip_twist_at_cant_deg", json::array()}, {"divergence_qbar_pa", json::array()},
-                   {"divergence_margin", json::array()}, {"flutter_velocity_m_s", json::array()},
-                   {"flutter_margin", json::array()}};
-    double min_div = std::numeric_limits<double>::infinity(), min_flut = min_div, t_div = 0, t_flut = 0;
-    std::uint32_t clamps = 0;
-    const double cant_deg = units::rad_to_deg(req.c.vehicle.fins.cant_rad);
-    for (double t : times) {
-      const core::FlightCondition fc = fm.at(t);
-      clamps |= fc.clamps;
-      const auto aero = core::fins::estimate_fin_aero(f.planform, fc.mach);
-      const auto r = core::fins::fin_static_aeroelastic(f.planform, k, aero, fc.qbar_pa);
-      const double div_margin = r.can_diverge && fc.qbar_pa > 0 ? r.divergence_qbar_pa / fc.qbar_pa - 1.0
-                                                                : std::numeric_limits<double>::infinity();
-      // Static pressure and speed of sound: US76 at altitude, or from qbar and Mach.
-      double pressure = 0, sound = 0;
-      if (std::isfinite(fc.altitude_m)) {
-        const core::AtmosphereState atm = core::us76(fc.altitude_m);
-        pressure = atm.pressure_pa;
-        sound = atm.speed_of_sound_m_s;
-      } else if (fc.mach > 0) {
-        pressure = 2.0 * fc.qbar_pa / (units::kGammaAir * fc.mach * fc.mach);
-        sound = fc.velocity_m_s / fc.mach;
-      }
-      const double vf = f.shear_modulus_pa > 0 ? core::fins::flutter_velocity_tn4197(f.planform, f.shear_modulus_pa, pressure, sound)
-                                               : std::numeric_limits<double>::quiet_NaN();
-      const double flut_margin = fc.velocity_m_s > 0 ? vf / fc.velocity_m_s - 1.0 : std::numeric_limits<double>::infinity();
-      series["time_s"].push_back(t);
-      series["qbar_pa"].push_back(fc.qbar_pa);
-      series["mach"].push_back(fc.mach);
-      series["fin_lift_slope_per_rad"].push_back(aero.lift_slope_per_rad);
-      series["effectiveness"].push_back(r.diverged ? json() : json(r.effectiveness_uniform));
-      series["roll_damping_effectiveness"].push_back(r.diverged ? json() : json(r.effectiveness_roll));
-      // tip_twist_per_incidence is rad per rad: the same ratio in degrees.
-      series["tip_twist_deg"].push_back(r.diverged ? json() : json(r.tip_twist_per_incidence * req.incidence_deg));
-      series["tip_twist_at_cant_deg"].push_back(r.diverged ? json() : json(r.tip_twist_per_incidence * cant_deg));
-      series["divergence_qbar_pa"].push_back(finite(r.divergence_qbar_pa));
-      series["divergence_margin"].push_back(finite(div_margin));
-      series["flutter_velocity_m_s"].push_back(finite(vf));
-      series["flutter_margin"].push_back(finite(flut_margin));
-      if (div_margin < min_div) min_div = div_margin, t_div = t;
-      if (std::isfinite(flut_margin) && flut_margin < min_flut) min_flut = flut_margin, t_flut = t;
-    }
+    FinSeries fs = fin_series(req, k);
+    const double min_div = fs.min_div, min_flut = fs.min_flut, t_div = fs.t_div, t_flut = fs.t_flut;
+    const std::uint32_t clamps = fs.clamps;
     json warnings = json::array();
     for (const auto& w : core::describe_clamps(clamps)) warnings.push_back(w);
     warnings.push_back("fin strip aerodynamics (lift slope and chordwise centre of pressure) are estimated from the planform (reconstructed)");
@@ -136,8 +152,8 @@ class FinsStiffnessAnalysis final : public Analysis {
                           {"statically_stable_note", "the fin is statically stable when its elastic axis lies forward of its centre of pressure"}}},
         {"summary", {{"min_divergence_margin", finite(min_div)}, {"min_divergence_margin_time_s", t_div},
                      {"min_flutter_margin", finite(min_flut)}, {"min_flutter_margin_time_s", t_flut}}},
-        {"rows", times.size()},
-        {"series", std::move(series)},
+        {"rows", fs.rows},
+        {"series", std::move(fs.series)},
         {"warnings", std::move(warnings)},
     };
   }
