@@ -4,9 +4,22 @@
 
 #include <gtest/gtest.h>
 
-#include <cmath>
-#include <limits>
+#include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <regex>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "api/render_raster.hpp"
+#include "api/render_svg_internal.hpp"
 #include "tests/support/xml_summary.hpp"
 
 namespace rollres::api::svg {
@@ -182,6 +195,201 @@ TEST(SvgPlot, PointsStyleAndHostileText) {
   EXPECT_EQ(g["series"][1]["circles"].size(), 3u);
   EXPECT_EQ(g["series"][1]["polylines"].size(), 1u);
   EXPECT_EQ(g["legend"], json({"rigid <linear>", "elastic & slop"}));
+}
+
+// "_{...}" is a subscript: a smaller tspan below the baseline, and back up after it.
+TEST(SvgText, SubscriptsAndGreekLetters) {
+  Plot p = sample_plot();
+  p.y_label = "α_{T} (deg)";
+  p.series[0].name = "C_{mα}";
+  const std::string doc = render(p);
+  const json g = svg_summary(doc)["plots"][0];
+  EXPECT_EQ(g["y"]["label"], "αT (deg)");
+  EXPECT_EQ(g["series"][0]["name"], "Cmα");
+  EXPECT_NE(doc.find(">α<tspan dy=\"3.90\" font-size=\"9.75\">T</tspan><tspan dy=\"-3.90\"> (deg)</tspan>"),
+            std::string::npos);
+  EXPECT_EQ(plain("p_{res}/p^{2} and_under_scores"), "pres/p2 and_under_scores");  // bare underscores stay
+}
+
+// The layout checker's own truth: a label drawn across a line, or over another label, is found.
+TEST(SvgLayout, TheCheckerFindsALabelStruckThroughByItsLine) {
+  // A name of its own: /tmp is shared by every test process on the machine (other checkouts too).
+  char name[] = "/tmp/rollres_struck_XXXXXX";
+  const int fd = mkstemp(name);
+  ASSERT_GE(fd, 0);
+  close(fd);
+  const std::string path = name;
+  std::ofstream(path) << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"300\" height=\"100\">"
+                         "<line x1=\"0\" y1=\"50\" x2=\"300\" y2=\"50\"/>"
+                         "<text x=\"100\" y=\"54\" font-size=\"12\">resonance</text>"
+                         "<text x=\"10\" y=\"20\" font-size=\"12\">first</text>"
+                         "<text x=\"20\" y=\"22\" font-size=\"12\">second</text>"
+                         "<text x=\"200\" y=\"90\" font-size=\"12\">clear</text></svg>";
+  int status = 0;
+  const json r = json::parse(rollres::testing::run_command(
+      std::string("/usr/bin/python3 ") + ROLLRES_SOURCE_DIR + "/tests/support/svg_layout.py " + path, &status));
+  std::remove(path.c_str());
+  ASSERT_EQ(status, 0);
+  ASSERT_EQ(r["collisions"].size(), 2u) << r.dump();
+  EXPECT_EQ(r["collisions"][0]["text"], "resonance");
+  EXPECT_EQ(r["collisions"][1]["other_text"], "second");
+}
+
+// The case that used to strike labels through: a band of reference lines 5% apart around 1
+// on a 0..3 axis, and markers a fraction of a second apart. Every label is drawn clear of
+// every line (svg_summary fails the test otherwise), and what does not fit is in the key.
+TEST(SvgLayout, CrowdedMarkersAndReferenceLinesStayClear) {
+  Plot p = sample_plot();
+  p.y_clip_max = 3.0;
+  p.reflines = {{1.0, "resonance"}, {1.05, "+5% band"}, {0.95, "−5% band"},
+                {2.0, "a reference line whose label is far too long for the margin"}};
+  p.markers.clear();
+  for (int i = 0; i < 8; ++i) p.markers.push_back({20.0 + 0.3 * i, "p = p_{res} at " + std::to_string(20 + i) + " s"});
+  const json g = svg_summary(render(p))["plots"][0];
+  EXPECT_EQ(g["reflines"].size(), 4u);
+  EXPECT_EQ(g["markers"].size(), 8u);
+  std::size_t labelled = 0;
+  for (const auto& m : g["markers"]) {
+    const std::string full = m["label"];
+    bool found = false;
+    for (const auto& l : g["labels"]) found = found || l == full;
+    for (const auto& k : g["key"]) found = found || k.get<std::string>().find(full) != std::string::npos;
+    EXPECT_TRUE(found) << full << " is neither drawn nor in the key: " << g.dump().substr(0, 600);
+    labelled += found;
+  }
+  EXPECT_EQ(labelled, 8u);
+  bool long_in_key = false;
+  for (const auto& k : g["key"]) long_in_key = long_in_key || k.get<std::string>().find("far too long") != std::string::npos;
+  EXPECT_TRUE(long_in_key);
+}
+
+// A long locus (20000 points, 60 turns) is decimated to far fewer points, none of the data
+// further than a third of a pixel from the drawn line, and coloured along time.
+TEST(SvgLocus, LongLociAreDecimatedInvisiblyAndColouredByTime) {
+  Plot p;
+  p.title = "locus";
+  p.x_label = "β (deg)";
+  p.y_label = "α (deg)";
+  p.equal_aspect = true;
+  Series s{"ξ", {}, {}};
+  for (int i = 0; i < 20000; ++i) {
+    const double th = 2 * M_PI * 60 * i / 20000.0, r = 1.0 + 0.5 * i / 20000.0;
+    s.x.push_back(r * std::cos(th));
+    s.y.push_back(r * std::sin(th));
+    s.colour_by.push_back(0.01 * i);
+  }
+  s.colour_label = "time (s)";
+  p.series = {s};
+  const json g = svg_summary(render(p))["plots"][0];
+  const auto [x0, x1] = axis_map(g["x"]);
+  const auto [y0, y1] = axis_map(g["y"]);
+  std::vector<std::pair<double, double>> drawn;
+  std::set<std::string> colours;
+  for (const auto& line : g["series"][0]["polylines"])
+    for (const auto& pt : line) drawn.push_back({pt[0].get<double>(), pt[1].get<double>()});
+  EXPECT_LT(drawn.size(), 20000u / 3) << "not decimated";
+  EXPECT_GE(g["series"][0]["polylines"].size(), 24u) << "one colour for the whole locus";
+  // Each data point against the drawn polyline (its segments near the point's own order).
+  double worst = 0;
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < s.x.size(); i += 7) {
+    const double px = x0 + x1 * s.x[i], py = y0 + y1 * s.y[i];
+    double best = 1e9;
+    for (std::size_t j = k > 40 ? k - 40 : 0; j + 1 < drawn.size() && j < k + 400; ++j) {
+      const double dx = drawn[j + 1].first - drawn[j].first, dy = drawn[j + 1].second - drawn[j].second;
+      const double len2 = dx * dx + dy * dy;
+      const double u = len2 > 0 ? std::clamp(((px - drawn[j].first) * dx + (py - drawn[j].second) * dy) / len2, 0.0, 1.0) : 0.0;
+      const double d = std::hypot(px - drawn[j].first - u * dx, py - drawn[j].second - u * dy);
+      if (d < best) best = d, k = j;
+    }
+    worst = std::max(worst, best);
+  }
+  EXPECT_LT(worst, 0.3 + 0.02) << "px";  // the decimation tolerance, plus the 0.01 px rounding
+}
+
+// A plot with no data says why inside its frame, and draws nothing else there.
+TEST(SvgPlot, NoDataSaysWhyInThePlot) {
+  Plot p = sample_plot();
+  for (auto& s : p.series) std::fill(s.y.begin(), s.y.end(), std::numeric_limits<double>::quiet_NaN());
+  p.no_data_reason = "not requested; set options.response_curve.time_s to trace it";
+  const json g = svg_summary(render(p))["plots"][0];
+  EXPECT_TRUE(g["no_data"]);
+  EXPECT_NE(g["no_data_text"].get<std::string>().find("options.response_curve.time_s"), std::string::npos);
+  EXPECT_TRUE(g["reflines"].empty());
+  EXPECT_TRUE(g["markers"].empty());
+}
+
+// Every plot's caption names the case, the analysis and the provenance; the footer has the whole hash.
+TEST(SvgPlot, CaptionAndFooterCarryTheProvenance) {
+  const std::string sha(64, 'a');
+  const json s = svg_summary(render({sample_plot(), sample_plot()}, "motion of X", {"Aerobee 150", "motion", "0.1.0", sha}));
+  for (const auto& g : s["plots"])
+    EXPECT_EQ(g["caption"], "Aerobee 150 · motion · rollres 0.1.0 · request aaaaaaaaaaaa") << g.dump().substr(0, 300);
+  ASSERT_EQ(s["footer"].size(), 1u);
+  EXPECT_NE(s["footer"][0].get<std::string>().find(sha), std::string::npos);
+}
+
+// A series that leaves the axis for values far off it (a spin ratio of 1e7 on an axis to 3):
+// the SVG keeps every coordinate within a few pixels of the frame, the visible part is exact
+// (the line leaves the frame where it really does), and the PNG shows nothing where the data
+// are off the axis (cairo's fixed point wrapped such coordinates back into the frame).
+TEST(SvgPlot, DataFarOffTheAxisAreClippedExactlyAndDoNotWrapInThePng) {
+  Plot p;
+  p.title = "far off";
+  p.x_label = "time t (s)";
+  p.y_label = "ratio (-)";
+  p.include_zero_y = true;
+  p.y_clip_max = 3.0;
+  Series s{"ratio", {}, {}, Style::line, false};
+  for (int i = 0; i <= 100; ++i) {
+    s.x.push_back(i);
+    s.y.push_back(i <= 30 ? 1.0 : 1e7 * (i - 30));
+  }
+  p.series = {s};
+  const std::string doc = render(p);
+  svg_summary(doc);  // well-formed, and its labels clear
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(doc, m, std::regex("<polyline[^>]*points=\"([^\"]*)\"")));
+  std::vector<std::pair<double, double>> pts;
+  std::istringstream in(m[1].str());
+  for (std::string xy; in >> xy;) pts.push_back({std::stod(xy.substr(0, xy.find(','))), std::stod(xy.substr(xy.find(',') + 1))});
+  EXPECT_FALSE(std::regex_search(m.suffix().str(), std::regex("<polyline"))) << "one run: the rest is off the axis";
+  EXPECT_EQ(pts.size(), 32u);  // the 31 points at 1, and where the rise leaves the clip box
+  ASSERT_GE(pts.size(), 31u);
+  const double margin = 20;    // the clip box: the frame grown by 20 px
+  for (const auto& [x, y] : pts) {
+    EXPECT_GE(x, detail::kLeft - margin - 1e-6);
+    EXPECT_LE(x, detail::kFrameRight + margin + 1e-6);
+    EXPECT_GE(y, detail::kTop - margin - 1e-6);
+    EXPECT_LE(y, detail::kBottom + margin + 1e-6);
+  }
+  // From (30, 1) to (31, 1e7) the line reaches the box's top (y = 3.2 on the axis, 20 px above
+  // 3) after 2.2 / (1e7 - 1) of the step: 1.3e-4 px to the right of the point at 30.
+  EXPECT_NEAR(pts.back().second, detail::kTop - margin, 0.01);
+  EXPECT_NEAR(pts.back().first, pts[30].first + 2.2 / (1e7 - 1) * (pts[30].first - pts[29].first), 0.01);
+  // The PNG (2 px per SVG px): the series' blue is on the line at 1 and nowhere right of t = 35.
+  char name[] = "/tmp/rollres_far_off_XXXXXX";
+  const int fd = mkstemp(name);
+  ASSERT_GE(fd, 0);
+  close(fd);
+  { std::ofstream(name, std::ios::binary) << raster::png_from_svg(doc, 2.0); }
+  const double right_of = pts[30].first + 5 * (pts[30].first - pts[29].first);
+  std::ostringstream cmd;
+  cmd << "/usr/bin/python3 -c \"from PIL import Image; im = Image.open('" << name << "').convert('RGB'); "
+      << "blue = lambda p: abs(p[0] - 0) + abs(p[1] - 114) + abs(p[2] - 178) < 60; "
+      << "print(sum(blue(im.getpixel((x, y))) for x in range(" << int(2 * right_of) << ", " << int(2 * detail::kFrameRight)
+      << ") for y in range(" << int(2 * detail::kTop) << ", " << int(2 * detail::kBottom) << ")), "
+      << "sum(blue(im.getpixel((x, " << int(2 * pts[10].second) << "))) for x in range(" << int(2 * pts[1].first) << ", "
+      << int(2 * pts[29].first) << ")))\"";
+  int status = 0;
+  const std::string out = rollres::testing::run_command(cmd.str(), &status);
+  std::remove(name);
+  ASSERT_EQ(status, 0) << out;
+  std::istringstream counts(out);
+  int stray = -1, on_line = -1;
+  counts >> stray >> on_line;
+  EXPECT_EQ(stray, 0) << "series pixels where the data are off the axis";
+  EXPECT_GT(on_line, 100) << "the check does not see the series' colour at all";
 }
 
 TEST(SvgPlot, MalformedXmlIsDetected) {
