@@ -152,5 +152,37 @@ TEST(CliCheck, ChecksOnARunningServer) {
   expect_one_failed_case(junit, "no answer from " + url);
 }
 
+// Against a server run with --auth-token-file: --token-file takes the token from a file of
+// the server's own format (comments and blank lines skipped), or ROLLRES_TOKEN_FILE does;
+// without it, or with a wrong one, the check exits 2 saying the server refused, and the JUnit
+// file says so too.
+TEST(CliCheck, ChecksOnAServerThatNeedsAToken) {
+  json d = rollres::testing::minimal_wire_case();
+  d["criteria"] = {{{"kind", "max_alpha_t"}, {"name", "alpha_T under 10 deg"}, {"max_alpha_t_deg", 10.0}}};
+  rollres::testing::TempDir dir;
+  const std::string design = dir.path() + "/design.json", junit = dir.path() + "/junit.xml";
+  const std::string tokens = dir.path() + "/tokens", wrong = dir.path() + "/wrong", empty = dir.path() + "/empty";
+  std::ofstream(design) << d.dump();
+  std::ofstream(tokens) << "# CI\n\n  check-token.7  \nsecond-token\n";
+  std::ofstream(wrong) << "not-the-token\n";
+  std::ofstream(empty) << "# nothing here\n\n";
+  rollres::testing::ServerProcess server(dir.path() + "/data", {"--workers", "1", "--auth-token-file", tokens});
+  server.start();
+  const std::string url = "http://127.0.0.1:" + std::to_string(server.port());
+  const int passed_or_failed = check({design, "--quiet", "--server", url, "--token-file", tokens, "--junit", junit});
+  EXPECT_TRUE(passed_or_failed == 0 || passed_or_failed == 1) << passed_or_failed;
+  EXPECT_EQ(passed_or_failed, check({design, "--quiet"})) << "the verdict of the same design checked here";
+  EXPECT_EQ(rollres::testing::junit_summary(junit)["suites"][0]["cases"].size(), 1u);
+  EXPECT_EQ(binary("check " + design + " --quiet --server " + url, "ROLLRES_TOKEN_FILE=" + tokens), passed_or_failed)
+      << "the token file from ROLLRES_TOKEN_FILE";
+  EXPECT_EQ(binary("check " + design + " --quiet --server " + url), 2);
+  EXPECT_EQ(check({design, "--quiet", "--server", url, "--junit", junit}), 2);
+  expect_one_failed_case(junit, "401");
+  EXPECT_EQ(check({design, "--quiet", "--server", url, "--token-file", wrong, "--junit", junit}), 2);
+  expect_one_failed_case(junit, "401");
+  EXPECT_EQ(check({design, "--quiet", "--server", url, "--token-file", empty, "--junit", junit}), 2);
+  expect_one_failed_case(junit, "holds no token");
+}
+
 }  // namespace
 }  // namespace rollres::server

@@ -1,9 +1,9 @@
 // The web page at /ui in headless Chromium, against a real `rollres serve` on a free port, in
 // every state a user meets: empty, an example loaded (the form, its tables), a run (charts, figures,
 // downloads, an overlay of a second run), a job with progress, an error shown at its field, a
-// cancelled job, and a narrow window. Each state's screenshot is kept in artifacts/ui_*.png and
-// the page's elements are checked for presence (not pixels). If Chromium cannot run, these
-// tests FAIL (they never skip).
+// cancelled job, a narrow window, and a server that asks for a bearer token. Each state's
+// screenshot is kept in artifacts/ui_*.png and the page's elements are checked for presence
+// (not pixels). If Chromium cannot run, these tests FAIL (they never skip).
 #include <gtest/gtest.h>
 #include <httplib.h>
 #include <signal.h>
@@ -455,6 +455,33 @@ TEST(UiPage, AMissingChromiumIsAFailureNotASkip) {
       &status);
   EXPECT_NE(status, 0) << out;
   EXPECT_NE(out.find("Chromium is not installed"), std::string::npos) << out;
+}
+
+// A server with --auth-token-file: the page loads (it is open), its API calls answer 401 and
+// the page says to enter the token at the token field; once entered, the page starts again
+// with it and runs (every call, the downloads too, carries the token).
+TEST(UiPage, AServerWithATokenAsksForItAtTheTokenField) {
+  Server server("ui-test-token.1");
+  const std::string enter =
+      "window.name = JSON.stringify({status: document.getElementById(\"status\").textContent, "
+      "needed: document.getElementById(\"token-row\").classList.contains(\"needed\")}); "
+      "var t = document.getElementById(\"token\"); t.value = \"ui-test-token.1\"; "
+      "t.dispatchEvent(new Event(\"change\")); true";
+  const std::string csv =
+      "rollresUi.fetchRendering(\"text/csv\").then(r => { window.__png = r.text ? r.text.length : r.error; return true; })";
+  const json s = browse(server, "#example=aerobee150&analysis=motion&run=1&async=0", "token",
+                        step("document.body.dataset.state === \"error\" && rollresUi.unauthorized", enter) +
+                            step("document.body.dataset.state === \"done\"", csv) +
+                            final_state("window.__png !== undefined"));
+  ASSERT_FALSE(s.is_null());
+  const json before = json::parse(s["window_name"].get<std::string>());
+  EXPECT_NE(before["status"].get<std::string>().find("401"), std::string::npos) << before;
+  EXPECT_NE(before["status"].get<std::string>().find("token field"), std::string::npos) << before;
+  EXPECT_TRUE(before["needed"]) << "the token field is not marked";
+  EXPECT_EQ(s["state"], "done") << s["status"];
+  EXPECT_FALSE(s["token_needed"]);
+  EXPECT_GE(s["plots"].size(), 5u);
+  EXPECT_GT(s["extra"]["png"].get<double>(), 1000) << "the CSV download (with the token): " << s["extra"];
 }
 
 }  // namespace
