@@ -12,6 +12,7 @@
 #include "api/errors.hpp"
 #include "api/json_aero_geometry.hpp"
 #include "api/sha256.hpp"
+#include "api/utf8.hpp"
 #include "core/barrowman.hpp"
 #include "core/format.hpp"
 #include "core/units.hpp"
@@ -424,8 +425,18 @@ json vehicle_json(const Design& d, const Phase& p, const importer::StackGeometry
   return v;
 }
 
+// The design's XML is checked with the service's one UTF-8 rule (api/utf8.hpp) before it is
+// parsed: every name in the result comes from it, and the JSON writer refuses invalid text.
+Design read_design(const ImportInput& in) {
+  const std::string xml = importer::ork_xml(in.design);
+  if (const auto at = first_invalid_utf8(xml))
+    reject(ErrorCode::invalid_upload, "/design",
+           "byte " + std::to_string(*at) + " of the design's XML is not valid UTF-8; OpenRocket writes its designs in UTF-8");
+  return importer::parse_design(xml);
+}
+
 json build_result(const ImportInput& in, const ImportOptions& o) {
-  Design d = importer::read_ork(in.design);
+  Design d = read_design(in);
   check_options(o, d);
   Warnings w;
   for (const auto& x : d.warnings) w.add(x.code, x.message);
@@ -494,6 +505,13 @@ Reply import_openrocket(const ImportInput& input, const ImportOptions& options) 
     return {a.status(), "application/problem+json", problem_json(a)};
   } catch (const ApiError& e) {
     return {e.status(), "application/problem+json", problem_json(e)};
+  } catch (const json::type_error& e) {
+    // 316: a character reference in valid UTF-8 XML that names no character (&#xD800;).
+    if (e.id != 316)
+      return {500, "application/problem+json", problem_json(ErrorCode::internal, std::string("the import failed: ") + e.what())};
+    const ApiError a(ErrorCode::invalid_upload, "the design's XML names a character that is not valid Unicode (a character reference such as &#xD800;)",
+                     {{"/design", "the design's XML names a character that is not valid Unicode"}});
+    return {a.status(), "application/problem+json", problem_json(a)};
   } catch (const std::exception& e) {
     return {500, "application/problem+json", problem_json(ErrorCode::internal, std::string("the import failed: ") + e.what())};
   }

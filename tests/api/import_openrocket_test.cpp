@@ -178,5 +178,35 @@ TEST(ImportOpenRocket, BadUploadsAndOptionsAre4xxWithAPointer) {
   EXPECT_TRUE(testing::has_pointer(problem(std::string_view(ork).substr(0, ork.size() / 2), {}), "/design"));
 }
 
+
+// Found by fuzz_import: a design whose XML holds a byte that is not UTF-8 reached the JSON
+// writer and was a 500. The text of a real design, with its rocket's name damaged two ways.
+TEST(ImportOpenRocket, TextThatIsNotUnicodeIsA422AtTheDesign) {
+  const std::string xml = importer::ork_xml(shared_openrocket_file("A_simple_model_rocket.ork"));
+  const std::size_t name = xml.find("<name>", xml.find("<rocket>"));
+  ASSERT_NE(name, std::string::npos);
+  const std::size_t at = name + 6;
+  auto problem_of = [](const std::string& design) {
+    ImportInput in;
+    in.design = design;
+    const Reply r = import_openrocket(in, {});
+    EXPECT_EQ(r.status, 422) << r.body.substr(0, 400);
+    return json::parse(r.body);
+  };
+  std::string raw = xml;
+  raw.insert(at, "\x95");  // a lone continuation byte (Windows-1252's bullet)
+  const json p = problem_of(raw);
+  EXPECT_TRUE(testing::has_pointer(p, "/design"));
+  EXPECT_NE(p.value("detail", "").find("byte " + std::to_string(at) + " of the design's XML is not valid UTF-8"),
+            std::string::npos) << p.dump();
+  std::string reference = xml;
+  reference.insert(at, "&#xD800;");  // valid UTF-8 text naming a surrogate, which is no character
+  EXPECT_TRUE(testing::has_pointer(problem_of(reference), "/design"));
+  // The undamaged text imports: the refusals above are about the damage alone.
+  ImportInput in;
+  in.design = xml;
+  EXPECT_EQ(import_openrocket(in, {}).status, 200);
+}
+
 }  // namespace
 }  // namespace rollres::api
