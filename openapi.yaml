@@ -615,8 +615,8 @@ paths:
 
         Errors: 413 for a design over 16 MiB, or whose rocket.ork expands beyond 64 MiB;
         422 `invalid-upload` naming the part (`/design`, `/motor`) for a file that is not
-        a readable design (not a zip, no rocket.ork, XML that does not parse, no nose cone,
-        no flight data); 422 naming `/options/<parameter>` for a bad option; 415 for
+        a readable design (not a zip, no rocket.ork, XML that is not UTF-8 (the byte is
+        named) or does not parse, no nose cone, no flight data); 422 naming `/options/<parameter>` for a bad option; 415 for
         another body type. Same as the analyses: `rollres import openrocket FILE.ork
         [--motor FILE.eng]` on the command line.
       operationId: importOpenRocket
