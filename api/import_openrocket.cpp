@@ -493,6 +493,10 @@ json provenance(const ImportInput& in, const ImportOptions& o, const json& warni
           {"partial", false}};
 }
 
+Reply internal_error(const std::exception& e) {
+  return {500, "application/problem+json", problem_json(ErrorCode::internal, std::string("the import failed: ") + e.what())};
+}
+
 }  // namespace
 
 Reply import_openrocket(const ImportInput& input, const ImportOptions& options) {
@@ -507,13 +511,12 @@ Reply import_openrocket(const ImportInput& input, const ImportOptions& options) 
     return {e.status(), "application/problem+json", problem_json(e)};
   } catch (const json::type_error& e) {
     // 316: a character reference in valid UTF-8 XML that names no character (&#xD800;).
-    if (e.id != 316)
-      return {500, "application/problem+json", problem_json(ErrorCode::internal, std::string("the import failed: ") + e.what())};
+    if (e.id != 316) return internal_error(e);
     const ApiError a(ErrorCode::invalid_upload, "the design's XML names a character that is not valid Unicode (a character reference such as &#xD800;)",
                      {{"/design", "the design's XML names a character that is not valid Unicode"}});
     return {a.status(), "application/problem+json", problem_json(a)};
   } catch (const std::exception& e) {
-    return {500, "application/problem+json", problem_json(ErrorCode::internal, std::string("the import failed: ") + e.what())};
+    return internal_error(e);
   }
 }
 
