@@ -369,15 +369,6 @@ TEST_F(Hardening, AnInvalidContentLengthOrTransferEncodingIsAnImmediate400) {
   expect_alive();
 }
 
-// Reads one counter value from Prometheus text; 0 when absent.
-double counter(const std::string& text, const std::string& series) {
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind(series + " ", 0) == 0) return std::stod(line.substr(series.size() + 1));
-  return 0;
-}
-
 TEST_F(Hardening, AReplyIsCountedInMetricsBeforeTheClientHasIt) {
   // The count used to be taken after the reply was written (and, for a refused head, after
   // the wait for the client to close): a client reading /metrics right after its reply

@@ -240,15 +240,6 @@ TEST_F(HttpErrors, CurlsDefaultContentTypeIsReadAsJsonBeyond8KiB) {
   EXPECT_EQ(after->status, 200);
 }
 
-// Reads one counter value from Prometheus text; 0 when absent.
-double metric(const std::string& text, const std::string& series) {
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind(series + " ", 0) == 0) return std::stod(line.substr(series.size() + 1));
-  return 0;
-}
-
 TEST_F(HttpErrors, MetricsCountEveryStatusAndTheServerSurvives) {
   auto c = server_->client();
   const std::string before = c.Get("/metrics")->body;
@@ -265,11 +256,11 @@ TEST_F(HttpErrors, MetricsCountEveryStatusAndTheServerSurvives) {
   post("/v1/motion", "{\"pad\": \"" + std::string(70000, 'y') + "\"}");
   c.Get("/nowhere");
   const std::string after = c.Get("/metrics")->body;
-  EXPECT_EQ(metric(after, s400) - metric(before, s400), 2);
-  EXPECT_EQ(metric(after, s422) - metric(before, s422), 1);
-  EXPECT_EQ(metric(after, s413) - metric(before, s413), 1);
-  EXPECT_EQ(metric(after, s404) - metric(before, s404), 1);
-  EXPECT_EQ(metric(after, lat) - metric(before, lat), 4);
+  EXPECT_EQ(counter(after, s400) - counter(before, s400), 2);
+  EXPECT_EQ(counter(after, s422) - counter(before, s422), 1);
+  EXPECT_EQ(counter(after, s413) - counter(before, s413), 1);
+  EXPECT_EQ(counter(after, s404) - counter(before, s404), 1);
+  EXPECT_EQ(counter(after, lat) - counter(before, lat), 4);
   EXPECT_NE(after.find("# TYPE rollres_http_request_duration_seconds histogram"), std::string::npos);
   EXPECT_NE(after.find("rollres_jobs_queued "), std::string::npos);
   EXPECT_NE(after.find("rollres_integrator_steps_total "), std::string::npos);

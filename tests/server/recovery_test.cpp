@@ -14,14 +14,6 @@ httplib::Result submit(httplib::Client& c, const std::string& body) {
   return c.Post("/v1/selftest", {{"Prefer", "respond-async"}}, body, "application/json");
 }
 
-double metric(const std::string& text, const std::string& series) {
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind(series + " ", 0) == 0) return std::stod(line.substr(series.size() + 1));
-  return 0;
-}
-
 const std::string kSweep = json{{"shards", 24}, {"shard_ms", 40}}.dump();
 
 // Starts `s` and submits `body` as a job; returns its Location ("" after a failed check).
@@ -67,7 +59,7 @@ TEST(Recovery, SigkillMidJobThenRestartFinishesWithTheUninterruptedResult) {
   ASSERT_EQ(j["state"], "succeeded") << j.dump() << again.stderr_text();
   EXPECT_EQ(j["progress"]["done"], 24);
   // Only unfinished shards were redone: at most 24 - (what was seen done before the kill).
-  const double redone = metric(c.Get("/metrics")->body, "rollres_shards_completed_total");
+  const double redone = counter(c.Get("/metrics")->body, "rollres_shards_completed_total");
   EXPECT_LE(redone, 24 - done_before);
   EXPECT_GE(redone, 1);
   const json result = json::parse(c.Get((location + "/result").c_str())->body);
@@ -146,7 +138,7 @@ TEST(Recovery, AShardThatKeepsKillingTheServerFailsItsJobInsteadOfLooping) {
   EXPECT_NE(detail.find("shard 0"), std::string::npos) << detail;
   EXPECT_NE(detail.find("2 times"), std::string::npos) << detail;
   // Nothing ran in the third process.
-  EXPECT_EQ(metric(c.Get("/metrics")->body, "rollres_shards_completed_total"), 0);
+  EXPECT_EQ(counter(c.Get("/metrics")->body, "rollres_shards_completed_total"), 0);
   // The result is the job's problem; ?partial=true gives the shards it finished (none).
   const auto failed = c.Get((location + "/result").c_str());
   EXPECT_EQ(failed->status, 500);
@@ -317,7 +309,7 @@ TEST(Recovery, AVersionOneStoreIsMigratedAndItsJobsResume) {
   EXPECT_EQ(j["interruptions"], 1);  // it was running without a clean stop: one shard run was lost
   const json result = json::parse(c.Get((location + "/result").c_str())->body);
   EXPECT_EQ(result, uninterrupted_result());
-  EXPECT_LE(metric(c.Get("/metrics")->body, "rollres_shards_completed_total"), 24 - mid["progress"]["done"].get<long>());
+  EXPECT_LE(counter(c.Get("/metrics")->body, "rollres_shards_completed_total"), 24 - mid["progress"]["done"].get<long>());
 }
 
 TEST(Recovery, AVersionTwoStoreKeepsItsCleanStop) {

@@ -19,14 +19,6 @@ httplib::Result submit(httplib::Client& c, const std::string& body, const std::s
   return c.Post("/v1/selftest", h, body, "application/json");
 }
 
-double metric(const std::string& text, const std::string& series) {
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind(series + " ", 0) == 0) return std::stod(line.substr(series.size() + 1));
-  return -1;
-}
-
 int status_of(httplib::Client& c, const char* path) {
   auto r = c.Get(path);
   return r ? r->status : -1;

@@ -161,6 +161,23 @@ inline json body_json(const httplib::Result& r) {
   return r ? json::parse(r->body, nullptr, false) : json();
 }
 
+// One series of a /metrics text (`name` or `name{labels}` exactly as served); nullopt when the
+// text has no such line.
+inline std::optional<double> metric_value(const std::string& text, const std::string& series) {
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind(series + " ", 0) == 0) return std::stod(line.substr(series.size() + 1));
+  return std::nullopt;
+}
+
+// A series that must be there (a gauge, a counter the server always serves): -1 when absent,
+// so that any expected value fails.
+inline double metric(const std::string& text, const std::string& series) { return metric_value(text, series).value_or(-1); }
+
+// A counter, which Prometheus text leaves out until its first increment: 0 when absent.
+inline double counter(const std::string& text, const std::string& series) { return metric_value(text, series).value_or(0); }
+
 // Polls GET url until pred(job) holds or the timeout passes; returns the last job seen.
 template <class Pred>
 json poll_job(httplib::Client& c, const std::string& url, Pred pred, std::chrono::milliseconds timeout = 5000ms) {

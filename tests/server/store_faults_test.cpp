@@ -19,14 +19,6 @@ httplib::Result submit(httplib::Client& c, const std::string& body) {
   return c.Post("/v1/selftest", {{"Prefer", "respond-async"}}, body, "application/json");
 }
 
-double metric(const std::string& text, const std::string& series) {
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind(series + " ", 0) == 0) return std::stod(line.substr(series.size() + 1));
-  return -1;
-}
-
 ::testing::AssertionResult run_sql(const std::string& db_path, const std::string& sql) {
   sqlite3* db = nullptr;
   if (sqlite3_open(db_path.c_str(), &db) != SQLITE_OK) return ::testing::AssertionFailure() << "cannot open " << db_path;
