@@ -11,6 +11,7 @@
 #include "api/json_case.hpp"
 #include "api/json_structure.hpp"
 #include "api/plots.hpp"
+#include "api/trajectory_span.hpp"
 #include "core/atmosphere.hpp"
 #include "core/flight_condition.hpp"
 #include "core/units.hpp"
@@ -34,12 +35,7 @@ FinsRequest read_request(const json& request, json* echo_out) {
     if (auto f = read_fin_structure(request, errors, true, out.c.vehicle.reference_diameter_m)) out.fins = *f;
     out.times_s = o.numbers("times_s", 0, Range::non_negative(), 10000);
     out.incidence_deg = o.number("incidence_deg", 1.0, Range::closed(0.0, 30.0));
-    if (case_ok && !out.times_s.empty()) {
-      const core::FlightModel fm(out.c);
-      for (std::size_t i = 0; i < out.times_s.size(); ++i)
-        if (out.times_s[i] < fm.t_begin() || out.times_s[i] > fm.t_end())
-          errors.add(o.child("times_s") + "/" + std::to_string(i), "is outside the trajectory's time span");
-    }
+    if (case_ok) check_within_trajectory(errors, o.child("times_s"), out.times_s, out.c);
     echo["times_s"] = out.times_s;
     echo["incidence_deg"] = out.incidence_deg;
   });

@@ -13,6 +13,7 @@
 #include "api/json_flex_options.hpp"
 #include "api/json_structure.hpp"
 #include "api/plots.hpp"
+#include "api/trajectory_span.hpp"
 #include "core/fins/fin_aeroelastic.hpp"
 #include "core/flex/iteration.hpp"
 #include "core/format.hpp"
@@ -63,11 +64,7 @@ FlexRequest read_request(const json& request, json* echo_out) {
     if (case_ok && !out.structure.segments.empty())
       check_flex_mesh(out.structure, f, out.c.vehicle.reference_diameter_m, out.c.vehicle.propulsion.nozzle_x_m, errors,
                       o.child("min_elements"));
-    if (case_ok && it.time_s) {
-      const core::FlightModel fm(out.c);
-      if (*it.time_s < fm.t_begin() || *it.time_s > fm.t_end())
-        errors.add(o.child("time_s"), "is outside the trajectory's time span");
-    }
+    if (case_ok && it.time_s) check_within_trajectory(errors, o.child("time_s"), *it.time_s, out.c);
     echo["iterate"] = out.iterate;
     echo["time_s"] = it.time_s ? json(*it.time_s) : json();
     echo["rigid_state"] = core::flex::to_string(it.rigid_state);

@@ -8,6 +8,7 @@
 #include "api/analysis_factories.hpp"
 #include "api/json_case.hpp"
 #include "api/plots.hpp"
+#include "api/trajectory_span.hpp"
 #include "core/resonance.hpp"
 #include "core/units.hpp"
 
@@ -33,13 +34,7 @@ struct ResonanceRequest {
 // Times inside the trajectory's span, each checked with its pointer.
 std::vector<double> read_times(Reader& o, const core::Case& c, bool case_ok, json& echo) {
   std::vector<double> t = o.numbers("times_s", 0);
-  if (case_ok && !t.empty()) {
-    const double t0 = c.trajectory.time_s.front(), t1 = c.trajectory.time_s.back();
-    for (std::size_t i = 0; i < t.size(); ++i)
-      if (t[i] < t0 || t[i] > t1)
-        o.errors().add(o.child("times_s") + "/" + std::to_string(i),
-                       "must lie within the trajectory, " + std::to_string(t0) + " to " + std::to_string(t1) + " s");
-  }
+  if (case_ok) check_within_trajectory(o.errors(), o.child("times_s"), t, c);
   echo["times_s"] = t.empty() ? json() : json(t);
   return t;
 }
@@ -86,9 +81,7 @@ ResonanceRequest read_request(const json& request, json* echo_out) {
       CurveRequest cr;
       cr.time_s = rc.number("time_s");
       cr.p_end_ratio = rc.number("p_end_ratio", cr.p_end_ratio, {0.0, 10.0, true});
-      if (case_ok && rc.has("time_s") &&
-          (cr.time_s < out.c.trajectory.time_s.front() || cr.time_s > out.c.trajectory.time_s.back()))
-        errors.add(rc.child("time_s"), "must lie within the trajectory");
+      if (case_ok && rc.has("time_s")) check_within_trajectory(errors, rc.child("time_s"), cr.time_s, out.c);
       out.curve = cr;
       echo["response_curve"] = {{"time_s", cr.time_s}, {"p_end_ratio", cr.p_end_ratio}};
     } else {

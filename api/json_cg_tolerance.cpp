@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "api/trajectory_span.hpp"
 #include "core/units.hpp"
 
 namespace rollres::api {
@@ -53,14 +54,9 @@ core::CgToleranceOptions read_cg_tolerance_options(Reader& o, const core::Case& 
   Errors& errors = o.errors();
   core::CgToleranceOptions g;
   g.seed_p_res = common.seed_p_res;
-  const double t0 = case_ok ? c.trajectory.time_s.front() : -INFINITY;
-  const double t1 = case_ok ? c.trajectory.time_s.back() : INFINITY;
-  const std::string span = case_ok ? std::to_string(t0) + " to " + std::to_string(t1) + " s" : "";
 
   g.times_s = o.numbers("times_s", 0);
-  for (std::size_t i = 0; i < g.times_s.size(); ++i)
-    if (g.times_s[i] < t0 || g.times_s[i] > t1)
-      errors.add(o.child("times_s") + "/" + std::to_string(i), "must lie within the trajectory, " + span);
+  if (case_ok) check_within_trajectory(errors, o.child("times_s"), g.times_s, c);
   echo["times_s"] = g.times_s.empty() ? json() : json(g.times_s);
 
   std::vector<double> family_deg;
@@ -81,10 +77,8 @@ core::CgToleranceOptions read_cg_tolerance_options(Reader& o, const core::Case& 
     Reader w = o.object("window");
     g.window_start_s = w.optional_number("start_s");
     g.window_end_s = w.optional_number("end_s");
-    if (g.window_start_s && (*g.window_start_s < t0 || *g.window_start_s > t1))
-      errors.add(w.child("start_s"), "must lie within the trajectory, " + span);
-    if (g.window_end_s && (*g.window_end_s < t0 || *g.window_end_s > t1))
-      errors.add(w.child("end_s"), "must lie within the trajectory, " + span);
+    if (case_ok && g.window_start_s) check_within_trajectory(errors, w.child("start_s"), *g.window_start_s, c);
+    if (case_ok && g.window_end_s) check_within_trajectory(errors, w.child("end_s"), *g.window_end_s, c);
     if (g.window_start_s && g.window_end_s && *g.window_end_s < *g.window_start_s)
       errors.add(w.child("end_s"), "must not be before start_s");
     // null: the nominal resonance crossing / the end of the trajectory.

@@ -190,6 +190,13 @@ TEST(FlexApi, BadStructuresAre422WithPointers) {
   }
   {
     json b = flex_case();
+    b["options"]["time_s"] = 120;  // the one trajectory-span rule of api/trajectory_span.hpp
+    const json p = run_json("flex", b, 422);
+    ASSERT_TRUE(has_pointer(p, "/options/time_s")) << p.dump();
+    EXPECT_EQ(p["errors"][0]["detail"], "must lie within the trajectory, which spans 0 to 100 s; is 120");
+  }
+  {
+    json b = flex_case();
     b["vehicle"].erase("structure");
     b["options"]["tolerance"] = "sideways";
     const json p = run_json("flex", b, 422);

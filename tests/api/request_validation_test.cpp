@@ -90,6 +90,39 @@ TEST(RequestValidation, EachBrokenRuleIs422WithItsPointer) {
     }
 }
 
+// One rule for a time given against the trajectory (api/trajectory_span.hpp): every analysis
+// that takes one refuses a time outside [0, 100] s with the same sentence at its pointer.
+TEST(RequestValidation, ATimeOutsideTheTrajectoryIsOneRuleWithOneSentence) {
+  struct Place {
+    const char* analysis;
+    std::string pointer;
+    void (*set)(json&);
+  };
+  const Place places[] = {
+      {"resonance", "/options/times_s/1", [](json& j) { j["options"]["times_s"] = {50, 100.5}; }},
+      {"resonance", "/options/response_curve/time_s",
+       [](json& j) { j["options"]["response_curve"] = {{"time_s", 100.5}}; }},
+      {"cg-tolerance", "/options/times_s/1", [](json& j) { j["options"]["times_s"] = {50, 100.5}; }},
+      {"cg-tolerance", "/options/window/start_s", [](json& j) { j["options"]["window"] = {{"start_s", 100.5}}; }},
+      {"cg-tolerance", "/options/window/end_s", [](json& j) { j["options"]["window"] = {{"end_s", 100.5}}; }},
+      {"fins/stiffness", "/options/times_s/1", [](json& j) {
+         j = testing::with_fin_structure(j);
+         j["options"]["times_s"] = {50, 100.5};
+       }},
+  };
+  for (const Place& place : places) {
+    json j = minimal_case();
+    place.set(j);
+    const ApiError e = plan_error(place.analysis, j.dump());
+    EXPECT_EQ(e.status(), 422) << place.analysis << " " << place.pointer;
+    const auto at = std::find_if(e.errors().begin(), e.errors().end(),
+                                 [&](const FieldError& f) { return f.pointer == place.pointer; });
+    ASSERT_NE(at, e.errors().end()) << place.analysis << " " << place.pointer << " -> " << problem_json(e);
+    EXPECT_EQ(at->detail, "must lie within the trajectory, which spans 0 to 100 s; is 100.5")
+        << place.analysis << " " << place.pointer;
+  }
+}
+
 TEST(RequestValidation, BareNanAndInfinityAre422AtTheirField) {
   std::string body = minimal_case().dump();
   const std::string needle = "\"c_m0\":0.001";
