@@ -209,7 +209,7 @@ void ArkodeErk::Impl::build_interpolant(long lo, long hi) {
 }
 
 ArkodeErk::ArkodeErk(int n, Rhs rhs, const IntegratorOptions& options) : impl_(std::make_unique<Impl>()), n_(n) {
-  if (auto e = check(options); !e.empty()) throw std::invalid_argument(e);
+  if (const Issues e = check(options); !e.empty()) throw std::invalid_argument(first_issue(e));
   if (options.method != IntegratorOptions::Method::erk) throw std::invalid_argument("ArkodeErk: the method must be erk");
   if (n <= 0) throw std::invalid_argument("ArkodeErk: system size must be positive");
   if (!options.atol_components.empty() && int(options.atol_components.size()) != n)

@@ -41,26 +41,16 @@ class Checker {
     return true;
   }
 
-  // A column that must have the abscissa's length and satisfy lo < v (or lo <= v) < hi.
-  enum class Rule { any, positive, non_negative };
-  void column(const std::vector<double>& v, std::size_t n, const std::string& p, Rule rule) {
+  // A column that must have the abscissa's length and values the bound admits.
+  void column(const std::vector<double>& v, std::size_t n, const std::string& p, const Bound& bound = {}) {
     if (v.size() != n) {
       add(p, "has " + std::to_string(v.size()) + " values but its abscissa has " + std::to_string(n));
       return;
     }
-    for (std::size_t i = 0; i < v.size(); ++i) {
-      const std::string pi = p + "/" + std::to_string(i);
-      if (!std::isfinite(v[i])) add(pi, "must be a finite number");
-      else if (rule == Rule::positive && !(v[i] > 0)) add(pi, "must be > 0, is " + num(v[i]));
-      else if (rule == Rule::non_negative && v[i] < 0) add(pi, "must be >= 0, is " + num(v[i]));
-    }
+    for (std::size_t i = 0; i < v.size(); ++i) check(out_, p + "/" + std::to_string(i), v[i], bound);
   }
 
-  void scalar(double v, const std::string& p, double lo, double hi, bool lo_open = false) {
-    if (!std::isfinite(v)) add(p, "must be a finite number");
-    else if (lo_open ? !(v > lo) : v < lo) add(p, "must be " + std::string(lo_open ? "> " : ">= ") + num(lo) + ", is " + num(v));
-    else if (v > hi) add(p, "must be <= " + num(hi) + ", is " + num(v));
-  }
+  void scalar(double v, const std::string& p, const Bound& bound) { check(out_, p, v, bound); }
 
   void table2d(const CoefficientTable& t, const std::string& p) {
     if (!t.present()) return;
@@ -83,21 +73,21 @@ class Checker {
 Issues validate(const Vehicle& v, const std::string& pre) {
   Issues out;
   Checker c(out);
-  c.scalar(v.reference_diameter_m, pre + "/reference_diameter_m", 0.0, 100.0, true);
-  if (v.reference_area_m2) c.scalar(*v.reference_area_m2, pre + "/reference_area_m2", 0.0, 1e4, true);
-  if (v.fins.count < 0 || v.fins.count > 16) c.add(pre + "/fins/count", "must be between 0 and 16, is " + std::to_string(v.fins.count));
-  c.scalar(units::rad_to_deg(v.fins.cant_rad), pre + "/fins/cant_deg", -10.0, 10.0);
+  c.scalar(v.reference_diameter_m, pre + "/reference_diameter_m", Bound::above_to(0, 100).in("m"));
+  if (v.reference_area_m2) c.scalar(*v.reference_area_m2, pre + "/reference_area_m2", Bound::above_to(0, 1e4).in("m^2"));
+  c.scalar(v.fins.count, pre + "/fins/count", Bound::closed(0, 16));
+  c.scalar(units::rad_to_deg(v.fins.cant_rad), pre + "/fins/cant_deg", Bound::closed(-10, 10).in("deg"));
   if (v.fins.count == 0 && v.fins.cant_rad != 0.0) c.add(pre + "/fins/cant_deg", "must be 0 for a vehicle with no fins");
-  c.scalar(v.fins.fin1_roll_rad, pre + "/fins/fin1_roll_deg", -2 * units::kPi, 2 * units::kPi);
+  c.scalar(units::rad_to_deg(v.fins.fin1_roll_rad), pre + "/fins/fin1_roll_deg", Bound::closed(-360, 360).in("deg"));
 
   const auto& m = v.mass;
   const std::string mp = pre + "/mass";
   if (c.abscissa(m.time_s, mp + "/time_s")) {
     const std::size_t n = m.time_s.size();
-    c.column(m.mass_kg, n, mp + "/mass_kg", Checker::Rule::positive);
-    c.column(m.pitch_inertia_kg_m2, n, mp + "/pitch_inertia_kg_m2", Checker::Rule::positive);
-    c.column(m.roll_inertia_kg_m2, n, mp + "/roll_inertia_kg_m2", Checker::Rule::positive);
-    c.column(m.x_cg_m, n, mp + "/x_cg_m", Checker::Rule::non_negative);
+    c.column(m.mass_kg, n, mp + "/mass_kg", Bound::above(0));
+    c.column(m.pitch_inertia_kg_m2, n, mp + "/pitch_inertia_kg_m2", Bound::above(0));
+    c.column(m.roll_inertia_kg_m2, n, mp + "/roll_inertia_kg_m2", Bound::above(0));
+    c.column(m.x_cg_m, n, mp + "/x_cg_m", Bound::at_least(0));
     if (m.roll_inertia_kg_m2.size() == n && m.pitch_inertia_kg_m2.size() == n)
       for (std::size_t i = 0; i < n; ++i)
         if (m.roll_inertia_kg_m2[i] >= m.pitch_inertia_kg_m2[i] && m.pitch_inertia_kg_m2[i] > 0) {
@@ -112,24 +102,24 @@ Issues validate(const Vehicle& v, const std::string& pre) {
   const std::string pp = pre + "/propulsion";
   if (!pr.time_s.empty() || !pr.thrust_n.empty() || !pr.mass_flow_kg_s.empty()) {
     if (c.abscissa(pr.time_s, pp + "/time_s", 2)) {  // the motor burns between its first and last time
-      c.column(pr.thrust_n, pr.time_s.size(), pp + "/thrust_n", Checker::Rule::non_negative);
-      c.column(pr.mass_flow_kg_s, pr.time_s.size(), pp + "/mass_flow_kg_s", Checker::Rule::non_negative);
+      c.column(pr.thrust_n, pr.time_s.size(), pp + "/thrust_n", Bound::at_least(0));
+      c.column(pr.mass_flow_kg_s, pr.time_s.size(), pp + "/mass_flow_kg_s", Bound::at_least(0));
     }
-    c.scalar(pr.nozzle_x_m, pp + "/nozzle_x_m", 0.0, 1000.0);
+    c.scalar(pr.nozzle_x_m, pp + "/nozzle_x_m", Bound::closed(0, 1000).in("m"));
   }
 
   const auto& a = v.aero;
   const std::string ap = pre + "/aero";
   if (c.abscissa(a.mach, ap + "/mach")) {
     const std::size_t n = a.mach.size();
-    if (a.mach.front() < 0) c.add(ap + "/mach/0", "must be >= 0, is " + num(a.mach.front()));
-    c.column(a.c_n_alpha, n, ap + "/c_n_alpha_per_rad", Checker::Rule::positive);
-    c.column(a.x_cp_m, n, ap + "/x_cp_m", Checker::Rule::non_negative);
-    c.column(a.c_a, n, ap + "/c_a", Checker::Rule::any);
-    c.column(a.c_mq, n, ap + "/c_mq", Checker::Rule::any);
-    c.column(a.c_lp, n, ap + "/c_lp", Checker::Rule::any);
-    c.column(a.c_l_delta, n, ap + "/c_l_delta_per_rad", Checker::Rule::any);
-    c.column(a.c_npa, n, ap + "/c_npa", Checker::Rule::any);
+    c.scalar(a.mach.front(), ap + "/mach/0", Bound::at_least(0));
+    c.column(a.c_n_alpha, n, ap + "/c_n_alpha_per_rad", Bound::above(0));
+    c.column(a.x_cp_m, n, ap + "/x_cp_m", Bound::at_least(0));
+    c.column(a.c_a, n, ap + "/c_a");
+    c.column(a.c_mq, n, ap + "/c_mq");
+    c.column(a.c_lp, n, ap + "/c_lp");
+    c.column(a.c_l_delta, n, ap + "/c_l_delta_per_rad");
+    c.column(a.c_npa, n, ap + "/c_npa");
   }
 
   const auto& nl = v.nonlinear;
@@ -144,22 +134,22 @@ Issues validate(const Vehicle& v, const std::string& pre) {
   c.table2d(nl.c_li, np + "/c_li");
   if (nl.c_m.present() && !nl.c_n.present())
     c.add(np + "/c_m", "needs c_n as well: the moment table is about moment_reference_x_m and the normal force is transferred from there");
-  c.scalar(nl.moment_reference_x_m, np + "/moment_reference_x_m", 0.0, 1000.0);
+  c.scalar(nl.moment_reference_x_m, np + "/moment_reference_x_m", Bound::closed(0, 1000).in("m"));
   return out;
 }
 
 Issues validate(const Asymmetries& a, const std::string& pre) {
   Issues out;
   Checker c(out);
-  c.scalar(a.cg_offset_m, pre + "/cg_offset_m", 0.0, 1.0);
-  c.scalar(a.c_m0, pre + "/c_m0", -1.0, 1.0);
-  c.scalar(units::rad_to_deg(a.thrust_misalignment_rad), pre + "/thrust_misalignment_deg", 0.0, 10.0);
-  c.scalar(a.nozzle_offset_m, pre + "/nozzle_offset_m", 0.0, 1.0);
-  const double lim = 4 * units::kPi;
-  c.scalar(a.cg_offset_angle_rad, pre + "/cg_offset_angle_deg", -lim, lim);
-  c.scalar(a.c_m0_angle_rad, pre + "/c_m0_angle_deg", -lim, lim);
-  c.scalar(a.thrust_misalignment_angle_rad, pre + "/thrust_misalignment_angle_deg", -lim, lim);
-  c.scalar(a.nozzle_offset_angle_rad, pre + "/nozzle_offset_angle_deg", -lim, lim);
+  c.scalar(a.cg_offset_m, pre + "/cg_offset_m", Bound::closed(0, 1).in("m"));
+  c.scalar(a.c_m0, pre + "/c_m0", Bound::closed(-1, 1));
+  c.scalar(units::rad_to_deg(a.thrust_misalignment_rad), pre + "/thrust_misalignment_deg", Bound::closed(0, 10).in("deg"));
+  c.scalar(a.nozzle_offset_m, pre + "/nozzle_offset_m", Bound::closed(0, 1).in("m"));
+  const Bound angle = Bound::closed(-720, 720).in("deg");
+  c.scalar(units::rad_to_deg(a.cg_offset_angle_rad), pre + "/cg_offset_angle_deg", angle);
+  c.scalar(units::rad_to_deg(a.c_m0_angle_rad), pre + "/c_m0_angle_deg", angle);
+  c.scalar(units::rad_to_deg(a.thrust_misalignment_angle_rad), pre + "/thrust_misalignment_angle_deg", angle);
+  c.scalar(units::rad_to_deg(a.nozzle_offset_angle_rad), pre + "/nozzle_offset_angle_deg", angle);
   return out;
 }
 
@@ -168,21 +158,16 @@ Issues validate(const Trajectory& t, const std::string& pre) {
   Checker c(out);
   if (!c.abscissa(t.time_s, pre + "/time_s", 2)) return out;
   const std::size_t n = t.time_s.size();
-  c.column(t.velocity_m_s, n, pre + "/velocity_m_s", Checker::Rule::positive);
+  c.column(t.velocity_m_s, n, pre + "/velocity_m_s", Bound::above(0));
   const bool form_a = !t.altitude_m.empty();
   const bool form_b = !t.qbar_pa.empty() || !t.mach.empty();
   if (form_a && form_b) {
     c.add(pre, "give either altitude_m, or qbar_pa with mach, not both");
   } else if (form_a) {
-    c.column(t.altitude_m, n, pre + "/altitude_m", Checker::Rule::any);
-    for (std::size_t i = 0; i < t.altitude_m.size(); ++i)
-      if (std::isfinite(t.altitude_m[i]) && (t.altitude_m[i] < -5000.0 || t.altitude_m[i] > 1.0e6)) {
-        c.add(pre + "/altitude_m/" + std::to_string(i), "must be between -5000 and 1e6 m, is " + num(t.altitude_m[i]));
-        break;
-      }
+    c.column(t.altitude_m, n, pre + "/altitude_m", Bound::closed(-5000, 1e6).in("m"));
   } else if (form_b) {
-    c.column(t.qbar_pa, n, pre + "/qbar_pa", Checker::Rule::non_negative);
-    c.column(t.mach, n, pre + "/mach", Checker::Rule::positive);
+    c.column(t.qbar_pa, n, pre + "/qbar_pa", Bound::at_least(0));
+    c.column(t.mach, n, pre + "/mach", Bound::above(0));
   } else {
     c.add(pre, "needs altitude_m, or qbar_pa with mach, against time_s");
   }

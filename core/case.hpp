@@ -11,16 +11,11 @@
 #include <string>
 #include <vector>
 
+#include "core/rule.hpp"
 #include "core/table.hpp"
 
 namespace rollres::core {
 
-// One broken rule: where (a JSON Pointer into the request) and what is wrong.
-struct Issue {
-  std::string pointer;
-  std::string detail;
-};
-using Issues = std::vector<Issue>;
 
 // Mass properties against time (loaded to burnt out, all stages of the flight).
 struct MassProperties {

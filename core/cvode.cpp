@@ -55,7 +55,7 @@ struct Cvode::Impl {
 
 Cvode::Cvode(int n, Rhs rhs, const IntegratorOptions& options, int n_roots, RootFn roots)
     : impl_(std::make_unique<Impl>()), n_(n) {
-  if (auto e = check(options); !e.empty()) throw std::invalid_argument(e);
+  if (const Issues e = check(options); !e.empty()) throw std::invalid_argument(first_issue(e));
   if (options.method == IntegratorOptions::Method::erk) throw std::invalid_argument("Cvode: erk is ARKODE's (core/arkode.hpp)");
   if (!options.atol_components.empty() && int(options.atol_components.size()) != n)
     throw std::invalid_argument("Cvode: atol_components must have one entry per component");

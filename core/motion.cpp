@@ -118,28 +118,21 @@ Issues validate(const MotionOptions& o, const FlightModel& flight, const std::st
     add("/t_end_s", "must be after t_start_s (" + num(t0) + " s); is " + num(t1));
   if (t1 - t0 > o.max_simulated_time_s)
     add("/t_end_s", "the simulated time " + num(t1 - t0) + " s exceeds the limit of " + num(o.max_simulated_time_s) + " s");
-  if (!(o.output_interval_s > 0) || !std::isfinite(o.output_interval_s)) {
-    add("/output_interval_s", "must be > 0");
-  } else if (t1 > t0) {
+  if (check(out, pre + "/output_interval_s", o.output_interval_s, Bound::above(0).in("s")) && t1 > t0) {
     const double rows = std::floor((t1 - t0) / o.output_interval_s + 1e-9) + 1.0;
     if (rows > double(o.max_output_rows))
       add("/output_interval_s", "gives " + num(rows) + " output rows over the window; the limit is " +
                                     std::to_string(o.max_output_rows) + ": use a longer interval or a shorter window");
   }
-  if (!(o.alpha_t_limit_rad > 0) || !(o.alpha_t_limit_rad <= units::kPi / 2))
-    add("/alpha_t_limit_deg", "must be > 0 and <= 90 deg; is " + num(units::rad_to_deg(o.alpha_t_limit_rad)));
-  if (!(o.lock_in_duration_s > 0) || !std::isfinite(o.lock_in_duration_s)) add("/lock_in_duration_s", "must be > 0");
-  if (!(o.lock_in_band > 0 && o.lock_in_band <= 0.5)) add("/lock_in_band", "must be > 0 and <= 0.5");
-  if (!(o.accuracy >= kMinAccuracy && o.accuracy <= kMaxAccuracy))
-    add("/accuracy", "must be between " + num(kMinAccuracy) + " and " + num(kMaxAccuracy) + "; is " + num(o.accuracy));
+  check(out, pre + "/alpha_t_limit_deg", units::rad_to_deg(o.alpha_t_limit_rad), Bound::above_to(0, 90).in("deg"));
+  check(out, pre + "/lock_in_duration_s", o.lock_in_duration_s, Bound::above(0).in("s"));
+  check(out, pre + "/lock_in_band", o.lock_in_band, Bound::above_to(0, 0.5));
+  check(out, pre + "/accuracy", o.accuracy, Bound::closed(kMinAccuracy, kMaxAccuracy));
   MotionTolerances given;  // the ranges of what is given (the derived ones are in range)
   given.rtol = o.integrator.rtol.value_or(1e-8);
   std::fill(std::begin(given.atol), std::end(given.atol), o.integrator.atol.value_or(1e-10));
   given.atol_given = true;
-  if (const std::string e = check(integrator_options(o.integrator, given)); !e.empty()) {
-    const std::string field = e.substr(0, e.find(' '));  // check() names the field first
-    add("/integrator/" + field, e);
-  }
+  for (auto& i : check(integrator_options(o.integrator, given), pre + "/integrator")) out.push_back(std::move(i));
   const InitialState& s = o.initial;
   if (s.start == StartMode::given) {
     if (std::abs(cplx(s.beta_rad, s.alpha_rad)) >= o.alpha_t_limit_rad && o.alpha_t_limit_rad > 0)

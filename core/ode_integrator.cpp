@@ -5,30 +5,34 @@
 
 #include "core/arkode.hpp"
 #include "core/cvode.hpp"
+#include "core/format.hpp"
 
 namespace rollres::core {
 
-std::string check(const IntegratorOptions& o) {
-  auto bad = [](const char* field, double v, const char* rule) {
-    return std::string(field) + " = " + std::to_string(v) + ": " + rule;
-  };
-  if (!(o.rtol >= 1e-14 && o.rtol <= 1e-2)) return bad("rtol", o.rtol, "must be between 1e-14 and 1e-2");
-  if (!(o.atol > 0 && o.atol <= 1)) return bad("atol", o.atol, "must be > 0 and <= 1");
-  for (const double a : o.atol_components)
-    if (!(a > 0 && a <= 1)) return bad("atol", a, "must be > 0 and <= 1 for every component");
-  if (!(o.min_step_s >= 0 && std::isfinite(o.min_step_s))) return bad("min_step_s", o.min_step_s, "must be >= 0");
-  if (!(o.max_step_s >= 0 && std::isfinite(o.max_step_s))) return bad("max_step_s", o.max_step_s, "must be >= 0");
-  if (o.max_step_s > 0 && o.min_step_s > o.max_step_s) return bad("min_step_s", o.min_step_s, "must not exceed max_step_s");
-  if (o.max_steps < 1 || o.max_steps > 100'000'000) return bad("max_steps", double(o.max_steps), "must be between 1 and 1e8");
+Issues check(const IntegratorOptions& o, const std::string& pre) {
+  Issues out;
+  check(out, pre + "/rtol", o.rtol, Bound::closed(1e-14, 1e-2));
+  check(out, pre + "/atol", o.atol, Bound::above_to(0, 1));
+  for (const double a : o.atol_components)  // one given atol, or derived from the accuracy: one pointer
+    if (!check(out, pre + "/atol", a, Bound::above_to(0, 1))) break;
+  check(out, pre + "/min_step_s", o.min_step_s, Bound::at_least(0).in("s"));
+  check(out, pre + "/max_step_s", o.max_step_s, Bound::at_least(0).in("s"));
+  if (o.max_step_s > 0 && o.min_step_s > o.max_step_s)
+    out.push_back({pre + "/min_step_s", "must not exceed max_step_s (" + format_number(o.max_step_s) + " s), is " +
+                                            format_number(o.min_step_s) + " s"});
+  check(out, pre + "/max_steps", double(o.max_steps), Bound::closed(1, 1e8));
   using M = IntegratorOptions::Method;
   if (o.method == M::erk) {
-    if (o.max_order != 0) return bad("max_order", o.max_order, "must be 0 for erk (the table sets the order)");
-    return {};
+    if (o.max_order != 0)
+      out.push_back({pre + "/max_order", "must be 0 for erk (the table sets the order), is " + std::to_string(o.max_order)});
+    return out;
   }
-  const int max_order = o.method == M::adams ? 12 : 5;
-  if (o.max_order < 0 || o.max_order > max_order)
-    return bad("max_order", o.max_order, "must be 0 (default) or 1..12 for Adams, 1..5 for BDF");
-  return {};
+  check(out, pre + "/max_order", o.max_order, Bound::closed(0, o.method == M::adams ? 12 : 5));
+  return out;
+}
+
+std::string first_issue(const Issues& issues) {
+  return issues.empty() ? std::string() : issues.front().pointer + ": " + issues.front().detail;
 }
 
 const char* to_string(IntegratorOptions::Method m) {

@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include "core/rule.hpp"
+
 namespace rollres::core {
 
 struct IntegratorOptions {
@@ -45,8 +47,11 @@ struct IntegratorOptions {
   std::vector<double> atol_components = {};
 };
 
-// Returns an empty string, or a sentence naming the first option that is out of range.
-std::string check(const IntegratorOptions& o);
+// The options' ranges, each broken one at pre + "/<field>" (core/rule.hpp); max_order 0 is
+// the method's default (Adams 1..12, BDF 1..5, erk: the table's).
+Issues check(const IntegratorOptions& o, const std::string& pre = "");
+// "<pointer>: <detail>" of the first issue, or an empty string.
+std::string first_issue(const Issues& issues);
 const char* to_string(IntegratorOptions::Method m);
 const char* to_string(IntegratorOptions::ErkTable t);
 int order(IntegratorOptions::ErkTable t);

@@ -32,13 +32,11 @@ double implied_propellant(const Stage& s) {
 }
 
 void check_mass(const StageMass& m, const std::string& p, bool mass_may_be_derived, Issues& out) {
-  auto positive = [&](double v, const char* key) {
-    if (!std::isfinite(v) || !(v > 0)) out.push_back({p + "/" + key, "must be > 0, is " + num(v)});
-  };
+  auto positive = [&](double v, const char* key) { check(out, p + "/" + key, v, Bound::above(0)); };
   if (!(mass_may_be_derived && std::isnan(m.mass_kg))) positive(m.mass_kg, "mass_kg");
   positive(m.pitch_inertia_kg_m2, "pitch_inertia_kg_m2");
   positive(m.roll_inertia_kg_m2, "roll_inertia_kg_m2");
-  if (!std::isfinite(m.x_cg_m) || m.x_cg_m < 0) out.push_back({p + "/x_cg_m", "must be >= 0, is " + num(m.x_cg_m)});
+  check(out, p + "/x_cg_m", m.x_cg_m, Bound::at_least(0).in("m"));
 }
 
 }  // namespace
@@ -52,8 +50,7 @@ Issues validate(const std::vector<Stage>& stages, const std::string& prefix) {
     const Stage& s = stages[i];
     const std::string p = prefix + "/" + std::to_string(i);
     const std::size_t before = out.size();
-    if (!std::isfinite(s.ignition_s) || s.ignition_s < 0)
-      out.push_back({p + "/ignition_s", "must be >= 0, is " + num(s.ignition_s)});
+    check(out, p + "/ignition_s", s.ignition_s, Bound::at_least(0).in("s"));
     if (s.thrust_time_s.size() < 2) {
       out.push_back({p + "/thrust/time_s", "needs at least 2 points (a burn from 0 to the burn time)"});
     } else if (s.thrust_time_s.front() != 0.0) {
@@ -65,23 +62,17 @@ Issues validate(const std::vector<Stage>& stages, const std::string& prefix) {
       out.push_back({p + "/thrust/thrust_n", "has " + std::to_string(s.thrust_n.size()) + " values but time_s has " +
                                                  std::to_string(s.thrust_time_s.size())});
     for (std::size_t j = 0; j < s.thrust_n.size(); ++j)
-      if (!std::isfinite(s.thrust_n[j]) || s.thrust_n[j] < 0) {
-        out.push_back({p + "/thrust/thrust_n/" + std::to_string(j), "must be >= 0, is " + num(s.thrust_n[j])});
-        break;
-      }
+      if (!check(out, p + "/thrust/thrust_n/" + std::to_string(j), s.thrust_n[j], Bound::at_least(0).in("N"))) break;
     if (s.specific_impulse_s && s.mass_flow_kg_s)
       out.push_back({p + "/mass_flow_kg_s", "give specific_impulse_s or mass_flow_kg_s, not both"});
-    if (s.specific_impulse_s && !(*s.specific_impulse_s > 0 && *s.specific_impulse_s < 1e4))
-      out.push_back({p + "/specific_impulse_s", "must be > 0 and < 10000, is " + num(*s.specific_impulse_s)});
-    if (s.mass_flow_kg_s && !(*s.mass_flow_kg_s > 0 && std::isfinite(*s.mass_flow_kg_s)))
-      out.push_back({p + "/mass_flow_kg_s", "must be > 0, is " + num(*s.mass_flow_kg_s)});
+    if (s.specific_impulse_s) check(out, p + "/specific_impulse_s", *s.specific_impulse_s, Bound{0, 1e4, true, true, "s"});
+    if (s.mass_flow_kg_s) check(out, p + "/mass_flow_kg_s", *s.mass_flow_kg_s, Bound::above(0).in("kg/s"));
     const bool derivable = s.specific_impulse_s.has_value() || s.mass_flow_kg_s.has_value();
     check_mass(s.loaded, p + "/loaded", false, out);
     check_mass(s.burnt_out, p + "/burnt_out", derivable, out);
     if (std::isnan(s.burnt_out.mass_kg) && !derivable)
       out.push_back({p + "/burnt_out/mass_kg", "is required unless specific_impulse_s or mass_flow_kg_s is given"});
-    if (!std::isfinite(s.nozzle_x_m) || s.nozzle_x_m < 0)
-      out.push_back({p + "/nozzle_x_m", "must be >= 0, is " + num(s.nozzle_x_m)});
+    check(out, p + "/nozzle_x_m", s.nozzle_x_m, Bound::at_least(0).in("m"));
     if (out.size() != before) continue;  // the checks below need well-formed numbers
 
     if (follows_thrust(s) && !(total_impulse(s) > 0))

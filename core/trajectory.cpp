@@ -38,15 +38,15 @@ const char* to_string(TrajectoryResult::Status s) {
 Issues validate(const TrajectorySpec& s, const std::string& pre) {
   Issues out;
   auto bad = [&](const std::string& key, const std::string& detail) { out.push_back({pre + "/" + key, detail}); };
-  const double elev_deg = units::rad_to_deg(s.launch_elevation_rad);
-  if (!(elev_deg > 0 && elev_deg <= 90)) bad("launch_elevation_deg", "must be > 0 and <= 90");
-  if (!(s.rail_length_m > 0 && s.rail_length_m <= 1000)) bad("rail_length_m", "must be > 0 and <= 1000");
-  if (!(s.launch_altitude_m >= -500 && s.launch_altitude_m <= 10000)) bad("launch_altitude_m", "must be between -500 and 10000");
-  if (!(s.max_time_s > 0 && s.max_time_s <= 20000)) bad("max_time_s", "must be > 0 and <= 20000");
-  if (!(s.output_interval_s >= 1e-3 && s.output_interval_s <= 100)) bad("output_interval_s", "must be between 0.001 and 100");
-  else if (s.max_time_s / s.output_interval_s > 20000) bad("output_interval_s", "gives more than 20000 samples over max_time_s");
+  check(out, pre + "/launch_elevation_deg", units::rad_to_deg(s.launch_elevation_rad), Bound::above_to(0, 90).in("deg"));
+  check(out, pre + "/rail_length_m", s.rail_length_m, Bound::above_to(0, 1000).in("m"));
+  check(out, pre + "/launch_altitude_m", s.launch_altitude_m, Bound::closed(-500, 10000).in("m"));
+  check(out, pre + "/max_time_s", s.max_time_s, Bound::above_to(0, 20000).in("s"));
+  if (check(out, pre + "/output_interval_s", s.output_interval_s, Bound::closed(1e-3, 100).in("s")) &&
+      s.max_time_s / s.output_interval_s > 20000)
+    bad("output_interval_s", "gives more than 20000 samples over max_time_s");
   for (auto& i : validate(s.stages, pre + "/stages")) out.push_back(std::move(i));
-  if (auto e = check(s.integrator); !e.empty()) bad("integrator", e);
+  for (auto& i : check(s.integrator, pre)) out.push_back(std::move(i));  // rtol, atol sit in the spec itself
   return out;
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "core/format.hpp"
+#include "core/units.hpp"
 
 namespace rollres::core::flex {
 namespace {
@@ -28,6 +29,11 @@ using Add = std::function<void(const std::string&, const std::string&)>;
 
 bool finite(double v) { return std::isfinite(v); }
 
+// The rule of `b` at p (core/rule.hpp), through the structure's own sink.
+void bounded(const Add& add, const std::string& p, double v, const Bound& b) {
+  if (!b.admits(v)) add(p, b.violation(v));
+}
+
 void check_segments(const Structure& s, const Add& add) {
   if (s.segments.empty()) add("/segments", "needs at least one beam segment");
   for (std::size_t i = 0; i < s.segments.size(); ++i) {
@@ -38,15 +44,15 @@ void check_segments(const Structure& s, const Add& add) {
       add(p + "/x_start_m", i == 0 ? "the first segment must start at the nose (0 m), starts at " + num(g.x_start_m)
                                    : "segments must be contiguous: starts at " + num(g.x_start_m) +
                                          " m, the previous one ends at " + num(expected_start) + " m");
-    if (!finite(g.x_end_m) || !(g.x_end_m > g.x_start_m)) add(p + "/x_end_m", "must be greater than x_start_m");
+    if (!finite(g.x_end_m) || !(g.x_end_m > g.x_start_m))
+      add(p + "/x_end_m", "must be greater than x_start_m (" + num(g.x_start_m) + " m), is " + num(g.x_end_m) + " m");
     if (!g.rigid && (!finite(g.ei_y_n_m2) || !(g.ei_y_n_m2 > 0)))
       add(p + "/ei_y_n_m2", "bending stiffness must be > 0 (or the segment rigid), is " + num(g.ei_y_n_m2));
     if (!g.rigid && (!finite(g.ei_z_n_m2) || !(g.ei_z_n_m2 > 0)))
       add(p + "/ei_z_n_m2", "bending stiffness must be > 0 (or the segment rigid), is " + num(g.ei_z_n_m2));
-    if (!finite(g.gj_n_m2) || !(g.gj_n_m2 > 0)) add(p + "/gj_n_m2", "torsional stiffness must be > 0, is " + num(g.gj_n_m2));
-    if (!finite(g.mass_per_length_kg_m) || g.mass_per_length_kg_m < 0) add(p + "/mass_per_length_kg_m", "must be >= 0");
-    if (!finite(g.roll_inertia_per_length_kg_m) || g.roll_inertia_per_length_kg_m < 0)
-      add(p + "/roll_inertia_per_length_kg_m", "must be >= 0");
+    bounded(add, p + "/gj_n_m2", g.gj_n_m2, Bound::above(0).in("N m^2"));
+    bounded(add, p + "/mass_per_length_kg_m", g.mass_per_length_kg_m, Bound::at_least(0).in("kg/m"));
+    bounded(add, p + "/roll_inertia_per_length_kg_m", g.roll_inertia_per_length_kg_m, Bound::at_least(0).in("kg m"));
   }
   if (!s.segments.empty() && s.joints.empty() &&
       std::all_of(s.segments.begin(), s.segments.end(), [](const BeamSegment& g) { return g.rigid; }))
@@ -60,9 +66,9 @@ void check_joints(const Structure& s, const Add& add) {
     const std::string p = "/joints/" + std::to_string(i);
     if (!finite(j.x_m) || !(j.x_m > 0.0 && j.x_m < L))
       add(p + "/x_m", "joint at " + num(j.x_m) + " m is outside the body (0, " + num(L) + ") m");
-    if (!finite(j.k_y_n_m_rad) || !(j.k_y_n_m_rad > 0)) add(p + "/k_y_n_m_rad", "joint stiffness must be > 0, is " + num(j.k_y_n_m_rad));
-    if (!finite(j.k_z_n_m_rad) || !(j.k_z_n_m_rad > 0)) add(p + "/k_z_n_m_rad", "joint stiffness must be > 0, is " + num(j.k_z_n_m_rad));
-    if (!finite(j.slop_rad) || j.slop_rad < 0) add(p + "/slop_deg", "must be >= 0");
+    bounded(add, p + "/k_y_n_m_rad", j.k_y_n_m_rad, Bound::above(0).in("N m/rad"));
+    bounded(add, p + "/k_z_n_m_rad", j.k_z_n_m_rad, Bound::above(0).in("N m/rad"));
+    bounded(add, p + "/slop_deg", units::rad_to_deg(j.slop_rad), Bound::at_least(0).in("deg"));
     for (std::size_t k = 0; k < i; ++k)
       if (std::fabs(s.joints[k].x_m - j.x_m) < 1e-9 * std::max(1.0, L))
         add(p + "/x_m", "two joints at the same station (" + num(j.x_m) + " m), see joint " + std::to_string(k));
@@ -75,14 +81,14 @@ void check_blocks(const Structure& s, const Add& add) {
   for (std::size_t i = 0; i < s.blocks.size(); ++i) {
     const auto& b = s.blocks[i];
     const std::string p = "/blocks/" + std::to_string(i);
-    if (!finite(b.mass_kg) || !(b.mass_kg > 0)) add(p + "/mass_kg", "must be > 0, is " + num(b.mass_kg));
-    if (!finite(b.length_m) || b.length_m < 0) add(p + "/length_m", "must be >= 0");
+    bounded(add, p + "/mass_kg", b.mass_kg, Bound::above(0).in("kg"));
+    bounded(add, p + "/length_m", b.length_m, Bound::at_least(0).in("m"));
     if (!finite(b.x_m) || b.x_fore() < -1e-12 || b.x_aft() > L + 1e-12)
       add(p + "/x_m", "block [" + num(b.x_fore()) + ", " + num(b.x_aft()) + "] m is outside the body [0, " + num(L) + "] m");
-    if (!finite(b.pitch_inertia_kg_m2) || b.pitch_inertia_kg_m2 < 0) add(p + "/pitch_inertia_kg_m2", "must be >= 0");
-    if (!finite(b.roll_inertia_kg_m2) || b.roll_inertia_kg_m2 < 0) add(p + "/roll_inertia_kg_m2", "must be >= 0");
-    if (!finite(b.sigma_y_kg_m)) add(p + "/sigma_y_kg_m", "must be a finite number");
-    if (!finite(b.sigma_z_kg_m)) add(p + "/sigma_z_kg_m", "must be a finite number");
+    bounded(add, p + "/pitch_inertia_kg_m2", b.pitch_inertia_kg_m2, Bound::at_least(0).in("kg m^2"));
+    bounded(add, p + "/roll_inertia_kg_m2", b.roll_inertia_kg_m2, Bound::at_least(0).in("kg m^2"));
+    bounded(add, p + "/sigma_y_kg_m", b.sigma_y_kg_m, Bound{});
+    bounded(add, p + "/sigma_z_kg_m", b.sigma_z_kg_m, Bound{});
   }
 }
 
@@ -128,7 +134,7 @@ void check_load_stations(const Structure& s, const Add& add) {
     if (i < s.normal_force.weight.size()) wsum += s.normal_force.weight[i];
   }
   if (!s.normal_force.x_m.empty() && !(wsum > 0)) add("/normal_force_distribution/weight", "weights must sum to > 0");
-  if (!finite(s.five_point_radius_m) || s.five_point_radius_m < 0) add("/five_point_radius_m", "must be >= 0");
+  bounded(add, "/five_point_radius_m", s.five_point_radius_m, Bound::at_least(0).in("m"));
   if (!finite(s.trim_station_m) || s.trim_station_m < 0 || s.trim_station_m > L)
     add("/trim_station_m", "station is outside the body");
 }

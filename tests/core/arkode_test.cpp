@@ -131,7 +131,7 @@ TEST(ArkodeErk, AnExceptionInTheRightHandSideIsAFailureWithItsMessage) {
 TEST(ArkodeErk, OptionsAreChecked) {
   IntegratorOptions o = erk(Table::verner_6, 1e-8);
   o.max_order = 3;
-  EXPECT_NE(check(o), "");
+  EXPECT_FALSE(check(o).empty());
   EXPECT_THROW(ArkodeErk(1, [](double, const double*, double*) {}, o), std::invalid_argument);
   o.max_order = 0;
   o.atol_components = {1e-9, 1e-9};  // two for one component

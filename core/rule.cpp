@@ -1,0 +1,44 @@
+#include "core/rule.hpp"
+
+#include <cmath>
+
+#include "core/format.hpp"
+
+namespace rollres::core {
+
+namespace {
+
+std::string num(double v) { return format_number(v, 10); }
+
+std::string with_unit(const std::string& s, const char* unit) { return *unit ? s + " " + unit : s; }
+
+}  // namespace
+
+bool Bound::admits(double v) const {
+  if (!std::isfinite(v)) return false;
+  if (lo_open ? !(v > lo) : v < lo) return false;
+  if (hi_open ? !(v < hi) : v > hi) return false;
+  return true;
+}
+
+std::string Bound::violation(double v) const {
+  if (!std::isfinite(v)) return "must be a finite number";
+  const bool has_lo = std::isfinite(lo), has_hi = std::isfinite(hi);
+  std::string rule;
+  if (has_lo && has_hi && !lo_open && !hi_open) {
+    rule = "must be between " + num(lo) + " and " + with_unit(num(hi), unit);
+  } else {
+    if (has_lo) rule = std::string(lo_open ? "> " : ">= ") + num(lo);
+    if (has_hi) rule += (has_lo ? " and " : "") + std::string(hi_open ? "< " : "<= ") + num(hi);
+    rule = "must be " + with_unit(rule, unit);
+  }
+  return rule + ", is " + with_unit(num(v), unit);
+}
+
+bool check(Issues& out, const std::string& pointer, double v, const Bound& b) {
+  if (b.admits(v)) return true;
+  out.push_back({pointer, b.violation(v)});
+  return false;
+}
+
+}  // namespace rollres::core

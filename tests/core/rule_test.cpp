@@ -1,0 +1,54 @@
+// core/rule.hpp: a Bound's test and its sentence come from the same numbers.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "core/rule.hpp"
+
+namespace rollres::core {
+namespace {
+
+TEST(Bound, OpenAndClosedEndsAreTestedAsTheSentenceStatesThem) {
+  const Bound b = Bound::above_to(0, 90).in("deg");
+  EXPECT_FALSE(b.admits(0));
+  EXPECT_TRUE(b.admits(1e-300));
+  EXPECT_TRUE(b.admits(90));
+  EXPECT_FALSE(b.admits(std::nextafter(90.0, 100.0)));
+  EXPECT_EQ(b.violation(0), "must be > 0 and <= 90 deg, is 0 deg");
+  EXPECT_EQ(b.violation(120), "must be > 0 and <= 90 deg, is 120 deg");
+
+  const Bound c = Bound::closed(-500, 10000).in("m");
+  EXPECT_TRUE(c.admits(-500));
+  EXPECT_TRUE(c.admits(10000));
+  EXPECT_EQ(c.violation(-501), "must be between -500 and 10000 m, is -501 m");
+
+  const Bound h{0, 1e4, true, true, "s"};
+  EXPECT_FALSE(h.admits(1e4));
+  EXPECT_EQ(h.violation(1e4), "must be > 0 and < 10000 s, is 10000 s");
+
+  EXPECT_EQ(Bound::at_least(0).violation(-2.5), "must be >= 0, is -2.5");
+}
+
+TEST(Bound, NonFiniteValuesAreRefusedByEveryBound) {
+  for (const Bound& b : {Bound{}, Bound::at_least(0), Bound::closed(-1, 1)}) {
+    for (double v : {std::nan(""), std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()}) {
+      EXPECT_FALSE(b.admits(v));
+      EXPECT_EQ(b.violation(v), "must be a finite number");
+    }
+  }
+  EXPECT_TRUE(Bound{}.admits(-1e308));
+}
+
+TEST(Bound, CheckRecordsTheViolationAtItsPointerOnlyWhenRefused) {
+  Issues out;
+  EXPECT_TRUE(check(out, "/a", 0.5, Bound::closed(0, 1)));
+  EXPECT_TRUE(out.empty());
+  EXPECT_FALSE(check(out, "/b", 2, Bound::closed(0, 1)));
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].pointer, "/b");
+  EXPECT_EQ(out[0].detail, "must be between 0 and 1, is 2");
+}
+
+}  // namespace
+}  // namespace rollres::core
