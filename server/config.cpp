@@ -1,5 +1,6 @@
 #include "server/config.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <stdexcept>
 #include <optional>
@@ -50,8 +51,14 @@ const Field kFields[] = {
      "analysis worker threads (default: the core count); 0 runs no job shards (an API-only replica: synchronous "
      "requests get one thread)",
      [](Config& c, const std::string& v) { c.workers = int(to_long("workers", v, 0, 256)); }},
-    {"--http-threads", "ROLLRES_HTTP_THREADS", "connection threads (default 8)",
-     [](Config& c, const std::string& v) { c.http_threads = int(to_long("http-threads", v, 1, 256)); }},
+    {"--http-threads", "ROLLRES_HTTP_THREADS",
+     "deprecated and ignored: each connection has its own thread, up to --max-connections",
+     [](Config& c, const std::string& v) {
+       (void)to_long("http-threads", v, 1, 256);
+       const std::string note = "--http-threads (ROLLRES_HTTP_THREADS) is deprecated and ignored: each connection "
+                                "has its own thread, up to --max-connections (default 512)";
+       if (std::find(c.notes.begin(), c.notes.end(), note) == c.notes.end()) c.notes.push_back(note);
+     }},
     {"--max-body-bytes", "ROLLRES_MAX_BODY_BYTES", "largest request body (default 8388608)",
      [](Config& c, const std::string& v) { c.max_body_bytes = std::size_t(to_long("max-body-bytes", v, 1024, 1L << 30)); }},
     {"--queue-limit", "ROLLRES_QUEUE_LIMIT", "queued jobs before 429 (default 64)",

@@ -12,7 +12,6 @@ struct Config {
   int port = 8080;                      // ROLLRES_PORT, --port (0: pick a free port)
   std::string data_dir = "./data";      // ROLLRES_DATA_DIR, --data-dir
   int workers = -1;                     // ROLLRES_WORKERS, --workers (-1: the core count; 0: no job shards)
-  int http_threads = 8;                 // ROLLRES_HTTP_THREADS, --http-threads
   std::size_t max_body_bytes = 8u << 20;  // ROLLRES_MAX_BODY_BYTES, --max-body-bytes
   std::size_t queue_limit = 64;         // ROLLRES_QUEUE_LIMIT, --queue-limit: queued jobs before 429
   double job_wall_limit_s = 3600;       // ROLLRES_JOB_WALL_LIMIT_S, --job-wall-limit-s (summed over restarts)
@@ -39,6 +38,8 @@ struct Config {
   int sync_reserved = -1;               // ROLLRES_SYNC_RESERVED_WORKERS, --sync-reserved-workers (-1: a quarter, rounded up)
   std::string replica_id;               // ROLLRES_REPLICA_ID, --replica-id ("": the host name)
   double lease_s = 10;                  // ROLLRES_LEASE_S, --lease-s: a shard's lease without renewal
+  // Sentences for standard error at the start: deprecated flags that were given.
+  std::vector<std::string> notes;
 };
 
 // Parses argv after "serve". Throws std::invalid_argument with a sentence on a bad value.

@@ -4,7 +4,6 @@
 #include <fcntl.h>
 #include <netinet/in.h>
 #include <sys/socket.h>
-#include <pthread.h>
 #include <signal.h>
 #include <sys/file.h>
 #include <unistd.h>
@@ -14,17 +13,21 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <thread>
 
 #include "server/config.hpp"
 #include "server/jobs.hpp"
 #include "server/log.hpp"
 #include "server/routes.hpp"
+#include "server/stop_signals.hpp"
 #include "server/store.hpp"
 #include "server/worker.hpp"
 
 namespace rollres::server {
 namespace {
+
+using steady = std::chrono::steady_clock;
 
 // After SIGTERM, synchronous requests already running may finish this long (within
 // --drain-timeout-s); then their waiters stop and their computations are cancelled.
@@ -69,6 +72,108 @@ void write_port_file(const std::string& path, int port) {
   if (ec) throw StartError("cannot write the port file '" + path + "': " + ec.message());
 }
 
+// What the process holds from its start to its exit. The data directory's lock goes last,
+// after the store has closed.
+struct Resources {
+  struct DirLock {
+    int fd = -1;
+    ~DirLock() {
+      if (fd >= 0) ::close(fd);
+    }
+  } lock;
+  std::unique_ptr<Store> store;
+  TokenSet tokens;
+};
+
+// An SQLite store is this process's alone: the data directory's lock says so. A PostgreSQL
+// store is shared by every replica. Then the logs and the bearer tokens. Throws.
+void open_resources(const Config& config, Resources& r) {
+  if (!is_postgres_spec(config.store)) r.lock.fd = claim_data_dir(config.data_dir);
+  r.store = open_store({config.store, config.data_dir, config.init_store});
+  configure_logs(config.access_log);
+  if (!config.auth_token_file.empty()) r.tokens = TokenSet::load(config.auth_token_file);
+}
+
+// Binds the port (0: any free one) and writes --port-file. Returns the port; throws
+// StartError naming the port.
+int bind_port(HttpServer& svr, const Config& config) {
+  // SO_REUSEADDR only: httplib's default adds SO_REUSEPORT, with which a second server binds
+  // the same port and the kernel splits the requests between two stores.
+  svr.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
+  errno = 0;
+  int port = config.port;
+  if (port == 0) port = svr.bind_to_any_port(config.host);
+  else if (!svr.bind_to_port(config.host, port)) port = -1;
+  if (port <= 0) {
+    const int err = errno;
+    throw StartError("cannot listen on " + config.host + " port " + std::to_string(config.port) + ": " +
+                     (err == EADDRINUSE ? "the port is in use by another process"
+                      : err             ? std::strerror(err)
+                                        : "bind failed"));
+  }
+  if (!config.port_file.empty()) write_port_file(config.port_file, port);
+  return port;
+}
+
+const char* signal_name(int sig) { return sig == SIGTERM ? "SIGTERM" : "SIGINT"; }
+
+// The drain after SIGTERM or SIGINT, within --drain-timeout-s: not ready from the start, no
+// new shards, the listener stops accepting; synchronous requests already running may finish
+// within kSyncGrace; then the job manager lets running shards finish or checkpoints them by
+// the deadline. Returns once the job manager has stopped cleanly; the listener then returns
+// when its connections have closed. Whatever still runs at the deadline (a computation that
+// ignores cancellation, on a worker or a connection), the process exits 0 then.
+void drain(const Config& config, ServerState& state, HttpServer& svr, const std::atomic<bool>& finished, int sig) {
+  const auto deadline = steady::now() + std::chrono::milliseconds(static_cast<long>(config.drain_timeout_s * 1e3));
+  std::ostringstream text;
+  text << "rollres serve: stopped on " << signal_name(sig) << " at the drain deadline (--drain-timeout-s "
+       << config.drain_timeout_s << ") with work still running; unfinished jobs resume at the next start\n";
+  const std::string late = text.str();
+  std::thread([deadline, late] {
+    std::this_thread::sleep_until(deadline);
+    [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, late.data(), late.size());
+    std::_Exit(0);
+  }).detach();
+  state.ready = false;
+  state.draining = true;
+  state.jobs.begin_drain();
+  // A signal just before listen_after_bind() starts: stop() would be a no-op then.
+  while (!svr.is_running() && !finished.load()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  svr.stop_serving();
+  const auto until = std::min(deadline, steady::now() + kSyncGrace);
+  while (!finished.load() && steady::now() < until) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  state.stop_waiting = true;
+  if (!state.jobs.drain(deadline)) {  // shards that ignored cancellation: checkpointed, still running
+    std::cerr << late;
+    std::_Exit(0);
+  }
+}
+
+// Serves until the listener stops: on SIGTERM or SIGINT (taken here, blocked in every other
+// thread), after a drain. Returns the signal, or 0 when the listener stopped without one.
+int serve_until_signal(const sigset_t& stop_signals, const Config& config, ServerState& state, HttpServer& svr,
+                       bool& served) {
+  std::atomic<bool> finished{false};
+  std::atomic<int> caught{0};
+  std::thread signals([&] {
+    const timespec tick{0, 200 * 1000 * 1000};
+    while (!finished.load()) {
+      const int sig = sigtimedwait(&stop_signals, nullptr, &tick);
+      if (sig == SIGTERM || sig == SIGINT) {
+        caught = sig;
+        return drain(config, state, svr, finished, sig);
+      }
+    }
+  });
+  served = svr.listen_after_bind();  // returns once stop() was called
+  finished = true;
+  signals.join();
+  return caught.load();
+}
+
 }  // namespace
 
 int run_serve(const std::vector<std::string>& args) {
@@ -79,69 +184,27 @@ int run_serve(const std::vector<std::string>& args) {
     std::cerr << "rollres serve: " << e.what() << "\n";
     return 2;
   }
+  const sigset_t stop_signals = block_stop_signals();  // before any thread starts
+  for (const std::string& note : config.notes) std::cerr << "rollres serve: " << note << "\n";
 
-  // SIGTERM and SIGINT are taken by one thread (sigwait); every other thread, created
-  // after this, inherits the mask.
-  sigset_t stop_signals;
-  sigemptyset(&stop_signals);
-  sigaddset(&stop_signals, SIGTERM);
-  sigaddset(&stop_signals, SIGINT);
-  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
-  ::signal(SIGPIPE, SIG_IGN);
-
-  int lock_fd = -1;
-  std::unique_ptr<Store> store;
+  Resources res;
   try {
-    // An SQLite store is this process's alone: the data directory's lock says so. A
-    // PostgreSQL store is shared by every replica.
-    if (!is_postgres_spec(config.store)) lock_fd = claim_data_dir(config.data_dir);
-    store = open_store({config.store, config.data_dir, config.init_store});
+    open_resources(config, res);
   } catch (const std::exception& e) {
     std::cerr << "rollres serve: " << e.what() << "\n";
     return 1;
   }
-
-  TokenSet tokens;
-  try {
-    configure_logs(config.access_log);
-    if (!config.auth_token_file.empty()) tokens = TokenSet::load(config.auth_token_file);
-  } catch (const std::exception& e) {
-    std::cerr << "rollres serve: " << e.what() << "\n";
-    return 1;
-  }
-
   Metrics metrics;
   const JobOptions job_opts = job_options(config, true);
-  JobManager jobs(*store, metrics, job_opts);
-  ServerState state{config, *store, jobs, metrics, survey_examples()};
+  JobManager jobs(*res.store, metrics, job_opts);
+  ServerState state{config, *res.store, jobs, metrics, survey_examples()};
   state.sync_queue_limit = config.sync_queue_limit;
-  state.tokens = std::move(tokens);
+  state.tokens = std::move(res.tokens);
   HttpServer svr(connection_limits(config));
-  // SO_REUSEADDR only: httplib's default adds SO_REUSEPORT, with which a second server binds
-  // the same port and the kernel splits the requests between two stores.
-  svr.set_socket_options([](socket_t sock) {
-    int yes = 1;
-    ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
-  });
   install_routes(svr, state);
-
-  int port = config.port;
-  errno = 0;
-  if (port == 0) {
-    port = svr.bind_to_any_port(config.host);
-    if (port < 0) port = -1;
-  } else if (!svr.bind_to_port(config.host, port)) {
-    port = -1;
-  }
-  if (port <= 0) {
-    const int err = errno;
-    std::cerr << "rollres serve: cannot listen on " << config.host << " port " << config.port << ": "
-              << (err == EADDRINUSE ? "the port is in use by another process" : err ? std::strerror(err) : "bind failed")
-              << "\n";
-    return 1;
-  }
+  int port = 0;
   try {
-    if (!config.port_file.empty()) write_port_file(config.port_file, port);
+    port = bind_port(svr, config);
   } catch (const std::exception& e) {
     std::cerr << "rollres serve: " << e.what() << "\n";
     return 1;
@@ -151,61 +214,17 @@ int run_serve(const std::vector<std::string>& args) {
   state.ready = true;
   std::cerr << "rollres serve: " << job_opts.replica << " listening on http://" << config.host << ":" << port << " ("
             << config.workers << " workers, " << job_opts.sync_reserved << " reserved for synchronous requests, store "
-            << store->describe()
+            << res.store->describe()
             << (state.tokens.enabled() ? ", bearer tokens: " + std::to_string(state.tokens.size()) : std::string())
             << ")\n";
-
-  std::atomic<bool> finished{false};
-  std::atomic<int> caught{0};
-  std::thread signals([&] {
-    const timespec tick{0, 200 * 1000 * 1000};
-    while (!finished.load()) {
-      const int sig = sigtimedwait(&stop_signals, nullptr, &tick);
-      if (sig == SIGTERM || sig == SIGINT) {
-        caught = sig;
-        // The drain (--drain-timeout-s): not ready from now on, no new shards, running ones
-        // finish or are checkpointed by the deadline, and the process exits 0 by then.
-        const auto deadline = std::chrono::steady_clock::now() +
-                              std::chrono::milliseconds(static_cast<long>(config.drain_timeout_s * 1e3));
-        state.ready = false;
-        state.draining = true;
-        jobs.begin_drain();
-        // A signal just before listen_after_bind() starts: stop() would be a no-op then.
-        while (!svr.is_running() && !finished.load()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-        svr.stop_serving();
-        // Synchronous requests already running may finish within the grace; then they stop.
-        const auto until = std::min(deadline, std::chrono::steady_clock::now() + kSyncGrace);
-        while (!finished.load() && std::chrono::steady_clock::now() < until)
-          std::this_thread::sleep_for(std::chrono::milliseconds(20));
-        state.stop_waiting = true;
-        const bool clean = jobs.drain(deadline);
-        // The listener waits for its connection threads; one may wait for a synchronous
-        // computation that ignores cancellation.
-        while (!finished.load() && std::chrono::steady_clock::now() < deadline)
-          std::this_thread::sleep_for(std::chrono::milliseconds(10));
-        if (!clean || !finished.load()) {
-          std::cerr << "rollres serve: stopped on " << (sig == SIGTERM ? "SIGTERM" : "SIGINT")
-                    << " at the drain deadline (--drain-timeout-s " << config.drain_timeout_s
-                    << ") with work still running; unfinished jobs resume at the next start\n";
-          std::_Exit(0);
-        }
-        return;
-      }
-    }
-  });
-
-  const bool served = svr.listen_after_bind();  // returns once stop() was called
-  finished = true;
-  signals.join();
+  bool served = false;
+  const int caught = serve_until_signal(stop_signals, config, state, svr, served);
   state.ready = false;
   jobs.shutdown(std::chrono::seconds(5));  // a no-op after a drain
-  if (caught.load() != 0) {
-    std::cerr << "rollres serve: stopped on " << (caught.load() == SIGTERM ? "SIGTERM" : "SIGINT")
-              << "; unfinished jobs resume at the next start\n";
-    if (lock_fd >= 0) ::close(lock_fd);
+  if (caught != 0) {
+    std::cerr << "rollres serve: stopped on " << signal_name(caught) << "; unfinished jobs resume at the next start\n";
     return 0;
   }
-  if (lock_fd >= 0) ::close(lock_fd);
   if (!served) std::cerr << "rollres serve: the listener failed\n";
   return served ? 0 : 1;
 }

@@ -1,12 +1,12 @@
 #include "server/worker.hpp"
 
-#include <pthread.h>
 #include <signal.h>
 #include <unistd.h>
 
 #include <iostream>
 
 #include "server/metrics.hpp"
+#include "server/stop_signals.hpp"
 #include "server/store.hpp"
 
 namespace rollres::server {
@@ -48,12 +48,8 @@ int run_worker(const std::vector<std::string>& args) {
     std::cerr << "rollres worker: --workers must be at least 1\n";
     return 2;
   }
-  sigset_t stop_signals;
-  sigemptyset(&stop_signals);
-  sigaddset(&stop_signals, SIGTERM);
-  sigaddset(&stop_signals, SIGINT);
-  pthread_sigmask(SIG_BLOCK, &stop_signals, nullptr);
-  ::signal(SIGPIPE, SIG_IGN);
+  const sigset_t stop_signals = block_stop_signals();  // before any thread starts
+  for (const std::string& note : config.notes) std::cerr << "rollres worker: " << note << "\n";
 
   std::unique_ptr<Store> store;
   try {

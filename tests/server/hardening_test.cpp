@@ -442,5 +442,28 @@ TEST(Ports, ASecondServerOnAPortInUseExits1NamingThePort) {
   EXPECT_EQ(r->status, 200);
 }
 
+TEST(Flags, HttpThreadsIsAcceptedIgnoredAndTheStartSaysSo) {
+  TempDir dir;
+  ServerProcess s(dir.path(), {"--http-threads", "4"});
+  s.start();
+  auto c = s.client();
+  auto r = c.Get("/livez");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200);
+  const std::string log = s.stderr_text();
+  EXPECT_NE(log.find("--http-threads (ROLLRES_HTTP_THREADS) is deprecated and ignored: each connection has its own "
+                     "thread, up to --max-connections"),
+            std::string::npos)
+      << log;
+}
+
+TEST(Flags, AnHttpThreadsValueOutOfItsRangeIsStillAUsageError) {
+  TempDir dir;
+  const auto [code, log] = run_serve({"--port", "0", "--data-dir", dir.path(), "--http-threads", "0"}, 10000ms);
+  ASSERT_TRUE(code.has_value()) << "the server kept running";
+  EXPECT_EQ(*code, 2) << log;
+  EXPECT_NE(log.find("http-threads = '0'"), std::string::npos) << log;
+}
+
 }  // namespace
 }  // namespace rollres::testing
