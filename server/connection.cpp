@@ -2,6 +2,7 @@
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
+#include <netinet/tcp.h>
 #include <poll.h>
 #include <sys/eventfd.h>
 #include <sys/socket.h>
@@ -279,6 +280,11 @@ class HttpServer::Stream final : public httplib::Stream {
       return static_cast<ssize_t>(n);
     }
     if (fd_ < 0) return 0;  // the end of the input
+    // The client may hold the rest of its body until the bytes it sent are acknowledged
+    // (Nagle's algorithm, on a client that writes the head and the body apart), and the kernel
+    // delays that ACK by up to 40 ms: acknowledge now.
+    const int one = 1;
+    ::setsockopt(fd_, IPPROTO_TCP, TCP_QUICKACK, &one, sizeof one);
     for (;;) {
       const int w = wait_fd(fd_, POLLIN, stop_fd_, std::min(body_deadline_, Clock::now() + limits_.read_timeout));
       if (w == -2) this_request().stopping = true;
@@ -333,6 +339,24 @@ HttpServer::HttpServer(ConnectionLimits limits) : limits_(limits) {
   set_keep_alive_max_count(limits_.keep_alive_max);
   set_keep_alive_timeout(std::max<time_t>(1, static_cast<time_t>(limits_.keep_alive_timeout.count() / 1000)));
   set_payload_max_length(limits_.head.max_body_bytes);
+}
+
+int HttpServer::bind_listener(const std::string& host, int port) {
+  listen_fd_ = -1;
+  set_socket_options([this](socket_t sock) {
+    int yes = 1;
+    ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+    listen_fd_ = sock;  // httplib binds and listens on the last socket it creates here
+  });
+  errno = 0;
+  int bound = port;
+  if (port == 0) bound = bind_to_any_port(host);
+  else if (!bind_to_port(host, port)) bound = -1;
+  if (bound <= 0) return -1;
+  // listen(2) again on a listening socket sets its backlog.
+  if (listen_fd_ < 0) errno = EBADF;
+  if (listen_fd_ < 0 || ::listen(listen_fd_, kListenBacklog) != 0) return -1;
+  return bound;
 }
 
 HttpServer::~HttpServer() {

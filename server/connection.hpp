@@ -13,6 +13,9 @@
 //   (read_timeout) and a cap on the raw bytes; the routes cap the decoded bytes;
 // - idle keep-alive connections wait in poll(2) for keep_alive_timeout, and close at once
 //   when the server stops (an eventfd), so a drain is never held up by an idle client;
+// - the listening socket queues up to kListenBacklog connections that the accept loop has
+//   not taken yet (httplib's compiled-in backlog is 5: a burst of connections past it lost
+//   its SYNs, and each waited the 1 s, 3 s, 7 s of TCP's retransmission);
 // - no exception leaves a connection thread.
 #pragma once
 
@@ -31,6 +34,10 @@
 #include "server/log.hpp"
 
 namespace rollres::server {
+
+// Connections the kernel completes and queues before the accept loop takes them. Linux caps
+// it at net.core.somaxconn (4096 on current kernels).
+constexpr int kListenBacklog = 4096;
 
 struct ConnectionLimits {
   HeadLimits head;
@@ -77,6 +84,11 @@ class HttpServer final : public httplib::Server {
   HttpServer(const HttpServer&) = delete;
   HttpServer& operator=(const HttpServer&) = delete;
 
+  // Binds host:port (0: any free port) with SO_REUSEADDR only (httplib's default adds
+  // SO_REUSEPORT, with which a second server binds the same port and the kernel splits the
+  // requests between two stores) and listens with kListenBacklog. Returns the port, or -1
+  // with errno telling why.
+  int bind_listener(const std::string& host, int port);
   // Every reply, whether httplib routed it or the connection layer refused the request.
   void set_access_log(std::function<void(const AccessRecord&)> log);
   // Ends listen_after_bind(): idle connections and unfinished heads close at once, running
@@ -104,7 +116,8 @@ class HttpServer final : public httplib::Server {
   std::atomic<std::size_t> connections_{0};
   std::function<void(const AccessRecord&)> access_log_;
   std::atomic<bool> stopping_{false};
-  int stop_fd_ = -1;  // eventfd, readable once stopping
+  int stop_fd_ = -1;      // eventfd, readable once stopping
+  int listen_fd_ = -1;    // the socket httplib last created for bind_listener
 };
 
 }  // namespace rollres::server

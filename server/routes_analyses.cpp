@@ -26,6 +26,13 @@ using httplib::Response;
 
 using Work = std::function<api::Reply(const api::RunContext&)>;
 
+// Holds one of the places for work on a worker (--sync-queue-limit) while the work runs,
+// whether or not its waiter still waits.
+struct SyncSlot {
+  std::shared_ptr<std::atomic<std::size_t>> count;
+  ~SyncSlot() { count->fetch_sub(1); }
+};
+
 // One request's work on a worker, shared with the connection thread that waits for it.
 struct WorkerCall {
   std::mutex mutex;
@@ -33,6 +40,7 @@ struct WorkerCall {
   bool done = false;
   std::atomic<bool> cancel{false};  // the waiter gave up: stop soon
   api::Reply reply;
+  std::unique_ptr<SyncSlot> slot;  // released when the work ends, before the waiter is told
 };
 
 // Runs on a worker. Every error becomes a reply here: nothing leaves the task.
@@ -51,6 +59,9 @@ void run_call(WorkerCall& call, const Work& work, const std::string& request_id,
     r = {500, kProblemType, "on a worker: an exception of an unknown type"};
   }
   std::lock_guard<std::mutex> lock(call.mutex);
+  // The place is free before the reply can reach the client: its next request must find it
+  // free (it was still taken, and answered 503, while the worker's task object lived on).
+  call.slot.reset();
   call.reply = std::move(r);
   call.done = true;
   call.cv.notify_all();
@@ -81,13 +92,6 @@ bool await_call(const ServerState& st, WorkerCall& call, Response& res) {
   return true;
 }
 
-// Holds one of the places for work on a worker (--sync-queue-limit) while the work runs:
-// the worker's task owns it, since it may outlive a waiter that gave up.
-struct SyncSlot {
-  std::shared_ptr<std::atomic<std::size_t>> count;
-  ~SyncSlot() { count->fetch_sub(1); }
-};
-
 // Runs `work` on a worker and waits for it; the reply when it finished, nullopt when it
 // was refused (no place left) or stopped (the wall limit, the drain), with `res` set.
 std::optional<api::Reply> on_worker(ServerState& st, Work work, Response& res) {
@@ -98,11 +102,10 @@ std::optional<api::Reply> on_worker(ServerState& st, Work work, Response& res) {
                 " places for requests waiting on a worker is taken (--sync-queue-limit); retry shortly");
     return std::nullopt;
   }
-  auto slot = std::make_shared<SyncSlot>();
-  slot->count = st.sync_in_flight;
   auto call = std::make_shared<WorkerCall>();
+  call->slot.reset(new SyncSlot{st.sync_in_flight});  // the place taken above
   std::atomic<long>* steps = &st.jobs.integrator_steps();
-  st.jobs.run_sync([call, slot, work = std::move(work), id = this_request().id, steps] { run_call(*call, work, id, steps); });
+  st.jobs.run_sync([call, work = std::move(work), id = this_request().id, steps] { run_call(*call, work, id, steps); });
   if (!await_call(st, *call, res)) return std::nullopt;
   return std::move(call->reply);
 }

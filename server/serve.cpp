@@ -97,16 +97,7 @@ void open_resources(const Config& config, Resources& r) {
 // Binds the port (0: any free one) and writes --port-file. Returns the port; throws
 // StartError naming the port.
 int bind_port(HttpServer& svr, const Config& config) {
-  // SO_REUSEADDR only: httplib's default adds SO_REUSEPORT, with which a second server binds
-  // the same port and the kernel splits the requests between two stores.
-  svr.set_socket_options([](socket_t sock) {
-    int yes = 1;
-    ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
-  });
-  errno = 0;
-  int port = config.port;
-  if (port == 0) port = svr.bind_to_any_port(config.host);
-  else if (!svr.bind_to_port(config.host, port)) port = -1;
+  const int port = svr.bind_listener(config.host, config.port);
   if (port <= 0) {
     const int err = errno;
     throw StartError("cannot listen on " + config.host + " port " + std::to_string(config.port) + ": " +

@@ -2,6 +2,11 @@
 // hold a connection for ever. Invalid UTF-8 anywhere in a body, bytes that are not text in
 // headers and paths, internal errors, oversized heads, broken framing, and a second server
 // on a port in use.
+#include <fcntl.h>
+
+#include <cerrno>
+#include <cstring>
+#include <map>
 #include <set>
 #include <sstream>
 
@@ -431,6 +436,93 @@ TEST(Ports, ASecondServerOnAPortInUseExits1NamingThePort) {
   auto r = c.Get("/livez");
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 200);
+}
+
+// The listening socket's backlog (bench/http_bench.sh: p99s of 1 s, 3 s and 5.5 s at 64 and
+// 256 connections were SYNs dropped by httplib's backlog of 5 and retransmitted by TCP). With
+// the server stopped (SIGSTOP: nothing accepts), the kernel alone completes the handshakes of
+// connections that fit in the backlog; past it, it drops their SYNs and they stay pending.
+TEST(Connections, ABurstOfConnectionsWaitsInTheBacklogWhileNothingAccepts) {
+  constexpr int kBurst = 100;  // under every kernel's net.core.somaxconn (128 before Linux 5.4)
+  TempDir dir;
+  ServerProcess s(dir.path());
+  s.start();
+  ASSERT_EQ(::kill(s.pid(), SIGSTOP), 0);
+  std::vector<int> fds;
+  for (int i = 0; i < kBurst; ++i) {
+    const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
+    sockaddr_in a{};
+    a.sin_family = AF_INET;
+    a.sin_port = htons(static_cast<std::uint16_t>(s.port()));
+    a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+    const int rc = ::connect(fd, reinterpret_cast<sockaddr*>(&a), sizeof a);
+    EXPECT_TRUE(rc == 0 || errno == EINPROGRESS) << std::strerror(errno);
+    fds.push_back(fd);
+  }
+  // A handshake on loopback is the kernel's work alone; a dropped SYN is retried after 1 s,
+  // 3 s, 7 s and is dropped again while the server stays stopped.
+  int established = 0;
+  const auto deadline = std::chrono::steady_clock::now() + 10s;
+  std::vector<bool> done(fds.size(), false);
+  while (established < kBurst && std::chrono::steady_clock::now() < deadline) {
+    for (std::size_t i = 0; i < fds.size(); ++i) {
+      pollfd p{fds[i], POLLOUT, 0};
+      if (done[i] || ::poll(&p, 1, 0) != 1) continue;
+      int err = 0;
+      socklen_t len = sizeof err;
+      ::getsockopt(fds[i], SOL_SOCKET, SO_ERROR, &err, &len);
+      EXPECT_EQ(err, 0) << std::strerror(err);
+      done[i] = true;
+      ++established;
+    }
+    std::this_thread::sleep_for(10ms);
+  }
+  ASSERT_EQ(::kill(s.pid(), SIGCONT), 0);
+  EXPECT_EQ(established, kBurst) << "connections completed while the server accepted nothing";
+  // Each of them is then served.
+  int served = 0;
+  for (const int fd : fds) {
+    const int flags = ::fcntl(fd, F_GETFL);
+    ::fcntl(fd, F_SETFL, flags & ~O_NONBLOCK);
+    const std::string get = "GET /livez HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n";
+    if (::send(fd, get.data(), get.size(), MSG_NOSIGNAL) == ssize_t(get.size())) {
+      char buf[64] = {};
+      pollfd p{fd, POLLIN, 0};
+      if (::poll(&p, 1, 30000) == 1 && ::recv(fd, buf, sizeof buf - 1, 0) > 12 &&
+          std::string(buf).rfind("HTTP/1.1 200", 0) == 0)
+        ++served;
+    }
+    ::close(fd);
+  }
+  EXPECT_EQ(served, kBurst);
+}
+
+// A place on the workers (--sync-queue-limit) is free again before its reply reaches the
+// client. It used to be given back only when the worker's task object was destroyed, after
+// the worker took the job manager's mutex again, which the connection threads contend for:
+// with as many clients as places, a client that sent its next request at once found its own
+// place still taken and got a 503 (26% of the replies at 8 connections with the limit of 8,
+// bench/http_bench.sh). Validation runs on a worker under the same place, so an invalid case
+// (a 422) takes the same path as an analysis.
+TEST(SyncQueue, ClientsAsManyAsThePlacesNeverFindThemTaken) {
+  constexpr int kClients = 4, kRequests = 250;
+  TempDir dir;
+  ServerProcess s(dir.path(), {"--workers", "2", "--sync-queue-limit", std::to_string(kClients)});
+  s.start();
+  std::vector<std::map<int, int>> statuses(kClients);
+  std::vector<std::thread> clients;
+  for (int k = 0; k < kClients; ++k)
+    clients.emplace_back([&s, &mine = statuses[k]] {
+      auto c = s.client();
+      for (int i = 0; i < kRequests; ++i) {
+        auto r = c.Post("/v1/motion", "{}", "application/json");
+        ++mine[r ? r->status : -1];
+      }
+    });
+  for (auto& t : clients) t.join();
+  for (int k = 0; k < kClients; ++k)
+    EXPECT_EQ(statuses[k][422], kRequests) << "client " << k << ": 503s " << statuses[k][503] << ", no reply "
+                                           << statuses[k][-1];
 }
 
 TEST(Flags, HttpThreadsIsAcceptedIgnoredAndTheStartSaysSo) {
