@@ -10,11 +10,15 @@
 - No committed binary: an object file, archive, executable or shared library (by name or by
   magic number), or any other file with a NUL byte in its first 8 KiB.
 
+The files are those git tracks; in a tree without git (an exported checkout), every file
+that .gitignore does not exclude.
+
 Usage: scripts/check_source.py [--list N] [--root DIR]
   --list N   also print every function over N lines (default: only the breaches)
 Standard library only.
 """
 import argparse
+import fnmatch
 import os
 import re
 import subprocess
@@ -28,9 +32,41 @@ BINARY_NAMES = re.compile(r"(^|/)(a\.out|.*\.(o|obj|a|so|so\.\d+|dylib|exe|dll|l
 BINARY_MAGIC = (b"\x7fELF", b"MZ", b"!<arch>", b"\xcf\xfa\xed\xfe", b"\xce\xfa\xed\xfe", b"\xca\xfe\xba\xbe")
 
 
+def ignored(rel, is_dir, patterns):
+    """Whether .gitignore's patterns (the plain forms this repository uses) ignore rel."""
+    name = rel.rsplit("/", 1)[-1]
+    for p in patterns:
+        dir_only = p.endswith("/")
+        p = p.rstrip("/")
+        if dir_only and not is_dir:
+            continue
+        if p.startswith("/") or "/" in p:
+            if fnmatch.fnmatchcase(rel, p.lstrip("/")):
+                return True
+        elif fnmatch.fnmatchcase(name, p):
+            return True
+    return False
+
+
 def tracked_files(root):
-    out = subprocess.run(["git", "-C", root, "ls-files", "-z"], check=True, capture_output=True).stdout
-    return [p for p in out.decode("utf-8", "replace").split("\0") if p]
+    """The files git tracks; without git (an exported tree), every file .gitignore keeps."""
+    try:
+        out = subprocess.run(["git", "-C", root, "ls-files", "-z"], check=True, capture_output=True).stdout
+        return [p for p in out.decode("utf-8", "replace").split("\0") if p]
+    except (OSError, subprocess.CalledProcessError):
+        pass
+    patterns = [".git/"]
+    gitignore = os.path.join(root, ".gitignore")
+    if os.path.isfile(gitignore):
+        with open(gitignore, encoding="utf-8") as f:
+            patterns += [l.strip() for l in f if l.strip() and not l.startswith(("#", "!"))]
+    files = []
+    for top, dirs, names in os.walk(root):
+        rel_top = os.path.relpath(top, root).replace(os.sep, "/")
+        rel = (lambda n: n) if rel_top == "." else (lambda n: rel_top + "/" + n)
+        dirs[:] = sorted(d for d in dirs if not ignored(rel(d), True, patterns))
+        files += [rel(n) for n in sorted(names) if not ignored(rel(n), False, patterns)]
+    return files
 
 
 def strip_code(text):
