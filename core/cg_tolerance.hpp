@@ -265,6 +265,9 @@ CgToleranceResult cg_tolerance(const Case& c, AeroModel model, const CgTolerance
 
 // One time point of the history, for benchmarks and tests: `loads` per family member
 // (asymmetries rotated, without the c.g. offset).
+// Thread safety: immutable after construction; at() and the accessors are const and touch no
+// mutable state (FlightModel and LoadModel state the same), so one CgHistory may be shared by
+// threads that evaluate different times.
 class CgHistory {
  public:
   CgHistory(const Case& c, AeroModel model, const CgToleranceOptions& options);

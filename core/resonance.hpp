@@ -74,6 +74,8 @@ struct ResonancePoint {
 
 // The fixed part of an analysis: the interpolated flight, and the loads with the case's
 // asymmetries.
+// Thread safety: immutable after construction, every method const with no mutable state:
+// one ResonanceModel may be shared by threads (resonance_at takes it by const reference).
 class ResonanceModel {
  public:
   ResonanceModel(const Case& c, AeroModel model);

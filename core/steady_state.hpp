@@ -30,6 +30,8 @@ struct SteadyPoint {
 
 using Vec4 = std::array<double, 4>;
 
+// Thread safety: immutable after construction and const throughout, so it may be shared by
+// threads; it holds a reference to `loads`, which must outlive it.
 class SteadyEquations {
  public:
   // Throws std::invalid_argument when V, m or I is not positive (no steady trim exists).

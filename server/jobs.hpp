@@ -74,8 +74,11 @@ class JobManager {
   // for the job to settle. Returns the job as it then is; nullopt if unknown.
   std::optional<JobRecord> cancel(const std::string& id, std::chrono::milliseconds wait);
 
-  // Runs `task` on a worker before any job shard. The task must return promptly once
-  // `abandoned` reads true (its caller stopped waiting).
+  // Queues `task` for the next free worker, ahead of any job shard, and returns at once.
+  // The task must not throw, and must return promptly once its caller gives up on it: the
+  // caller owns the stop flag (server/routes_analyses.cpp sets WorkerCall::cancel at the
+  // sync wall limit or the drain, and the analysis sees it as RunContext::cancel).
+  // Thread-safe.
   void run_sync(std::function<void()> task);
 
   // Stop claiming new shards (SIGTERM); synchronous tasks still run; submit() answers 503.
