@@ -8,7 +8,9 @@
 - submission latency: 200 sequential 202s of a one-shard job (one keep-alive connection),
   p50 and p99, on both engines;
 - scaling: a 60-shard contour sweep (aerobee150, C_m0) with one replica and with two replicas
-  (one worker each) on one PostgreSQL; the ratio of the two run times.
+  (one worker each) on one PostgreSQL; the ratio of the two run times. Twice: the bare sweep
+  (shards of ~20 ms, where a shard's fixed costs show) and with each shard's verification runs
+  (options.verify), the shards a real sweep has.
 
 It starts its own PostgreSQL (Debian's, initdb into a temporary directory, as the `postgres`
 user when run as root) and its own servers, and stops them. Figures from a shared machine
@@ -128,12 +130,14 @@ def engine_figures(binary, store):
         s.stop()
 
 
-def sweep_seconds(binary, pg, replicas):
+def sweep_seconds(binary, pg, replicas, verify):
     uri = pg.fresh()
     servers = [Server(binary, uri, f"r{i}") for i in range(replicas)]
     try:
         case = json.loads(servers[0].request("GET", "/v1/examples/aerobee150")[1])
         case["options"] = {"sweep": {"parameter": "c_m0", "values": [i * 5e-5 for i in range(60)]}}
+        if verify:  # each shard also flies its two verification runs (options.verify)
+            case["options"]["verify"] = {"enabled": True}
         return seconds(servers[0].wait(servers[0].submit("/v1/contours", case)))
     finally:
         for s in servers:
@@ -148,10 +152,12 @@ def main():
             per, p50, p99 = engine_figures(binary, store)
             print(f"{name:10s}  per-shard overhead {per:6.2f} ms   submission p50 {p50:6.2f} ms  p99 {p99:6.2f} ms",
                   flush=True)
-        one = sweep_seconds(binary, pg, 1)
-        two = sweep_seconds(binary, pg, 2)
-        print(f"contours, 60 shards: 1 replica {one:.2f} s, 2 replicas {two:.2f} s: scaling {one / two:.2f}x",
-              flush=True)
+        for verify in (False, True):
+            one = sweep_seconds(binary, pg, 1, verify)
+            two = sweep_seconds(binary, pg, 2, verify)
+            name = "contours + verify runs" if verify else "contours"
+            print(f"{name}, 60 shards: 1 replica {one:.2f} s ({one / 60 * 1e3:.0f} ms a shard), 2 replicas {two:.2f} s: "
+                  f"scaling {one / two:.2f}x", flush=True)
     finally:
         pg.stop()
 
