@@ -401,9 +401,11 @@ paths:
         (per q d / V) by the quasi-steady component sum when `options.x_cg_m` is given.
         With `geometry.length_m`, the `nonlinear` member has C_N(alpha, M) and C_m(alpha, M)
         about the nose tip with body lift (1.1 A_plan/A_ref sin^2 alpha at the planform
-        centroid), in the form of `vehicle.nonlinear`. The result's `aero` member has the
-        columns of `vehicle.aero`, ready to paste. Induced tables are not estimated (a
-        warning says so).
+        centroid), in the form of `vehicle.nonlinear`, and `c_a`: the zero-lift drag by
+        component (turbulent or roughness-limited skin friction at the body's Reynolds
+        number, base, fin edges, nose and shoulder joints, launch guides; docs/physics.md
+        §11). The result's `aero` member has the columns of `vehicle.aero`, ready to paste.
+        Induced tables are not estimated (a warning says so).
       operationId: aeroEstimate
       parameters:
         - $ref: '#/components/parameters/Prefer'
@@ -484,7 +486,8 @@ paths:
         `fin_set_not_axisymmetric`, `fin_sets_merged`, `stages`, `nose_shape`,
         `transition_shape`, `diameter_step`, `unknown_component`, `invalid_fins`,
         `flight_data_precision`, `flight_phase`, `no_drag_data`, `statically_unstable`,
-        `motor_not_used`), `to_complete` (what the user must still add, with a JSON Pointer
+        `motor_not_used`, `generated_trajectory`, `no_motor_mount`, `cluster_of_motors`,
+        `drag_above_tested_mach`, `motor_file_has_more`), `to_complete` (what the user must still add, with a JSON Pointer
         into the case and why: the asymmetries, which OpenRocket does not model and without
         which nothing resonates; the structure for /v1/flex; the fin cant when there is
         none), OpenRocket's own flight figures (`openrocket`: Mach, angle of attack, C_N,
@@ -501,6 +504,18 @@ paths:
         starts the phase) to apogee, the first recovery deployment or the next separation.
         `asymmetries` are all 0.
 
+        With a RASP motor file and no flight data (or `trajectory=generate`), the trajectory is
+        `{"generate": ...}` (the point-mass flight of /v1/trajectory, docs/physics.md §8): one
+        stage whose loaded and burnt-out mass properties are the design's dry mass (each
+        component's material and shape, as OpenRocket computes them, with its mass overrides)
+        plus the motor as a solid cylinder at the mount (a cluster's motors around the axis),
+        the motor's thrust curve (times the cluster count), `aero.c_a` from the zero-lift drag
+        estimate, and the launch rail, angle and site altitude of the chosen simulation
+        (OpenRocket's 1 m vertical rod without one). The flight is run once at import: `flight`
+        gives its apogee and burnout velocity, beside OpenRocket's own when the design holds
+        that simulation's data; a motor that cannot lift the design is a 422 at `/motor`. A
+        multi-stage design flies one stage at a time (`stages_attached=1`: the sustainer alone).
+
         Two request forms. The design alone is the raw body, `Content-Type:
         application/zip` (what an .ork is) or `application/octet-stream`
         (`application/xml` for an uncompressed design):
@@ -511,13 +526,14 @@ paths:
         and a decoding step), and multipart is what HTML forms, curl -F and every HTTP
         client send for several files. Options are query parameters in both forms. A
         client builds the multipart body with any boundary; the parts' own Content-Type
-        is not read. The `motor` part is accepted and reported (`motor_not_used`) while
-        the trajectory comes from the design's flight data.
+        is not read. With flight data and `trajectory=auto`, the `motor` part is accepted and
+        reported (`motor_not_used`).
 
         Errors: 413 for a design over 16 MiB, or whose rocket.ork expands beyond 64 MiB;
         422 `invalid-upload` naming the part (`/design`, `/motor`) for a file that is not
         a readable design (not a zip, no rocket.ork, XML that does not parse, no nose cone,
-        no flight data); 422 naming `/options/<parameter>` for a bad option; 415 for
+        neither flight data nor a motor) or motor (the sentence names the line and the rule;
+        1 MiB, 10,000 points); 422 naming `/options/<parameter>` for a bad option; 415 for
         another body type. Same as the analyses: `rollres import openrocket FILE.ork
         [--motor FILE.eng]` on the command line.
       operationId: importOpenRocket
@@ -528,8 +544,8 @@ paths:
           schema: {type: string}
         - name: trajectory
           in: query
-          description: where the trajectory comes from
-          schema: {type: string, enum: [auto, flight_data], default: auto}
+          description: 'where the trajectory comes from: auto (the flight data when there is some, else generated with the motor), flight_data, generate (with the motor; the simulation gives the launch conditions)'
+          schema: {type: string, enum: [auto, flight_data, generate], default: auto}
         - name: stages_attached
           in: query
           description: 'the flight phase of a multi-stage design: this many fore stages still flying (0: all, from the launch)'
@@ -2330,6 +2346,7 @@ components:
               description: strictly increasing
               default: [0, 0.3, 0.6, 0.8, 0.9, 1.1, 1.3, 1.5, 2, 2.5, 3, 4, 5, 6]
             x_cg_m: {type: number, minimum: 0, description: c.g. station for C_mq; without it C_mq is not estimated}
+            altitude_m: {type: number, minimum: -5000, maximum: 100000, default: 0, description: 'the altitude of the drag''s Reynolds number (US76), with geometry.length_m'}
             roll_model:
               type: string
               enum: [strip_theory, openrocket_like]
@@ -2353,7 +2370,21 @@ components:
       properties:
         source: {description: free-form provenance}
         reference_diameter_m: {type: number, exclusiveMinimum: 0}
-        length_m: {type: number, minimum: 0, default: 0, description: 'body length, nose tip to base, for body lift; 0: not given'}
+        length_m: {type: number, minimum: 0, default: 0, description: 'body length, nose tip to base, for body lift and drag; 0: not given'}
+        roughness_m: {type: number, minimum: 0, maximum: 0.01, default: 6.0e-5, description: 'surface roughness height for the skin friction (6e-5: regular paint; OpenRocket''s finishes: rough 5e-4, unfinished 1.5e-4, smooth 2e-5, polished 2e-6)'}
+        launch_guides:
+          type: array
+          maxItems: 32
+          description: launch lugs and rail buttons, for the drag only (a rail button as the solid lug of its frontal area)
+          items:
+            type: object
+            additionalProperties: false
+            required: [outer_radius_m, length_m]
+            properties:
+              outer_radius_m: {type: number, minimum: 1.0e-6, maximum: 1}
+              inner_radius_m: {type: number, minimum: 0, default: 0}
+              length_m: {type: number, minimum: 0}
+              count: {type: integer, minimum: 1, maximum: 64, default: 1}
         nose:
           type: object
           additionalProperties: false
@@ -2392,6 +2423,8 @@ components:
               sweep_m: {type: number, default: 0, description: 'root leading edge to tip leading edge, along the axis'}
               root_le_x_m: {type: number, minimum: 0}
               body_diameter_m: {type: number, minimum: 0, default: 0, description: '0: the reference diameter'}
+              thickness_m: {type: number, minimum: 0, maximum: 1, default: 0, description: 'panel thickness, for the drag (0: no fin pressure drag)'}
+              cross_section: {type: string, enum: [square, rounded, airfoil], default: rounded, description: 'edges, for the drag'}
     AeroEstimateResult:
       type: object
       required: [status, estimates, aero, notes, provenance]
@@ -2410,6 +2443,15 @@ components:
               c_l_delta_per_rad: {type: number}
               c_lp: {type: number, description: 'per (p d / 2V)'}
               c_mq: {type: [number, 'null'], description: 'per (q d / V); null without x_cg_m'}
+              c_a: {type: number, description: 'zero-lift axial force (drag) coefficient, with geometry.length_m (docs/physics.md §11)'}
+              drag:
+                type: object
+                description: the parts of c_a, and the body's Reynolds number
+                properties:
+                  friction: {type: number}
+                  pressure: {type: number}
+                  base: {type: number}
+                  reynolds: {type: number}
               components:
                 type: array
                 items:
@@ -2419,7 +2461,7 @@ components:
                     c_n_alpha_per_rad: {type: number}
                     x_cp_m: {type: number}
                     cp_fraction_of_mac: {type: number, description: 'fins: (x_cp - x_MAC,LE) / MAC'}
-        aero: {type: object, description: 'columns of vehicle.aero: mach, c_n_alpha_per_rad, x_cp_m, c_l_delta_per_rad, c_lp (and c_mq)'}
+        aero: {type: object, description: 'columns of vehicle.aero: mach, c_n_alpha_per_rad, x_cp_m, c_l_delta_per_rad, c_lp (and c_mq with x_cg_m, c_a with geometry.length_m)'}
         nonlinear: {type: object, description: 'vehicle.nonlinear form: moment_reference_x_m (0, the nose tip), c_n and c_m tables {angle_deg, mach, values}'}
         body_planform: {type: object, properties: {area_m2: {type: number}, centroid_x_m: {type: number}}}
         warnings: {type: array, items: {type: string}}
@@ -2457,8 +2499,19 @@ components:
               why: {type: string}
         flight:
           type: object
-          description: the simulation and the flight phase the case covers
+          description: 'the trajectory''s source: the simulation and flight phase (flight_data), or the generated flight''s motor, apogee (above the site) and burnout velocity with OpenRocket''s beside them (generated)'
           properties:
+            trajectory: {type: string, enum: [flight_data, generated]}
+            apogee_m: {type: number}
+            burnout_velocity_m_s: {type: number}
+            liftoff_mass_kg: {type: number}
+            motor: {type: object, additionalProperties: true}
+            openrocket:
+              type: object
+              properties:
+                simulation: {type: string}
+                apogee_m: {type: number}
+                burnout_velocity_m_s: {type: number}
             simulation: {type: string}
             stages_attached: {type: integer}
             start_event: {type: string}

@@ -8,6 +8,7 @@
 #include "api/json_aero_geometry.hpp"
 #include "api/json_reader.hpp"
 #include "core/barrowman.hpp"
+#include "core/barrowman_drag.hpp"
 #include "core/table.hpp"
 #include "core/units.hpp"
 
@@ -22,6 +23,7 @@ struct Parsed {
   core::EstimateOptions options;
   bool nonlinear = false;             // tables requested (or defaulted on with length_m)
   std::vector<double> angles_rad;     // of the tables
+  double altitude_m = 0;              // of the drag's Reynolds number
   json options_echo;
   std::string geometry_pointer = "/geometry";
 };
@@ -96,6 +98,8 @@ Parsed parse(const json& request) {
                                ? core::RollModel::openrocket_like
                                : core::RollModel::strip_theory;
     p.options_echo["roll_model"] = core::to_string(p.options.roll_model);
+    p.altitude_m = o.number("altitude_m", 0.0, Range::closed(-5000.0, 100000.0));
+    p.options_echo["altitude_m"] = p.altitude_m;
     read_nonlinear_options(o, p, errors);
     root.finish();
     if (errors.empty())
@@ -129,6 +133,8 @@ class AeroEstimateAnalysis final : public Analysis {
                  {"c_l_delta_per_rad", json::array()}, {"c_lp", json::array()}};
     const bool with_cg = p.options.x_cg_m >= 0;
     if (with_cg) aero["c_mq"] = json::array();
+    const bool with_drag = p.geometry.length_m > 0;
+    if (with_drag) aero["c_a"] = json::array();
     bool transonic = false;
     for (double m : p.mach) {
       const core::AeroEstimate e = core::estimate_aero(p.geometry, m, p.options);
@@ -143,6 +149,12 @@ class AeroEstimateAnalysis final : public Analysis {
                            {"c_lp", e.c_lp},
                            {"c_mq", std::isnan(e.c_mq) ? json(nullptr) : json(e.c_mq)},
                            {"components", std::move(comps)}});
+      if (with_drag) {
+        const core::DragEstimate dr = core::estimate_drag(p.geometry, m, p.altitude_m);
+        estimates.back()["c_a"] = dr.c_a;
+        estimates.back()["drag"] = {{"friction", dr.friction}, {"pressure", dr.pressure}, {"base", dr.base}, {"reynolds", dr.reynolds}};
+        aero["c_a"].push_back(dr.c_a);
+      }
       aero["mach"].push_back(m);
       aero["c_n_alpha_per_rad"].push_back(e.c_n_alpha);
       aero["x_cp_m"].push_back(e.x_cp_m);
@@ -161,7 +173,7 @@ class AeroEstimateAnalysis final : public Analysis {
       out["nonlinear"] = nonlinear_to_json(core::estimate_nonlinear(p.geometry, p.mach, p.angles_rad));
       out["body_planform"] = {{"area_m2", body.area_m2}, {"centroid_x_m", body.centroid_x_m}};
     } else {
-      warnings.push_back(p.geometry_pointer + "/length_m not given: no nonlinear C_N / C_m tables (body lift needs the body length)");
+      warnings.push_back(p.geometry_pointer + "/length_m not given: no nonlinear C_N / C_m tables and no drag c_a (body lift and skin friction need the body length)");
     }
     warnings.push_back("induced aerodynamics (C_lI and the other induced tables) are not estimated from geometry: absent");
     out["validity"] = {{"subsonic_max_mach", core::kSubsonicLimitMach},
@@ -172,6 +184,9 @@ class AeroEstimateAnalysis final : public Analysis {
                          std::to_string(core::supersonic_from_mach(p.geometry)) +
                          ": the fin terms there are a linear blend of the subsonic and supersonic theories (regime transonic_blend)");
     if (!with_cg) warnings.push_back("options.x_cg_m not given: C_mq is not estimated");
+    if (with_drag && p.mach.back() > core::kDragTestedMaxMach)
+      warnings.push_back("the drag c_a above Mach " + std::to_string(core::kDragTestedMaxMach) +
+                         " (nose wave drag by the cone formula, transonic blend) is not tested against data");
     out["warnings"] = std::move(warnings);
     return out;
   }
@@ -181,7 +196,7 @@ class AeroEstimateAnalysis final : public Analysis {
     std::ostringstream out;
     out.precision(10);
     const json& est = result.at("estimates");
-    out << "mach,regime,c_n_alpha_per_rad,x_cp_m,c_l_delta_per_rad,c_lp,c_mq";
+    out << "mach,regime,c_n_alpha_per_rad,x_cp_m,c_l_delta_per_rad,c_lp,c_mq,c_a";
     if (!est.empty())
       for (const auto& c : est[0].at("components"))
         out << "," << c.at("name").get<std::string>() << " c_n_alpha_per_rad," << c.at("name").get<std::string>() << " x_cp_m";
@@ -191,6 +206,8 @@ class AeroEstimateAnalysis final : public Analysis {
           << "," << e.at("x_cp_m").get<double>() << "," << e.at("c_l_delta_per_rad").get<double>() << ","
           << e.at("c_lp").get<double>() << ",";
       if (!e.at("c_mq").is_null()) out << e.at("c_mq").get<double>();
+      out << ",";
+      if (e.contains("c_a")) out << e.at("c_a").get<double>();
       for (const auto& c : e.at("components")) out << "," << c.at("c_n_alpha_per_rad").get<double>() << "," << c.at("x_cp_m").get<double>();
       out << "\n";
     }

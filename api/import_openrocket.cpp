@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "api/errors.hpp"
+#include "api/import_openrocket_parts.hpp"
 #include "api/json_aero_geometry.hpp"
 #include "api/sha256.hpp"
 #include "core/barrowman.hpp"
@@ -20,13 +21,11 @@
 namespace rollres::api {
 namespace {
 
-using json = nlohmann::json;
+using namespace import_parts;
 using importer::Design;
 using importer::FlightBranch;
 using importer::Simulation;
 
-constexpr double kMachStep = 0.05;           // of the case's aero tables
-constexpr std::size_t kMaxMachPoints = 200;  // M 10 at that step
 constexpr double kMinDragSpeed_m_s = 10.0;   // OpenRocket's coefficients at lower speeds are not steady-flight values
 constexpr double kMaxCompareAlpha_rad = 5.0 * units::kPi / 180.0;  // the range the body-lift model was checked over
 
@@ -42,15 +41,6 @@ constexpr const char* kCg = "CG location";
 constexpr const char* kThrust = "Thrust";
 constexpr const char* kMach = "Mach number";
 constexpr const char* kRequired[] = {kTime, kAltitude, kVelocity, kMass, kPitchInertia, kRollInertia, kCg, kThrust, kMach};
-
-[[noreturn]] void reject(ErrorCode code, const std::string& pointer, const std::string& sentence) {
-  throw ApiError(code, sentence, {{pointer, sentence}});
-}
-
-struct Warnings {
-  json list = json::array();
-  void add(const std::string& code, const std::string& message) { list.push_back({{"code", code}, {"message", message}}); }
-};
 
 // ---- choosing the simulation and the flight phase ------------------------------------------
 
@@ -178,14 +168,6 @@ void precision_warnings(const Phase& p, Warnings& w) {
 
 // ---- the case's tables -------------------------------------------------------------------------
 
-std::vector<double> mach_grid(double max_mach) {
-  std::vector<double> out;
-  const double top = std::max(0.3, (std::ceil(max_mach / kMachStep) + 1) * kMachStep);
-  for (int i = 0; i * kMachStep <= top + 1e-9 && out.size() < kMaxMachPoints; ++i)
-    out.push_back(std::round(i * kMachStep * 1e6) / 1e6);
-  return out;
-}
-
 // C_A on the grid: OpenRocket's axial drag coefficient of the phase, averaged with hat
 // weights around each node; nodes the flight never came near take their nearest neighbour's.
 std::vector<double> axial_force_on_grid(const Phase& p, const std::vector<double>& grid, Warnings& w) {
@@ -227,28 +209,6 @@ double mean(const std::vector<double>& v) {
   return v.empty() ? 0.0 : s / static_cast<double>(v.size());
 }
 
-core::RollModel roll_model(const ImportOptions& o) {
-  return o.roll_model == "openrocket_like" ? core::RollModel::openrocket_like : core::RollModel::strip_theory;
-}
-
-json aero_json(const core::AeroGeometry& g, const std::vector<double>& grid, const std::vector<double>& c_a, double x_cg,
-               const ImportOptions& o) {
-  json aero = {{"mach", grid}, {"c_n_alpha_per_rad", json::array()}, {"x_cp_m", json::array()}, {"c_a", c_a},
-               {"c_mq", json::array()}, {"c_lp", json::array()}, {"c_l_delta_per_rad", json::array()}};
-  core::EstimateOptions eo;
-  eo.roll_model = roll_model(o);
-  eo.x_cg_m = x_cg;
-  for (double m : grid) {
-    const core::AeroEstimate e = core::estimate_aero(g, m, eo);
-    aero["c_n_alpha_per_rad"].push_back(e.c_n_alpha);
-    aero["x_cp_m"].push_back(e.x_cp_m);
-    aero["c_mq"].push_back(e.c_mq);
-    aero["c_lp"].push_back(e.c_lp);
-    aero["c_l_delta_per_rad"].push_back(e.c_l_delta);
-  }
-  return aero;
-}
-
 // Propulsion from the flight data: the thrust column, and the propellant flow following
 // the thrust, mdot = T m_p / I_total over the phase (the Motor mass column is stored to
 // 3 decimals, too coarse to differentiate).
@@ -286,46 +246,6 @@ json trajectory_json(const Phase& p) {
           {"time_s", take(*p.branch, kTime, p.rows)},
           {"velocity_m_s", take(*p.branch, kVelocity, p.rows)},
           {"altitude_m", std::move(h)}};
-}
-
-json fins_json(const core::Fins& f) {
-  return {{"count", f.count}, {"cant_deg", units::rad_to_deg(f.cant_rad)}, {"fin1_roll_deg", units::rad_to_deg(f.fin1_roll_rad)}};
-}
-
-json asymmetries_json() {
-  return {{"source", "not in an OpenRocket design (it models a symmetric vehicle): every asymmetry is 0; see to_complete"},
-          {"cg_offset_m", 0.0},
-          {"cg_offset_angle_deg", 0.0},
-          {"c_m0", 0.0},
-          {"c_m0_angle_deg", 0.0},
-          {"thrust_misalignment_deg", 0.0},
-          {"thrust_misalignment_angle_deg", 0.0},
-          {"nozzle_offset_m", 0.0},
-          {"nozzle_offset_angle_deg", 0.0}};
-}
-
-// ---- what the user must still add, and OpenRocket's figures beside ours ----------------------
-
-json to_complete(const core::Fins& fins) {
-  json out = json::array();
-  auto add = [&out](const char* pointer, const std::string& why) { out.push_back({{"pointer", pointer}, {"why", why}}); };
-  add("/asymmetries",
-      "OpenRocket models a symmetric vehicle, so every asymmetry is 0 and no analysis finds a resonant amplification or "
-      "lock-in. Give the vehicle's c.g. offset, trim moment C_m0 and thrust misalignment from its build tolerances "
-      "(docs/physics.md §1); /v1/cg-tolerance gives the c.g. offset the flight allows.");
-  add("/vehicle/structure",
-      "OpenRocket has no structural model: /v1/flex (bending and joint slop, FLEXCOR) needs the airframe's blocks, "
-      "segment stiffnesses EI and joints.");
-  add("/vehicle/fin_structure", "/v1/fins/stiffness needs the fins' torsional and bending stiffness, which OpenRocket does not model.");
-  if (fins.count > 0 && fins.cant_rad == 0.0)
-    add("/vehicle/fins/cant_deg",
-        "the design's fins have no cant, so the vehicle does not spin up and its roll rate never meets the pitch frequency; "
-        "give the cant (or the roll trim) the built vehicle has.");
-  add("/vehicle/aero/c_npa", "the Magnus moment is not estimated from geometry: 0.");
-  add("/vehicle/nonlinear/c_li",
-      "the induced aerodynamics of docs/physics.md §2 (induced roll C_lI and the induced side force and moments) are not "
-      "estimated from geometry: absent.");
-  return out;
 }
 
 json openrocket_figures(const Phase& p) {
@@ -391,8 +311,9 @@ json design_json(const Design& d, const Simulation* used) {
 }
 
 void check_options(const ImportOptions& o, const Design& d) {
-  if (o.trajectory != "auto" && o.trajectory != "flight_data")
-    reject(ErrorCode::invalid_case, "/options/trajectory", "must be \"auto\" or \"flight_data\", is \"" + o.trajectory + "\"");
+  if (o.trajectory != "auto" && o.trajectory != "flight_data" && o.trajectory != "generate")
+    reject(ErrorCode::invalid_case, "/options/trajectory",
+           "must be \"auto\", \"flight_data\" or \"generate\", is \"" + o.trajectory + "\"");
   if (o.roll_model != "strip_theory" && o.roll_model != "openrocket_like")
     reject(ErrorCode::invalid_case, "/options/roll_model", "must be \"strip_theory\" or \"openrocket_like\", is \"" + o.roll_model + "\"");
   if (o.stages_attached < 0 || static_cast<std::size_t>(o.stages_attached) > d.stages.size())
@@ -404,13 +325,8 @@ json vehicle_json(const Design& d, const Phase& p, const importer::StackGeometry
   const std::vector<double> mach = take(*p.branch, kMach, p.rows);
   const std::vector<double> grid = mach_grid(*std::max_element(mach.begin(), mach.end()));
   const double x_cg = mean(take(*p.branch, kCg, p.rows));
-  json v = {{"name", d.name.empty() ? "OpenRocket design" : d.name},
-            {"reference_diameter_m", stack.geometry.reference_diameter_m},
-            {"fins", fins_json(stack.fins)},
-            {"mass", mass_json(p)},
-            {"aero", aero_json(stack.geometry, grid, axial_force_on_grid(p, grid, w), x_cg, o)},
-            {"nonlinear", nonlinear_to_json(core::estimate_nonlinear(stack.geometry, grid, core::default_nonlinear_angles_rad()))},
-            {"geometry", to_json(stack.geometry)}};
+  json v = vehicle_common(d, stack, grid, axial_force_on_grid(p, grid, w), x_cg, o);
+  v["mass"] = mass_json(p);
   if (json prop = propulsion_json(d, p); !prop.is_null()) v["propulsion"] = std::move(prop);
   v["source"] = {
       {"geometry", "OpenRocket design '" + d.name + "': nose, body tubes, transitions and fin sets of the " +
@@ -424,19 +340,13 @@ json vehicle_json(const Design& d, const Phase& p, const importer::StackGeometry
   return v;
 }
 
-json build_result(const ImportInput& in, const ImportOptions& o) {
-  Design d = importer::read_ork(in.design);
-  check_options(o, d);
-  Warnings w;
-  for (const auto& x : d.warnings) w.add(x.code, x.message);
-  const Simulation* sim = choose_simulation(d, o);
-  if (!sim)
-    reject(ErrorCode::invalid_upload, "/design",
-           "the design holds no simulation with flight data; run a simulation in OpenRocket and save the design again");
+// The case from the simulation's flight data.
+json flight_data_result(const ImportInput& in, const Design& d, const Simulation& sim, std::size_t attached,
+                        const ImportOptions& o, Warnings& w) {
   if (!in.motor.empty())
-    w.add("motor_not_used", "the motor file is not used: the trajectory is simulation '" + sim->name + "''s flight data");
-  const std::size_t attached = o.stages_attached == 0 ? d.stages.size() : static_cast<std::size_t>(o.stages_attached);
-  const Phase p = choose_phase(d, *sim, attached);
+    w.add("motor_not_used", "the motor file is not used: the trajectory is simulation '" + sim.name +
+                                "''s flight data (options.trajectory=generate flies the motor instead)");
+  const Phase p = choose_phase(d, sim, attached);
   const importer::StackGeometry stack = importer::stack_geometry(d, attached);
   precision_warnings(p, w);
   json vehicle = vehicle_json(d, p, stack, o, w);
@@ -445,21 +355,74 @@ json build_result(const ImportInput& in, const ImportOptions& o) {
                               " stages attached, " + p.start_event + " to " + p.end_event +
                               " (options.stages_attached chooses another phase)");
   json result;
-  result["status"] = "imported";
-  result["message"] = "OpenRocket design '" + d.name + "' imported with simulation '" + sim->name + "''s flight from " +
+  result["message"] = "OpenRocket design '" + d.name + "' imported with simulation '" + sim.name + "''s flight from " +
                       core::format_number(p.t_start) + " s to " + core::format_number(p.t_end) + " s";
   result["case"] = {{"vehicle", std::move(vehicle)}, {"asymmetries", asymmetries_json()}, {"trajectory", trajectory_json(p)}};
-  result["to_complete"] = to_complete(stack.fins);
-  result["warnings"] = w.list;
-  result["flight"] = {{"simulation", sim->name}, {"stages_attached", attached}, {"t_start_s", p.t_start},
-                      {"start_event", p.start_event}, {"t_end_s", p.t_end}, {"end_event", p.end_event}};
+  result["flight"] = {{"trajectory", "flight_data"}, {"simulation", sim.name}, {"stages_attached", attached},
+                      {"t_start_s", p.t_start}, {"start_event", p.start_event}, {"t_end_s", p.t_end}, {"end_event", p.end_event}};
   result["openrocket"] = openrocket_figures(p);
   result["comparison"] = {{"stability_margin", margin_comparison(p, stack.geometry)}};
   const json& m = result["comparison"]["stability_margin"];
   if (m.is_object() && m["estimate_mean_calibers"].get<double>() < 0 && m["openrocket_mean_calibers"].get<double>() > 0)
     w.add("statically_unstable",
           "the imported case is statically unstable (mean margin " + core::format_number(m["estimate_mean_calibers"].get<double>(), 3) +
-              " calibers against OpenRocket's " + core::format_number(m["openrocket_mean_calibers"].get<double>(), 3) + "): the parts left out above carry the stability, so this case's analyses do not describe the flight");
+              " calibers against OpenRocket's " + core::format_number(m["openrocket_mean_calibers"].get<double>(), 3) +
+              "): the parts left out above carry the stability, so this case's analyses do not describe the flight");
+  return result;
+}
+
+// The case flown with the motor file: the simulation (when there is one) gives the launch
+// conditions and OpenRocket's own flight figures to compare with.
+json generated_result(const ImportInput& in, const Design& d, const Simulation* sim, std::size_t attached,
+                      const ImportOptions& o, Warnings& w) {
+  if (in.motor.empty())
+    reject(ErrorCode::invalid_upload, "/motor", "options.trajectory=generate needs a RASP motor file (the part `motor`)");
+  const importer::RaspMotor motor = importer::read_rasp(in.motor);
+  if (motor.more_motors > 0)
+    w.add("motor_file_has_more", "the motor file holds " + std::to_string(motor.more_motors + 1) + " motors: the first, " +
+                                     motor.designation + ", is used");
+  const GeneratedCase g = generated_case(d, motor, sim, attached, o, w);
+  w.add("generated_trajectory", "the trajectory is generated: a point mass in a zero-lift gravity turn without wind "
+                                "(docs/physics.md §8); OpenRocket's 6-DOF flights weathercock into their wind");
+  json result;
+  result["message"] = "OpenRocket design '" + d.name + "' imported with motor " + motor.designation + ": apogee " +
+                      core::format_number(g.flight.at("apogee_m").get<double>(), 4) + " m";
+  result["case"] = {{"vehicle", g.vehicle}, {"asymmetries", asymmetries_json()}, {"trajectory", g.trajectory}};
+  result["flight"] = g.flight;
+  result["flight"]["stages_attached"] = attached;
+  return result;
+}
+
+// The simulation whose launch conditions a generated flight takes: the one named, else the
+// default configuration's, else the first; none without simulations.
+const Simulation* conditions_of(const Design& d, const ImportOptions& o) {
+  for (const auto& s : d.simulations)
+    if (s.name == o.simulation) return &s;
+  if (!o.simulation.empty())
+    reject(ErrorCode::invalid_case, "/options/simulation", "the design has no simulation named '" + o.simulation + "'");
+  for (const auto& s : d.simulations)
+    if (s.motor_config_id == d.default_config_id) return &s;
+  return d.simulations.empty() ? nullptr : &d.simulations.front();
+}
+
+json build_result(const ImportInput& in, const ImportOptions& o) {
+  Design d = importer::read_ork(in.design);
+  check_options(o, d);
+  Warnings w;
+  for (const auto& x : d.warnings) w.add(x.code, x.message);
+  const std::size_t attached = o.stages_attached == 0 ? d.stages.size() : static_cast<std::size_t>(o.stages_attached);
+  const bool any_data = std::any_of(d.simulations.begin(), d.simulations.end(), usable);
+  const bool generate = o.trajectory == "generate" || (o.trajectory == "auto" && !any_data && !in.motor.empty());
+  const Simulation* sim = generate ? conditions_of(d, o) : choose_simulation(d, o);
+  if (!generate && !sim)
+    reject(ErrorCode::invalid_upload, "/design",
+           "the design holds no simulation with flight data; run a simulation in OpenRocket and save the design again, or "
+           "send a RASP motor file to generate the trajectory");
+  json result = generate ? generated_result(in, d, sim, attached, o, w) : flight_data_result(in, d, *sim, attached, o, w);
+  if (generate && sim && !usable(*sim)) result["flight"].erase("openrocket");
+  result["status"] = "imported";
+  const importer::StackGeometry stack = importer::stack_geometry(d, attached);
+  result["to_complete"] = to_complete(stack.fins);
   result["warnings"] = w.list;
   result["design"] = design_json(d, sim);
   return result;

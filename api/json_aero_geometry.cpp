@@ -38,6 +38,7 @@ core::AeroGeometry read_aero_geometry(Reader& g) {
   core::AeroGeometry geo;
   geo.reference_diameter_m = g.number("reference_diameter_m", Range::positive());
   geo.length_m = g.number("length_m", 0.0, Range::non_negative());
+  geo.roughness_m = g.number("roughness_m", geo.roughness_m, Range::closed(0.0, 0.01));
   {
     Reader n = g.object("nose", true);
     const std::string shape = n.string("shape", "ogive", {"ogive", "cone", "ellipsoid", "power", "parabolic", "haack"});
@@ -70,7 +71,25 @@ core::AeroGeometry read_aero_geometry(Reader& g) {
       fin.sweep_m = f.number("sweep_m", 0.0, Range::closed(-100.0, 100.0));
       fin.root_le_x_m = f.number("root_le_x_m", Range::non_negative());
       fin.body_diameter_m = f.number("body_diameter_m", 0.0, Range::non_negative());
+      fin.thickness_m = f.number("thickness_m", 0.0, Range::closed(0.0, 1.0));
+      const std::string section = f.string("cross_section", "rounded", {"square", "rounded", "airfoil"});
+      fin.section = section == "square" ? core::TrapezoidalFins::Section::square
+                    : section == "airfoil" ? core::TrapezoidalFins::Section::airfoil
+                                           : core::TrapezoidalFins::Section::rounded;
       geo.fin_sets.push_back(fin);
+    }
+  }
+  if (const json* lg = g.array("launch_guides", false, 32)) {
+    for (std::size_t i = 0; i < lg->size(); ++i) {
+      Reader l((*lg)[i], g.child("launch_guides") + "/" + std::to_string(i), g.errors());
+      core::LaunchGuide guide;
+      guide.outer_radius_m = l.number("outer_radius_m", Range::closed(1e-6, 1.0));
+      guide.inner_radius_m = l.number("inner_radius_m", 0.0, Range::closed(0.0, 1.0));
+      guide.length_m = l.number("length_m", Range::closed(0.0, 100.0));
+      guide.count = static_cast<int>(l.integer("count", 1, 1, 64));
+      if (guide.inner_radius_m >= guide.outer_radius_m)
+        g.errors().add(l.child("inner_radius_m"), "must be below outer_radius_m");
+      geo.launch_guides.push_back(guide);
     }
   }
   g.raw("source");
@@ -84,6 +103,7 @@ json to_json(const core::AeroGeometry& g) {
     nose["shape_parameter"] = g.nose.shape_parameter;
   json out = {{"reference_diameter_m", g.reference_diameter_m}, {"nose", std::move(nose)}};
   if (g.length_m > 0) out["length_m"] = g.length_m;
+  out["roughness_m"] = g.roughness_m;
   if (!g.transitions.empty()) {
     json ts = json::array();
     for (const auto& t : g.transitions)
@@ -97,9 +117,19 @@ json to_json(const core::AeroGeometry& g) {
       json j = {{"count", f.count},         {"root_chord_m", f.root_chord_m}, {"tip_chord_m", f.tip_chord_m},
                 {"span_m", f.span_m},       {"sweep_m", f.sweep_m},           {"root_le_x_m", f.root_le_x_m}};
       if (f.body_diameter_m > 0) j["body_diameter_m"] = f.body_diameter_m;
+      if (f.thickness_m > 0) j["thickness_m"] = f.thickness_m;
+      j["cross_section"] = f.section == core::TrapezoidalFins::Section::square    ? "square"
+                           : f.section == core::TrapezoidalFins::Section::airfoil ? "airfoil"
+                                                                                  : "rounded";
       fs.push_back(std::move(j));
     }
     out["fins"] = std::move(fs);
+  }
+  if (!g.launch_guides.empty()) {
+    json ls = json::array();
+    for (const auto& l : g.launch_guides)
+      ls.push_back({{"outer_radius_m", l.outer_radius_m}, {"inner_radius_m", l.inner_radius_m}, {"length_m", l.length_m}, {"count", l.count}});
+    out["launch_guides"] = std::move(ls);
   }
   return out;
 }

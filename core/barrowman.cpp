@@ -18,7 +18,8 @@ std::string num(double v) { return format_number(v, 8); }
 
 double or_reference(double d, double ref) { return d > 0 ? d : ref; }
 
-// Nose radius at x (0 <= x <= L) for base radius R (header comment for the shapes).
+}  // namespace
+
 double nose_radius(const NoseCone& n, double radius, double x) {
   const double L = n.length_m, u = std::clamp(x / L, 0.0, 1.0), k = n.shape_parameter;
   switch (n.shape) {
@@ -38,6 +39,8 @@ double nose_radius(const NoseCone& n, double radius, double x) {
   }
   return radius;
 }
+
+namespace {
 
 // Integrals of the nose profile by Simpson's rule on 128 panels: volume int pi r^2 dx,
 // side area int 2 r dx and its first moment int 2 r x dx. The profiles are smooth except
@@ -317,6 +320,10 @@ std::vector<std::string> aero_estimate_notes() {
       "Nonlinear tables (when the body's length_m is given): C_N = sum C_Na,body sin(alpha) + C_Na,fins alpha + "
       "1.1 A_plan/A_ref sin^2(alpha) at the planform centroid (Galejs' body lift, as in OpenRocket); C_m about the "
       "nose tip.",
+      "c_a (when length_m is given): zero-lift drag by component as in Barrowman's thesis and the OpenRocket technical "
+      "documentation sec. 3.4: turbulent or roughness-limited skin friction at the body's Reynolds number (US76 at "
+      "options.altitude_m), base drag 0.12 + 0.13 M^2 (0.25/M supersonic) in coast, fin leading and trailing edges, "
+      "nose and shoulder joints, launch guides; tested against OpenRocket's stored drag up to M 0.7.",
   };
 }
 

@@ -49,6 +49,9 @@ struct NoseCone {
   double shape_parameter = 0;  // k of power (0 < k <= 1), parabolic (0..1), haack (0..1/3)
 };
 
+// The nose's radius at x from its tip (0 <= x <= length_m) for the base radius given.
+double nose_radius(const NoseCone& n, double base_radius_m, double x_m);
+
 struct ConicalTransition {  // shoulder (d_aft > d_fore) or boattail (d_aft < d_fore)
   double x_m = 0;           // station of its fore end from the nose tip
   double length_m = 0;
@@ -56,12 +59,22 @@ struct ConicalTransition {  // shoulder (d_aft > d_fore) or boattail (d_aft < d_
   double aft_diameter_m = 0;
 };
 
+// A launch lug or rail button beside the body, for the drag only (core/barrowman_drag.hpp).
+struct LaunchGuide {
+  double outer_radius_m = 0;
+  double inner_radius_m = 0;  // 0: solid (a rail button, as the lug of its frontal area)
+  double length_m = 0;
+  int count = 1;
+};
+
 struct AeroGeometry {
   double reference_diameter_m = 0;
-  double length_m = 0;  // body length, nose tip to base; 0: not given (no body lift)
+  double length_m = 0;  // body length, nose tip to base; 0: not given (no body lift, no drag)
+  double roughness_m = 60e-6;  // surface roughness height, for the skin friction (core/barrowman_drag.hpp)
   NoseCone nose;
   std::vector<ConicalTransition> transitions;
   std::vector<TrapezoidalFins> fin_sets;  // usually one
+  std::vector<LaunchGuide> launch_guides;
 };
 
 // Issues with pointers into the wire form rooted at prefix ("/geometry").

@@ -35,6 +35,10 @@ struct TrapezoidalFins {
   double sweep_m = 0;         // x_t: root leading edge to tip leading edge, along the axis
   double root_le_x_m = 0;     // root leading edge station from the nose tip
   double body_diameter_m = 0; // body at the fins; 0: the reference diameter
+  // For the drag only (core/barrowman_drag.hpp): the panel's thickness and its section.
+  double thickness_m = 0;
+  enum class Section { square, rounded, airfoil };
+  Section section = Section::rounded;
 };
 
 enum class FinRegime { subsonic, transonic_blend, supersonic };

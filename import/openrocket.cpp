@@ -11,6 +11,7 @@
 #include <pugixml.hpp>
 
 #include "core/units.hpp"
+#include "import/openrocket_mass.hpp"
 
 namespace rollres::importer {
 
@@ -55,19 +56,7 @@ std::string read_entry(zip_t* archive, zip_uint64_t index, std::size_t limit) {
 
 // ---- XML helpers ---------------------------------------------------------------------------
 
-// A length or number element: "0.0125", "auto 0.0125" (OpenRocket's automatic value with
-// the value it resolved), "auto" alone gives the fallback.
-double number_of(const pugi::xml_node& n, const char* child, double fallback = 0.0) {
-  const pugi::xml_node c = n.child(child);
-  if (!c) return fallback;
-  const char* text = c.child_value();
-  while (*text == ' ') ++text;
-  if (std::strncmp(text, "auto", 4) == 0) text += 4;
-  char* end = nullptr;
-  const double v = std::strtod(text, &end);
-  if (end == text || !std::isfinite(v)) return fallback;
-  return v;
-}
+using detail::number_of;
 
 std::string text_of(const pugi::xml_node& n, const char* child) { return n.child(child).child_value(); }
 
@@ -133,7 +122,7 @@ struct Walker {
       d.masses.push_back({text_of(c, "name"), "override", number_of(c, "overridemass"), x0});
   }
 
-  void fin_set(const pugi::xml_node& c, double x0, double len, double radius, int depth) {
+  void fin_set(const pugi::xml_node& c, double x0, double len, double radius) {
     const std::string tag = c.name(), name = text_of(c, "name");
     const int count = static_cast<int>(number_of(c, "fincount", 0));
     if (tag == "tubefinset") return warn("tube_fins", "tube fin set '" + name + "' cannot be represented: it is left out of the aerodynamics");
@@ -156,6 +145,11 @@ struct Walker {
     }
     f.root_le_x_m = place(c, x0, len, f.root_chord_m);
     f.body_diameter_m = 2.0 * radius;
+    f.thickness_m = number_of(c, "thickness");
+    const std::string section = text_of(c, "crosssection");
+    f.section = section == "square" ? core::TrapezoidalFins::Section::square
+                : section == "airfoil" ? core::TrapezoidalFins::Section::airfoil
+                                       : core::TrapezoidalFins::Section::rounded;
     if (!(count >= 1 && count <= 16) || !(f.root_chord_m > 0) || !(f.span_m > 0))
       return warn("invalid_fins", "fin set '" + name + "' has no usable count, root chord or span: left out");
     fins.push_back(f);
@@ -163,44 +157,79 @@ struct Walker {
     fin_rotation_rad.push_back(units::deg_to_rad(number_of(c, "rotation", number_of(c, "angleoffset"))));
     fin_names.push_back(name);
     fin_stage.push_back(stage_index);
-    (void)depth;
   }
 
-  // Internal components of a body component at [x0, x0 + len] with outer radius.
-  void internals(const pugi::xml_node& parent, double x0, double len, double radius, int depth) {
+  // The outer radius of the largest inner tube among a parent's subcomponents (the "auto"
+  // inner radius of its centering rings).
+  static double core_radius(const pugi::xml_node& parent) {
+    double r = 0;
+    for (pugi::xml_node c : parent.child("subcomponents").children("innertube")) r = std::max(r, number_of(c, "outerradius"));
+    return r;
+  }
+
+  // Internal components of a body component (its extent and radii in `pf`); their mass.
+  detail::MassPart internals(const pugi::xml_node& parent, const detail::Frame& pf, int depth) {
     if (static_cast<std::size_t>(depth) > max_depth) fail(422, "the design nests components deeper than " + std::to_string(max_depth));
+    detail::MassPart sum;
+    const double core = core_radius(parent);
     for (pugi::xml_node c : parent.child("subcomponents").children()) {
       const std::string tag = c.name(), name = text_of(c, "name");
+      const double own = detail::axial_length(c);
+      detail::Frame f{place(c, pf.x_m, pf.length_m, own), own, pf.body_radius_m, pf.inner_radius_m, core};
+      detail::Frame inside = f;  // the frame of its own subcomponents
       if (tag.find("finset") != std::string::npos) {
-        fin_set(c, x0, len, radius, depth);
+        fin_set(c, pf.x_m, pf.length_m, pf.body_radius_m);
       } else if (tag == "masscomponent") {
-        const double l = number_of(c, "packedlength");
-        d.masses.push_back({name, "mass_component", number_of(c, "mass"), place(c, x0, len, l) + 0.5 * l});
+        d.masses.push_back({name, "mass_component", number_of(c, "mass"), f.x_m + 0.5 * own});
       } else if (tag == "innertube") {
         const std::string cluster = text_of(c, "clusterconfiguration");
         if (!cluster.empty() && cluster != "single")
           warn("cluster", "inner tube '" + name + "' is a motor cluster (" + cluster +
                               "): rollres models one motor on the axis; its thrust and mass come from the flight data");
-        const double l = number_of(c, "length");
-        const double xi = place(c, x0, len, l);
-        mount(c, xi, l);
-        mass_override(c, xi);
-        internals(c, xi, l, number_of(c, "outerradius", radius), depth + 1);
+        mount(c, f.x_m, own);
+        inside.inner_radius_m = number_of(c, "outerradius") - number_of(c, "thickness");
+      } else if (tag == "launchlug" || tag == "railbutton") {
+        launch_guide(c);
+      } else if (tag == "tubecoupler") {
+        inside.inner_radius_m = detail::number_of(c, "outerradius", pf.inner_radius_m) - number_of(c, "thickness");
       } else if (tag == "podset" || tag == "parallelstage" || tag == "boosterset") {
         warn("pod", std::string(tag == "podset" ? "pod set '" : "side booster '") + name +
-                        "' cannot be represented: it and its components are left out of the aerodynamics");
-      } else {
-        const double l = number_of(c, "length", number_of(c, "packedlength"));
-        const double xi = place(c, x0, len, l);
-        mass_override(c, xi);
-        internals(c, xi, l, radius, depth + 1);
+                        "' cannot be represented: it and its components are left out of the aerodynamics (their mass is kept)");
       }
+      mass_override(c, f.x_m);
+      const detail::MassPart sub = internals(c, inside, depth + 1);
+      sum += detail::apply_overrides(c, f, detail::component_mass(c, f), sub);
+    }
+    return sum;
+  }
+
+  void launch_guide(const pugi::xml_node& c) {
+    core::LaunchGuide g;
+    g.count = std::clamp(static_cast<int>(number_of(c, "instancecount", 1.0)), 1, 64);
+    if (std::string(c.name()) == "launchlug") {
+      g.outer_radius_m = number_of(c, "radius");
+      g.inner_radius_m = g.outer_radius_m - number_of(c, "thickness");
+      g.length_m = number_of(c, "length");
+    } else {  // a rail button: the lug of its frontal area, as long as it is wide
+      g.outer_radius_m = std::sqrt(number_of(c, "outerdiameter") * number_of(c, "height") / units::kPi);
+      g.length_m = 2.0 * g.outer_radius_m;
+    }
+    if (g.outer_radius_m > 0 && g.inner_radius_m >= 0) {
+      d.geometry.launch_guides.push_back(g);
+      d.launch_guide_stage.push_back(stage_index);
     }
   }
 
   void mount(const pugi::xml_node& tube, double x0, double len) {
     const pugi::xml_node mm = tube.child("motormount");
     if (!mm) return;
+    MotorMount mount{stage_index, x0 + len + number_of(mm, "overhang"), 1, 0.0};
+    if (std::string(tube.name()) == "innertube") {
+      const detail::Cluster k = detail::cluster_of(tube);
+      mount.count = k.count;
+      mount.offset_m = k.offset_m;
+    }
+    d.mounts.push_back(mount);
     for (pugi::xml_node m : mm.children("motor")) {
       if (std::string(m.attribute("configid").as_string()) != d.default_config_id) continue;
       Motor motor;
@@ -209,44 +238,66 @@ struct Walker {
       motor.designation = text_of(m, "designation");
       motor.diameter_m = number_of(m, "diameter");
       motor.length_m = number_of(m, "length");
-      motor.mount_aft_x_m = x0 + len + number_of(mm, "overhang");
+      motor.mount_aft_x_m = mount.aft_x_m;
       motor.stage = stage_index;
+      motor.count = mount.count;
+      motor.offset_m = mount.offset_m;
       d.motors.push_back(motor);
     }
   }
 
-  // The body components of a stage, end to end from x.
+  // The body components of a stage, end to end from x; its dry mass into d.stage_mass.
   double stage(const pugi::xml_node& s, double x) {
     stage_index = d.stages.size();
     d.stages.push_back({});
     d.stages.back().name = text_of(s, "name");
     d.stages.back().x_fore_m = x;
+    const double x_fore = x;
+    detail::MassPart sum;
     for (pugi::xml_node c : s.child("subcomponents").children()) {
       const std::string tag = c.name(), name = text_of(c, "name");
       const double len = number_of(c, "length");
+      double outer = 0;
       if (tag == "nosecone") {
         nose(c, x);
+        outer = number_of(c, "aftradius");
       } else if (tag == "bodytube") {
-        const double r = number_of(c, "radius", number_of(c, "outerradius"));
-        radius(r);
-        diameter_at(x, 2.0 * r, name);
-        internals(c, x, len, r, 1);
+        outer = number_of(c, "radius", number_of(c, "outerradius"));
+        radius(outer);
+        diameter_at(x, 2.0 * outer, name);
+        finish(c, len);
+        mount(c, x, len);
       } else if (tag == "transition") {
         const double r0 = number_of(c, "foreradius"), r1 = number_of(c, "aftradius");
-        radius(std::max(r0, r1));
+        outer = std::max(r0, r1);
+        radius(outer);
         if (text_of(c, "shape") != "conical")
           warn("transition_shape", "transition '" + name + "' (" + text_of(c, "shape") + ") is represented as conical");
         if (r0 != r1 && len > 0) transition({x, len, 2.0 * r0, 2.0 * r1});
         last_diameter = 2.0 * r1;
-        internals(c, x, len, std::max(r0, r1), 1);
       } else {
         warn("unknown_component", "component <" + tag + "> '" + name + "' is not understood: left out");
       }
+      const double inner = text_of(c, "filled") == "true" ? 0.0 : outer - number_of(c, "thickness");
+      const detail::Frame f{x, std::max(0.0, len), outer, inner, 0.0};
+      const detail::MassPart sub = outer > 0 ? internals(c, f, 1) : detail::MassPart{};
+      sum += detail::apply_overrides(c, f, outer > 0 ? detail::component_mass(c, f) : detail::MassPart{}, sub);
       mass_override(c, x);
       x += std::max(0.0, len);
     }
     d.stages.back().x_aft_m = x;
+    d.stage_mass.push_back(detail::apply_overrides(s, {x_fore, x - x_fore, 0, 0, 0}, {}, sum).as_stage_mass());
     return x;
+  }
+
+  // The surface roughness: OpenRocket's finish of the longest body tube.
+  double finish_length = -1;
+  void finish(const pugi::xml_node& c, double len) {
+    if (len <= finish_length) return;
+    finish_length = len;
+    const std::string f = text_of(c, "finish");
+    d.geometry.roughness_m = f == "rough" ? 500e-6 : f == "unfinished" ? 150e-6 : f == "smooth" ? 20e-6
+                             : f == "polished" ? 2e-6 : f == "mirror" ? 0.0 : 60e-6;
   }
 
   void nose(const pugi::xml_node& c, double x) {
@@ -372,6 +423,8 @@ void read_simulations(const pugi::xml_node& root, Design& d, const ImportLimits&
     for (pugi::xml_node db : sim.child("flightdata").children("databranch")) {
       FlightBranch b;
       b.name = db.attribute("name").as_string();
+      b.optimum_altitude_m = db.attribute("optimumAltitude").as_double(-1.0);
+      if (!std::isfinite(b.optimum_altitude_m)) b.optimum_altitude_m = -1.0;
       const std::vector<std::string> types = split_types(db.attribute("types").as_string());
       std::vector<std::vector<double>> cols(types.size());
       std::size_t n = 0;
@@ -482,6 +535,9 @@ StackGeometry stack_geometry(const Design& d, std::size_t attached) {
   g.length_m = d.stages[attached - 1].x_aft_m;
   for (std::size_t i = 0; i < d.geometry.transitions.size(); ++i)
     if (d.transition_stage[i] < attached) g.transitions.push_back(d.geometry.transitions[i]);
+  g.launch_guides.clear();
+  for (std::size_t i = 0; i < d.geometry.launch_guides.size(); ++i)
+    if (d.launch_guide_stage[i] < attached) g.launch_guides.push_back(d.geometry.launch_guides[i]);
   double aft = -1;
   out.fins = {0, 0.0, 0.0};
   for (std::size_t i = 0; i < d.geometry.fin_sets.size(); ++i) {
@@ -496,6 +552,25 @@ StackGeometry stack_geometry(const Design& d, std::size_t attached) {
     }
   }
   return out;
+}
+
+core::StageMass with_motors(const core::StageMass& stack, const MotorMount& mount, double motor_kg, double length_m,
+                            double diameter_m) {
+  detail::MassPart sum{stack.mass_kg, stack.x_cg_m, stack.pitch_inertia_kg_m2, stack.roll_inertia_kg_m2};
+  const detail::MassPart one = detail::cylinder(motor_kg, mount.aft_x_m, length_m, 0.5 * diameter_m);
+  detail::MassPart motors;
+  for (int k = 0; k < mount.count; ++k) motors += one;
+  sum += detail::off_axis(motors, mount.offset_m);
+  return sum.as_stage_mass();
+}
+
+core::StageMass stack_dry_mass(const Design& d, std::size_t attached) {
+  detail::MassPart sum;
+  for (std::size_t i = 0; i < std::min(attached, d.stage_mass.size()); ++i) {
+    const core::StageMass& m = d.stage_mass[i];
+    sum += {m.mass_kg, m.x_cg_m, m.pitch_inertia_kg_m2, m.roll_inertia_kg_m2};
+  }
+  return sum.as_stage_mass();
 }
 
 }  // namespace rollres::importer

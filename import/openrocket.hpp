@@ -19,6 +19,7 @@
 
 #include "core/barrowman.hpp"
 #include "core/case.hpp"
+#include "core/stages.hpp"
 
 namespace rollres::importer {
 
@@ -55,6 +56,7 @@ struct FlightBranch {
   std::string name;
   std::map<std::string, std::vector<double>> columns;  // by OpenRocket's type name
   std::map<std::string, std::vector<double>> events;   // event type -> times
+  double optimum_altitude_m = -1;  // OpenRocket's apogee had the recovery not deployed early (-1: absent)
   const std::vector<double>* column(const std::string& type) const;
 };
 
@@ -87,6 +89,16 @@ struct Motor {
   double diameter_m = 0, length_m = 0;
   double mount_aft_x_m = 0;  // aft end of the motor (its mount's aft end plus overhang) from the nose tip
   std::size_t stage = 0;     // index into Design::stages
+  int count = 1;             // motors in the mount's cluster
+  double offset_m = 0;       // their distance from the axis
+};
+
+// Where motors go: an inner tube or body tube with a <motormount>, whatever the configuration.
+struct MotorMount {
+  std::size_t stage = 0;
+  double aft_x_m = 0;   // the motor's aft end (the mount's aft end plus overhang)
+  int count = 1;        // motors in its cluster
+  double offset_m = 0;  // their distance from the axis
 };
 
 struct Design {
@@ -96,10 +108,14 @@ struct Design {
   std::vector<Stage> stages;     // fore (the sustainer, OpenRocket's stage 0) to aft
   // The stage (index into stages) of each geometry.transitions and geometry.fin_sets entry,
   // and the roll orientation and cant of each fin set.
-  std::vector<std::size_t> transition_stage, fin_set_stage;
+  std::vector<std::size_t> transition_stage, fin_set_stage, launch_guide_stage;
   std::vector<core::Fins> fin_set_roll;
+  // Each stage's dry mass (without motors) from its components' materials and shapes, as
+  // OpenRocket computes them, with the design's mass overrides (import/openrocket_mass.hpp).
+  std::vector<core::StageMass> stage_mass;
   std::vector<MassItem> masses;
   std::vector<Motor> motors;     // of the default configuration, one per mount
+  std::vector<MotorMount> mounts;
   std::string default_config_id;
   std::vector<Simulation> simulations;
   std::vector<ImportWarning> warnings;
@@ -123,5 +139,14 @@ struct StackGeometry {
   core::Fins fins;
 };
 StackGeometry stack_geometry(const Design& d, std::size_t attached);
+
+// The stack with the mount's motors added, each a solid cylinder of the given mass and size
+// with its aft end at the mount's (a cluster's around the axis at its offset).
+core::StageMass with_motors(const core::StageMass& stack, const MotorMount& mount, double motor_kg, double length_m,
+                            double diameter_m);
+
+// The dry mass of the fore `attached` stages together (parallel-axis sum; pitch inertia
+// about their common c.g.).
+core::StageMass stack_dry_mass(const Design& d, std::size_t attached);
 
 }  // namespace rollres::importer

@@ -209,7 +209,7 @@ void add_import(CLI::App& app, int& exit_code) {
                                                          "default motor configuration's)")
       ->type_name("NAME");
   ork->add_option("--trajectory", o->options.trajectory, "where the trajectory comes from")
-      ->check(CLI::IsMember({"auto", "flight_data"}))
+      ->check(CLI::IsMember({"auto", "flight_data", "generate"}))
       ->capture_default_str();
   ork->add_option("--stages-attached", o->options.stages_attached, "the flight phase: this many fore stages still attached "
                                                                    "(0: all, from the launch)")

@@ -15,6 +15,7 @@
 #include "api/dispatch.hpp"
 #include "api/import_openrocket.hpp"
 #include "import/openrocket.hpp"
+#include "import/rasp.hpp"
 #include "tests/support/facade_calls.hpp"
 #include "tests/support/shared_data.hpp"
 
@@ -176,6 +177,139 @@ TEST(ImportOpenRocket, BadUploadsAndOptionsAre4xxWithAPointer) {
   EXPECT_TRUE(testing::has_pointer(problem(ork, o), "/options/roll_model"));
   // A truncated archive: the zip's central directory is gone.
   EXPECT_TRUE(testing::has_pointer(problem(std::string_view(ork).substr(0, ork.size() / 2), {}), "/design"));
+}
+
+}  // namespace
+}  // namespace rollres::api
+
+namespace rollres::api {
+namespace {
+
+// The motor as OpenRocket flew it in a simulation: its thrust column from ignition to
+// burnout and its motor masses, written as a RASP file (the motor dimensions of the design's
+// mount).
+std::string motor_as_flown(const importer::Simulation& s, const importer::Motor& dims) {
+  const importer::FlightBranch& b = s.branches.front();
+  const auto& t = *b.column("Time");
+  const auto& f = *b.column("Thrust");
+  const auto& m = *b.column("Motor mass");
+  const double burnout = b.events.at("burnout").front();
+  importer::RaspMotor motor;
+  motor.designation = dims.designation.empty() ? "M" : "flown";
+  motor.manufacturer = "OpenRocket";
+  motor.diameter_m = dims.diameter_m;
+  motor.length_m = dims.length_m;
+  std::size_t last = 0;
+  for (std::size_t i = 0; i < t.size() && t[i] <= burnout; ++i) {
+    if (!motor.time_s.empty() && !(t[i] > motor.time_s.back())) continue;
+    motor.time_s.push_back(t[i]);
+    motor.thrust_n.push_back(f[i]);
+    last = i;
+  }
+  if (motor.thrust_n.back() != 0.0) motor.time_s.push_back(motor.time_s.back() + 1e-3), motor.thrust_n.push_back(0.0);
+  motor.total_kg = m.front();
+  motor.propellant_kg = m.front() - m[last];
+  return importer::write_rasp(motor);
+}
+
+// The generated trajectory of an imported design flown with OpenRocket's own motor, against
+// OpenRocket's simulation of it (its apogee had the recovery not deployed early, and the
+// burnout velocity). Bounds stated before the comparison, from the models' differences:
+// the drag estimate against OpenRocket's (within 10% in coast, OpenRocketAgainstEstimate),
+// the mass model (3%), a point mass in a zero-lift gravity turn against OpenRocket's 6-DOF
+// flight weathercocking into 2 m/s of wind, the motor masses stored to 1 g. For a model
+// rocket the burnout velocity moves about 1:1 with the mass and 0.15:1 with the drag, the
+// coast height 0.4:1 with the drag and 1.1:1 with the burnout velocity: burnout velocity
+// within 5%, apogee within 10%.
+TEST(ImportOpenRocket, GeneratedFlightAgainstOpenRocketsSimulation) {
+  const std::pair<const char*, const char*> flights[] = {{"A_simple_model_rocket.ork", "Simulation 1"},
+                                                         {"A_simple_model_rocket.ork", "Simulation 2"},
+                                                         {"A_simple_model_rocket.ork", "Simulation 5"},
+                                                         {"Simulation_scripting.ork", "No controlling"}};
+  for (const auto& [file, simulation] : flights) {
+    SCOPED_TRACE(std::string(file) + " " + simulation);
+    const std::string ork = shared_openrocket_file(file);
+    const importer::Design d = importer::read_ork(ork);
+    const importer::Simulation* s = nullptr;
+    for (const auto& x : d.simulations)
+      if (x.name == simulation) s = &x;
+    ASSERT_NE(s, nullptr);
+    ASSERT_FALSE(d.motors.empty());
+    const std::string eng = motor_as_flown(*s, d.motors.front());
+    ImportInput in;
+    in.design = ork;
+    in.motor = eng;
+    ImportOptions o;
+    o.trajectory = "generate";
+    o.simulation = simulation;
+    const Reply r = import_openrocket(in, o);
+    ASSERT_EQ(r.status, 200) << r.body.substr(0, 1000);
+    const json result = json::parse(r.body);
+    const json& f = result.at("flight");
+    const double apogee = f.at("apogee_m").get<double>(), v_bo = f.at("burnout_velocity_m_s").get<double>();
+    const double or_apogee = f.at("openrocket").at("apogee_m").get<double>();
+    const double or_v_bo = f.at("openrocket").at("burnout_velocity_m_s").get<double>();
+    std::printf("%s, %s: apogee %.1f m (OpenRocket %.1f, %+.1f%%), burnout velocity %.1f m/s (%.1f, %+.1f%%)\n", file, simulation,
+                apogee, or_apogee, 100 * (apogee / or_apogee - 1), v_bo, or_v_bo, 100 * (v_bo / or_v_bo - 1));
+    EXPECT_NEAR(apogee / or_apogee, 1.0, 0.10);
+    EXPECT_NEAR(v_bo / or_v_bo, 1.0, 0.05);
+    // The generated case runs the analyses as it is.
+    run_json("trajectory", result.at("case"), 200);
+    run_json("motion", result.at("case"), 200);
+  }
+}
+
+}  // namespace
+}  // namespace rollres::api
+
+namespace rollres::api {
+namespace {
+
+// A design without flight data (its simulations removed from the XML) and a motor: the
+// trajectory is generated; without a motor it is a 422 naming the design; a bad motor file is a
+// 422 naming the motor; a multi-stage design flies one stage at a time.
+TEST(ImportOpenRocket, WithoutFlightDataTheMotorGeneratesTheTrajectory) {
+  std::string xml = importer::ork_xml(shared_openrocket_file("A_simple_model_rocket.ork"));
+  const std::size_t a = xml.find("<simulations>"), b = xml.find("</simulations>");
+  ASSERT_NE(a, std::string::npos);
+  xml.erase(a, b + std::string("</simulations>").size() - a);
+  const std::string eng = shared_openrocket_file("Klima_C6.eng");
+  ImportInput in;
+  in.design = xml;
+  in.motor = eng;
+  const Reply r = import_openrocket(in, {});
+  ASSERT_EQ(r.status, 200) << r.body.substr(0, 1000);
+  const json result = json::parse(r.body);
+  EXPECT_EQ(result.at("flight").at("trajectory"), "generated");
+  EXPECT_FALSE(result.at("flight").contains("openrocket"));
+  EXPECT_TRUE(result.at("case").at("trajectory").contains("generate"));
+  EXPECT_GT(result.at("flight").at("apogee_m").get<double>(), 100.0);
+  run_json("resonance", result.at("case"), 200);
+
+  auto problem_at = [](const ImportInput& input, const ImportOptions& o, const std::string& pointer) {
+    const Reply p = import_openrocket(input, o);
+    EXPECT_EQ(p.status, 422) << p.body.substr(0, 500);
+    EXPECT_TRUE(testing::has_pointer(json::parse(p.body), pointer)) << p.body.substr(0, 500);
+  };
+  ImportInput no_motor = in;
+  no_motor.motor = {};
+  problem_at(no_motor, {}, "/design");
+  ImportInput bad_motor = in;
+  bad_motor.motor = "C6 18 70 P 0.0096 0.0205 Klima\n0.5 3\n0.2 1\n";
+  problem_at(bad_motor, {}, "/motor");
+  ImportInput weak = in;  // 1 mN for a second does not lift 50 g
+  weak.motor = "W1 18 70 P 0.001 0.002 Test\n0.5 0.001\n1.0 0\n";
+  problem_at(weak, {}, "/motor");
+  ImportInput two = in;
+  const std::string two_stage = shared_openrocket_file("Two_stage_high_power_rocket.ork");
+  two.design = two_stage;
+  ImportOptions generate;
+  generate.trajectory = "generate";
+  problem_at(two, generate, "/options/stages_attached");
+  generate.stages_attached = 1;
+  two.motor = "H100 38 150 P 0.1 0.2 Test\n0.01 100\n1.5 100\n1.6 0\n";  // the 1.1 kg sustainer needs more than a C6
+  const Reply sustainer = import_openrocket(two, generate);
+  EXPECT_EQ(sustainer.status, 200) << sustainer.body.substr(0, 500);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "core/barrowman.hpp"
+#include "core/barrowman_drag.hpp"
 #include "core/units.hpp"
 
 namespace rollres::core {
@@ -279,6 +280,39 @@ TEST(Barrowman, ValidationNamesZeroSpan) {
   ASSERT_EQ(issues.size(), 1u);
   EXPECT_EQ(issues[0].pointer, "/geometry/fins/0/span_m");
   EXPECT_THROW(estimate_aero(g, 0.5), std::invalid_argument);
+}
+
+// The drag estimate's closed-form pieces: the turbulent flat-plate friction of a smooth body
+// at a chosen Reynolds number, a base equal to the reference area with 0.12 + 0.13 M^2, and
+// continuity of every piece where the formulas change (M 0.8, 0.9, 1, 1.2), but for the
+// skin friction's documented step at M 1.
+TEST(BarrowmanDrag, ClosedFormsAndContinuity) {
+  AeroGeometry g = aerobee350();
+  g.length_m = inch_to_m(600.0);
+  g.roughness_m = 0.0;  // smooth: the turbulent formula alone
+  const DragEstimate low = estimate_drag(g, 0.3, 0.0);
+  const double cf = 1.0 / std::pow(1.50 * std::log(low.reynolds) - 5.6, 2) * (1.0 - 0.1 * 0.09);
+  // The wetted areas scale C_f; its Mach and Reynolds dependence is the formula's:
+  const DragEstimate other = estimate_drag(g, 0.6, 0.0);
+  const double cf2 = 1.0 / std::pow(1.50 * std::log(other.reynolds) - 5.6, 2) * (1.0 - 0.1 * 0.36);
+  EXPECT_NEAR(other.friction / low.friction, cf2 / cf, 1e-12);
+  EXPECT_NEAR(low.reynolds * 2.0, other.reynolds, 1e-6 * other.reynolds);
+  EXPECT_NEAR(low.base, 0.12 + 0.13 * 0.09, 1e-12);  // the base is the reference area (no boattail)
+  for (double m : {0.8, 0.9, 1.0, 1.2}) {
+    const DragEstimate a = estimate_drag(g, m - 1e-7), b = estimate_drag(g, m + 1e-7);
+    EXPECT_NEAR(a.pressure, b.pressure, 1e-5) << m;
+    EXPECT_NEAR(a.base, b.base, 1e-5) << m;
+    // The skin friction's compressibility corrections meet with a step at M 1 (turbulent,
+    // smooth): (1 - 0.1) below, 1 / 1.15^0.58 above.
+    const double step = m == 1.0 ? 1.0 / std::pow(1.15, 0.58) / 0.9 : 1.0;
+    EXPECT_NEAR(b.friction / a.friction, step, 1e-5) << m;
+  }
+  for (double m = 0.0; m <= 6.0; m += 0.1) {
+    const DragEstimate e = estimate_drag(g, m);
+    EXPECT_TRUE(std::isfinite(e.c_a) && e.c_a > 0) << m;
+  }
+  g.length_m = 0.0;
+  EXPECT_THROW(estimate_drag(g, 0.5), std::invalid_argument);
 }
 
 }  // namespace

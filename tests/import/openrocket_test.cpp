@@ -7,8 +7,10 @@
 #include <cmath>
 
 #include "core/barrowman.hpp"
+#include "core/barrowman_drag.hpp"
 #include "core/units.hpp"
 #include "import/openrocket.hpp"
+#include "import/openrocket_mass.hpp"
 #include "tests/support/shared_data.hpp"
 
 namespace rollres::importer {
@@ -210,6 +212,111 @@ TEST(OpenRocketAgainstEstimate, RollRate) {
               median[1]);
   EXPECT_LT(median[0], 0.5);                   // strip theory spins 2x or more faster than OpenRocket
   EXPECT_NEAR(median[1], 1.0, 0.15);           // openrocket_like reproduces it
+}
+
+}  // namespace
+}  // namespace rollres::importer
+
+namespace rollres::importer {
+namespace {
+
+// The mass model (import/openrocket_mass.hpp) against OpenRocket's own mass properties at
+// t = 0 of each design's first simulation: the dry mass against Mass - Motor mass, and the
+// c.g. and both inertias of the dry stack plus the motor (OpenRocket's motor mass, as a solid
+// cylinder of the design's motor size at its mount). Bounds stated before the comparison,
+// from the models' differences (the same materials and shapes; our walls by slices, the
+// "auto" radii of rings by the inner tube beside them, no fillets or fin tabs, the canopy as
+// a disk) and the file's rounding (3 decimals, 4 significant figures below 1e-3): mass
+// within 3% + 1 g, c.g. within 1% of the length + 1 mm, inertias within 10% + the rounding.
+TEST(OpenRocketImport, MassModelAgainstOpenRocketsOwnMassProperties) {
+  const char* files[] = {"A_simple_model_rocket.ork", "Two_stage_high_power_rocket.ork", "Simulation_scripting.ork",
+                         "Three_stage_low_power_rocket.ork", "Clustered_motors.ork", "Tube_fin_rocket.ork"};
+  for (const char* file : files) {
+    SCOPED_TRACE(file);
+    const Design d = read_ork(shared_file(file));
+    const Simulation* sim = nullptr;
+    for (const auto& s : d.simulations)
+      if (s.motor_config_id == d.default_config_id && !s.branches.empty()) sim = &s;
+    ASSERT_NE(sim, nullptr);
+    const FlightBranch& b = sim->branches.front();
+    auto at0 = [&](const char* c) { return b.column(c)->front(); };
+    const double motor_kg = at0("Motor mass");
+    const core::StageMass dry = stack_dry_mass(d, d.stages.size());
+    detail::MassPart stack{dry.mass_kg, dry.x_cg_m, dry.pitch_inertia_kg_m2, dry.roll_inertia_kg_m2};
+    double motors = 0;
+    for (const auto& m : d.motors) motors += m.count;
+    for (const auto& m : d.motors) {  // OpenRocket's motor mass shared among the configuration's motors
+      const detail::MassPart one = detail::cylinder(motor_kg / motors, m.mount_aft_x_m, m.length_m, 0.5 * m.diameter_m);
+      detail::MassPart all;
+      for (int k = 0; k < m.count; ++k) all += one;
+      stack += detail::off_axis(all, m.offset_m);
+    }
+    auto rounding = [](double v) { return v >= 1e-3 ? 0.0005 : 5e-4 * v; };
+    const double or_dry = at0("Mass") - motor_kg, length = d.geometry.length_m;
+    std::printf("%s: dry mass %.4f kg (OpenRocket %.4f), c.g. %.4f m (%.4f), pitch inertia %.5g (%.5g), roll %.5g (%.5g)\n", file,
+                dry.mass_kg, or_dry, stack.x_cg_m, at0("CG location"), stack.pitch_kg_m2, at0("Longitudinal moment of inertia"),
+                stack.roll_kg_m2, at0("Rotational moment of inertia"));
+    EXPECT_NEAR(dry.mass_kg, or_dry, 0.03 * or_dry + 0.001);
+    EXPECT_NEAR(stack.x_cg_m, at0("CG location"), 0.01 * length + 0.001);
+    const double pitch = at0("Longitudinal moment of inertia"), roll = at0("Rotational moment of inertia");
+    EXPECT_NEAR(stack.pitch_kg_m2, pitch, 0.10 * pitch + rounding(pitch));
+    // OpenRocket's stored rotational inertia of the tube-fin design, 7.96e-4 kg m^2, is 60
+    // times what its parts can hold (six 1.8 g tubes 25 mm off the axis give 7e-6, the body
+    // and the motor 4e-6): not a reference there.
+    if (std::string(file) != "Tube_fin_rocket.ork") {
+      EXPECT_NEAR(stack.roll_kg_m2, roll, 0.10 * roll + rounding(roll));
+    }
+  }
+}
+
+}  // namespace
+}  // namespace rollres::importer
+
+namespace rollres::importer {
+namespace {
+
+// The zero-lift drag estimate (core/barrowman_drag.hpp) against OpenRocket's stored drag
+// coefficient in coast (no thrust: OpenRocket takes the motor's area out of the base under
+// thrust), at alpha < 0.5 deg, 20 m/s < V, Mach <= 0.7, on the geometry of the stages still
+// flying, for the designs whose parts the estimate represents. Bound stated before the comparison: 10%, for the
+// protrusions it leaves out (launch lugs, rail buttons: a few per cent in OpenRocket) and
+// the per-component finishes it reduces to one roughness.
+TEST(OpenRocketAgainstEstimate, ZeroLiftDragInCoast) {
+  for (const char* file : {"A_simple_model_rocket.ork", "Two_stage_high_power_rocket.ork", "Simulation_scripting.ork"}) {
+    SCOPED_TRACE(file);
+    const Design d = read_ork(shared_file(file));
+    double worst = 0, sum_ratio = 0;
+    int n = 0;
+    double parts[3] = {0, 0, 0}, or_parts[3] = {0, 0, 0};
+    for (const auto& sim : d.simulations) {
+      if (sim.branches.empty()) continue;
+      const FlightBranch& b = sim.branches.front();
+      const auto* t = b.column("Time");
+      const auto sep = b.events.find("stageseparation");
+      for (std::size_t i = 0; i < t->size(); ++i) {
+        auto v = [&](const char* c) { return (*b.column(c))[i]; };
+        if (!(v("Thrust") == 0 && v("Total velocity") > 20 && v("Mach number") <= 0.7 &&
+              v("Angle of attack") < units::deg_to_rad(0.5) && std::isfinite(v("Drag coefficient"))))
+          continue;
+        std::size_t dropped = 0;
+        if (sep != b.events.end())
+          for (double ts : sep->second) dropped += ts <= (*t)[i] ? 1 : 0;
+        const core::AeroGeometry g = stack_geometry(d, d.stages.size() - std::min(dropped, d.stages.size() - 1)).geometry;
+        const core::DragEstimate e = core::estimate_drag(g, v("Mach number"), v("Altitude") + sim.launch_altitude_m);
+        const double ratio = e.c_a / v("Drag coefficient");
+        worst = std::max(worst, std::fabs(ratio - 1));
+        sum_ratio += ratio;
+        parts[0] += e.friction, parts[1] += e.pressure, parts[2] += e.base;
+        or_parts[0] += v("Friction drag coefficient"), or_parts[1] += v("Pressure drag coefficient"), or_parts[2] += v("Base drag coefficient");
+        ++n;
+      }
+    }
+    ASSERT_GT(n, 10);
+    std::printf("%s: %d coast points: C_D ratio mean %.3f, worst %.1f%%; friction %.3f (OpenRocket %.3f), pressure %.3f (%.3f), "
+                "base %.3f (%.3f)\n", file, n, sum_ratio / n, 100 * worst, parts[0] / n, or_parts[0] / n, parts[1] / n,
+                or_parts[1] / n, parts[2] / n, or_parts[2] / n);
+    EXPECT_LT(worst, 0.10);
+  }
 }
 
 }  // namespace
