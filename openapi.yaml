@@ -2035,19 +2035,21 @@ components:
             mass_flow_kg_s: {$ref: '#/components/schemas/Series'}
             nozzle_x_m: {type: number, minimum: 0, description: nozzle throat station from the nose}
         aero:
-          type: object
-          additionalProperties: false
-          required: [mach, c_n_alpha_per_rad, x_cp_m]
-          description: Linear derivatives against Mach. Optional columns default to zero.
-          properties:
-            mach: {$ref: '#/components/schemas/Series'}
-            c_n_alpha_per_rad: {$ref: '#/components/schemas/Series'}
-            x_cp_m: {$ref: '#/components/schemas/Series'}
-            c_a: {$ref: '#/components/schemas/Series'}
-            c_mq: {$ref: '#/components/schemas/Series', description: 'per (q d / V)'}
-            c_lp: {$ref: '#/components/schemas/Series', description: 'per (p d / 2V)'}
-            c_l_delta_per_rad: {$ref: '#/components/schemas/Series'}
-            c_npa: {$ref: '#/components/schemas/Series', description: 'Magnus, per (p d / V) per rad'}
+          description: 'Linear derivatives against Mach (the columns; optional ones default to zero), or `estimate`: the columns and the body-lift tables estimated from `geometry` when the case is read (AeroFromGeometry).'
+          oneOf:
+            - type: object
+              additionalProperties: false
+              required: [mach, c_n_alpha_per_rad, x_cp_m]
+              properties:
+                mach: {$ref: '#/components/schemas/Series'}
+                c_n_alpha_per_rad: {$ref: '#/components/schemas/Series'}
+                x_cp_m: {$ref: '#/components/schemas/Series'}
+                c_a: {$ref: '#/components/schemas/Series'}
+                c_mq: {$ref: '#/components/schemas/Series', description: 'per (q d / V)'}
+                c_lp: {$ref: '#/components/schemas/Series', description: 'per (p d / 2V)'}
+                c_l_delta_per_rad: {$ref: '#/components/schemas/Series'}
+                c_npa: {$ref: '#/components/schemas/Series', description: 'Magnus, per (p d / V) per rad'}
+            - $ref: '#/components/schemas/AeroFromGeometry'
         nonlinear:
           type: object
           additionalProperties: false
@@ -2425,6 +2427,35 @@ components:
               body_diameter_m: {type: number, minimum: 0, default: 0, description: '0: the reference diameter'}
               thickness_m: {type: number, minimum: 0, maximum: 1, default: 0, description: 'panel thickness, for the drag (0: no fin pressure drag)'}
               cross_section: {type: string, enum: [square, rounded, airfoil], default: rounded, description: 'edges, for the drag'}
+    AeroFromGeometry:
+      type: object
+      additionalProperties: false
+      required: [estimate]
+      description: |
+        The vehicle's aerodynamics from its `geometry` (required) by the models of
+        /v1/aero/estimate (docs/physics.md §11), computed when the case is read: the same as
+        pasting that result. The estimate fills `c_n_alpha_per_rad`, `x_cp_m`,
+        `c_l_delta_per_rad`, `c_lp` and `c_mq` (giving one of them here is a 422), and, with
+        body lift (`geometry.length_m`), `nonlinear.c_n` and `nonlinear.c_m` about the nose
+        tip; `nonlinear` may then hold only the induced tables. `geometry.reference_diameter_m`
+        must equal the vehicle's.
+      properties:
+        estimate:
+          type: object
+          additionalProperties: false
+          properties:
+            roll_model: {type: string, enum: [strip_theory, openrocket_like], default: strip_theory}
+            x_cg_m: {type: number, minimum: 0, description: 'the c.g. of C_mq; default the mean of the mass table''s c.g. (of the generated stack''s with `trajectory.generate`)'}
+            altitude_m: {type: number, minimum: -5000, maximum: 100000, default: 0, description: the altitude of the drag's Reynolds number}
+            nonlinear: {type: string, enum: [auto, 'on', 'off'], default: auto, description: 'the body-lift tables; auto: with geometry.length_m'}
+            angles_deg:
+              type: array
+              items: {type: number, minimum: 0, maximum: 89}
+              maxItems: 100
+              description: 'the tables'' angles, from 0, strictly increasing; default 0..30 deg'
+        mach: {type: array, items: {type: number, minimum: 0, maximum: 10}, maxItems: 200, description: 'the grid; default /v1/aero/estimate''s'}
+        c_a: {$ref: '#/components/schemas/Series', description: 'on `mach` (required with it); default the drag estimate with geometry.length_m, else 0'}
+        c_npa: {$ref: '#/components/schemas/Series', description: 'Magnus, on `mach`; default 0'}
     AeroEstimateResult:
       type: object
       required: [status, estimates, aero, notes, provenance]

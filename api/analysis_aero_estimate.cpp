@@ -5,6 +5,7 @@
 
 #include "api/analysis.hpp"
 #include "api/analysis_factories.hpp"
+#include "api/json_aero_estimate.hpp"
 #include "api/json_aero_geometry.hpp"
 #include "api/json_reader.hpp"
 #include "core/barrowman.hpp"
@@ -15,7 +16,6 @@
 namespace rollres::api {
 namespace {
 
-const std::vector<double> kDefaultMach = {0.0, 0.3, 0.6, 0.8, 0.9, 1.1, 1.3, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0};
 
 struct Parsed {
   core::AeroGeometry geometry;
@@ -29,7 +29,7 @@ struct Parsed {
 };
 
 void read_mach(Reader& o, Parsed& p, Errors& errors) {
-  p.mach = o.has("mach") ? o.numbers("mach", 1, Range::closed(0.0, 10.0), 200) : kDefaultMach;
+  p.mach = o.has("mach") ? o.numbers("mach", 1, Range::closed(0.0, 10.0), 200) : default_estimate_mach();
   o.raw("mach");
   for (std::size_t i = 1; i < p.mach.size(); ++i)
     if (!(p.mach[i] > p.mach[i - 1])) {
@@ -44,18 +44,7 @@ void read_nonlinear_options(Reader& o, Parsed& p, Errors& errors) {
   p.nonlinear = mode == "on" || (mode == "auto" && p.geometry.length_m > 0);
   if (mode == "on" && !(p.geometry.length_m > 0))
     errors.add("/options/nonlinear", "is \"on\" but " + p.geometry_pointer + "/length_m (the body length, for body lift) is not given");
-  std::vector<double> deg = o.numbers("angles_deg", 0, Range::closed(0.0, 89.0), 100);
-  if (deg.empty()) {
-    p.angles_rad = core::default_nonlinear_angles_rad();
-  } else {
-    if (deg.front() != 0.0) errors.add("/options/angles_deg/0", "must be 0: the tables start at alpha = 0");
-    for (std::size_t i = 1; i < deg.size(); ++i)
-      if (!(deg[i] > deg[i - 1])) {
-        errors.add("/options/angles_deg/" + std::to_string(i), "must be strictly increasing");
-        break;
-      }
-    for (double d : deg) p.angles_rad.push_back(units::deg_to_rad(d));
-  }
+  p.angles_rad = read_table_angles(o);
   p.options_echo["nonlinear"] = p.nonlinear ? "on" : "off";
   if (p.nonlinear) {
     json a = json::array();
@@ -94,10 +83,10 @@ Parsed parse(const json& request) {
       p.options.x_cg_m = *cg;
       p.options_echo["x_cg_m"] = *cg;
     }
-    p.options.roll_model = o.string("roll_model", "strip_theory", {"strip_theory", "openrocket_like"}) == "openrocket_like"
-                               ? core::RollModel::openrocket_like
-                               : core::RollModel::strip_theory;
+    p.options.roll_model = read_roll_model(o);
     p.options_echo["roll_model"] = core::to_string(p.options.roll_model);
+    p.options.interference = read_interference(o);
+    p.options_echo["interference"] = core::to_string(p.options.interference);
     p.altitude_m = o.number("altitude_m", 0.0, Range::closed(-5000.0, 100000.0));
     p.options_echo["altitude_m"] = p.altitude_m;
     read_nonlinear_options(o, p, errors);
@@ -170,7 +159,7 @@ class AeroEstimateAnalysis final : public Analysis {
     json warnings = json::array();
     if (p.nonlinear) {
       const core::BodyPlanform body = core::body_planform(p.geometry);
-      out["nonlinear"] = nonlinear_to_json(core::estimate_nonlinear(p.geometry, p.mach, p.angles_rad));
+      out["nonlinear"] = nonlinear_to_json(core::estimate_nonlinear(p.geometry, p.mach, p.angles_rad, p.options));
       out["body_planform"] = {{"area_m2", body.area_m2}, {"centroid_x_m", body.centroid_x_m}};
     } else {
       warnings.push_back(p.geometry_pointer + "/length_m not given: no nonlinear C_N / C_m tables and no drag c_a (body lift and skin friction need the body length)");

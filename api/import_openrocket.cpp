@@ -411,6 +411,10 @@ json build_result(const ImportInput& in, const ImportOptions& o) {
   Warnings w;
   for (const auto& x : d.warnings) w.add(x.code, x.message);
   const std::size_t attached = o.stages_attached == 0 ? d.stages.size() : static_cast<std::size_t>(o.stages_attached);
+  const core::Issues broken = core::validate(importer::stack_geometry(d, attached).geometry, "/geometry");
+  if (!broken.empty())
+    reject(ErrorCode::invalid_upload, "/design", "the design's geometry cannot be estimated: " + broken.front().pointer + " " +
+                                                     broken.front().detail);
   const bool any_data = std::any_of(d.simulations.begin(), d.simulations.end(), usable);
   const bool generate = o.trajectory == "generate" || (o.trajectory == "auto" && !any_data && !in.motor.empty());
   const Simulation* sim = generate ? conditions_of(d, o) : choose_simulation(d, o);

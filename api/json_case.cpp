@@ -1,5 +1,6 @@
 #include "api/json_case.hpp"
 
+#include "api/json_aero_estimate.hpp"
 #include "api/json_trajectory.hpp"
 #include "core/units.hpp"
 
@@ -87,8 +88,11 @@ core::Vehicle read_vehicle(Reader& r, bool stack_generated) {
     r.raw("propulsion");
     v.propulsion.nozzle_x_m = 0.0;
   }
-  {
-    Reader a = r.object("aero", true);
+  bool estimated_tables = false;
+  Reader a = r.object("aero", true);
+  if (a.has("estimate")) {
+    estimated_tables = read_estimated_aero(a, r, v);  // the columns and body lift from vehicle.geometry
+  } else {
     v.aero.mach = a.numbers("mach");
     const std::size_t n = v.aero.mach.size();
     v.aero.c_n_alpha = a.numbers("c_n_alpha_per_rad");
@@ -104,17 +108,21 @@ core::Vehicle read_vehicle(Reader& r, bool stack_generated) {
     v.aero.c_l_delta = optional_column("c_l_delta_per_rad");
     v.aero.c_npa = optional_column("c_npa");
   }
+  a.finish();
   if (r.has("nonlinear")) {
     Reader nl = r.object("nonlinear");
-    v.nonlinear.moment_reference_x_m = nl.number("moment_reference_x_m", 0.0, Range::non_negative());
-    v.nonlinear.c_n = read_table2d(nl, "c_n");
-    v.nonlinear.c_m = read_table2d(nl, "c_m");
-    v.nonlinear.c_xi = read_table2d(nl, "c_xi");
-    v.nonlinear.c_ni = read_table2d(nl, "c_ni");
-    v.nonlinear.c_yi = read_table2d(nl, "c_yi");
-    v.nonlinear.c_mi = read_table2d(nl, "c_mi");
-    v.nonlinear.c_nyi = read_table2d(nl, "c_nyi");
-    v.nonlinear.c_li = read_table2d(nl, "c_li");
+    core::NonlinearAero user;
+    core::NonlinearAero& into = estimated_tables ? user : v.nonlinear;  // beside estimated tables: api/json_aero_estimate.hpp
+    into.moment_reference_x_m = nl.number("moment_reference_x_m", 0.0, Range::non_negative());
+    into.c_n = read_table2d(nl, "c_n");
+    into.c_m = read_table2d(nl, "c_m");
+    into.c_xi = read_table2d(nl, "c_xi");
+    into.c_ni = read_table2d(nl, "c_ni");
+    into.c_yi = read_table2d(nl, "c_yi");
+    into.c_mi = read_table2d(nl, "c_mi");
+    into.c_nyi = read_table2d(nl, "c_nyi");
+    into.c_li = read_table2d(nl, "c_li");
+    if (estimated_tables) merge_nonlinear(user, nl, v);
   } else {
     r.raw("nonlinear");
   }
@@ -188,6 +196,7 @@ core::Case read_case(Reader& root) {
   if (generate) {
     apply_generated_trajectory(*generate, c, root.errors());
     if (root.errors().list().size() != before) return c;
+    refine_estimated_pitch_damping(*root.raw("vehicle"), c.vehicle);  // aero.estimate's c_mq about the generated c.g.
   }
   add_issues(root.errors(), core::validate(c));
   return c;

@@ -11,6 +11,12 @@
 namespace rollres::core {
 
 const char* to_string(RollModel m) { return m == RollModel::strip_theory ? "strip_theory" : "openrocket_like"; }
+const char* to_string(Interference i) { return i == Interference::slender_body ? "slender_body" : "barrowman"; }
+
+double fin_body_interference(double tau, Interference model) {
+  if (model == Interference::barrowman) return 1.0 + tau;
+  return (1.0 + tau) * (1.0 + tau);  // K_W(B) + K_B(W)
+}
 
 namespace {
 
@@ -198,10 +204,11 @@ AeroEstimate estimate_aero(const AeroGeometry& g, double mach, const EstimateOpt
     const auto& f = g.fin_sets[i];
     const double radius = 0.5 * or_reference(f.body_diameter_m, d);
     const FinLift lift = fin_lift(f, area, mach);
-    const double interference = 1.0 + radius / (f.span_m + radius);  // K_T(B)
+    const double tau = radius / (f.span_m + radius);
+    const double interference = 1.0 + tau;  // Barrowman's K_T(B): the roll forcing of openrocket_like
     e.components.push_back({"fins " + std::to_string(i + 1), ComponentEstimate::Kind::fins,
-                            interference * 0.5 * f.count * lift.c_n_alpha1, f.root_le_x_m + lift.x_cp_from_root_le_m,
-                            lift.cp_fraction_of_mac});
+                            fin_body_interference(tau, options.interference) * 0.5 * f.count * lift.c_n_alpha1,
+                            f.root_le_x_m + lift.x_cp_from_root_le_m, lift.cp_fraction_of_mac});
     // Strip theory for roll (header comment): a = C_Na1 A / A_fin, or the 2-D slope.
     const SpanIntegrals si = span_integrals(f, radius);
     const double a_fin = lift.c_n_alpha1 * area / si.c;
@@ -283,7 +290,7 @@ std::vector<double> default_nonlinear_angles_rad() {
 }
 
 NonlinearAero estimate_nonlinear(const AeroGeometry& g, const std::vector<double>& mach,
-                                 const std::vector<double>& angle_rad) {
+                                 const std::vector<double>& angle_rad, const EstimateOptions& options) {
   const double d = g.reference_diameter_m, area = units::kPi * d * d / 4.0;
   const BodyPlanform body = body_planform(g);
   NonlinearAero nl;
@@ -293,7 +300,7 @@ NonlinearAero estimate_nonlinear(const AeroGeometry& g, const std::vector<double
   nl.c_n.values.assign(angle_rad.size() * mach.size(), 0.0);
   nl.c_m.values = nl.c_n.values;
   for (std::size_t j = 0; j < mach.size(); ++j) {
-    const AeroEstimate e = estimate_aero(g, mach[j]);
+    const AeroEstimate e = estimate_aero(g, mach[j], options);
     for (std::size_t i = 0; i < angle_rad.size(); ++i) {
       const NormalForce n = normal_force(e, body, area, angle_rad[i]);
       nl.c_n.values[i * mach.size() + j] = n.c_n;
@@ -307,7 +314,9 @@ std::vector<std::string> aero_estimate_notes() {
   return {
       "C_Na and x_cp of the body: slender-body theory as in Barrowman, The Practical Calculation of the Aerodynamic "
       "Characteristics of Slender Finned Vehicles (M.S. thesis, 1967): C_Na = 2 (A_aft - A_fore)/A_ref at "
-      "x + (L A_aft - V)/(A_aft - A_fore); Mach independent; fin-body interference K_T(B) = 1 + R/(s + R).",
+      "x + (L A_aft - V)/(A_aft - A_fore); Mach independent. Fin-body interference, tau = R/(s + R): slender_body "
+      "(default) K_W(B) + K_B(W) = (1 + tau)^2 of slender-body theory (Pitts, Nielsen and Kaattari, NACA Report 1307), "
+      "the fins' lift with its carry-over onto the body; barrowman K_T(B) = 1 + tau on the fins alone (as OpenRocket).",
       "Fin C_Na and centre of pressure: subsonic (M <= 0.9) Barrowman/Diederich with Prandtl-Glauert, at the quarter "
       "of the mean aerodynamic chord; supersonic linear theory with the tip Mach-cone loss (Evvard), exact for a "
       "rectangular wing, from M_s = max(1.2, sqrt(1 + (c_t/2s)^2)); a linear blend between, flagged transonic_blend.",

@@ -12,7 +12,16 @@
 //   theory for a body of revolution: C_Na = 2 (A_aft - A_fore) / A_ref, acting at
 //   x_cp = x + (L A_aft - V) / (A_aft - A_fore), V the component's volume (a cone gives
 //   2/3 L; a tangent ogive of fineness 5, 0.466 L as Barrowman tabulates). Mach independent.
-//   Fin-body interference K_T(B) = 1 + R / (s + R) on the fins' normal force.
+//   Fin-body interference (EstimateOptions::interference), tau = R / (s + R):
+//   slender_body (default): the fins in the presence of the body K_W(B) and the lift they
+//     carry over onto the body K_B(W) of slender-body theory (W. C. Pitts, J. N. Nielsen and
+//     G. E. Kaattari, NACA Report 1307, 1957): their sum is (1 + tau)^2 (the lift of the
+//     combination, 2 pi s_m^2 (1 - tau^2 + tau^4), less the body's, over the fins alone's),
+//     the carry-over acting at the fins' centre of pressure. It is the component build-up
+//     of missile aerodynamics, and what the Aerobee 150's measured C_Na asks for
+//     (docs/physics.md §11: Barrowman's factor leaves the whole vehicle 23% low subsonic);
+//   barrowman: K_T(B) = 1 + tau on the fins alone, no carry-over (Barrowman 1967, and
+//     OpenRocket, which the OpenRocket comparisons reproduce with it).
 // - Fins: core/barrowman_fins.hpp (subsonic Barrowman/Diederich with Prandtl-Glauert;
 //   supersonic linear theory with the tip Mach-cone loss; a transonic blend between).
 // - Roll (docs/physics.md §11, roll models): strip theory along the fin span. Per strip at
@@ -83,8 +92,14 @@ Issues validate(const AeroGeometry& g, const std::string& prefix);
 enum class RollModel { strip_theory, openrocket_like };
 const char* to_string(RollModel m);
 
+enum class Interference { slender_body, barrowman };
+const char* to_string(Interference i);
+// The factor on the fins-alone normal force (header comment), tau = R / (s + R).
+double fin_body_interference(double tau, Interference model);
+
 struct EstimateOptions {
   RollModel roll_model = RollModel::strip_theory;  // docs/physics.md §11: chosen by evidence
+  Interference interference = Interference::slender_body;  // docs/physics.md §11: chosen by evidence
   double x_cg_m = -1.0;                            // < 0: no C_mq
 };
 
@@ -134,8 +149,9 @@ NormalForce normal_force(const AeroEstimate& e, const BodyPlanform& body, double
 
 // C_N(alpha, M) and C_m(alpha, M) about the nose tip (moment_reference_x_m = 0), in the
 // form of a case's vehicle.nonlinear. Angles in radians, from 0, strictly increasing.
+// Of the options, the interference model matters (not the roll model or the c.g.).
 NonlinearAero estimate_nonlinear(const AeroGeometry& g, const std::vector<double>& mach,
-                                 const std::vector<double>& angle_rad);
+                                 const std::vector<double>& angle_rad, const EstimateOptions& options = {});
 // The default angles of those tables: 0..30 deg.
 std::vector<double> default_nonlinear_angles_rad();
 
