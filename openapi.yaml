@@ -1609,31 +1609,33 @@ components:
               minimum: 0
               description: "length, in in: nozzle_x_m = nozzle_x_in x 0.0254: nozzle throat station from the nose"
         aero:
-          type: object
-          additionalProperties: false
-          required: [ mach, c_n_alpha_per_rad, x_cp_in ]
-          description: Linear derivatives against Mach. Optional columns default to zero.
-          properties:
-            mach:
-              $ref: "#/components/schemas/Series"
-            c_n_alpha_per_rad:
-              $ref: "#/components/schemas/Series"
-            x_cp_in:
-              $ref: "#/components/schemas/Series"
-              description: "length, in in: x_cp_m = x_cp_in x 0.0254"
-            c_a:
-              $ref: "#/components/schemas/Series"
-            c_mq:
-              $ref: "#/components/schemas/Series"
-              description: per (q d / V)
-            c_lp:
-              $ref: "#/components/schemas/Series"
-              description: per (p d / 2V)
-            c_l_delta_per_rad:
-              $ref: "#/components/schemas/Series"
-            c_npa:
-              $ref: "#/components/schemas/Series"
-              description: Magnus, per (p d / V) per rad
+          description: "Linear derivatives against Mach (the columns; optional ones default to zero), or `estimate`: the columns and the body-lift tables estimated from `geometry` when the case is read (AeroFromGeometry)."
+          oneOf:
+            - type: object
+              additionalProperties: false
+              required: [ mach, c_n_alpha_per_rad, x_cp_in ]
+              properties:
+                mach:
+                  $ref: "#/components/schemas/Series"
+                c_n_alpha_per_rad:
+                  $ref: "#/components/schemas/Series"
+                x_cp_in:
+                  $ref: "#/components/schemas/Series"
+                  description: "length, in in: x_cp_m = x_cp_in x 0.0254"
+                c_a:
+                  $ref: "#/components/schemas/Series"
+                c_mq:
+                  $ref: "#/components/schemas/Series"
+                  description: per (q d / V)
+                c_lp:
+                  $ref: "#/components/schemas/Series"
+                  description: per (p d / 2V)
+                c_l_delta_per_rad:
+                  $ref: "#/components/schemas/Series"
+                c_npa:
+                  $ref: "#/components/schemas/Series"
+                  description: Magnus, per (p d / V) per rad
+            - $ref: "#/components/schemas/AeroFromGeometryUs"
         nonlinear:
           type: object
           additionalProperties: false
@@ -1667,6 +1669,63 @@ components:
         geometry:
           type: object
           description: body and fin geometry (see /v1/aero/estimate)
+    AeroFromGeometryUs:
+      type: object
+      additionalProperties: false
+      required: [ estimate ]
+      description: |-
+        AeroFromGeometry in US customary units (`"units": "us"`), generated from it with api/units_us.json. AeroFromGeometry: The vehicle's aerodynamics from its `geometry` (required) by the models of
+        /v1/aero/estimate (docs/physics.md §11), computed when the case is read: the same as
+        pasting that result. The estimate fills `c_n_alpha_per_rad`, `x_cp_m`,
+        `c_l_delta_per_rad`, `c_lp` and `c_mq` (giving one of them here is a 422), and, with
+        body lift (`geometry.length_m`), `nonlinear.c_n` and `nonlinear.c_m` about the nose
+        tip; `nonlinear` may then hold only the induced tables. `geometry.reference_diameter_m`
+        must equal the vehicle's.
+      properties:
+        estimate:
+          type: object
+          additionalProperties: false
+          properties:
+            roll_model:
+              type: string
+              enum: [ strip_theory, openrocket_like ]
+              default: strip_theory
+            interference:
+              type: string
+              enum: [ barrowman, slender_body ]
+              default: barrowman
+              description: as /v1/aero/estimate's options.interference
+            x_cg_in:
+              type: number
+              minimum: 0
+              description: "length, in in: x_cg_m = x_cg_in x 0.0254: the c.g. of C_mq; default the mean of the mass table's c.g. (of the generated stack's with `trajectory.generate`)"
+            altitude_ft:
+              type: number
+              minimum: -16404.1994751
+              maximum: 328083.989501
+              default: 0
+              description: "altitude, in altitude_ft: altitude_m = altitude_ft x 0.3048: the altitude of the drag's Reynolds number"
+            nonlinear:
+              type: string
+              enum: [ auto, on, off ]
+              default: auto
+              description: "the body-lift tables; auto: with geometry.length_m"
+            angles_deg:
+              type: array
+              items: { type: number, minimum: 0, maximum: 89 }
+              maxItems: 100
+              description: the tables' angles, from 0, strictly increasing; default 0..30 deg
+        mach:
+          type: array
+          items: { type: number, minimum: 0, maximum: 10 }
+          maxItems: 200
+          description: the grid; default /v1/aero/estimate's
+        c_a:
+          $ref: "#/components/schemas/Series"
+          description: on `mach` (required with it); default the drag estimate with geometry.length_m, else 0
+        c_npa:
+          $ref: "#/components/schemas/Series"
+          description: Magnus, on `mach`; default 0
     FlexStructureUs:
       type: object
       additionalProperties: false
@@ -2283,11 +2342,22 @@ components:
               type: number
               minimum: 0
               description: "length, in in: x_cg_m = x_cg_in x 0.0254: c.g. station for C_mq; without it C_mq is not estimated"
+            altitude_ft:
+              type: number
+              minimum: -16404.1994751
+              maximum: 328083.989501
+              default: 0
+              description: "altitude, in altitude_ft: altitude_m = altitude_ft x 0.3048: the altitude of the drag's Reynolds number (US76), with geometry.length_m"
             roll_model:
               type: string
               enum: [ strip_theory, openrocket_like ]
               default: strip_theory
               description: "strip_theory: the fin's own lift slope in roll forcing and damping (p_ss = V delta int c r dr / int c r^2 dr, the classical result; default, see README \"Roll model\"). openrocket_like: K_T(B) on the forcing and the 2-D section slope in the damping, as OpenRocket and a 6-DOF peer."
+            interference:
+              type: string
+              enum: [ barrowman, slender_body ]
+              default: barrowman
+              description: "fin-body interference on the fins' normal force, tau = R/(s + R). barrowman: K_T(B) = 1 + tau (Barrowman 1967, as OpenRocket). slender_body: K_W(B) + K_B(W) = (1 + tau)^2 of slender-body theory (NACA Report 1307), with the lift carried over onto the body (docs/physics.md §11)"
             nonlinear:
               type: string
               enum: [ auto, on, off ]
@@ -2314,7 +2384,37 @@ components:
           type: number
           minimum: 0
           default: 0
-          description: "length, in in: length_m = length_in x 0.0254: body length, nose tip to base, for body lift; 0: not given"
+          description: "length, in in: length_m = length_in x 0.0254: body length, nose tip to base, for body lift and drag; 0: not given"
+        roughness_in:
+          type: number
+          minimum: 0
+          maximum: 0.393700787402
+          default: 0.00236220472441
+          description: "length, in in: roughness_m = roughness_in x 0.0254: surface roughness height for the skin friction (6e-5: regular paint; OpenRocket's finishes: rough 5e-4, unfinished 1.5e-4, smooth 2e-5, polished 2e-6)"
+        launch_guides:
+          type: array
+          maxItems: 32
+          description: launch lugs and rail buttons, for the drag only (a rail button as the solid lug of its frontal area)
+          items:
+            type: object
+            additionalProperties: false
+            required: [ outer_radius_in, length_in ]
+            properties:
+              outer_radius_in:
+                type: number
+                minimum: 0.0000393700787402
+                maximum: 39.3700787402
+                description: "length, in in: outer_radius_m = outer_radius_in x 0.0254"
+              inner_radius_in:
+                type: number
+                minimum: 0
+                default: 0
+                description: "length, in in: inner_radius_m = inner_radius_in x 0.0254"
+              length_in:
+                type: number
+                minimum: 0
+                description: "length, in in: length_m = length_in x 0.0254"
+              count: { type: integer, minimum: 1, maximum: 64, default: 1 }
         nose:
           type: object
           additionalProperties: false
@@ -2399,6 +2499,17 @@ components:
                 minimum: 0
                 default: 0
                 description: "length, in in: body_diameter_m = body_diameter_in x 0.0254: 0: the reference diameter"
+              thickness_in:
+                type: number
+                minimum: 0
+                maximum: 39.3700787402
+                default: 0
+                description: "length, in in: thickness_m = thickness_in x 0.0254: panel thickness, for the drag (0: no fin pressure drag)"
+              cross_section:
+                type: string
+                enum: [ square, rounded, airfoil ]
+                default: rounded
+                description: edges, for the drag
     ChecksRequestUs:
       type: object
       additionalProperties: false
@@ -3462,6 +3573,11 @@ components:
               enum: [strip_theory, openrocket_like]
               default: strip_theory
               description: 'strip_theory: the fin''s own lift slope in roll forcing and damping (p_ss = V delta int c r dr / int c r^2 dr, the classical result; default, see README "Roll model"). openrocket_like: K_T(B) on the forcing and the 2-D section slope in the damping, as OpenRocket and a 6-DOF peer.'
+            interference:
+              type: string
+              enum: [barrowman, slender_body]
+              default: barrowman
+              description: 'fin-body interference on the fins'' normal force, tau = R/(s + R). barrowman: K_T(B) = 1 + tau (Barrowman 1967, as OpenRocket). slender_body: K_W(B) + K_B(W) = (1 + tau)^2 of slender-body theory (NACA Report 1307), with the lift carried over onto the body (docs/physics.md §11)'
             nonlinear:
               type: string
               enum: [auto, 'on', 'off']
@@ -3553,6 +3669,7 @@ components:
           additionalProperties: false
           properties:
             roll_model: {type: string, enum: [strip_theory, openrocket_like], default: strip_theory}
+            interference: {type: string, enum: [barrowman, slender_body], default: barrowman, description: as /v1/aero/estimate's options.interference}
             x_cg_m: {type: number, minimum: 0, description: 'the c.g. of C_mq; default the mean of the mass table''s c.g. (of the generated stack''s with `trajectory.generate`)'}
             altitude_m: {type: number, minimum: -5000, maximum: 100000, default: 0, description: the altitude of the drag's Reynolds number}
             nonlinear: {type: string, enum: [auto, 'on', 'off'], default: auto, description: 'the body-lift tables; auto: with geometry.length_m'}

@@ -56,8 +56,8 @@ core::RollModel read_roll_model(Reader& o) {
 }
 
 core::Interference read_interference(Reader& o) {
-  return o.string("interference", "slender_body", {"slender_body", "barrowman"}) == "barrowman" ? core::Interference::barrowman
-                                                                                            : core::Interference::slender_body;
+  return o.string("interference", "barrowman", {"barrowman", "slender_body"}) == "slender_body" ? core::Interference::slender_body
+                                                                                             : core::Interference::barrowman;
 }
 
 std::vector<double> read_table_angles(Reader& o) {
@@ -150,7 +150,7 @@ void refine_estimated_pitch_damping(const json& vehicle, core::Vehicle& v) {
   }
   core::EstimateOptions model;
   if (est->value("roll_model", std::string()) == "openrocket_like") model.roll_model = core::RollModel::openrocket_like;
-  if (est->value("interference", std::string()) == "barrowman") model.interference = core::Interference::barrowman;
+  if (est->value("interference", std::string()) == "slender_body") model.interference = core::Interference::slender_body;
   if (!ignored.empty() || !core::validate(g, "").empty()) return;
   core::LinearAero columns = v.aero;
   fill_columns(g, model, mean(v.mass.x_cg_m), columns);

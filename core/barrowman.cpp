@@ -314,9 +314,9 @@ std::vector<std::string> aero_estimate_notes() {
   return {
       "C_Na and x_cp of the body: slender-body theory as in Barrowman, The Practical Calculation of the Aerodynamic "
       "Characteristics of Slender Finned Vehicles (M.S. thesis, 1967): C_Na = 2 (A_aft - A_fore)/A_ref at "
-      "x + (L A_aft - V)/(A_aft - A_fore); Mach independent. Fin-body interference, tau = R/(s + R): slender_body "
-      "(default) K_W(B) + K_B(W) = (1 + tau)^2 of slender-body theory (Pitts, Nielsen and Kaattari, NACA Report 1307), "
-      "the fins' lift with its carry-over onto the body; barrowman K_T(B) = 1 + tau on the fins alone (as OpenRocket).",
+      "x + (L A_aft - V)/(A_aft - A_fore); Mach independent. Fin-body interference, tau = R/(s + R): barrowman "
+      "(default) K_T(B) = 1 + tau on the fins alone (as OpenRocket); slender_body K_W(B) + K_B(W) = (1 + tau)^2 of "
+      "slender-body theory (Pitts, Nielsen and Kaattari, NACA Report 1307), the fins' lift with its carry-over onto the body.",
       "Fin C_Na and centre of pressure: subsonic (M <= 0.9) Barrowman/Diederich with Prandtl-Glauert, at the quarter "
       "of the mean aerodynamic chord; supersonic linear theory with the tip Mach-cone loss (Evvard), exact for a "
       "rectangular wing, from M_s = max(1.2, sqrt(1 + (c_t/2s)^2)); a linear blend between, flagged transonic_blend.",

@@ -13,15 +13,13 @@
 //   x_cp = x + (L A_aft - V) / (A_aft - A_fore), V the component's volume (a cone gives
 //   2/3 L; a tangent ogive of fineness 5, 0.466 L as Barrowman tabulates). Mach independent.
 //   Fin-body interference (EstimateOptions::interference), tau = R / (s + R):
-//   slender_body (default): the fins in the presence of the body K_W(B) and the lift they
-//     carry over onto the body K_B(W) of slender-body theory (W. C. Pitts, J. N. Nielsen and
-//     G. E. Kaattari, NACA Report 1307, 1957): their sum is (1 + tau)^2 (the lift of the
-//     combination, 2 pi s_m^2 (1 - tau^2 + tau^4), less the body's, over the fins alone's),
-//     the carry-over acting at the fins' centre of pressure. It is the component build-up
-//     of missile aerodynamics, and what the Aerobee 150's measured C_Na asks for
-//     (docs/physics.md §11: Barrowman's factor leaves the whole vehicle 23% low subsonic);
-//   barrowman: K_T(B) = 1 + tau on the fins alone, no carry-over (Barrowman 1967, and
-//     OpenRocket, which the OpenRocket comparisons reproduce with it).
+//   barrowman (default): K_T(B) = 1 + tau on the fins alone, no carry-over (Barrowman 1967,
+//     and OpenRocket: the spec's worked example and the OpenRocket comparisons hold with it);
+//   slender_body: the fins in the presence of the body K_W(B) and the lift they carry over
+//     onto the body K_B(W) of slender-body theory (W. C. Pitts, J. N. Nielsen and
+//     G. E. Kaattari, NACA Report 1307, 1957), summed as (1 + tau)^2, the carry-over acting
+//     at the fins' centre of pressure: the component build-up of missile aerodynamics. An
+//     option, not the default: docs/physics.md §11 gives what it does on the Aerobee 150.
 // - Fins: core/barrowman_fins.hpp (subsonic Barrowman/Diederich with Prandtl-Glauert;
 //   supersonic linear theory with the tip Mach-cone loss; a transonic blend between).
 // - Roll (docs/physics.md §11, roll models): strip theory along the fin span. Per strip at
@@ -99,7 +97,7 @@ double fin_body_interference(double tau, Interference model);
 
 struct EstimateOptions {
   RollModel roll_model = RollModel::strip_theory;  // docs/physics.md §11: chosen by evidence
-  Interference interference = Interference::slender_body;  // docs/physics.md §11: chosen by evidence
+  Interference interference = Interference::barrowman;     // docs/physics.md §11
   double x_cg_m = -1.0;                            // < 0: no C_mq
 };
 

@@ -169,11 +169,21 @@ TEST(Barrowman, FinLiftIsContinuousAcrossTheRegimesAndItsCentreMovesAft) {
 }
 
 // Issue 13 / docs/physics.md §10: the Aerobee 150's measured C_Na is 0.30-0.33 /deg
-// subsonic and 0.42 /deg at M 1.5, a ratio of 1.27-1.40 (fins of aspect ratio about 1).
-// The supersonic blend without tip loss gave 2.27. The tip-loss theory gives 1.62 from
-// M 0: linear theory still overestimates low-aspect-ratio fins at low supersonic Mach,
-// and the test bounds it within 0.25 of the measured band.
-TEST(Barrowman, Aerobee150SupersonicRatioAgainstMeasured) {
+// subsonic, 0.42 at M 1.5, 0.26 at M 4 and 0.22 at M 6. The geometry is partly synthesized
+// (examples/aerobee150.json), so the test compares the whole vehicle's C_Na(M) / C_Na(0),
+// which a common geometry error largely cancels from. The bound was fixed before the run
+// (notes of issue 22): the measured ratio band (subsonic 0.30-0.33) widened by the accuracy
+// credited to component build-up methods, +-10% on each C_Na, independent, worst case, so
+// the ratio within [0.9/1.1, 1.1/0.9] of the band. The estimate meets it at M 1.5 and M 4
+// and misses it at M 6 (docs/physics.md §11).
+struct MeasuredRatio {
+  double mach, c_n_alpha_per_deg;
+};
+constexpr double kSubsonicLow = 0.30, kSubsonicHigh = 0.33, kMethodAccuracy = 0.10;
+double ratio_lower(const MeasuredRatio& m) { return m.c_n_alpha_per_deg / kSubsonicHigh * (1 - kMethodAccuracy) / (1 + kMethodAccuracy); }
+double ratio_upper(const MeasuredRatio& m) { return m.c_n_alpha_per_deg / kSubsonicLow * (1 + kMethodAccuracy) / (1 - kMethodAccuracy); }
+
+AeroGeometry aerobee150() {
   AeroGeometry g;  // examples/aerobee150.json, vehicle.geometry
   g.reference_diameter_m = 0.381;
   g.nose = {NoseCone::Shape::ogive, 1.143, 0.0, 0.0};
@@ -185,10 +195,33 @@ TEST(Barrowman, Aerobee150SupersonicRatioAgainstMeasured) {
   f.sweep_m = 0.3048;
   f.root_le_x_m = 6.7056;
   g.fin_sets = {f};
-  const double sub = estimate_aero(g, 0.0).c_n_alpha, m15 = estimate_aero(g, 1.5).c_n_alpha;
-  std::printf("Aerobee 150: C_Na(M 1.5) / C_Na(M 0) = %.3f (measured 1.27-1.40)\n", m15 / sub);
-  EXPECT_LT(m15 / sub, 1.40 + 0.25);
-  EXPECT_GT(m15 / sub, 1.27);
+  return g;
+}
+
+TEST(Barrowman, Aerobee150SupersonicRatioAgainstMeasured) {
+  const AeroGeometry g = aerobee150();
+  for (const Interference model : {Interference::barrowman, Interference::slender_body}) {
+    EstimateOptions o;
+    o.interference = model;
+    const double sub = estimate_aero(g, 0.0, o).c_n_alpha;
+    std::printf("Aerobee 150 (%s): C_Na(M 0) = %.3f /deg (measured 0.30-0.33)\n", to_string(model), units::deg_to_rad(sub));
+    for (const MeasuredRatio m : {MeasuredRatio{1.5, 0.42}, MeasuredRatio{4.0, 0.26}, MeasuredRatio{6.0, 0.22}}) {
+      const double r = estimate_aero(g, m.mach, o).c_n_alpha / sub;
+      std::printf("  C_Na(M %.1f) / C_Na(M 0) = %.3f; measured %.3f-%.3f; bound [%.3f, %.3f]\n", m.mach, r,
+                  m.c_n_alpha_per_deg / kSubsonicHigh, m.c_n_alpha_per_deg / kSubsonicLow, ratio_lower(m), ratio_upper(m));
+      if (model != Interference::barrowman) continue;  // the default is held to the bound
+      EXPECT_LE(r, ratio_upper(m)) << "M " << m.mach;
+      if (m.mach == 6.0) {
+        // The known miss, kept visible rather than re-bounded: linear theory's fin lift falls
+        // as 1/beta and the measured C_Na falls slower; at M 6 the ratio is about 25% under
+        // the band, below the bound. When this fails the estimate meets the bound at M 6:
+        // check it there like the other points, and update docs/physics.md §11.
+        EXPECT_LT(r, ratio_lower(m)) << "M 6 now meets the a-priori bound";
+      } else {
+        EXPECT_GE(r, ratio_lower(m)) << "M " << m.mach;
+      }
+    }
+  }
   // The centre of pressure moves aft with the supersonic loading.
   EXPECT_GT(estimate_aero(g, 1.5).x_cp_m, estimate_aero(g, 0.0).x_cp_m + 0.3);
 }
