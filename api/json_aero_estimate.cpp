@@ -60,6 +60,13 @@ core::Interference read_interference(Reader& o) {
                                                                                              : core::Interference::barrowman;
 }
 
+core::EstimateOptions read_estimate_model(Reader& o) {
+  core::EstimateOptions model;
+  model.roll_model = read_roll_model(o);
+  model.interference = read_interference(o);
+  return model;
+}
+
 std::vector<double> read_table_angles(Reader& o) {
   const std::vector<double> deg = o.numbers("angles_deg", 0, Range::closed(0.0, 89.0), 100);
   if (deg.empty()) return core::default_nonlinear_angles_rad();
@@ -77,9 +84,7 @@ std::vector<double> read_table_angles(Reader& o) {
 bool read_estimated_aero(Reader& a, Reader& vehicle, core::Vehicle& v) {
   const std::size_t before = a.errors().list().size();
   Reader est = a.object("estimate");
-  core::EstimateOptions model;
-  model.roll_model = read_roll_model(est);
-  model.interference = read_interference(est);
+  const core::EstimateOptions model = read_estimate_model(est);
   const std::optional<double> x_cg = est.optional_number("x_cg_m", Range::non_negative());
   const double altitude = est.number("altitude_m", 0.0, Range::closed(-5000.0, 100000.0));
   const std::string mode = est.string("nonlinear", "auto", {"auto", "on", "off"});
@@ -149,8 +154,10 @@ void refine_estimated_pitch_damping(const json& vehicle, core::Vehicle& v) {
     g = read_aero_geometry(gr);
   }
   core::EstimateOptions model;
-  if (est->value("roll_model", std::string()) == "openrocket_like") model.roll_model = core::RollModel::openrocket_like;
-  if (est->value("interference", std::string()) == "slender_body") model.interference = core::Interference::slender_body;
+  {
+    Reader er(*est, "/vehicle/aero/estimate", ignored);
+    model = read_estimate_model(er);
+  }
   if (!ignored.empty() || !core::validate(g, "").empty()) return;
   core::LinearAero columns = v.aero;
   fill_columns(g, model, mean(v.mass.x_cg_m), columns);

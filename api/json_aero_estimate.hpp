@@ -29,6 +29,8 @@ const std::vector<double>& default_estimate_mach();
 core::RollModel read_roll_model(Reader& o);
 // options.interference ("slender_body" | "barrowman").
 core::Interference read_interference(Reader& o);
+// The two model options above, read together (the estimate inside a case).
+core::EstimateOptions read_estimate_model(Reader& o);
 // options.angles_deg of the nonlinear tables (from 0, strictly increasing; default
 // core::default_nonlinear_angles_rad()), in radians.
 std::vector<double> read_table_angles(Reader& o);

@@ -12,7 +12,11 @@ for target in build/fuzz/fuzz/fuzz_*; do
   corpus="build/fuzz/corpus/$name"
   mkdir -p "$corpus"
   cp -n fuzz/corpus/*.json examples/*.json "$corpus"/ 2>/dev/null || true
-  cp -n fuzz/corpus/"$name"/* "$corpus"/ 2>/dev/null || true  # a target's own seeds (designs, motor files)
+  # A target's own seeds and dictionary: fuzz/corpus/<target>/ and fuzz/<target>.dict.
+  [[ -d "fuzz/corpus/$name" ]] && cp -n "fuzz/corpus/$name"/* "$corpus"/ 2>/dev/null || true
+  dict=()
+  [[ -f "fuzz/$name.dict" ]] && dict=(-dict="fuzz/$name.dict")
   echo "fuzz: $name for ${seconds}s"
-  "$target" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 "$corpus" 2>&1 | tail -n 12
+  "$target" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
+    "${dict[@]}" "$corpus" 2>&1 | tail -n 12
 done

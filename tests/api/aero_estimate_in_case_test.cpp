@@ -93,11 +93,20 @@ TEST(AeroEstimateInCase, TheGeneratedStacksCgSetsPitchDamping) {
   double mean = 0;
   for (const auto& x : x_cg) mean += x.get<double>();
   mean /= static_cast<double>(x_cg.size());
-  json given = defaulted;
-  given["vehicle"]["aero"]["estimate"]["x_cg_m"] = mean;
-  json a = run_json("resonance", defaulted, 200), b = run_json("resonance", given, 200);
-  a.erase("provenance"), b.erase("provenance");
-  EXPECT_EQ(a, b);
+  for (const char* interference : {"barrowman", "slender_body"}) {
+    SCOPED_TRACE(interference);
+    json model = defaulted;
+    model["vehicle"]["aero"]["estimate"]["interference"] = interference;
+    json given = model;
+    given["vehicle"]["aero"]["estimate"]["x_cg_m"] = mean;
+    json a = run_json("resonance", model, 200), b = run_json("resonance", given, 200);
+    a.erase("provenance"), b.erase("provenance");
+    EXPECT_EQ(a, b);
+  }
+  // The option reaches the columns: the carry-over raises C_Na.
+  json slender = defaulted;
+  slender["vehicle"]["aero"]["estimate"]["interference"] = "slender_body";
+  EXPECT_NE(run_json("resonance", slender, 200).at("points"), run_json("resonance", defaulted, 200).at("points"));
 }
 
 TEST(AeroEstimateInCase, OneSourcePerColumnAndTable) {
