@@ -1,6 +1,8 @@
 // libFuzzer target for the import request path (api/import_openrocket.hpp, the facade the
 // HTTP route and `rollres import` call): the input is a design, optionally followed by the
-// line "--motor--" and a motor file; its first byte picks the options. Every input must give
+// line "--motor--" and a motor file; its first byte picks the options (bits 0-1 the
+// trajectory, 2-3 the stages attached, 4 the roll model: the seeds of fuzz/corpus/fuzz_import
+// use '@' auto, 'A' flight_data, 'B' generate, so that they stay text). Every input must give
 // a 200 whose body is JSON, or a 4xx problem; a 5xx (an unexpected exception) is a bug.
 #include <cstddef>
 #include <cstdint>
