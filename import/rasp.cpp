@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "core/format.hpp"
@@ -138,7 +139,7 @@ RaspMotor read_rasp(std::string_view text, const RaspLimits& limits) {
 
 std::string write_rasp(const RaspMotor& m) {
   std::ostringstream out;
-  out.precision(10);
+  out.precision(std::numeric_limits<double>::max_digits10);  // round trip: read_rasp gives the same doubles
   out << "; written by rollres\n"
       << (m.designation.empty() ? "motor" : m.designation) << ' ' << m.diameter_m * 1000.0 << ' ' << m.length_m * 1000.0 << ' '
       << (m.delays.empty() ? "P" : m.delays) << ' ' << m.propellant_kg << ' ' << m.total_kg << ' '

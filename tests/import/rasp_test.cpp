@@ -35,6 +35,14 @@ TEST(Rasp, KlimaC6MatchesItsClassification) {
   EXPECT_DOUBLE_EQ(again.total_kg, m.total_kg);
 }
 
+// Found by fuzz_eng: times of 17 significant digits came back different (10 were written).
+TEST(Rasp, WrittenBackItReadsToTheSameDoubles) {
+  const RaspMotor m = read_rasp("A8 18 70 3 0.003 0.016 Estes\n0.05 2\n0.3555555555555555 10\n0.7 0\n");
+  const RaspMotor again = read_rasp(write_rasp(m));
+  EXPECT_EQ(again.time_s, m.time_s);
+  EXPECT_EQ(again.thrust_n, m.thrust_n);
+}
+
 TEST(Rasp, SeveralMotorsReadTheFirstAndCountTheRest) {
   const std::string one = "A8 18 70 3 0.003 0.016 Estes\n0.1 10\n0.5 0\n";
   const RaspMotor m = read_rasp("; two motors\r\n" + one + "; the next\n" + one);
