@@ -2,6 +2,8 @@
 // /v1/aero/estimate's result (a second method: the pasted columns and tables give identical
 // analysis results), every case analysis runs on it including the nonlinear paths, the
 // generated stack's c.g. sets C_mq, and the rules that keep it one source are 422s.
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -137,6 +139,25 @@ TEST(AeroEstimateInCase, OneSourcePerColumnAndTable) {
   json induced = c;
   induced["vehicle"]["nonlinear"] = {{"c_li", {{"angle_deg", {0, 10}}, {"mach", {0, 1}}, {"values", {{0, 0}, {0.01, 0.01}}}}}};
   run_json("motion", induced, 200);
+}
+
+// A broken geometry is reported once, whichever reader finds it (the estimate in the case, and
+// any other reader of vehicle/geometry): a field the reader refuses, and a rule of the whole
+// geometry (core::validate).
+TEST(AeroEstimateInCase, ABadGeometryIsReportedOnce) {
+  const json c = with_estimate(imported_case("A_simple_model_rocket.ork"), 0.25);
+  auto expect_once = [](const json& request, const std::string& pointer) {
+    const json p = run_json("motion", request, 422);
+    const std::vector<std::string> all = testing::pointers(p);
+    EXPECT_EQ(std::count(all.begin(), all.end(), pointer), 1) << p.dump().substr(0, 800);
+    EXPECT_EQ(all.size(), 1u) << p.dump().substr(0, 800);
+  };
+  json bad_field = c;
+  bad_field["vehicle"]["geometry"]["fins"][0]["span_m"] = -0.01;
+  expect_once(bad_field, "/vehicle/geometry/fins/0/span_m");
+  json bad_rule = c;
+  bad_rule["vehicle"]["geometry"]["length_m"] = 0.01;  // shorter than the nose
+  expect_once(bad_rule, "/vehicle/geometry/length_m");
 }
 
 }  // namespace
