@@ -3019,8 +3019,9 @@ components:
         pasting that result. The estimate fills `c_n_alpha_per_rad`, `x_cp_m`,
         `c_l_delta_per_rad`, `c_lp` and `c_mq` (giving one of them here is a 422), and, with
         body lift (`geometry.length_m`), `nonlinear.c_n` and `nonlinear.c_m` about the nose
-        tip; `nonlinear` may then hold only the induced tables. `geometry.reference_diameter_m`
-        must equal the vehicle's.
+        tip; `nonlinear` may then hold only the induced tables. With `estimate.induced_roll`,
+        `nonlinear.c_li` in the seed's shape. `geometry.reference_diameter_m` must equal the
+        vehicle's.
       properties:
         estimate:
           type: object
@@ -3055,6 +3056,9 @@ components:
               items: { type: number, minimum: 0, maximum: 89 }
               maxItems: 100
               description: the tables' angles, from 0, strictly increasing; default 0..30 deg
+            induced_roll:
+              $ref: "#/components/schemas/InducedRollShape"
+              description: fills nonlinear.c_li (then not given in nonlinear)
         mach:
           type: array
           items: { type: number, minimum: 0, maximum: 10 }
@@ -3708,6 +3712,8 @@ components:
               items: { type: number, minimum: 0, maximum: 89 }
               maxItems: 100
               description: angles of the nonlinear tables, from 0, strictly increasing; default 0,1,2,3,4,5,6,8,10,12,15,20,25,30
+            induced_roll:
+              $ref: "#/components/schemas/InducedRollShape"
       required: [ units ]
     AeroGeometryUs:
       type: object
@@ -5020,6 +5026,15 @@ components:
               items: {type: number, minimum: 0, maximum: 89}
               maxItems: 100
               description: 'angles of the nonlinear tables, from 0, strictly increasing; default 0,1,2,3,4,5,6,8,10,12,15,20,25,30'
+            induced_roll: {$ref: '#/components/schemas/InducedRollShape'}
+    InducedRollShape:
+      type: object
+      additionalProperties: false
+      required: [alpha_star_deg, c_li_peak]
+      description: 'The seed''s induced-roll shape from its two vortex parameters, not an estimate from geometry (docs/physics.md §2 and §11): nonlinear.c_li = 4 c_li_peak (a/a*)(1 - a/a*), the coefficient of sin(N phi_a); zero at 0 and at alpha*, c_li_peak at alpha*/2, negative beyond alpha*; the same at every Mach. Tabulated on the tables'' angles (angles_deg) with alpha*/2 and alpha* added.'
+      properties:
+        alpha_star_deg: {type: number, minimum: 0.1, maximum: 89, description: 'alpha*, the angle at which the induced roll changes sign (where the gamma family''s curves meet, docs/physics.md §4)'}
+        c_li_peak: {type: number, minimum: -1, maximum: 1, description: 'C_lI at alpha*/2'}
     AeroGeometry:
       type: object
       additionalProperties: false
@@ -5093,8 +5108,9 @@ components:
         pasting that result. The estimate fills `c_n_alpha_per_rad`, `x_cp_m`,
         `c_l_delta_per_rad`, `c_lp` and `c_mq` (giving one of them here is a 422), and, with
         body lift (`geometry.length_m`), `nonlinear.c_n` and `nonlinear.c_m` about the nose
-        tip; `nonlinear` may then hold only the induced tables. `geometry.reference_diameter_m`
-        must equal the vehicle's.
+        tip; `nonlinear` may then hold only the induced tables. With `estimate.induced_roll`,
+        `nonlinear.c_li` in the seed's shape. `geometry.reference_diameter_m` must equal the
+        vehicle's.
       properties:
         estimate:
           type: object
@@ -5110,6 +5126,7 @@ components:
               items: {type: number, minimum: 0, maximum: 89}
               maxItems: 100
               description: 'the tables'' angles, from 0, strictly increasing; default 0..30 deg'
+            induced_roll: {$ref: '#/components/schemas/InducedRollShape', description: 'fills nonlinear.c_li (then not given in nonlinear)'}
         mach: {type: array, items: {type: number, minimum: 0, maximum: 10}, maxItems: 200, description: 'the grid; default /v1/aero/estimate''s'}
         c_a: {$ref: '#/components/schemas/Series', description: 'on `mach` (required with it); default the drag estimate with geometry.length_m, else 0'}
         c_npa: {$ref: '#/components/schemas/Series', description: 'Magnus, on `mach`; default 0'}
@@ -5150,7 +5167,7 @@ components:
                     x_cp_m: {type: number}
                     cp_fraction_of_mac: {type: number, description: 'fins: (x_cp - x_MAC,LE) / MAC'}
         aero: {type: object, description: 'columns of vehicle.aero: mach, c_n_alpha_per_rad, x_cp_m, c_l_delta_per_rad, c_lp (and c_mq with x_cg_m, c_a with geometry.length_m)'}
-        nonlinear: {type: object, description: 'vehicle.nonlinear form: moment_reference_x_m (0, the nose tip), c_n and c_m tables {angle_deg, mach, values}'}
+        nonlinear: {type: object, description: 'vehicle.nonlinear form: moment_reference_x_m (0, the nose tip), c_n and c_m tables {angle_deg, mach, values} (with body lift), c_li (with options.induced_roll)'}
         body_planform: {type: object, properties: {area_m2: {type: number}, centroid_x_m: {type: number}}}
         warnings: {type: array, items: {type: string}}
         validity:

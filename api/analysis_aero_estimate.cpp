@@ -1,6 +1,7 @@
 // POST /v1/aero/estimate: Barrowman C_Na and x_cp, strip-theory C_ld and C_lp, a
 // quasi-steady C_mq, across Mach (core/barrowman.hpp gives the sources and the validity).
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "api/analysis.hpp"
@@ -24,6 +25,7 @@ struct Parsed {
   bool nonlinear = false;             // tables requested (or defaulted on with length_m)
   std::vector<double> angles_rad;     // of the tables
   double altitude_m = 0;              // of the drag's Reynolds number
+  std::optional<core::InducedRollShape> induced;  // options.induced_roll
   json options_echo;
   std::string geometry_pointer = "/geometry";
 };
@@ -90,6 +92,15 @@ Parsed parse(const json& request) {
     p.altitude_m = o.number("altitude_m", 0.0, Range::closed(-5000.0, 100000.0));
     p.options_echo["altitude_m"] = p.altitude_m;
     read_nonlinear_options(o, p, errors);
+    p.induced = read_induced_roll(o);
+    if (p.induced) {
+      p.options_echo["induced_roll"] = {{"alpha_star_deg", units::rad_to_deg(p.induced->alpha_star_rad)}, {"c_li_peak", p.induced->peak}};
+      if (!p.options_echo.contains("angles_deg")) {
+        json a = json::array();
+        for (double r : p.angles_rad) a.push_back(units::rad_to_deg(r));
+        p.options_echo["angles_deg"] = std::move(a);
+      }
+    }
     root.finish();
     if (errors.empty())
       for (const auto& i : core::validate(p.geometry, p.geometry_pointer)) errors.add(i.pointer, i.detail);
@@ -157,14 +168,23 @@ class AeroEstimateAnalysis final : public Analysis {
     out["estimates"] = std::move(estimates);
     out["aero"] = std::move(aero);  // columns in the wire form of vehicle.aero
     json warnings = json::array();
+    core::NonlinearAero nl;
     if (p.nonlinear) {
       const core::BodyPlanform body = core::body_planform(p.geometry);
-      out["nonlinear"] = nonlinear_to_json(core::estimate_nonlinear(p.geometry, p.mach, p.angles_rad, p.options));
+      nl = core::estimate_nonlinear(p.geometry, p.mach, p.angles_rad, p.options);
       out["body_planform"] = {{"area_m2", body.area_m2}, {"centroid_x_m", body.centroid_x_m}};
     } else {
       warnings.push_back(p.geometry_pointer + "/length_m not given: no nonlinear C_N / C_m tables and no drag c_a (body lift and skin friction need the body length)");
     }
-    warnings.push_back("induced aerodynamics (C_lI and the other induced tables) are not estimated from geometry: absent");
+    if (p.induced) {
+      nl.c_li = core::induced_roll_table(*p.induced, p.mach, p.angles_rad);
+      warnings.push_back("induced roll c_li is the seed's shape from options.induced_roll (4 c_li_peak (a/a*)(1 - a/a*)), not an "
+                         "estimate from geometry; the other induced tables are absent");
+    } else {
+      warnings.push_back("induced aerodynamics (C_lI and the other induced tables) are not estimated from geometry: absent "
+                         "(options.induced_roll gives c_li in the seed's shape from its vortex parameters)");
+    }
+    if (nl.any_present()) out["nonlinear"] = nonlinear_to_json(nl);
     out["validity"] = {{"subsonic_max_mach", core::kSubsonicLimitMach},
                        {"supersonic_min_mach", core::supersonic_from_mach(p.geometry)}};
     out["notes"] = core::aero_estimate_notes();

@@ -67,6 +67,17 @@ core::EstimateOptions read_estimate_model(Reader& o) {
   return model;
 }
 
+std::optional<core::InducedRollShape> read_induced_roll(Reader& o) {
+  if (!o.has("induced_roll")) return std::nullopt;
+  Reader r = o.object("induced_roll");
+  if (!r.ok()) return std::nullopt;
+  core::InducedRollShape s;
+  s.alpha_star_rad = units::deg_to_rad(r.number("alpha_star_deg", Range::closed(0.1, 89.0)));
+  s.peak = r.number("c_li_peak", Range::closed(-1.0, 1.0));
+  r.finish();
+  return s;
+}
+
 std::vector<double> read_table_angles(Reader& o) {
   const std::vector<double> deg = o.numbers("angles_deg", 0, Range::closed(0.0, 89.0), 100);
   if (deg.empty()) return core::default_nonlinear_angles_rad();
@@ -89,6 +100,7 @@ bool read_estimated_aero(Reader& a, Reader& vehicle, core::Vehicle& v) {
   const double altitude = est.number("altitude_m", 0.0, Range::closed(-5000.0, 100000.0));
   const std::string mode = est.string("nonlinear", "auto", {"auto", "on", "off"});
   const std::vector<double> angles = read_table_angles(est);
+  const std::optional<core::InducedRollShape> induced = read_induced_roll(est);
   est.finish();
   v.aero.mach = a.has("mach") ? a.numbers("mach", 1, Range::closed(0.0, 10.0), 200) : default_estimate_mach();
   for (const char* key : kEstimated)
@@ -126,20 +138,32 @@ bool read_estimated_aero(Reader& a, Reader& vehicle, core::Vehicle& v) {
     v.nonlinear.c_m = nl.c_m;
     v.nonlinear.moment_reference_x_m = nl.moment_reference_x_m;
   }
-  return tables;
+  if (induced) v.nonlinear.c_li = core::induced_roll_table(*induced, v.aero.mach, angles);
+  return tables || induced.has_value();
 }
 
 void merge_nonlinear(const core::NonlinearAero& user, Reader& nl, core::Vehicle& v) {
-  for (const char* key : {"c_n", "c_m"})
-    if (nl.has(key)) nl.errors().add(nl.child(key), "is estimated from vehicle/geometry (aero/estimate/nonlinear); remove it, or set that to \"off\"");
-  if (nl.has("moment_reference_x_m") && user.moment_reference_x_m != 0.0)
-    nl.errors().add(nl.child("moment_reference_x_m"), "is 0, the nose tip, for the estimated c_m");
+  const bool estimated_c_m = v.nonlinear.c_m.present();
+  if (estimated_c_m) {
+    for (const char* key : {"c_n", "c_m"})
+      if (nl.has(key)) nl.errors().add(nl.child(key), "is estimated from vehicle/geometry (aero/estimate/nonlinear); remove it, or set that to \"off\"");
+    if (nl.has("moment_reference_x_m") && user.moment_reference_x_m != 0.0)
+      nl.errors().add(nl.child("moment_reference_x_m"), "is 0, the nose tip, for the estimated c_m");
+  } else {
+    v.nonlinear.c_n = user.c_n;
+    v.nonlinear.c_m = user.c_m;
+    v.nonlinear.moment_reference_x_m = user.moment_reference_x_m;
+  }
+  if (v.nonlinear.c_li.present()) {
+    if (nl.has("c_li")) nl.errors().add(nl.child("c_li"), "is estimated from aero/estimate/induced_roll; remove one of them");
+  } else {
+    v.nonlinear.c_li = user.c_li;
+  }
   v.nonlinear.c_xi = user.c_xi;
   v.nonlinear.c_ni = user.c_ni;
   v.nonlinear.c_yi = user.c_yi;
   v.nonlinear.c_mi = user.c_mi;
   v.nonlinear.c_nyi = user.c_nyi;
-  v.nonlinear.c_li = user.c_li;
 }
 
 void refine_estimated_pitch_damping(const json& vehicle, core::Vehicle& v) {

@@ -310,6 +310,27 @@ NonlinearAero estimate_nonlinear(const AeroGeometry& g, const std::vector<double
   return nl;
 }
 
+double induced_roll(const InducedRollShape& s, double alpha_rad) {
+  const double u = alpha_rad / s.alpha_star_rad;
+  return 4.0 * s.peak * u * (1.0 - u);
+}
+
+CoefficientTable induced_roll_table(const InducedRollShape& s, const std::vector<double>& mach,
+                                    const std::vector<double>& angle_rad) {
+  CoefficientTable t;
+  t.mach = mach;
+  t.angle_rad = angle_rad;
+  const double top = angle_rad.empty() ? 0.0 : angle_rad.back();
+  for (double knot : {0.5 * s.alpha_star_rad, s.alpha_star_rad}) {
+    const bool near = std::any_of(angle_rad.begin(), angle_rad.end(),
+                                  [&](double a) { return std::fabs(a - knot) <= 1e-12 * s.alpha_star_rad; });
+    if (!near && knot < top) t.angle_rad.push_back(knot);
+  }
+  std::sort(t.angle_rad.begin(), t.angle_rad.end());
+  for (double a : t.angle_rad) t.values.insert(t.values.end(), mach.size(), induced_roll(s, a));
+  return t;
+}
+
 std::vector<std::string> aero_estimate_notes() {
   return {
       "C_Na and x_cp of the body: slender-body theory as in Barrowman, The Practical Calculation of the Aerodynamic "

@@ -153,6 +153,19 @@ NonlinearAero estimate_nonlinear(const AeroGeometry& g, const std::vector<double
 // The default angles of those tables: 0..30 deg.
 std::vector<double> default_nonlinear_angles_rad();
 
+// The seed's induced-roll shape (docs/physics.md §2 and §11), C_lI(alpha_T, M) sin(N phi_a), from
+// its two vortex parameters, not from geometry: C_lI = 4 peak (a/a*)(1 - a/a*), zero at 0 and at
+// alpha* (where the fin-vortex roll changes sign, the seed's alpha*), the peak at a*/2, negative
+// beyond alpha*; no Mach dependence. Tabulated on angle_rad (from 0, increasing) with alpha*/2
+// and alpha* added as knots, so that the table's linear interpolation keeps the zero and the peak.
+struct InducedRollShape {
+  double alpha_star_rad = 0;  // > 0
+  double peak = 0;            // C_lI at alpha*/2, either sign
+};
+double induced_roll(const InducedRollShape& s, double alpha_rad);
+CoefficientTable induced_roll_table(const InducedRollShape& s, const std::vector<double>& mach,
+                                    const std::vector<double>& angle_rad);
+
 // The sources and validity statements, one sentence each (for results).
 std::vector<std::string> aero_estimate_notes();
 
