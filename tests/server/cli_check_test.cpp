@@ -36,6 +36,7 @@ int check(const std::vector<std::string>& words) {
     else if (words[i] == "--output") o.output = words[++i];
     else if (words[i] == "--quiet") o.quiet = true;
     else if (words[i] == "--server") o.server = words[++i];
+    else if (words[i] == "--token-file") o.token_file = words[++i];
     else o.design = words[i];
   }
   return run_check(o);
