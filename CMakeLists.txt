@@ -27,6 +27,9 @@ find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+if(ROLLRES_SERVER)
+  find_package(spdlog REQUIRED)  # the server's JSON-lines logs (server/log.cpp)
+endif()
 pkg_check_modules(RSVG REQUIRED IMPORTED_TARGET librsvg-2.0 cairo-pdf)  # PNG and PDF plots
 pkg_check_modules(LIBPQ REQUIRED IMPORTED_TARGET libpq)  # the PostgreSQL job store
 
@@ -122,7 +125,7 @@ add_custom_command(OUTPUT ${ROLLRES_UI_CPP}
   COMMENT "Embedding the /ui page" VERBATIM)
 add_library(rollres_server STATIC ${ROLLRES_SERVER_SRC} ${ROLLRES_OPENAPI_CPP} ${ROLLRES_UI_CPP})
 target_link_libraries(rollres_server PUBLIC rollres_api PRIVATE PkgConfig::HTTPLIB SQLite::SQLite3 PkgConfig::LIBPQ
-  nlohmann_json::nlohmann_json Threads::Threads)
+  nlohmann_json::nlohmann_json Threads::Threads spdlog::spdlog)
 target_compile_options(rollres_server PRIVATE ${ROLLRES_WARNINGS})
 
 find_package(CLI11 2.1 REQUIRED)

@@ -48,6 +48,31 @@ info:
     ms and return the sum of k^2 for k up to the shard index (shard K, if given, fails).
     It is not listed here and not registered by default.
 
+    Hardening (what every request meets before its analysis; docs/service.md). Every reply
+    carries `X-Request-Id` (the client's, when it is 1 to 128 visible ASCII characters,
+    else a new one) and every problem its `request_id`; an internal error is a 500 whose
+    detail is only that id, and the server log explains it under the same id. A body must
+    be valid UTF-8 JSON: an invalid byte is a 400 naming its offset and the pointer of the
+    string it sits in. Headers must be UTF-8 text without control characters, and the path
+    valid UTF-8 once percent-decoded (400, `bad-request`, naming the `header`). The
+    request head is at most `--max-header-bytes` (16384) with at most `--max-headers`
+    (100) fields, else 431; a request target over 8192 bytes is a 414; an invalid
+    Content-Length or a Transfer-Encoding other than `chunked` is an immediate 400; a POST
+    without a length is a 411. `--max-body-bytes` bounds the body after decoding
+    (`Content-Encoding` gzip, deflate or br; chunked or not), counted while it is read: a
+    bomb is cut at the limit with a 413. The head must arrive within
+    `--header-timeout-s` (10 s) and the body within `--body-timeout-s` (60 s), else 408;
+    an idle keep-alive connection closes after `--keep-alive-timeout-s` (5 s) and carries
+    at most `--keep-alive-max` (1000) requests. Past `--max-connections` (512) open
+    connections, or `--sync-queue-limit` analysis requests waiting on a worker (default 4
+    per worker), the answer is a fast 503 `busy` with `Retry-After`. Validation and the
+    computation of every analysis run on the worker pool, never on a connection thread,
+    and stop at the synchronous wall limit.
+
+    Authentication is optional: with `--auth-token-file` (one bearer token a line), every
+    `/v1/*` route and `/metrics` need `Authorization: Bearer <token>` (401 with
+    `WWW-Authenticate` otherwise); `/livez`, `/readyz`, `/openapi.yaml` and `/ui` stay open.
+
     Units: SI by default. A case may be written in US customary units instead
     (`"units": "us"`: lengths in inches, masses in lbm, forces in lbf, inertias in slug ft^2,
     pressures in psf, altitudes, downrange and rail length in ft, speeds in ft/s); each
@@ -63,9 +88,10 @@ info:
     identifier: Apache-2.0
 servers:
   - url: http://127.0.0.1:8080
-# Authentication: none. Every operation is open to whoever reaches the port (the server
-# listens on 127.0.0.1 unless --host says otherwise).
-security: []
+# A bearer token when the server runs with --auth-token-file; none otherwise.
+security:
+  - bearerAuth: []
+  - {}
 tags:
   - name: analyses
     description: 'One request, one complete case, one analysis: synchronous, or a job with `Prefer: respond-async`.'
@@ -212,6 +238,7 @@ paths:
         is refined around the minimizing time, and is flagged `fragile_tolerance` when it rests
         on fewer than 3 samples or on one side of a jump. When no valid time holds an offset the
         status is `no_offset_holds_anywhere`, with lock_in_margin.
+        A cancelled job's shard has `status: cancelled` and no tolerance.
 
         The window runs from the nominal resonance crossing (the quasi-steady spin of the
         symmetric vehicle first reaching p_res, or with `crossing_from: motion` its spin in a
@@ -603,9 +630,10 @@ paths:
 
         Errors: 413 for a design over 16 MiB, or whose rocket.ork expands beyond 64 MiB;
         422 `invalid-upload` naming the part (`/design`, `/motor`) for a file that is not
-        a readable design (not a zip, no rocket.ork, XML that does not parse, no nose cone,
-        neither flight data nor a motor) or motor (the sentence names the line and the rule;
-        1 MiB, 10,000 points); 422 naming `/options/<parameter>` for a bad option; 415 for
+        a readable design (not a zip, no rocket.ork, XML that is not UTF-8 (the byte is
+        named) or does not parse, no nose cone, neither flight data nor a motor) or motor (not UTF-8:
+        the byte is named; else the sentence names the line and the rule; 1 MiB, 10,000 points); 422 naming
+        `/options/<parameter>` for a bad option; 415 for
         another body type. Same as the analyses: `rollres import openrocket FILE.ork
         [--motor FILE.eng]` on the command line.
       operationId: importOpenRocket
@@ -802,6 +830,7 @@ paths:
       tags: [operations]
       summary: The process is alive
       operationId: livez
+      security: []
       responses:
         '200':
           description: alive
@@ -814,6 +843,7 @@ paths:
       summary: The service takes work
       description: 503 until the job store is open and the workers run, while the job store cannot be reached or written, and from the start of the drain after SIGTERM.
       operationId: readyz
+      security: []
       responses:
         '200':
           description: ready
@@ -843,6 +873,7 @@ paths:
       tags: [operations]
       summary: This document (embedded in the binary at build time)
       operationId: openapi
+      security: []
       responses:
         '200':
           description: OpenAPI 3.1
@@ -854,6 +885,7 @@ paths:
       tags: [operations]
       summary: The browser page
       operationId: ui
+      security: []
       responses:
         '200':
           description: One self-contained HTML document.
@@ -861,6 +893,11 @@ paths:
             text/html:
               schema: {type: string}
 components:
+  securitySchemes:
+    bearerAuth:
+      type: http
+      scheme: bearer
+      description: One of the tokens in the server's --auth-token-file (ROLLRES_AUTH_TOKEN_FILE), when it has one.
   # ---- BEGIN request examples: generated by tools/openapi/examples.mjs --write from examples/*.json; do not edit
   examples:
     aerobee150:
@@ -2856,8 +2893,8 @@ components:
       name: Idempotency-Key
       in: header
       required: false
-      description: The same key and body return the same job; the same key with another body is a 422.
-      schema: {type: string, maxLength: 200}
+      description: The same key and body return the same job; the same key with another body is a 422. 1 to 200 visible ASCII characters (else a 400).
+      schema: {type: string, minLength: 1, maxLength: 200, pattern: '^[!-~]+$'}
   responses:
     Result:
       description: The analysis result, with provenance.
@@ -4045,13 +4082,17 @@ components:
         title: {type: string}
         status: {type: integer}
         detail: {type: string}
+        request_id: {type: string, description: 'the X-Request-Id of the request, under which the server log explains a 500'}
         errors:
           type: array
           items:
             type: object
-            required: [pointer, detail]
+            required: [detail]
+            description: one offending place, named by `pointer` (in the body), `header` or `parameter` (in the query or path)
             properties:
-              pointer: {type: string, description: JSON Pointer into the request}
+              pointer: {type: string, description: JSON Pointer into the request body}
+              header: {type: string, description: the name of the offending header}
+              parameter: {type: string, description: the name of the offending query or path parameter}
               detail: {type: string}
     Provenance:
       type: object
@@ -4372,7 +4413,7 @@ components:
       type: object
       required: [status, message, tolerance, criterion, crossing, window, intersections, history, provenance]
       properties:
-        status: {type: string, enum: [ok, no_resonance, no_offset_holds_anywhere], description: '`no_offset_holds_anywhere`: no valid time in the window holds an offset; lock_in_margin says how close it came'}
+        status: {type: string, enum: [ok, no_resonance, no_offset_holds_anywhere, cancelled], description: '`no_offset_holds_anywhere`: no valid time in the window holds an offset; lock_in_margin says how close it came. `cancelled`: the job was cancelled during the run; no tolerance from the partial history'}
         message: {type: string}
         dcg_form:
           type: object

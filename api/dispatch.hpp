@@ -61,14 +61,17 @@ Reply combine(const Plan& plan, const std::vector<std::string>& shard_results, F
 // Renders an already-combined JSON result in another format (CSV, SVG, PNG, PDF).
 Reply render(std::string_view analysis, const std::string& result_json, Format format);
 
-// plan + all shards + combine, in the units the request asked for; errors become
-// problem+json replies, never exceptions.
-Reply run(std::string_view analysis, std::string_view body, Format format, const RunContext& ctx = {});
-
 // US customary units (api/units_us.hpp, docs/service.md "Units"). A case may be written in
 // either system ("units": "us" converts it to SI in plan(), and errors point at the fields
 // as spelled); results are computed and stored in SI and converted on the way out.
 enum class Units { si, us };
+
+// plan + all shards + combine, in `units` when given (an Accept-Units header), else in the
+// units the request asked for; errors become problem+json replies, never exceptions (an
+// internal error is a 500 whose detail names the exception).
+Reply run(std::string_view analysis, std::string_view body, Format format, const RunContext& ctx = {},
+          std::optional<Units> units = std::nullopt);
+
 // An Accept-Units header: "si" or "us" (any case); nullopt when empty. Throws
 // ApiError(not_acceptable) for anything else.
 std::optional<Units> parse_accept_units(std::string_view value);

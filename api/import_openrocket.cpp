@@ -13,6 +13,7 @@
 #include "api/import_openrocket_parts.hpp"
 #include "api/json_aero_geometry.hpp"
 #include "api/sha256.hpp"
+#include "api/utf8.hpp"
 #include "core/barrowman.hpp"
 #include "core/format.hpp"
 #include "core/units.hpp"
@@ -340,6 +341,21 @@ json vehicle_json(const Design& d, const Phase& p, const importer::StackGeometry
   return v;
 }
 
+// The design's XML and the motor file are checked with the service's one UTF-8 rule
+// (api/utf8.hpp) before they are parsed: names in the result come from them, and the JSON
+// writer refuses invalid text.
+void require_utf8(std::string_view text, const char* pointer, const char* what, const char* writer) {
+  if (const auto at = first_invalid_utf8(text))
+    reject(ErrorCode::invalid_upload, pointer,
+           "byte " + std::to_string(*at) + " of " + what + " is not valid UTF-8; " + writer + " in UTF-8 (or ASCII)");
+}
+
+Design read_design(const ImportInput& in) {
+  const std::string xml = importer::ork_xml(in.design);
+  require_utf8(xml, "/design", "the design's XML", "OpenRocket writes its designs");
+  return importer::parse_design(xml);
+}
+
 // The case from the simulation's flight data.
 json flight_data_result(const ImportInput& in, const Design& d, const Simulation& sim, std::size_t attached,
                         const ImportOptions& o, Warnings& w) {
@@ -377,6 +393,7 @@ json generated_result(const ImportInput& in, const Design& d, const Simulation* 
                       const ImportOptions& o, Warnings& w) {
   if (in.motor.empty())
     reject(ErrorCode::invalid_upload, "/motor", "options.trajectory=generate needs a RASP motor file (the part `motor`)");
+  require_utf8(in.motor, "/motor", "the motor file", "RASP motor files are written");
   const importer::RaspMotor motor = importer::read_rasp(in.motor);
   if (motor.more_motors > 0)
     w.add("motor_file_has_more", "the motor file holds " + std::to_string(motor.more_motors + 1) + " motors: the first, " +
@@ -406,7 +423,7 @@ const Simulation* conditions_of(const Design& d, const ImportOptions& o) {
 }
 
 json build_result(const ImportInput& in, const ImportOptions& o) {
-  Design d = importer::read_ork(in.design);
+  Design d = read_design(in);
   check_options(o, d);
   Warnings w;
   for (const auto& x : d.warnings) w.add(x.code, x.message);
@@ -443,10 +460,14 @@ json provenance(const ImportInput& in, const ImportOptions& o, const json& warni
           {"analysis", "import/openrocket"},
           {"request_sha256", sha256_hex(identity)},
           {"design_sha256", sha256_hex(in.design)},
-          {"design_file", in.design_name},
+          {"design_file", printable(in.design_name, 255)},
           {"options", opts},
           {"warnings", w},
           {"partial", false}};
+}
+
+Reply internal_error(const std::exception& e) {
+  return {500, "application/problem+json", problem_json(ErrorCode::internal, std::string("the import failed: ") + e.what())};
 }
 
 }  // namespace
@@ -461,8 +482,14 @@ Reply import_openrocket(const ImportInput& input, const ImportOptions& options) 
     return {a.status(), "application/problem+json", problem_json(a)};
   } catch (const ApiError& e) {
     return {e.status(), "application/problem+json", problem_json(e)};
+  } catch (const json::type_error& e) {
+    // 316: a character reference in valid UTF-8 XML that names no character (&#xD800;).
+    if (e.id != 316) return internal_error(e);
+    const ApiError a(ErrorCode::invalid_upload, "the design's XML names a character that is not valid Unicode (a character reference such as &#xD800;)",
+                     {{"/design", "the design's XML names a character that is not valid Unicode"}});
+    return {a.status(), "application/problem+json", problem_json(a)};
   } catch (const std::exception& e) {
-    return {500, "application/problem+json", problem_json(ErrorCode::internal, std::string("the import failed: ") + e.what())};
+    return internal_error(e);
   }
 }
 

@@ -1,7 +1,10 @@
 #include "api/json_case.hpp"
 
 #include "api/json_aero_estimate.hpp"
+#include "api/json_aero_geometry.hpp"
+#include "api/json_structure.hpp"
 #include "api/json_trajectory.hpp"
+#include "api/physical_limits.hpp"
 #include "core/units.hpp"
 
 namespace rollres::api {
@@ -34,15 +37,32 @@ core::CoefficientTable read_table2d(Reader& parent, const char* key) {
         break;
       }
       for (std::size_t j = 0; j < row.size(); ++j) {
-        if (!row[j].is_number() || !std::isfinite(row[j].get<double>())) {
-          r.errors().add(p + "/" + std::to_string(j), "must be a finite number");
-          return t;
-        }
-        t.values.push_back(row[j].get<double>());
+        double x = 0.0;
+        if (!r.check_number(row[j], p + "/" + std::to_string(j), physical::aero_coefficient(), &x)) return t;
+        t.values.push_back(x);
       }
     }
   }
   return t;
+}
+
+// The parts only some analyses use (flex's structure, the fins' structure, the estimate's
+// geometry) are checked whatever the analysis, by their own readers: a case is valid or
+// not, not valid for one analysis and not for another. An analysis that reads a part again
+// reports each broken rule once (Errors::throw_if_any).
+void read_other_parts(Reader& vehicle, double reference_diameter_m) {
+  Errors& errors = vehicle.errors();
+  if (const json* s = vehicle.raw("structure")) read_structure({{"vehicle", {{"structure", *s}}}}, errors, false);
+  if (const json* f = vehicle.raw("fin_structure"))
+    read_fin_structure({{"vehicle", {{"fin_structure", *f}}}}, errors, false, reference_diameter_m);
+  if (vehicle.has("geometry")) {
+    Reader g = vehicle.object("geometry");
+    const std::size_t before = errors.list().size();
+    const core::AeroGeometry geometry = read_aero_geometry(g);
+    if (errors.list().size() == before) add_issues(errors, core::validate(geometry, g.pointer()));
+  } else {
+    vehicle.raw("geometry");
+  }
 }
 
 }  // namespace
@@ -56,8 +76,10 @@ core::Vehicle read_vehicle(Reader& r) { return read_vehicle(r, false); }
 core::Vehicle read_vehicle(Reader& r, bool stack_generated) {
   core::Vehicle v;
   if (auto n = r.optional_string("name")) v.name = *n;
-  v.reference_diameter_m = r.number("reference_diameter_m", Range::positive());
-  v.reference_area_m2 = r.optional_number("reference_area_m2", Range::positive());
+  // Physical bounds (a sounding rocket, 1 mm to 100 m): past them the models' numbers
+  // underflow or overflow (a 1e-300 m diameter made flex's corrections NaN).
+  v.reference_diameter_m = r.number("reference_diameter_m", Range::closed(1e-3, 100.0));
+  v.reference_area_m2 = r.optional_number("reference_area_m2", Range::closed(1e-6, 1e4));
   {
     Reader f = r.object("fins");
     v.fins.count = static_cast<int>(f.integer("count", 4, 0, 16));
@@ -95,10 +117,10 @@ core::Vehicle read_vehicle(Reader& r, bool stack_generated) {
   } else {
     v.aero.mach = a.numbers("mach");
     const std::size_t n = v.aero.mach.size();
-    v.aero.c_n_alpha = a.numbers("c_n_alpha_per_rad");
+    v.aero.c_n_alpha = a.numbers("c_n_alpha_per_rad", 1, physical::aero_coefficient());
     v.aero.x_cp_m = a.numbers("x_cp_m");
     auto optional_column = [&](const char* key) {
-      std::vector<double> c = a.numbers(key, 0);
+      std::vector<double> c = a.numbers(key, 0, physical::aero_coefficient());
       if (c.empty() && !a.has(key)) c.assign(n, 0.0);
       return c;
     };
@@ -126,11 +148,8 @@ core::Vehicle read_vehicle(Reader& r, bool stack_generated) {
   } else {
     r.raw("nonlinear");
   }
-  // Parts read by the analyses that use them (flex, fins, aero estimate).
-  r.raw("structure");
-  r.raw("fin_structure");
-  r.raw("geometry");
-  r.raw("source");
+  read_other_parts(r, v.reference_diameter_m);
+  r.raw("source");  // free-form provenance
   return v;
 }
 
@@ -169,7 +188,7 @@ core::Trajectory read_trajectory(Reader& r, std::optional<core::TrajectorySpec>*
   t.time_s = r.numbers("time_s", 2);
   t.velocity_m_s = r.numbers("velocity_m_s");
   t.altitude_m = r.numbers("altitude_m", 0);
-  t.qbar_pa = r.numbers("qbar_pa", 0);
+  t.qbar_pa = r.numbers("qbar_pa", 0, physical::dynamic_pressure_pa());
   t.mach = r.numbers("mach", 0);
   r.raw("source");
   return t;

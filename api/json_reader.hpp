@@ -21,9 +21,13 @@ using json = nlohmann::json;
 struct Limits {
   static constexpr std::size_t kMaxTablePoints = 20000;   // any one table
   static constexpr std::size_t kMaxBodyBytes = 8u << 20;  // 8 MiB request body
+  static constexpr std::size_t kMaxDepth = 64;            // nesting of arrays and objects
+  static constexpr std::size_t kMaxListedErrors = 100;    // in one 422 (the detail counts them all)
 };
 
-// Parses request text. Bare NaN / Infinity tokens (which Python's json.dumps writes) are
+// Parses request text: valid UTF-8 (a 400 naming the byte and the pointer otherwise), nested
+// at most Limits::kMaxDepth deep (deeper input would exhaust a thread's stack in the
+// recursive walks that follow). Bare NaN / Infinity tokens (which Python's json.dumps writes) are
 // not JSON; they are read as markers so the field that holds one gets a 422 with its
 // pointer rather than the whole body a 400. Throws ApiError(malformed_json) otherwise.
 json parse_request(std::string_view body);
@@ -44,6 +48,9 @@ struct Range {
   double lo = -std::numeric_limits<double>::infinity();
   double hi = std::numeric_limits<double>::infinity();
   bool lo_open = false;  // lo < v rather than lo <= v
+  // Why the bounds are what they are, appended to the error ("must be <= 1e+07, is 9e+15:
+  // <rule>"); api/physical_limits.hpp gives the physical ones.
+  const char* rule = nullptr;
   static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true}; }
   static Range non_negative() { return {0.0, std::numeric_limits<double>::infinity(), false}; }
   static Range closed(double lo, double hi) { return {lo, hi, false}; }
@@ -83,10 +90,12 @@ class Reader {
   Reader object(const char* key, bool required = false);
   // An array member; nullptr when absent (error if required) or not an array.
   const json* array(const char* key, bool required, std::size_t max_size = Limits::kMaxTablePoints);
+  // One number `v` at pointer `p` (an element of a table this reader walks itself): false,
+  // with the error recorded, unless it is a finite number within `r`.
+  bool check_number(const json& v, const std::string& p, Range r, double* out);
 
  private:
   const json* get(const char* key);
-  bool check_number(const json& v, const std::string& p, Range r, double* out);
   static const json& empty_object();
 
   const json* obj_ = nullptr;

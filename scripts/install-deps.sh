@@ -10,17 +10,17 @@ set -euo pipefail
 build_pkgs=(
   build-essential cmake pkg-config ninja-build
   libeigen3-dev libsundials-dev nlohmann-json3-dev libcpp-httplib-dev
-  libgtest-dev libgmock-dev libbenchmark-dev libsqlite3-dev
+  libgtest-dev libgmock-dev libbenchmark-dev libsqlite3-dev libspdlog-dev zlib1g-dev
   libpq-dev postgresql haproxy python3-yaml
   libzip-dev libpugixml-dev
   libcli11-dev librsvg2-dev
   clang libclang-rt-14-dev
   python3-scipy python3-numpy python3-pandas python3-pil fonts-dejavu-core
-  curl chromium
+  curl chromium wrk
 )
 runtime_pkgs=(
   libsundials-cvode6 libsundials-arkode5 libsundials-kinsol6 libsundials-nvecserial6 libsundials-sunlinsol3 libsundials-sunmatrix4
-  libcpp-httplib0.11 libsqlite3-0 libpq5 ca-certificates librsvg2-2 libcairo2 fonts-dejavu-core
+  libcpp-httplib0.11 libsqlite3-0 libspdlog1.10 libfmt9 libpq5 ca-certificates librsvg2-2 libcairo2 fonts-dejavu-core
   libzip4 libpugixml1v5
 )
 

@@ -2,6 +2,8 @@
 
 #include <httplib.h>
 #include <fcntl.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <pthread.h>
 #include <signal.h>
 #include <sys/file.h>
@@ -16,12 +18,17 @@
 
 #include "server/config.hpp"
 #include "server/jobs.hpp"
+#include "server/log.hpp"
 #include "server/routes.hpp"
 #include "server/store.hpp"
 #include "server/worker.hpp"
 
 namespace rollres::server {
 namespace {
+
+// After SIGTERM, synchronous requests already running may finish this long (within
+// --drain-timeout-s); then their waiters stop and their computations are cancelled.
+constexpr auto kSyncGrace = std::chrono::seconds(5);
 
 class StartError : public std::runtime_error {
  public:
@@ -94,14 +101,32 @@ int run_serve(const std::vector<std::string>& args) {
     return 1;
   }
 
+  TokenSet tokens;
+  try {
+    configure_logs(config.access_log);
+    if (!config.auth_token_file.empty()) tokens = TokenSet::load(config.auth_token_file);
+  } catch (const std::exception& e) {
+    std::cerr << "rollres serve: " << e.what() << "\n";
+    return 1;
+  }
+
   Metrics metrics;
   const JobOptions job_opts = job_options(config, true);
   JobManager jobs(*store, metrics, job_opts);
   ServerState state{config, *store, jobs, metrics, survey_examples()};
-  httplib::Server svr;
+  state.sync_queue_limit = config.sync_queue_limit;
+  state.tokens = std::move(tokens);
+  HttpServer svr(connection_limits(config));
+  // SO_REUSEADDR only: httplib's default adds SO_REUSEPORT, with which a second server binds
+  // the same port and the kernel splits the requests between two stores.
+  svr.set_socket_options([](socket_t sock) {
+    int yes = 1;
+    ::setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
   install_routes(svr, state);
 
   int port = config.port;
+  errno = 0;
   if (port == 0) {
     port = svr.bind_to_any_port(config.host);
     if (port < 0) port = -1;
@@ -109,7 +134,9 @@ int run_serve(const std::vector<std::string>& args) {
     port = -1;
   }
   if (port <= 0) {
-    std::cerr << "rollres serve: cannot listen on " << config.host << ":" << config.port << ": " << std::strerror(errno)
+    const int err = errno;
+    std::cerr << "rollres serve: cannot listen on " << config.host << " port " << config.port << ": "
+              << (err == EADDRINUSE ? "the port is in use by another process" : err ? std::strerror(err) : "bind failed")
               << "\n";
     return 1;
   }
@@ -124,7 +151,9 @@ int run_serve(const std::vector<std::string>& args) {
   state.ready = true;
   std::cerr << "rollres serve: " << job_opts.replica << " listening on http://" << config.host << ":" << port << " ("
             << config.workers << " workers, " << job_opts.sync_reserved << " reserved for synchronous requests, store "
-            << store->describe() << ")\n";
+            << store->describe()
+            << (state.tokens.enabled() ? ", bearer tokens: " + std::to_string(state.tokens.size()) : std::string())
+            << ")\n";
 
   std::atomic<bool> finished{false};
   std::atomic<int> caught{0};
@@ -139,10 +168,16 @@ int run_serve(const std::vector<std::string>& args) {
         const auto deadline = std::chrono::steady_clock::now() +
                               std::chrono::milliseconds(static_cast<long>(config.drain_timeout_s * 1e3));
         state.ready = false;
+        state.draining = true;
         jobs.begin_drain();
         // A signal just before listen_after_bind() starts: stop() would be a no-op then.
         while (!svr.is_running() && !finished.load()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-        svr.stop();
+        svr.stop_serving();
+        // Synchronous requests already running may finish within the grace; then they stop.
+        const auto until = std::min(deadline, std::chrono::steady_clock::now() + kSyncGrace);
+        while (!finished.load() && std::chrono::steady_clock::now() < until)
+          std::this_thread::sleep_for(std::chrono::milliseconds(20));
+        state.stop_waiting = true;
         const bool clean = jobs.drain(deadline);
         // The listener waits for its connection threads; one may wait for a synchronous
         // computation that ignores cancellation.

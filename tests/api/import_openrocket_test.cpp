@@ -179,6 +179,36 @@ TEST(ImportOpenRocket, BadUploadsAndOptionsAre4xxWithAPointer) {
   EXPECT_TRUE(testing::has_pointer(problem(std::string_view(ork).substr(0, ork.size() / 2), {}), "/design"));
 }
 
+
+// Found by fuzz_import: a design whose XML holds a byte that is not UTF-8 reached the JSON
+// writer and was a 500. The text of a real design, with its rocket's name damaged two ways.
+TEST(ImportOpenRocket, TextThatIsNotUnicodeIsA422AtTheDesign) {
+  const std::string xml = importer::ork_xml(shared_openrocket_file("A_simple_model_rocket.ork"));
+  const std::size_t name = xml.find("<name>", xml.find("<rocket>"));
+  ASSERT_NE(name, std::string::npos);
+  const std::size_t at = name + 6;
+  auto problem_of = [](const std::string& design) {
+    ImportInput in;
+    in.design = design;
+    const Reply r = import_openrocket(in, {});
+    EXPECT_EQ(r.status, 422) << r.body.substr(0, 400);
+    return json::parse(r.body);
+  };
+  std::string raw = xml;
+  raw.insert(at, "\x95");  // a lone continuation byte (Windows-1252's bullet)
+  const json p = problem_of(raw);
+  EXPECT_TRUE(testing::has_pointer(p, "/design"));
+  EXPECT_NE(p.value("detail", "").find("byte " + std::to_string(at) + " of the design's XML is not valid UTF-8"),
+            std::string::npos) << p.dump();
+  std::string reference = xml;
+  reference.insert(at, "&#xD800;");  // valid UTF-8 text naming a surrogate, which is no character
+  EXPECT_TRUE(testing::has_pointer(problem_of(reference), "/design"));
+  // The undamaged text imports: the refusals above are about the damage alone.
+  ImportInput in;
+  in.design = xml;
+  EXPECT_EQ(import_openrocket(in, {}).status, 200);
+}
+
 }  // namespace
 }  // namespace rollres::api
 
@@ -310,6 +340,37 @@ TEST(ImportOpenRocket, WithoutFlightDataTheMotorGeneratesTheTrajectory) {
   two.motor = "H100 38 150 P 0.1 0.2 Test\n0.01 100\n1.5 100\n1.6 0\n";  // the 1.1 kg sustainer needs more than a C6
   const Reply sustainer = import_openrocket(two, generate);
   EXPECT_EQ(sustainer.status, 200) << sustainer.body.substr(0, 500);
+}
+
+// The motor's designation and maker reach the result's text, as the design's names do: a motor
+// file that is not UTF-8 is a 422 naming /motor and the byte (it was the JSON writer's
+// type_error, reported at /design). A file name that is not UTF-8 is the upload's label only:
+// the import goes on and the provenance quotes it with '?' for the bad byte.
+TEST(ImportOpenRocket, AMotorFileThatIsNotUnicodeIsA422AtTheMotor) {
+  std::string xml = importer::ork_xml(shared_openrocket_file("A_simple_model_rocket.ork"));
+  const std::size_t a = xml.find("<simulations>"), b = xml.find("</simulations>");
+  ASSERT_NE(a, std::string::npos);
+  xml.erase(a, b + std::string("</simulations>").size() - a);
+  std::string eng = shared_openrocket_file("Klima_C6.eng");
+  const std::size_t header = eng.find("\nC6 ");  // the line after the comments
+  ASSERT_NE(header, std::string::npos);
+  const std::size_t at = eng.find("Klima", header);
+  ASSERT_NE(at, std::string::npos);
+  ImportInput in;
+  in.design = xml;
+  in.motor = eng;
+  in.motor.insert(at, "\x95");  // Windows-1252's bullet in the maker's name
+  const Reply r = import_openrocket(in, {});
+  ASSERT_EQ(r.status, 422) << r.body.substr(0, 500);
+  const json p = json::parse(r.body);
+  EXPECT_TRUE(testing::has_pointer(p, "/motor")) << p.dump();
+  EXPECT_NE(p.value("detail", "").find("byte " + std::to_string(at) + " of the motor file is not valid UTF-8"), std::string::npos)
+      << p.dump();
+  in.motor = eng;
+  in.design_name = "fus\xe9e.ork";  // Latin-1
+  const Reply named = import_openrocket(in, {});
+  ASSERT_EQ(named.status, 200) << named.body.substr(0, 500);
+  EXPECT_EQ(json::parse(named.body).at("provenance").at("design_file"), "fus?e.ork");
 }
 
 }  // namespace

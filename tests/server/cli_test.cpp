@@ -8,6 +8,8 @@
 #include <string>
 #include <sys/wait.h>
 
+#include "tests/server/server_process.hpp"
+
 namespace {
 
 struct Output {
@@ -26,6 +28,13 @@ Output sh(const std::string& args, const std::string& env = {}) {
   const int status = pclose(p);
   o.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return o;
+}
+
+// A directory of this test process's own (::testing::TempDir() is /tmp, shared by every
+// test process on the machine, other checkouts' suites included).
+const std::string& scratch() {
+  static const rollres::testing::TempDir dir;
+  return dir.path();
 }
 
 const std::string kExample = std::string(ROLLRES_SOURCE_DIR) + "/examples/aerobee150.json";
@@ -47,7 +56,7 @@ TEST(Cli, FormatCsvAndSvg) {
   EXPECT_EQ(svg.out.rfind("<svg", 0), 0u);
   EXPECT_EQ(sh("run motion " + kExample + " --format xml").code, 2);
   // PNG and PDF through librsvg: a real PNG of the page's size (760 px wide at 2x) and a PDF.
-  const std::string png = ::testing::TempDir() + "/motion.png";
+  const std::string png = scratch() + "/motion.png";
   ASSERT_EQ(sh("run motion " + kExample + " --format png -o " + png).code, 0);
   std::ifstream in(png, std::ios::binary);
   std::string head(24, '\0');
@@ -66,13 +75,31 @@ TEST(Cli, FormatCsvAndSvg) {
 }
 
 TEST(Cli, InvalidCaseExitsTwoWithProblemJson) {
-  const std::string bad = ::testing::TempDir() + "/bad_case.json";
+  const std::string bad = scratch() + "/bad_case.json";
   std::ofstream(bad) << R"({"vehicle": {"colour": "red"}})";
   const Output o = sh("run motion " + bad);
   EXPECT_EQ(o.code, 2);  // invalid input, as a usage error
   const auto j = nlohmann::json::parse(o.out);
   EXPECT_EQ(j.at("status"), 422);
   EXPECT_FALSE(j.at("errors").empty());
+}
+
+TEST(Cli, ADeeplyNestedCaseExitsTwoWithAProblemNotACrash) {
+  // 200,000 nested arrays (a 1.2 MB file with spaces) once segfaulted `rollres run motion`.
+  const std::string deep = scratch() + "/deep_case.json";
+  {
+    std::ofstream f(deep);
+    f << "{\"vehicle\": ";
+    for (int i = 0; i < 200000; ++i) f << "[ ";
+    for (int i = 0; i < 200000; ++i) f << "] ";
+    f << "}";
+  }
+  const Output o = sh("run motion " + deep);
+  EXPECT_EQ(o.code, 2) << o.out.substr(0, 300);
+  const auto j = nlohmann::json::parse(o.out);
+  EXPECT_EQ(j.at("status"), 400);
+  EXPECT_NE(j.at("detail").get<std::string>().find("deeper than 64 levels"), std::string::npos) << o.out.substr(0, 300);
+  EXPECT_EQ(j.at("errors").at(0).at("pointer").get<std::string>().rfind("/vehicle/0/0/", 0), 0u);
 }
 
 TEST(Cli, MisuseExitsTwoEverywhere) {
