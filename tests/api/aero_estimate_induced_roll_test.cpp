@@ -91,8 +91,9 @@ TEST(InducedRoll, InACaseItIsThePastedTable) {
   json option = estimated_case();
   option["vehicle"]["aero"]["estimate"]["induced_roll"] = shape;
   json pasted = estimated_case();
-  const json e = run_json("aero/estimate",
-                          {{"vehicle", pasted["vehicle"]}, {"options", {{"mach", pasted["vehicle"]["aero"]["mach"]}, {"induced_roll", shape}}}}, 200);
+  json request = pasted;  // a whole case: aero/estimate checks all of it (api/analysis_aero_estimate.cpp)
+  request["options"] = {{"mach", pasted["vehicle"]["aero"]["mach"]}, {"induced_roll", shape}};
+  const json e = run_json("aero/estimate", request, 200);
   pasted["vehicle"]["nonlinear"] = {{"c_li", e.at("nonlinear").at("c_li")}};
   json a = run_json("motion", option, 200);
   json b = run_json("motion", pasted, 200);
