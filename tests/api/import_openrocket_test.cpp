@@ -356,10 +356,11 @@ TEST(ImportOpenRocket, AMotorFileThatIsNotUnicodeIsA422AtTheMotor) {
   ASSERT_NE(header, std::string::npos);
   const std::size_t at = eng.find("Klima", header);
   ASSERT_NE(at, std::string::npos);
+  std::string damaged = eng;
+  damaged.insert(at, "\x95");  // Windows-1252's bullet in the maker's name
   ImportInput in;
   in.design = xml;
-  in.motor = eng;
-  in.motor.insert(at, "\x95");  // Windows-1252's bullet in the maker's name
+  in.motor = damaged;
   const Reply r = import_openrocket(in, {});
   ASSERT_EQ(r.status, 422) << r.body.substr(0, 500);
   const json p = json::parse(r.body);
@@ -367,7 +368,7 @@ TEST(ImportOpenRocket, AMotorFileThatIsNotUnicodeIsA422AtTheMotor) {
   EXPECT_NE(p.value("detail", "").find("byte " + std::to_string(at) + " of the motor file is not valid UTF-8"), std::string::npos)
       << p.dump();
   in.motor = eng;
-  in.design_name = "fus\xe9e.ork";  // Latin-1
+  in.design_name = "fus\xe9" "e.ork";  // Latin-1
   const Reply named = import_openrocket(in, {});
   ASSERT_EQ(named.status, 200) << named.body.substr(0, 500);
   EXPECT_EQ(json::parse(named.body).at("provenance").at("design_file"), "fus?e.ork");
