@@ -3024,30 +3024,7 @@ components:
         aero:
           description: "Linear derivatives against Mach (the columns; optional ones default to zero), or `estimate`: the columns and the body-lift tables estimated from `geometry` when the case is read (AeroFromGeometry)."
           oneOf:
-            - type: object
-              additionalProperties: false
-              required: [ mach, c_n_alpha_per_rad, x_cp_in ]
-              properties:
-                mach:
-                  $ref: "#/components/schemas/Series"
-                c_n_alpha_per_rad:
-                  $ref: "#/components/schemas/Series"
-                x_cp_in:
-                  $ref: "#/components/schemas/Series"
-                  description: "length, in in: x_cp_m = x_cp_in x 0.0254"
-                c_a:
-                  $ref: "#/components/schemas/Series"
-                c_mq:
-                  $ref: "#/components/schemas/Series"
-                  description: per (q d / V)
-                c_lp:
-                  $ref: "#/components/schemas/Series"
-                  description: per (p d / 2V)
-                c_l_delta_per_rad:
-                  $ref: "#/components/schemas/Series"
-                c_npa:
-                  $ref: "#/components/schemas/Series"
-                  description: Magnus, per (p d / V) per rad
+            - $ref: "#/components/schemas/AeroTablesUs"
             - $ref: "#/components/schemas/AeroFromGeometryUs"
         nonlinear:
           type: object
@@ -3082,6 +3059,32 @@ components:
         geometry:
           type: object
           description: body and fin geometry (see /v1/aero/estimate)
+    AeroTablesUs:
+      type: object
+      additionalProperties: false
+      description: "AeroTables in US customary units (`\"units\": \"us\"`), generated from it with api/units_us.json. AeroTables: The vehicle's linear aerodynamic derivatives against Mach, as columns (optional ones default to zero)."
+      required: [ mach, c_n_alpha_per_rad, x_cp_in ]
+      properties:
+        mach:
+          $ref: "#/components/schemas/Series"
+        c_n_alpha_per_rad:
+          $ref: "#/components/schemas/Series"
+        x_cp_in:
+          $ref: "#/components/schemas/Series"
+          description: "length, in in: x_cp_m = x_cp_in x 0.0254"
+        c_a:
+          $ref: "#/components/schemas/Series"
+        c_mq:
+          $ref: "#/components/schemas/Series"
+          description: per (q d / V)
+        c_lp:
+          $ref: "#/components/schemas/Series"
+          description: per (p d / 2V)
+        c_l_delta_per_rad:
+          $ref: "#/components/schemas/Series"
+        c_npa:
+          $ref: "#/components/schemas/Series"
+          description: Magnus, per (p d / V) per rad
     AeroFromGeometryUs:
       type: object
       additionalProperties: false
@@ -4764,18 +4767,7 @@ components:
         aero:
           description: 'Linear derivatives against Mach (the columns; optional ones default to zero), or `estimate`: the columns and the body-lift tables estimated from `geometry` when the case is read (AeroFromGeometry).'
           oneOf:
-            - type: object
-              additionalProperties: false
-              required: [mach, c_n_alpha_per_rad, x_cp_m]
-              properties:
-                mach: {$ref: '#/components/schemas/Series'}
-                c_n_alpha_per_rad: {$ref: '#/components/schemas/Series'}
-                x_cp_m: {$ref: '#/components/schemas/Series'}
-                c_a: {$ref: '#/components/schemas/Series'}
-                c_mq: {$ref: '#/components/schemas/Series', description: 'per (q d / V)'}
-                c_lp: {$ref: '#/components/schemas/Series', description: 'per (p d / 2V)'}
-                c_l_delta_per_rad: {$ref: '#/components/schemas/Series'}
-                c_npa: {$ref: '#/components/schemas/Series', description: 'Magnus, per (p d / V) per rad'}
+            - $ref: '#/components/schemas/AeroTables'
             - $ref: '#/components/schemas/AeroFromGeometry'
         nonlinear:
           type: object
@@ -5176,6 +5168,20 @@ components:
               body_diameter_m: {type: number, minimum: 0, default: 0, description: '0: the reference diameter'}
               thickness_m: {type: number, minimum: 0, maximum: 1, default: 0, description: 'panel thickness, for the drag (0: no fin pressure drag)'}
               cross_section: {type: string, enum: [square, rounded, airfoil], default: rounded, description: 'edges, for the drag'}
+    AeroTables:
+      type: object
+      additionalProperties: false
+      description: The vehicle's linear aerodynamic derivatives against Mach, as columns (optional ones default to zero).
+      required: [mach, c_n_alpha_per_rad, x_cp_m]
+      properties:
+        mach: {$ref: '#/components/schemas/Series'}
+        c_n_alpha_per_rad: {$ref: '#/components/schemas/Series'}
+        x_cp_m: {$ref: '#/components/schemas/Series'}
+        c_a: {$ref: '#/components/schemas/Series'}
+        c_mq: {$ref: '#/components/schemas/Series', description: 'per (q d / V)'}
+        c_lp: {$ref: '#/components/schemas/Series', description: 'per (p d / 2V)'}
+        c_l_delta_per_rad: {$ref: '#/components/schemas/Series'}
+        c_npa: {$ref: '#/components/schemas/Series', description: 'Magnus, per (p d / V) per rad'}
     AeroFromGeometry:
       type: object
       additionalProperties: false

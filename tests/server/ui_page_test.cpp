@@ -271,8 +271,10 @@ TEST(UiPage, TheFormEditsTablesAndShowsAnErrorAtItsCell) {
   EXPECT_TRUE(has(stages["columns"], "loaded mass (kg)")) << stages;
   EXPECT_TRUE(has(stages["columns"], "burnt out x cg (m)")) << stages;
   EXPECT_NE(stages["note"].get<std::string>().find("thrust"), std::string::npos) << stages;  // the thrust table: JSON view
-  ASSERT_EQ(s["alternatives"].size(), 1u) << s["alternatives"];
-  EXPECT_EQ(s["alternatives"][0]["chosen"], "TrajectoryGenerated");
+  // vehicle.aero: the example's tables (or an estimate from geometry); then the trajectory.
+  ASSERT_EQ(s["alternatives"].size(), 2u) << s["alternatives"];
+  EXPECT_EQ(s["alternatives"][0]["chosen"], "AeroTables");
+  EXPECT_EQ(s["alternatives"][1]["chosen"], "TrajectoryGenerated");
   EXPECT_EQ(s["probe"]["added"], 15);
   EXPECT_EQ(s["probe"]["deleted"], 14);
   EXPECT_EQ(s["probe"]["thrust"], -5);
@@ -302,7 +304,9 @@ TEST(UiPage, ALongTableIsPagedAndAnAlternativeSwitchedBackIsRestored) {
                            "; showTab(\"form\"); true";
   const std::string turn = click_table_button("/trajectory", "▶") + click_table_button("/trajectory", "+ mach") +
                            "window.__probe = {mach: " + kCase + ".trajectory.mach.length}; true";
-  const std::string sel = "document.querySelector(\"#form .alternatives > select\")";
+  const std::string sel =  // the trajectory's choice (vehicle.aero's comes first)
+      "Array.from(document.querySelectorAll(\"#form .alternatives > select\")).filter(function (x) { "
+      "return x.getAttribute(\"aria-label\") === \"trajectory: which form\"; })[0]";
   const std::string away = "var s = " + sel + "; s.value = \"1\"; s.dispatchEvent(new Event(\"change\")); "
                            "window.__probe.away = " + kCase + ".trajectory; true";
   const std::string back = "var s = " + sel + "; s.value = \"0\"; s.dispatchEvent(new Event(\"change\")); "
@@ -322,8 +326,9 @@ TEST(UiPage, ALongTableIsPagedAndAnAlternativeSwitchedBackIsRestored) {
   EXPECT_EQ(s["probe"]["mach"], 60);
   EXPECT_EQ(s["probe"]["away"], json::object());
   EXPECT_EQ(s["probe"]["back"], 60);
-  ASSERT_EQ(s["alternatives"].size(), 1u);
-  EXPECT_EQ(s["alternatives"][0]["chosen"], "TrajectoryTable");
+  ASSERT_EQ(s["alternatives"].size(), 2u) << s["alternatives"];  // vehicle.aero's, then the trajectory's
+  EXPECT_EQ(s["alternatives"][0]["chosen"], "AeroTables");
+  EXPECT_EQ(s["alternatives"][1]["chosen"], "TrajectoryTable");
 }
 
 TEST(UiPage, RunsTheAerobeeExampleInChromiumAndShowsThePlots) {
