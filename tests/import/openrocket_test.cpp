@@ -211,6 +211,9 @@ TEST(OpenRocketAgainstEstimate, RollRate) {
   std::printf("Simulation_scripting.ork: OpenRocket's roll rate / p_ss: strip_theory %.3f, openrocket_like %.3f\n", median[0],
               median[1]);
   EXPECT_LT(median[0], 0.5);                   // strip theory spins 2x or more faster than OpenRocket
+  // The default model's figure, as the README reports it (0.29): held to +-10%, so that a
+  // change of the model changes the README too.
+  EXPECT_NEAR(median[0], 0.29, 0.029);
   EXPECT_NEAR(median[1], 1.0, 0.15);           // openrocket_like reproduces it
 }
 
@@ -317,6 +320,68 @@ TEST(OpenRocketAgainstEstimate, ZeroLiftDragInCoast) {
                 or_parts[1] / n, parts[2] / n, or_parts[2] / n);
     EXPECT_LT(worst, 0.10);
   }
+}
+
+}  // namespace
+}  // namespace rollres::importer
+
+namespace rollres::importer {
+namespace {
+
+// The two terms of the roll moment, each against OpenRocket's own stored coefficient at every
+// step of "No controlling" (Simulation_scripting.ork, 1 deg cant): the forcing C_ld delta,
+// and the damping -C_lp p d / (2V) at OpenRocket's own roll rate and speed. Both are stored
+// to 3 significant figures (about 0.42: 0.1%). The steady roll rate of the test above is
+// their ratio; here each model's distance from OpenRocket lies in the term that makes it.
+struct RollTerms {
+  double forcing = 0, damping = 0;  // medians of ours / OpenRocket's
+};
+
+RollTerms roll_terms_against_openrocket(const Design& d, const FlightBranch& b, core::RollModel model) {
+  const std::vector<double>* forcing = b.column("Roll forcing coefficient");
+  const std::vector<double>* damping = b.column("Roll damping coefficient");
+  const std::vector<double>* time = b.column("Time");
+  EXPECT_TRUE(forcing && damping && time);
+  if (!forcing || !damping || !time) return {};
+  const double dref = d.geometry.reference_diameter_m, delta = d.fins.cant_rad;
+  const double apogee = b.events.at("apogee").front();
+  core::EstimateOptions o;
+  o.roll_model = model;
+  std::vector<double> f_ratio, d_ratio;
+  std::size_t row = 0;
+  for (const Point& p : points(b)) {
+    while ((*time)[row] != p.time) ++row;  // points() keeps the rows' order, dropping NaN rows
+    if (!(p.velocity > 30 && p.time < apogee)) continue;
+    const core::AeroEstimate e = core::estimate_aero(d.geometry, p.mach, o);
+    f_ratio.push_back(e.c_l_delta * delta / (*forcing)[row]);
+    d_ratio.push_back(-e.c_lp * p.roll_rate * dref / (2 * p.velocity) / (*damping)[row]);
+  }
+  EXPECT_GT(f_ratio.size(), 50u);
+  auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v.empty() ? 0.0 : v[v.size() / 2];
+  };
+  return {median(f_ratio), median(d_ratio)};
+}
+
+TEST(OpenRocketAgainstEstimate, RollForcingAndDampingAgainstOpenRocketsCoefficients) {
+  const Design d = read_ork(shared_file("Simulation_scripting.ork"));
+  const Simulation* sim = nullptr;
+  for (const auto& s : d.simulations)
+    if (s.name == "No controlling") sim = &s;
+  ASSERT_NE(sim, nullptr);
+  const RollTerms strip = roll_terms_against_openrocket(d, sim->branches[0], core::RollModel::strip_theory);
+  const RollTerms peer = roll_terms_against_openrocket(d, sim->branches[0], core::RollModel::openrocket_like);
+  std::printf("Simulation_scripting.ork, ours / OpenRocket's: forcing strip_theory %.3f, openrocket_like %.3f; "
+              "damping strip_theory %.3f, openrocket_like %.3f\n",
+              strip.forcing, peer.forcing, strip.damping, peer.damping);
+  // Bounds fixed before the first run (notes): openrocket_like, each term within 20%;
+  // strip_theory, the forcing within 20% and the damping under half of OpenRocket's (the
+  // 2-D section slope that OpenRocket damps with is about 4x the fin's 3-D slope here).
+  EXPECT_NEAR(peer.forcing, 1.0, 0.20);
+  EXPECT_NEAR(peer.damping, 1.0, 0.20);
+  EXPECT_NEAR(strip.forcing, 1.0, 0.20);
+  EXPECT_LT(strip.damping, 0.5);
 }
 
 }  // namespace
