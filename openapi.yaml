@@ -4588,7 +4588,7 @@ components:
         lock_in_duration_s: {type: number, exclusiveMinimum: 0, default: 10, description: 'time within the band, after reaching resonance, that counts as lock-in'}
         lock_in_band: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.05, description: '|p|/p_res within 1 +- band is "at resonance"'}
         initial: {$ref: '#/components/schemas/MotionInitialState'}
-        accuracy: {type: number, minimum: 1.0e-12, maximum: 1.0e-2, default: 1.0e-6, description: 'target error of alpha_T(t) relative to its scale, the larger of the closed-form linear steady trim at the start (at the initial spin), the initial alpha_T, the initial transverse rate over the pitch frequency, and 1e-6 rad (reported as integrator.alpha_t_scale_deg). rtol and a per-component atol follow from it (each method has its own measured factor) unless integrator.rtol or integrator.atol is given.'}
+        accuracy: {type: number, minimum: 1.0e-12, maximum: 1.0e-2, default: 1.0e-6, description: 'target error of alpha_T(t) relative to its scale, the largest of the closed-form linear steady trim at the start (at the initial spin), the initial alpha_T, the initial transverse rate over the pitch frequency, 1e-6 rad, and the largest closed-form trim of the quasi-steady spin (p_ss of the cant, or the held spin) on the trajectory's points within the window (reported as integrator.alpha_t_scale_deg and alpha_t_scale_from). rtol and a per-component atol follow from it (each method has its own measured factor) unless integrator.rtol or integrator.atol is given.'}
         integrator: {$ref: '#/components/schemas/MotionIntegrator'}
     MotionInitialState:
       type: object
@@ -4638,6 +4638,7 @@ components:
             erk_table: {type: string, enum: [dormand_prince_5, verner_6, fehlberg_8], description: only for erk}
             accuracy: {type: number}
             alpha_t_scale_deg: {type: number, description: the scale of the accuracy}
+            alpha_t_scale_from: {type: string, enum: [start, quasi_steady_peak], description: 'which bound set the scale: the start (trim, initial motion or floor) or the largest quasi-steady trim on the trajectory''s points'}
             rate_scale_rad_s: {type: number, description: 'the pitch frequency at the start (1 without one): the scale of the transverse rate''s atol'}
             rtol: {type: number}
             rtol_from: {type: string, enum: [accuracy, options]}

@@ -154,6 +154,7 @@ json integrator_json(const core::MotionResult& r, const core::MotionOptions& o) 
   if (o.integrator.method == core::IntegratorOptions::Method::erk) out["erk_table"] = core::to_string(o.integrator.erk_table);
   out["accuracy"] = t.accuracy;
   out["alpha_t_scale_deg"] = rad_to_deg(t.alpha_t_scale_rad);
+  out["alpha_t_scale_from"] = t.alpha_t_scale_from;
   out["rate_scale_rad_s"] = t.rate_scale_rad_s;
   out["rtol"] = t.rtol;
   out["rtol_from"] = t.rtol_given ? "options" : "accuracy";

@@ -282,7 +282,8 @@ MotionState Runner::initial_state() const {
 }
 
 void Runner::make_integrator_for(const MotionState& s0) {
-  tol_ = derive_tolerances(o_.accuracy, o_.integrator, flight_.at(t0_), asym_, s0);
+  const double peak = quasi_steady_trim_peak(flight_, t0_, t1_, asym_, loads_.fins().cant_rad, s0, o_.hold_spin);
+  tol_ = derive_tolerances(o_.accuracy, o_.integrator, flight_.at(t0_), asym_, s0, peak);
   ode_ = make_integrator(
       kN, [this](double t, const double* y, double* yd) { model_.derivatives(std::clamp(t, lo_, hi_), y, yd); },
       integrator_options(o_.integrator, tol_));

@@ -119,6 +119,7 @@ struct MotionIntegratorOptions {
 struct MotionTolerances {
   double accuracy = kDefaultAccuracy;  // target error of alpha_T(t), relative to alpha_t_scale_rad
   double alpha_t_scale_rad = 0;        // known before the run (motion_tolerances.hpp)
+  const char* alpha_t_scale_from = "start";  // "start" (trim, initial motion or floor) | "quasi_steady_peak"
   double rate_scale_rad_s = 0;         // the pitch frequency that scales w_c's tolerance
   double rtol = 0;
   double atol[MotionState::kSize] = {};  // per component, in MotionState's packing order

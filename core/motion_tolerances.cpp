@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/linear_trim.hpp"
 
@@ -11,13 +12,13 @@ ToleranceFactors tolerance_factors(IntegratorOptions::Method m, IntegratorOption
   using M = IntegratorOptions::Method;
   using T = IntegratorOptions::ErkTable;
   switch (m) {
-    case M::adams: return {2e-4, 2e-4};
-    case M::bdf: return {5e-5, 5e-5};
+    case M::adams: return {1e-3, 1e-3};
+    case M::bdf: return {1.5e-4, 1.5e-4};
     case M::erk:
       switch (t) {
-        case T::dormand_prince_5: return {3e-3, 3e-3};
-        case T::verner_6: return {1e-6, 1e-6};
-        case T::fehlberg_8: return {3e-4, 3e-4};
+        case T::dormand_prince_5: return {1.2e-2, 1.2e-2};
+        case T::verner_6: return {4e-6, 4e-6};
+        case T::fehlberg_8: return {5e-3, 5e-3};
       }
   }
   return {};
@@ -32,11 +33,33 @@ double alpha_t_scale(const FlightCondition& fc0, const Asymmetries& a, const Mot
   return scale;
 }
 
+double quasi_steady_trim_peak(const FlightModel& flight, double t0, double t1, const Asymmetries& a, double cant_rad,
+                              const MotionState& s0, bool hold_spin) {
+  std::vector<double> ts;
+  for (const double t : flight.trajectory_times())
+    if (t >= t0 && t <= t1) ts.push_back(t);
+  std::vector<double> ps(ts.size());
+  for (std::size_t i = 0; i < ts.size(); ++i) {
+    const double p = hold_spin ? s0.p : flight.at(ts[i]).p_ss(cant_rad);
+    ps[i] = std::isfinite(p) ? p : s0.p;
+  }
+  double peak = 0;
+  for (std::size_t i = 0; i < ts.size(); ++i) {
+    const std::size_t lo = i > 0 ? i - 1 : i, hi = i + 1 < ts.size() ? i + 1 : i;
+    const double pdot = hi > lo ? (ps[hi] - ps[lo]) / (ts[hi] - ts[lo]) : 0.0;
+    const double trim = std::abs(linear_steady_trim(flight.at(ts[i]), a, ps[i], pdot));
+    if (std::isfinite(trim)) peak = std::max(peak, trim);
+  }
+  return peak;
+}
+
 MotionTolerances derive_tolerances(double accuracy, const MotionIntegratorOptions& o, const FlightCondition& fc0,
-                                   const Asymmetries& a, const MotionState& s0) {
+                                   const Asymmetries& a, const MotionState& s0, double quasi_steady_peak_rad) {
   MotionTolerances t;
   t.accuracy = accuracy;
-  t.alpha_t_scale_rad = alpha_t_scale(fc0, a, s0);
+  const double start = alpha_t_scale(fc0, a, s0);
+  t.alpha_t_scale_rad = std::max(start, quasi_steady_peak_rad);
+  t.alpha_t_scale_from = quasi_steady_peak_rad > start ? "quasi_steady_peak" : "start";
   t.rate_scale_rad_s = fc0.omega() > 0 ? fc0.omega() : 1.0;
   const ToleranceFactors c = tolerance_factors(o.method, o.erk_table);
   t.rtol_given = o.rtol.has_value();

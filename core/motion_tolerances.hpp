@@ -1,9 +1,10 @@
 // The integrator tolerances of a motion run from its accuracy target (issue 17):
 // MotionOptions::accuracy is the target error of alpha_T(t) relative to a scale known
 // before the run,
-//   alpha_s = max(|xi_ss(t0, p0)|, |xi0|, |w_c0| / omega0, 1e-6 rad),
-// with xi_ss the closed-form linear steady trim of the case's asymmetries at the start
-// (docs/physics.md §3), and xi0, w_c0, p0 the initial state. The tolerances follow:
+//   alpha_s = max(|xi_ss(t0, p0)|, |xi0|, |w_c0| / omega0, 1e-6 rad, max_i |xi_ss(t_i, p_i)|),
+// with xi_ss the closed-form linear steady trim of the case's asymmetries (docs/physics.md
+// §3), xi0, w_c0, p0 the initial state, and the last term the largest quasi-steady trim on
+// the trajectory's time points t_i of the window (quasi_steady_trim_peak). The tolerances follow:
 //   rtol = c_r A,
 //   atol = c_a A (alpha_s, alpha_s, alpha_s W, alpha_s W, 1 rad/s, 1 rad, alpha_s, alpha_s)
 // for (xi, w_c, p, phi, attitude), W = omega0 (1 rad/s without a pitch frequency), and
@@ -27,11 +28,20 @@ struct ToleranceFactors {
 };
 ToleranceFactors tolerance_factors(IntegratorOptions::Method m, IntegratorOptions::ErkTable t);
 
-// The scale alpha_s of the accuracy (rad), and the rate W (rad/s).
+// The scale alpha_s of the accuracy at the start (rad): max(|xi_ss(t0, p0)|, |xi0|,
+// |w_c0| / omega0, floor).
 double alpha_t_scale(const FlightCondition& fc0, const Asymmetries& a, const MotionState& s0);
 
+// The largest quasi-steady trim over the window [t0, t1] on the trajectory's time points:
+//   max_i |xi_ss(t_i, p_i, pdot_i)|,  p_i = p_ss(t_i) (or p0 with the spin held),
+// pdot_i the finite difference of p along the points (docs/physics.md §3): the closed-form
+// trim of the quasi-steady spin, resonant amplification included. 0 without points.
+double quasi_steady_trim_peak(const FlightModel& flight, double t0, double t1, const Asymmetries& a, double cant_rad,
+                              const MotionState& s0, bool hold_spin);
+
+// alpha_s = max(start scale, quasi_steady_peak_rad); provenance says which one set it.
 MotionTolerances derive_tolerances(double accuracy, const MotionIntegratorOptions& o, const FlightCondition& fc0,
-                                   const Asymmetries& a, const MotionState& s0);
+                                   const Asymmetries& a, const MotionState& s0, double quasi_steady_peak_rad = 0.0);
 
 // The integrator's options: o's method and limits with the tolerances t.
 IntegratorOptions integrator_options(const MotionIntegratorOptions& o, const MotionTolerances& t);

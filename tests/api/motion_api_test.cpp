@@ -94,6 +94,7 @@ TEST(MotionApi, ProvenanceEchoesEveryDefault) {
                                          core::IntegratorOptions::ErkTable::dormand_prince_5);
   EXPECT_DOUBLE_EQ(g.at("rtol").get<double>(), f.rtol * 1e-6);
   const double scale_rad = units::deg_to_rad(g.at("alpha_t_scale_deg").get<double>());
+  EXPECT_TRUE(g.at("alpha_t_scale_from") == "start" || g.at("alpha_t_scale_from") == "quasi_steady_peak");
   EXPECT_NEAR(g.at("atol").at("xi_rad").get<double>(), f.atol * 1e-6 * scale_rad, 1e-12 * f.atol * 1e-6 * scale_rad);
   EXPECT_GT(g.at("segments").get<int>(), 0);
   EXPECT_EQ(o.at("initial").at("start"), "given");

@@ -6,6 +6,7 @@
 // The known-answer cases are also held to their closed forms.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -115,6 +116,13 @@ double alpha_t_error(const MotionResult& a, const MotionResult& ref) {
   return worst;
 }
 
+double max_alpha_t(const MotionResult& r) {
+  double m = 0;
+  for (const auto& s : r.samples)
+    if (s.on_grid) m = std::max(m, s.alpha_t);
+  return m;
+}
+
 class Accuracy : public ::testing::TestWithParam<MethodCase> {
  protected:
   // The run at the default accuracy meets its target against the reference; returns it.
@@ -125,11 +133,13 @@ class Accuracy : public ::testing::TestWithParam<MethodCase> {
     const MotionResult got = simulate_motion(r.c, AeroModel::linear, o);
     EXPECT_EQ(got.status, MotionStatus::completed) << what << ": " << got.message;
     const MotionResult ref = reference(r);
-    const double target = kDefaultAccuracy * got.tolerances.alpha_t_scale_rad;
+    // The target holds relative to the scale and to the reference's own max alpha_T.
+    const double target = kDefaultAccuracy * std::min(got.tolerances.alpha_t_scale_rad, max_alpha_t(ref));
     const double err = alpha_t_error(got, ref);
     EXPECT_LE(err, target) << what << ": " << got.steps << " steps";
-    std::printf("  %-22s %-17s err/target %.3f  steps %ld  rhs %ld\n", what, GetParam().name, err / target, got.steps,
-                got.rhs_evaluations);
+    std::printf("  %-22s %-17s err/target %.3f  scale/max %.3f (%s)  steps %ld  rhs %ld\n", what, GetParam().name,
+                err / target, got.tolerances.alpha_t_scale_rad / max_alpha_t(ref), got.tolerances.alpha_t_scale_from,
+                got.steps, got.rhs_evaluations);
     EXPECT_FALSE(got.tolerances.rtol_given);
     EXPECT_EQ(got.tolerances.accuracy, kDefaultAccuracy);
     return got;
@@ -208,6 +218,30 @@ TEST(AccuracyOptions, ScaleIsTheStartTrimAndTolerancesFollowTheAccuracy) {
   EXPECT_NEAR(b.rtol / a.rtol, 1e-2, 1e-15);
   for (int i = 0; i < MotionState::kSize; ++i) EXPECT_NEAR(b.atol[i] / a.atol[i], 1e-2, 1e-15);
   EXPECT_NEAR(a.atol[2] / a.atol[0], fc.omega(), 1e-12 * fc.omega());  // w_c scales with omega
+}
+
+// The quasi-steady peak: with constant conditions it is the closed-form trim at the held
+// spin, or at the steady roll rate p_ss of the cant; on the trajectory it sets the scale,
+// above the start's trim and below the reference's max alpha_T.
+TEST(AccuracyOptions, QuasiSteadyPeakIsTheClosedFormTrimOfTheQuasiSteadySpin) {
+  const MotionRun held = held_at_resonance();
+  const FlightModel fh(held.c);
+  MotionState s0;
+  s0.p = held.o.initial.p_rad_s;
+  const double cant = held.c.vehicle.fins.cant_rad;
+  EXPECT_DOUBLE_EQ(quasi_steady_trim_peak(fh, 0.0, 300.0, held.c.asymmetries, cant, s0, true),
+                   std::abs(linear_steady_trim(fh.at(0.0), held.c.asymmetries, s0.p)));
+  const MotionRun up = spin_up_through_resonance();
+  const FlightModel fu(up.c);
+  const double p_ss = fu.at(0.0).p_ss(up.c.vehicle.fins.cant_rad);
+  EXPECT_NEAR(quasi_steady_trim_peak(fu, 0.0, 40.0, up.c.asymmetries, up.c.vehicle.fins.cant_rad, MotionState{}, false),
+              std::abs(linear_steady_trim(fu.at(0.0), up.c.asymmetries, p_ss)), 1e-12);
+  const MotionRun tr = aerobee_trajectory();
+  const MotionResult got = simulate_motion(tr.c, AeroModel::linear, tr.o);
+  EXPECT_STREQ(got.tolerances.alpha_t_scale_from, "quasi_steady_peak");
+  const FlightModel ft(tr.c);
+  EXPECT_GT(got.tolerances.alpha_t_scale_rad, alpha_t_scale(ft.at(0.0), tr.c.asymmetries, MotionState{}));
+  EXPECT_LT(got.tolerances.alpha_t_scale_rad, max_alpha_t(reference(tr)));
 }
 
 }  // namespace
