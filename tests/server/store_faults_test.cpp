@@ -19,14 +19,6 @@ httplib::Result submit(httplib::Client& c, const std::string& body) {
   return c.Post("/v1/selftest", {{"Prefer", "respond-async"}}, body, "application/json");
 }
 
-double metric(const std::string& text, const std::string& series) {
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind(series + " ", 0) == 0) return std::stod(line.substr(series.size() + 1));
-  return -1;
-}
-
 ::testing::AssertionResult run_sql(const std::string& db_path, const std::string& sql) {
   sqlite3* db = nullptr;
   if (sqlite3_open(db_path.c_str(), &db) != SQLITE_OK) return ::testing::AssertionFailure() << "cannot open " << db_path;
@@ -225,13 +217,14 @@ TEST(StoreFaults, ADamagedShardResultIsComputedAgain) {
 
 TEST(SyncReservation, ARunningSweepLeavesAWorkerToSynchronousRequests) {
   // Two workers: one is reserved for synchronous requests (the default, a quarter rounded
-  // up), so a sweep of 2 s shards runs one at a time and a small request is answered at once
-  // instead of after a shard.
+  // up), so a sweep of 30 s shards runs one at a time and a small request is answered at
+  // once instead of after a shard. By the event, not this machine's speed: a request that
+  // waited for a shard would wait some 25 s or more, and the bound (10 s) is far from both.
   TempDir dir;
   ServerProcess server(dir.path(), {"--workers", "2"});
   server.start();
   auto c = server.client();
-  auto r = submit(c, json{{"shards", 4}, {"shard_ms", 2000}}.dump());
+  auto r = submit(c, json{{"shards", 4}, {"shard_ms", 30000}}.dump());
   ASSERT_TRUE(r && r->status == 202);
   const std::string location = r->get_header_value("Location");
   poll_job(c, location, [](const json& j) { return j["state"] == "running"; });
@@ -250,7 +243,7 @@ TEST(SyncReservation, ARunningSweepLeavesAWorkerToSynchronousRequests) {
     const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     ASSERT_TRUE(sync);
     EXPECT_EQ(sync->status, 200);
-    EXPECT_LT(waited, 1.0) << "a synchronous request waited for a 2 s shard";
+    EXPECT_LT(waited, 10.0) << "a synchronous request waited for a 30 s shard";
     std::this_thread::sleep_for(300ms);
   }
   c.Delete(location.c_str());
