@@ -1,5 +1,6 @@
 #include "api/json_aero_geometry.hpp"
 
+#include "api/physical_limits.hpp"
 #include "core/units.hpp"
 
 namespace rollres::api {
@@ -36,15 +37,15 @@ json table_to_json(const core::CoefficientTable& t) {
 
 core::AeroGeometry read_aero_geometry(Reader& g) {
   core::AeroGeometry geo;
-  geo.reference_diameter_m = g.number("reference_diameter_m", Range::positive());
-  geo.length_m = g.number("length_m", 0.0, Range::non_negative());
+  geo.reference_diameter_m = g.number("reference_diameter_m", physical::reference_diameter_m());
+  geo.length_m = g.number("length_m", 0.0, physical::dimension_m(0.0));
   {
     Reader n = g.object("nose", true);
     const std::string shape = n.string("shape", "ogive", {"ogive", "cone", "ellipsoid", "power", "parabolic", "haack"});
     for (const auto& s : kShapes)
       if (shape == s.name) geo.nose.shape = s.shape;
-    geo.nose.length_m = n.number("length_m", Range::positive());
-    geo.nose.base_diameter_m = n.number("base_diameter_m", 0.0, Range::non_negative());
+    geo.nose.length_m = n.number("length_m", physical::dimension_m());
+    geo.nose.base_diameter_m = n.number("base_diameter_m", 0.0, physical::dimension_m(0.0));
     const double default_k = geo.nose.shape == Shape::power ? 0.5 : 0.0;
     geo.nose.shape_parameter = n.number("shape_parameter", default_k, Range::closed(0.0, 1.0));
   }
@@ -52,10 +53,10 @@ core::AeroGeometry read_aero_geometry(Reader& g) {
     for (std::size_t i = 0; i < ts->size(); ++i) {
       Reader t((*ts)[i], g.child("transitions") + "/" + std::to_string(i), g.errors());
       core::ConicalTransition c;
-      c.x_m = t.number("x_m", Range::non_negative());
-      c.length_m = t.number("length_m", Range::positive());
-      c.fore_diameter_m = t.number("fore_diameter_m", Range::non_negative());
-      c.aft_diameter_m = t.number("aft_diameter_m", Range::non_negative());
+      c.x_m = t.number("x_m", physical::station_m(0.0));
+      c.length_m = t.number("length_m", physical::dimension_m());
+      c.fore_diameter_m = t.number("fore_diameter_m", physical::dimension_m(0.0));
+      c.aft_diameter_m = t.number("aft_diameter_m", physical::dimension_m(0.0));
       geo.transitions.push_back(c);
     }
   }
@@ -64,12 +65,12 @@ core::AeroGeometry read_aero_geometry(Reader& g) {
       Reader f((*fs)[i], g.child("fins") + "/" + std::to_string(i), g.errors());
       core::TrapezoidalFins fin;
       fin.count = static_cast<int>(f.integer("count", 4, 1, 16));
-      fin.root_chord_m = f.number("root_chord_m", Range::positive());
-      fin.tip_chord_m = f.number("tip_chord_m", Range::non_negative());
-      fin.span_m = f.number("span_m", Range::positive());
+      fin.root_chord_m = f.number("root_chord_m", physical::dimension_m());
+      fin.tip_chord_m = f.number("tip_chord_m", physical::dimension_m(0.0));
+      fin.span_m = f.number("span_m", physical::dimension_m());
       fin.sweep_m = f.number("sweep_m", 0.0, Range::closed(-100.0, 100.0));
-      fin.root_le_x_m = f.number("root_le_x_m", Range::non_negative());
-      fin.body_diameter_m = f.number("body_diameter_m", 0.0, Range::non_negative());
+      fin.root_le_x_m = f.number("root_le_x_m", physical::station_m(0.0));
+      fin.body_diameter_m = f.number("body_diameter_m", 0.0, physical::dimension_m(0.0));
       geo.fin_sets.push_back(fin);
     }
   }

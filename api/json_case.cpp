@@ -75,10 +75,8 @@ core::Vehicle read_vehicle(Reader& r) { return read_vehicle(r, false); }
 core::Vehicle read_vehicle(Reader& r, bool stack_generated) {
   core::Vehicle v;
   if (auto n = r.optional_string("name")) v.name = *n;
-  // Physical bounds (a sounding rocket, 1 mm to 100 m): past them the models' numbers
-  // underflow or overflow (a 1e-300 m diameter made flex's corrections NaN).
-  v.reference_diameter_m = r.number("reference_diameter_m", Range::closed(1e-3, 100.0));
-  v.reference_area_m2 = r.optional_number("reference_area_m2", Range::closed(1e-6, 1e4));
+  v.reference_diameter_m = r.number("reference_diameter_m", physical::reference_diameter_m());
+  v.reference_area_m2 = r.optional_number("reference_area_m2", physical::reference_area_m2());
   {
     Reader f = r.object("fins");
     v.fins.count = static_cast<int>(f.integer("count", 4, 0, 16));
@@ -95,16 +93,16 @@ core::Vehicle read_vehicle(Reader& r, bool stack_generated) {
     v.mass.mass_kg = m.numbers("mass_kg");
     v.mass.pitch_inertia_kg_m2 = m.numbers("pitch_inertia_kg_m2");
     v.mass.roll_inertia_kg_m2 = m.numbers("roll_inertia_kg_m2");
-    v.mass.x_cg_m = m.numbers("x_cg_m");
+    v.mass.x_cg_m = m.numbers("x_cg_m", 1, physical::station_m());
   }
   if (stack_generated) {
     // filled from the stages
   } else if (r.has("propulsion")) {
     Reader p = r.object("propulsion");
     v.propulsion.time_s = p.numbers("time_s");
-    v.propulsion.thrust_n = p.numbers("thrust_n");
+    v.propulsion.thrust_n = p.numbers("thrust_n", 1, physical::thrust_n());
     v.propulsion.mass_flow_kg_s = p.numbers("mass_flow_kg_s");
-    v.propulsion.nozzle_x_m = p.number("nozzle_x_m", Range::non_negative());
+    v.propulsion.nozzle_x_m = p.number("nozzle_x_m", physical::station_m(0.0));
   } else {
     r.raw("propulsion");
     v.propulsion.nozzle_x_m = 0.0;
@@ -114,7 +112,7 @@ core::Vehicle read_vehicle(Reader& r, bool stack_generated) {
     v.aero.mach = a.numbers("mach");
     const std::size_t n = v.aero.mach.size();
     v.aero.c_n_alpha = a.numbers("c_n_alpha_per_rad", 1, physical::aero_coefficient());
-    v.aero.x_cp_m = a.numbers("x_cp_m");
+    v.aero.x_cp_m = a.numbers("x_cp_m", 1, physical::station_m());
     auto optional_column = [&](const char* key) {
       std::vector<double> c = a.numbers(key, 0, physical::aero_coefficient());
       if (c.empty() && !a.has(key)) c.assign(n, 0.0);
@@ -128,7 +126,7 @@ core::Vehicle read_vehicle(Reader& r, bool stack_generated) {
   }
   if (r.has("nonlinear")) {
     Reader nl = r.object("nonlinear");
-    v.nonlinear.moment_reference_x_m = nl.number("moment_reference_x_m", 0.0, Range::non_negative());
+    v.nonlinear.moment_reference_x_m = nl.number("moment_reference_x_m", 0.0, physical::station_m(0.0));
     v.nonlinear.c_n = read_table2d(nl, "c_n");
     v.nonlinear.c_m = read_table2d(nl, "c_m");
     v.nonlinear.c_xi = read_table2d(nl, "c_xi");

@@ -109,11 +109,11 @@ std::optional<FinStructure> read_fin_structure(const json& request, Errors& erro
   {
     Reader r(*j, "/vehicle/fin_structure", errors);
     auto& p = f.planform;
-    p.root_chord_m = r.number("root_chord_m", Range::positive());
-    p.tip_chord_m = r.number("tip_chord_m", Range::non_negative());
-    p.span_m = r.number("span_m", Range::positive());
-    p.sweep_m = r.number("sweep_m", 0.0);
-    p.root_thickness_m = r.number("root_thickness_m", Range::positive());
+    p.root_chord_m = r.number("root_chord_m", physical::dimension_m());
+    p.tip_chord_m = r.number("tip_chord_m", physical::dimension_m(0.0));
+    p.span_m = r.number("span_m", physical::dimension_m());
+    p.sweep_m = r.number("sweep_m", 0.0, physical::station_m());
+    p.root_thickness_m = r.number("root_thickness_m", physical::dimension_m());
     p.body_radius_m = r.number("body_radius_m", 0.5 * diameter_m, Range::non_negative());
     p.elastic_axis_chord_fraction = r.number("elastic_axis_chord_fraction", 0.5, Range::closed(0.0, 1.0));
     f.shear_modulus_pa = r.number("shear_modulus_pa", 0.0, Range::positive());  // absent: no flutter estimate
@@ -137,10 +137,10 @@ std::optional<FinStructure> read_fin_structure(const json& request, Errors& erro
     }
     Reader b = r.object("torque_box", true);
     f.box.span_m = p.span_m;
-    f.box.root_width_m = b.number("root_width_m", Range::positive());
-    f.box.tip_width_m = b.number("tip_width_m", Range::positive());
-    f.box.root_depth_m = b.number("root_depth_m", Range::positive());
-    f.box.tip_depth_m = b.number("tip_depth_m", Range::positive());
+    f.box.root_width_m = b.number("root_width_m", physical::dimension_m());
+    f.box.tip_width_m = b.number("tip_width_m", physical::dimension_m());
+    f.box.root_depth_m = b.number("root_depth_m", physical::dimension_m());
+    f.box.tip_depth_m = b.number("tip_depth_m", physical::dimension_m());
     f.box.ei_root_n_m2 = b.number("ei_root_n_m2", physical::section_stiffness_n_m2());
     const auto gj = b.optional_number("gj_root_n_m2", physical::section_stiffness_n_m2());
     f.box.elastic_axis_tip_m = b.number("elastic_axis_tip_m", 0.0);

@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "api/physical_limits.hpp"
 #include "core/units.hpp"
 
 namespace rollres::api {
@@ -18,7 +19,7 @@ core::StageMass read_stage_mass(Reader& parent, const char* key, bool mass_optio
   }
   m.pitch_inertia_kg_m2 = r.number("pitch_inertia_kg_m2", Range::positive());
   m.roll_inertia_kg_m2 = r.number("roll_inertia_kg_m2", Range::positive());
-  m.x_cg_m = r.number("x_cg_m", Range::non_negative());
+  m.x_cg_m = r.number("x_cg_m", physical::station_m(0.0));
   return m;
 }
 
@@ -29,14 +30,14 @@ core::Stage read_stage(Reader& r, std::size_t index) {
   if (r.has("thrust")) {
     Reader t = r.object("thrust");
     s.thrust_time_s = t.numbers("time_s", 2, Range::non_negative());
-    s.thrust_n = t.numbers("thrust_n", 2, Range::non_negative());
+    s.thrust_n = t.numbers("thrust_n", 2, physical::thrust_n());
     if (r.has("thrust_n")) r.errors().add(r.child("thrust_n"), "give thrust_n with burn_time_s, or a thrust table, not both");
     if (r.has("burn_time_s")) r.errors().add(r.child("burn_time_s"), "give burn_time_s with thrust_n, or a thrust table, not both");
     r.raw("thrust_n");
     r.raw("burn_time_s");
   } else {
     r.raw("thrust");
-    const double thrust = r.number("thrust_n", Range::positive());  // a constant-thrust stage must push
+    const double thrust = r.number("thrust_n", physical::thrust_n(0.0, true));  // a constant-thrust stage must push
     const double burn = r.number("burn_time_s", Range::positive());
     s.thrust_time_s = {0.0, burn};
     s.thrust_n = {thrust, thrust};
@@ -47,7 +48,7 @@ core::Stage read_stage(Reader& r, std::size_t index) {
   const bool derivable = s.specific_impulse_s.has_value() || s.mass_flow_kg_s.has_value();
   s.loaded = read_stage_mass(r, "loaded", false);
   s.burnt_out = read_stage_mass(r, "burnt_out", derivable);
-  s.nozzle_x_m = r.number("nozzle_x_m", Range::non_negative());
+  s.nozzle_x_m = r.number("nozzle_x_m", physical::station_m(0.0));
   return s;
 }
 

@@ -38,4 +38,33 @@ inline Range joint_stiffness_n_m_rad() {
   return {1.0, 1e15, false, "a joint stiffness outside 1 to 1e15 N m/rad describes no structure"};
 }
 
+// A station along the body from the datum (x_cg_m, x_cp_m, nozzle_x_m, root_le_x_m, ...), m;
+// `lo` is 0 where the reader measures from the nose. Beyond 1 km a moment arm times a
+// force overflowed (x_cp_m = 1e308 gave a non-finite rate scale).
+inline Range station_m(double lo = -1e3) {
+  return {lo, 1e3, false, "a station more than 1 km from the datum lies on no sounding rocket (the Saturn V was 111 m long)"};
+}
+
+// A part's dimension (chord, span, length, width, depth, thickness), m. `lo` is 0 for the
+// ones that may vanish (a pointed fin's tip chord), else 10 um: a fin span of 1e-308 m made
+// its derivatives non-finite, one of 1e308 m overflowed them.
+inline Range dimension_m(double lo = 1e-5) {
+  return {lo, 1e3, false, "a part's dimension over 1 km, or a non-zero one under 10 um, describes no rocket part"};
+}
+
+// The reference diameter and area (the aerodynamic coefficients' reference), m and m^2: a
+// sounding rocket is 1 mm to 100 m across (a 1e-300 m diameter made flex's corrections NaN).
+inline Range reference_diameter_m() {
+  return {1e-3, 100.0, false, "a reference diameter outside 1 mm to 100 m is no sounding rocket's"};
+}
+inline Range reference_area_m2() {
+  return {1e-6, 1e4, false, "a reference area outside 1 mm^2 to 1e4 m^2 is no sounding rocket's"};
+}
+
+// A motor's thrust, N: the Saturn V's first stage gave 3.5e7 N; 1e308 N overflowed the
+// trajectory's mass flow.
+inline Range thrust_n(double lo = 0.0, bool lo_open = false) {
+  return {lo, 1e8, lo_open, "a thrust above 1e8 N (the Saturn V's first stage gave 3.5e7 N) is no sounding rocket's"};
+}
+
 }  // namespace rollres::api::physical

@@ -94,6 +94,36 @@ TEST(PhysicalLimits, DynamicPressureAndAeroCoefficientsBeyondAnyFlightAreRefused
   EXPECT_FALSE(detail_at(run_json("motion", nl, 422), "/vehicle/nonlinear/c_li/values/1/1").empty());
 }
 
+// Mutation corpus: lengths, stations and thrusts of no rocket were 200s with status non_finite
+// (x_cp_m = 1e308: an infinite moment arm; a fin span of 1e-308 m: non-finite derivatives; a
+// thrust of 1e308 N: an infinite mass flow); they are 422s naming the field, value and rule.
+TEST(PhysicalLimits, LengthsStationsAndThrustsOfNoRocketAreRefusedNotComputedIntoNonFinite) {
+  expect_refused("motion", minimal_case(), "/vehicle/aero/x_cp_m/0", {1e308, -1e308}, "lies on no sounding rocket");
+  expect_refused("flex", flex_case(), "/vehicle/mass/x_cg_m/1", {1e308}, "lies on no sounding rocket");
+  const json fins = with_fin_structure(minimal_wire_case());
+  for (const char* p : {"/vehicle/fin_structure/span_m", "/vehicle/fin_structure/root_chord_m",
+                        "/vehicle/fin_structure/torque_box/root_depth_m", "/vehicle/fin_structure/torque_box/tip_width_m"})
+    expect_refused("fins/stiffness", fins, p, {1e308, 1e-308}, "describes no rocket part");
+  expect_refused("fins/stiffness", fins, "/vehicle/fin_structure/tip_chord_m", {1e308}, "describes no rocket part");
+  const json traj = generated_trajectory_wire_case();
+  run_json("trajectory", traj, 200);
+  expect_refused("trajectory", traj, "/trajectory/generate/stages/0/thrust_n", {1e308}, "thrust above 1e8 N");
+  expect_refused("trajectory", traj, "/trajectory/generate/stages/0/loaded/x_cg_m", {1e308}, "lies on no sounding rocket");
+  const json aero = aero_estimate_wire_body();
+  run_json("aero/estimate", aero, 200);
+  for (const char* p : {"/geometry/fins/0/span_m", "/geometry/fins/0/root_chord_m", "/geometry/nose/length_m"})
+    expect_refused("aero/estimate", aero, p, {1e308, 1e-308}, "describes no rocket part");
+  expect_refused("aero/estimate", aero, "/geometry/fins/0/root_le_x_m", {1e308}, "lies on no sounding rocket");
+  // The reference diameter reads one rule wherever it is given (the case's and the geometry's).
+  expect_refused("aero/estimate", aero, "/geometry/reference_diameter_m", {1e308, 1e-308}, "reference diameter");
+  expect_refused("motion", minimal_case(), "/vehicle/reference_diameter_m", {1e308, 1e-308}, "reference diameter");
+  // The edge is inside: a 10 um fin span still gives finite estimates.
+  json edge = aero;
+  edge["geometry"]["fins"][0]["span_m"] = 1e-5;
+  const json r = run_json("aero/estimate", edge, 200);
+  EXPECT_NE(r.value("status", ""), "non_finite") << r.dump().substr(0, 400);
+}
+
 // Within the limits, magnitudes can still combine into a step size that collapses: here a
 // roll damping rate of 1e6 /s (C_lp = -1e5 at 1e7 Pa) on the explicit Adams method, which
 // would need some 1e9 steps. The run stops on its step budget's projection after a bounded

@@ -13,26 +13,20 @@
 // reads every element alike); every class of mutation is still tried at every place.
 #include <atomic>
 #include <functional>
+#include <iostream>
+#include <map>
 #include <mutex>
 #include <thread>
 
 #include "tests/server/raw_http.hpp"
 #include "tests/server/server_process.hpp"
 #include "tests/server/wire_case.hpp"
+#include "tests/support/wire_case.hpp"
 
 namespace rollres::testing {
 namespace {
 
 const char* kMark = "\x01mutate\x01";  // a string the mutations find again in the JSON text
-
-json aero_body() {
-  return {{"geometry",
-           {{"reference_diameter_m", 0.2},
-            {"nose", {{"shape", "ogive"}, {"length_m", 0.6}}},
-            {"fins", {{{"count", 4}, {"root_chord_m", 0.3}, {"tip_chord_m", 0.1}, {"span_m", 0.2},
-                       {"sweep_m", 0.1}, {"root_le_x_m", 2.5}}}}}},
-          {"options", {{"mach", {0.5, 1.5}}}}};
-}
 
 json fin_structure() {
   return json::parse(R"({
@@ -73,20 +67,11 @@ std::vector<Endpoint> endpoints() {
   json flex = short_case();
   flex["vehicle"]["structure"] = flex_structure();
   flex["options"] = {{"time_s", 50}};
-  json trajectory = {{"vehicle", {{"reference_diameter_m", 0.2},
-                                  {"aero", {{"mach", {0, 2}}, {"c_n_alpha_per_rad", {10, 10}}, {"x_cp_m", {2, 2}},
-                                            {"c_a", {0.5, 0.5}}}}}},
-                     {"trajectory", {{"generate", json::parse(R"({
-                       "launch_elevation_deg": 85, "rail_length_m": 10, "end": "apogee", "output_interval_s": 1,
-                       "stages": [{"name": "motor", "ignition_s": 0, "thrust_n": 20000, "burn_time_s": 5,
-                                   "specific_impulse_s": 200,
-                                   "loaded": {"mass_kg": 300, "pitch_inertia_kg_m2": 400, "roll_inertia_kg_m2": 5, "x_cg_m": 3},
-                                   "burnt_out": {"mass_kg": 250, "pitch_inertia_kg_m2": 350, "roll_inertia_kg_m2": 4, "x_cg_m": 2.8},
-                                   "nozzle_x_m": 5}]})")}}}};
+  const json trajectory = generated_trajectory_wire_case();
   return {{"/v1/motion", short_case()},       {"/v1/resonance", short_case()},
           {"/v1/cg-tolerance", short_case()}, {"/v1/contours", contours},
           {"/v1/flex", flex},                   {"/v1/fins/stiffness", fins},
-          {"/v1/trajectory", trajectory},       {"/v1/aero/estimate", aero_body()},
+          {"/v1/trajectory", trajectory},       {"/v1/aero/estimate", aero_estimate_wire_body()},
           {"/v1/checks", checks}};
 }
 
@@ -174,15 +159,24 @@ std::vector<Mutant> mutants(const json& base) {
   return out;
 }
 
+// The verdict on a 2xx: JSON (so no NaN or Infinity token, which the JSON writer cannot
+// write: it writes a non-finite number as null) that the server did not mark non_finite (its
+// one rule, which sees the numbers before they are written). Null itself is a documented
+// value of many result fields ("no breakout", "no amplification at p_res = 0"), so a null is
+// not judged here.
+std::string judge_success(const httplib::Result& r, const json& body) {
+  if (r->status == 202) return body.is_object() ? "" : "a 202 whose body is not a job";
+  if (r->get_header_value("Content-Type") != "application/json") return "a 2xx that is not JSON";
+  if (!body.is_object()) return "a 2xx whose body is not a JSON object";
+  if (body.value("status", "") == "non_finite") return "a 2xx with status non_finite: " + body.value("message", "");
+  return "";
+}
+
 // The reply's verdict: "" when it is acceptable, else why not.
 std::string judge(const httplib::Result& r, const Mutant& m) {
   if (!r) return "no reply (the server died or hung)";
   const json body = json::parse(r->body, nullptr, false);
-  if (r->status >= 200 && r->status < 300) {
-    // The text parses as JSON (so has no NaN or Infinity token) when it is JSON at all.
-    if (r->get_header_value("Content-Type") == "application/json" && body.is_discarded()) return "a 2xx that is not JSON";
-    return "";
-  }
+  if (r->status >= 200 && r->status < 300) return judge_success(r, body);
   // A small request's mutant that runs into the synchronous limit (10 s) is work that grows
   // with a value (it is refused, or bounded well inside the limit, by the analyses).
   if (r->status == 503 && body.value("type", "") == "https://rollres.dev/problems/time-limit")
@@ -190,8 +184,10 @@ std::string judge(const httplib::Result& r, const Mutant& m) {
   if (r->status < 400 || r->status >= 500) return "status " + std::to_string(r->status) + ": " + r->body.substr(0, 300);
   if (r->get_header_value("Content-Type") != "application/problem+json") return "a 4xx that is not problem+json";
   if (!body.is_object() || !body.contains("errors") || body["errors"].empty()) return "a 4xx without errors: " + r->body;
-  const json& e = body["errors"][0];
-  if (!e.contains("pointer") && !e.contains("header") && !e.contains("parameter")) return "an error naming no place: " + r->body;
+  for (const json& e : body["errors"]) {
+    if (!e.contains("pointer") && !e.contains("header") && !e.contains("parameter")) return "an error naming no place: " + r->body;
+    if (e.value("detail", "").size() < 8) return "an error without a sentence: " + r->body.substr(0, 300);
+  }
   if (!m.pointer.empty()) {
     bool found = false;
     for (const auto& x : body["errors"]) {
@@ -238,15 +234,17 @@ TEST_F(Mutation, EveryBodyMutationOnEveryEndpointIsAProblemWithAPointerOrAFinite
     std::atomic<std::size_t> next{0};
     std::mutex failures_mutex;
     std::vector<std::string> failures;
+    std::map<int, std::size_t> statuses;  // printed: the corpus reaches the analyses, not only the reader
     const auto send = [&] {
       auto c = mutant_client();
       for (std::size_t i = next++; i < all.size(); i = next++) {
         const Mutant& m = all[i];
         auto r = c->Post(ep.path.c_str(), m.body, "application/json");
         const std::string verdict = judge(r, m);
-        if (!verdict.empty()) {
+        {
           std::lock_guard<std::mutex> lock(failures_mutex);
-          failures.push_back(m.what + ": " + verdict);
+          ++statuses[r ? r->status : 0];
+          if (!verdict.empty()) failures.push_back(m.what + ": " + verdict);
         }
         if (r && r->status == 202 && r->has_header("Location"))  // a job: its acceptance is judged
           c->Delete(r->get_header_value("Location").c_str());
@@ -257,6 +255,11 @@ TEST_F(Mutation, EveryBodyMutationOnEveryEndpointIsAProblemWithAPointerOrAFinite
     for (int k = 0; k < 4; ++k) clients.emplace_back(send);
     for (auto& t : clients) t.join();
     for (const std::string& f : failures) ADD_FAILURE() << ep.path << ", " << f;
+    std::cout << ep.path << ": " << all.size() << " mutants, by status:";
+    for (const auto& [status, n] : statuses) std::cout << " " << status << " x" << n;
+    std::cout << std::endl;
+    EXPECT_GT(statuses[200] + statuses[202], 0u) << ep.path << ": no mutant reached the analysis";
+    EXPECT_GT(statuses[422], 0u) << ep.path;
     sent += all.size();
     auto live = server_->client().Get("/livez");
     ASSERT_TRUE(live) << "the server died during " << ep.path;
@@ -264,35 +267,64 @@ TEST_F(Mutation, EveryBodyMutationOnEveryEndpointIsAProblemWithAPointerOrAFinite
   EXPECT_GT(sent, 1000u);
 }
 
+// One request with the header `h: v`: a sync POST, an async one (Prefer: respond-async, where
+// an odd Idempotency-Key used to store a job that every later GET /v1/jobs failed on), or a GET.
+struct HeaderRequest {
+  std::string method, path;
+  bool async = false;
+};
+
+std::string header_request(const HeaderRequest& q, const std::string& h, const std::string& v, const std::string& body) {
+  std::string head = q.method + " " + q.path + " HTTP/1.1\r\nHost: x\r\n" + h + ": " + v + "\r\n";
+  if (q.async && h != "Prefer") head += "Prefer: respond-async\r\n";
+  if (q.method != "POST") return head + "\r\n";
+  return head + "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n" + body;
+}
+
 TEST_F(Mutation, EveryHeaderWithOddValuesIsAProblemNamingItOrAnAnswer) {
-  const std::string body = minimal_case().dump();
+  const std::string body = short_case().dump();
   const std::vector<std::string> headers = {"Accept", "Content-Type", "Prefer", "Idempotency-Key", "X-Request-Id",
                                             "Authorization", "Content-Encoding", "Expect", "Range", "Connection",
                                             "Cookie", "Host", "User-Agent", "Accept-Units"};
   const std::vector<std::string> values = {"\xff", "", "a\x01" "b", std::string(5000, 'x'), "*/*;q=NaN",
                                            "application/json;charset=\xc3\x28", "\xed\xa0\x80", "=", ";;;,,,"};
-  for (const std::string& path : {std::string("/v1/resonance"), std::string("/v1/jobs"), std::string("/livez")}) {
+  const std::vector<HeaderRequest> requests = {
+      {"POST", "/v1/resonance"}, {"POST", "/v1/resonance", true}, {"GET", "/v1/jobs"}, {"GET", "/livez"}};
+  std::map<int, std::size_t> statuses;
+  for (const HeaderRequest& q : requests) {
     for (const std::string& h : headers) {
       for (const std::string& v : values) {
         RawConnection c(server_->port());
         ASSERT_TRUE(c.connected());
-        const bool post = path == "/v1/resonance";
-        c.send((post ? "POST " : "GET ") + path + " HTTP/1.1\r\nHost: x\r\n" + h + ": " + v + "\r\n" +
-               (post ? "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n" + body : "\r\n"));
-        const std::string reply = c.read_reply(15000ms);
+        c.send(header_request(q, h, v, body));
+        const std::string reply = c.read_reply(40000ms);
         const int status = status_of(reply);
-        EXPECT_TRUE(status == 200 || status == 202 || (status >= 400 && status < 500) || status == 503)
-            << path << " " << h << ": " << reply.substr(0, 300);
+        ++statuses[status];
+        const std::string what = q.method + " " + q.path + (q.async ? " async" : "") + ", " + h + ": ";
+        EXPECT_TRUE(status == 200 || status == 202 || (status >= 400 && status < 500)) << what << reply.substr(0, 300);
         if (status >= 400) {
           const json p = json::parse(body_of(reply), nullptr, false);
-          ASSERT_TRUE(p.is_object()) << path << " " << h << ": " << reply.substr(0, 300);
-          EXPECT_FALSE(p.value("request_id", "").empty());
+          ASSERT_TRUE(p.is_object()) << what << reply.substr(0, 300);
+          EXPECT_FALSE(p.value("request_id", "").empty()) << what << reply.substr(0, 300);
+          EXPECT_GE(p.value("detail", "").size(), 8u) << what << reply.substr(0, 300);
+        }
+        if (status == 202) {  // its acceptance is judged; the work is not needed
+          const std::string location = "/v1/jobs/" + json::parse(body_of(reply), nullptr, false).value("id", "");
+          server_->client().Delete(location.c_str());
         }
       }
       auto live = server_->client().Get("/livez");
       ASSERT_TRUE(live) << "the server died on header " << h;
+      // Nothing invalid was stored: the job list still renders.
+      auto jobs = server_->client().Get("/v1/jobs");
+      ASSERT_TRUE(jobs);
+      EXPECT_EQ(jobs->status, 200) << "after " << q.path << " with odd " << h << ": " << jobs->body.substr(0, 300);
     }
   }
+  std::cout << "headers, by status:";
+  for (const auto& [status, n] : statuses) std::cout << " " << status << " x" << n;
+  std::cout << std::endl;
+  EXPECT_GT(statuses[202], 0u);  // the async form was accepted where its headers were valid
 }
 
 }  // namespace

@@ -32,4 +32,28 @@ inline nlohmann::json with_fin_structure(nlohmann::json c) {
   return c;
 }
 
+// A body of /v1/aero/estimate: an ogive nose and one trapezoidal fin set.
+inline nlohmann::json aero_estimate_wire_body() {
+  return nlohmann::json::parse(R"({
+    "geometry": {"reference_diameter_m": 0.2, "nose": {"shape": "ogive", "length_m": 0.6},
+                 "fins": [{"count": 4, "root_chord_m": 0.3, "tip_chord_m": 0.1, "span_m": 0.2, "sweep_m": 0.1,
+                           "root_le_x_m": 2.5}]},
+    "options": {"mach": [0.5, 1.5]}
+  })");
+}
+
+// A case for /v1/trajectory with a generated trajectory: one constant-thrust stage to apogee.
+inline nlohmann::json generated_trajectory_wire_case() {
+  return nlohmann::json::parse(R"({
+    "vehicle": {"reference_diameter_m": 0.2,
+                "aero": {"mach": [0, 2], "c_n_alpha_per_rad": [10, 10], "x_cp_m": [2, 2], "c_a": [0.5, 0.5]}},
+    "trajectory": {"generate": {
+      "launch_elevation_deg": 85, "rail_length_m": 10, "end": "apogee", "output_interval_s": 1,
+      "stages": [{"name": "motor", "ignition_s": 0, "thrust_n": 20000, "burn_time_s": 5, "specific_impulse_s": 200,
+                  "loaded": {"mass_kg": 300, "pitch_inertia_kg_m2": 400, "roll_inertia_kg_m2": 5, "x_cg_m": 3},
+                  "burnt_out": {"mass_kg": 250, "pitch_inertia_kg_m2": 350, "roll_inertia_kg_m2": 4, "x_cg_m": 2.8},
+                  "nozzle_x_m": 5}]}}
+  })");
+}
+
 }  // namespace rollres::testing
