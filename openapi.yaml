@@ -490,9 +490,11 @@ paths:
         (per q d / V) by the quasi-steady component sum when `options.x_cg_m` is given.
         With `geometry.length_m`, the `nonlinear` member has C_N(alpha, M) and C_m(alpha, M)
         about the nose tip with body lift (1.1 A_plan/A_ref sin^2 alpha at the planform
-        centroid), in the form of `vehicle.nonlinear`. The result's `aero` member has the
-        columns of `vehicle.aero`, ready to paste. Induced tables are not estimated (a
-        warning says so).
+        centroid), in the form of `vehicle.nonlinear`, and `c_a`: the zero-lift drag by
+        component (turbulent or roughness-limited skin friction at the body's Reynolds
+        number, base, fin edges, nose and shoulder joints, launch guides; docs/physics.md
+        §11). The result's `aero` member has the columns of `vehicle.aero`, ready to paste.
+        Induced tables are not estimated (a warning says so).
       operationId: aeroEstimate
       parameters:
         - $ref: '#/components/parameters/Prefer'
@@ -583,7 +585,8 @@ paths:
         `fin_set_not_axisymmetric`, `fin_sets_merged`, `stages`, `nose_shape`,
         `transition_shape`, `diameter_step`, `unknown_component`, `invalid_fins`,
         `flight_data_precision`, `flight_phase`, `no_drag_data`, `statically_unstable`,
-        `motor_not_used`), `to_complete` (what the user must still add, with a JSON Pointer
+        `motor_not_used`, `generated_trajectory`, `no_motor_mount`, `cluster_of_motors`,
+        `drag_above_tested_mach`, `motor_file_has_more`), `to_complete` (what the user must still add, with a JSON Pointer
         into the case and why: the asymmetries, which OpenRocket does not model and without
         which nothing resonates; the structure for /v1/flex; the fin cant when there is
         none), OpenRocket's own flight figures (`openrocket`: Mach, angle of attack, C_N,
@@ -600,6 +603,18 @@ paths:
         starts the phase) to apogee, the first recovery deployment or the next separation.
         `asymmetries` are all 0.
 
+        With a RASP motor file and no flight data (or `trajectory=generate`), the trajectory is
+        `{"generate": ...}` (the point-mass flight of /v1/trajectory, docs/physics.md §8): one
+        stage whose loaded and burnt-out mass properties are the design's dry mass (each
+        component's material and shape, as OpenRocket computes them, with its mass overrides)
+        plus the motor as a solid cylinder at the mount (a cluster's motors around the axis),
+        the motor's thrust curve (times the cluster count), `aero.c_a` from the zero-lift drag
+        estimate, and the launch rail, angle and site altitude of the chosen simulation
+        (OpenRocket's 1 m vertical rod without one). The flight is run once at import: `flight`
+        gives its apogee and burnout velocity, beside OpenRocket's own when the design holds
+        that simulation's data; a motor that cannot lift the design is a 422 at `/motor`. A
+        multi-stage design flies one stage at a time (`stages_attached=1`: the sustainer alone).
+
         Two request forms. The design alone is the raw body, `Content-Type:
         application/zip` (what an .ork is) or `application/octet-stream`
         (`application/xml` for an uncompressed design):
@@ -610,13 +625,15 @@ paths:
         and a decoding step), and multipart is what HTML forms, curl -F and every HTTP
         client send for several files. Options are query parameters in both forms. A
         client builds the multipart body with any boundary; the parts' own Content-Type
-        is not read. The `motor` part is accepted and reported (`motor_not_used`) while
-        the trajectory comes from the design's flight data.
+        is not read. With flight data and `trajectory=auto`, the `motor` part is accepted and
+        reported (`motor_not_used`).
 
         Errors: 413 for a design over 16 MiB, or whose rocket.ork expands beyond 64 MiB;
         422 `invalid-upload` naming the part (`/design`, `/motor`) for a file that is not
         a readable design (not a zip, no rocket.ork, XML that is not UTF-8 (the byte is
-        named) or does not parse, no nose cone, no flight data); 422 naming `/options/<parameter>` for a bad option; 415 for
+        named) or does not parse, no nose cone, neither flight data nor a motor) or motor (not UTF-8:
+        the byte is named; else the sentence names the line and the rule; 1 MiB, 10,000 points); 422 naming
+        `/options/<parameter>` for a bad option; 415 for
         another body type. Same as the analyses: `rollres import openrocket FILE.ork
         [--motor FILE.eng]` on the command line.
       operationId: importOpenRocket
@@ -627,8 +644,8 @@ paths:
           schema: {type: string}
         - name: trajectory
           in: query
-          description: where the trajectory comes from
-          schema: {type: string, enum: [auto, flight_data], default: auto}
+          description: 'where the trajectory comes from: auto (the flight data when there is some, else generated with the motor), flight_data, generate (with the motor; the simulation gives the launch conditions)'
+          schema: {type: string, enum: [auto, flight_data, generate], default: auto}
         - name: stages_attached
           in: query
           description: 'the flight phase of a multi-stage design: this many fore stages still flying (0: all, from the launch)'
@@ -3005,31 +3022,10 @@ components:
               minimum: 0
               description: "length, in in: nozzle_x_m = nozzle_x_in x 0.0254: nozzle throat station from the nose"
         aero:
-          type: object
-          additionalProperties: false
-          required: [ mach, c_n_alpha_per_rad, x_cp_in ]
-          description: Linear derivatives against Mach. Optional columns default to zero.
-          properties:
-            mach:
-              $ref: "#/components/schemas/Series"
-            c_n_alpha_per_rad:
-              $ref: "#/components/schemas/Series"
-            x_cp_in:
-              $ref: "#/components/schemas/Series"
-              description: "length, in in: x_cp_m = x_cp_in x 0.0254"
-            c_a:
-              $ref: "#/components/schemas/Series"
-            c_mq:
-              $ref: "#/components/schemas/Series"
-              description: per (q d / V)
-            c_lp:
-              $ref: "#/components/schemas/Series"
-              description: per (p d / 2V)
-            c_l_delta_per_rad:
-              $ref: "#/components/schemas/Series"
-            c_npa:
-              $ref: "#/components/schemas/Series"
-              description: Magnus, per (p d / V) per rad
+          description: "Linear derivatives against Mach (the columns; optional ones default to zero), or `estimate`: the columns and the body-lift tables estimated from `geometry` when the case is read (AeroFromGeometry)."
+          oneOf:
+            - $ref: "#/components/schemas/AeroTablesUs"
+            - $ref: "#/components/schemas/AeroFromGeometryUs"
         nonlinear:
           type: object
           additionalProperties: false
@@ -3063,6 +3059,93 @@ components:
         geometry:
           type: object
           description: body and fin geometry (see /v1/aero/estimate)
+    AeroTablesUs:
+      type: object
+      additionalProperties: false
+      description: "AeroTables in US customary units (`\"units\": \"us\"`), generated from it with api/units_us.json. AeroTables: The vehicle's linear aerodynamic derivatives against Mach, as columns (optional ones default to zero)."
+      required: [ mach, c_n_alpha_per_rad, x_cp_in ]
+      properties:
+        mach:
+          $ref: "#/components/schemas/Series"
+        c_n_alpha_per_rad:
+          $ref: "#/components/schemas/Series"
+        x_cp_in:
+          $ref: "#/components/schemas/Series"
+          description: "length, in in: x_cp_m = x_cp_in x 0.0254"
+        c_a:
+          $ref: "#/components/schemas/Series"
+        c_mq:
+          $ref: "#/components/schemas/Series"
+          description: per (q d / V)
+        c_lp:
+          $ref: "#/components/schemas/Series"
+          description: per (p d / 2V)
+        c_l_delta_per_rad:
+          $ref: "#/components/schemas/Series"
+        c_npa:
+          $ref: "#/components/schemas/Series"
+          description: Magnus, per (p d / V) per rad
+    AeroFromGeometryUs:
+      type: object
+      additionalProperties: false
+      required: [ estimate ]
+      description: |-
+        AeroFromGeometry in US customary units (`"units": "us"`), generated from it with api/units_us.json. AeroFromGeometry: The vehicle's aerodynamics from its `geometry` (required) by the models of
+        /v1/aero/estimate (docs/physics.md §11), computed when the case is read: the same as
+        pasting that result. The estimate fills `c_n_alpha_per_rad`, `x_cp_m`,
+        `c_l_delta_per_rad`, `c_lp` and `c_mq` (giving one of them here is a 422), and, with
+        body lift (`geometry.length_m`), `nonlinear.c_n` and `nonlinear.c_m` about the nose
+        tip; `nonlinear` may then hold only the induced tables. With `estimate.induced_roll`,
+        `nonlinear.c_li` in the seed's shape. `geometry.reference_diameter_m` must equal the
+        vehicle's.
+      properties:
+        estimate:
+          type: object
+          additionalProperties: false
+          properties:
+            roll_model:
+              type: string
+              enum: [ strip_theory, openrocket_like ]
+              default: strip_theory
+            interference:
+              type: string
+              enum: [ barrowman, slender_body ]
+              default: barrowman
+              description: as /v1/aero/estimate's options.interference
+            x_cg_in:
+              type: number
+              minimum: 0
+              description: "length, in in: x_cg_m = x_cg_in x 0.0254: the c.g. of C_mq; default the mean of the mass table's c.g. (of the generated stack's with `trajectory.generate`)"
+            altitude_ft:
+              type: number
+              minimum: -16404.1994751
+              maximum: 328083.989501
+              default: 0
+              description: "altitude, in altitude_ft: altitude_m = altitude_ft x 0.3048: the altitude of the drag's Reynolds number"
+            nonlinear:
+              type: string
+              enum: [ auto, on, off ]
+              default: auto
+              description: "the body-lift tables; auto: with geometry.length_m"
+            angles_deg:
+              type: array
+              items: { type: number, minimum: 0, maximum: 89 }
+              maxItems: 100
+              description: the tables' angles, from 0, strictly increasing; default 0..30 deg
+            induced_roll:
+              $ref: "#/components/schemas/InducedRollShape"
+              description: fills nonlinear.c_li (then not given in nonlinear)
+        mach:
+          type: array
+          items: { type: number, minimum: 0, maximum: 10 }
+          maxItems: 200
+          description: the grid; default /v1/aero/estimate's
+        c_a:
+          $ref: "#/components/schemas/Series"
+          description: on `mach` (required with it); default the drag estimate with geometry.length_m, else 0
+        c_npa:
+          $ref: "#/components/schemas/Series"
+          description: Magnus, on `mach`; default 0
     FlexStructureUs:
       type: object
       additionalProperties: false
@@ -3679,11 +3762,22 @@ components:
               type: number
               minimum: 0
               description: "length, in in: x_cg_m = x_cg_in x 0.0254: c.g. station for C_mq; without it C_mq is not estimated"
+            altitude_ft:
+              type: number
+              minimum: -16404.1994751
+              maximum: 328083.989501
+              default: 0
+              description: "altitude, in altitude_ft: altitude_m = altitude_ft x 0.3048: the altitude of the drag's Reynolds number (US76), with geometry.length_m"
             roll_model:
               type: string
               enum: [ strip_theory, openrocket_like ]
               default: strip_theory
               description: "strip_theory: the fin's own lift slope in roll forcing and damping (p_ss = V delta int c r dr / int c r^2 dr, the classical result; default, see README \"Roll model\"). openrocket_like: K_T(B) on the forcing and the 2-D section slope in the damping, as OpenRocket and a 6-DOF peer."
+            interference:
+              type: string
+              enum: [ barrowman, slender_body ]
+              default: barrowman
+              description: "fin-body interference on the fins' normal force, tau = R/(s + R). barrowman: K_T(B) = 1 + tau (Barrowman 1967, as OpenRocket). slender_body: K_W(B) + K_B(W) = (1 + tau)^2 of slender-body theory (NACA Report 1307), with the lift carried over onto the body (docs/physics.md §11)"
             nonlinear:
               type: string
               enum: [ auto, on, off ]
@@ -3694,6 +3788,8 @@ components:
               items: { type: number, minimum: 0, maximum: 89 }
               maxItems: 100
               description: angles of the nonlinear tables, from 0, strictly increasing; default 0,1,2,3,4,5,6,8,10,12,15,20,25,30
+            induced_roll:
+              $ref: "#/components/schemas/InducedRollShape"
       required: [ units ]
     AeroGeometryUs:
       type: object
@@ -3710,7 +3806,37 @@ components:
           type: number
           minimum: 0
           default: 0
-          description: "length, in in: length_m = length_in x 0.0254: body length, nose tip to base, for body lift; 0: not given"
+          description: "length, in in: length_m = length_in x 0.0254: body length, nose tip to base, for body lift and drag; 0: not given"
+        roughness_in:
+          type: number
+          minimum: 0
+          maximum: 0.393700787402
+          default: 0.00236220472441
+          description: "length, in in: roughness_m = roughness_in x 0.0254: surface roughness height for the skin friction (6e-5: regular paint; OpenRocket's finishes: rough 5e-4, unfinished 1.5e-4, smooth 2e-5, polished 2e-6)"
+        launch_guides:
+          type: array
+          maxItems: 32
+          description: launch lugs and rail buttons, for the drag only (a rail button as the solid lug of its frontal area)
+          items:
+            type: object
+            additionalProperties: false
+            required: [ outer_radius_in, length_in ]
+            properties:
+              outer_radius_in:
+                type: number
+                minimum: 0.0000393700787402
+                maximum: 39.3700787402
+                description: "length, in in: outer_radius_m = outer_radius_in x 0.0254"
+              inner_radius_in:
+                type: number
+                minimum: 0
+                default: 0
+                description: "length, in in: inner_radius_m = inner_radius_in x 0.0254"
+              length_in:
+                type: number
+                minimum: 0
+                description: "length, in in: length_m = length_in x 0.0254"
+              count: { type: integer, minimum: 1, maximum: 64, default: 1 }
         nose:
           type: object
           additionalProperties: false
@@ -3795,6 +3921,17 @@ components:
                 minimum: 0
                 default: 0
                 description: "length, in in: body_diameter_m = body_diameter_in x 0.0254: 0: the reference diameter"
+              thickness_in:
+                type: number
+                minimum: 0
+                maximum: 39.3700787402
+                default: 0
+                description: "length, in in: thickness_m = thickness_in x 0.0254: panel thickness, for the drag (0: no fin pressure drag)"
+              cross_section:
+                type: string
+                enum: [ square, rounded, airfoil ]
+                default: rounded
+                description: edges, for the drag
     ChecksRequestUs:
       type: object
       additionalProperties: false
@@ -4628,19 +4765,10 @@ components:
             mass_flow_kg_s: {$ref: '#/components/schemas/Series'}
             nozzle_x_m: {type: number, minimum: 0, description: nozzle throat station from the nose}
         aero:
-          type: object
-          additionalProperties: false
-          required: [mach, c_n_alpha_per_rad, x_cp_m]
-          description: Linear derivatives against Mach. Optional columns default to zero.
-          properties:
-            mach: {$ref: '#/components/schemas/Series'}
-            c_n_alpha_per_rad: {$ref: '#/components/schemas/Series'}
-            x_cp_m: {$ref: '#/components/schemas/Series'}
-            c_a: {$ref: '#/components/schemas/Series'}
-            c_mq: {$ref: '#/components/schemas/Series', description: 'per (q d / V)'}
-            c_lp: {$ref: '#/components/schemas/Series', description: 'per (p d / 2V)'}
-            c_l_delta_per_rad: {$ref: '#/components/schemas/Series'}
-            c_npa: {$ref: '#/components/schemas/Series', description: 'Magnus, per (p d / V) per rad'}
+          description: 'Linear derivatives against Mach (the columns; optional ones default to zero), or `estimate`: the columns and the body-lift tables estimated from `geometry` when the case is read (AeroFromGeometry).'
+          oneOf:
+            - $ref: '#/components/schemas/AeroTables'
+            - $ref: '#/components/schemas/AeroFromGeometry'
         nonlinear:
           type: object
           additionalProperties: false
@@ -4947,11 +5075,17 @@ components:
               description: strictly increasing
               default: [0, 0.3, 0.6, 0.8, 0.9, 1.1, 1.3, 1.5, 2, 2.5, 3, 4, 5, 6]
             x_cg_m: {type: number, minimum: 0, description: c.g. station for C_mq; without it C_mq is not estimated}
+            altitude_m: {type: number, minimum: -5000, maximum: 100000, default: 0, description: 'the altitude of the drag''s Reynolds number (US76), with geometry.length_m'}
             roll_model:
               type: string
               enum: [strip_theory, openrocket_like]
               default: strip_theory
               description: 'strip_theory: the fin''s own lift slope in roll forcing and damping (p_ss = V delta int c r dr / int c r^2 dr, the classical result; default, see README "Roll model"). openrocket_like: K_T(B) on the forcing and the 2-D section slope in the damping, as OpenRocket and a 6-DOF peer.'
+            interference:
+              type: string
+              enum: [barrowman, slender_body]
+              default: barrowman
+              description: 'fin-body interference on the fins'' normal force, tau = R/(s + R). barrowman: K_T(B) = 1 + tau (Barrowman 1967, as OpenRocket). slender_body: K_W(B) + K_B(W) = (1 + tau)^2 of slender-body theory (NACA Report 1307), with the lift carried over onto the body (docs/physics.md §11)'
             nonlinear:
               type: string
               enum: [auto, 'on', 'off']
@@ -4962,6 +5096,15 @@ components:
               items: {type: number, minimum: 0, maximum: 89}
               maxItems: 100
               description: 'angles of the nonlinear tables, from 0, strictly increasing; default 0,1,2,3,4,5,6,8,10,12,15,20,25,30'
+            induced_roll: {$ref: '#/components/schemas/InducedRollShape'}
+    InducedRollShape:
+      type: object
+      additionalProperties: false
+      required: [alpha_star_deg, c_li_peak]
+      description: 'The seed''s induced-roll shape from its two vortex parameters, not an estimate from geometry (docs/physics.md §2 and §11): nonlinear.c_li = 4 c_li_peak (a/a*)(1 - a/a*), the coefficient of sin(N phi_a); zero at 0 and at alpha*, c_li_peak at alpha*/2, negative beyond alpha*; the same at every Mach. Tabulated on the tables'' angles (angles_deg) with alpha*/2 and alpha* added.'
+      properties:
+        alpha_star_deg: {type: number, minimum: 0.1, maximum: 89, description: 'alpha*, the angle at which the induced roll changes sign (where the gamma family''s curves meet, docs/physics.md §4)'}
+        c_li_peak: {type: number, minimum: -1, maximum: 1, description: 'C_lI at alpha*/2'}
     AeroGeometry:
       type: object
       additionalProperties: false
@@ -4970,7 +5113,21 @@ components:
       properties:
         source: {description: free-form provenance}
         reference_diameter_m: {type: number, exclusiveMinimum: 0}
-        length_m: {type: number, minimum: 0, default: 0, description: 'body length, nose tip to base, for body lift; 0: not given'}
+        length_m: {type: number, minimum: 0, default: 0, description: 'body length, nose tip to base, for body lift and drag; 0: not given'}
+        roughness_m: {type: number, minimum: 0, maximum: 0.01, default: 6.0e-5, description: 'surface roughness height for the skin friction (6e-5: regular paint; OpenRocket''s finishes: rough 5e-4, unfinished 1.5e-4, smooth 2e-5, polished 2e-6)'}
+        launch_guides:
+          type: array
+          maxItems: 32
+          description: launch lugs and rail buttons, for the drag only (a rail button as the solid lug of its frontal area)
+          items:
+            type: object
+            additionalProperties: false
+            required: [outer_radius_m, length_m]
+            properties:
+              outer_radius_m: {type: number, minimum: 1.0e-6, maximum: 1}
+              inner_radius_m: {type: number, minimum: 0, default: 0}
+              length_m: {type: number, minimum: 0}
+              count: {type: integer, minimum: 1, maximum: 64, default: 1}
         nose:
           type: object
           additionalProperties: false
@@ -5009,6 +5166,54 @@ components:
               sweep_m: {type: number, default: 0, description: 'root leading edge to tip leading edge, along the axis'}
               root_le_x_m: {type: number, minimum: 0}
               body_diameter_m: {type: number, minimum: 0, default: 0, description: '0: the reference diameter'}
+              thickness_m: {type: number, minimum: 0, maximum: 1, default: 0, description: 'panel thickness, for the drag (0: no fin pressure drag)'}
+              cross_section: {type: string, enum: [square, rounded, airfoil], default: rounded, description: 'edges, for the drag'}
+    AeroTables:
+      type: object
+      additionalProperties: false
+      description: The vehicle's linear aerodynamic derivatives against Mach, as columns (optional ones default to zero).
+      required: [mach, c_n_alpha_per_rad, x_cp_m]
+      properties:
+        mach: {$ref: '#/components/schemas/Series'}
+        c_n_alpha_per_rad: {$ref: '#/components/schemas/Series'}
+        x_cp_m: {$ref: '#/components/schemas/Series'}
+        c_a: {$ref: '#/components/schemas/Series'}
+        c_mq: {$ref: '#/components/schemas/Series', description: 'per (q d / V)'}
+        c_lp: {$ref: '#/components/schemas/Series', description: 'per (p d / 2V)'}
+        c_l_delta_per_rad: {$ref: '#/components/schemas/Series'}
+        c_npa: {$ref: '#/components/schemas/Series', description: 'Magnus, per (p d / V) per rad'}
+    AeroFromGeometry:
+      type: object
+      additionalProperties: false
+      required: [estimate]
+      description: |
+        The vehicle's aerodynamics from its `geometry` (required) by the models of
+        /v1/aero/estimate (docs/physics.md §11), computed when the case is read: the same as
+        pasting that result. The estimate fills `c_n_alpha_per_rad`, `x_cp_m`,
+        `c_l_delta_per_rad`, `c_lp` and `c_mq` (giving one of them here is a 422), and, with
+        body lift (`geometry.length_m`), `nonlinear.c_n` and `nonlinear.c_m` about the nose
+        tip; `nonlinear` may then hold only the induced tables. With `estimate.induced_roll`,
+        `nonlinear.c_li` in the seed's shape. `geometry.reference_diameter_m` must equal the
+        vehicle's.
+      properties:
+        estimate:
+          type: object
+          additionalProperties: false
+          properties:
+            roll_model: {type: string, enum: [strip_theory, openrocket_like], default: strip_theory}
+            interference: {type: string, enum: [barrowman, slender_body], default: barrowman, description: as /v1/aero/estimate's options.interference}
+            x_cg_m: {type: number, minimum: 0, description: 'the c.g. of C_mq; default the mean of the mass table''s c.g. (of the generated stack''s with `trajectory.generate`)'}
+            altitude_m: {type: number, minimum: -5000, maximum: 100000, default: 0, description: the altitude of the drag's Reynolds number}
+            nonlinear: {type: string, enum: [auto, 'on', 'off'], default: auto, description: 'the body-lift tables; auto: with geometry.length_m'}
+            angles_deg:
+              type: array
+              items: {type: number, minimum: 0, maximum: 89}
+              maxItems: 100
+              description: 'the tables'' angles, from 0, strictly increasing; default 0..30 deg'
+            induced_roll: {$ref: '#/components/schemas/InducedRollShape', description: 'fills nonlinear.c_li (then not given in nonlinear)'}
+        mach: {type: array, items: {type: number, minimum: 0, maximum: 10}, maxItems: 200, description: 'the grid; default /v1/aero/estimate''s'}
+        c_a: {$ref: '#/components/schemas/Series', description: 'on `mach` (required with it); default the drag estimate with geometry.length_m, else 0'}
+        c_npa: {$ref: '#/components/schemas/Series', description: 'Magnus, on `mach`; default 0'}
     AeroEstimateResult:
       type: object
       required: [status, estimates, aero, notes, provenance]
@@ -5027,6 +5232,15 @@ components:
               c_l_delta_per_rad: {type: number}
               c_lp: {type: number, description: 'per (p d / 2V)'}
               c_mq: {type: [number, 'null'], description: 'per (q d / V); null without x_cg_m'}
+              c_a: {type: number, description: 'zero-lift axial force (drag) coefficient, with geometry.length_m (docs/physics.md §11)'}
+              drag:
+                type: object
+                description: the parts of c_a, and the body's Reynolds number
+                properties:
+                  friction: {type: number}
+                  pressure: {type: number}
+                  base: {type: number}
+                  reynolds: {type: number}
               components:
                 type: array
                 items:
@@ -5036,8 +5250,8 @@ components:
                     c_n_alpha_per_rad: {type: number}
                     x_cp_m: {type: number}
                     cp_fraction_of_mac: {type: number, description: 'fins: (x_cp - x_MAC,LE) / MAC'}
-        aero: {type: object, description: 'columns of vehicle.aero: mach, c_n_alpha_per_rad, x_cp_m, c_l_delta_per_rad, c_lp (and c_mq)'}
-        nonlinear: {type: object, description: 'vehicle.nonlinear form: moment_reference_x_m (0, the nose tip), c_n and c_m tables {angle_deg, mach, values}'}
+        aero: {type: object, description: 'columns of vehicle.aero: mach, c_n_alpha_per_rad, x_cp_m, c_l_delta_per_rad, c_lp (and c_mq with x_cg_m, c_a with geometry.length_m)'}
+        nonlinear: {type: object, description: 'vehicle.nonlinear form: moment_reference_x_m (0, the nose tip), c_n and c_m tables {angle_deg, mach, values} (with body lift), c_li (with options.induced_roll)'}
         body_planform: {type: object, properties: {area_m2: {type: number}, centroid_x_m: {type: number}}}
         warnings: {type: array, items: {type: string}}
         validity:
@@ -5074,8 +5288,19 @@ components:
               why: {type: string}
         flight:
           type: object
-          description: the simulation and the flight phase the case covers
+          description: 'the trajectory''s source: the simulation and flight phase (flight_data), or the generated flight''s motor, apogee (above the site) and burnout velocity with OpenRocket''s beside them (generated)'
           properties:
+            trajectory: {type: string, enum: [flight_data, generated]}
+            apogee_m: {type: number}
+            burnout_velocity_m_s: {type: number}
+            liftoff_mass_kg: {type: number}
+            motor: {type: object, additionalProperties: true}
+            openrocket:
+              type: object
+              properties:
+                simulation: {type: string}
+                apogee_m: {type: number}
+                burnout_velocity_m_s: {type: number}
             simulation: {type: string}
             stages_attached: {type: integer}
             start_event: {type: string}

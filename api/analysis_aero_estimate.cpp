@@ -1,22 +1,24 @@
 // POST /v1/aero/estimate: Barrowman C_Na and x_cp, strip-theory C_ld and C_lp, a
 // quasi-steady C_mq, across Mach (core/barrowman.hpp gives the sources and the validity).
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "api/analysis.hpp"
 #include "api/analysis_factories.hpp"
+#include "api/json_aero_estimate.hpp"
 #include "api/json_aero_geometry.hpp"
 #include "api/json_case.hpp"
 #include "api/plots.hpp"
 #include "api/json_reader.hpp"
 #include "core/barrowman.hpp"
+#include "core/barrowman_drag.hpp"
 #include "core/table.hpp"
 #include "core/units.hpp"
 
 namespace rollres::api {
 namespace {
 
-const std::vector<double> kDefaultMach = {0.0, 0.3, 0.6, 0.8, 0.9, 1.1, 1.3, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0};
 
 struct Parsed {
   core::AeroGeometry geometry;
@@ -24,12 +26,14 @@ struct Parsed {
   core::EstimateOptions options;
   bool nonlinear = false;             // tables requested (or defaulted on with length_m)
   std::vector<double> angles_rad;     // of the tables
+  double altitude_m = 0;              // of the drag's Reynolds number
+  std::optional<core::InducedRollShape> induced;  // options.induced_roll
   json options_echo;
   std::string geometry_pointer = "/geometry";
 };
 
 void read_mach(Reader& o, Parsed& p, Errors& errors) {
-  p.mach = o.has("mach") ? o.numbers("mach", 1, Range::closed(0.0, 10.0), 200) : kDefaultMach;
+  p.mach = o.has("mach") ? o.numbers("mach", 1, Range::closed(0.0, 10.0), 200) : default_estimate_mach();
   o.raw("mach");
   for (std::size_t i = 1; i < p.mach.size(); ++i)
     if (!(p.mach[i] > p.mach[i - 1])) {
@@ -44,18 +48,7 @@ void read_nonlinear_options(Reader& o, Parsed& p, Errors& errors) {
   p.nonlinear = mode == "on" || (mode == "auto" && p.geometry.length_m > 0);
   if (mode == "on" && !(p.geometry.length_m > 0))
     errors.add("/options/nonlinear", "is \"on\" but " + p.geometry_pointer + "/length_m (the body length, for body lift) is not given");
-  std::vector<double> deg = o.numbers("angles_deg", 0, Range::closed(0.0, 89.0), 100);
-  if (deg.empty()) {
-    p.angles_rad = core::default_nonlinear_angles_rad();
-  } else {
-    if (deg.front() != 0.0) errors.add("/options/angles_deg/0", "must be 0: the tables start at alpha = 0");
-    for (std::size_t i = 1; i < deg.size(); ++i)
-      if (!(deg[i] > deg[i - 1])) {
-        errors.add("/options/angles_deg/" + std::to_string(i), "must be strictly increasing");
-        break;
-      }
-    for (double d : deg) p.angles_rad.push_back(units::deg_to_rad(d));
-  }
+  p.angles_rad = read_table_angles(o);
   p.options_echo["nonlinear"] = p.nonlinear ? "on" : "off";
   if (p.nonlinear) {
     json a = json::array();
@@ -94,11 +87,22 @@ Parsed parse(const json& request) {
       p.options.x_cg_m = *cg;
       p.options_echo["x_cg_m"] = *cg;
     }
-    p.options.roll_model = o.string("roll_model", "strip_theory", {"strip_theory", "openrocket_like"}) == "openrocket_like"
-                               ? core::RollModel::openrocket_like
-                               : core::RollModel::strip_theory;
+    p.options.roll_model = read_roll_model(o);
     p.options_echo["roll_model"] = core::to_string(p.options.roll_model);
+    p.options.interference = read_interference(o);
+    p.options_echo["interference"] = core::to_string(p.options.interference);
+    p.altitude_m = o.number("altitude_m", 0.0, Range::closed(-5000.0, 100000.0));
+    p.options_echo["altitude_m"] = p.altitude_m;
     read_nonlinear_options(o, p, errors);
+    p.induced = read_induced_roll(o);
+    if (p.induced) {
+      p.options_echo["induced_roll"] = {{"alpha_star_deg", units::rad_to_deg(p.induced->alpha_star_rad)}, {"c_li_peak", p.induced->peak}};
+      if (!p.options_echo.contains("angles_deg")) {
+        json a = json::array();
+        for (double r : p.angles_rad) a.push_back(units::rad_to_deg(r));
+        p.options_echo["angles_deg"] = std::move(a);
+      }
+    }
     root.finish();
     if (errors.empty())
       for (const auto& i : core::validate(p.geometry, p.geometry_pointer)) errors.add(i.pointer, i.detail);
@@ -131,6 +135,8 @@ class AeroEstimateAnalysis final : public Analysis {
                  {"c_l_delta_per_rad", json::array()}, {"c_lp", json::array()}};
     const bool with_cg = p.options.x_cg_m >= 0;
     if (with_cg) aero["c_mq"] = json::array();
+    const bool with_drag = p.geometry.length_m > 0;
+    if (with_drag) aero["c_a"] = json::array();
     bool transonic = false;
     for (double m : p.mach) {
       const core::AeroEstimate e = core::estimate_aero(p.geometry, m, p.options);
@@ -145,6 +151,12 @@ class AeroEstimateAnalysis final : public Analysis {
                            {"c_lp", e.c_lp},
                            {"c_mq", std::isnan(e.c_mq) ? json(nullptr) : json(e.c_mq)},
                            {"components", std::move(comps)}});
+      if (with_drag) {
+        const core::DragEstimate dr = core::estimate_drag(p.geometry, m, p.altitude_m);
+        estimates.back()["c_a"] = dr.c_a;
+        estimates.back()["drag"] = {{"friction", dr.friction}, {"pressure", dr.pressure}, {"base", dr.base}, {"reynolds", dr.reynolds}};
+        aero["c_a"].push_back(dr.c_a);
+      }
       aero["mach"].push_back(m);
       aero["c_n_alpha_per_rad"].push_back(e.c_n_alpha);
       aero["x_cp_m"].push_back(e.x_cp_m);
@@ -158,14 +170,23 @@ class AeroEstimateAnalysis final : public Analysis {
     out["estimates"] = std::move(estimates);
     out["aero"] = std::move(aero);  // columns in the wire form of vehicle.aero
     json warnings = json::array();
+    core::NonlinearAero nl;
     if (p.nonlinear) {
       const core::BodyPlanform body = core::body_planform(p.geometry);
-      out["nonlinear"] = nonlinear_to_json(core::estimate_nonlinear(p.geometry, p.mach, p.angles_rad));
+      nl = core::estimate_nonlinear(p.geometry, p.mach, p.angles_rad, p.options);
       out["body_planform"] = {{"area_m2", body.area_m2}, {"centroid_x_m", body.centroid_x_m}};
     } else {
-      warnings.push_back(p.geometry_pointer + "/length_m not given: no nonlinear C_N / C_m tables (body lift needs the body length)");
+      warnings.push_back(p.geometry_pointer + "/length_m not given: no nonlinear C_N / C_m tables and no drag c_a (body lift and skin friction need the body length)");
     }
-    warnings.push_back("induced aerodynamics (C_lI and the other induced tables) are not estimated from geometry: absent");
+    if (p.induced) {
+      nl.c_li = core::induced_roll_table(*p.induced, p.mach, p.angles_rad);
+      warnings.push_back("induced roll c_li is the seed's shape from options.induced_roll (4 c_li_peak (a/a*)(1 - a/a*)), not an "
+                         "estimate from geometry; the other induced tables are absent");
+    } else {
+      warnings.push_back("induced aerodynamics (C_lI and the other induced tables) are not estimated from geometry: absent "
+                         "(options.induced_roll gives c_li in the seed's shape from its vortex parameters)");
+    }
+    if (nl.any_present()) out["nonlinear"] = nonlinear_to_json(nl);
     out["validity"] = {{"subsonic_max_mach", core::kSubsonicLimitMach},
                        {"supersonic_min_mach", core::supersonic_from_mach(p.geometry)}};
     out["notes"] = core::aero_estimate_notes();
@@ -174,6 +195,9 @@ class AeroEstimateAnalysis final : public Analysis {
                          std::to_string(core::supersonic_from_mach(p.geometry)) +
                          ": the fin terms there are a linear blend of the subsonic and supersonic theories (regime transonic_blend)");
     if (!with_cg) warnings.push_back("options.x_cg_m not given: C_mq is not estimated");
+    if (with_drag && p.mach.back() > core::kDragTestedMaxMach)
+      warnings.push_back("the drag c_a above Mach " + std::to_string(core::kDragTestedMaxMach) +
+                         " (nose wave drag by the cone formula, transonic blend) is not tested against data");
     out["warnings"] = std::move(warnings);
     return out;
   }
@@ -185,7 +209,7 @@ class AeroEstimateAnalysis final : public Analysis {
     std::ostringstream out;
     out.precision(10);
     const json& est = result.at("estimates");
-    out << "mach,regime,c_n_alpha_per_rad,x_cp_m,c_l_delta_per_rad,c_lp,c_mq";
+    out << "mach,regime,c_n_alpha_per_rad,x_cp_m,c_l_delta_per_rad,c_lp,c_mq,c_a";
     if (!est.empty())
       for (const auto& c : est[0].at("components"))
         out << "," << c.at("name").get<std::string>() << " c_n_alpha_per_rad," << c.at("name").get<std::string>() << " x_cp_m";
@@ -195,6 +219,8 @@ class AeroEstimateAnalysis final : public Analysis {
           << "," << e.at("x_cp_m").get<double>() << "," << e.at("c_l_delta_per_rad").get<double>() << ","
           << e.at("c_lp").get<double>() << ",";
       if (!e.at("c_mq").is_null()) out << e.at("c_mq").get<double>();
+      out << ",";
+      if (e.contains("c_a")) out << e.at("c_a").get<double>();
       for (const auto& c : e.at("components")) out << "," << c.at("c_n_alpha_per_rad").get<double>() << "," << c.at("x_cp_m").get<double>();
       out << "\n";
     }
