@@ -63,6 +63,32 @@ json history_json(const core::CgToleranceResult& r, const std::vector<double>& g
   return history;
 }
 
+// Whether the locked state at a minimum is an attractor (core/cg_tolerance_stability.hpp).
+json lock_json(const core::CgLockStability& l) {
+  const bool found = l.locked_states > 0;
+  return {{"stability", core::to_string(l.status)},
+          {"message", l.message},
+          {"time_s", l.status == core::LockStability::unavailable ? json() : json(l.time_s)},
+          {"offset_m", l.status == core::LockStability::unavailable ? json() : json(l.offset_m)},
+          {"locked_states", l.locked_states},
+          {"searched_p_over_p_res", l.status == core::LockStability::unavailable ? json() : json({l.searched_min, l.searched_max})},
+          {"p_over_p_res", found ? json(l.p_over_p_res) : json()},
+          {"alpha_t_deg", found ? json(deg(l.alpha_t_rad)) : json()},
+          {"growth_rate_per_s", found ? finite(l.growth_rate_per_s) : json()}};
+}
+
+// threshold: the tolerance's locked state is an attractor; bound: it is not (or there is none).
+const char* tolerance_kind(const core::CgToleranceResult& r) {
+  if (r.tolerance_gamma_index >= r.stability.size()) return "unchecked";
+  switch (r.stability[r.tolerance_gamma_index].status) {
+    case core::LockStability::attractor: return "threshold";
+    case core::LockStability::not_attractor:
+    case core::LockStability::no_locked_state: return "bound";
+    case core::LockStability::unavailable: break;
+  }
+  return "unchecked";
+}
+
 json support_json(const core::CgToleranceResult& r, const std::vector<double>& gam) {
   json out = json::array();
   for (std::size_t j = 0; j < r.support.size(); ++j) {
@@ -93,7 +119,8 @@ json support_json(const core::CgToleranceResult& r, const std::vector<double>& g
                    {"min_time_s", s.holding > 0 ? json(s.min_time_s) : json()},
                    {"min_side", core::to_string(s.min_side)},
                    {"run", std::move(run)},
-                   {"span_within_10_percent", std::move(span)}});
+                   {"span_within_10_percent", std::move(span)},
+                   {"lock", j < r.stability.size() ? lock_json(r.stability[j]) : json()}});
   }
   return out;
 }
@@ -130,6 +157,8 @@ json tolerance_json(const core::CgToleranceResult& r, const CgRequest& req) {
                         {"span_end_s", s.span_end_s}}},
           {"fragile", r.fragile},
           {"fragile_reason", r.fragile ? json(r.fragile_reason) : json()},
+          {"kind", tolerance_kind(r)},
+          {"lock", j < r.stability.size() ? lock_json(r.stability[j]) : json()},
           {"refinement", {{"grid_dcg_m", finite(r.refinement.grid_tolerance_m)},
                           {"passes", r.refinement.passes},
                           {"converged", r.refinement.converged},

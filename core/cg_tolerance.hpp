@@ -63,6 +63,13 @@ enum class CgCriterion { minimum, gamma_intersection };
 const char* to_string(CgCriterion c);
 
 
+// The check of the locked state at the minimizing time (core/cg_tolerance_stability.hpp).
+struct LockStabilityOptions {
+  double offset_factor = 1.1;       // the offset checked, x dcg_req
+  double p_min = 0.8, p_max = 1.2;  // the band searched for locked states, x p_res
+  int p_steps = 80;                 // bracketing steps over the band
+};
+
 struct CgToleranceOptions {
   bool seed_p_res = false;              // p_res = omega (seed) for the linear model
   std::vector<double> gamma_family_rad; // rotations of every asymmetry about the axis; empty: {0}
@@ -88,11 +95,39 @@ struct CgToleranceOptions {
   // Set: stop soon (read before each history, refinement or meeting point, and by the
   // motion run of crossing_from_motion); the result is CgStatus::cancelled. Not owned.
   const std::atomic<bool>* cancel = nullptr;
+  // Whether each orientation's minimum is a threshold or only a bound (criterion minimum).
+  bool check_lock = true;
+  LockStabilityOptions lock_check;
 };
 
 // Which side of a jump a time point is evaluated on (docs/physics.md §4 validity).
 enum class Side { two_sided, before, after };
 const char* to_string(Side s);
+
+// Whether the locked state at a minimum is an attractor (core/cg_tolerance_stability.hpp).
+enum class LockStability {
+  attractor,        // a locked state within the band is stable: the tolerance is a threshold
+  not_attractor,    // locked states exist but none is stable: the tolerance is only a bound
+  no_locked_state,  // no locked state within the band at factor x dcg_req
+  unavailable,      // no offset to check (none needed, or none holds), or cancelled
+};
+const char* to_string(LockStability s);
+
+
+struct CgLockStability {
+  LockStability status = LockStability::unavailable;
+  std::string message;
+  double time_s = 0;
+  Side side = Side::two_sided;
+  double offset_m = 0;          // factor x dcg_req
+  double cg_angle_rad = 0;
+  double p_over_p_res = 0;      // of the locked state reported (the stable one nearest p_res, else the nearest)
+  double alpha_t_rad = 0;       // its trim
+  double growth_rate_per_s = 0; // its largest eigenvalue real part (< 0: attractor)
+  int locked_states = 0;        // found within the band
+  double searched_min = 1, searched_max = 1;  // x p_res: the part of the band where the trim was found
+};
+
 
 // The resonant state at one time, without the c.g. offset.
 struct ResonantState {
@@ -257,6 +292,7 @@ struct CgToleranceResult {
   CgRefinement refinement;
   CgLockInMargin margin;           // for no_offset_holds_anywhere
   std::vector<CgIntersection> intersections;
+  std::vector<CgLockStability> stability;  // per family member, at its minimum (check_lock)
   std::uint32_t clamps = 0;
 };
 

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "core/cg_tolerance.hpp"
+#include "core/cg_tolerance_stability.hpp"
 #include "core/format.hpp"
 #include "core/motion.hpp"
 
@@ -447,6 +448,8 @@ CgToleranceResult cg_tolerance(const Case& c, AeroModel model, const CgTolerance
   res.tolerance_cg_angle_rad = chosen.angle;
   res.tolerance_point_status = chosen.status;
   judge_fragility(res);
+  if (o.check_lock && res.criterion_used == CgCriterion::minimum)
+    res.stability = lock_stability_per_member(c, model, hist, res, o.lock_check);
   res.message = chosen.status == CgPointStatus::none_needed
                     ? "the fins cannot drive the spin through resonance at some time in the window even without an offset: the tolerance is zero"
                     : "the c.g. offset below which no steady resonance can be held in the window";

@@ -63,6 +63,7 @@ json frozen_at(const json& example, const json& series, double t) {
 
 struct Requirement {
   std::string status;
+  std::string kind;  // the frozen flight's tolerance: threshold or bound (its locked state's stability)
   double dcg_m = 0, most_retarding_m = 0, cg_orientation_deg = 0;
 };
 
@@ -79,6 +80,7 @@ Requirement frozen_requirement(const json& frozen, double gamma_deg) {
   q.dcg_m = f.at("dcg_req_m").at(0).is_number() ? f.at("dcg_req_m").at(0).get<double>() : 0.0;
   q.most_retarding_m = f.at("k1_n").at(0).get<double>() / (2 * f.at("k2_n_per_m").at(0).get<double>());
   q.cg_orientation_deg = f.at("cg_orientation_deg").at(0);
+  if (r.at("tolerance").is_object()) q.kind = r.at("tolerance").at("kind");
   return q;
 }
 
@@ -196,8 +198,10 @@ TEST(ExampleTolerance, RestsOnARunOfValidSamplesOrSaysNoOffsetHoldsAnywhere) {
 // passes through resonance along the trajectory. The threshold itself, by the motion: with the
 // flight frozen at the middle of the run the tolerance rests on, released from the steady
 // resonant state, 1.1 x the steady requirement there locks in and 0.9 x breaks out (the
-// dynamic threshold is between 0.95 and 0.98 x); frozen at the tolerance's own time, 0.9 x
-// breaks out too.
+// dynamic threshold is between 0.95 and 0.98 x), and the frozen flight's tolerance says it is a
+// threshold (its locked state is an attractor, core/cg_tolerance_stability.hpp); frozen at the
+// tolerance's own time, 0.9 x breaks out and so does 1.1 x: there the tolerance is only a bound,
+// and says so along the trajectory.
 // Measured, not asserted (docs/physics.md §4): along the trajectory no offset locks in, up to
 // 40 x the tolerance (the spin crosses p_res at 38-40 s, the minimum is at 46.4 s); frozen at
 // t >= 44 s (p_ss/p_res >= 2, trims of 5-15 deg) the steady state above the requirement
@@ -219,6 +223,7 @@ TEST(ExampleTolerance, Aerobee150InsideTheTolerancePassesThroughAndFrozenFlightL
     const json frozen = frozen_at(ex, series, middle);
     const Requirement q = frozen_requirement(frozen, gamma);
     ASSERT_EQ(q.status, "offset_required");
+    EXPECT_EQ(q.kind, "threshold");
     const json above = release(frozen, 1.1 * q.dcg_m, q.cg_orientation_deg);
     EXPECT_EQ(above.at("verdict"), "locked_in") << above.dump();
     const json below = release(frozen, 0.9 * q.dcg_m, q.cg_orientation_deg);
@@ -232,6 +237,16 @@ TEST(ExampleTolerance, Aerobee150InsideTheTolerancePassesThroughAndFrozenFlightL
     ASSERT_EQ(q.status, "offset_required");
     const json below = release(frozen, 0.9 * q.dcg_m, q.cg_orientation_deg);
     EXPECT_EQ(below.at("verdict"), "passes_through") << below.dump();
+    // Only a bound there: above the requirement the spin breaks out as well, and along the
+    // trajectory the tolerance says so (with the spin following p_res down, pdot_res < 0, the
+    // motion equations have no locked state at 1.1 x the requirement).
+    // Not asserted, a known limit of the criterion (docs/physics.md §4): in this frozen flight
+    // it finds a stable locked state (p/p_res 0.992, trim 6.9 deg, growth rate -0.042 /s), but
+    // released from the steady resonant start at p_res the spin leaves it after 6 s: its basin
+    // does not reach the start.
+    const json above = release(frozen, 1.1 * q.dcg_m, q.cg_orientation_deg);
+    EXPECT_EQ(above.at("verdict"), "passes_through") << above.dump();
+    EXPECT_EQ(tol.at("kind"), "bound") << tol.at("lock").dump();
   }
 }
 
