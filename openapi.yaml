@@ -4272,6 +4272,19 @@ components:
         discontinuity_guard_s: {type: number, minimum: 0, maximum: 100, default: 0.05, description: 'discontinuity: a two-sided point within this of a jump in thrust or mass (at least derivative_step_s); each side of a jump is evaluated one-sidedly, with one-sided pdot_res'}
         refine: {type: boolean, default: true, description: 'refine the time grid around the minimizing time (criterion minimum) until the tolerance changes by less than refine_change'}
         refine_change: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.01}
+    CgLockStability:
+      type: [object, 'null']
+      description: 'the locked states of the motion equations at the minimum''s time (trim steady, dp/dt = pdot_res) at offset_m = 1.1 x the minimum, over p/p_res 0.8-1.2; the one a spin released at p_res meets, and its linear stability (largest real part of the eigenvalues of the 5 x 5 Jacobian of xi, w_c, p)'
+      properties:
+        stability: {type: string, enum: [attractor, not_attractor, no_locked_state, unavailable]}
+        message: {type: string}
+        time_s: {type: [number, 'null']}
+        offset_m: {type: [number, 'null'], description: 'the offset checked, 1.1 x the minimum'}
+        locked_states: {type: integer, description: locked states found in the band}
+        searched_p_over_p_res: {type: [array, 'null'], items: {type: number}, description: 'the part of the band where the steady trim was found'}
+        p_over_p_res: {type: [number, 'null'], description: the locked state met}
+        alpha_t_deg: {type: [number, 'null'], description: its trim}
+        growth_rate_per_s: {type: [number, 'null'], description: 'its largest eigenvalue real part (negative: an attractor)'}
     CgToleranceSeries:
       type: array
       items: {type: [number, 'null']}
@@ -4314,6 +4327,11 @@ components:
                 span_end_s: {type: number}
             fragile: {type: boolean, description: 'fragile_tolerance: its run holds fewer than 3 valid samples, or it rests on one side of a jump (also in the warnings)'}
             fragile_reason: {type: [string, 'null']}
+            kind:
+              type: string
+              enum: [threshold, bound, unchecked]
+              description: 'threshold: the locked state a spin released at p_res meets, at 1.1 x the tolerance at its time, is an attractor (stable), so offsets above the tolerance hold the spin there; bound: it is unstable, or there is none, so the tolerance is only a lower bound of the offset that locks in; unchecked: not evaluated (criterion gamma_intersection, or no offset needed). Linear stability is local: a small basin can still let a released spin go (docs/physics.md §4)'
+            lock: {$ref: '#/components/schemas/CgLockStability'}
             refinement:
               type: object
               description: 'the time grid refined around the minimizing time until the tolerance changes by less than refine_change'
@@ -4365,6 +4383,7 @@ components:
                   end_s: {type: number}
                   duration_s: {type: number}
                   samples: {type: integer}
+              lock: {$ref: '#/components/schemas/CgLockStability'}
         jumps_s: {type: array, items: {type: number}, description: 'jumps in thrust or mass inside the window (each evaluated on both sides)'}
         criterion:
           type: object

@@ -162,6 +162,13 @@ json cg_tolerance_margin(const json& c, const json& r) {
       figures += "; fragile_tolerance: " + (why && why->is_string() ? why->get<std::string>() : std::string("see the result"));
     }
   }
+  // Whether the tolerance is a threshold or only a bound (its locked state's stability).
+  if (const json* k = member(r, {"/tolerance/kind"}); k && k->is_string()) {
+    fig["tolerance_kind"] = *k;
+    const json* why = member(r, {"/tolerance/lock/message"});
+    figures += "; the tolerance is " + std::string(*k == "threshold" ? "a threshold" : *k == "bound" ? "only a bound" : "unchecked") +
+               (why && why->is_string() ? " (" + why->get<std::string>() + ")" : std::string());
+  }
   return outcome(c, ratio >= factor ? "pass" : "fail", figures, fig);
 }
 

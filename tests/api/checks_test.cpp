@@ -134,6 +134,15 @@ TEST(ChecksCriteria, CgToleranceMarginIsTheRatioToTheExpectedOffset) {
   EXPECT_EQ(e3["status"], "pass");
   EXPECT_EQ(e3["figures"]["fragile_tolerance"], true);
   EXPECT_NE(e3["message"].get<std::string>().find("fragile_tolerance: it rests on 1 sample"), std::string::npos);
+  // Whether it is a threshold or only a bound, beside the margin.
+  json bound = fragile;
+  bound["tolerance"]["fragile"] = false;
+  bound["tolerance"]["kind"] = "bound";
+  bound["tolerance"]["lock"] = {{"stability", "not_attractor"}, {"message", "the locked state is unstable"}};
+  const json e4 = checks::evaluate(pass, &bound, "");
+  EXPECT_EQ(e4["figures"]["tolerance_kind"], "bound");
+  EXPECT_NE(e4["message"].get<std::string>().find("the tolerance is only a bound (the locked state is unstable)"), std::string::npos)
+      << e4["message"];
 }
 
 TEST(ChecksCriteria, FinDivergenceMargin) {
