@@ -208,7 +208,11 @@ CgLockStability lock_stability(const Case& c, AeroModel model, double gamma_rad,
   s.p_over_p_res = ratio(*reached);
   s.alpha_t_rad = std::hypot(reached->y[0], reached->y[1]);
   s.growth_rate_per_s = reached->growth;
-  s.status = ok && reached->growth < 0 ? LockStability::attractor : LockStability::not_attractor;
+  if (!ok || !std::isfinite(reached->growth)) {
+    s.message = "the locked state's linear stability could not be evaluated (non-finite Jacobian): not checked";
+    return s;
+  }
+  s.status = reached->growth < 0 ? LockStability::attractor : LockStability::not_attractor;
   s.message = s.status == LockStability::attractor
                   ? "the locked state next to p_res, on the released spin's way, is stable (linear stability of the "
                     "motion equations at this time): the tolerance is a threshold near it"
