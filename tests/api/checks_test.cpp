@@ -345,6 +345,8 @@ TEST(ChecksDesign, RealCgToleranceMarginAgainstTheEndpointsTolerance) {
   EXPECT_EQ(res["criteria"][1]["status"], "fail");
   EXPECT_NEAR(res["criteria"][0]["figures"]["margin_factor"].get<double>(), 3.0, 1e-12);
   EXPECT_DOUBLE_EQ(res["criteria"][0]["figures"]["tolerance_m"].get<double>(), dcg);
+  // Whether the tolerance is a threshold or only a bound, as the endpoint says.
+  EXPECT_EQ(res["criteria"][0]["figures"]["tolerance_kind"], tol["kind"]);
   EXPECT_EQ(res["passed"], false);
   EXPECT_EQ(res["analyses"].size(), 1u);  // cg-tolerance ran once for both
 }
