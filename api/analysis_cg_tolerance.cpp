@@ -234,6 +234,7 @@ class CgToleranceAnalysis final : public Analysis {
   json run_shard(const json& normalized, std::size_t, const RunContext& ctx) const override {
     CgRequest req = read_cg_request(normalized, nullptr);
     req.options.cancel = ctx.cancel;  // a cancelled job stops within a history point
+    req.options.check_lock = true;    // tolerance.kind: threshold or bound
     return result_json(core::cg_tolerance(req.c, req.model, req.options), req);
   }
 

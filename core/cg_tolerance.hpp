@@ -95,8 +95,10 @@ struct CgToleranceOptions {
   // Set: stop soon (read before each history, refinement or meeting point, and by the
   // motion run of crossing_from_motion); the result is CgStatus::cancelled. Not owned.
   const std::atomic<bool>* cancel = nullptr;
-  // Whether each orientation's minimum is a threshold or only a bound (criterion minimum).
-  bool check_lock = true;
+  // Whether each orientation's minimum is a threshold or only a bound (criterion minimum):
+  // about as much work again as the history (the /v1/cg-tolerance analysis sets it; the
+  // contours and the RPM-FLEXCOR iteration, which report no kind, leave it off).
+  bool check_lock = false;
   LockStabilityOptions lock_check;
 };
 
