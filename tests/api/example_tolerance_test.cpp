@@ -5,8 +5,10 @@
 //   more than 0.5 s, or no_offset_holds_anywhere with the lock-in margin the history implies;
 //   at least one gives a tolerance;
 // - Aerobee 150 (a tolerance): an offset inside it passes through resonance along the
-//   trajectory; with the flight frozen at a sample of the run, released from the steady
-//   resonant state, 10% above the steady requirement locks in and 10% below breaks out;
+//   trajectory; with the flight frozen at the middle of the run and at the tolerance's time
+//   (the tolerance's family member as the vehicle), released from the steady resonant state,
+//   10% above the steady requirement locks in and 10% below breaks out, where the frozen
+//   flight's tolerance says it is a threshold;
 // - Aerobee 350 (no offset holds): no offset locks in, over a sweep of offsets around the most
 //   retarding one, along the trajectory and in the frozen flight of the closest approach.
 #include <gtest/gtest.h>
@@ -58,6 +60,18 @@ json frozen_at(const json& example, const json& series, double t) {
   c["trajectory"] = {{"time_s", {0.0, span / 2, span}}, {"velocity_m_s", held("velocity_m_s", 3)},
                      {"qbar_pa", held("qbar_pa", 3)}, {"mach", held("mach", 3)}};
   c["options"] = example.value("options", json::object());
+  return c;
+}
+
+// The family member gamma_deg as a vehicle: every asymmetry rotated by gamma about the axis
+// (docs/physics.md §4, the Gamma family; CgHistory), so that its requirement (family {0}) and a
+// release at its worst orientation are of one and the same vehicle. (Releasing the unrotated
+// case at the member's orientation puts the offset gamma away from its trim plane: the offset
+// torque is cos(gamma) of the requirement's, 0.951 at 18 deg, which once read as a linear
+// threshold 5-10% above dcg_req and as an unstable lock at 46.4 s.)
+json rotated(json c, double gamma_deg) {
+  for (const char* key : {"c_m0_angle_deg", "thrust_misalignment_angle_deg", "nozzle_offset_angle_deg"})
+    c["asymmetries"][key] = c["asymmetries"].value(key, 0.0) + gamma_deg;
   return c;
 }
 
@@ -194,59 +208,39 @@ TEST(ExampleTolerance, RestsOnARunOfValidSamplesOrSaysNoOffsetHoldsAnywhere) {
   EXPECT_GE(tolerances, 1);
 }
 
-// Aerobee 150. Inside the tolerance (0.9 of it, at the orientation that sets it) the spin
-// passes through resonance along the trajectory. The threshold itself, by the motion: with the
-// flight frozen at the middle of the run the tolerance rests on, released from the steady
-// resonant state, 1.1 x the steady requirement there locks in and 0.9 x breaks out (the
-// dynamic threshold is between 0.95 and 0.98 x), and the frozen flight's tolerance says it is a
-// threshold (its locked state is an attractor, core/cg_tolerance_stability.hpp); frozen at the
-// tolerance's own time, 0.9 x breaks out and so does 1.1 x: there the tolerance is only a bound,
-// and says so along the trajectory.
-// Measured, not asserted (docs/physics.md §4): along the trajectory no offset locks in, up to
-// 40 x the tolerance (the spin crosses p_res at 38-40 s, the minimum is at 46.4 s); frozen at
-// t >= 44 s (p_ss/p_res >= 2, trims of 5-15 deg) the steady state above the requirement
-// exists but does not hold: released 1.2 x above it, the spin breaks out after 4-8 s.
+// Aerobee 150. Inside the tolerance (0.9 of it, at the orientation that sets it, on the family
+// member that sets it) the spin passes through resonance along the trajectory. The threshold
+// itself, by the motion: with the flight frozen at the middle of the run the tolerance rests on
+// and at the tolerance's own time, released from the steady resonant state, 1.1 x the steady
+// requirement there locks in and 0.9 x breaks out, and the frozen flight's tolerance says it is
+// a threshold (its locked state is an attractor, core/cg_tolerance_stability.hpp).
+// Measured, not asserted (docs/physics.md §4): linear at 42 s, 1.01 x locks and 0.98 x breaks
+// out; frozen at 46.375 s the spin locked at 1.1 x settles at p/p_res 0.993, where the check
+// puts the locked state (0.992). Along the trajectory the tolerance's check finds no locked
+// state at 46.4 s (tolerance.kind bound; see docs/physics.md §4).
 TEST(ExampleTolerance, Aerobee150InsideTheTolerancePassesThroughAndFrozenFlightLocksAboveTheRequirement) {
   const json ex = json::parse(example("aerobee150"));
   const json r = run_json("cg-tolerance", ex, 200);
   ASSERT_EQ(r.at("status"), "ok") << r.at("message");
   const json& tol = r.at("tolerance");
   const double dcg = tol.at("dcg_m"), gamma = tol.at("gamma_deg");
-  EXPECT_EQ(trajectory_verdict(ex, 0.9 * dcg, tol.at("cg_orientation_deg")), "passes_through");
+  EXPECT_EQ(trajectory_verdict(rotated(ex, gamma), 0.9 * dcg, tol.at("cg_orientation_deg")), "passes_through");
 
   const json series = run_json("trajectory", ex, 200).at("series");
   const ValidRun run = recount_run(r);
   const json& t = r.at("history").at("time_s");
   const double middle = t[nearest(t, 0.5 * (run.start_s + run.end_s))];
-  {
-    SCOPED_TRACE("frozen at the middle of the run, t = " + std::to_string(middle));
-    const json frozen = frozen_at(ex, series, middle);
-    const Requirement q = frozen_requirement(frozen, gamma);
+  for (const double at : {middle, tol.at("time_s").get<double>()}) {
+    SCOPED_TRACE("frozen at t = " + std::to_string(at));
+    const json frozen = rotated(frozen_at(ex, series, at), gamma);
+    const Requirement q = frozen_requirement(frozen, 0.0);
     ASSERT_EQ(q.status, "offset_required");
     EXPECT_EQ(q.kind, "threshold");
     const json above = release(frozen, 1.1 * q.dcg_m, q.cg_orientation_deg);
     EXPECT_EQ(above.at("verdict"), "locked_in") << above.dump();
+    EXPECT_NEAR(above.at("final").at("p_over_p_res").get<double>(), 1.0, 0.05) << above.dump();
     const json below = release(frozen, 0.9 * q.dcg_m, q.cg_orientation_deg);
     EXPECT_EQ(below.at("verdict"), "passes_through") << below.dump();
-  }
-  {
-    const double at = tol.at("time_s");
-    SCOPED_TRACE("frozen at the tolerance's time, t = " + std::to_string(at));
-    const json frozen = frozen_at(ex, series, at);
-    const Requirement q = frozen_requirement(frozen, gamma);
-    ASSERT_EQ(q.status, "offset_required");
-    const json below = release(frozen, 0.9 * q.dcg_m, q.cg_orientation_deg);
-    EXPECT_EQ(below.at("verdict"), "passes_through") << below.dump();
-    // Only a bound there: above the requirement the spin breaks out as well, and along the
-    // trajectory the tolerance says so (with the spin following p_res down, pdot_res < 0, the
-    // motion equations have no locked state at 1.1 x the requirement).
-    // Not asserted, a known limit of the criterion (docs/physics.md §4): in this frozen flight
-    // it finds a stable locked state (p/p_res 0.992, trim 6.9 deg, growth rate -0.042 /s), but
-    // released from the steady resonant start at p_res the spin leaves it after 6 s: its basin
-    // does not reach the start.
-    const json above = release(frozen, 1.1 * q.dcg_m, q.cg_orientation_deg);
-    EXPECT_EQ(above.at("verdict"), "passes_through") << above.dump();
-    EXPECT_EQ(tol.at("kind"), "bound") << tol.at("lock").dump();
   }
 }
 
@@ -266,13 +260,14 @@ TEST(ExampleTolerance, Aerobee350NoOffsetLocksIn) {
   const double most = f.at("k1_n")[i].get<double>() / (2 * f.at("k2_n_per_m")[i].get<double>());
   const double angle = f.at("cg_orientation_deg")[i];
   const double half_fin_period_deg = 180.0 / ex.at("vehicle").at("fins").at("count").get<double>();
+  const double gamma = margin.at("gamma_deg");
   for (double k : {0.5, 1.0, 2.0, 4.0})
     for (double a : {angle, angle + half_fin_period_deg})
-      EXPECT_EQ(trajectory_verdict(ex, k * most, a), "passes_through") << k << " x at " << a << " deg";
+      EXPECT_EQ(trajectory_verdict(rotated(ex, gamma), k * most, a), "passes_through") << k << " x at " << a << " deg";
 
   const json series = run_json("trajectory", ex, 200).at("series");
-  const json frozen = frozen_at(ex, series, margin.at("time_s"));
-  const Requirement q = frozen_requirement(frozen, margin.at("gamma_deg"));
+  const json frozen = rotated(frozen_at(ex, series, margin.at("time_s")), gamma);
+  const Requirement q = frozen_requirement(frozen, 0.0);
   EXPECT_EQ(q.status, "no_offset_holds");
   for (double k : {0.5, 1.0, 2.0}) {
     const json s = release(frozen, k * q.most_retarding_m, q.cg_orientation_deg);

@@ -3,9 +3,8 @@
 // constant conditions (docs/physics.md §4):
 // - X < 0 (drag): the locked state at 1.1 x dcg_req is an attractor, within the band, with a
 //   negative growth rate, and released there the spin stays locked;
-// - no offset at all (the fins alone, no asymmetry moment): no locked state, and the spin
-//   breaks out;
-// - the Aerobee 150's minimum, a bound: tests/api/example_tolerance_test.cpp.
+// - 0.9 x dcg_req, and no offset at all: no locked state, and the spin breaks out;
+// - the Aerobee 150 frozen at two times of its run (thresholds): tests/api/example_tolerance_test.cpp.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -72,6 +71,21 @@ TEST(CgLockStability, UnderDragTheLockedStateIsAnAttractorAndTheMotionStaysLocke
   EXPECT_NEAR(s.offset_m, 1.1 * req.dcg_m, 1e-15);
   // The second method: released at that offset, the spin stays within 5% of p_res.
   EXPECT_LT(late_ratio_error(cs, s.offset_m, req.cg_angle_rad), 0.05);
+}
+
+// Below the requirement (0.9 x, the check's factor applied to the requirement itself): no
+// locked state in the band, and released there the spin breaks out.
+TEST(CgLockStability, BelowTheRequirementThereIsNoLockedStateAndTheSpinBreaksOut) {
+  const rc::Case cs = drag_case();
+  const rc::FlightCondition fc = rc::FlightModel(cs).at(0.0);
+  const rc::RequiredOffset req = requirement(cs, fc);
+  ASSERT_EQ(req.status, rc::CgPointStatus::offset_required);
+  rc::LockStabilityOptions o;
+  o.offset_factor = 0.9;
+  const rc::CgLockStability s = rc::lock_stability(cs, rc::AeroModel::linear, 0.0, 0.0, rc::Side::two_sided, req.dcg_m,
+                                                   req.cg_angle_rad, fc.p_res(), 0.0, o);
+  EXPECT_EQ(s.status, rc::LockStability::no_locked_state) << s.message;
+  EXPECT_GT(late_ratio_error(cs, s.offset_m, req.cg_angle_rad), 0.2);
 }
 
 TEST(CgLockStability, WithoutAnOffsetThereIsNoLockedStateAndTheSpinBreaksOut) {
