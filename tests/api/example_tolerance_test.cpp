@@ -78,6 +78,7 @@ json rotated(json c, double gamma_deg) {
 struct Requirement {
   std::string status;
   std::string kind;  // the frozen flight's tolerance: threshold or bound (its locked state's stability)
+  double lock_offset_m = 0, lock_p_over_p_res = 0;  // the locked state its check found
   double dcg_m = 0, most_retarding_m = 0, cg_orientation_deg = 0;
 };
 
@@ -94,7 +95,14 @@ Requirement frozen_requirement(const json& frozen, double gamma_deg) {
   q.dcg_m = f.at("dcg_req_m").at(0).is_number() ? f.at("dcg_req_m").at(0).get<double>() : 0.0;
   q.most_retarding_m = f.at("k1_n").at(0).get<double>() / (2 * f.at("k2_n_per_m").at(0).get<double>());
   q.cg_orientation_deg = f.at("cg_orientation_deg").at(0);
-  if (r.at("tolerance").is_object()) q.kind = r.at("tolerance").at("kind");
+  if (r.at("tolerance").is_object()) {
+    const json& t = r.at("tolerance");
+    q.kind = t.at("kind");
+    if (t.at("lock").at("p_over_p_res").is_number()) {
+      q.lock_offset_m = t.at("lock").at("offset_m");
+      q.lock_p_over_p_res = t.at("lock").at("p_over_p_res");
+    }
+  }
   return q;
 }
 
@@ -239,6 +247,9 @@ TEST(ExampleTolerance, Aerobee150InsideTheTolerancePassesThroughAndFrozenFlightL
     const json above = release(frozen, 1.1 * q.dcg_m, q.cg_orientation_deg);
     EXPECT_EQ(above.at("verdict"), "locked_in") << above.dump();
     EXPECT_NEAR(above.at("final").at("p_over_p_res").get<double>(), 1.0, 0.05) << above.dump();
+    // ... and settles where the check puts the locked state (the same offset).
+    EXPECT_NEAR(q.lock_offset_m, 1.1 * q.dcg_m, 1e-9 * q.dcg_m);
+    EXPECT_NEAR(above.at("final").at("p_over_p_res").get<double>(), q.lock_p_over_p_res, 0.005) << above.dump();
     const json below = release(frozen, 0.9 * q.dcg_m, q.cg_orientation_deg);
     EXPECT_EQ(below.at("verdict"), "passes_through") << below.dump();
   }
