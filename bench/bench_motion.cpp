@@ -7,10 +7,11 @@
 //
 // Issue 17 (fourth session): the run is integrated segment by segment between the time
 // tables' points, with a restart at the burnout's jump, and the tolerances follow from the
-// accuracy with a per-component atol. At the default accuracy the run takes 6039 steps and
-// 10039 RHS evaluations, 65.0 M instructions (Dormand-Prince 5: 3536 steps, 21282
-// evaluations, 61.3 M), and its alpha_T error is 5.2e-9 of max alpha_T (against 5.7e-7 at the
-// old rtol 1e-8, atol 1e-10, 35.2 M instructions). The figures below, of the earlier sessions, are at the old
+// accuracy with a per-component atol. With the accuracy's scale from the quasi-steady peak
+// (fifth session) the run takes at the default accuracy 4460 steps and 7577 RHS evaluations,
+// 46.5 M instructions (Dormand-Prince 5: 1777 steps, 10686 evaluations, 32.9 M), and its
+// alpha_T error is 3.6e-7 of max alpha_T (start-trim scale: 6039 steps, 65.8 M, 5.2e-9; the
+// old rtol 1e-8, atol 1e-10: 5.7e-7, 35.2 M instructions). The figures below, of the earlier sessions, are at the old
 // fixed tolerances.
 //
 // BM_ScipyLsodaReference runs, in the same command, bench/motion_reference.py: scipy's
