@@ -2966,11 +2966,13 @@ components:
           description: free-form provenance of the numbers
         reference_diameter_in:
           type: number
-          exclusiveMinimum: 0
+          minimum: 0.0393700787402
+          maximum: 3937.00787402
           description: "length, in in: reference_diameter_m = reference_diameter_in x 0.0254"
         reference_area_in2:
           type: number
-          exclusiveMinimum: 0
+          minimum: 0.00155000310001
+          maximum: 15500031.0001
           description: "area, in in2: reference_area_m2 = reference_area_in2 x 0.00064516: default pi d^2 / 4"
         fins:
           type: object
@@ -3001,6 +3003,7 @@ components:
               description: "moment of inertia (slug ft^2 = lbf ft s^2), in slug_ft2: roll_inertia_kg_m2 = roll_inertia_slug_ft2 x 1.3558179483314003"
             x_cg_in:
               $ref: "#/components/schemas/Series"
+              items: { type: number, minimum: 0, maximum: 39370.0787402 }
               description: "length, in in: x_cg_m = x_cg_in x 0.0254: c.g. station from the nose tip"
               positive aft: null
         propulsion:
@@ -3013,6 +3016,7 @@ components:
               $ref: "#/components/schemas/Series"
             thrust_lbf:
               $ref: "#/components/schemas/Series"
+              items: { type: number, minimum: 0, maximum: 22480894.31 }
               description: "force, in lbf: thrust_n = thrust_lbf x 4.4482216152605"
             mass_flow_lbm_s:
               $ref: "#/components/schemas/Series"
@@ -3020,6 +3024,7 @@ components:
             nozzle_x_in:
               type: number
               minimum: 0
+              maximum: 39370.0787402
               description: "length, in in: nozzle_x_m = nozzle_x_in x 0.0254: nozzle throat station from the nose"
         aero:
           description: "Linear derivatives against Mach (the columns; optional ones default to zero), or `estimate`: the columns and the body-lift tables estimated from `geometry` when the case is read (AeroFromGeometry)."
@@ -3034,6 +3039,7 @@ components:
             moment_reference_x_in:
               type: number
               minimum: 0
+              maximum: 39370.0787402
               default: 0
               description: "length, in in: moment_reference_x_m = moment_reference_x_in x 0.0254"
             c_n:
@@ -3069,21 +3075,28 @@ components:
           $ref: "#/components/schemas/Series"
         c_n_alpha_per_rad:
           $ref: "#/components/schemas/Series"
+          items: { type: number, exclusiveMinimum: 0, maximum: 100000 }
         x_cp_in:
           $ref: "#/components/schemas/Series"
+          items: { type: number, minimum: 0, maximum: 39370.0787402 }
           description: "length, in in: x_cp_m = x_cp_in x 0.0254"
         c_a:
           $ref: "#/components/schemas/Series"
+          items: { type: number, minimum: -100000, maximum: 100000 }
         c_mq:
           $ref: "#/components/schemas/Series"
+          items: { type: number, minimum: -100000, maximum: 100000 }
           description: per (q d / V)
         c_lp:
           $ref: "#/components/schemas/Series"
+          items: { type: number, minimum: -100000, maximum: 100000 }
           description: per (p d / 2V)
         c_l_delta_per_rad:
           $ref: "#/components/schemas/Series"
+          items: { type: number, minimum: -100000, maximum: 100000 }
         c_npa:
           $ref: "#/components/schemas/Series"
+          items: { type: number, minimum: -100000, maximum: 100000 }
           description: Magnus, per (p d / V) per rad
     AeroFromGeometryUs:
       type: object
@@ -3142,9 +3155,11 @@ components:
           description: the grid; default /v1/aero/estimate's
         c_a:
           $ref: "#/components/schemas/Series"
+          items: { type: number, minimum: -100000, maximum: 100000 }
           description: on `mach` (required with it); default the drag estimate with geometry.length_m, else 0
         c_npa:
           $ref: "#/components/schemas/Series"
+          items: { type: number, minimum: -100000, maximum: 100000 }
           description: Magnus, on `mach`; default 0
     FlexStructureUs:
       type: object
@@ -3213,15 +3228,18 @@ components:
                 description: "rigid in bending (both planes): its nodes move with the segment's first node and EI is not needed. For stiff bodies on soft joints: an EI many decades above the joints' springs swamps them in the stiffness matrix and costs the lowest modes their accuracy."
               ei_y_lbf_in2:
                 type: number
-                exclusiveMinimum: 0
+                minimum: 348.454558714
+                maximum: 348454558714000000
                 description: "bending or torsional rigidity (EI, GJ), in lbf_in2: ei_y_n_m2 = ei_y_lbf_in2 x 0.0028698146573014637: pitch-plane bending (deflection along z); required unless rigid"
               ei_z_lbf_in2:
                 type: number
-                exclusiveMinimum: 0
+                minimum: 348.454558714
+                maximum: 348454558714000000
                 description: "bending or torsional rigidity (EI, GJ), in lbf_in2: ei_z_n_m2 = ei_z_lbf_in2 x 0.0028698146573014637: yaw-plane bending; default ei_y_n_m2"
               gj_lbf_in2:
                 type: number
-                exclusiveMinimum: 0
+                minimum: 348.454558714
+                maximum: 348454558714000000
                 description: "bending or torsional rigidity (EI, GJ), in lbf_in2: gj_n_m2 = gj_lbf_in2 x 0.0028698146573014637"
               mass_per_length_lbm_in:
                 type: number
@@ -3248,11 +3266,13 @@ components:
                 description: "length, in in: x_m = x_in x 0.0254: strictly inside the body"
               k_y_in_lbf_rad:
                 type: number
-                exclusiveMinimum: 0
+                minimum: 8.85074579133
+                maximum: 8850745791330000
                 description: "joint rotational stiffness, in in_lbf_rad: k_y_n_m_rad = k_y_in_lbf_rad x 0.11298482902761668: pitch-plane rotational stiffness"
               k_z_in_lbf_rad:
                 type: number
-                exclusiveMinimum: 0
+                minimum: 8.85074579133
+                maximum: 8850745791330000
                 description: "joint rotational stiffness, in in_lbf_rad: k_z_n_m_rad = k_z_in_lbf_rad x 0.11298482902761668: yaw plane; default k_y_n_m_rad"
               slop_deg: { type: number, minimum: 0, maximum: 10, default: 0 }
               source: {}
@@ -3289,23 +3309,29 @@ components:
       properties:
         root_chord_in:
           type: number
-          exclusiveMinimum: 0
+          minimum: 0.000393700787402
+          maximum: 39370.0787402
           description: "length, in in: root_chord_m = root_chord_in x 0.0254"
         tip_chord_in:
           type: number
           minimum: 0
+          maximum: 39370.0787402
           description: "length, in in: tip_chord_m = tip_chord_in x 0.0254"
         span_in:
           type: number
-          exclusiveMinimum: 0
+          minimum: 0.000393700787402
+          maximum: 39370.0787402
           description: "length, in in: span_m = span_in x 0.0254"
         sweep_in:
           type: number
+          minimum: -39370.0787402
+          maximum: 39370.0787402
           default: 0
           description: "length, in in: sweep_m = sweep_in x 0.0254: leading-edge sweep distance"
         root_thickness_in:
           type: number
-          exclusiveMinimum: 0
+          minimum: 0.000393700787402
+          maximum: 39370.0787402
           description: "length, in in: root_thickness_m = root_thickness_in x 0.0254"
         body_radius_in:
           type: number
@@ -3337,11 +3363,13 @@ components:
                 properties:
                   length_in:
                     type: number
-                    exclusiveMinimum: 0
+                    minimum: 0.000393700787402
+                    maximum: 39370.0787402
                     description: "length, in in: length_m = length_in x 0.0254"
                   thickness_in:
                     type: number
-                    exclusiveMinimum: 0
+                    minimum: 0.000393700787402
+                    maximum: 39370.0787402
                     description: "length, in in: thickness_m = thickness_in x 0.0254"
                   cell_a: { type: integer, minimum: 0, default: 0 }
                   cell_b: { type: integer, minimum: -1, default: -1, description: "-1: outer skin" }
@@ -3352,27 +3380,33 @@ components:
           properties:
             root_width_in:
               type: number
-              exclusiveMinimum: 0
+              minimum: 0.000393700787402
+              maximum: 39370.0787402
               description: "length, in in: root_width_m = root_width_in x 0.0254"
             tip_width_in:
               type: number
-              exclusiveMinimum: 0
+              minimum: 0.000393700787402
+              maximum: 39370.0787402
               description: "length, in in: tip_width_m = tip_width_in x 0.0254"
             root_depth_in:
               type: number
-              exclusiveMinimum: 0
+              minimum: 0.000393700787402
+              maximum: 39370.0787402
               description: "length, in in: root_depth_m = root_depth_in x 0.0254"
             tip_depth_in:
               type: number
-              exclusiveMinimum: 0
+              minimum: 0.000393700787402
+              maximum: 39370.0787402
               description: "length, in in: tip_depth_m = tip_depth_in x 0.0254"
             gj_root_lbf_in2:
               type: number
-              exclusiveMinimum: 0
+              minimum: 348.454558714
+              maximum: 348454558714000000
               description: "bending or torsional rigidity (EI, GJ), in lbf_in2: gj_root_n_m2 = gj_root_lbf_in2 x 0.0028698146573014637: required unless cells and shear_modulus_pa are given"
             ei_root_lbf_in2:
               type: number
-              exclusiveMinimum: 0
+              minimum: 348.454558714
+              maximum: 348454558714000000
               description: "bending or torsional rigidity (EI, GJ), in lbf_in2: ei_root_n_m2 = ei_root_lbf_in2 x 0.0028698146573014637"
             elastic_axis_tip_in:
               type: number
@@ -3435,6 +3469,7 @@ components:
           description: "altitude, in altitude_ft: altitude_m = altitude_ft x 0.3048"
         qbar_psf:
           $ref: "#/components/schemas/Series"
+          items: { type: number, minimum: 0, maximum: 208854.342332 }
           description: "pressure, in psf: qbar_pa = qbar_psf x 47.88025898033584"
         mach:
           $ref: "#/components/schemas/Series"
@@ -3532,6 +3567,7 @@ components:
         thrust_lbf:
           type: number
           exclusiveMinimum: 0
+          maximum: 22480894.31
           description: "force, in lbf: thrust_n = thrust_lbf x 4.4482216152605"
         burn_time_s: { type: number, exclusiveMinimum: 0 }
         thrust:
@@ -3543,6 +3579,7 @@ components:
               $ref: "#/components/schemas/Series"
             thrust_lbf:
               $ref: "#/components/schemas/Series"
+              items: { type: number, minimum: 0, maximum: 22480894.31 }
               description: "force, in lbf: thrust_n = thrust_lbf x 4.4482216152605"
         specific_impulse_s: { type: number, exclusiveMinimum: 0 }
         mass_flow_lbm_s:
@@ -3560,6 +3597,7 @@ components:
         nozzle_x_in:
           type: number
           minimum: 0
+          maximum: 39370.0787402
           description: "length, in in: nozzle_x_m = nozzle_x_in x 0.0254: nozzle throat station from the nose tip"
     TrajectoryStageMassUs:
       type: object
@@ -3582,6 +3620,7 @@ components:
         x_cg_in:
           type: number
           minimum: 0
+          maximum: 39370.0787402
           description: "length, in in: x_cg_m = x_cg_in x 0.0254"
     ResonanceRequestUs:
       type: object
@@ -3800,11 +3839,13 @@ components:
         source: { description: free-form provenance }
         reference_diameter_in:
           type: number
-          exclusiveMinimum: 0
+          minimum: 0.0393700787402
+          maximum: 3937.00787402
           description: "length, in in: reference_diameter_m = reference_diameter_in x 0.0254"
         length_in:
           type: number
           minimum: 0
+          maximum: 39370.0787402
           default: 0
           description: "length, in in: length_m = length_in x 0.0254: body length, nose tip to base, for body lift and drag; 0: not given"
         roughness_in:
@@ -3854,11 +3895,13 @@ components:
               description: "power exponent (0, 1] (default 0.5), parabolic K [0, 1], Haack C [0, 1/3] (0: von Karman)"
             length_in:
               type: number
-              exclusiveMinimum: 0
+              minimum: 0.000393700787402
+              maximum: 39370.0787402
               description: "length, in in: length_m = length_in x 0.0254"
             base_diameter_in:
               type: number
               minimum: 0
+              maximum: 39370.0787402
               default: 0
               description: "length, in in: base_diameter_m = base_diameter_in x 0.0254: 0: the reference diameter"
         transitions:
@@ -3873,18 +3916,22 @@ components:
               x_in:
                 type: number
                 minimum: 0
+                maximum: 39370.0787402
                 description: "length, in in: x_m = x_in x 0.0254: station of the fore end"
               length_in:
                 type: number
-                exclusiveMinimum: 0
+                minimum: 0.000393700787402
+                maximum: 39370.0787402
                 description: "length, in in: length_m = length_in x 0.0254"
               fore_diameter_in:
                 type: number
                 minimum: 0
+                maximum: 39370.0787402
                 description: "length, in in: fore_diameter_m = fore_diameter_in x 0.0254"
               aft_diameter_in:
                 type: number
                 minimum: 0
+                maximum: 39370.0787402
                 description: "length, in in: aft_diameter_m = aft_diameter_in x 0.0254"
         fins:
           type: array
@@ -3898,15 +3945,18 @@ components:
               count: { type: integer, minimum: 1, maximum: 16, default: 4 }
               root_chord_in:
                 type: number
-                exclusiveMinimum: 0
+                minimum: 0.000393700787402
+                maximum: 39370.0787402
                 description: "length, in in: root_chord_m = root_chord_in x 0.0254"
               tip_chord_in:
                 type: number
                 minimum: 0
+                maximum: 39370.0787402
                 description: "length, in in: tip_chord_m = tip_chord_in x 0.0254"
               span_in:
                 type: number
-                exclusiveMinimum: 0
+                minimum: 0.000393700787402
+                maximum: 39370.0787402
                 description: "length, in in: span_m = span_in x 0.0254: one fin, root to tip"
               sweep_in:
                 type: number
@@ -3915,10 +3965,12 @@ components:
               root_le_x_in:
                 type: number
                 minimum: 0
+                maximum: 39370.0787402
                 description: "length, in in: root_le_x_m = root_le_x_in x 0.0254"
               body_diameter_in:
                 type: number
                 minimum: 0
+                maximum: 39370.0787402
                 default: 0
                 description: "length, in in: body_diameter_m = body_diameter_in x 0.0254: 0: the reference diameter"
               thickness_in:
@@ -4744,7 +4796,7 @@ components:
         values:
           type: array
           description: one row per angle, one value per Mach number
-          items: {$ref: '#/components/schemas/Series'}
+          items: {$ref: '#/components/schemas/Series', items: {type: number, minimum: -100000, maximum: 100000}}
     Vehicle:
       type: object
       additionalProperties: false
@@ -4753,8 +4805,8 @@ components:
       properties:
         name: {type: string, maxLength: 200}
         source: {description: free-form provenance of the numbers}
-        reference_diameter_m: {type: number, exclusiveMinimum: 0}
-        reference_area_m2: {type: number, exclusiveMinimum: 0, description: 'default pi d^2 / 4'}
+        reference_diameter_m: {type: number, minimum: 0.001, maximum: 100}
+        reference_area_m2: {type: number, minimum: 0.000001, maximum: 10000, description: 'default pi d^2 / 4'}
         fins:
           type: object
           additionalProperties: false
@@ -4772,7 +4824,7 @@ components:
             mass_kg: {$ref: '#/components/schemas/Series'}
             pitch_inertia_kg_m2: {$ref: '#/components/schemas/Series'}
             roll_inertia_kg_m2: {$ref: '#/components/schemas/Series'}
-            x_cg_m: {$ref: '#/components/schemas/Series', description: c.g. station from the nose tip, positive aft}
+            x_cg_m: {$ref: '#/components/schemas/Series', items: {type: number, minimum: 0, maximum: 1000}, description: c.g. station from the nose tip, positive aft}
         propulsion:
           type: object
           additionalProperties: false
@@ -4780,9 +4832,9 @@ components:
           description: Thrust against time; the motor is off outside the table.
           properties:
             time_s: {$ref: '#/components/schemas/Series'}
-            thrust_n: {$ref: '#/components/schemas/Series'}
+            thrust_n: {$ref: '#/components/schemas/Series', items: {type: number, minimum: 0, maximum: 100000000}}
             mass_flow_kg_s: {$ref: '#/components/schemas/Series'}
-            nozzle_x_m: {type: number, minimum: 0, description: nozzle throat station from the nose}
+            nozzle_x_m: {type: number, minimum: 0, maximum: 1000, description: nozzle throat station from the nose}
         aero:
           description: 'Linear derivatives against Mach (the columns; optional ones default to zero), or `estimate`: the columns and the body-lift tables estimated from `geometry` when the case is read (AeroFromGeometry).'
           oneOf:
@@ -4793,7 +4845,7 @@ components:
           additionalProperties: false
           description: Nonlinear principal terms per body plane and induced terms (docs/physics.md §2).
           properties:
-            moment_reference_x_m: {type: number, minimum: 0, default: 0}
+            moment_reference_x_m: {type: number, minimum: 0, maximum: 1000, default: 0}
             c_n: {$ref: '#/components/schemas/Table2D'}
             c_m: {$ref: '#/components/schemas/Table2D'}
             c_xi: {$ref: '#/components/schemas/Table2D'}
@@ -4839,7 +4891,7 @@ components:
         time_s: {$ref: '#/components/schemas/Series'}
         velocity_m_s: {$ref: '#/components/schemas/Series'}
         altitude_m: {$ref: '#/components/schemas/Series'}
-        qbar_pa: {$ref: '#/components/schemas/Series'}
+        qbar_pa: {$ref: '#/components/schemas/Series', items: {type: number, minimum: 0, maximum: 10000000}}
         mach: {$ref: '#/components/schemas/Series'}
     ChecksRequest:
       type: object
@@ -4984,7 +5036,7 @@ components:
       properties:
         name: {type: string, maxLength: 80}
         ignition_s: {type: number, minimum: 0, default: 0}
-        thrust_n: {type: number, exclusiveMinimum: 0}
+        thrust_n: {type: number, exclusiveMinimum: 0, maximum: 100000000}
         burn_time_s: {type: number, exclusiveMinimum: 0}
         thrust:
           type: object
@@ -4992,13 +5044,13 @@ components:
           required: [time_s, thrust_n]
           properties:
             time_s: {$ref: '#/components/schemas/Series'}
-            thrust_n: {$ref: '#/components/schemas/Series'}
+            thrust_n: {$ref: '#/components/schemas/Series', items: {type: number, minimum: 0, maximum: 100000000}}
         specific_impulse_s: {type: number, exclusiveMinimum: 0}
         mass_flow_kg_s: {type: number, exclusiveMinimum: 0}
         separation_s: {type: number, minimum: 0, description: 'absolute time the stage is dropped, at or after its burnout; omit for the last stage'}
         loaded: {$ref: '#/components/schemas/TrajectoryStageMass'}
         burnt_out: {$ref: '#/components/schemas/TrajectoryStageMass'}
-        nozzle_x_m: {type: number, minimum: 0, description: nozzle throat station from the nose tip}
+        nozzle_x_m: {type: number, minimum: 0, maximum: 1000, description: nozzle throat station from the nose tip}
     TrajectoryStageMass:
       type: object
       additionalProperties: false
@@ -5008,7 +5060,7 @@ components:
         mass_kg: {type: number, exclusiveMinimum: 0, description: required for loaded; see TrajectoryStage for burnt_out}
         pitch_inertia_kg_m2: {type: number, exclusiveMinimum: 0}
         roll_inertia_kg_m2: {type: number, exclusiveMinimum: 0}
-        x_cg_m: {type: number, minimum: 0}
+        x_cg_m: {type: number, minimum: 0, maximum: 1000}
     TrajectoryRequest:
       type: object
       additionalProperties: false
@@ -5131,8 +5183,8 @@ components:
       description: Stations from the nose tip. The body tube between components carries no normal force at small angles (Barrowman); with length_m it carries body lift in the nonlinear tables.
       properties:
         source: {description: free-form provenance}
-        reference_diameter_m: {type: number, exclusiveMinimum: 0}
-        length_m: {type: number, minimum: 0, default: 0, description: 'body length, nose tip to base, for body lift and drag; 0: not given'}
+        reference_diameter_m: {type: number, minimum: 0.001, maximum: 100}
+        length_m: {type: number, minimum: 0, maximum: 1000, default: 0, description: 'body length, nose tip to base, for body lift and drag; 0: not given'}
         roughness_m: {type: number, minimum: 0, maximum: 0.01, default: 6.0e-5, description: 'surface roughness height for the skin friction (6e-5: regular paint; OpenRocket''s finishes: rough 5e-4, unfinished 1.5e-4, smooth 2e-5, polished 2e-6)'}
         launch_guides:
           type: array
@@ -5154,8 +5206,8 @@ components:
           properties:
             shape: {type: string, enum: [ogive, cone, ellipsoid, power, parabolic, haack], default: ogive, description: 'ogive: tangent ogive'}
             shape_parameter: {type: number, minimum: 0, maximum: 1, description: 'power exponent (0, 1] (default 0.5), parabolic K [0, 1], Haack C [0, 1/3] (0: von Karman)'}
-            length_m: {type: number, exclusiveMinimum: 0}
-            base_diameter_m: {type: number, minimum: 0, default: 0, description: '0: the reference diameter'}
+            length_m: {type: number, minimum: 0.00001, maximum: 1000}
+            base_diameter_m: {type: number, minimum: 0, maximum: 1000, default: 0, description: '0: the reference diameter'}
         transitions:
           type: array
           maxItems: 32
@@ -5165,10 +5217,10 @@ components:
             required: [x_m, length_m, fore_diameter_m, aft_diameter_m]
             description: conical shoulder or boattail
             properties:
-              x_m: {type: number, minimum: 0, description: station of the fore end}
-              length_m: {type: number, exclusiveMinimum: 0}
-              fore_diameter_m: {type: number, minimum: 0}
-              aft_diameter_m: {type: number, minimum: 0}
+              x_m: {type: number, minimum: 0, maximum: 1000, description: station of the fore end}
+              length_m: {type: number, minimum: 0.00001, maximum: 1000}
+              fore_diameter_m: {type: number, minimum: 0, maximum: 1000}
+              aft_diameter_m: {type: number, minimum: 0, maximum: 1000}
         fins:
           type: array
           maxItems: 8
@@ -5179,12 +5231,12 @@ components:
             description: a set of identical trapezoidal fins
             properties:
               count: {type: integer, minimum: 1, maximum: 16, default: 4}
-              root_chord_m: {type: number, exclusiveMinimum: 0}
-              tip_chord_m: {type: number, minimum: 0}
-              span_m: {type: number, exclusiveMinimum: 0, description: 'one fin, root to tip'}
+              root_chord_m: {type: number, minimum: 0.00001, maximum: 1000}
+              tip_chord_m: {type: number, minimum: 0, maximum: 1000}
+              span_m: {type: number, minimum: 0.00001, maximum: 1000, description: 'one fin, root to tip'}
               sweep_m: {type: number, default: 0, description: 'root leading edge to tip leading edge, along the axis'}
-              root_le_x_m: {type: number, minimum: 0}
-              body_diameter_m: {type: number, minimum: 0, default: 0, description: '0: the reference diameter'}
+              root_le_x_m: {type: number, minimum: 0, maximum: 1000}
+              body_diameter_m: {type: number, minimum: 0, maximum: 1000, default: 0, description: '0: the reference diameter'}
               thickness_m: {type: number, minimum: 0, maximum: 1, default: 0, description: 'panel thickness, for the drag (0: no fin pressure drag)'}
               cross_section: {type: string, enum: [square, rounded, airfoil], default: rounded, description: 'edges, for the drag'}
     AeroTables:
@@ -5194,13 +5246,13 @@ components:
       required: [mach, c_n_alpha_per_rad, x_cp_m]
       properties:
         mach: {$ref: '#/components/schemas/Series'}
-        c_n_alpha_per_rad: {$ref: '#/components/schemas/Series'}
-        x_cp_m: {$ref: '#/components/schemas/Series'}
-        c_a: {$ref: '#/components/schemas/Series'}
-        c_mq: {$ref: '#/components/schemas/Series', description: 'per (q d / V)'}
-        c_lp: {$ref: '#/components/schemas/Series', description: 'per (p d / 2V)'}
-        c_l_delta_per_rad: {$ref: '#/components/schemas/Series'}
-        c_npa: {$ref: '#/components/schemas/Series', description: 'Magnus, per (p d / V) per rad'}
+        c_n_alpha_per_rad: {$ref: '#/components/schemas/Series', items: {type: number, exclusiveMinimum: 0, maximum: 100000}}
+        x_cp_m: {$ref: '#/components/schemas/Series', items: {type: number, minimum: 0, maximum: 1000}}
+        c_a: {$ref: '#/components/schemas/Series', items: {type: number, minimum: -100000, maximum: 100000}}
+        c_mq: {$ref: '#/components/schemas/Series', items: {type: number, minimum: -100000, maximum: 100000}, description: 'per (q d / V)'}
+        c_lp: {$ref: '#/components/schemas/Series', items: {type: number, minimum: -100000, maximum: 100000}, description: 'per (p d / 2V)'}
+        c_l_delta_per_rad: {$ref: '#/components/schemas/Series', items: {type: number, minimum: -100000, maximum: 100000}}
+        c_npa: {$ref: '#/components/schemas/Series', items: {type: number, minimum: -100000, maximum: 100000}, description: 'Magnus, per (p d / V) per rad'}
     AeroFromGeometry:
       type: object
       additionalProperties: false
@@ -5231,8 +5283,8 @@ components:
               description: 'the tables'' angles, from 0, strictly increasing; default 0..30 deg'
             induced_roll: {$ref: '#/components/schemas/InducedRollShape', description: 'fills nonlinear.c_li (then not given in nonlinear)'}
         mach: {type: array, items: {type: number, minimum: 0, maximum: 10}, maxItems: 200, description: 'the grid; default /v1/aero/estimate''s'}
-        c_a: {$ref: '#/components/schemas/Series', description: 'on `mach` (required with it); default the drag estimate with geometry.length_m, else 0'}
-        c_npa: {$ref: '#/components/schemas/Series', description: 'Magnus, on `mach`; default 0'}
+        c_a: {$ref: '#/components/schemas/Series', items: {type: number, minimum: -100000, maximum: 100000}, description: 'on `mach` (required with it); default the drag estimate with geometry.length_m, else 0'}
+        c_npa: {$ref: '#/components/schemas/Series', items: {type: number, minimum: -100000, maximum: 100000}, description: 'Magnus, on `mach`; default 0'}
     AeroEstimateResult:
       type: object
       required: [status, estimates, aero, notes, provenance]
@@ -5392,9 +5444,9 @@ components:
               x_start_m: {type: number}
               x_end_m: {type: number}
               rigid: {type: boolean, default: false, description: 'rigid in bending (both planes): its nodes move with the segment''s first node and EI is not needed. For stiff bodies on soft joints: an EI many decades above the joints'' springs swamps them in the stiffness matrix and costs the lowest modes their accuracy.'}
-              ei_y_n_m2: {type: number, exclusiveMinimum: 0, description: 'pitch-plane bending (deflection along z); required unless rigid'}
-              ei_z_n_m2: {type: number, exclusiveMinimum: 0, description: 'yaw-plane bending; default ei_y_n_m2'}
-              gj_n_m2: {type: number, exclusiveMinimum: 0}
+              ei_y_n_m2: {type: number, minimum: 1, maximum: 1000000000000000, description: 'pitch-plane bending (deflection along z); required unless rigid'}
+              ei_z_n_m2: {type: number, minimum: 1, maximum: 1000000000000000, description: 'yaw-plane bending; default ei_y_n_m2'}
+              gj_n_m2: {type: number, minimum: 1, maximum: 1000000000000000}
               mass_per_length_kg_m: {type: number, minimum: 0, default: 0}
               roll_inertia_per_length_kg_m: {type: number, minimum: 0, default: 0}
               source: {}
@@ -5408,8 +5460,8 @@ components:
             properties:
               name: {type: string}
               x_m: {type: number, description: strictly inside the body}
-              k_y_n_m_rad: {type: number, exclusiveMinimum: 0, description: pitch-plane rotational stiffness}
-              k_z_n_m_rad: {type: number, exclusiveMinimum: 0, description: 'yaw plane; default k_y_n_m_rad'}
+              k_y_n_m_rad: {type: number, minimum: 1, maximum: 1000000000000000, description: pitch-plane rotational stiffness}
+              k_z_n_m_rad: {type: number, minimum: 1, maximum: 1000000000000000, description: 'yaw plane; default k_y_n_m_rad'}
               slop_deg: {type: number, minimum: 0, maximum: 10, default: 0}
               source: {}
         normal_force_distribution:
@@ -5587,11 +5639,11 @@ components:
       additionalProperties: false
       required: [root_chord_m, tip_chord_m, span_m, root_thickness_m, torque_box]
       properties:
-        root_chord_m: {type: number, exclusiveMinimum: 0}
-        tip_chord_m: {type: number, minimum: 0}
-        span_m: {type: number, exclusiveMinimum: 0}
-        sweep_m: {type: number, default: 0, description: leading-edge sweep distance}
-        root_thickness_m: {type: number, exclusiveMinimum: 0}
+        root_chord_m: {type: number, minimum: 0.00001, maximum: 1000}
+        tip_chord_m: {type: number, minimum: 0, maximum: 1000}
+        span_m: {type: number, minimum: 0.00001, maximum: 1000}
+        sweep_m: {type: number, minimum: -1000, maximum: 1000, default: 0, description: leading-edge sweep distance}
+        root_thickness_m: {type: number, minimum: 0.00001, maximum: 1000}
         body_radius_m: {type: number, minimum: 0, description: 'default: half the reference diameter'}
         elastic_axis_chord_fraction: {type: number, minimum: 0, maximum: 1, default: 0.5}
         shear_modulus_pa: {type: number, minimum: 0, default: 0, description: 'G for TN 4197 and, with cells, G J'}
@@ -5609,8 +5661,8 @@ components:
                 additionalProperties: false
                 required: [length_m, thickness_m]
                 properties:
-                  length_m: {type: number, exclusiveMinimum: 0}
-                  thickness_m: {type: number, exclusiveMinimum: 0}
+                  length_m: {type: number, minimum: 0.00001, maximum: 1000}
+                  thickness_m: {type: number, minimum: 0.00001, maximum: 1000}
                   cell_a: {type: integer, minimum: 0, default: 0}
                   cell_b: {type: integer, minimum: -1, default: -1, description: '-1: outer skin'}
         torque_box:
@@ -5618,12 +5670,12 @@ components:
           additionalProperties: false
           required: [root_width_m, tip_width_m, root_depth_m, tip_depth_m, ei_root_n_m2]
           properties:
-            root_width_m: {type: number, exclusiveMinimum: 0}
-            tip_width_m: {type: number, exclusiveMinimum: 0}
-            root_depth_m: {type: number, exclusiveMinimum: 0}
-            tip_depth_m: {type: number, exclusiveMinimum: 0}
-            gj_root_n_m2: {type: number, exclusiveMinimum: 0, description: 'required unless cells and shear_modulus_pa are given'}
-            ei_root_n_m2: {type: number, exclusiveMinimum: 0}
+            root_width_m: {type: number, minimum: 0.00001, maximum: 1000}
+            tip_width_m: {type: number, minimum: 0.00001, maximum: 1000}
+            root_depth_m: {type: number, minimum: 0.00001, maximum: 1000}
+            tip_depth_m: {type: number, minimum: 0.00001, maximum: 1000}
+            gj_root_n_m2: {type: number, minimum: 1, maximum: 1000000000000000, description: 'required unless cells and shear_modulus_pa are given'}
+            ei_root_n_m2: {type: number, minimum: 1, maximum: 1000000000000000}
             elastic_axis_tip_m: {type: number, default: 0, description: 'sets K_tb = K_bb X_EA,tip'}
             source: {}
         source: {}

@@ -2,6 +2,7 @@
 // leaves the service as RFC 9457 application/problem+json.
 #pragma once
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -40,6 +41,15 @@ struct ErrorInfo {
 };
 const ErrorInfo& info(ErrorCode code);
 
+// A number outside its bounds, as read (SI), kept beside its sentence so that the boundary
+// can restate both in the units the client wrote (api/units_us.cpp, Boundary::as_spelled).
+struct OutOfBounds {
+  double value = 0;
+  double limit = 0;
+  const char* relation = "<=";  // the broken rule: value `relation` limit
+  const char* rule = nullptr;   // why (api/physical_limits.hpp), a sentence without numbers
+};
+
 // One offending field: a JSON Pointer into the request body and a sentence. Errors outside
 // the body name their place by another member: "header" (a header's name) or "parameter"
 // (a query or path parameter), in `pointer`.
@@ -47,6 +57,7 @@ struct FieldError {
   std::string pointer;
   std::string detail;
   const char* member = "pointer";  // "pointer", "header" or "parameter"
+  std::optional<OutOfBounds> bounds = std::nullopt;  // set when the detail states one
 };
 
 class ApiError : public std::runtime_error {

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "api/json_aero_geometry.hpp"
+#include "api/physical_limits.hpp"
 #include "core/barrowman_drag.hpp"
 #include "core/units.hpp"
 
@@ -107,8 +108,8 @@ bool read_estimated_aero(Reader& a, Reader& vehicle, core::Vehicle& v) {
     if (a.raw(key)) a.errors().add(a.child(key), "is estimated from vehicle/geometry (aero/estimate): remove it, or remove estimate");
   for (const char* key : {"c_a", "c_npa"})
     if (a.has(key) && !a.has("mach")) a.errors().add(a.child(key), "needs aero/mach, the grid it is given on");
-  v.aero.c_a = a.numbers("c_a", 0);
-  v.aero.c_npa = a.numbers("c_npa", 0);
+  v.aero.c_a = a.numbers("c_a", 0, physical::aero_coefficient());
+  v.aero.c_npa = a.numbers("c_npa", 0, physical::aero_coefficient());
   if (v.aero.c_npa.empty()) v.aero.c_npa.assign(v.aero.mach.size(), 0.0);
   core::AeroGeometry g;
   {

@@ -94,7 +94,7 @@ core::Vehicle read_vehicle(Reader& r, bool stack_generated) {
     v.mass.mass_kg = m.numbers("mass_kg");
     v.mass.pitch_inertia_kg_m2 = m.numbers("pitch_inertia_kg_m2");
     v.mass.roll_inertia_kg_m2 = m.numbers("roll_inertia_kg_m2");
-    v.mass.x_cg_m = m.numbers("x_cg_m", 1, physical::station_m());
+    v.mass.x_cg_m = m.numbers("x_cg_m", 1, physical::station_m(0.0));
   }
   if (stack_generated) {
     // filled from the stages
@@ -116,7 +116,7 @@ core::Vehicle read_vehicle(Reader& r, bool stack_generated) {
     v.aero.mach = a.numbers("mach");
     const std::size_t n = v.aero.mach.size();
     v.aero.c_n_alpha = a.numbers("c_n_alpha_per_rad", 1, physical::aero_coefficient());
-    v.aero.x_cp_m = a.numbers("x_cp_m", 1, physical::station_m());
+    v.aero.x_cp_m = a.numbers("x_cp_m", 1, physical::station_m(0.0));
     auto optional_column = [&](const char* key) {
       std::vector<double> c = a.numbers(key, 0, physical::aero_coefficient());
       if (c.empty() && !a.has(key)) c.assign(n, 0.0);

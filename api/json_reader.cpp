@@ -226,6 +226,15 @@ json parse_request(std::string_view body) {
   }
 }
 
+void Errors::add(std::string pointer, const OutOfBounds& b) {
+  list_.push_back({std::move(pointer), describe(b), "pointer", b});
+}
+
+std::string describe(const OutOfBounds& b, double unit_in_si) {
+  std::string s = std::string("must be ") + b.relation + " " + num(b.limit / unit_in_si) + ", is " + num(b.value / unit_in_si);
+  return b.rule ? s + ": " + b.rule : s;
+}
+
 void Errors::throw_if_any(const std::string& what) const {
   if (list_.empty()) return;
   // A part read by two readers (the whole case, then an analysis's own) reports a broken
@@ -294,13 +303,12 @@ bool Reader::check_number(const json& v, const std::string& p, Range r, double* 
     err_->add(p, "must be a finite number");
     return false;
   }
-  const std::string why = r.rule ? std::string(": ") + r.rule : std::string();
   if (r.lo_open ? !(x > r.lo) : x < r.lo) {
-    err_->add(p, "must be " + std::string(r.lo_open ? "> " : ">= ") + num(r.lo) + ", is " + num(x) + why);
+    err_->add(p, OutOfBounds{x, r.lo, r.lo_open ? ">" : ">=", r.rule});
     return false;
   }
   if (x > r.hi) {
-    err_->add(p, "must be <= " + num(r.hi) + ", is " + num(x) + why);
+    err_->add(p, OutOfBounds{x, r.hi, "<=", r.rule});
     return false;
   }
   *out = x;

@@ -35,6 +35,8 @@ json parse_request(std::string_view body);
 class Errors {
  public:
   void add(std::string pointer, std::string detail) { list_.push_back({std::move(pointer), std::move(detail)}); }
+  // A number outside its Range: the sentence of describe(b), and b itself.
+  void add(std::string pointer, const OutOfBounds& b);
   bool empty() const { return list_.empty(); }
   const std::vector<FieldError>& list() const { return list_; }
   // Throws ApiError(invalid_case) when any error was recorded.
@@ -49,7 +51,8 @@ struct Range {
   double hi = std::numeric_limits<double>::infinity();
   bool lo_open = false;  // lo < v rather than lo <= v
   // Why the bounds are what they are, appended to the error ("must be <= 1e+07, is 9e+15:
-  // <rule>"); api/physical_limits.hpp gives the physical ones.
+  // <rule>"); api/physical_limits.hpp gives the physical ones. No dimensional figure in it:
+  // a US case is told the bound and the value in its own units, the rule as it is.
   const char* rule = nullptr;
   static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true}; }
   static Range non_negative() { return {0.0, std::numeric_limits<double>::infinity(), false}; }
@@ -104,6 +107,10 @@ class Reader {
   std::vector<std::string> seen_;
   bool finished_ = false;
 };
+
+// "must be <= 1e+07, is 9.007199255e+15: <rule>", the numbers divided by `unit_in_si` (the size
+// of the client's unit in SI: 1 for an SI field, 47.88 for one in psf).
+std::string describe(const OutOfBounds& b, double unit_in_si = 1.0);
 
 // Pointer escaping for keys (RFC 6901).
 std::string escape_pointer(const std::string& key);

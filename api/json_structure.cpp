@@ -124,8 +124,8 @@ std::optional<FinStructure> read_fin_structure(const json& request, Errors& erro
       const long ncell = static_cast<long>(cs.cell_area_m2.size());
       each(c, "walls", true, 100, [&](Reader& w) {
         core::fins::Wall wall;
-        wall.length_m = w.number("length_m", Range::positive());
-        wall.thickness_m = w.number("thickness_m", Range::positive());
+        wall.length_m = w.number("length_m", physical::dimension_m());
+        wall.thickness_m = w.number("thickness_m", physical::dimension_m());
         wall.cell_a = static_cast<int>(w.integer("cell_a", 0, 0, std::max(0L, ncell - 1)));
         wall.cell_b = static_cast<int>(w.integer("cell_b", -1, -1, std::max(0L, ncell - 1)));
         if (wall.cell_b == wall.cell_a) errors.add(w.child("cell_b"), "a web joins two different cells");

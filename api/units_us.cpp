@@ -228,6 +228,32 @@ std::string Boundary::user_pointer(const std::string& si_pointer) const {
   return best ? best->second + si_pointer.substr(best->first.size()) : si_pointer;
 }
 
+namespace {
+
+// The conversion rule of the field a pointer names (its last key; an element of a table
+// takes its table's), or nullptr.
+const Rule* rule_of_pointer(const std::string& pointer) {
+  std::size_t end = pointer.size();
+  while (end > 0) {
+    const std::size_t slash = pointer.rfind('/', end - 1);
+    if (slash == std::string::npos) return nullptr;
+    const std::string key = pointer.substr(slash + 1, end - slash - 1);
+    if (key.empty() || key.find_first_not_of("0123456789") != std::string::npos) return us_rule(key);
+    end = slash;
+  }
+  return nullptr;
+}
+
+void replace_all(std::string& text, const std::string& from, const std::string& to) {
+  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size()))
+    text.replace(at, from.size(), to);
+}
+
+}  // namespace
+
+// A bound the readers checked in SI is restated in the client's unit (value and limit
+// divided by the unit's size in SI: the field's name says which); other sentences keep
+// their SI figures and say so.
 ApiError Boundary::as_spelled(const ApiError& e) const {
   if (spelled.empty()) return e;
   std::vector<FieldError> fields = e.errors();
@@ -235,9 +261,11 @@ ApiError Boundary::as_spelled(const ApiError& e) const {
   for (FieldError& f : fields) {
     const std::string user = user_pointer(f.pointer);
     if (user == f.pointer) continue;
-    for (std::size_t at = detail.find(f.pointer); at != std::string::npos; at = detail.find(f.pointer, at + user.size()))
-      detail.replace(at, f.pointer.size(), user);
-    f.detail += " (checked in SI, as " + f.pointer + ")";
+    const Rule* rule = f.bounds ? rule_of_pointer(user) : nullptr;
+    const std::string restated = rule ? describe(*f.bounds, rule->factor) : f.detail + " (checked in SI, as " + f.pointer + ")";
+    replace_all(detail, f.pointer + " " + f.detail, user + " " + restated);
+    replace_all(detail, f.pointer, user);
+    f.detail = restated;
     f.pointer = user;
   }
   return ApiError(e.code(), detail, fields);

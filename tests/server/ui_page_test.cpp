@@ -113,7 +113,7 @@ TEST(UiPage, IsOneSelfContainedHtmlDocument) {
   // uPlot is vendored with its licence; the form description came from openapi.yaml.
   EXPECT_NE(page.find("uPlot"), std::string::npos);
   EXPECT_NE(page.find("The MIT License"), std::string::npos);
-  EXPECT_NE(page.find("\"reference_diameter_m\":{\"type\":\"number\",\"exclusiveMinimum\":0}"), std::string::npos);
+  EXPECT_NE(page.find("\"reference_diameter_m\":{\"type\":\"number\",\"minimum\":0.001,\"maximum\":100}"), std::string::npos);
 }
 
 // Runs ui_browser.py on /ui<hash> with its extra arguments; the screenshot is
@@ -219,8 +219,8 @@ TEST(UiPage, TheFormFollowsTheAnalysisAndTheUnitSystem) {
   EXPECT_EQ(pointers.find("\"/vehicle/reference_diameter_m\""), std::string::npos) << pointers;
   EXPECT_NE(s["form_units"].dump().find("(in)"), std::string::npos) << s["form_units"];
   ASSERT_FALSE(s["form_hints"].empty());
-  for (const auto& h : s["form_hints"])  // converted bounds (1 m = 39.37007874 in) to 4 digits
-    EXPECT_FALSE(std::regex_search(h.get<std::string>(), std::regex("[0-9]\\.[0-9]{5,}"))) << h;
+  for (const auto& h : s["form_hints"])  // converted bounds (1 m = 39.37007874 in) to 4 significant digits
+    EXPECT_FALSE(std::regex_search(h.get<std::string>(), std::regex("[1-9](\\.?[0-9]){3}\\.?[0-9]*[1-9]"))) << h;
 }
 
 // The summary's table at `pointer` (null when the form has none).
