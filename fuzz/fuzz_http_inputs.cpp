@@ -2,6 +2,7 @@
 // headers, the integer query parameters and the command-line flags. Each must return (an
 // answer within its stated range) or, for the flags, throw std::invalid_argument with a
 // sentence; anything else is a bug.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdlib>
@@ -19,18 +20,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   (void)rollres::server::json_content_type(text);
   (void)rollres::server::prefers_async(text);
   if (const auto x = rollres::server::parse_integer(text, -1000, 1000); x && (*x < -1000 || *x > 1000)) std::abort();
-  // The flags: one argument per line.
+  // The flags: one argument per line (a last line without its newline counts, an empty one not).
   std::vector<std::string> args;
-  std::string arg;
-  for (char c : text) {
-    if (c == '\n') {
-      args.push_back(arg);
-      arg.clear();
-    } else {
-      arg += c;
-    }
+  for (std::size_t from = 0; from < text.size();) {
+    const std::size_t at = std::min(text.find('\n', from), text.size());
+    if (at < text.size() || at > from) args.push_back(text.substr(from, at - from));
+    from = at + 1;
   }
-  if (!arg.empty()) args.push_back(arg);
   try {
     (void)rollres::server::parse_config(args);
   } catch (const std::invalid_argument& e) {

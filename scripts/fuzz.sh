@@ -16,7 +16,10 @@ for target in build/fuzz/fuzz/fuzz_*; do
   [[ -d "fuzz/corpus/$name" ]] && cp -n "fuzz/corpus/$name"/* "$corpus"/ 2>/dev/null || true
   dict=()
   [[ -f "fuzz/$name.dict" ]] && dict=(-dict="fuzz/$name.dict")
+  # A target's own input size cap: the first word of fuzz/<target>.max_len (default 64 KiB).
+  max_len=65536
+  [[ -f "fuzz/$name.max_len" ]] && read -r max_len _ <"fuzz/$name.max_len"
   echo "fuzz: $name for ${seconds}s"
-  "$target" -max_total_time="$seconds" -max_len=65536 -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
+  "$target" -max_total_time="$seconds" -max_len="$max_len" -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
     "${dict[@]}" "$corpus" 2>&1 | tail -n 12
 done
