@@ -490,9 +490,11 @@ paths:
         (per q d / V) by the quasi-steady component sum when `options.x_cg_m` is given.
         With `geometry.length_m`, the `nonlinear` member has C_N(alpha, M) and C_m(alpha, M)
         about the nose tip with body lift (1.1 A_plan/A_ref sin^2 alpha at the planform
-        centroid), in the form of `vehicle.nonlinear`. The result's `aero` member has the
-        columns of `vehicle.aero`, ready to paste. Induced tables are not estimated (a
-        warning says so).
+        centroid), in the form of `vehicle.nonlinear`, and `c_a`: the zero-lift drag by
+        component (turbulent or roughness-limited skin friction at the body's Reynolds
+        number, base, fin edges, nose and shoulder joints, launch guides; docs/physics.md
+        §11). The result's `aero` member has the columns of `vehicle.aero`, ready to paste.
+        Induced tables are not estimated (a warning says so).
       operationId: aeroEstimate
       parameters:
         - $ref: '#/components/parameters/Prefer'
@@ -583,7 +585,8 @@ paths:
         `fin_set_not_axisymmetric`, `fin_sets_merged`, `stages`, `nose_shape`,
         `transition_shape`, `diameter_step`, `unknown_component`, `invalid_fins`,
         `flight_data_precision`, `flight_phase`, `no_drag_data`, `statically_unstable`,
-        `motor_not_used`), `to_complete` (what the user must still add, with a JSON Pointer
+        `motor_not_used`, `generated_trajectory`, `no_motor_mount`, `cluster_of_motors`,
+        `drag_above_tested_mach`, `motor_file_has_more`), `to_complete` (what the user must still add, with a JSON Pointer
         into the case and why: the asymmetries, which OpenRocket does not model and without
         which nothing resonates; the structure for /v1/flex; the fin cant when there is
         none), OpenRocket's own flight figures (`openrocket`: Mach, angle of attack, C_N,
@@ -600,6 +603,18 @@ paths:
         starts the phase) to apogee, the first recovery deployment or the next separation.
         `asymmetries` are all 0.
 
+        With a RASP motor file and no flight data (or `trajectory=generate`), the trajectory is
+        `{"generate": ...}` (the point-mass flight of /v1/trajectory, docs/physics.md §8): one
+        stage whose loaded and burnt-out mass properties are the design's dry mass (each
+        component's material and shape, as OpenRocket computes them, with its mass overrides)
+        plus the motor as a solid cylinder at the mount (a cluster's motors around the axis),
+        the motor's thrust curve (times the cluster count), `aero.c_a` from the zero-lift drag
+        estimate, and the launch rail, angle and site altitude of the chosen simulation
+        (OpenRocket's 1 m vertical rod without one). The flight is run once at import: `flight`
+        gives its apogee and burnout velocity, beside OpenRocket's own when the design holds
+        that simulation's data; a motor that cannot lift the design is a 422 at `/motor`. A
+        multi-stage design flies one stage at a time (`stages_attached=1`: the sustainer alone).
+
         Two request forms. The design alone is the raw body, `Content-Type:
         application/zip` (what an .ork is) or `application/octet-stream`
         (`application/xml` for an uncompressed design):
@@ -610,13 +625,15 @@ paths:
         and a decoding step), and multipart is what HTML forms, curl -F and every HTTP
         client send for several files. Options are query parameters in both forms. A
         client builds the multipart body with any boundary; the parts' own Content-Type
-        is not read. The `motor` part is accepted and reported (`motor_not_used`) while
-        the trajectory comes from the design's flight data.
+        is not read. With flight data and `trajectory=auto`, the `motor` part is accepted and
+        reported (`motor_not_used`).
 
         Errors: 413 for a design over 16 MiB, or whose rocket.ork expands beyond 64 MiB;
         422 `invalid-upload` naming the part (`/design`, `/motor`) for a file that is not
         a readable design (not a zip, no rocket.ork, XML that is not UTF-8 (the byte is
-        named) or does not parse, no nose cone, no flight data); 422 naming `/options/<parameter>` for a bad option; 415 for
+        named) or does not parse, no nose cone, neither flight data nor a motor) or motor (not UTF-8:
+        the byte is named; else the sentence names the line and the rule; 1 MiB, 10,000 points); 422 naming
+        `/options/<parameter>` for a bad option; 415 for
         another body type. Same as the analyses: `rollres import openrocket FILE.ork
         [--motor FILE.eng]` on the command line.
       operationId: importOpenRocket
@@ -627,8 +644,8 @@ paths:
           schema: {type: string}
         - name: trajectory
           in: query
-          description: where the trajectory comes from
-          schema: {type: string, enum: [auto, flight_data], default: auto}
+          description: 'where the trajectory comes from: auto (the flight data when there is some, else generated with the motor), flight_data, generate (with the motor; the simulation gives the launch conditions)'
+          schema: {type: string, enum: [auto, flight_data, generate], default: auto}
         - name: stages_attached
           in: query
           description: 'the flight phase of a multi-stage design: this many fore stages still flying (0: all, from the launch)'
@@ -2949,11 +2966,13 @@ components:
           description: free-form provenance of the numbers
         reference_diameter_in:
           type: number
-          exclusiveMinimum: 0
+          minimum: 0.0393700787402
+          maximum: 3937.00787402
           description: "length, in in: reference_diameter_m = reference_diameter_in x 0.0254"
         reference_area_in2:
           type: number
-          exclusiveMinimum: 0
+          minimum: 0.00155000310001
+          maximum: 15500031.0001
           description: "area, in in2: reference_area_m2 = reference_area_in2 x 0.00064516: default pi d^2 / 4"
         fins:
           type: object
@@ -2984,6 +3003,7 @@ components:
               description: "moment of inertia (slug ft^2 = lbf ft s^2), in slug_ft2: roll_inertia_kg_m2 = roll_inertia_slug_ft2 x 1.3558179483314003"
             x_cg_in:
               $ref: "#/components/schemas/Series"
+              items: { type: number, minimum: 0, maximum: 39370.0787402 }
               description: "length, in in: x_cg_m = x_cg_in x 0.0254: c.g. station from the nose tip"
               positive aft: null
         propulsion:
@@ -2996,6 +3016,7 @@ components:
               $ref: "#/components/schemas/Series"
             thrust_lbf:
               $ref: "#/components/schemas/Series"
+              items: { type: number, minimum: 0, maximum: 22480894.31 }
               description: "force, in lbf: thrust_n = thrust_lbf x 4.4482216152605"
             mass_flow_lbm_s:
               $ref: "#/components/schemas/Series"
@@ -3003,33 +3024,13 @@ components:
             nozzle_x_in:
               type: number
               minimum: 0
+              maximum: 39370.0787402
               description: "length, in in: nozzle_x_m = nozzle_x_in x 0.0254: nozzle throat station from the nose"
         aero:
-          type: object
-          additionalProperties: false
-          required: [ mach, c_n_alpha_per_rad, x_cp_in ]
-          description: Linear derivatives against Mach. Optional columns default to zero.
-          properties:
-            mach:
-              $ref: "#/components/schemas/Series"
-            c_n_alpha_per_rad:
-              $ref: "#/components/schemas/Series"
-            x_cp_in:
-              $ref: "#/components/schemas/Series"
-              description: "length, in in: x_cp_m = x_cp_in x 0.0254"
-            c_a:
-              $ref: "#/components/schemas/Series"
-            c_mq:
-              $ref: "#/components/schemas/Series"
-              description: per (q d / V)
-            c_lp:
-              $ref: "#/components/schemas/Series"
-              description: per (p d / 2V)
-            c_l_delta_per_rad:
-              $ref: "#/components/schemas/Series"
-            c_npa:
-              $ref: "#/components/schemas/Series"
-              description: Magnus, per (p d / V) per rad
+          description: "Linear derivatives against Mach (the columns; optional ones default to zero), or `estimate`: the columns and the body-lift tables estimated from `geometry` when the case is read (AeroFromGeometry)."
+          oneOf:
+            - $ref: "#/components/schemas/AeroTablesUs"
+            - $ref: "#/components/schemas/AeroFromGeometryUs"
         nonlinear:
           type: object
           additionalProperties: false
@@ -3038,6 +3039,7 @@ components:
             moment_reference_x_in:
               type: number
               minimum: 0
+              maximum: 39370.0787402
               default: 0
               description: "length, in in: moment_reference_x_m = moment_reference_x_in x 0.0254"
             c_n:
@@ -3063,6 +3065,102 @@ components:
         geometry:
           type: object
           description: body and fin geometry (see /v1/aero/estimate)
+    AeroTablesUs:
+      type: object
+      additionalProperties: false
+      description: "AeroTables in US customary units (`\"units\": \"us\"`), generated from it with api/units_us.json. AeroTables: The vehicle's linear aerodynamic derivatives against Mach, as columns (optional ones default to zero)."
+      required: [ mach, c_n_alpha_per_rad, x_cp_in ]
+      properties:
+        mach:
+          $ref: "#/components/schemas/Series"
+        c_n_alpha_per_rad:
+          $ref: "#/components/schemas/Series"
+          items: { type: number, exclusiveMinimum: 0, maximum: 100000 }
+        x_cp_in:
+          $ref: "#/components/schemas/Series"
+          items: { type: number, minimum: 0, maximum: 39370.0787402 }
+          description: "length, in in: x_cp_m = x_cp_in x 0.0254"
+        c_a:
+          $ref: "#/components/schemas/Series"
+          items: { type: number, minimum: -100000, maximum: 100000 }
+        c_mq:
+          $ref: "#/components/schemas/Series"
+          items: { type: number, minimum: -100000, maximum: 100000 }
+          description: per (q d / V)
+        c_lp:
+          $ref: "#/components/schemas/Series"
+          items: { type: number, minimum: -100000, maximum: 100000 }
+          description: per (p d / 2V)
+        c_l_delta_per_rad:
+          $ref: "#/components/schemas/Series"
+          items: { type: number, minimum: -100000, maximum: 100000 }
+        c_npa:
+          $ref: "#/components/schemas/Series"
+          items: { type: number, minimum: -100000, maximum: 100000 }
+          description: Magnus, per (p d / V) per rad
+    AeroFromGeometryUs:
+      type: object
+      additionalProperties: false
+      required: [ estimate ]
+      description: |-
+        AeroFromGeometry in US customary units (`"units": "us"`), generated from it with api/units_us.json. AeroFromGeometry: The vehicle's aerodynamics from its `geometry` (required) by the models of
+        /v1/aero/estimate (docs/physics.md §11), computed when the case is read: the same as
+        pasting that result. The estimate fills `c_n_alpha_per_rad`, `x_cp_m`,
+        `c_l_delta_per_rad`, `c_lp` and `c_mq` (giving one of them here is a 422), and, with
+        body lift (`geometry.length_m`), `nonlinear.c_n` and `nonlinear.c_m` about the nose
+        tip; `nonlinear` may then hold only the induced tables. With `estimate.induced_roll`,
+        `nonlinear.c_li` in the seed's shape. `geometry.reference_diameter_m` must equal the
+        vehicle's.
+      properties:
+        estimate:
+          type: object
+          additionalProperties: false
+          properties:
+            roll_model:
+              type: string
+              enum: [ strip_theory, openrocket_like ]
+              default: strip_theory
+            interference:
+              type: string
+              enum: [ barrowman, slender_body ]
+              default: barrowman
+              description: as /v1/aero/estimate's options.interference
+            x_cg_in:
+              type: number
+              minimum: 0
+              description: "length, in in: x_cg_m = x_cg_in x 0.0254: the c.g. of C_mq; default the mean of the mass table's c.g. (of the generated stack's with `trajectory.generate`)"
+            altitude_ft:
+              type: number
+              minimum: -16404.1994751
+              maximum: 328083.989501
+              default: 0
+              description: "altitude, in altitude_ft: altitude_m = altitude_ft x 0.3048: the altitude of the drag's Reynolds number"
+            nonlinear:
+              type: string
+              enum: [ auto, on, off ]
+              default: auto
+              description: "the body-lift tables; auto: with geometry.length_m"
+            angles_deg:
+              type: array
+              items: { type: number, minimum: 0, maximum: 89 }
+              maxItems: 100
+              description: the tables' angles, from 0, strictly increasing; default 0..30 deg
+            induced_roll:
+              $ref: "#/components/schemas/InducedRollShape"
+              description: fills nonlinear.c_li (then not given in nonlinear)
+        mach:
+          type: array
+          items: { type: number, minimum: 0, maximum: 10 }
+          maxItems: 200
+          description: the grid; default /v1/aero/estimate's
+        c_a:
+          $ref: "#/components/schemas/Series"
+          items: { type: number, minimum: -100000, maximum: 100000 }
+          description: on `mach` (required with it); default the drag estimate with geometry.length_m, else 0
+        c_npa:
+          $ref: "#/components/schemas/Series"
+          items: { type: number, minimum: -100000, maximum: 100000 }
+          description: Magnus, on `mach`; default 0
     FlexStructureUs:
       type: object
       additionalProperties: false
@@ -3130,15 +3228,18 @@ components:
                 description: "rigid in bending (both planes): its nodes move with the segment's first node and EI is not needed. For stiff bodies on soft joints: an EI many decades above the joints' springs swamps them in the stiffness matrix and costs the lowest modes their accuracy."
               ei_y_lbf_in2:
                 type: number
-                exclusiveMinimum: 0
+                minimum: 348.454558714
+                maximum: 348454558714000000
                 description: "bending or torsional rigidity (EI, GJ), in lbf_in2: ei_y_n_m2 = ei_y_lbf_in2 x 0.0028698146573014637: pitch-plane bending (deflection along z); required unless rigid"
               ei_z_lbf_in2:
                 type: number
-                exclusiveMinimum: 0
+                minimum: 348.454558714
+                maximum: 348454558714000000
                 description: "bending or torsional rigidity (EI, GJ), in lbf_in2: ei_z_n_m2 = ei_z_lbf_in2 x 0.0028698146573014637: yaw-plane bending; default ei_y_n_m2"
               gj_lbf_in2:
                 type: number
-                exclusiveMinimum: 0
+                minimum: 348.454558714
+                maximum: 348454558714000000
                 description: "bending or torsional rigidity (EI, GJ), in lbf_in2: gj_n_m2 = gj_lbf_in2 x 0.0028698146573014637"
               mass_per_length_lbm_in:
                 type: number
@@ -3165,11 +3266,13 @@ components:
                 description: "length, in in: x_m = x_in x 0.0254: strictly inside the body"
               k_y_in_lbf_rad:
                 type: number
-                exclusiveMinimum: 0
+                minimum: 8.85074579133
+                maximum: 8850745791330000
                 description: "joint rotational stiffness, in in_lbf_rad: k_y_n_m_rad = k_y_in_lbf_rad x 0.11298482902761668: pitch-plane rotational stiffness"
               k_z_in_lbf_rad:
                 type: number
-                exclusiveMinimum: 0
+                minimum: 8.85074579133
+                maximum: 8850745791330000
                 description: "joint rotational stiffness, in in_lbf_rad: k_z_n_m_rad = k_z_in_lbf_rad x 0.11298482902761668: yaw plane; default k_y_n_m_rad"
               slop_deg: { type: number, minimum: 0, maximum: 10, default: 0 }
               source: {}
@@ -3206,23 +3309,29 @@ components:
       properties:
         root_chord_in:
           type: number
-          exclusiveMinimum: 0
+          minimum: 0.000393700787402
+          maximum: 39370.0787402
           description: "length, in in: root_chord_m = root_chord_in x 0.0254"
         tip_chord_in:
           type: number
           minimum: 0
+          maximum: 39370.0787402
           description: "length, in in: tip_chord_m = tip_chord_in x 0.0254"
         span_in:
           type: number
-          exclusiveMinimum: 0
+          minimum: 0.000393700787402
+          maximum: 39370.0787402
           description: "length, in in: span_m = span_in x 0.0254"
         sweep_in:
           type: number
+          minimum: -39370.0787402
+          maximum: 39370.0787402
           default: 0
           description: "length, in in: sweep_m = sweep_in x 0.0254: leading-edge sweep distance"
         root_thickness_in:
           type: number
-          exclusiveMinimum: 0
+          minimum: 0.000393700787402
+          maximum: 39370.0787402
           description: "length, in in: root_thickness_m = root_thickness_in x 0.0254"
         body_radius_in:
           type: number
@@ -3254,11 +3363,13 @@ components:
                 properties:
                   length_in:
                     type: number
-                    exclusiveMinimum: 0
+                    minimum: 0.000393700787402
+                    maximum: 39370.0787402
                     description: "length, in in: length_m = length_in x 0.0254"
                   thickness_in:
                     type: number
-                    exclusiveMinimum: 0
+                    minimum: 0.000393700787402
+                    maximum: 39370.0787402
                     description: "length, in in: thickness_m = thickness_in x 0.0254"
                   cell_a: { type: integer, minimum: 0, default: 0 }
                   cell_b: { type: integer, minimum: -1, default: -1, description: "-1: outer skin" }
@@ -3269,27 +3380,33 @@ components:
           properties:
             root_width_in:
               type: number
-              exclusiveMinimum: 0
+              minimum: 0.000393700787402
+              maximum: 39370.0787402
               description: "length, in in: root_width_m = root_width_in x 0.0254"
             tip_width_in:
               type: number
-              exclusiveMinimum: 0
+              minimum: 0.000393700787402
+              maximum: 39370.0787402
               description: "length, in in: tip_width_m = tip_width_in x 0.0254"
             root_depth_in:
               type: number
-              exclusiveMinimum: 0
+              minimum: 0.000393700787402
+              maximum: 39370.0787402
               description: "length, in in: root_depth_m = root_depth_in x 0.0254"
             tip_depth_in:
               type: number
-              exclusiveMinimum: 0
+              minimum: 0.000393700787402
+              maximum: 39370.0787402
               description: "length, in in: tip_depth_m = tip_depth_in x 0.0254"
             gj_root_lbf_in2:
               type: number
-              exclusiveMinimum: 0
+              minimum: 348.454558714
+              maximum: 348454558714000000
               description: "bending or torsional rigidity (EI, GJ), in lbf_in2: gj_root_n_m2 = gj_root_lbf_in2 x 0.0028698146573014637: required unless cells and shear_modulus_pa are given"
             ei_root_lbf_in2:
               type: number
-              exclusiveMinimum: 0
+              minimum: 348.454558714
+              maximum: 348454558714000000
               description: "bending or torsional rigidity (EI, GJ), in lbf_in2: ei_root_n_m2 = ei_root_lbf_in2 x 0.0028698146573014637"
             elastic_axis_tip_in:
               type: number
@@ -3352,6 +3469,7 @@ components:
           description: "altitude, in altitude_ft: altitude_m = altitude_ft x 0.3048"
         qbar_psf:
           $ref: "#/components/schemas/Series"
+          items: { type: number, minimum: 0, maximum: 208854.342332 }
           description: "pressure, in psf: qbar_pa = qbar_psf x 47.88025898033584"
         mach:
           $ref: "#/components/schemas/Series"
@@ -3449,6 +3567,7 @@ components:
         thrust_lbf:
           type: number
           exclusiveMinimum: 0
+          maximum: 22480894.31
           description: "force, in lbf: thrust_n = thrust_lbf x 4.4482216152605"
         burn_time_s: { type: number, exclusiveMinimum: 0 }
         thrust:
@@ -3460,6 +3579,7 @@ components:
               $ref: "#/components/schemas/Series"
             thrust_lbf:
               $ref: "#/components/schemas/Series"
+              items: { type: number, minimum: 0, maximum: 22480894.31 }
               description: "force, in lbf: thrust_n = thrust_lbf x 4.4482216152605"
         specific_impulse_s: { type: number, exclusiveMinimum: 0 }
         mass_flow_lbm_s:
@@ -3477,6 +3597,7 @@ components:
         nozzle_x_in:
           type: number
           minimum: 0
+          maximum: 39370.0787402
           description: "length, in in: nozzle_x_m = nozzle_x_in x 0.0254: nozzle throat station from the nose tip"
     TrajectoryStageMassUs:
       type: object
@@ -3499,6 +3620,7 @@ components:
         x_cg_in:
           type: number
           minimum: 0
+          maximum: 39370.0787402
           description: "length, in in: x_cg_m = x_cg_in x 0.0254"
     ResonanceRequestUs:
       type: object
@@ -3679,11 +3801,22 @@ components:
               type: number
               minimum: 0
               description: "length, in in: x_cg_m = x_cg_in x 0.0254: c.g. station for C_mq; without it C_mq is not estimated"
+            altitude_ft:
+              type: number
+              minimum: -16404.1994751
+              maximum: 328083.989501
+              default: 0
+              description: "altitude, in altitude_ft: altitude_m = altitude_ft x 0.3048: the altitude of the drag's Reynolds number (US76), with geometry.length_m"
             roll_model:
               type: string
               enum: [ strip_theory, openrocket_like ]
               default: strip_theory
               description: "strip_theory: the fin's own lift slope in roll forcing and damping (p_ss = V delta int c r dr / int c r^2 dr, the classical result; default, see README \"Roll model\"). openrocket_like: K_T(B) on the forcing and the 2-D section slope in the damping, as OpenRocket and a 6-DOF peer."
+            interference:
+              type: string
+              enum: [ barrowman, slender_body ]
+              default: barrowman
+              description: "fin-body interference on the fins' normal force, tau = R/(s + R). barrowman: K_T(B) = 1 + tau (Barrowman 1967, as OpenRocket). slender_body: K_W(B) + K_B(W) = (1 + tau)^2 of slender-body theory (NACA Report 1307), with the lift carried over onto the body (docs/physics.md §11)"
             nonlinear:
               type: string
               enum: [ auto, on, off ]
@@ -3694,6 +3827,8 @@ components:
               items: { type: number, minimum: 0, maximum: 89 }
               maxItems: 100
               description: angles of the nonlinear tables, from 0, strictly increasing; default 0,1,2,3,4,5,6,8,10,12,15,20,25,30
+            induced_roll:
+              $ref: "#/components/schemas/InducedRollShape"
       required: [ units ]
     AeroGeometryUs:
       type: object
@@ -3704,13 +3839,45 @@ components:
         source: { description: free-form provenance }
         reference_diameter_in:
           type: number
-          exclusiveMinimum: 0
+          minimum: 0.0393700787402
+          maximum: 3937.00787402
           description: "length, in in: reference_diameter_m = reference_diameter_in x 0.0254"
         length_in:
           type: number
           minimum: 0
+          maximum: 39370.0787402
           default: 0
-          description: "length, in in: length_m = length_in x 0.0254: body length, nose tip to base, for body lift; 0: not given"
+          description: "length, in in: length_m = length_in x 0.0254: body length, nose tip to base, for body lift and drag; 0: not given"
+        roughness_in:
+          type: number
+          minimum: 0
+          maximum: 0.393700787402
+          default: 0.00236220472441
+          description: "length, in in: roughness_m = roughness_in x 0.0254: surface roughness height for the skin friction (6e-5: regular paint; OpenRocket's finishes: rough 5e-4, unfinished 1.5e-4, smooth 2e-5, polished 2e-6)"
+        launch_guides:
+          type: array
+          maxItems: 32
+          description: launch lugs and rail buttons, for the drag only (a rail button as the solid lug of its frontal area)
+          items:
+            type: object
+            additionalProperties: false
+            required: [ outer_radius_in, length_in ]
+            properties:
+              outer_radius_in:
+                type: number
+                minimum: 0.0000393700787402
+                maximum: 39.3700787402
+                description: "length, in in: outer_radius_m = outer_radius_in x 0.0254"
+              inner_radius_in:
+                type: number
+                minimum: 0
+                default: 0
+                description: "length, in in: inner_radius_m = inner_radius_in x 0.0254"
+              length_in:
+                type: number
+                minimum: 0
+                description: "length, in in: length_m = length_in x 0.0254"
+              count: { type: integer, minimum: 1, maximum: 64, default: 1 }
         nose:
           type: object
           additionalProperties: false
@@ -3728,11 +3895,13 @@ components:
               description: "power exponent (0, 1] (default 0.5), parabolic K [0, 1], Haack C [0, 1/3] (0: von Karman)"
             length_in:
               type: number
-              exclusiveMinimum: 0
+              minimum: 0.000393700787402
+              maximum: 39370.0787402
               description: "length, in in: length_m = length_in x 0.0254"
             base_diameter_in:
               type: number
               minimum: 0
+              maximum: 39370.0787402
               default: 0
               description: "length, in in: base_diameter_m = base_diameter_in x 0.0254: 0: the reference diameter"
         transitions:
@@ -3747,18 +3916,22 @@ components:
               x_in:
                 type: number
                 minimum: 0
+                maximum: 39370.0787402
                 description: "length, in in: x_m = x_in x 0.0254: station of the fore end"
               length_in:
                 type: number
-                exclusiveMinimum: 0
+                minimum: 0.000393700787402
+                maximum: 39370.0787402
                 description: "length, in in: length_m = length_in x 0.0254"
               fore_diameter_in:
                 type: number
                 minimum: 0
+                maximum: 39370.0787402
                 description: "length, in in: fore_diameter_m = fore_diameter_in x 0.0254"
               aft_diameter_in:
                 type: number
                 minimum: 0
+                maximum: 39370.0787402
                 description: "length, in in: aft_diameter_m = aft_diameter_in x 0.0254"
         fins:
           type: array
@@ -3772,15 +3945,18 @@ components:
               count: { type: integer, minimum: 1, maximum: 16, default: 4 }
               root_chord_in:
                 type: number
-                exclusiveMinimum: 0
+                minimum: 0.000393700787402
+                maximum: 39370.0787402
                 description: "length, in in: root_chord_m = root_chord_in x 0.0254"
               tip_chord_in:
                 type: number
                 minimum: 0
+                maximum: 39370.0787402
                 description: "length, in in: tip_chord_m = tip_chord_in x 0.0254"
               span_in:
                 type: number
-                exclusiveMinimum: 0
+                minimum: 0.000393700787402
+                maximum: 39370.0787402
                 description: "length, in in: span_m = span_in x 0.0254: one fin, root to tip"
               sweep_in:
                 type: number
@@ -3789,12 +3965,25 @@ components:
               root_le_x_in:
                 type: number
                 minimum: 0
+                maximum: 39370.0787402
                 description: "length, in in: root_le_x_m = root_le_x_in x 0.0254"
               body_diameter_in:
                 type: number
                 minimum: 0
+                maximum: 39370.0787402
                 default: 0
                 description: "length, in in: body_diameter_m = body_diameter_in x 0.0254: 0: the reference diameter"
+              thickness_in:
+                type: number
+                minimum: 0
+                maximum: 39.3700787402
+                default: 0
+                description: "length, in in: thickness_m = thickness_in x 0.0254: panel thickness, for the drag (0: no fin pressure drag)"
+              cross_section:
+                type: string
+                enum: [ square, rounded, airfoil ]
+                default: rounded
+                description: edges, for the drag
     ChecksRequestUs:
       type: object
       additionalProperties: false
@@ -4272,6 +4461,19 @@ components:
         discontinuity_guard_s: {type: number, minimum: 0, maximum: 100, default: 0.05, description: 'discontinuity: a two-sided point within this of a jump in thrust or mass (at least derivative_step_s); each side of a jump is evaluated one-sidedly, with one-sided pdot_res'}
         refine: {type: boolean, default: true, description: 'refine the time grid around the minimizing time (criterion minimum) until the tolerance changes by less than refine_change'}
         refine_change: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.01}
+    CgLockStability:
+      type: [object, 'null']
+      description: 'the locked states of the motion equations at the minimum''s time (trim steady, dp/dt = pdot_res) at offset_m = 1.1 x the minimum, over p/p_res 0.8-1.2; the one a spin released at p_res meets, and its linear stability (largest real part of the eigenvalues of the 5 x 5 Jacobian of xi, w_c, p)'
+      properties:
+        stability: {type: string, enum: [attractor, not_attractor, no_locked_state, unavailable]}
+        message: {type: string}
+        time_s: {type: [number, 'null']}
+        offset_m: {type: [number, 'null'], description: 'the offset checked, 1.1 x the minimum'}
+        locked_states: {type: integer, description: locked states found in the band}
+        searched_p_over_p_res: {type: [array, 'null'], items: {type: number}, description: 'the part of the band where the steady trim was found'}
+        p_over_p_res: {type: [number, 'null'], description: the locked state met}
+        alpha_t_deg: {type: [number, 'null'], description: its trim}
+        growth_rate_per_s: {type: [number, 'null'], description: 'its largest eigenvalue real part (negative: an attractor)'}
     CgToleranceSeries:
       type: array
       items: {type: [number, 'null']}
@@ -4314,6 +4516,11 @@ components:
                 span_end_s: {type: number}
             fragile: {type: boolean, description: 'fragile_tolerance: its run holds fewer than 3 valid samples, or it rests on one side of a jump (also in the warnings)'}
             fragile_reason: {type: [string, 'null']}
+            kind:
+              type: string
+              enum: [threshold, bound, unchecked]
+              description: 'threshold: the locked state a spin released at p_res meets, at 1.1 x the tolerance at its time, is an attractor (stable), so offsets above the tolerance hold the spin there; bound: it is unstable, or there is none, so the tolerance is only a lower bound of the offset that locks in; unchecked: not evaluated (criterion gamma_intersection, or no offset needed). Linear stability is local: a small basin can still let a released spin go (docs/physics.md §4)'
+            lock: {$ref: '#/components/schemas/CgLockStability'}
             refinement:
               type: object
               description: 'the time grid refined around the minimizing time until the tolerance changes by less than refine_change'
@@ -4365,6 +4572,7 @@ components:
                   end_s: {type: number}
                   duration_s: {type: number}
                   samples: {type: integer}
+              lock: {$ref: '#/components/schemas/CgLockStability'}
         jumps_s: {type: array, items: {type: number}, description: 'jumps in thrust or mass inside the window (each evaluated on both sides)'}
         criterion:
           type: object
@@ -4451,7 +4659,7 @@ components:
         lock_in_duration_s: {type: number, exclusiveMinimum: 0, default: 10, description: 'time within the band, after reaching resonance, that counts as lock-in'}
         lock_in_band: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.05, description: '|p|/p_res within 1 +- band is "at resonance"'}
         initial: {$ref: '#/components/schemas/MotionInitialState'}
-        accuracy: {type: number, minimum: 1.0e-12, maximum: 1.0e-2, default: 1.0e-6, description: 'target error of alpha_T(t) relative to its scale, the larger of the closed-form linear steady trim at the start (at the initial spin), the initial alpha_T, the initial transverse rate over the pitch frequency, and 1e-6 rad (reported as integrator.alpha_t_scale_deg). rtol and a per-component atol follow from it (each method has its own measured factor) unless integrator.rtol or integrator.atol is given.'}
+        accuracy: {type: number, minimum: 1.0e-12, maximum: 1.0e-2, default: 1.0e-6, description: 'target error of alpha_T(t) relative to its scale, the largest of the closed-form linear steady trim at the start (at the initial spin), the initial alpha_T, the initial transverse rate over the pitch frequency, 1e-6 rad, and the largest closed-form trim of the quasi-steady spin (p_ss of the cant, or the held spin) on the trajectory''s points within the window (reported as integrator.alpha_t_scale_deg and alpha_t_scale_from). rtol and a per-component atol follow from it (each method has its own measured factor) unless integrator.rtol or integrator.atol is given.'}
         integrator: {$ref: '#/components/schemas/MotionIntegrator'}
     MotionInitialState:
       type: object
@@ -4501,6 +4709,7 @@ components:
             erk_table: {type: string, enum: [dormand_prince_5, verner_6, fehlberg_8], description: only for erk}
             accuracy: {type: number}
             alpha_t_scale_deg: {type: number, description: the scale of the accuracy}
+            alpha_t_scale_from: {type: string, enum: [start, quasi_steady_peak], description: 'which bound set the scale: the start (trim, initial motion or floor) or the largest quasi-steady trim on the trajectory''s points'}
             rate_scale_rad_s: {type: number, description: 'the pitch frequency at the start (1 without one): the scale of the transverse rate''s atol'}
             rtol: {type: number}
             rtol_from: {type: string, enum: [accuracy, options]}
@@ -4588,7 +4797,7 @@ components:
         values:
           type: array
           description: one row per angle, one value per Mach number
-          items: {$ref: '#/components/schemas/Series'}
+          items: {$ref: '#/components/schemas/Series', items: {type: number, minimum: -100000, maximum: 100000}}
     Vehicle:
       type: object
       additionalProperties: false
@@ -4597,8 +4806,8 @@ components:
       properties:
         name: {type: string, maxLength: 200}
         source: {description: free-form provenance of the numbers}
-        reference_diameter_m: {type: number, exclusiveMinimum: 0}
-        reference_area_m2: {type: number, exclusiveMinimum: 0, description: 'default pi d^2 / 4'}
+        reference_diameter_m: {type: number, minimum: 0.001, maximum: 100}
+        reference_area_m2: {type: number, minimum: 0.000001, maximum: 10000, description: 'default pi d^2 / 4'}
         fins:
           type: object
           additionalProperties: false
@@ -4616,7 +4825,7 @@ components:
             mass_kg: {$ref: '#/components/schemas/Series'}
             pitch_inertia_kg_m2: {$ref: '#/components/schemas/Series'}
             roll_inertia_kg_m2: {$ref: '#/components/schemas/Series'}
-            x_cg_m: {$ref: '#/components/schemas/Series', description: c.g. station from the nose tip, positive aft}
+            x_cg_m: {$ref: '#/components/schemas/Series', items: {type: number, minimum: 0, maximum: 1000}, description: c.g. station from the nose tip, positive aft}
         propulsion:
           type: object
           additionalProperties: false
@@ -4624,29 +4833,20 @@ components:
           description: Thrust against time; the motor is off outside the table.
           properties:
             time_s: {$ref: '#/components/schemas/Series'}
-            thrust_n: {$ref: '#/components/schemas/Series'}
+            thrust_n: {$ref: '#/components/schemas/Series', items: {type: number, minimum: 0, maximum: 100000000}}
             mass_flow_kg_s: {$ref: '#/components/schemas/Series'}
-            nozzle_x_m: {type: number, minimum: 0, description: nozzle throat station from the nose}
+            nozzle_x_m: {type: number, minimum: 0, maximum: 1000, description: nozzle throat station from the nose}
         aero:
-          type: object
-          additionalProperties: false
-          required: [mach, c_n_alpha_per_rad, x_cp_m]
-          description: Linear derivatives against Mach. Optional columns default to zero.
-          properties:
-            mach: {$ref: '#/components/schemas/Series'}
-            c_n_alpha_per_rad: {$ref: '#/components/schemas/Series'}
-            x_cp_m: {$ref: '#/components/schemas/Series'}
-            c_a: {$ref: '#/components/schemas/Series'}
-            c_mq: {$ref: '#/components/schemas/Series', description: 'per (q d / V)'}
-            c_lp: {$ref: '#/components/schemas/Series', description: 'per (p d / 2V)'}
-            c_l_delta_per_rad: {$ref: '#/components/schemas/Series'}
-            c_npa: {$ref: '#/components/schemas/Series', description: 'Magnus, per (p d / V) per rad'}
+          description: 'Linear derivatives against Mach (the columns; optional ones default to zero), or `estimate`: the columns and the body-lift tables estimated from `geometry` when the case is read (AeroFromGeometry).'
+          oneOf:
+            - $ref: '#/components/schemas/AeroTables'
+            - $ref: '#/components/schemas/AeroFromGeometry'
         nonlinear:
           type: object
           additionalProperties: false
           description: Nonlinear principal terms per body plane and induced terms (docs/physics.md §2).
           properties:
-            moment_reference_x_m: {type: number, minimum: 0, default: 0}
+            moment_reference_x_m: {type: number, minimum: 0, maximum: 1000, default: 0}
             c_n: {$ref: '#/components/schemas/Table2D'}
             c_m: {$ref: '#/components/schemas/Table2D'}
             c_xi: {$ref: '#/components/schemas/Table2D'}
@@ -4692,7 +4892,7 @@ components:
         time_s: {$ref: '#/components/schemas/Series'}
         velocity_m_s: {$ref: '#/components/schemas/Series'}
         altitude_m: {$ref: '#/components/schemas/Series'}
-        qbar_pa: {$ref: '#/components/schemas/Series'}
+        qbar_pa: {$ref: '#/components/schemas/Series', items: {type: number, minimum: 0, maximum: 10000000}}
         mach: {$ref: '#/components/schemas/Series'}
     ChecksRequest:
       type: object
@@ -4837,7 +5037,7 @@ components:
       properties:
         name: {type: string, maxLength: 80}
         ignition_s: {type: number, minimum: 0, default: 0}
-        thrust_n: {type: number, exclusiveMinimum: 0}
+        thrust_n: {type: number, exclusiveMinimum: 0, maximum: 100000000}
         burn_time_s: {type: number, exclusiveMinimum: 0}
         thrust:
           type: object
@@ -4845,13 +5045,13 @@ components:
           required: [time_s, thrust_n]
           properties:
             time_s: {$ref: '#/components/schemas/Series'}
-            thrust_n: {$ref: '#/components/schemas/Series'}
+            thrust_n: {$ref: '#/components/schemas/Series', items: {type: number, minimum: 0, maximum: 100000000}}
         specific_impulse_s: {type: number, exclusiveMinimum: 0}
         mass_flow_kg_s: {type: number, exclusiveMinimum: 0}
         separation_s: {type: number, minimum: 0, description: 'absolute time the stage is dropped, at or after its burnout; omit for the last stage'}
         loaded: {$ref: '#/components/schemas/TrajectoryStageMass'}
         burnt_out: {$ref: '#/components/schemas/TrajectoryStageMass'}
-        nozzle_x_m: {type: number, minimum: 0, description: nozzle throat station from the nose tip}
+        nozzle_x_m: {type: number, minimum: 0, maximum: 1000, description: nozzle throat station from the nose tip}
     TrajectoryStageMass:
       type: object
       additionalProperties: false
@@ -4861,7 +5061,7 @@ components:
         mass_kg: {type: number, exclusiveMinimum: 0, description: required for loaded; see TrajectoryStage for burnt_out}
         pitch_inertia_kg_m2: {type: number, exclusiveMinimum: 0}
         roll_inertia_kg_m2: {type: number, exclusiveMinimum: 0}
-        x_cg_m: {type: number, minimum: 0}
+        x_cg_m: {type: number, minimum: 0, maximum: 1000}
     TrajectoryRequest:
       type: object
       additionalProperties: false
@@ -4947,11 +5147,17 @@ components:
               description: strictly increasing
               default: [0, 0.3, 0.6, 0.8, 0.9, 1.1, 1.3, 1.5, 2, 2.5, 3, 4, 5, 6]
             x_cg_m: {type: number, minimum: 0, description: c.g. station for C_mq; without it C_mq is not estimated}
+            altitude_m: {type: number, minimum: -5000, maximum: 100000, default: 0, description: 'the altitude of the drag''s Reynolds number (US76), with geometry.length_m'}
             roll_model:
               type: string
               enum: [strip_theory, openrocket_like]
               default: strip_theory
               description: 'strip_theory: the fin''s own lift slope in roll forcing and damping (p_ss = V delta int c r dr / int c r^2 dr, the classical result; default, see README "Roll model"). openrocket_like: K_T(B) on the forcing and the 2-D section slope in the damping, as OpenRocket and a 6-DOF peer.'
+            interference:
+              type: string
+              enum: [barrowman, slender_body]
+              default: barrowman
+              description: 'fin-body interference on the fins'' normal force, tau = R/(s + R). barrowman: K_T(B) = 1 + tau (Barrowman 1967, as OpenRocket). slender_body: K_W(B) + K_B(W) = (1 + tau)^2 of slender-body theory (NACA Report 1307), with the lift carried over onto the body (docs/physics.md §11)'
             nonlinear:
               type: string
               enum: [auto, 'on', 'off']
@@ -4962,6 +5168,15 @@ components:
               items: {type: number, minimum: 0, maximum: 89}
               maxItems: 100
               description: 'angles of the nonlinear tables, from 0, strictly increasing; default 0,1,2,3,4,5,6,8,10,12,15,20,25,30'
+            induced_roll: {$ref: '#/components/schemas/InducedRollShape'}
+    InducedRollShape:
+      type: object
+      additionalProperties: false
+      required: [alpha_star_deg, c_li_peak]
+      description: 'The seed''s induced-roll shape from its two vortex parameters, not an estimate from geometry (docs/physics.md §2 and §11): nonlinear.c_li = 4 c_li_peak (a/a*)(1 - a/a*), the coefficient of sin(N phi_a); zero at 0 and at alpha*, c_li_peak at alpha*/2, negative beyond alpha*; the same at every Mach. Tabulated on the tables'' angles (angles_deg) with alpha*/2 and alpha* added.'
+      properties:
+        alpha_star_deg: {type: number, minimum: 0.1, maximum: 89, description: 'alpha*, the angle at which the induced roll changes sign (where the gamma family''s curves meet, docs/physics.md §4)'}
+        c_li_peak: {type: number, minimum: -1, maximum: 1, description: 'C_lI at alpha*/2'}
     AeroGeometry:
       type: object
       additionalProperties: false
@@ -4969,8 +5184,22 @@ components:
       description: Stations from the nose tip. The body tube between components carries no normal force at small angles (Barrowman); with length_m it carries body lift in the nonlinear tables.
       properties:
         source: {description: free-form provenance}
-        reference_diameter_m: {type: number, exclusiveMinimum: 0}
-        length_m: {type: number, minimum: 0, default: 0, description: 'body length, nose tip to base, for body lift; 0: not given'}
+        reference_diameter_m: {type: number, minimum: 0.001, maximum: 100}
+        length_m: {type: number, minimum: 0, maximum: 1000, default: 0, description: 'body length, nose tip to base, for body lift and drag; 0: not given'}
+        roughness_m: {type: number, minimum: 0, maximum: 0.01, default: 6.0e-5, description: 'surface roughness height for the skin friction (6e-5: regular paint; OpenRocket''s finishes: rough 5e-4, unfinished 1.5e-4, smooth 2e-5, polished 2e-6)'}
+        launch_guides:
+          type: array
+          maxItems: 32
+          description: launch lugs and rail buttons, for the drag only (a rail button as the solid lug of its frontal area)
+          items:
+            type: object
+            additionalProperties: false
+            required: [outer_radius_m, length_m]
+            properties:
+              outer_radius_m: {type: number, minimum: 1.0e-6, maximum: 1}
+              inner_radius_m: {type: number, minimum: 0, default: 0}
+              length_m: {type: number, minimum: 0}
+              count: {type: integer, minimum: 1, maximum: 64, default: 1}
         nose:
           type: object
           additionalProperties: false
@@ -4978,8 +5207,8 @@ components:
           properties:
             shape: {type: string, enum: [ogive, cone, ellipsoid, power, parabolic, haack], default: ogive, description: 'ogive: tangent ogive'}
             shape_parameter: {type: number, minimum: 0, maximum: 1, description: 'power exponent (0, 1] (default 0.5), parabolic K [0, 1], Haack C [0, 1/3] (0: von Karman)'}
-            length_m: {type: number, exclusiveMinimum: 0}
-            base_diameter_m: {type: number, minimum: 0, default: 0, description: '0: the reference diameter'}
+            length_m: {type: number, minimum: 0.00001, maximum: 1000}
+            base_diameter_m: {type: number, minimum: 0, maximum: 1000, default: 0, description: '0: the reference diameter'}
         transitions:
           type: array
           maxItems: 32
@@ -4989,10 +5218,10 @@ components:
             required: [x_m, length_m, fore_diameter_m, aft_diameter_m]
             description: conical shoulder or boattail
             properties:
-              x_m: {type: number, minimum: 0, description: station of the fore end}
-              length_m: {type: number, exclusiveMinimum: 0}
-              fore_diameter_m: {type: number, minimum: 0}
-              aft_diameter_m: {type: number, minimum: 0}
+              x_m: {type: number, minimum: 0, maximum: 1000, description: station of the fore end}
+              length_m: {type: number, minimum: 0.00001, maximum: 1000}
+              fore_diameter_m: {type: number, minimum: 0, maximum: 1000}
+              aft_diameter_m: {type: number, minimum: 0, maximum: 1000}
         fins:
           type: array
           maxItems: 8
@@ -5003,12 +5232,60 @@ components:
             description: a set of identical trapezoidal fins
             properties:
               count: {type: integer, minimum: 1, maximum: 16, default: 4}
-              root_chord_m: {type: number, exclusiveMinimum: 0}
-              tip_chord_m: {type: number, minimum: 0}
-              span_m: {type: number, exclusiveMinimum: 0, description: 'one fin, root to tip'}
+              root_chord_m: {type: number, minimum: 0.00001, maximum: 1000}
+              tip_chord_m: {type: number, minimum: 0, maximum: 1000}
+              span_m: {type: number, minimum: 0.00001, maximum: 1000, description: 'one fin, root to tip'}
               sweep_m: {type: number, default: 0, description: 'root leading edge to tip leading edge, along the axis'}
-              root_le_x_m: {type: number, minimum: 0}
-              body_diameter_m: {type: number, minimum: 0, default: 0, description: '0: the reference diameter'}
+              root_le_x_m: {type: number, minimum: 0, maximum: 1000}
+              body_diameter_m: {type: number, minimum: 0, maximum: 1000, default: 0, description: '0: the reference diameter'}
+              thickness_m: {type: number, minimum: 0, maximum: 1, default: 0, description: 'panel thickness, for the drag (0: no fin pressure drag)'}
+              cross_section: {type: string, enum: [square, rounded, airfoil], default: rounded, description: 'edges, for the drag'}
+    AeroTables:
+      type: object
+      additionalProperties: false
+      description: The vehicle's linear aerodynamic derivatives against Mach, as columns (optional ones default to zero).
+      required: [mach, c_n_alpha_per_rad, x_cp_m]
+      properties:
+        mach: {$ref: '#/components/schemas/Series'}
+        c_n_alpha_per_rad: {$ref: '#/components/schemas/Series', items: {type: number, exclusiveMinimum: 0, maximum: 100000}}
+        x_cp_m: {$ref: '#/components/schemas/Series', items: {type: number, minimum: 0, maximum: 1000}}
+        c_a: {$ref: '#/components/schemas/Series', items: {type: number, minimum: -100000, maximum: 100000}}
+        c_mq: {$ref: '#/components/schemas/Series', items: {type: number, minimum: -100000, maximum: 100000}, description: 'per (q d / V)'}
+        c_lp: {$ref: '#/components/schemas/Series', items: {type: number, minimum: -100000, maximum: 100000}, description: 'per (p d / 2V)'}
+        c_l_delta_per_rad: {$ref: '#/components/schemas/Series', items: {type: number, minimum: -100000, maximum: 100000}}
+        c_npa: {$ref: '#/components/schemas/Series', items: {type: number, minimum: -100000, maximum: 100000}, description: 'Magnus, per (p d / V) per rad'}
+    AeroFromGeometry:
+      type: object
+      additionalProperties: false
+      required: [estimate]
+      description: |
+        The vehicle's aerodynamics from its `geometry` (required) by the models of
+        /v1/aero/estimate (docs/physics.md §11), computed when the case is read: the same as
+        pasting that result. The estimate fills `c_n_alpha_per_rad`, `x_cp_m`,
+        `c_l_delta_per_rad`, `c_lp` and `c_mq` (giving one of them here is a 422), and, with
+        body lift (`geometry.length_m`), `nonlinear.c_n` and `nonlinear.c_m` about the nose
+        tip; `nonlinear` may then hold only the induced tables. With `estimate.induced_roll`,
+        `nonlinear.c_li` in the seed's shape. `geometry.reference_diameter_m` must equal the
+        vehicle's.
+      properties:
+        estimate:
+          type: object
+          additionalProperties: false
+          properties:
+            roll_model: {type: string, enum: [strip_theory, openrocket_like], default: strip_theory}
+            interference: {type: string, enum: [barrowman, slender_body], default: barrowman, description: as /v1/aero/estimate's options.interference}
+            x_cg_m: {type: number, minimum: 0, description: 'the c.g. of C_mq; default the mean of the mass table''s c.g. (of the generated stack''s with `trajectory.generate`)'}
+            altitude_m: {type: number, minimum: -5000, maximum: 100000, default: 0, description: the altitude of the drag's Reynolds number}
+            nonlinear: {type: string, enum: [auto, 'on', 'off'], default: auto, description: 'the body-lift tables; auto: with geometry.length_m'}
+            angles_deg:
+              type: array
+              items: {type: number, minimum: 0, maximum: 89}
+              maxItems: 100
+              description: 'the tables'' angles, from 0, strictly increasing; default 0..30 deg'
+            induced_roll: {$ref: '#/components/schemas/InducedRollShape', description: 'fills nonlinear.c_li (then not given in nonlinear)'}
+        mach: {type: array, items: {type: number, minimum: 0, maximum: 10}, maxItems: 200, description: 'the grid; default /v1/aero/estimate''s'}
+        c_a: {$ref: '#/components/schemas/Series', items: {type: number, minimum: -100000, maximum: 100000}, description: 'on `mach` (required with it); default the drag estimate with geometry.length_m, else 0'}
+        c_npa: {$ref: '#/components/schemas/Series', items: {type: number, minimum: -100000, maximum: 100000}, description: 'Magnus, on `mach`; default 0'}
     AeroEstimateResult:
       type: object
       required: [status, estimates, aero, notes, provenance]
@@ -5027,6 +5304,15 @@ components:
               c_l_delta_per_rad: {type: number}
               c_lp: {type: number, description: 'per (p d / 2V)'}
               c_mq: {type: [number, 'null'], description: 'per (q d / V); null without x_cg_m'}
+              c_a: {type: number, description: 'zero-lift axial force (drag) coefficient, with geometry.length_m (docs/physics.md §11)'}
+              drag:
+                type: object
+                description: the parts of c_a, and the body's Reynolds number
+                properties:
+                  friction: {type: number}
+                  pressure: {type: number}
+                  base: {type: number}
+                  reynolds: {type: number}
               components:
                 type: array
                 items:
@@ -5036,8 +5322,8 @@ components:
                     c_n_alpha_per_rad: {type: number}
                     x_cp_m: {type: number}
                     cp_fraction_of_mac: {type: number, description: 'fins: (x_cp - x_MAC,LE) / MAC'}
-        aero: {type: object, description: 'columns of vehicle.aero: mach, c_n_alpha_per_rad, x_cp_m, c_l_delta_per_rad, c_lp (and c_mq)'}
-        nonlinear: {type: object, description: 'vehicle.nonlinear form: moment_reference_x_m (0, the nose tip), c_n and c_m tables {angle_deg, mach, values}'}
+        aero: {type: object, description: 'columns of vehicle.aero: mach, c_n_alpha_per_rad, x_cp_m, c_l_delta_per_rad, c_lp (and c_mq with x_cg_m, c_a with geometry.length_m)'}
+        nonlinear: {type: object, description: 'vehicle.nonlinear form: moment_reference_x_m (0, the nose tip), c_n and c_m tables {angle_deg, mach, values} (with body lift), c_li (with options.induced_roll)'}
         body_planform: {type: object, properties: {area_m2: {type: number}, centroid_x_m: {type: number}}}
         warnings: {type: array, items: {type: string}}
         validity:
@@ -5074,8 +5360,19 @@ components:
               why: {type: string}
         flight:
           type: object
-          description: the simulation and the flight phase the case covers
+          description: 'the trajectory''s source: the simulation and flight phase (flight_data), or the generated flight''s motor, apogee (above the site) and burnout velocity with OpenRocket''s beside them (generated)'
           properties:
+            trajectory: {type: string, enum: [flight_data, generated]}
+            apogee_m: {type: number}
+            burnout_velocity_m_s: {type: number}
+            liftoff_mass_kg: {type: number}
+            motor: {type: object, additionalProperties: true}
+            openrocket:
+              type: object
+              properties:
+                simulation: {type: string}
+                apogee_m: {type: number}
+                burnout_velocity_m_s: {type: number}
             simulation: {type: string}
             stages_attached: {type: integer}
             start_event: {type: string}
@@ -5148,9 +5445,9 @@ components:
               x_start_m: {type: number}
               x_end_m: {type: number}
               rigid: {type: boolean, default: false, description: 'rigid in bending (both planes): its nodes move with the segment''s first node and EI is not needed. For stiff bodies on soft joints: an EI many decades above the joints'' springs swamps them in the stiffness matrix and costs the lowest modes their accuracy.'}
-              ei_y_n_m2: {type: number, exclusiveMinimum: 0, description: 'pitch-plane bending (deflection along z); required unless rigid'}
-              ei_z_n_m2: {type: number, exclusiveMinimum: 0, description: 'yaw-plane bending; default ei_y_n_m2'}
-              gj_n_m2: {type: number, exclusiveMinimum: 0}
+              ei_y_n_m2: {type: number, minimum: 1, maximum: 1000000000000000, description: 'pitch-plane bending (deflection along z); required unless rigid'}
+              ei_z_n_m2: {type: number, minimum: 1, maximum: 1000000000000000, description: 'yaw-plane bending; default ei_y_n_m2'}
+              gj_n_m2: {type: number, minimum: 1, maximum: 1000000000000000}
               mass_per_length_kg_m: {type: number, minimum: 0, default: 0}
               roll_inertia_per_length_kg_m: {type: number, minimum: 0, default: 0}
               source: {}
@@ -5164,8 +5461,8 @@ components:
             properties:
               name: {type: string}
               x_m: {type: number, description: strictly inside the body}
-              k_y_n_m_rad: {type: number, exclusiveMinimum: 0, description: pitch-plane rotational stiffness}
-              k_z_n_m_rad: {type: number, exclusiveMinimum: 0, description: 'yaw plane; default k_y_n_m_rad'}
+              k_y_n_m_rad: {type: number, minimum: 1, maximum: 1000000000000000, description: pitch-plane rotational stiffness}
+              k_z_n_m_rad: {type: number, minimum: 1, maximum: 1000000000000000, description: 'yaw plane; default k_y_n_m_rad'}
               slop_deg: {type: number, minimum: 0, maximum: 10, default: 0}
               source: {}
         normal_force_distribution:
@@ -5343,11 +5640,11 @@ components:
       additionalProperties: false
       required: [root_chord_m, tip_chord_m, span_m, root_thickness_m, torque_box]
       properties:
-        root_chord_m: {type: number, exclusiveMinimum: 0}
-        tip_chord_m: {type: number, minimum: 0}
-        span_m: {type: number, exclusiveMinimum: 0}
-        sweep_m: {type: number, default: 0, description: leading-edge sweep distance}
-        root_thickness_m: {type: number, exclusiveMinimum: 0}
+        root_chord_m: {type: number, minimum: 0.00001, maximum: 1000}
+        tip_chord_m: {type: number, minimum: 0, maximum: 1000}
+        span_m: {type: number, minimum: 0.00001, maximum: 1000}
+        sweep_m: {type: number, minimum: -1000, maximum: 1000, default: 0, description: leading-edge sweep distance}
+        root_thickness_m: {type: number, minimum: 0.00001, maximum: 1000}
         body_radius_m: {type: number, minimum: 0, description: 'default: half the reference diameter'}
         elastic_axis_chord_fraction: {type: number, minimum: 0, maximum: 1, default: 0.5}
         shear_modulus_pa: {type: number, minimum: 0, default: 0, description: 'G for TN 4197 and, with cells, G J'}
@@ -5365,8 +5662,8 @@ components:
                 additionalProperties: false
                 required: [length_m, thickness_m]
                 properties:
-                  length_m: {type: number, exclusiveMinimum: 0}
-                  thickness_m: {type: number, exclusiveMinimum: 0}
+                  length_m: {type: number, minimum: 0.00001, maximum: 1000}
+                  thickness_m: {type: number, minimum: 0.00001, maximum: 1000}
                   cell_a: {type: integer, minimum: 0, default: 0}
                   cell_b: {type: integer, minimum: -1, default: -1, description: '-1: outer skin'}
         torque_box:
@@ -5374,12 +5671,12 @@ components:
           additionalProperties: false
           required: [root_width_m, tip_width_m, root_depth_m, tip_depth_m, ei_root_n_m2]
           properties:
-            root_width_m: {type: number, exclusiveMinimum: 0}
-            tip_width_m: {type: number, exclusiveMinimum: 0}
-            root_depth_m: {type: number, exclusiveMinimum: 0}
-            tip_depth_m: {type: number, exclusiveMinimum: 0}
-            gj_root_n_m2: {type: number, exclusiveMinimum: 0, description: 'required unless cells and shear_modulus_pa are given'}
-            ei_root_n_m2: {type: number, exclusiveMinimum: 0}
+            root_width_m: {type: number, minimum: 0.00001, maximum: 1000}
+            tip_width_m: {type: number, minimum: 0.00001, maximum: 1000}
+            root_depth_m: {type: number, minimum: 0.00001, maximum: 1000}
+            tip_depth_m: {type: number, minimum: 0.00001, maximum: 1000}
+            gj_root_n_m2: {type: number, minimum: 1, maximum: 1000000000000000, description: 'required unless cells and shear_modulus_pa are given'}
+            ei_root_n_m2: {type: number, minimum: 1, maximum: 1000000000000000}
             elastic_axis_tip_m: {type: number, default: 0, description: 'sets K_tb = K_bb X_EA,tip'}
             source: {}
         source: {}
