@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <iostream>
 #include <optional>
 #include <random>
 #include <set>
@@ -10,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include "api/errors.hpp"
+#include "server/log.hpp"
 
 namespace rollres::server {
 
@@ -36,7 +36,7 @@ namespace {
 // internal message reaches a client).
 std::string internal_problem(const std::string& job_id, std::optional<std::size_t> shard, const char* what) {
   const std::string where = shard ? "shard " + std::to_string(*shard) : std::string("combining the shards");
-  std::cerr << "rollres: job " << job_id << " " << where << " failed: " << what << "\n";
+  log_note("rollres: job " + job_id + " " + where + " failed: " + what);
   return api::problem_json(ErrorCode::internal, "the job failed with an internal error in " + where +
                                                     "; the server log has the detail under job " + job_id);
 }
@@ -91,7 +91,7 @@ JobManager::JobManager(Store& store, Metrics& metrics, JobOptions options)
 JobManager::~JobManager() {
   if (!drain(steady::now())) {
     // A computation ignored its cancel flag; its thread uses this object.
-    std::cerr << "rollres: a worker is still computing at exit\n";
+    log_note("rollres: a worker is still computing at exit");
     std::_Exit(0);
   }
 }
@@ -186,8 +186,8 @@ void JobManager::log_store_error(const char* what, const std::exception& e) {
   if (now - last_store_log_ < std::chrono::seconds(5)) return;  // one line per 5 s of trouble
   last_store_log_ = now;
   const auto* u = dynamic_cast<const StoreUnavailable*>(&e);
-  std::cerr << "rollres: " << what << ": " << (u ? u->cause() : std::string(e.what()))
-            << (u ? " (retrying with backoff)" : "") << "\n";
+  log_note("rollres: " + std::string(what) + ": " + (u ? u->cause() : std::string(e.what())) +
+           (u ? " (retrying with backoff)" : ""));
 }
 
 template <class Op>
@@ -392,8 +392,8 @@ void JobManager::run_claimed(const std::shared_ptr<Running>& r, const JobRecord&
   if (!with_retry("writing a shard result failed", [&] { put = store_.put_shard(owner_, lease, result); })) return;
   if (!put.written) {
     leases_lost_.fetch_add(1);
-    std::cerr << "rollres: job " << lease.job_id << " shard " << lease.index
-              << ": the lease was taken over by another worker; this result is not written\n";
+    log_note("rollres: job " + lease.job_id + " shard " + std::to_string(lease.index) +
+             ": the lease was taken over by another worker; this result is not written");
     return;
   }
   metrics_.shard_done();
@@ -600,7 +600,7 @@ bool JobManager::drain(steady::time_point deadline) {
     try {
       store_.release(owner_, l);
     } catch (const std::exception& e) {
-      std::cerr << "rollres: checkpointing job " << l.job_id << " shard " << l.index << " failed: " << e.what() << "\n";
+      log_note("rollres: checkpointing job " + l.job_id + " shard " + std::to_string(l.index) + " failed: " + e.what());
     }
   }
   {
@@ -611,8 +611,8 @@ bool JobManager::drain(steady::time_point deadline) {
   }
   if (keeper_.joinable()) keeper_.join();
   if (!stuck.empty()) {
-    std::cerr << "rollres: " << stuck.size()
-              << " shard(s) ignored cancellation past the drain deadline; they were checkpointed and resume elsewhere\n";
+    log_note("rollres: " + std::to_string(stuck.size()) +
+             " shard(s) ignored cancellation past the drain deadline; they were checkpointed and resume elsewhere");
     return false;
   }
   for (auto& t : threads_) t.join();

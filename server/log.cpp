@@ -16,7 +16,7 @@ namespace {
 
 struct Logs {
   std::mutex mutex;
-  std::shared_ptr<spdlog::logger> access, errors;
+  std::shared_ptr<spdlog::logger> access, errors, notes;
 };
 
 Logs& logs() {
@@ -38,6 +38,18 @@ std::shared_ptr<spdlog::logger> get(bool access) {
   if (!l.errors) l.errors = make_logger("errors", std::make_shared<spdlog::sinks::stderr_sink_mt>());
   if (!l.access) l.access = make_logger("access", std::make_shared<spdlog::sinks::stderr_sink_mt>());
   return access ? l.access : l.errors;
+}
+
+// stderr_sink_mt: spdlog's console sinks share one lock, so a note and a JSON line never mix.
+std::shared_ptr<spdlog::logger> notes() {
+  Logs& l = logs();
+  std::lock_guard<std::mutex> lock(l.mutex);
+  if (!l.notes) {
+    l.notes = std::make_shared<spdlog::logger>("notes", std::make_shared<spdlog::sinks::stderr_sink_mt>());
+    l.notes->set_pattern("%v");
+    l.notes->flush_on(spdlog::level::info);
+  }
+  return l.notes;
 }
 
 // The members of a line, without braces (the pattern adds the timestamp and the braces).
@@ -78,6 +90,13 @@ void log_error(const std::string& request_id, const std::string& detail) {
   try {
     nlohmann::json j = {{"level", "error"}, {"request_id", request_id}, {"detail", detail}};
     get(false)->error(members(j));
+  } catch (...) {
+  }
+}
+
+void log_note(const std::string& line) {
+  try {
+    notes()->info(line);
   } catch (...) {
   }
 }

@@ -23,5 +23,9 @@ void configure_logs(const std::string& access_log);
 void log_access(const AccessRecord& r);
 // An error line: what went wrong inside, under the request id the client was given.
 void log_error(const std::string& request_id, const std::string& detail);
+// A plain line of the running service on standard error ("rollres: job ... failed: ..."),
+// written whole, under the same lock as the JSON lines that share the stream, so that no
+// line is ever split by another thread's (jobs, stores and the drain write these).
+void log_note(const std::string& line);
 
 }  // namespace rollres::server

@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
-#include <iostream>
 
 #include "api/sha256.hpp"
+#include "server/log.hpp"
 #include "server/store_postgres.hpp"
 #include "server/store_sqlite.hpp"
 
@@ -15,14 +15,14 @@ namespace rollres::server {
 
 void Store::note(bool ok) {
   if (healthy_.exchange(ok) != ok)
-    std::cerr << "rollres: the job store " << describe() << (ok ? " is available again" : " is unavailable") << "\n";
+    log_note("rollres: the job store " + describe() + (ok ? " is available again" : " is unavailable"));
 }
 
 std::string Store::verified_result(const std::string& job_id, std::string text, const std::string& sha256) const {
   if (api::sha256_hex(text) == sha256) return text;
-  std::cerr << "rollres: job " << job_id << ": the stored result in " << describe() << " (" << text.size()
-            << " bytes) does not match its SHA-256 " << sha256.substr(0, 16)
-            << "...: the store was damaged or edited; restore it from a backup or submit the job again\n";
+  log_note("rollres: job " + job_id + ": the stored result in " + describe() + " (" + std::to_string(text.size()) +
+           " bytes) does not match its SHA-256 " + sha256.substr(0, 16) +
+           "...: the store was damaged or edited; restore it from a backup or submit the job again");
   throw api::ApiError(api::ErrorCode::store_damaged,
                       "the stored result of job " + job_id +
                           " failed its integrity check (SHA-256); the server log has the details. Submit the job "
@@ -32,8 +32,8 @@ std::string Store::verified_result(const std::string& job_id, std::string text, 
 bool Store::verified_shard(const std::string& job_id, std::int64_t index, const std::string& text,
                            const std::string& sha256) const {
   if (api::sha256_hex(text) == sha256) return true;
-  std::cerr << "rollres: job " << job_id << " shard " << index << ": its stored result in " << describe()
-            << " does not match its SHA-256 (the store was damaged or edited); the shard is computed again\n";
+  log_note("rollres: job " + job_id + " shard " + std::to_string(index) + ": its stored result in " + describe() +
+           " does not match its SHA-256 (the store was damaged or edited); the shard is computed again");
   return false;
 }
 

@@ -5,10 +5,10 @@
 
 #include <chrono>
 #include <cstdlib>
-#include <iostream>
 #include <optional>
 
 #include "api/sha256.hpp"
+#include "server/log.hpp"
 
 namespace rollres::server {
 namespace {
@@ -425,8 +425,8 @@ void PostgresStore::listen_loop() {
           ok = PQresultStatus(r) == PGRES_COMMAND_OK;
           PQclear(r);
         } else {
-          std::cerr << "rollres: another live process uses the replica name '" << replica_
-                    << "' (--replica-id); leases from an earlier life of this name are left to expire\n";
+          log_note("rollres: another live process uses the replica name '" + replica_ +
+                   "' (--replica-id); leases from an earlier life of this name are left to expire");
         }
         voided = ok;
       }
