@@ -9,23 +9,14 @@
 namespace rollres::testing {
 namespace {
 
-class Auth : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    dir_ = new TempDir;
-    std::ofstream(dir_->path() + "/tokens") << "# the CI runner\nci-token-1\n\n  second.token~2  \n";
-    server_ = new ServerProcess(dir_->path() + "/data", {"--workers", "1", "--auth-token-file", dir_->path() + "/tokens"});
-    server_->start();
+class Auth : public SharedServerTest<Auth> {
+ public:
+  static std::unique_ptr<ServerProcess> make_server(const TempDir& dir) {
+    std::ofstream(dir.path() + "/tokens") << "# the CI runner\nci-token-1\n\n  second.token~2  \n";
+    return std::make_unique<ServerProcess>(dir.path() + "/data",
+                                           std::vector<std::string>{"--workers", "1", "--auth-token-file", dir.path() + "/tokens"});
   }
-  static void TearDownTestSuite() {
-    delete server_;
-    delete dir_;
-  }
-  static TempDir* dir_;
-  static ServerProcess* server_;
 };
-TempDir* Auth::dir_ = nullptr;
-ServerProcess* Auth::server_ = nullptr;
 
 TEST_F(Auth, TheApiAndMetricsNeedATokenTheHealthEndpointsDoNot) {
   auto c = server_->client();

@@ -21,17 +21,13 @@ const std::vector<std::string> kPostPaths = {"/v1/motion",          "/v1/resonan
                                              "/v1/contours",        "/v1/flex",      "/v1/fins/stiffness",
                                              "/v1/trajectory",      "/v1/aero/estimate", "/v1/checks"};
 
-class Hardening : public ::testing::Test {
+class Hardening : public SharedServerTest<Hardening> {
+ public:
+  static std::unique_ptr<ServerProcess> make_server(const TempDir& dir) {
+    return std::make_unique<ServerProcess>(dir.path(), std::vector<std::string>{"--workers", "1"});
+  }
+
  protected:
-  static void SetUpTestSuite() {
-    dir_ = new TempDir;
-    server_ = new ServerProcess(dir_->path(), {"--workers", "1"});
-    server_->start();
-  }
-  static void TearDownTestSuite() {
-    delete server_;
-    delete dir_;
-  }
   static std::string raw(const std::string& request) {
     RawConnection c(server_->port());
     EXPECT_TRUE(c.connected());
@@ -44,11 +40,7 @@ class Hardening : public ::testing::Test {
     ASSERT_TRUE(r) << "the server died";
     EXPECT_EQ(r->status, 200);
   }
-  static TempDir* dir_;
-  static ServerProcess* server_;
 };
-TempDir* Hardening::dir_ = nullptr;
-ServerProcess* Hardening::server_ = nullptr;
 
 struct Utf8Case {
   std::string body;

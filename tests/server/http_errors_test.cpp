@@ -10,17 +10,13 @@
 namespace rollres::testing {
 namespace {
 
-class HttpErrors : public ::testing::Test {
+class HttpErrors : public SharedServerTest<HttpErrors> {
+ public:
+  static std::unique_ptr<ServerProcess> make_server(const TempDir& dir) {
+    return std::make_unique<ServerProcess>(dir.path(), std::vector<std::string>{"--workers", "1", "--max-body-bytes", "65536"});
+  }
+
  protected:
-  static void SetUpTestSuite() {
-    dir_ = new TempDir;
-    server_ = new ServerProcess(dir_->path(), {"--workers", "1", "--max-body-bytes", "65536"});
-    server_->start();
-  }
-  static void TearDownTestSuite() {
-    delete server_;
-    delete dir_;
-  }
   static httplib::Result post(const std::string& path, const std::string& body,
                               const std::string& type = "application/json") {
     auto c = server_->client();
@@ -43,11 +39,7 @@ class HttpErrors : public ::testing::Test {
       EXPECT_FALSE(e["detail"].get<std::string>().empty());
     }
   }
-  static TempDir* dir_;
-  static ServerProcess* server_;
 };
-TempDir* HttpErrors::dir_ = nullptr;
-ServerProcess* HttpErrors::server_ = nullptr;
 
 TEST_F(HttpErrors, MalformedJsonIs400) {
   for (const std::string body : {"{\"vehicle\": ", "not json", "", "{\"a\":1}}"}) {

@@ -15,23 +15,13 @@ namespace {
 
 constexpr const char* kPath = "/v1/import/openrocket";
 
-class ImportHttp : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    dir_ = new TempDir;
+class ImportHttp : public SharedServerTest<ImportHttp> {
+ public:
+  static std::unique_ptr<ServerProcess> make_server(const TempDir& dir) {
     // A body limit above every shared design (the largest is 331 kB) and below 1 MB.
-    server_ = new ServerProcess(dir_->path(), {"--workers", "1", "--max-body-bytes", "1000000"});
-    server_->start();
+    return std::make_unique<ServerProcess>(dir.path(), std::vector<std::string>{"--workers", "1", "--max-body-bytes", "1000000"});
   }
-  static void TearDownTestSuite() {
-    delete server_;
-    delete dir_;
-  }
-  static TempDir* dir_;
-  static ServerProcess* server_;
 };
-TempDir* ImportHttp::dir_ = nullptr;
-ServerProcess* ImportHttp::server_ = nullptr;
 
 std::set<std::string> codes(const json& result) {
   std::set<std::string> out;

@@ -199,23 +199,13 @@ std::string judge(const httplib::Result& r, const Mutant& m) {
   return "";
 }
 
-class Mutation : public ::testing::Test {
- protected:
-  static void SetUpTestSuite() {
-    dir_ = new TempDir;
-    server_ = new ServerProcess(dir_->path(), {"--workers", "2", "--sync-wall-limit-s", "10", "--queue-limit", "100000",
-                                               "--access-log", "off"});
-    server_->start();
+class Mutation : public SharedServerTest<Mutation> {
+ public:
+  static std::unique_ptr<ServerProcess> make_server(const TempDir& dir) {
+    return std::make_unique<ServerProcess>(dir.path(), std::vector<std::string>{"--workers", "2", "--sync-wall-limit-s", "10",
+                                                                               "--queue-limit", "100000", "--access-log", "off"});
   }
-  static void TearDownTestSuite() {
-    delete server_;
-    delete dir_;
-  }
-  static TempDir* dir_;
-  static ServerProcess* server_;
 };
-TempDir* Mutation::dir_ = nullptr;
-ServerProcess* Mutation::server_ = nullptr;
 
 TEST_F(Mutation, EveryBodyMutationOnEveryEndpointIsAProblemWithAPointerOrAFiniteResult) {
   // A client for the mutants: its read timeout is past the server's synchronous limit (10 s),

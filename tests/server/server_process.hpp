@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -155,6 +156,24 @@ class ServerProcess {
   std::string log_dir_;
   pid_t pid_ = -1;
   int port_ = 0;
+};
+
+// A test suite that shares one real server, started once for the suite in its own temporary
+// directory: Suite::make_server(dir) builds it (its flags, and any file it reads).
+template <class Suite>
+class SharedServerTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = std::make_unique<TempDir>();
+    server_ = Suite::make_server(*dir_);
+    server_->start();
+  }
+  static void TearDownTestSuite() {
+    server_.reset();
+    dir_.reset();
+  }
+  static inline std::unique_ptr<TempDir> dir_;
+  static inline std::unique_ptr<ServerProcess> server_;
 };
 
 inline json body_json(const httplib::Result& r) {
