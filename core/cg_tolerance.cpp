@@ -5,9 +5,11 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <utility>
 
 #include "core/cg_tolerance.hpp"
 #include "core/linear_trim.hpp"
+#include "core/roots.hpp"
 #include "core/units.hpp"
 
 namespace rollres::core {
@@ -16,6 +18,19 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPi = units::kPi;
+
+// The worst orientation's refinement: Newton on the zero of the slope (central differences of
+// step kOrientationStep), kept within one sample spacing of the best sample.
+constexpr double kOrientationStep = 1e-3;            // rad
+constexpr double kOrientationTolerance = 1e-13;      // rad, on Newton's step
+constexpr int kOrientationIterations = 8;
+// alpha*'s search: C_lI scanned every 0.1 deg from 0.05 deg to 89.95 deg, the first change of
+// sign bisected until its bracket is two adjacent doubles (the cap of 60 halvings of 0.1 deg
+// is never reached before).
+constexpr double kAlphaStarFirstDeg = 0.05;
+constexpr double kAlphaStarLastDeg = 89.95;
+constexpr int kAlphaStarIntervals = 899;
+constexpr int kAlphaStarBisections = 60;
 
 double wrap(double a) {
   a = std::remainder(a, 2.0 * kPi);
@@ -134,20 +149,19 @@ double worst_cg_orientation(cplx force, double sigma, int samples) {
     }
   }
   // Newton on the zero of the central-difference slope, from the best sample, kept within
-  // one sample spacing of it (the maximum is flat: the slope locates it sharply).
-  const double h = 1e-3, span = 2.0 * kPi / n, g0 = 2.0 * kPi * best / n;
+  // one sample spacing of it (the maximum is flat: the slope locates it sharply). A curvature
+  // that is not negative (no maximum there, e.g. F = 0) stops it.
+  const double h = kOrientationStep, span = 2.0 * kPi / n, g0 = 2.0 * kPi * best / n;
   const cplx rot_p = std::polar(1.0, -h), rot_m = std::conj(rot_p);  // e^{-i(g+h)} = e^{-ig} e^{-ih}
-  double g = g0;
-  for (int it = 0; it < 8; ++it) {
+  auto slope_and_curvature = [&](double g) {
     const cplx e = std::polar(1.0, -g) * force;
     const double f0 = sigma * e.imag(), fp = sigma * (e * rot_p).imag(), fm = sigma * (e * rot_m).imag();
     const double slope = (fp - fm) / (2.0 * h), curv = (fp - 2.0 * f0 + fm) / (h * h);
-    if (!(curv < 0)) break;
-    const double dg = -slope / curv;
-    g = std::clamp(g + dg, g0 - span, g0 + span);
-    if (std::fabs(dg) < 1e-13) break;
-  }
-  return wrap(g);
+    return std::pair{slope, curv < 0 ? curv : kNaN};
+  };
+  const roots::Root r = roots::newton_bounded(slope_and_curvature, g0, g0 - span, g0 + span,
+                                              {{kOrientationTolerance, 0.0}, kOrientationIterations});
+  return wrap(r.x);
 }
 
 double smallest_positive_root(double k2, double k1, double d) {
@@ -245,23 +259,14 @@ double CgHistory::alpha_star(const FlightCondition& fc) const {
   // induced accessor returns C_lI sin(N phi_a); phi_a = pi / (2N) makes the sine one.
   const LoadModel& l = members_.front();
   const double phi = kPi / (2.0 * fins_);
-  auto c_li = [&](double a) { return l.induced(fc, a, phi).c_l; };
-  const double step = units::deg_to_rad(0.1), top = units::deg_to_rad(90.0);
-  double a0 = step * 0.5, v0 = c_li(a0);
-  for (double a1 = a0 + step; a1 <= top; a0 = a1, a1 += step) {
-    const double v1 = c_li(a1);
-    if (v0 == 0.0) return a0;
-    if ((v0 < 0) != (v1 < 0)) {
-      double lo = a0, hi = a1, vlo = v0;
-      for (int i = 0; i < 60; ++i) {
-        const double m = 0.5 * (lo + hi), vm = c_li(m);
-        if ((vm < 0) == (vlo < 0)) { lo = m; vlo = vm; } else { hi = m; }
-      }
-      return 0.5 * (lo + hi);
-    }
-    v0 = v1;
-  }
-  return -1.0;
+  // The sign class searched is that of -C_lI (C_lI < 0): a zero of C_lI counts with the
+  // positive values, as in the seed's march.
+  auto minus_c_li = [&](double a) { return -l.induced(fc, a, phi).c_l; };
+  const roots::Bracket b = roots::scan_linear(minus_c_li, units::deg_to_rad(kAlphaStarFirstDeg),
+                                              units::deg_to_rad(kAlphaStarLastDeg), {kAlphaStarIntervals});
+  if (b.status != roots::Status::converged) return -1.0;
+  const roots::Root r = roots::bisect(minus_c_li, b.lo, b.f_lo, b.hi, b.f_hi, {{0.0, 0.0}, kAlphaStarBisections});
+  return r.x;
 }
 
 // sigma dp_res/dt along the trajectory: central, or on one side of a jump (the condition

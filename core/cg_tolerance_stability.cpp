@@ -11,6 +11,7 @@
 
 #include "core/format.hpp"
 #include "core/motion.hpp"
+#include "core/roots.hpp"
 
 namespace rollres::core {
 
@@ -22,6 +23,8 @@ using Mat5 = Eigen::Matrix<double, 5, 5>;
 
 constexpr int kTrimNewtonIterations = 30;
 constexpr double kTrimTolerance = 1e-12;  // relative step of the trim's Newton iteration
+// A locked state between two steps of the continuation: 60 halvings of the step in p/p_res
+// (the bracket reaches two adjacent doubles first), the state of the last trim solved.
 constexpr int kBisections = 60;
 
 bool stop(const CgToleranceOptions& o) { return o.cancel && o.cancel->load(std::memory_order_relaxed); }
@@ -124,21 +127,18 @@ Scan locked_states(const LockedFlight& f, const Vec5& start, double p_res, const
       Vec5 y_next = y;
       const double r_next = f.roll_residual(y_next, next * p_res, p_res, ok);
       if (!ok) break;
-      if ((r > 0) != (r_next > 0) || r_next == 0) {
-        double lo = ratio, hi = next, r_lo = r;
-        Vec5 y_mid = y;
-        for (int b = 0; b < kBisections; ++b) {
-          const double mid = 0.5 * (lo + hi);
-          const double r_mid = f.roll_residual(y_mid, mid * p_res, p_res, ok);
-          if (!ok) break;
-          if ((r_mid > 0) == (r_lo > 0)) {
-            lo = mid;
-            r_lo = r_mid;
-          } else {
-            hi = mid;
-          }
-        }
-        if (ok) out.push_back({y_mid, largest_real_part(f.jacobian(y_mid, p_res))});
+      if (r_next == 0 && (r > 0) == (r_next > 0)) {  // the residual vanishes at this step
+        out.push_back({y_next, largest_real_part(f.jacobian(y_next, p_res))});
+      } else if ((r > 0) != (r_next > 0)) {
+        Vec5 y_mid = y;  // warm start: each trim from the one before
+        auto residual_at = [&](double q) {
+          bool solved = false;
+          return f.roll_residual(y_mid, q * p_res, p_res, solved);  // NaN when no trim: stops
+        };
+        const roots::Root b = roots::bisect(residual_at, std::min(ratio, next), dir < 0 ? r_next : r,
+                                            std::max(ratio, next), dir < 0 ? r : r_next, {{0.0, 0.0}, kBisections});
+        if (b.status != roots::Status::not_finite)
+          out.push_back({y_mid, largest_real_part(f.jacobian(y_mid, p_res))});
       }
       ratio = next, r = r_next, y = y_next;
       (dir < 0 ? scan.searched_min : scan.searched_max) = ratio;

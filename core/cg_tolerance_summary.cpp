@@ -12,6 +12,7 @@
 #include "core/cg_tolerance_stability.hpp"
 #include "core/format.hpp"
 #include "core/motion.hpp"
+#include "core/roots.hpp"
 
 namespace rollres::core {
 namespace {
@@ -20,6 +21,12 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kSpanFraction = 1.1;    // the span around the minimum: dcg_req within 10% of it
 constexpr std::size_t kFewSamples = 3;  // fragile_tolerance below this many samples in the run
 constexpr int kStatusCount = 7;          // CgPointStatus values
+// The nominal crossing between two trajectory times: 60 halvings (the bracket shrinks to
+// 2^-60 of the interval, or to two adjacent doubles first), the time where the ratio holds.
+constexpr int kCrossingBisections = 60;
+// A meeting alpha_R = alpha*: bisection in t until the bracket is within 1e-10 max(1, |t|) s.
+constexpr roots::Tolerance kMeetingTolerance{0.0, 1e-10, 1.0};
+constexpr int kMeetingBisections = 50;
 
 struct Best {
   double dcg = std::numeric_limits<double>::infinity();
@@ -96,12 +103,12 @@ void find_crossing(const Case& c, AeroModel model, const CgToleranceOptions& o, 
       if (i == 0 || !std::isfinite(prev_r)) {
         res.crossing_time_s = tt[i];
       } else {
-        double lo = prev_t, hi = tt[i];
-        for (int k = 0; k < 60; ++k) {
-          const double m = 0.5 * (lo + hi), rm = ratio(m);
-          if (std::isfinite(rm) && rm >= 1.0) hi = m; else lo = m;
-        }
-        res.crossing_time_s = hi;
+        auto reached = [&](double t) {
+          const double r_t = ratio(t);
+          return std::isfinite(r_t) && r_t >= 1.0;
+        };
+        res.crossing_time_s = roots::bisect_boundary(reached, prev_t, false, tt[i], true,
+                                                     {{0.0, 0.0}, kCrossingBisections}).hi;
       }
       res.closest_ratio = 1.0;
       res.closest_time_s = res.crossing_time_s;
@@ -150,16 +157,16 @@ void find_meetings(const CgHistory& hist, CgToleranceResult& res) {
   for (std::size_t i = 0; i + 1 < res.history.size() && !stop(hist.options()); ++i) {
     const double ga = g(res.history[i]), gb = g(res.history[i + 1]);
     if (!std::isfinite(ga) || !std::isfinite(gb) || (ga < 0) == (gb < 0)) continue;
-    double lo = res.history[i].time_s, hi = res.history[i + 1].time_s, glo = ga;
+    const double lo = res.history[i].time_s, hi = res.history[i + 1].time_s;
     if (!(hi > lo)) continue;  // the two sides of a jump
+    // On -g: a zero of g counts with its positive values. The meeting is the last point evaluated.
     CgTimePoint at = res.history[i];
-    for (int k = 0; k < 50 && hi - lo > 1e-10 * std::max(1.0, std::fabs(hi)) && !stop(hist.options()); ++k) {
-      const double m = 0.5 * (lo + hi);
-      at = hist.at(m);
-      const double gm = g(at);
-      if (!std::isfinite(gm)) break;
-      if ((gm < 0) == (glo < 0)) { lo = m; glo = gm; } else { hi = m; }
-    }
+    auto minus_g = [&](double t) {
+      at = hist.at(t);
+      const double v = g(at);
+      return std::isfinite(v) ? -v : kNaN;
+    };
+    roots::bisect(minus_g, lo, -ga, hi, -gb, {kMeetingTolerance, kMeetingBisections, hist.options().cancel});
     CgIntersection x;
     x.time_s = at.time_s;
     x.alpha_r = at.family.front().alpha_r;

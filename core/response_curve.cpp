@@ -5,8 +5,14 @@
 
 #include <Eigen/Dense>
 
+#include "core/roots.hpp"
+
 namespace rollres::core {
 namespace {
+
+// The peak on a branch: golden section on alpha_T(p) until the bracket is within
+// 1e-13 max(1, |p|) rad/s, at most 60 iterations.
+constexpr roots::GoldenOptions kPeakSearch{{0.0, 1e-13, 1.0}, 60};
 
 using Vec5 = Eigen::Matrix<double, 5, 1>;
 using Mat5 = Eigen::Matrix<double, 5, 5>;
@@ -147,8 +153,6 @@ CurveStatus accept_step(const SteadyEquations& eq, const Space& sp, const Contin
 // Newton at each p.
 void peak_on_branch(const SteadyEquations& eq, double pdot, const ContinuationOptions& o, const CurvePoint& a,
                     const CurvePoint& m, const CurvePoint& b, ResponseCurve& out) {
-  const double g = 0.5 * (std::sqrt(5.0) - 1.0);
-  double lo = std::min(a.p, b.p), hi = std::max(a.p, b.p);
   SteadyPoint warm = m.state;
   auto f = [&](double p) {
     const SteadySolution r = solve_steady(eq, p, pdot, warm, o.newton);
@@ -156,16 +160,7 @@ void peak_on_branch(const SteadyEquations& eq, double pdot, const ContinuationOp
     warm = r.state;
     return alpha_t(r.state);
   };
-  double x1 = hi - g * (hi - lo), x2 = lo + g * (hi - lo);
-  double f1 = f(x1), f2 = f(x2);
-  for (int it = 0; it < 60 && hi - lo > 1e-13 * std::max(std::fabs(hi), 1.0); ++it) {
-    if (f1 > f2) {
-      hi = x2; x2 = x1; f2 = f1; x1 = hi - g * (hi - lo); f1 = f(x1);
-    } else {
-      lo = x1; x1 = x2; f1 = f2; x2 = lo + g * (hi - lo); f2 = f(x2);
-    }
-  }
-  const double pp = 0.5 * (lo + hi);
+  const double pp = roots::golden_maximize(f, std::min(a.p, b.p), std::max(a.p, b.p), kPeakSearch).x;
   const SteadySolution r = solve_steady(eq, pp, pdot, m.state, o.newton);
   if (r.status == SteadyStatus::converged && alpha_t(r.state) >= alpha_t(m.state)) {
     out.peak_p = pp;

@@ -8,6 +8,7 @@ const char* to_string(Status s) {
     case Status::no_bracket: return "no_bracket";
     case Status::cap_reached: return "cap_reached";
     case Status::not_finite: return "not_finite";
+    case Status::cancelled: return "cancelled";
   }
   return "unknown";
 }

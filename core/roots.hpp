@@ -6,12 +6,14 @@
 // - Sign classes. A root of f is where f changes sign class, the class of y being (y > 0):
 //   zero counts with the negatives, so on a function that is flat at zero the root found is
 //   the edge of the flat part, and on a discontinuous function it is the jump.
-// - Tolerances on x are `abs + rel * |x|` (a Tolerance), |x| the larger magnitude of the
-//   bracket's ends; a bracket that can no longer shrink in floating point also converges.
+// - Tolerances on x are `abs + rel * max(scale, |x|)` (a Tolerance), |x| the larger magnitude
+//   of the bracket's ends (scale, default 0, floors it: rel becomes absolute near zero); a
+//   bracket that can no longer shrink in floating point also converges.
 // - Outcomes are status values: converged, no_bracket (the ends have one sign class, or the
 //   bracketing found no change), cap_reached (the iteration cap stopped it; the result is the
 //   last bracket or iterate), not_finite (f returned NaN or an infinity where a number was
-//   needed; the search stops there with what it had). Misuse (reversed or non-finite
+//   needed; the search stops there with what it had), cancelled (the options' cancel flag was
+//   set; checked before each evaluation, the result is the last bracket). Misuse (reversed or non-finite
 //   intervals, negative tolerances, caps below one, growth not above one) throws
 //   std::invalid_argument.
 // - f is called with a double and returns a double; it may throw, and nothing is caught.
@@ -19,6 +21,7 @@
 #pragma once
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -26,13 +29,14 @@
 
 namespace rollres::core::roots {
 
-enum class Status { converged, no_bracket, cap_reached, not_finite };
+enum class Status { converged, no_bracket, cap_reached, not_finite, cancelled };
 const char* to_string(Status s);
 
-// |hi - lo| <= abs + rel * max(|lo|, |hi|).
+// |hi - lo| <= abs + rel * max(scale, |lo|, |hi|).
 struct Tolerance {
   double abs = 0.0;
   double rel = 0.0;
+  double scale = 0.0;
 };
 
 // ---- bracketing ---------------------------------------------------------------------
@@ -56,6 +60,13 @@ struct ScanOptions {
 // the class changed; no_bracket when it never does.
 template <class F>
 Bracket scan_geometric(F&& f, double start, double f_start, double first, double last, const ScanOptions& o = {});
+
+// The first change of sign class along the uniform grid x_i = first + i (last - first) / n,
+// i = 0..n (n = o.points, first < last), f evaluated at every point from first on. The
+// bracket is the two neighbouring points where the class changed; no_bracket when it never
+// does (the bracket is then [first, last]).
+template <class F>
+Bracket scan_linear(F&& f, double first, double last, const ScanOptions& o = {});
 
 struct GrowthOptions {
   double growth = 2.0;  // each step is `growth` times the one before (> 1)
@@ -81,6 +92,7 @@ struct Root {
 struct BisectionOptions {
   Tolerance x{0.0, 0.0};      // default: until the bracket is two adjacent doubles
   int max_iterations = 2100;  // enough for any finite bracket to close (2^2100 > DBL_MAX / DBL_TRUE_MIN)
+  const std::atomic<bool>* cancel = nullptr;  // set: stop before the next evaluation (cancelled)
 };
 
 // Bisection of [a, b] (a < b) on the sign class of f (f(a) = fa, f(b) = fb given): the
@@ -106,6 +118,45 @@ struct IllinoisOptions {
 // but linearly and more slowly than bisection (which suits those better).
 template <class F>
 Root illinois(F&& f, double a, double fa, double b, double fb, const IllinoisOptions& o = {});
+
+struct AndersonBjorckOptions {
+  Tolerance x{0.0, 1e-12};  // on the bracket, and on the next secant correction against |x|
+  int max_iterations = 100;
+  // false: a NaN value stops the search (not_finite). true: a NaN at x means f is undefined
+  // past the root on hi's side (x lies beyond it): x becomes hi, with a nominal value of hi's
+  // sign class (+-1), and the secant restarts from the bracket's ends.
+  bool nan_past_root = false;
+};
+
+// Dekker's scheme on [a, b] (a < b, f(a) = fa and f(b) = fb in different sign classes): a
+// secant step through the last two evaluations when it falls inside the bracket, else regula
+// falsi on the bracket with the Anderson-Bjorck modification (when the new point falls on the
+// same side twice, the far end's value is scaled by 1 - f_new / f_old, or halved if that is
+// not positive), else bisection (an unbounded f). Stops when f is exactly zero, the bracket is
+// within the tolerance, or the next secant correction is: the iterates converge
+// superlinearly, mostly from one side, so the bracket would close only evaluations later.
+// x is the last point evaluated (b when none was). Infinities are values like any other, but
+// a correction through an infinite value (zero) does not count as convergence. No bound on
+// the evaluations: where f is far from linear over the bracket (exp(x) - 1e6 on [0, 30]) the
+// secant through two points of one side can land by the other end each time, so the
+// Anderson-Bjorck scaling never acts and the cap stops it; illinois() or bisect() are the
+// safer general choice. It is here for the seed's trim search (core/seed_resonance.cpp),
+// whose results depend on its exact steps.
+template <class F>
+Root anderson_bjorck(F&& f, double a, double fa, double b, double fb, const AndersonBjorckOptions& o = {});
+
+struct NewtonOptions {
+  Tolerance step{1e-13, 0.0};  // converged when a step is within this (against |x|)
+  int max_iterations = 50;
+};
+
+// Newton's method from x0 kept inside [lo, hi] (each step's result clamped to it, as Boost's
+// newton_raphson_iterate does with its bounds). fdf(x) returns {f(x), f'(x)}; a derivative
+// that is zero or not finite stops the search (not_finite) at x, so a caller that needs the
+// derivative's sign (a maximum: f' = the slope, f'' < 0) returns NaN for the other sign.
+// x is the last iterate; converged when |step| <= the tolerance, cap_reached otherwise.
+template <class FdF>
+Root newton_bounded(FdF&& fdf, double x0, double lo, double hi, const NewtonOptions& o = {});
 
 // ---- extrema ---------------------------------------------------------------------------
 
@@ -142,7 +193,8 @@ inline void require(bool ok, const char* what) {
 }
 
 inline void check_tolerance(const Tolerance& t) {
-  require(t.abs >= 0 && t.rel >= 0 && std::isfinite(t.abs) && std::isfinite(t.rel),
+  require(t.abs >= 0 && t.rel >= 0 && t.scale >= 0 && std::isfinite(t.abs) && std::isfinite(t.rel) &&
+              std::isfinite(t.scale),
           "tolerances must be finite and not negative");
 }
 
@@ -152,8 +204,10 @@ inline void check_interval(double a, double b) {
 }
 
 inline bool within(const Tolerance& t, double lo, double hi) {
-  return hi - lo <= t.abs + t.rel * std::max(std::fabs(lo), std::fabs(hi));
+  return hi - lo <= t.abs + t.rel * std::max(t.scale, std::max(std::fabs(lo), std::fabs(hi)));
 }
+
+inline bool cancelled(const std::atomic<bool>* c) { return c && c->load(std::memory_order_relaxed); }
 
 }  // namespace detail
 
@@ -188,6 +242,35 @@ Bracket scan_geometric(F&& f, double start, double f_start, double first, double
   }
   b.status = Status::no_bracket;
   b.lo = start, b.f_lo = f_start, b.hi = x_prev, b.f_hi = f_prev;
+  return b;
+}
+
+template <class F>
+Bracket scan_linear(F&& f, double first, double last, const ScanOptions& o) {
+  detail::require(o.points >= 1, "ScanOptions::points must be at least 1");
+  detail::check_interval(first, last);
+  Bracket b;
+  double x_prev = first, f_prev = 0.0, f_first = 0.0;
+  for (int i = 0; i <= o.points; ++i) {
+    const double x = i == 0 ? first : first + (last - first) * (static_cast<double>(i) / o.points);
+    const double fx = f(x);
+    ++b.evaluations;
+    if (i == 0) f_first = fx;
+    if (std::isnan(fx)) {
+      b.status = Status::not_finite;
+      b.lo = x_prev, b.f_lo = f_prev, b.hi = x, b.f_hi = fx;
+      return b;
+    }
+    if (i > 0 && detail::positive(fx) != detail::positive(f_prev)) {
+      b.status = Status::converged;
+      b.lo = x_prev, b.f_lo = f_prev, b.hi = x, b.f_hi = fx;
+      return b;
+    }
+    x_prev = x;
+    f_prev = fx;
+  }
+  b.status = Status::no_bracket;
+  b.lo = first, b.f_lo = f_first, b.hi = x_prev, b.f_hi = f_prev;
   return b;
 }
 
@@ -237,6 +320,10 @@ void bisect_loop(S&& side, Root& r, const BisectionOptions& o) {
       break;
     }
     if (k == o.max_iterations) break;
+    if (cancelled(o.cancel)) {
+      r.status = Status::cancelled;
+      break;
+    }
     ++r.iterations;
     const int s = side(m);
     if (s < 0) {
@@ -321,6 +408,106 @@ Root illinois(F&& f, double a, double fa, double b, double fb, const IllinoisOpt
     if (detail::within(o.x, std::min(a, b), std::max(a, b))) return finish(Status::converged, c);
   }
   return finish(Status::cap_reached, c);
+}
+
+namespace detail {
+
+// The state of Dekker's scheme: the bracket, the two latest evaluations, and which end the
+// last point replaced (0: none since the secant restarted, +1 hi, -1 lo).
+struct DekkerState {
+  double lo, hi, f_lo, f_hi;
+  double x_last, f_last, x_before, f_before;
+  int side = 0;
+  bool up;  // hi's sign class
+  void restart() { x_last = hi, f_last = f_hi, x_before = lo, f_before = f_lo, side = 0; }
+  double next() const {
+    double m = x_last - f_last * (x_last - x_before) / (f_last - f_before);  // secant
+    if (!(m > lo && m < hi)) m = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);   // regula falsi
+    if (!(m > lo && m < hi)) m = 0.5 * (lo + hi);
+    return m;
+  }
+  // Takes f(m) = g into the bracket; returns the next secant correction.
+  double take(double m, double g) {
+    auto scale = [](double g_new, double g_old) {
+      const double s = 1.0 - g_new / g_old;
+      return s > 0 && std::isfinite(s) ? s : 0.5;
+    };
+    if (positive(g) == up) {
+      if (side == 1) f_lo *= scale(g, f_hi);
+      hi = m, f_hi = g, side = 1;
+    } else {
+      if (side == -1) f_hi *= scale(g, f_lo);
+      lo = m, f_lo = g, side = -1;
+    }
+    x_before = x_last, f_before = f_last;
+    x_last = m, f_last = g;
+    return f_last * (x_last - x_before) / (f_last - f_before);
+  }
+};
+
+}  // namespace detail
+
+template <class F>
+Root anderson_bjorck(F&& f, double a, double fa, double b, double fb, const AndersonBjorckOptions& o) {
+  detail::check_interval(a, b);
+  detail::check_tolerance(o.x);
+  detail::require(o.max_iterations >= 1, "AndersonBjorckOptions::max_iterations must be at least 1");
+  Root r;
+  r.x = b;
+  detail::DekkerState d{a, b, fa, fb, b, fb, a, fa, 0, detail::positive(fb)};
+  auto finish = [&](Status s) {
+    r.status = s;
+    r.lo = d.lo, r.hi = d.hi, r.f_lo = d.f_lo, r.f_hi = d.f_hi;
+    return r;
+  };
+  if (std::isnan(fa) || std::isnan(fb)) return finish(Status::not_finite);
+  if (detail::positive(fa) == d.up) return finish(Status::no_bracket);
+  const Tolerance& t = o.x;
+  for (int it = 0; it < o.max_iterations; ++it) {
+    if (detail::within(t, d.lo, d.hi)) return finish(Status::converged);
+    const double m = d.next();
+    const double g = f(m);
+    ++r.iterations;
+    r.x = m;
+    if (std::isnan(g)) {
+      if (!o.nan_past_root) return finish(Status::not_finite);
+      d.hi = m, d.f_hi = d.up ? 1.0 : -1.0;
+      d.restart();
+      continue;
+    }
+    const bool through_finite = std::isfinite(g) && std::isfinite(d.f_last);
+    const double correction = d.take(m, g);
+    if (g == 0 || (through_finite && std::fabs(correction) <= t.abs + t.rel * std::max(t.scale, std::fabs(m))))
+      return finish(Status::converged);
+  }
+  return finish(detail::within(t, d.lo, d.hi) ? Status::converged : Status::cap_reached);
+}
+
+template <class FdF>
+Root newton_bounded(FdF&& fdf, double x0, double lo, double hi, const NewtonOptions& o) {
+  detail::check_interval(lo, hi);
+  detail::check_tolerance(o.step);
+  detail::require(o.max_iterations >= 1, "NewtonOptions::max_iterations must be at least 1");
+  detail::require(x0 >= lo && x0 <= hi, "Newton's start must lie inside its bounds");
+  Root r;
+  r.lo = lo, r.hi = hi;
+  r.x = x0;
+  r.status = Status::cap_reached;
+  for (int it = 0; it < o.max_iterations; ++it) {
+    const auto [y, dy] = fdf(r.x);
+    ++r.iterations;
+    if (!(std::isfinite(dy) && dy != 0.0) || !std::isfinite(y)) {
+      r.status = Status::not_finite;
+      break;
+    }
+    const double step = -y / dy;
+    r.x = std::clamp(r.x + step, lo, hi);
+    if (std::fabs(step) <= o.step.abs + o.step.rel * std::max(o.step.scale, std::fabs(r.x))) {
+      r.status = Status::converged;
+      break;
+    }
+  }
+  return r;
 }
 
 namespace detail {

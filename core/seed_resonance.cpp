@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/linear_trim.hpp"
+#include "core/roots.hpp"
 
 namespace rollres::core {
 
@@ -23,6 +24,7 @@ const char* to_string(SeedStatus s) {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr int kRefineIterations = 100;  // the crossing's refinement (its tolerance: SeedOptions::tolerance)
 
 // p1 and p2 (magnitudes) and the pieces of K at one alpha_T.
 struct Step {
@@ -234,57 +236,26 @@ bool step_upward(SeedProblem& sp, const SeedOptions& o, double alpha_lin, double
   return true;
 }
 
-// Refine the crossing of g = p1 - p2 inside [lo, hi] (Dekker's scheme): a secant step
-// through the last two evaluations when it falls inside the bracket, else regula falsi
-// with the Anderson-Bjorck modification (when the new point falls on the same side
-// twice, the far end's g is scaled by 1 - g_new / g_old, or halved if that is not
-// positive); bisection where g is unbounded. Done when the bracket is within the
-// tolerance, or when the next secant correction is (the iterates converge superlinearly,
-// mostly from one side: the bracket would close only evaluations later). Returns alpha_p
-// and its step in s_m.
+// Refine the crossing of g = p1 - p2 inside [lo, hi] by Dekker's scheme with the
+// Anderson-Bjorck modification (roots::anderson_bjorck), to SeedOptions::tolerance relative.
+// Where g is undefined (the restoring moment vanished inside the bracket) the root lies below:
+// that point becomes the upper end. Returns alpha_p and its step in s_m; NaN when the bracket
+// holds no change of sign (the downward steps never reached p1 < p2).
 double refine_crossing(SeedProblem& sp, const SeedOptions& o, double kappa, SeedBracket b, Step& s_m) {
-  double lo = b.lo, hi = b.hi;
-  double g_lo = g_of(b.s_lo, kappa), g_hi = g_of(b.s_hi, kappa);
-  double x_last = hi, g_last = g_hi, x_before = lo, g_before = g_lo;  // the two latest evaluations
-  int side = 0;
   s_m = b.s_hi;
-  double m = hi;
-  for (int it = 0; it < 100 && (hi - lo) > o.tolerance * hi; ++it) {
-    m = x_last - g_last * (x_last - x_before) / (g_last - g_before);  // secant
-    if (!(m > lo && m < hi)) m = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);  // regula falsi
-    if (!(m > lo && m < hi)) m = 0.5 * (lo + hi);
-    s_m = sp.at(m);
-    double g = g_of(s_m, kappa);
-    if (std::isnan(g)) {  // the restoring moment vanished inside the bracket: keep below it
-      hi = m;
-      g_hi = 1.0;
-      side = 0;
-      x_last = hi, g_last = g_hi, x_before = lo, g_before = g_lo;
-      continue;
-    }
-    auto scale = [](double g_new, double g_old) {
-      const double f = 1.0 - g_new / g_old;
-      return f > 0 && std::isfinite(f) ? f : 0.5;
-    };
-    if (g > 0) {
-      if (side == 1) g_lo *= scale(g, g_hi);
-      hi = m;
-      g_hi = g;
-      side = 1;
-    } else {
-      if (side == -1) g_hi *= scale(g, g_lo);
-      lo = m;
-      g_lo = g;
-      side = -1;
-    }
-    x_before = x_last, g_before = g_last;
-    x_last = m, g_last = g;
-    // The next secant correction estimates the error of m (superlinear convergence).
-    const double correction = g_last * (x_last - x_before) / (g_last - g_before);
-    if (g == 0 || std::fabs(correction) <= o.tolerance * m) break;
-  }
+  auto g = [&](double alpha) {
+    s_m = sp.at(alpha);
+    return g_of(s_m, kappa);
+  };
+  roots::AndersonBjorckOptions ab;
+  ab.x = {0.0, o.tolerance};
+  ab.max_iterations = kRefineIterations;
+  ab.nan_past_root = true;
+  const roots::Root r = roots::anderson_bjorck(g, b.lo, g_of(b.s_lo, kappa), b.hi, g_of(b.s_hi, kappa), ab);
+  if (r.status == roots::Status::no_bracket) return kNaN;
+  double m = r.x;
   if (!std::isfinite(s_m.s1) || !std::isfinite(s_m.s2)) {
-    m = hi;
+    m = r.hi;
     s_m = sp.at(m);
   }
   return m;
@@ -333,6 +304,8 @@ SeedResonance seed_resonance(const LoadModel& loads, const FlightCondition& fc, 
   if (!step_upward(sp, o, alpha_lin, kappa, alpha_hint, hint_spread, bracket, out)) return out;
   Step s_m;
   const double m = refine_crossing(sp, o, kappa, bracket, s_m);
+  if (std::isnan(m))
+    return failed(SeedStatus::no_intersection, "p1 exceeded p2 at every alpha_T stepped down to", sp);
   out.status = SeedStatus::ok;
   out.message = "p1 met p2 (the seed's point B)";
   out.alpha_p = m;

@@ -2,11 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace rollres::core::roots {
@@ -111,6 +113,50 @@ TEST(RootsBisect, MisuseThrows) {
   EXPECT_THROW(bisect(f, -1.0, -1.0, 1.0, 1.0, o), std::invalid_argument);
 }
 
+TEST(RootsBisect, TheScaleFloorsTheRelativeTolerance) {
+  // Root at 1e-3: rel 1e-6 against max(1, |x|) is 1e-6 absolute here, where rel alone would
+  // shrink the bracket to ~1e-9.
+  const auto f = [](double x) { return x - 1e-3; };
+  BisectionOptions o;
+  o.x = {0.0, 1e-6, 1.0};
+  const Root r = bisect(f, -1.0, f(-1.0), 1.0, f(1.0), o);
+  EXPECT_EQ(r.status, Status::converged);
+  EXPECT_LE(r.hi - r.lo, 1e-6);
+  EXPECT_GT(r.hi - r.lo, 0.5e-6);
+  EXPECT_EQ(r.iterations, 21);  // 2 / 2^21 < 1e-6 < 2 / 2^20
+  EXPECT_NEAR(r.x, 1e-3, 1e-6);
+  // Far from zero |x| rules: at 1000 the same rel gives a bracket within 1e-3.
+  const auto g = [](double x) { return x - 1000.5; };
+  const Root big = bisect(g, 0.0, g(0.0), 2048.0, g(2048.0), o);
+  EXPECT_LE(big.hi - big.lo, 1e-6 * big.hi);
+  EXPECT_GT(big.hi - big.lo, 0.5e-6 * big.hi);
+  EXPECT_NEAR(big.x, 1000.5, 1e-3);
+  o.x.scale = -1.0;
+  EXPECT_THROW(bisect(f, -1.0, f(-1.0), 1.0, f(1.0), o), std::invalid_argument);
+}
+
+TEST(RootsBisect, StopsBeforeTheNextEvaluationWhenCancelled) {
+  std::atomic<bool> cancel{false};
+  int calls = 0;
+  const auto f = [&](double x) {
+    if (++calls == 5) cancel = true;
+    return x * x - 2.0;
+  };
+  BisectionOptions o;
+  o.cancel = &cancel;
+  const Root r = bisect(f, 0.0, -2.0, 2.0, 2.0, o);
+  EXPECT_EQ(r.status, Status::cancelled);
+  EXPECT_EQ(r.iterations, 5);
+  EXPECT_EQ(calls, 5);
+  EXPECT_DOUBLE_EQ(r.hi - r.lo, 2.0 / 32);  // the bracket of the five halvings made
+  EXPECT_LT(r.lo, std::sqrt(2.0));
+  EXPECT_GT(r.hi, std::sqrt(2.0));
+  // Set before the search: no evaluation.
+  const Root none = bisect_boundary([](double x) { return x > 1.0; }, 0.0, false, 2.0, true, o);
+  EXPECT_EQ(none.status, Status::cancelled);
+  EXPECT_EQ(none.iterations, 0);
+}
+
 TEST(RootsBisectBoundary, FindsAPredicatesEdge) {
   // The smallest integer-valued floor(x) >= 3 starts at x = 3: a boundary, not a root.
   const auto pred = [](double x) { return std::floor(x) >= 3.0; };
@@ -212,6 +258,174 @@ TEST(RootsScan, FindsTheFirstChangeOnAGeometricGrid) {
   EXPECT_THROW(scan_geometric(f, 0.0, 1.0, 1e-6, 1.0, o), std::invalid_argument);
 }
 
+TEST(RootsScan, FindsTheFirstChangeOnAUniformGrid) {
+  // sin x on [0.05, 9.95] every 0.1: roots at pi, 2 pi, 3 pi; the scan brackets pi.
+  const auto f = [](double x) { return std::sin(x); };
+  ScanOptions o;
+  o.points = 99;
+  const Bracket b = scan_linear(f, 0.05, 9.95, o);
+  EXPECT_EQ(b.status, Status::converged);
+  EXPECT_LT(b.lo, kPi);
+  EXPECT_GT(b.hi, kPi);
+  EXPECT_NEAR(b.lo, 3.05, 1e-14);  // neighbours on the grid 0.05 + 0.1 i
+  EXPECT_NEAR(b.hi, 3.15, 1e-14);
+  EXPECT_EQ(b.evaluations, 32);
+  EXPECT_EQ(b.f_lo, f(b.lo));
+  EXPECT_EQ(b.f_hi, f(b.hi));
+  // A step: the jump at 0.42 is bracketed by the grid points around it.
+  const Bracket j = scan_linear([](double x) { return x < 0.42 ? -1.0 : 1.0; }, 0.0, 1.0, {10});
+  EXPECT_EQ(j.status, Status::converged);
+  EXPECT_NEAR(j.lo, 0.4, 1e-15);
+  EXPECT_NEAR(j.hi, 0.5, 1e-15);
+  // Flat at zero up to 0.6, then positive: zero counts with the negatives, the change is at the flat part's end.
+  const Bracket flat = scan_linear([](double x) { return x <= 0.6 ? 0.0 : x - 0.6; }, 0.0, 1.0, {10});
+  EXPECT_EQ(flat.status, Status::converged);
+  EXPECT_NEAR(flat.lo, 0.6, 1e-15);
+  EXPECT_NEAR(flat.hi, 0.7, 1e-15);
+  const Bracket none = scan_linear([](double x) { return x + 1.0; }, 0.0, 1.0, {10});
+  EXPECT_EQ(none.status, Status::no_bracket);
+  EXPECT_EQ(none.evaluations, 11);
+  EXPECT_EQ(none.lo, 0.0);
+  EXPECT_EQ(none.hi, 1.0);
+  EXPECT_EQ(scan_linear([](double x) { return x > 0.3 ? kNaN : -1.0; }, 0.0, 1.0, {10}).status, Status::not_finite);
+  EXPECT_THROW(scan_linear(f, 1.0, 0.0), std::invalid_argument);
+  o.points = 0;
+  EXPECT_THROW(scan_linear(f, 0.0, 1.0, o), std::invalid_argument);
+}
+
+TEST(RootsAndersonBjorck, FindsEveryKnownRoot) {
+  for (const Problem& p : problems()) {
+    if (p.name == "exp") continue;  // its limit: RootsAndersonBjorck.AFarFromLinearFunctionCanExhaustTheCap
+    SCOPED_TRACE(p.name);
+    const Root r = anderson_bjorck(p.f, p.a, p.f(p.a), p.b, p.f(p.b), {{1e-12, 1e-12}, 200});
+    EXPECT_EQ(r.status, Status::converged);
+    if (p.name == "flat_zero") {
+      EXPECT_EQ(p.f(r.x), 0.0);  // an exact zero stops it: any point of the flat part
+      EXPECT_GE(r.x, 1.0);
+      EXPECT_LE(r.x, 2.0);
+    } else {
+      EXPECT_NEAR(r.x, p.root, 1e-9 * std::max(1.0, std::fabs(p.root)));
+    }
+    EXPECT_LE(r.lo, r.x);
+    EXPECT_GE(r.hi, r.x);
+  }
+}
+
+TEST(RootsAndersonBjorck, BeatsBisectionOnSmoothFunctions) {
+  for (const Problem& p : problems()) {
+    if (!p.continuous || p.name == "flat_zero" || p.name == "exp") continue;
+    SCOPED_TRACE(p.name);
+    const Tolerance t{0.0, 1e-12};
+    const Root ab = anderson_bjorck(p.f, p.a, p.f(p.a), p.b, p.f(p.b), {t, 100});
+    const Root bi = bisect(p.f, p.a, p.f(p.a), p.b, p.f(p.b), {t, 2100});
+    EXPECT_EQ(ab.status, Status::converged);
+    EXPECT_NEAR(ab.x, p.root, 1e-10 * std::max(1.0, std::fabs(p.root)));
+    EXPECT_LT(ab.iterations, bi.iterations / 2);
+  }
+}
+
+TEST(RootsAndersonBjorck, AFarFromLinearFunctionCanExhaustTheCap) {
+  // exp(x) - 1e6 on [0, 30]: the secant through two points near 0 lands by 30, and back; the
+  // documented limit (illinois() and bisect() find this root).
+  const auto f = [](double x) { return std::exp(x) - 1e6; };
+  const Root r = anderson_bjorck(f, 0.0, f(0.0), 30.0, f(30.0), {{1e-12, 1e-12}, 100});
+  EXPECT_EQ(r.status, Status::cap_reached);
+  EXPECT_LT(r.lo, std::log(1e6));
+  EXPECT_GT(r.hi, std::log(1e6));
+  EXPECT_EQ(illinois(f, 0.0, f(0.0), 30.0, f(30.0)).status, Status::converged);
+}
+
+TEST(RootsAndersonBjorck, AnInfiniteValueIsNoConvergence) {
+  // -inf below 0.3 (unbounded), x - 0.7 above: the correction through -inf is zero, which
+  // must not stop the search at the next point.
+  const auto f = [](double x) { return x < 0.3 ? -std::numeric_limits<double>::infinity() : x - 0.7; };
+  const Root r = anderson_bjorck(f, 0.0, f(0.0), 1.0, f(1.0), {{0.0, 1e-12}, 100});
+  EXPECT_EQ(r.status, Status::converged);
+  EXPECT_NEAR(r.x, 0.7, 1e-11);
+}
+
+TEST(RootsAndersonBjorck, NaNPastTheRootShrinksTheBracketFromAbove) {
+  // f = x^3 - 1 up to 1.5, undefined above: the root 1 is found from a bracket reaching 4.
+  const auto f = [](double x) { return x > 1.5 ? kNaN : x * x * x - 1.0; };
+  AndersonBjorckOptions o;
+  o.nan_past_root = true;
+  const Root r = anderson_bjorck(f, 0.0, -1.0, 4.0, 1.0, o);
+  EXPECT_EQ(r.status, Status::converged);
+  EXPECT_NEAR(r.x, 1.0, 1e-11);
+  EXPECT_LE(r.hi, 2.0);  // the NaN at 2 (the first regula falsi point) became the upper end
+  EXPECT_TRUE(std::isfinite(r.f_hi));
+  // Without it a NaN stops the search.
+  o.nan_past_root = false;
+  EXPECT_EQ(anderson_bjorck(f, 0.0, -1.0, 4.0, 1.0, o).status, Status::not_finite);
+  // A decreasing f (hi not positive): the NaN end takes hi's class, -1.
+  const auto d = [](double x) { return x > 1.5 ? kNaN : 1.0 - x * x * x; };
+  o.nan_past_root = true;
+  const Root rd = anderson_bjorck(d, 0.0, 1.0, 4.0, -1.0, o);
+  EXPECT_EQ(rd.status, Status::converged);
+  EXPECT_NEAR(rd.x, 1.0, 1e-11);
+}
+
+TEST(RootsAndersonBjorck, OutcomesAndMisuse) {
+  const auto f = [](double x) { return x * x + 1.0; };
+  EXPECT_EQ(anderson_bjorck(f, -1.0, 2.0, 1.0, 2.0).status, Status::no_bracket);
+  EXPECT_EQ(anderson_bjorck(f, -1.0, kNaN, 1.0, 2.0).status, Status::not_finite);
+  const auto g = [](double x) { return x * x * x - 2.0; };
+  const Root c = anderson_bjorck(g, 0.0, -2.0, 2.0, 6.0, {{0.0, 0.0}, 3});
+  EXPECT_EQ(c.status, Status::cap_reached);
+  EXPECT_EQ(c.iterations, 3);
+  // Already within the tolerance: no evaluation, x is b.
+  const Root w = anderson_bjorck(g, 1.25, g(1.25), 1.26, g(1.26), {{0.1, 0.0}, 10});
+  EXPECT_EQ(w.status, Status::converged);
+  EXPECT_EQ(w.iterations, 0);
+  EXPECT_EQ(w.x, 1.26);
+  EXPECT_THROW(anderson_bjorck(g, 1.0, -1.0, 0.0, -2.0), std::invalid_argument);
+  EXPECT_THROW(anderson_bjorck(g, 0.0, -2.0, 2.0, 6.0, {{0.0, 0.0}, 0}), std::invalid_argument);
+}
+
+TEST(RootsNewton, ConvergesQuadraticallyInsideItsBounds) {
+  const auto sq = [](double x) { return std::pair{x * x - 2.0, 2.0 * x}; };
+  const Root r = newton_bounded(sq, 1.0, 0.0, 2.0);
+  EXPECT_EQ(r.status, Status::converged);
+  EXPECT_NEAR(r.x, std::sqrt(2.0), 1e-15);
+  EXPECT_LE(r.iterations, 7);
+  // The maximum of sin on [1, 2] as the zero of its slope; the curvature must be negative.
+  const auto slope = [](double x) {
+    const double c = -std::sin(x);
+    return std::pair{std::cos(x), c < 0 ? c : kNaN};
+  };
+  const Root m = newton_bounded(slope, 1.1, 1.0, 2.0);
+  EXPECT_EQ(m.status, Status::converged);
+  EXPECT_NEAR(m.x, kPi / 2, 1e-14);
+  // From a minimum's side (curvature positive) it stops where it starts.
+  const Root at_min = newton_bounded(slope, 4.5, 4.0, 5.0);
+  EXPECT_EQ(at_min.status, Status::not_finite);
+  EXPECT_EQ(at_min.x, 4.5);
+  EXPECT_EQ(at_min.iterations, 1);
+}
+
+TEST(RootsNewton, TheBoundsHoldWhereNewtonWouldDiverge) {
+  // atan from 1.5 diverges unbounded (|x0| > 1.39); clamped to [-10, 10] it never leaves them.
+  std::vector<double> seen;
+  const auto f = [&](double x) {
+    seen.push_back(x);
+    return std::pair{std::atan(x), 1.0 / (1.0 + x * x)};
+  };
+  const Root r = newton_bounded(f, 1.5, -10.0, 10.0, {{1e-13, 0.0}, 20});
+  EXPECT_EQ(r.status, Status::cap_reached);
+  EXPECT_EQ(r.iterations, 20);
+  for (double x : seen) {
+    EXPECT_GE(x, -10.0);
+    EXPECT_LE(x, 10.0);
+  }
+  // A flat function (zero derivative) and a jump (infinite derivative) stop it.
+  EXPECT_EQ(newton_bounded([](double) { return std::pair{1.0, 0.0}; }, 0.5, 0.0, 1.0).status, Status::not_finite);
+  const auto jump = [](double x) {
+    return std::pair{x < 0.3 ? -1.0 : 1.0, std::numeric_limits<double>::infinity()};
+  };
+  EXPECT_EQ(newton_bounded(jump, 0.5, 0.0, 1.0).status, Status::not_finite);
+  EXPECT_THROW(newton_bounded(f, 2.0, 0.0, 1.0), std::invalid_argument);  // the start outside its bounds
+}
+
 TEST(RootsGrowth, StepsOutGeometrically) {
   const auto f = [](double x) { return x - 100.0; };
   // 0 + 1, 3, 7, 15, 31, 63, 127: steps 1, 2, 4, ...
@@ -287,6 +501,7 @@ TEST(RootsStatus, Names) {
   EXPECT_STREQ(to_string(Status::no_bracket), "no_bracket");
   EXPECT_STREQ(to_string(Status::cap_reached), "cap_reached");
   EXPECT_STREQ(to_string(Status::not_finite), "not_finite");
+  EXPECT_STREQ(to_string(Status::cancelled), "cancelled");
 }
 
 }  // namespace
