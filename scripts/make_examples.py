@@ -285,11 +285,18 @@ def aerobee150_case(span_in, mach_sep=0.6, asym=None):
     return case, x_cg_40
 
 
-# Synthesized asymmetries of the Aerobee 150 example: a thrust misalignment large enough that an
-# offset can hold resonance under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4), and the c.g.
-# offset that gives the rigid run the seed's capture (both calibrated in aerobee150()).
-A150_ASYMMETRIES = {"cg_offset_m": 0.008, "cg_offset_angle_deg": 90.0, "c_m0": 0.0005, "c_m0_angle_deg": 0.0,
-                    "thrust_misalignment_deg": 0.25, "thrust_misalignment_angle_deg": 90.0,
+# Synthesized asymmetries of the Aerobee 150 example, calibrated to seed section 2.4 (for the rigid
+# run, lock-in around 40 s and breakout near 43 s): a thrust misalignment large enough that an offset
+# can hold resonance under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4) and that a passage from rest
+# is captured, and the c.g. offset at which the capture lasts longest with a clean breakout (upward,
+# to p_ss). Found by motion runs from launch (notes in aerobee150()): at 0.25 deg no offset of 4-32 mm
+# at any orientation stays in the +-5% band longer than 1.6 s; at 0.30 deg the band's exit rises with
+# the offset to 42.0-42.3 s at 9-12 mm and orientations 95-125 deg, and stays there (the offset at
+# 108 deg, inside that plateau); at 0.325 deg and more, offsets above 7 mm drag the spin down below
+# p_res (no breakout, the alpha limit later); near 90 deg, 9-10 mm do the same.
+A150_CAPTURE_WINDOW_S = ((39.0, 41.0), (42.0, 44.0))  # the seed's ~40 s and ~43 s, +-1 s
+A150_ASYMMETRIES = {"cg_offset_m": 0.010, "cg_offset_angle_deg": 108.0, "c_m0": 0.0005, "c_m0_angle_deg": 0.0,
+                    "thrust_misalignment_deg": 0.30, "thrust_misalignment_angle_deg": 90.0,
                     "nozzle_offset_m": 0.0, "nozzle_offset_angle_deg": 0.0}
 
 
@@ -305,14 +312,16 @@ def aerobee150():
     t_cross, alt_cross = crossing(case)
     # Induced roll in the seed's form (synthesized, scaled by 1/10 as the seed scaled flight 4.81's).
     case["vehicle"]["nonlinear"] = induced_tables(A150_ALPHA_STAR_DEG, A150_C_LI_PEAK, 0.05, -0.1)
-    # The example's offset at the worst orientation where the tolerance is set (docs/physics.md §4).
     cg = service("cg-tolerance", case)
-    worst = cg["tolerance"]["cg_orientation_deg"] if cg["tolerance"] else 90.0
-    case["asymmetries"]["cg_offset_angle_deg"] = round(worst, 1)
+    worst = cg["tolerance"]["cg_orientation_deg"] if cg["tolerance"] else float("nan")
     motion = service("motion", dict(case, options={"output_interval_s": 0.5}))["summary"]
     band = motion["near_resonance_intervals"][0] if motion["near_resonance_intervals"] else None
-    capture = ("the rigid run enters the +-5%% band at %.1f s and breaks out at %.1f s (%s)"
-               % (band["enter_s"], band["exit_s"], motion["verdict"])) if band else "no capture in the rigid run"
+    (enter_lo, enter_hi), (exit_lo, exit_hi) = A150_CAPTURE_WINDOW_S
+    if not band or not enter_lo <= band["enter_s"] <= enter_hi or not exit_lo <= band["exit_s"] <= exit_hi \
+            or motion["verdict"] != "passes_through":
+        raise SystemExit("aerobee150: the rigid run no longer reproduces seed 2.4's capture: %s" % json.dumps(motion)[:600])
+    capture = ("the rigid run from launch enters the +-5%% band at %.1f s and breaks out at %.1f s, upward to p_ss (%s)"
+               % (band["enter_s"], band["exit_s"], motion["verdict"]))
     case["vehicle"]["source"] = {
         "reference_diameter_m": "15 in: docs/physics.md §10 (Aerobee 150/150A, secondary sources, representative)",
         "length": "about 303 in (docs/physics.md §10); the sustainer and payload, the booster adds a synthesized 80 in aft",
@@ -329,12 +338,14 @@ def aerobee150():
         "structure": "12 joints (seed, flight 4.81, docs/physics.md §10). Synthesized: joint stations 30, 60, 90, 115, 140, 165, 190, 215, 240, 262, 280, 295 in; one point mass block per bay holding the bay's share of the component masses at 40 s (sustainer 72% burnt; fins lumped over 264-303 in); airframe EI = E pi R^3 t with E = 70 GPa and a 0.05 in wall, GJ = EI/1.3; joint stiffness EI / 1 m; slop 0.005 deg",
     }
     case["asymmetries"]["source"] = (
-        "synthesized (not from flight 4.81). Thrust misalignment 0.25 deg at 90 deg: large enough that an offset can "
-        "hold resonance under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4), so that the example has a real "
-        "tolerance. Calibrated to seed section 2.4, for the rigid run lock-in around 40 s and breakout near 43 s: "
-        "the c.g. offset of 8 mm, about ten times the tolerance, at the worst orientation where it is set (%.1f deg): "
-        "%s; a longer rigid capture was not found with a clean passage (the seed's 3 s). C_m0 0.0005 "
-        "(representative)" % (worst, capture))
+        "synthesized (not from flight 4.81). Calibrated to seed section 2.4, for the rigid run lock-in around 40 s and "
+        "breakout near 43 s: thrust misalignment 0.30 deg at 90 deg, large enough that an offset can hold resonance "
+        "under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4) and that the passage from rest is captured (at 0.25 deg "
+        "no offset of 4-32 mm at any orientation stays in the +-5%% band longer than 1.6 s); the c.g. offset of 10 mm "
+        "at 108 deg, inside the plateau where the capture lasts longest with a clean breakout (9-12 mm at 95-125 deg "
+        "give the same exit within 0.3 s; from 0.325 deg, offsets above 7 mm drag the spin below p_res instead; the "
+        "tolerance's own worst orientation is %.1f deg, for another member of the trim-plane family): "
+        "%s. C_m0 0.0005 (representative)" % (worst, capture))
     case["trajectory"]["source"] = {
         "boost": "about 18,000 lbf for 2.5 s (docs/physics.md §10). Synthesized: booster 540 lb loaded, 315 lb burnt out (Isp 200 s gives the 225 lb of propellant from the 45,000 lbf s impulse), 80 in long aft of the sustainer, four fins; separation at burnout",
         "sustainer": "about 4,100 lbf for about 52 s, Isp about 198 s, propellant about 1,074 lb, dry mass about 278 lb (docs/physics.md §10). Ignition at boost burnout: docs/physics.md §10 says a boost of about 2.5 s, then a sustainer",
@@ -456,8 +467,9 @@ def aerobee350():
 def main():
     for name, build in (("aerobee150", aerobee150), ("aerobee350", aerobee350)):
         path = os.path.join(ROOT, "examples", name + ".json")
+        case = build()  # before opening: a failed calibration leaves the file as it was
         with open(path, "w") as f:
-            json.dump(build(), f, indent=2)
+            json.dump(case, f, indent=2)
             f.write("\n")
         print("wrote", path)
 

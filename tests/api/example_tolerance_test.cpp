@@ -8,7 +8,9 @@
 //   trajectory; with the flight frozen at a sample of the run, released from the steady
 //   resonant state, 10% above the steady requirement locks in and 10% below breaks out;
 // - Aerobee 350 (no offset holds): no offset locks in, over a sweep of offsets around the most
-//   retarding one, along the trajectory and in the frozen flight of the closest approach.
+//   retarding one, along the trajectory and in the frozen flight of the closest approach;
+// - Aerobee 150's rigid run from launch reproduces the seed's capture near 40 s and breakout
+//   near 43 s.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -233,6 +235,34 @@ TEST(ExampleTolerance, Aerobee150InsideTheTolerancePassesThroughAndFrozenFlightL
     const json below = release(frozen, 0.9 * q.dcg_m, q.cg_orientation_deg);
     EXPECT_EQ(below.at("verdict"), "passes_through") << below.dump();
   }
+}
+
+// Aerobee 150, the seed's rigid run (seed 2.4, docs/physics.md §10: lock-in after about 40 s,
+// a rigid simulation breaks out near 43 s). The bundled example as it is, from its normal start
+// (launch, at rest in roll): the first stay in the +-5% band that lasts more than a second
+// begins within 1 s of 40 s and ends within 1 s of 43 s, the spin then leaves upward (p/p_res
+// above 1.05 one second later, towards p_ss, not dragged below p_res), and the run passes
+// through. Measured: 39.5 s to 42.2 s (scripts/make_examples.py, where the asymmetries that give
+// it are calibrated).
+TEST(ExampleTolerance, Aerobee150RigidRunLocksInNear40sAndBreaksOutNear43s) {
+  json ex = json::parse(example("aerobee150"));
+  ex["options"]["output_interval_s"] = 0.25;
+  const json m = run_json("motion", ex, 200);
+  ASSERT_EQ(m.at("status"), "completed") << m.at("message");
+  const json& s = m.at("summary");
+  EXPECT_EQ(s.at("verdict"), "passes_through") << s.dump();
+  const json* lock = nullptr;
+  for (const json& iv : s.at("near_resonance_intervals"))
+    if (iv.at("exit_s").get<double>() - iv.at("enter_s").get<double>() > 1.0) {
+      lock = &iv;
+      break;
+    }
+  ASSERT_NE(lock, nullptr) << s.dump();
+  const double enter = lock->at("enter_s"), exit = lock->at("exit_s");
+  EXPECT_NEAR(enter, 40.0, 1.0);
+  EXPECT_NEAR(exit, 43.0, 1.0);
+  const json& series = m.at("series");
+  EXPECT_GT(interp(series.at("time_s"), series.at("p_over_p_res"), exit + 1.0), 1.05) << "breakout at " << exit << " s";
 }
 
 // Aerobee 350 (no_offset_holds_anywhere): offsets of 0.5 to 4 x the most retarding one,
