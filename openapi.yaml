@@ -1174,15 +1174,15 @@ components:
             mass, propulsion: filled by the service from trajectory.generate.stages
             structure: "12 joints (seed, flight 4.81, docs/physics.md §10). Synthesized: joint stations 30, 60, 90, 115, 140, 165, 190, 215, 240, 262, 280, 295 in; one point mass block per bay holding the bay's share of the component masses at 40 s (sustainer 72% burnt; fins lumped over 264-303 in); airframe EI = E pi R^3 t with E = 70 GPa and a 0.05 in wall, GJ = EI/1.3; joint stiffness EI / 1 m; slop 0.005 deg"
         asymmetries:
-          cg_offset_m: 0.008
-          cg_offset_angle_deg: 107.9
+          cg_offset_m: 0.01
+          cg_offset_angle_deg: 108.0
           c_m0: 0.0005
           c_m0_angle_deg: 0
-          thrust_misalignment_deg: 0.25
+          thrust_misalignment_deg: 0.3
           thrust_misalignment_angle_deg: 90
           nozzle_offset_m: 0
           nozzle_offset_angle_deg: 0
-          source: "synthesized (not from flight 4.81). Thrust misalignment 0.25 deg at 90 deg: large enough that an offset can hold resonance under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4), so that the example has a real tolerance. Calibrated to seed section 2.4, for the rigid run lock-in around 40 s and breakout near 43 s: the c.g. offset of 8 mm, about ten times the tolerance, at the worst orientation where it is set (107.9 deg): the rigid run enters the +-5% band at 39.0 s and breaks out at 40.6 s (passes_through); a longer rigid capture was not found with a clean passage (the seed's 3 s). C_m0 0.0005 (representative)"
+          source: "synthesized (not from flight 4.81). Calibrated to seed section 2.4, for the rigid run lock-in around 40 s and breakout near 43 s: thrust misalignment 0.30 deg at 90 deg, large enough that an offset can hold resonance under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4) and that the passage from rest is captured (at 0.25 deg no offset of 4-32 mm at any orientation stays in the +-5% band longer than 1.6 s); the c.g. offset of 10 mm at 108 deg, inside the plateau where the capture lasts longest with a clean breakout (9-12 mm at 95-125 deg give the same exit within 0.3 s; from 0.325 deg, offsets above 7 mm drag the spin below p_res instead). The offset sits 18 deg from the worst orientation of the vehicle as flown (89.2-89.8 deg over the run) on purpose: there 10 mm drags the spin below p_res (then the alpha limit) and 8 mm breaks out at 41.6 s. The tolerance's own worst orientation is 161.2 deg, for another member of the trim-plane family: the rigid run from launch enters the +-5% band at 39.5 s and breaks out at 42.2 s, upward to p_ss (passes_through). C_m0 0.0005 (representative)"
         trajectory:
           generate:
             launch_elevation_deg: 87
@@ -2174,15 +2174,15 @@ components:
             mass, propulsion: filled by the service from trajectory.generate.stages
             structure: "12 joints (seed, flight 4.81, docs/physics.md §10). Synthesized: joint stations 30, 60, 90, 115, 140, 165, 190, 215, 240, 262, 280, 295 in; one point mass block per bay holding the bay's share of the component masses at 40 s (sustainer 72% burnt; fins lumped over 264-303 in); airframe EI = E pi R^3 t with E = 70 GPa and a 0.05 in wall, GJ = EI/1.3; joint stiffness EI / 1 m; slop 0.005 deg"
         asymmetries:
-          cg_offset_m: 0.008
-          cg_offset_angle_deg: 107.9
+          cg_offset_m: 0.01
+          cg_offset_angle_deg: 108.0
           c_m0: 0.0005
           c_m0_angle_deg: 0
-          thrust_misalignment_deg: 0.25
+          thrust_misalignment_deg: 0.3
           thrust_misalignment_angle_deg: 90
           nozzle_offset_m: 0
           nozzle_offset_angle_deg: 0
-          source: "synthesized (not from flight 4.81). Thrust misalignment 0.25 deg at 90 deg: large enough that an offset can hold resonance under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4), so that the example has a real tolerance. Calibrated to seed section 2.4, for the rigid run lock-in around 40 s and breakout near 43 s: the c.g. offset of 8 mm, about ten times the tolerance, at the worst orientation where it is set (107.9 deg): the rigid run enters the +-5% band at 39.0 s and breaks out at 40.6 s (passes_through); a longer rigid capture was not found with a clean passage (the seed's 3 s). C_m0 0.0005 (representative)"
+          source: "synthesized (not from flight 4.81). Calibrated to seed section 2.4, for the rigid run lock-in around 40 s and breakout near 43 s: thrust misalignment 0.30 deg at 90 deg, large enough that an offset can hold resonance under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4) and that the passage from rest is captured (at 0.25 deg no offset of 4-32 mm at any orientation stays in the +-5% band longer than 1.6 s); the c.g. offset of 10 mm at 108 deg, inside the plateau where the capture lasts longest with a clean breakout (9-12 mm at 95-125 deg give the same exit within 0.3 s; from 0.325 deg, offsets above 7 mm drag the spin below p_res instead). The offset sits 18 deg from the worst orientation of the vehicle as flown (89.2-89.8 deg over the run) on purpose: there 10 mm drags the spin below p_res (then the alpha limit) and 8 mm breaks out at 41.6 s. The tolerance's own worst orientation is 161.2 deg, for another member of the trim-plane family: the rigid run from launch enters the +-5% band at 39.5 s and breaks out at 42.2 s, upward to p_ss (passes_through). C_m0 0.0005 (representative)"
         trajectory:
           generate:
             launch_elevation_deg: 87
@@ -2505,15 +2505,15 @@ components:
             shear_modulus_pa: 26000000000
             torque_box: { root_width_m: 0.3, tip_width_m: 0.3, root_depth_m: 0.012, tip_depth_m: 0.012, gj_root_n_m2: 4000, ei_root_n_m2: 12000 }
         asymmetries:
-          cg_offset_m: 0.008
-          cg_offset_angle_deg: 107.9
+          cg_offset_m: 0.01
+          cg_offset_angle_deg: 108.0
           c_m0: 0.0005
           c_m0_angle_deg: 0
-          thrust_misalignment_deg: 0.25
+          thrust_misalignment_deg: 0.3
           thrust_misalignment_angle_deg: 90
           nozzle_offset_m: 0
           nozzle_offset_angle_deg: 0
-          source: "synthesized (not from flight 4.81). Thrust misalignment 0.25 deg at 90 deg: large enough that an offset can hold resonance under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4), so that the example has a real tolerance. Calibrated to seed section 2.4, for the rigid run lock-in around 40 s and breakout near 43 s: the c.g. offset of 8 mm, about ten times the tolerance, at the worst orientation where it is set (107.9 deg): the rigid run enters the +-5% band at 39.0 s and breaks out at 40.6 s (passes_through); a longer rigid capture was not found with a clean passage (the seed's 3 s). C_m0 0.0005 (representative)"
+          source: "synthesized (not from flight 4.81). Calibrated to seed section 2.4, for the rigid run lock-in around 40 s and breakout near 43 s: thrust misalignment 0.30 deg at 90 deg, large enough that an offset can hold resonance under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4) and that the passage from rest is captured (at 0.25 deg no offset of 4-32 mm at any orientation stays in the +-5% band longer than 1.6 s); the c.g. offset of 10 mm at 108 deg, inside the plateau where the capture lasts longest with a clean breakout (9-12 mm at 95-125 deg give the same exit within 0.3 s; from 0.325 deg, offsets above 7 mm drag the spin below p_res instead). The offset sits 18 deg from the worst orientation of the vehicle as flown (89.2-89.8 deg over the run) on purpose: there 10 mm drags the spin below p_res (then the alpha limit) and 8 mm breaks out at 41.6 s. The tolerance's own worst orientation is 161.2 deg, for another member of the trim-plane family: the rigid run from launch enters the +-5% band at 39.5 s and breaks out at 42.2 s, upward to p_ss (passes_through). C_m0 0.0005 (representative)"
         trajectory:
           generate:
             launch_elevation_deg: 87
@@ -2822,15 +2822,15 @@ components:
             mass, propulsion: filled by the service from trajectory.generate.stages
             structure: "12 joints (seed, flight 4.81, docs/physics.md §10). Synthesized: joint stations 30, 60, 90, 115, 140, 165, 190, 215, 240, 262, 280, 295 in; one point mass block per bay holding the bay's share of the component masses at 40 s (sustainer 72% burnt; fins lumped over 264-303 in); airframe EI = E pi R^3 t with E = 70 GPa and a 0.05 in wall, GJ = EI/1.3; joint stiffness EI / 1 m; slop 0.005 deg"
         asymmetries:
-          cg_offset_m: 0.008
-          cg_offset_angle_deg: 107.9
+          cg_offset_m: 0.01
+          cg_offset_angle_deg: 108.0
           c_m0: 0.0005
           c_m0_angle_deg: 0
-          thrust_misalignment_deg: 0.25
+          thrust_misalignment_deg: 0.3
           thrust_misalignment_angle_deg: 90
           nozzle_offset_m: 0
           nozzle_offset_angle_deg: 0
-          source: "synthesized (not from flight 4.81). Thrust misalignment 0.25 deg at 90 deg: large enough that an offset can hold resonance under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4), so that the example has a real tolerance. Calibrated to seed section 2.4, for the rigid run lock-in around 40 s and breakout near 43 s: the c.g. offset of 8 mm, about ten times the tolerance, at the worst orientation where it is set (107.9 deg): the rigid run enters the +-5% band at 39.0 s and breaks out at 40.6 s (passes_through); a longer rigid capture was not found with a clean passage (the seed's 3 s). C_m0 0.0005 (representative)"
+          source: "synthesized (not from flight 4.81). Calibrated to seed section 2.4, for the rigid run lock-in around 40 s and breakout near 43 s: thrust misalignment 0.30 deg at 90 deg, large enough that an offset can hold resonance under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4) and that the passage from rest is captured (at 0.25 deg no offset of 4-32 mm at any orientation stays in the +-5% band longer than 1.6 s); the c.g. offset of 10 mm at 108 deg, inside the plateau where the capture lasts longest with a clean breakout (9-12 mm at 95-125 deg give the same exit within 0.3 s; from 0.325 deg, offsets above 7 mm drag the spin below p_res instead). The offset sits 18 deg from the worst orientation of the vehicle as flown (89.2-89.8 deg over the run) on purpose: there 10 mm drags the spin below p_res (then the alpha limit) and 8 mm breaks out at 41.6 s. The tolerance's own worst orientation is 161.2 deg, for another member of the trim-plane family: the rigid run from launch enters the +-5% band at 39.5 s and breaks out at 42.2 s, upward to p_ss (passes_through). C_m0 0.0005 (representative)"
         trajectory:
           generate:
             launch_elevation_deg: 87

@@ -314,6 +314,12 @@ def aerobee150():
     case["vehicle"]["nonlinear"] = induced_tables(A150_ALPHA_STAR_DEG, A150_C_LI_PEAK, 0.05, -0.1)
     cg = service("cg-tolerance", case)
     worst = cg["tolerance"]["cg_orientation_deg"] if cg["tolerance"] else float("nan")
+    # The worst orientations of the vehicle as flown (the family member gamma 0) over the run of valid
+    # samples its minimum rests on.
+    j = next(j for j, f in enumerate(cg["history"]["family"]) if f["gamma_deg"] == 0.0)
+    run = next(s for s in cg["support"] if s["gamma_deg"] == 0.0)["run"]
+    flown_deg = [a for t, a in zip(cg["history"]["time_s"], cg["history"]["family"][j]["cg_orientation_deg"])
+                 if run["start_s"] <= t <= run["end_s"]]
     motion = service("motion", dict(case, options={"output_interval_s": 0.5}))["summary"]
     band = motion["near_resonance_intervals"][0] if motion["near_resonance_intervals"] else None
     (enter_lo, enter_hi), (exit_lo, exit_hi) = A150_CAPTURE_WINDOW_S
@@ -343,9 +349,11 @@ def aerobee150():
         "under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4) and that the passage from rest is captured (at 0.25 deg "
         "no offset of 4-32 mm at any orientation stays in the +-5%% band longer than 1.6 s); the c.g. offset of 10 mm "
         "at 108 deg, inside the plateau where the capture lasts longest with a clean breakout (9-12 mm at 95-125 deg "
-        "give the same exit within 0.3 s; from 0.325 deg, offsets above 7 mm drag the spin below p_res instead; the "
-        "tolerance's own worst orientation is %.1f deg, for another member of the trim-plane family): "
-        "%s. C_m0 0.0005 (representative)" % (worst, capture))
+        "give the same exit within 0.3 s; from 0.325 deg, offsets above 7 mm drag the spin below p_res instead). "
+        "The offset sits 18 deg from the worst orientation of the vehicle as flown (%.1f-%.1f deg over the run) on "
+        "purpose: there 10 mm drags the spin below p_res (then the alpha limit) and 8 mm breaks out at 41.6 s. The "
+        "tolerance's own worst orientation is %.1f deg, for another member of the trim-plane family: "
+        "%s. C_m0 0.0005 (representative)" % (min(flown_deg), max(flown_deg), worst, capture))
     case["trajectory"]["source"] = {
         "boost": "about 18,000 lbf for 2.5 s (docs/physics.md §10). Synthesized: booster 540 lb loaded, 315 lb burnt out (Isp 200 s gives the 225 lb of propellant from the 45,000 lbf s impulse), 80 in long aft of the sustainer, four fins; separation at burnout",
         "sustainer": "about 4,100 lbf for about 52 s, Isp about 198 s, propellant about 1,074 lb, dry mass about 278 lb (docs/physics.md §10). Ignition at boost burnout: docs/physics.md §10 says a boost of about 2.5 s, then a sustainer",

@@ -5,10 +5,12 @@
 //   more than 0.5 s, or no_offset_holds_anywhere with the lock-in margin the history implies;
 //   at least one gives a tolerance;
 // - Aerobee 150 (a tolerance): an offset inside it passes through resonance along the
-//   trajectory; with the flight frozen at the middle of the run and at the tolerance's time
-//   (the tolerance's family member as the vehicle), released from the steady resonant state,
-//   10% above the steady requirement locks in and 10% below breaks out, where the frozen
-//   flight's tolerance says it is a threshold;
+//   trajectory, at every family member's worst orientation; with the flight frozen at the
+//   middle of the run (the tolerance's family member as the vehicle), released from the steady
+//   resonant state, 10% above the steady requirement locks in and 10% below breaks out, where
+//   the frozen flight's tolerance says it is a threshold; at the tolerance's own time (where a
+//   frozen flight needs no offset), released along the trajectory, 10% above holds the spin
+//   back and 10% below lets it run ahead;
 // - Aerobee 350 (no offset holds): no offset locks in, over a sweep of offsets around the most
 //   retarding one, along the trajectory and in the frozen flight of the closest approach;
 // - Aerobee 150's rigid run from launch reproduces the seed's capture near 40 s and breakout
@@ -218,31 +220,56 @@ TEST(ExampleTolerance, RestsOnARunOfValidSamplesOrSaysNoOffsetHoldsAnywhere) {
   EXPECT_GE(tolerances, 1);
 }
 
-// Aerobee 150. Inside the tolerance (0.9 of it, at the orientation that sets it, on the family
-// member that sets it) the spin passes through resonance along the trajectory. The threshold
-// itself, by the motion: with the flight frozen at the middle of the run the tolerance rests on
-// and at the tolerance's own time, released from the steady resonant state, 1.1 x the steady
-// requirement there locks in and 0.9 x breaks out, and the frozen flight's tolerance says it is
-// a threshold (its locked state is an attractor, core/cg_tolerance_stability.hpp).
-// Measured, not asserted (docs/physics.md §4): linear at 42 s, 1.01 x locks and 0.98 x breaks
-// out; frozen at 46.375 s the spin locked at 1.1 x settles at p/p_res 0.993, where the check
-// puts the locked state (0.992). Along the trajectory the tolerance's check finds no locked
-// state at 46.4 s (tolerance.kind bound; see docs/physics.md §4).
-TEST(ExampleTolerance, Aerobee150InsideTheTolerancePassesThroughAndFrozenFlightLocksAboveTheRequirement) {
+// Along the example's trajectory from t0, started in the steady resonant state there with the
+// offset dcg at orientation angle_deg: the series of p / p_res over the next 0.05 s (every 5 ms).
+std::vector<double> released_along(json example, double dcg_m, double angle_deg, double t0) {
+  example["asymmetries"]["cg_offset_m"] = dcg_m;
+  example["asymmetries"]["cg_offset_angle_deg"] = angle_deg;
+  example["options"].update(json{{"t_start_s", t0}, {"t_end_s", t0 + 0.05}, {"output_interval_s", 0.005},
+                                 {"initial", {{"start", "steady_resonant"}}}});
+  const json m = run_json("motion", example, 200);
+  EXPECT_EQ(m.at("status"), "completed") << m.at("message");
+  return m.at("series").at("p_over_p_res").get<std::vector<double>>();
+}
+
+// Aerobee 150. Inside the tolerance the spin passes through resonance in flight: from the normal
+// start (launch, at rest in roll), 0.9 of the tolerance at the worst orientation of EVERY family
+// member's minimum, each on its own vehicle (the member's rotation), passes through along the
+// trajectory. (The example's own offset, far above the tolerance, is captured for about 3 s:
+// Aerobee150RigidRunLocksInNear40sAndBreaksOutNear43s.)
+// The requirement itself, by the motion:
+// - frozen at the middle of the run the tolerance rests on (the flight held, released from the
+//   steady resonant state), 1.1 x the steady requirement there locks in, settling where the
+//   frozen flight's threshold/bound check puts the locked state, and 0.9 x breaks out;
+// - at the tolerance's own time that check cannot be made: the minimum sits at the window start,
+//   where p_ss = p_res and the requirement exists only because p_res moves (D_t is the roll
+//   inertia times pdot_res); frozen there, pdot_res = 0 and no offset is needed (asserted). So it
+//   is checked along the trajectory instead, released there from the steady resonant state:
+//   1.1 x the tolerance holds the spin back below p_res and 0.9 x lets it run ahead from the
+//   first step, over the 0.05 s before the rising requirement passes 1.1 x the tolerance.
+// Measured, not asserted (docs/physics.md §4): at 0.05 s p/p_res is 0.99990 at 1.1 x, 1.00013 at
+// 1.0 x (the requirement rises behind it), 1.00037 at 0.9 x; integration error ~1e-6.
+TEST(ExampleTolerance, Aerobee150InsideTheTolerancePassesThroughAndTheRequirementHoldsTheSpin) {
   const json ex = json::parse(example("aerobee150"));
   const json r = run_json("cg-tolerance", ex, 200);
   ASSERT_EQ(r.at("status"), "ok") << r.at("message");
   const json& tol = r.at("tolerance");
   const double dcg = tol.at("dcg_m"), gamma = tol.at("gamma_deg");
-  EXPECT_EQ(trajectory_verdict(rotated(ex, gamma), 0.9 * dcg, tol.at("cg_orientation_deg")), "passes_through");
+  const json& h = r.at("history");
+  for (const json& s : r.at("support")) {
+    const json& f = h.at("family")[member(h, s.at("gamma_deg"))];
+    const double angle = f.at("cg_orientation_deg")[nearest(h.at("time_s"), s.at("min_time_s"))];
+    EXPECT_EQ(trajectory_verdict(rotated(ex, s.at("gamma_deg")), 0.9 * dcg, angle), "passes_through")
+        << "member gamma " << s.at("gamma_deg") << ", 0.9 x the tolerance at " << angle << " deg";
+  }
 
   const json series = run_json("trajectory", ex, 200).at("series");
   const ValidRun run = recount_run(r);
-  const json& t = r.at("history").at("time_s");
+  const json& t = h.at("time_s");
   const double middle = t[nearest(t, 0.5 * (run.start_s + run.end_s))];
-  for (const double at : {middle, tol.at("time_s").get<double>()}) {
-    SCOPED_TRACE("frozen at t = " + std::to_string(at));
-    const json frozen = rotated(frozen_at(ex, series, at), gamma);
+  {
+    SCOPED_TRACE("frozen at the middle of the run, t = " + std::to_string(middle));
+    const json frozen = rotated(frozen_at(ex, series, middle), gamma);
     const Requirement q = frozen_requirement(frozen, 0.0);
     ASSERT_EQ(q.status, "offset_required");
     EXPECT_EQ(q.kind, "threshold");
@@ -255,6 +282,19 @@ TEST(ExampleTolerance, Aerobee150InsideTheTolerancePassesThroughAndFrozenFlightL
     const json below = release(frozen, 0.9 * q.dcg_m, q.cg_orientation_deg);
     EXPECT_EQ(below.at("verdict"), "passes_through") << below.dump();
   }
+
+  const double t_min = tol.at("time_s");
+  SCOPED_TRACE("at the tolerance's time, t = " + std::to_string(t_min));
+  EXPECT_EQ(frozen_requirement(rotated(frozen_at(ex, series, t_min), gamma), 0.0).status, "none_needed");
+  const json member_vehicle = rotated(ex, gamma);
+  const std::vector<double> above = released_along(member_vehicle, 1.1 * dcg, tol.at("cg_orientation_deg"), t_min);
+  const std::vector<double> below = released_along(member_vehicle, 0.9 * dcg, tol.at("cg_orientation_deg"), t_min);
+  ASSERT_EQ(above.size(), below.size());
+  ASSERT_GE(above.size(), 10u);
+  for (std::size_t i = 2; i < above.size(); ++i) {  // from 10 ms on (the first steps: within 2e-5)
+    EXPECT_LT(above[i], 1.0) << "1.1 x, sample " << i;
+    EXPECT_GT(below[i], 1.0) << "0.9 x, sample " << i;
+  }
 }
 
 // Aerobee 150, the seed's rigid run (seed 2.4, docs/physics.md §10: lock-in after about 40 s,
@@ -263,9 +303,15 @@ TEST(ExampleTolerance, Aerobee150InsideTheTolerancePassesThroughAndFrozenFlightL
 // begins within 1 s of 40 s and ends within 1 s of 43 s, the spin then leaves upward (p/p_res
 // above 1.05 one second later, towards p_ss, not dragged below p_res), and the run passes
 // through. Measured: 39.5 s to 42.2 s (scripts/make_examples.py, where the asymmetries that give
-// it are calibrated).
+// it are calibrated). The capture agrees with the tolerance: the example's offset is above the
+// minimum requirement of the vehicle as flown (the family member gamma 0), so the tolerance says
+// it holds resonance for a while (10 mm against 1.13 mm).
 TEST(ExampleTolerance, Aerobee150RigidRunLocksInNear40sAndBreaksOutNear43s) {
   json ex = json::parse(example("aerobee150"));
+  const json r = run_json("cg-tolerance", ex, 200);
+  ASSERT_EQ(r.at("status"), "ok") << r.at("message");
+  const json& own = r.at("support")[member(r.at("history"), 0.0)];
+  EXPECT_GT(ex.at("asymmetries").at("cg_offset_m").get<double>(), own.at("min_dcg_m").get<double>());
   ex["options"]["output_interval_s"] = 0.25;
   const json m = run_json("motion", ex, 200);
   ASSERT_EQ(m.at("status"), "completed") << m.at("message");
