@@ -23,6 +23,12 @@
 // median, against 1.4% for the previous point); the crossing is refined by Dekker's secant
 // steps and stops when the next correction is within the tolerance (19,605 evaluations of
 // p1/p2 for the 3000 solves of a history, 6.5 per solve; 28,765 before, 9.6 per solve).
+//
+// Re-measured 2026-12-17 (README, Performance): that commit (a157adf) rebuilt executes 44.96 M
+// instructions per nonlinear history inside CgHistory::at (45.39 M in the benchmark loop; not
+// the 48.4 M above), today's 45.10 M with the validity guards; run interleaved with today's in
+// one command it gives 72-86 k points/s against 78-84 k. The 119-123 k are not reproducible on
+// today's machine: the same instructions take about 1.5x the CPU time.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
