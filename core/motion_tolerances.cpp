@@ -16,9 +16,9 @@ ToleranceFactors tolerance_factors(IntegratorOptions::Method m, IntegratorOption
     case M::bdf: return {1.5e-4, 1.5e-4};
     case M::erk:
       switch (t) {
-        case T::dormand_prince_5: return {1.2e-2, 1.2e-2};
+        case T::dormand_prince_5: return {3e-3, 3e-3};
         case T::verner_6: return {4e-6, 4e-6};
-        case T::fehlberg_8: return {5e-3, 5e-3};
+        case T::fehlberg_8: return {5e-4, 5e-4};
       }
   }
   return {};

@@ -10,7 +10,12 @@
 // for (xi, w_c, p, phi, attitude), W = omega0 (1 rad/s without a pitch frequency), and
 // c_r, c_a per method: the measured ratio of the global error to the tolerance
 // (bench/bench_motion_precision), so that the error meets A on the benchmark cases and on
-// the tests' known-answer and lock-in cases. A given rtol or atol replaces its derived one.
+// the tests' known-answer and lock-in cases. With tabulated nonlinear aerodynamics the
+// error is not monotone in the tolerance (a step across a table's kink in angle loses the
+// method's order; the error moves by 2-3x between neighbouring tolerances), so each factor
+// is the largest at which that case meets A at every tighter tolerance of the sweep too
+// (tests/core/motion_accuracy_test.cpp, AerobeeClassNonlinearAero). A given rtol or atol
+// replaces its derived one.
 #pragma once
 
 #include "core/case.hpp"

@@ -2,7 +2,8 @@
 // default accuracy, meets its target, max_t |alpha_T - alpha_T,ref| <= accuracy alpha_s,
 // against a reference run at rtol 1e-12 (CVODE Adams, atol 1e-14), on the known-answer
 // cases of docs/physics.md §9, the lock-in cases (released from the steady resonant state,
-// 20% above and below the requirement) and the benchmark's Aerobee-class trajectory.
+// 20% above and below the requirement) and the benchmark's Aerobee-class trajectory, with
+// linear and with nonlinear principal aerodynamics (the same reference, same model).
 // The known-answer cases are also held to their closed forms.
 #include <gtest/gtest.h>
 
@@ -37,6 +38,7 @@ void PrintTo(const MethodCase& m, std::ostream* os) { *os << m.name; }
 struct MotionRun {
   Case c;
   MotionOptions o;
+  AeroModel model = AeroModel::linear;
 };
 
 MotionOptions window(double t_end, double interval) {
@@ -95,12 +97,17 @@ MotionRun lock_in(double factor) {
 
 MotionRun aerobee_trajectory() { return {bench::aerobee_class_case(), window(60.0, 0.1)}; }
 
+// The benchmark's nonlinear case: the same trajectory, principal C_N and C_m tabulated in angle.
+MotionRun aerobee_nonlinear() {
+  return {bench::aerobee_class_nonlinear_case(), window(60.0, 0.1), AeroModel::nonlinear};
+}
+
 MotionResult reference(const MotionRun& r) {
   MotionOptions o = r.o;
   o.integrator.method = Method::adams;
   o.integrator.rtol = 1e-12;
   o.integrator.atol = 1e-14;
-  return simulate_motion(r.c, AeroModel::linear, o);
+  return simulate_motion(r.c, r.model, o);
 }
 
 // max over the grid of |alpha_T - alpha_T,ref|.
@@ -130,7 +137,7 @@ class Accuracy : public ::testing::TestWithParam<MethodCase> {
     MotionOptions o = r.o;
     o.integrator.method = GetParam().method;
     o.integrator.erk_table = GetParam().table;
-    const MotionResult got = simulate_motion(r.c, AeroModel::linear, o);
+    const MotionResult got = simulate_motion(r.c, r.model, o);
     EXPECT_EQ(got.status, MotionStatus::completed) << what << ": " << got.message;
     const MotionResult ref = reference(r);
     // The target holds relative to the scale and to the reference's own max alpha_T.
@@ -174,6 +181,8 @@ TEST_P(Accuracy, LockInCasesMeetTheTargetAndKeepTheirVerdicts) {
 }
 
 TEST_P(Accuracy, AerobeeClassTrajectoryMeetsTheTarget) { check("aerobee trajectory", aerobee_trajectory()); }
+
+TEST_P(Accuracy, AerobeeClassNonlinearAeroMeetsTheTarget) { check("aerobee nonlinear", aerobee_nonlinear()); }
 
 INSTANTIATE_TEST_SUITE_P(Methods, Accuracy,
                          ::testing::Values(MethodCase{"adams", Method::adams, Table::dormand_prince_5},
