@@ -79,6 +79,21 @@ struct GrowthOptions {
 template <class F>
 Bracket bracket_by_growth(F&& f, double x0, double f0, double step, double limit, const GrowthOptions& o = {});
 
+struct RatioOptions {
+  double ratio = 2.0;      // the first step's x_{k+1} / x_k (> 0, not 1; below 1 the steps go down)
+  double max_ratio = 2.0;  // going up (ratio > 1): the largest ratio (>= ratio)
+  int max_steps = 60;      // f evaluations at most
+};
+
+// Geometric steps from x0 > 0 (f(x0) = f0 given), x_{k+1} = r_k x_k, until f changes sign
+// class: the bracket is the last two points. Going up, each ratio's excess over 1 doubles,
+// r_{k+1} = min(1 + 2 (r_k - 1), max_ratio): a cautious first step from a good guess that
+// grows back to the full one; going down the ratio is constant. no_bracket when the next point
+// would pass `limit` (at once when x0 is at or beyond it), cap_reached after o.max_steps
+// evaluations; the last point evaluated is always an end of the bracket.
+template <class F>
+Bracket bracket_by_ratio(F&& f, double x0, double f0, double limit, const RatioOptions& o = {});
+
 // ---- roots inside a bracket -------------------------------------------------------------
 
 struct Root {
@@ -302,6 +317,40 @@ Bracket bracket_by_growth(F&& f, double x0, double f0, double step, double limit
     h *= o.growth;
   }
   return close(Status::cap_reached, x_prev, f_prev);
+}
+
+template <class F>
+Bracket bracket_by_ratio(F&& f, double x0, double f0, double limit, const RatioOptions& o) {
+  const bool up = o.ratio > 1;
+  detail::require(o.ratio > 0 && o.ratio != 1 && std::isfinite(o.ratio), "RatioOptions::ratio must be finite, above 0, not 1");
+  detail::require(!up || (std::isfinite(o.max_ratio) && o.max_ratio >= o.ratio), "RatioOptions::max_ratio must be finite and >= ratio");
+  detail::require(o.max_steps >= 1, "RatioOptions::max_steps must be at least 1");
+  detail::require(std::isfinite(x0) && x0 > 0, "the start must be finite and above 0");
+  detail::require(!std::isnan(limit), "the limit must not be NaN");
+  Bracket b;
+  double x_prev = x0, f_prev = f0, r = o.ratio;
+  auto close = [&](Status s, double x, double fx) {
+    b.status = s;
+    const bool above = x > x_prev;
+    b.lo = above ? x_prev : x, b.f_lo = above ? f_prev : fx;
+    b.hi = above ? x : x_prev, b.f_hi = above ? fx : f_prev;
+    return b;
+  };
+  if (std::isnan(f0)) return close(Status::not_finite, x0, f0);
+  for (int k = 0; k < o.max_steps; ++k) {
+    const double x = x_prev * r;
+    if (up) r = std::min(1.0 + 2.0 * (r - 1.0), o.max_ratio);
+    if (up ? x > limit : x < limit) return close(Status::no_bracket, x_prev, f_prev);
+    const double fx = f(x);
+    ++b.evaluations;
+    if (std::isnan(fx)) return close(Status::not_finite, x, fx);
+    if (detail::positive(fx) != detail::positive(f_prev)) return close(Status::converged, x, fx);
+    x_prev = x;
+    f_prev = fx;
+  }
+  b.status = Status::cap_reached;
+  b.lo = b.hi = x_prev, b.f_lo = b.f_hi = f_prev;
+  return b;
 }
 
 namespace detail {

@@ -25,6 +25,12 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr int kRefineIterations = 100;  // the crossing's refinement (its tolerance: SeedOptions::tolerance)
+// The seed's stepping: down by 1/4 at most 60 times to a start with p1 < p2, then up by
+// SeedOptions::step_factor (the cap is never reached before alpha_max: the ratio's excess over
+// 1, at least 2e-4, doubles each step).
+constexpr double kDownRatio = 0.25;
+constexpr int kDownSteps = 60;
+constexpr int kUpSteps = 2100;
 
 // p1 and p2 (magnitudes) and the pieces of K at one alpha_T.
 struct Step {
@@ -198,9 +204,17 @@ bool step_upward(SeedProblem& sp, const SeedOptions& o, double alpha_lin, double
                  double hint_spread, SeedBracket& b, SeedResonance& out) {
   double lo = o.alpha_start_ratio * alpha_lin;
   Step s_lo = sp.at(lo);
-  for (int i = 0; i < 60 && std::isfinite(s_lo.s1) && !std::isnan(s_lo.s2) && g_of(s_lo, kappa) >= 0; ++i) {
-    lo *= 0.25;
-    s_lo = sp.at(lo);
+  auto usable = [](const Step& st) { return std::isfinite(st.s1) && !std::isnan(st.s2); };
+  if (usable(s_lo) && g_of(s_lo, kappa) >= 0) {
+    // Down on -g (p1 >= p2 keeps stepping, a zero included); the last point is the new start.
+    auto minus_g = [&](double alpha) {
+      s_lo = sp.at(alpha);
+      lo = alpha;
+      return usable(s_lo) ? -g_of(s_lo, kappa) : kNaN;
+    };
+    const roots::Bracket down = roots::bracket_by_ratio(minus_g, lo, -g_of(s_lo, kappa), 0.0, {kDownRatio, kDownRatio, kDownSteps});
+    if (down.status == roots::Status::cap_reached)
+      return out = failed(SeedStatus::no_intersection, "p1 exceeded p2 at every alpha_T stepped down to", sp), false;
   }
   if (!std::isfinite(s_lo.s1))
     return out = failed(SeedStatus::statically_unstable, "no restoring moment at small alpha_T", sp), false;
@@ -216,23 +230,20 @@ bool step_upward(SeedProblem& sp, const SeedOptions& o, double alpha_lin, double
       factor = std::min(1.0 + 2.0 * spread, o.step_factor);
     }
   }
-  double hi = lo;
   Step s_hi = s_lo;
-  while (true) {
-    hi = lo * factor;
-    factor = std::min(1.0 + 2.0 * (factor - 1.0), o.step_factor);
-    if (hi > o.alpha_max_rad)
-      return out = failed(SeedStatus::no_intersection, "p1 did not exceed p2 below the largest alpha_T searched", sp), false;
-    s_hi = sp.at(hi);
-    if (!std::isfinite(s_hi.s1))
-      return out = failed(SeedStatus::statically_unstable, "the restoring moment vanished before p1 met p2", sp), false;
-    if (std::isnan(s_hi.s2))
-      return out = failed(SeedStatus::negative_damping, "the local damping b became negative", sp), false;
-    if (g_of(s_hi, kappa) > 0) break;
-    lo = hi;
+  auto g = [&](double alpha) {
     s_lo = s_hi;
-  }
-  b = {lo, hi, s_lo, s_hi};
+    s_hi = sp.at(alpha);
+    return usable(s_hi) ? g_of(s_hi, kappa) : kNaN;
+  };
+  const roots::Bracket up = roots::bracket_by_ratio(g, lo, g_of(s_lo, kappa), o.alpha_max_rad, {factor, o.step_factor, kUpSteps});
+  if (up.status == roots::Status::no_bracket || up.status == roots::Status::cap_reached)
+    return out = failed(SeedStatus::no_intersection, "p1 did not exceed p2 below the largest alpha_T searched", sp), false;
+  if (!std::isfinite(s_hi.s1))
+    return out = failed(SeedStatus::statically_unstable, "the restoring moment vanished before p1 met p2", sp), false;
+  if (std::isnan(s_hi.s2))
+    return out = failed(SeedStatus::negative_damping, "the local damping b became negative", sp), false;
+  b = {up.lo, up.hi, s_lo, s_hi};
   return true;
 }
 

@@ -426,6 +426,58 @@ TEST(RootsNewton, TheBoundsHoldWhereNewtonWouldDiverge) {
   EXPECT_THROW(newton_bounded(f, 2.0, 0.0, 1.0), std::invalid_argument);  // the start outside its bounds
 }
 
+TEST(RootsRatio, StepsByAGrowingRatioUpAndAConstantOneDown) {
+  // Up from 1 towards the root 10 with ratio 1.25 growing back to 2: 1.25, then x 1.5 = 1.875,
+  // then x 2: 3.75, 7.5, 15: the bracket [7.5, 15].
+  std::vector<double> seen;
+  const auto f = [&](double x) {
+    seen.push_back(x);
+    return x - 10.0;
+  };
+  const Bracket b = bracket_by_ratio(f, 1.0, -9.0, 1e3, {1.25, 2.0, 60});
+  EXPECT_EQ(b.status, Status::converged);
+  EXPECT_EQ(seen, (std::vector<double>{1.25, 1.875, 3.75, 7.5, 15.0}));
+  EXPECT_EQ(b.lo, 7.5);
+  EXPECT_EQ(b.hi, 15.0);
+  EXPECT_EQ(b.f_lo, -2.5);
+  EXPECT_EQ(b.evaluations, 5);
+  // Down by 1/4 from 1 to the step at 0.01: 0.25, 0.0625, 0.015625, 0.00390625.
+  const auto step = [](double x) { return x < 0.01 ? 1.0 : -1.0; };
+  const Bracket d = bracket_by_ratio(step, 1.0, -1.0, 0.0, {0.25, 0.25, 60});
+  EXPECT_EQ(d.status, Status::converged);
+  EXPECT_EQ(d.lo, 0.00390625);
+  EXPECT_EQ(d.hi, 0.015625);
+  // Flat at zero below 0.5, then positive: zero counts with the negatives, so going down from
+  // 2 (1, then 0.5) the class changes at the flat part's edge, 0.5.
+  const auto flat = [](double x) { return x < 0.5 ? 0.0 : x - 0.5; };
+  const Bracket z = bracket_by_ratio(flat, 2.0, 1.5, 0.0, {0.5, 0.5, 60});
+  EXPECT_EQ(z.status, Status::converged);
+  EXPECT_EQ(z.lo, 0.5);
+  EXPECT_EQ(z.hi, 1.0);
+}
+
+TEST(RootsRatio, OutcomesAndMisuse) {
+  const auto never = [](double x) { return -1.0 - x; };
+  const Bracket lim = bracket_by_ratio(never, 1.0, -2.0, 100.0, {2.0, 2.0, 60});
+  EXPECT_EQ(lim.status, Status::no_bracket);  // 128 would pass the limit
+  EXPECT_EQ(lim.evaluations, 6);              // 2 .. 64
+  EXPECT_EQ(lim.hi, 64.0);
+  const Bracket cap = bracket_by_ratio(never, 1.0, -2.0, 1e300, {2.0, 2.0, 5});
+  EXPECT_EQ(cap.status, Status::cap_reached);
+  EXPECT_EQ(cap.lo, 32.0);  // the last point evaluated
+  const Bracket n = bracket_by_ratio([](double x) { return x > 3 ? kNaN : -1.0; }, 1.0, -1.0, 1e3);
+  EXPECT_EQ(n.status, Status::not_finite);
+  EXPECT_EQ(n.hi, 4.0);
+  EXPECT_THROW(bracket_by_ratio(never, 1.0, -2.0, 10.0, {1.0, 2.0, 5}), std::invalid_argument);
+  EXPECT_THROW(bracket_by_ratio(never, 1.0, -2.0, 10.0, {3.0, 2.0, 5}), std::invalid_argument);
+  // A start at or past the limit: the first step passes it.
+  const Bracket past = bracket_by_ratio(never, 1.0, -2.0, 0.5, {2.0, 2.0, 5});
+  EXPECT_EQ(past.status, Status::no_bracket);
+  EXPECT_EQ(past.evaluations, 0);
+  EXPECT_THROW(bracket_by_ratio(never, 1.0, -2.0, kNaN, {2.0, 2.0, 5}), std::invalid_argument);
+  EXPECT_THROW(bracket_by_ratio(never, 0.0, -2.0, 10.0, {2.0, 2.0, 5}), std::invalid_argument);
+}
+
 TEST(RootsGrowth, StepsOutGeometrically) {
   const auto f = [](double x) { return x - 100.0; };
   // 0 + 1, 3, 7, 15, 31, 63, 127: steps 1, 2, 4, ...
