@@ -23,6 +23,7 @@
 namespace rc = rollres::core;
 using rollres::testing::ConstantConditions;
 using rollres::testing::constant_case;
+using rollres::testing::trim_asymmetry;
 using rollres::units::deg_to_rad;
 
 namespace {
@@ -33,10 +34,9 @@ rc::Case thrust_step_case(double thrust, double t_b) {
   ConstantConditions cc;
   cc.cant_deg = 0.5;
   cc.time_span_s = 200.0;
+  cc.asymmetries = trim_asymmetry(0.01, 0.8);
   rc::Case cs = constant_case(cc);
   cs.vehicle.propulsion = {{0.0, t_b}, {thrust, thrust}, {0.0, 0.0}, cc.nozzle_x_m};
-  cs.asymmetries.c_m0 = 0.01;
-  cs.asymmetries.c_m0_angle_rad = 0.8;
   cs.trajectory.time_s = {0.0, 50.0, 100.0, 150.0, 200.0};
   cs.trajectory.velocity_m_s.assign(5, cc.velocity_m_s);
   cs.trajectory.qbar_pa.assign(5, cc.qbar_pa);
@@ -50,9 +50,8 @@ rc::Case side_case(double thrust) {
   cc.cant_deg = 0.5;
   cc.time_span_s = 200.0;
   cc.thrust_n = thrust;
+  cc.asymmetries = trim_asymmetry(0.01, 0.8);
   rc::Case cs = constant_case(cc);
-  cs.asymmetries.c_m0 = 0.01;
-  cs.asymmetries.c_m0_angle_rad = 0.8;
   return cs;
 }
 
@@ -247,9 +246,8 @@ TEST(CgValidity, NearSingularDenominatorIsSetAside) {
 TEST(CgValidity, SpanRefinementAndFragility) {
   ConstantConditions cc;
   cc.cant_deg = 0.5;
+  cc.asymmetries = trim_asymmetry(0.01, 0.8);
   rc::Case cs = constant_case(cc);
-  cs.asymmetries.c_m0 = 0.01;
-  cs.asymmetries.c_m0_angle_rad = 0.8;
   // V falls then rises (a parabola, tabulated every 0.5 s) through 300 m/s, where dcg_req
   // rises with V (p_ss/p_res about 1.24): a smooth minimum near 103.3 s, between the analysis
   // grid's points (every 7 s).
@@ -299,13 +297,8 @@ TEST(CgValidity, SpanRefinementAndFragility) {
 // number, and the lock-in margin is the largest K1^2/(4 K2) / D_t over the history, against
 // the values at each point.
 TEST(CgValidity, NoOffsetHoldsAnywhereGivesTheLockInMargin) {
-  ConstantConditions cc;
-  cc.cant_deg = 2.0;
-  cc.thrust_n = 20000.0;
-  cc.c_mq = -2000.0;
-  rc::Case cs = constant_case(cc);
-  cs.asymmetries.c_m0 = 0.002;
-  cs.asymmetries.c_m0_angle_rad = 0.8;
+  const ConstantConditions cc = rollres::testing::thrust_far_above_drag();
+  const rc::Case cs = constant_case(cc);
   const rc::CgToleranceResult r = rc::cg_tolerance(cs, rc::AeroModel::linear, {});
   ASSERT_EQ(r.status, rc::CgStatus::no_offset_holds_anywhere);
   EXPECT_TRUE(std::isnan(r.tolerance_m));
@@ -329,9 +322,8 @@ TEST(CgValidity, NoOffsetHoldsAnywhereGivesTheLockInMargin) {
 TEST(CgValidity, CancelFlagStopsTheRun) {
   ConstantConditions cc;
   cc.cant_deg = 0.5;
+  cc.asymmetries = trim_asymmetry(0.002, 0.8);
   rc::Case cs = constant_case(cc);
-  cs.asymmetries.c_m0 = 0.002;
-  cs.asymmetries.c_m0_angle_rad = 0.8;
   std::atomic<bool> flag{true};
   rc::CgToleranceOptions o;
   o.cancel = &flag;

@@ -23,6 +23,7 @@ namespace rc = rollres::core;
 using rc::cplx;
 using rollres::testing::ConstantConditions;
 using rollres::testing::constant_case;
+using rollres::testing::trim_asymmetry;
 
 namespace {
 
@@ -52,9 +53,8 @@ TEST(SteadyDynamics, LinearNewtonIsWhereTheHeldSpinMotionSettles) {
   cc.thrust_n = 3000.0;
   cc.mass_flow_kg_s = 10.0;
   cc.c_npa = 0.5;
+  cc.asymmetries = trim_asymmetry(0.002, 0.3);
   rc::Case cs = constant_case(cc);
-  cs.asymmetries.c_m0 = 0.002;
-  cs.asymmetries.c_m0_angle_rad = 0.3;
   cs.asymmetries.thrust_misalignment_rad = rollres::units::deg_to_rad(0.1);
   cs.asymmetries.thrust_misalignment_angle_rad = 1.2;
   cs.asymmetries.cg_offset_m = 0.002;
@@ -74,10 +74,9 @@ TEST(SteadyDynamics, LinearNewtonIsWhereTheHeldSpinMotionSettles) {
 
 TEST(SteadyDynamics, NewtonIsWhereTheHeldSpinMotionSettles) {
   ConstantConditions cc;
+  cc.asymmetries = trim_asymmetry(0.05, rollres::units::kPi);
   rc::Case cs = constant_case(cc);
   rollres::testing::add_softening_moment(cs, cc, 0.05, 0.3);
-  cs.asymmetries.c_m0 = 0.05;
-  cs.asymmetries.c_m0_angle_rad = rollres::units::kPi;
   const rc::FlightCondition fc = rc::FlightModel(cs).at(0.0);
   const rc::LoadModel nl(cs.vehicle, cs.asymmetries, rc::AeroModel::nonlinear);
   const rc::SteadyEquations eq(nl, fc);
@@ -157,9 +156,8 @@ rc::RequiredOffset requirement(const rc::Case& cs) {
 TEST(SteadyDynamics, CgToleranceHoldsTheLockInUnderDrag) {
   ConstantConditions cc;
   cc.cant_deg = 0.5;
+  cc.asymmetries = trim_asymmetry(0.01, 0.8);
   rc::Case cs = constant_case(cc);
-  cs.asymmetries.c_m0 = 0.01;
-  cs.asymmetries.c_m0_angle_rad = 0.8;
   const rc::FlightCondition fc = rc::FlightModel(cs).at(0.0);
   ASSERT_LT(fc.axial_force_n(), 0.0);
   const double p_ss = fc.p_ss(cs.vehicle.fins.cant_rad);
@@ -182,13 +180,8 @@ TEST(SteadyDynamics, CgToleranceHoldsTheLockInUnderDrag) {
 // in at any orientation: a sweep of offsets from a quarter to four times the most retarding
 // one, K1 / (2 K2), at eight orientations around the worst, all break out to p_ss.
 TEST(SteadyDynamics, UnderThrustWithNoRealRootNoOffsetHolds) {
-  ConstantConditions cc;
-  cc.cant_deg = 2.0;
-  cc.thrust_n = 20000.0;
-  cc.c_mq = -2000.0;
-  rc::Case cs = constant_case(cc);
-  cs.asymmetries.c_m0 = 0.002;
-  cs.asymmetries.c_m0_angle_rad = 0.8;
+  const ConstantConditions cc = rollres::testing::thrust_far_above_drag();
+  const rc::Case cs = constant_case(cc);
   const rc::FlightCondition fc = rc::FlightModel(cs).at(0.0);
   ASSERT_GT(fc.axial_force_n(), 20.0 * fc.qbar_pa * fc.area_m2 * cc.c_a);
   const rc::RequiredOffset req = requirement(cs);
@@ -218,9 +211,8 @@ TEST(SteadyDynamics, ThrustBarelyAboveDragLocksBetweenTheTwoRoots) {
   rc::Case cs = constant_case(cc);
   const double drag = cc.qbar_pa * rc::FlightModel(cs).at(0.0).area_m2 * cc.c_a;
   cc.thrust_n = 1.1 * drag;
+  cc.asymmetries = trim_asymmetry(0.03, 0.8);
   cs = constant_case(cc);
-  cs.asymmetries.c_m0 = 0.03;
-  cs.asymmetries.c_m0_angle_rad = 0.8;
   const rc::FlightCondition fc = rc::FlightModel(cs).at(0.0);
   ASSERT_GT(fc.axial_force_n(), 0.0);
   ASSERT_LT(fc.axial_force_n(), 0.2 * drag);
@@ -250,9 +242,8 @@ TEST(SteadyDynamics, ThrustBarelyAboveDragLocksBetweenTheTwoRoots) {
 TEST(SteadyDynamics, NegativeCantStartsAtMinusPresAndLocksThere) {
   ConstantConditions cc;
   cc.cant_deg = -0.5;
+  cc.asymmetries = trim_asymmetry(0.01, 0.8);
   rc::Case cs = constant_case(cc);
-  cs.asymmetries.c_m0 = 0.01;
-  cs.asymmetries.c_m0_angle_rad = 0.8;
   const rc::FlightCondition fc = rc::FlightModel(cs).at(0.0);
   const double p_ss = fc.p_ss(cs.vehicle.fins.cant_rad);
   ASSERT_LT(p_ss, -1.5 * fc.p_res());

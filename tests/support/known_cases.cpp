@@ -33,7 +33,24 @@ core::Case constant_case(const ConstantConditions& c) {
   cs.trajectory.velocity_m_s = flat(c.velocity_m_s);
   cs.trajectory.qbar_pa = flat(c.qbar_pa);
   cs.trajectory.mach = flat(c.mach);
+  cs.asymmetries = c.asymmetries;
   return cs;
+}
+
+core::Asymmetries trim_asymmetry(double c_m0, double c_m0_angle_rad) {
+  core::Asymmetries a;
+  a.c_m0 = c_m0;
+  a.c_m0_angle_rad = c_m0_angle_rad;
+  return a;
+}
+
+ConstantConditions thrust_far_above_drag() {
+  ConstantConditions cc;
+  cc.cant_deg = 2.0;
+  cc.thrust_n = 20000.0;
+  cc.c_mq = -2000.0;
+  cc.asymmetries = trim_asymmetry(0.002, 0.8);
+  return cc;
 }
 
 namespace {
@@ -88,10 +105,8 @@ void add_softening_moment(core::Case& cs, const ConstantConditions& c, double al
 core::Case lock_in_case() {
   ConstantConditions cc;
   cc.cant_deg = 0.5;
-  core::Case c = constant_case(cc);
-  c.asymmetries.c_m0 = 0.02;
-  c.asymmetries.c_m0_angle_rad = units::deg_to_rad(30.0);
-  return c;
+  cc.asymmetries = trim_asymmetry(0.02, units::deg_to_rad(30.0));
+  return constant_case(cc);
 }
 
 }  // namespace rollres::testing

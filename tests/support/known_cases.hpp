@@ -28,7 +28,17 @@ struct ConstantConditions {
   double nozzle_x_m = 7.5;
   double cant_deg = 0.15;
   int fins = 4;
+  core::Asymmetries asymmetries{};  // the case's asymmetries (none by default)
 };
+
+// A trim asymmetry alone: C_m0 at theta_m = c_m0_angle_rad, no other asymmetry.
+core::Asymmetries trim_asymmetry(double c_m0, double c_m0_angle_rad);
+
+// X >> 0, a thrust far above the drag (docs/physics.md §4): 2 deg of cant, 20 kN of thrust
+// (the drag is ~0.7 kN), C_mq = -2000 and C_m0 = 0.002 at 0.8 rad: K2 > 0 and the most
+// retarding moment K1^2 / (4 K2) stays below D_t, so the requirement's quadratic has no real
+// root at any time and no offset holds (tests/core/cg_validity_test.cpp, steady_dynamics_test.cpp).
+ConstantConditions thrust_far_above_drag();
 
 // A complete case at constant conditions (trajectory in the qbar/Mach form).
 core::Case constant_case(const ConstantConditions& c = {});
