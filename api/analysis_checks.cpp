@@ -27,7 +27,7 @@ json read_criterion(Reader& r) {
   c["kind"] = kind;
   std::ostringstream label;
   if (kind == "max_alpha_t") {
-    const double limit = r.number("max_alpha_t_deg", Range{0.0, 90.0, true});
+    const double limit = r.number("max_alpha_t_deg", Range::above_to(0.0, 90.0));
     const std::optional<double> from = r.optional_number("from_s");
     const std::optional<double> to = r.optional_number("to_s");
     if (from && to && !(*to > *from)) r.errors().add(r.child("to_s"), "must be greater than from_s");
@@ -46,12 +46,12 @@ json read_criterion(Reader& r) {
     label << "no roll lock-in";
   } else if (kind == "cg_tolerance_margin") {
     const double expected = r.number("expected_cg_offset_m", Range::positive());
-    const double factor = r.number("min_margin_factor", 1.0, Range{1.0, 1e6, false});
+    const double factor = r.number("min_margin_factor", 1.0, Range::closed(1.0, 1e6));
     c["expected_cg_offset_m"] = expected;
     c["min_margin_factor"] = factor;
     label << "c.g. tolerance >= " << factor << " x expected offset " << expected << " m";
   } else if (kind == "fin_divergence_margin") {
-    const double margin = r.number("min_margin", 0.5, Range{0.0, 1e6, false});
+    const double margin = r.number("min_margin", 0.5, Range::closed(0.0, 1e6));
     c["min_margin"] = margin;
     label << "fin divergence margin q_div/qbar - 1 >= " << margin;
   }

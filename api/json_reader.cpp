@@ -303,12 +303,8 @@ bool Reader::check_number(const json& v, const std::string& p, Range r, double* 
     err_->add(p, "must be a finite number");
     return false;
   }
-  if (r.lo_open ? !(x > r.lo) : x < r.lo) {
-    err_->add(p, OutOfBounds{x, r.lo, r.lo_open ? ">" : ">=", r.rule});
-    return false;
-  }
-  if (x > r.hi) {
-    err_->add(p, OutOfBounds{x, r.hi, "<=", r.rule});
+  if (const std::optional<core::Breach> b = r.bound.breach(x)) {
+    err_->add(p, OutOfBounds{x, b->limit, b->relation, r.rule});
     return false;
   }
   *out = x;

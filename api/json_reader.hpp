@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "api/errors.hpp"
+#include "core/rule.hpp"
 
 namespace rollres::api {
 
@@ -46,17 +47,19 @@ class Errors {
   std::vector<FieldError> list_;
 };
 
+// A number's admissible interval and why: the interval is a core::Bound (core/rule.hpp), the
+// one statement of an interval's test that core's own validators use too.
 struct Range {
-  double lo = -std::numeric_limits<double>::infinity();
-  double hi = std::numeric_limits<double>::infinity();
-  bool lo_open = false;  // lo < v rather than lo <= v
+  core::Bound bound;
   // Why the bounds are what they are, appended to the error ("must be <= 1e+07, is 9e+15:
   // <rule>"); api/physical_limits.hpp gives the physical ones. No dimensional figure in it:
   // a US case is told the bound and the value in its own units, the rule as it is.
   const char* rule = nullptr;
-  static Range positive() { return {0.0, std::numeric_limits<double>::infinity(), true}; }
-  static Range non_negative() { return {0.0, std::numeric_limits<double>::infinity(), false}; }
-  static Range closed(double lo, double hi) { return {lo, hi, false}; }
+  static Range positive() { return {core::Bound::above(0.0)}; }
+  static Range non_negative() { return {core::Bound::at_least(0.0)}; }
+  static Range closed(double lo, double hi) { return {core::Bound::closed(lo, hi)}; }
+  static Range above_to(double lo, double hi) { return {core::Bound::above_to(lo, hi)}; }  // (lo, hi]
+  Range because(const char* why) const { return {bound, why}; }
 };
 
 class Reader {

@@ -14,12 +14,14 @@ std::string with_unit(const std::string& s, const char* unit) { return *unit ? s
 
 }  // namespace
 
-bool Bound::admits(double v) const {
-  if (!std::isfinite(v)) return false;
-  if (lo_open ? !(v > lo) : v < lo) return false;
-  if (hi_open ? !(v < hi) : v > hi) return false;
-  return true;
+std::optional<Breach> Bound::breach(double v) const {
+  if (!std::isfinite(v)) return std::nullopt;
+  if (lo_open ? !(v > lo) : v < lo) return Breach{lo, lo_open ? ">" : ">="};
+  if (hi_open ? !(v < hi) : v > hi) return Breach{hi, hi_open ? "<" : "<="};
+  return std::nullopt;
 }
+
+bool Bound::admits(double v) const { return std::isfinite(v) && !breach(v); }
 
 std::string Bound::violation(double v) const {
   if (!std::isfinite(v)) return "must be a finite number";

@@ -6,10 +6,17 @@
 #pragma once
 
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace rollres::core {
+
+// The side of a Bound that a finite value breaks: the value must be `relation` `limit`.
+struct Breach {
+  double limit = 0.0;
+  const char* relation = "<=";  // ">=", ">", "<=" or "<"
+};
 
 // One broken rule: where (a JSON Pointer into the request) and what is wrong.
 struct Issue {
@@ -37,6 +44,9 @@ struct Bound {
 
   // Finite and within the bounds.
   bool admits(double v) const;
+  // The side a finite v breaks (the lower one first); nullopt when v is admitted or is not
+  // finite. admits(v) == (isfinite(v) && !breach(v)).
+  std::optional<Breach> breach(double v) const;
   // "must be a finite number", or "must be > 0 and <= 90 deg, is 120" (the value as given).
   std::string violation(double v) const;
 };

@@ -225,7 +225,7 @@ std::vector<LimitAt> limits_where_they_apply() {
   };
   // C_N alpha: the coefficients' ceiling, and above 0 (core/case.cpp: a statically meaningful
   // normal-force slope).
-  out.push_back({"motion", motion, "/vehicle/aero/c_n_alpha_per_rad/0", {0.0, 1e5, true, nullptr}});
+  out.push_back({"motion", motion, "/vehicle/aero/c_n_alpha_per_rad/0", api::Range{core::Bound::above_to(0.0, 1e5)}});
   for (const char* c : {"c_a", "c_mq", "c_lp", "c_l_delta_per_rad"})
     out.push_back({"motion", motion, std::string("/vehicle/aero/") + c + "/0", ph::aero_coefficient()});
   return out;
@@ -277,13 +277,13 @@ TEST(PhysicalLimits, OpenapiStatesTheLimitsTheReadersApply) {
     if (w.pointer.find("/nonlinear/") == std::string::npos) {
       const json s = schema_at(form, w.analysis, w.pointer);
       ASSERT_TRUE(s.is_object()) << where << " is not in openapi.yaml's request schema";
-      EXPECT_EQ(s.value("maximum", std::nan("")), w.range.hi) << where << ": " << s.dump();
-      EXPECT_EQ(s.value(w.range.lo_open ? "exclusiveMinimum" : "minimum", std::nan("")), w.range.lo) << where << ": " << s.dump();
+      EXPECT_EQ(s.value("maximum", std::nan("")), w.range.bound.hi) << where << ": " << s.dump();
+      EXPECT_EQ(s.value(w.range.bound.lo_open ? "exclusiveMinimum" : "minimum", std::nan("")), w.range.bound.lo) << where << ": " << s.dump();
     }
-    const std::vector<std::pair<double, bool>> tries = {{w.range.hi, false},
-                                                        {w.range.hi * (1 + 1e-9) + 1e-12, true},
-                                                        {w.range.lo, w.range.lo_open},
-                                                        {w.range.lo - 1e-9 * std::fabs(w.range.lo) - 1e-12, true}};
+    const std::vector<std::pair<double, bool>> tries = {{w.range.bound.hi, false},
+                                                        {w.range.bound.hi * (1 + 1e-9) + 1e-12, true},
+                                                        {w.range.bound.lo, w.range.bound.lo_open},
+                                                        {w.range.bound.lo - 1e-9 * std::fabs(w.range.bound.lo) - 1e-12, true}};
     for (const auto& [value, refused] : tries) {
       json c = w.body;
       c[json::json_pointer(w.pointer)] = value;

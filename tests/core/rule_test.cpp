@@ -50,5 +50,22 @@ TEST(Bound, CheckRecordsTheViolationAtItsPointerOnlyWhenRefused) {
   EXPECT_EQ(out[0].detail, "must be between 0 and 1, is 2");
 }
 
+// The broken side that the API's 422 names (api::Range reads through Bound::breach): the
+// lower side first, with the relation the value had to meet; nothing when admitted.
+TEST(Bound, BreachNamesTheBrokenSideWithItsRelation) {
+  const Bound b{0, 10, true, true};
+  ASSERT_TRUE(b.breach(0).has_value());
+  EXPECT_EQ(b.breach(0)->limit, 0);
+  EXPECT_STREQ(b.breach(0)->relation, ">");
+  EXPECT_STREQ(b.breach(10)->relation, "<");
+  EXPECT_STREQ(Bound::closed(0, 10).breach(-1)->relation, ">=");
+  EXPECT_STREQ(Bound::closed(0, 10).breach(11)->relation, "<=");
+  EXPECT_EQ(Bound::closed(0, 10).breach(11)->limit, 10);
+  EXPECT_FALSE(Bound::closed(0, 10).breach(10).has_value());
+  EXPECT_FALSE(Bound::closed(0, 10).breach(std::nan("")).has_value());
+  for (double v : {-1.0, 0.0, 5.0, 10.0, 11.0})
+    EXPECT_EQ(b.admits(v), !b.breach(v).has_value()) << v;
+}
+
 }  // namespace
 }  // namespace rollres::core
