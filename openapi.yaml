@@ -110,7 +110,8 @@ paths:
       operationId: motion
       description: |
         Integrates the body-axis roll-pitch-yaw equations (docs/physics.md §2) about the
-        trajectory with CVODE (Adams by default, BDF on request), and reports time histories,
+        trajectory with ARKODE's explicit Dormand-Prince 5(4) by default (CVODE Adams or BDF, or
+        another explicit table, on request), and reports time histories,
         the lock-in diagnostics and a verdict. The run stops at `t_end_s`, at the end of the
         trajectory table, or when alpha_T reaches `alpha_t_limit_deg`. A solver failure is a
         result (`status: integrator_failed`), not an error.
@@ -4680,7 +4681,7 @@ components:
       type: object
       additionalProperties: false
       properties:
-        method: {type: string, enum: [adams, bdf, erk], default: adams, description: 'CVODE Adams (the default: the fastest that meets the default accuracy on every case of bench/bench_motion_precision, README), CVODE BDF, or ARKODE explicit Runge-Kutta with erk_table'}
+        method: {type: string, enum: [adams, bdf, erk], default: erk, description: 'CVODE Adams, CVODE BDF, or ARKODE explicit Runge-Kutta with erk_table (the default, with Dormand-Prince 5: the fastest that meets the default accuracy on every case of bench/bench_motion_precision, README)'}
         erk_table: {type: string, enum: [dormand_prince_5, verner_6, fehlberg_8], default: dormand_prince_5, description: 'the embedded table of method erk (order of the solution: 5, 6, 8)'}
         rtol: {type: [number, 'null'], minimum: 1.0e-14, maximum: 1.0e-2, default: null, description: 'null: derived from options.accuracy'}
         atol: {type: [number, 'null'], exclusiveMinimum: 0, maximum: 1, default: null, description: 'every state component (rad, rad/s); null: per component from options.accuracy'}

@@ -104,7 +104,7 @@ inline constexpr double kDefaultAccuracy = 1e-6;
 struct MotionIntegratorOptions {
   // The default: the fastest method that meets the default accuracy on every case of
   // bench/bench_motion_precision (README, "Motion: accuracy and integrators").
-  IntegratorOptions::Method method = IntegratorOptions::Method::adams;
+  IntegratorOptions::Method method = IntegratorOptions::Method::erk;
   IntegratorOptions::ErkTable erk_table = IntegratorOptions::ErkTable::dormand_prince_5;
   std::optional<double> rtol;  // given: used as is; else derived from the accuracy
   std::optional<double> atol;  // given: every component; else per component from the accuracy

@@ -81,8 +81,8 @@ TEST(MotionApi, ProvenanceEchoesEveryDefault) {
   EXPECT_EQ(o.at("t_start_s").get<double>(), 0.0);
   EXPECT_EQ(o.at("t_end_s").get<double>(), 100.0);  // the trajectory's span
   EXPECT_EQ(o.at("alpha_t_limit_deg").get<double>(), 30.0);
-  EXPECT_EQ(o.at("integrator").at("method"), "adams");
-  EXPECT_EQ(o.at("integrator").at("erk_table"), "dormand_prince_5");  // used with method erk
+  EXPECT_EQ(o.at("integrator").at("method"), "erk");
+  EXPECT_EQ(o.at("integrator").at("erk_table"), "dormand_prince_5");
   EXPECT_TRUE(o.at("integrator").at("rtol").is_null());  // derived from the accuracy
   EXPECT_TRUE(o.at("integrator").at("atol").is_null());
   EXPECT_EQ(o.at("accuracy").get<double>(), 1e-6);
@@ -90,7 +90,7 @@ TEST(MotionApi, ProvenanceEchoesEveryDefault) {
   const json& g = r.at("integrator");
   EXPECT_EQ(g.at("rtol_from"), "accuracy");
   EXPECT_EQ(g.at("atol_from"), "accuracy");
-  const auto f = core::tolerance_factors(core::IntegratorOptions::Method::adams,
+  const auto f = core::tolerance_factors(core::IntegratorOptions::Method::erk,
                                          core::IntegratorOptions::ErkTable::dormand_prince_5);
   EXPECT_DOUBLE_EQ(g.at("rtol").get<double>(), f.rtol * 1e-6);
   const double scale_rad = units::deg_to_rad(g.at("alpha_t_scale_deg").get<double>());
