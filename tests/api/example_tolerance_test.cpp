@@ -14,7 +14,9 @@
 // - Aerobee 350 (no offset holds): no offset locks in, over a sweep of offsets around the most
 //   retarding one, along the trajectory and in the frozen flight of the closest approach;
 // - Aerobee 150's rigid run from launch reproduces the seed's capture near 40 s and breakout
-//   near 43 s.
+//   near 43 s;
+// - Aerobee 150 with the gamma_intersection criterion: each meeting is where the trim meets
+//   alpha*, bracketed by the history, and none is below the minimum criterion's tolerance.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -329,6 +331,44 @@ TEST(ExampleTolerance, Aerobee150RigidRunLocksInNear40sAndBreaksOutNear43s) {
   EXPECT_NEAR(exit, 43.0, 1.0);
   const json& series = m.at("series");
   EXPECT_GT(interp(series.at("time_s"), series.at("p_over_p_res"), exit + 1.0), 1.05) << "breakout at " << exit << " s";
+}
+
+// Aerobee 150 with the seed's criterion, gamma_intersection (docs/physics.md §4), on the bundled
+// case's nonlinear (induced-roll) path: the tolerance is the lowest meeting of the family; each
+// meeting is where the member's resonant trim alpha_R equals alpha*, between the two history
+// samples where alpha_R - alpha* changes sign, with dcg between theirs; and no meeting is below
+// the minimum criterion's tolerance (the minimum is over every valid point of every member).
+// Measured: one meeting, 1.709 mm at 44.12 s (member 18 deg; samples 44.0 and 44.5 s).
+TEST(ExampleTolerance, Aerobee150GammaIntersectionIsWhereTheTrimMeetsAlphaStar) {
+  json ex = json::parse(example("aerobee150"));
+  const double minimum = run_json("cg-tolerance", ex, 200).at("tolerance").at("dcg_m");
+  ex["options"]["criterion"] = "gamma_intersection";
+  const json r = run_json("cg-tolerance", ex, 200);
+  ASSERT_EQ(r.at("status"), "ok") << r.at("message");
+  const json& meets = r.at("intersections");
+  ASSERT_FALSE(meets.empty());
+  const json& h = r.at("history");
+  const json& t = h.at("time_s");
+  double lowest = std::numeric_limits<double>::infinity();
+  for (const json& m : meets) {
+    const double at = m.at("time_s"), dcg = m.at("dcg_m");
+    SCOPED_TRACE("meeting at " + std::to_string(at) + " s, gamma " + m.at("gamma_deg").dump());
+    lowest = std::min(lowest, dcg);
+    EXPECT_NEAR(m.at("alpha_r_deg").get<double>(), m.at("alpha_star_deg").get<double>(), 1e-6);
+    EXPECT_GE(dcg, minimum);
+    const json& f = h.at("family")[member(h, m.at("gamma_deg"))];
+    std::size_t i = 1;
+    while (i + 1 < t.size() && t[i].get<double>() < at) ++i;
+    ASSERT_LE(t[i - 1].get<double>(), at);
+    ASSERT_GE(t[i].get<double>(), at);
+    const double before = f.at("alpha_r_deg")[i - 1].get<double>() - h.at("alpha_star_deg")[i - 1].get<double>();
+    const double after = f.at("alpha_r_deg")[i].get<double>() - h.at("alpha_star_deg")[i].get<double>();
+    EXPECT_LE(before * after, 0.0) << before << ", " << after;
+    const double d0 = f.at("dcg_req_m")[i - 1], d1 = f.at("dcg_req_m")[i];
+    EXPECT_GE(dcg, std::min(d0, d1));
+    EXPECT_LE(dcg, std::max(d0, d1));
+  }
+  EXPECT_DOUBLE_EQ(r.at("tolerance").at("dcg_m").get<double>(), lowest);
 }
 
 // Aerobee 350 (no_offset_holds_anywhere): offsets of 0.5 to 4 x the most retarding one,
