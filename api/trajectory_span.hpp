@@ -1,7 +1,7 @@
 // The one rule for a time that a request gives against its case's trajectory: it must lie
 // within the trajectory's span [t_begin, t_end] (the span every time table is defined on,
-// core::FlightModel), and the 422 names the span and the value. Core's motion options
-// (core/motion.cpp) state the same rule in the same sentence for t_start_s.
+// core::FlightModel), and the 422 names the span and the value. The rule and its sentence
+// are core::TimeSpan (core/rule.hpp), which core's motion options use for t_start_s.
 #pragma once
 
 #include <string>

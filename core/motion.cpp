@@ -110,8 +110,7 @@ Issues validate(const MotionOptions& o, const FlightModel& flight, const std::st
   auto add = [&](const std::string& p, const std::string& d) { out.push_back({pre + p, d}); };
   const double tb = flight.t_begin(), te = flight.t_end();
   const double t0 = o.t_start_s.value_or(tb), t1 = o.t_end_s.value_or(te);
-  if (!std::isfinite(t0) || t0 < tb || t0 >= te)
-    add("/t_start_s", "must lie within the trajectory, which spans " + num(tb) + " to " + num(te) + " s; is " + num(t0));
+  check(out, pre + "/t_start_s", t0, TimeSpan{tb, te});
   if (!std::isfinite(t1) || t1 > te)
     add("/t_end_s", "is past the end of the trajectory (" + num(te) + " s): the trajectory is too short for the requested time; is " + num(t1));
   else if (!(t1 > t0))

@@ -37,6 +37,19 @@ std::string Bound::violation(double v) const {
   return rule + ", is " + with_unit(num(v), unit);
 }
 
+bool TimeSpan::admits(double t_s) const { return std::isfinite(t_s) && t_s >= t_begin_s && t_s <= t_end_s; }
+
+std::string TimeSpan::violation(double t_s) const {
+  return "must lie within the trajectory, which spans " + format_number(t_begin_s) + " to " + format_number(t_end_s) +
+         " s; is " + format_number(t_s);
+}
+
+bool check(Issues& out, const std::string& pointer, double t_s, const TimeSpan& span) {
+  if (span.admits(t_s)) return true;
+  out.push_back({pointer, span.violation(t_s)});
+  return false;
+}
+
 bool check(Issues& out, const std::string& pointer, double v, const Bound& b) {
   if (b.admits(v)) return true;
   out.push_back({pointer, b.violation(v)});

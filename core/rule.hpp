@@ -51,7 +51,22 @@ struct Bound {
   std::string violation(double v) const;
 };
 
+// A time given against a trajectory must lie within the span [t_begin_s, t_end_s] on which
+// every time table is defined (core::FlightModel): the one statement of that rule, for motion's
+// t_start_s and the API's time fields (api/trajectory_span.hpp).
+struct TimeSpan {
+  double t_begin_s = 0.0;
+  double t_end_s = 0.0;
+
+  // Finite and t_begin_s <= t_s <= t_end_s.
+  bool admits(double t_s) const;
+  // "must lie within the trajectory, which spans 0 to 100 s; is 120".
+  std::string violation(double t_s) const;
+};
+
 // Appends {pointer, b.violation(v)} to `out` when b does not admit v; returns b.admits(v).
 bool check(Issues& out, const std::string& pointer, double v, const Bound& b);
+// The same for a time against a trajectory's span.
+bool check(Issues& out, const std::string& pointer, double t_s, const TimeSpan& span);
 
 }  // namespace rollres::core

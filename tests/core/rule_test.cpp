@@ -67,5 +67,23 @@ TEST(Bound, BreachNamesTheBrokenSideWithItsRelation) {
     EXPECT_EQ(b.admits(v), !b.breach(v).has_value()) << v;
 }
 
+// A time against a trajectory: the closed span, and the sentence the API's time fields and
+// motion's t_start_s give.
+TEST(TimeSpan, AdmitsTheClosedSpanAndNamesItAndTheValue) {
+  const TimeSpan span{0, 100};
+  EXPECT_TRUE(span.admits(0));
+  EXPECT_TRUE(span.admits(100));
+  EXPECT_FALSE(span.admits(std::nextafter(100.0, 200.0)));
+  EXPECT_FALSE(span.admits(-1e-300));
+  EXPECT_FALSE(span.admits(std::nan("")));
+  EXPECT_EQ(span.violation(120), "must lie within the trajectory, which spans 0 to 100 s; is 120");
+  Issues out;
+  EXPECT_TRUE(check(out, "/t", 50, span));
+  EXPECT_FALSE(check(out, "/t", 100.5, span));
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0].pointer, "/t");
+  EXPECT_EQ(out[0].detail, "must lie within the trajectory, which spans 0 to 100 s; is 100.5");
+}
+
 }  // namespace
 }  // namespace rollres::core
