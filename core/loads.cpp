@@ -42,6 +42,8 @@ LoadModel::LoadModel(const Vehicle& v, const Asymmetries& a, AeroModel model) : 
     c_li_ = make(nl.c_li);
     moment_reference_x_m_ = nl.moment_reference_x_m;
     nonlinear_principal_ = !c_n_.empty();
+    for (Table2D LoadModel::*const t : kInduced) induced_ = induced_ || !(this->*t).empty();
+    induced_ = induced_ && fins_.count > 0;
     c_m_on_c_n_angles_ = nonlinear_principal_ && !c_m_.empty() && c_m_.same_x(c_n_);
     // Each table shares the Mach search of the first earlier one on an equal Mach axis, and
     // each induced table the angle search of the first earlier one on equal angles.
@@ -70,6 +72,7 @@ LoadModel::MachBrackets LoadModel::mach_brackets(double mach) const {
   if (model_ != AeroModel::nonlinear) return mb;
   Bracket* out[kTables] = {&mb.c_n, &mb.c_m, &mb.c_xi, &mb.c_ni, &mb.c_yi, &mb.c_mi, &mb.c_nyi, &mb.c_li};
   for (int k = 0; k < kTables; ++k) {
+    if ((this->*kAll[k]).empty()) continue;  // never looked up
     const int lead = mach_lead_[k];
     *out[k] = lead == k ? (this->*kAll[k]).locate_y(mach) : *out[lead];
   }
@@ -113,7 +116,7 @@ LoadModel::PlaneCoefficients LoadModel::plane(const FlightCondition& fc, double 
 
 LoadModel::InducedCoefficients LoadModel::induced(const FlightCondition& fc, double alpha_t, double phi_a,
                                                   std::uint32_t* clamps) const {
-  if (model_ != AeroModel::nonlinear || fins_.count == 0) return {};
+  if (!induced_) return {};
   return induced(fc, alpha_t, induced_phase(phi_a), mach_brackets(fc.mach), clamps);
 }
 
@@ -126,7 +129,7 @@ LoadModel::InducedCoefficients LoadModel::induced(const FlightCondition& fc, dou
                                                   const MachBrackets& mb, std::uint32_t* clamps,
                                                   bool with_roll) const {
   InducedCoefficients ic;
-  if (model_ != AeroModel::nonlinear || fins_.count == 0) return ic;
+  if (!induced_) return ic;
   const double s_half = phase.s_half, s_full = phase.s_full;
   const Bracket* mach[kInducedTables] = {&mb.c_xi, &mb.c_ni, &mb.c_mi, &mb.c_yi, &mb.c_nyi, &mb.c_li};
   double value[kInducedTables] = {};
@@ -170,8 +173,8 @@ Loads LoadModel::evaluate(const FlightCondition& fc, const LoadState& s) const {
   // frame F = qA (C_Y - i C_N), M = qA d (C_m + i C_n); rotated to the body by -i u.
   cplx f_induced = 0.0;
   double c_x_induced = 0.0;
-  const double alpha_t = model_ == AeroModel::nonlinear ? std::abs(s.xi) : 0.0;
-  if (alpha_t > 0.0) {
+  const double alpha_t = induced_ ? std::abs(s.xi) : 0.0;
+  if (alpha_t > 0.0) {  // no induced table: all 0, and neither the phase nor |xi| is needed
     const cplx u = s.xi / alpha_t;
     const double phi_a = std::arg(s.xi) - fins_.fin1_roll_rad;
     const InducedCoefficients ic = induced(fc, alpha_t, induced_phase(phi_a), mb, &out.clamps);

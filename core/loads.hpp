@@ -105,6 +105,7 @@ class LoadModel {
   Table2D c_n_, c_m_, c_xi_, c_ni_, c_yi_, c_mi_, c_nyi_, c_li_;
   double moment_reference_x_m_ = 0;
   bool nonlinear_principal_ = false;
+  bool induced_ = false;  // any induced table given (with fins): else induced() is 0 without a lookup
   // Angle searches shared between tables on equal angle axes (the usual case).
   bool c_m_on_c_n_angles_ = false;
   static constexpr int kInducedTables = 6;
