@@ -78,12 +78,13 @@ using namespace rollres;
 using bench::aerobee_class_case;
 using bench::case_json;
 
-// method: 0 the default (CVODE Adams), 1 ARKODE Dormand-Prince 5, 2 CVODE BDF.
+// method: 0 CVODE Adams, 1 ARKODE Dormand-Prince 5 (the default), 2 CVODE BDF.
 core::MotionOptions bench_options(int method = 0, bool kernels = true) {
   core::MotionOptions o;
   o.t_start_s = 0.0;
   o.t_end_s = 60.0;
   o.output_interval_s = 0.1;
+  if (method == 0) o.integrator.method = core::IntegratorOptions::Method::adams;
   if (method == 1) o.integrator.method = core::IntegratorOptions::Method::erk;
   if (method == 2) o.integrator.method = core::IntegratorOptions::Method::bdf;
   o.integrator.short_vector_kernels = kernels;
@@ -103,7 +104,7 @@ void BM_MotionAerobee60s(benchmark::State& state) {
   state.counters["peak_alpha_t_deg"] = units::rad_to_deg(r.peak_alpha_t);
   state.counters["completed"] = r.status == core::MotionStatus::completed;
 }
-// Args: method (0 the default Adams, 1 ERK Dormand-Prince 5, 2 BDF), kernels (0: the library's serial
+// Args: method (0 Adams, 1 ERK Dormand-Prince 5, the default, 2 BDF), kernels (0: the library's serial
 // N_Vector operations, the in-command baseline for the short-vector kernels).
 BENCHMARK(BM_MotionAerobee60s)
     ->ArgNames({"method", "kernels"})
