@@ -226,29 +226,20 @@ inline bool cancelled(const std::atomic<bool>* c) { return c && c->load(std::mem
 
 }  // namespace detail
 
-template <class F>
-Bracket scan_geometric(F&& f, double start, double f_start, double first, double last, const ScanOptions& o) {
-  detail::require(o.points >= 1, "ScanOptions::points must be at least 1");
-  detail::require(first > 0 && std::isfinite(last) && first < last, "the scan needs 0 < first < last");
-  detail::require(std::isfinite(start) && start < first, "the scan's start must be finite and below first");
-  Bracket b;
-  double x_prev = start, f_prev = f_start;
-  if (std::isnan(f_start)) {
-    b.status = Status::not_finite;
-    b.lo = b.hi = start;
-    return b;
-  }
-  for (int i = 0; i <= o.points; ++i) {
-    const double x = first * std::pow(last / first, static_cast<double>(i) / o.points);
+namespace detail {
+
+// The one scan loop of scan_geometric and scan_linear: the first change of sign class along
+// x_of(i0), ..., x_of(points), from (x_prev, f_prev); a NaN stops it as not_finite. With no
+// change: no_bracket over [the start, the last point].
+template <class F, class X>
+Bracket scan_points(F&& f, X&& x_of, int i0, int points, double x_prev, double f_prev, Bracket b) {
+  const double x_start = x_prev, f_start = f_prev;
+  for (int i = i0; i <= points; ++i) {
+    const double x = x_of(i);
     const double fx = f(x);
     ++b.evaluations;
-    if (std::isnan(fx)) {
-      b.status = Status::not_finite;
-      b.lo = x_prev, b.f_lo = f_prev, b.hi = x, b.f_hi = fx;
-      return b;
-    }
-    if (detail::positive(fx) != detail::positive(f_prev)) {
-      b.status = Status::converged;
+    if (std::isnan(fx) || positive(fx) != positive(f_prev)) {
+      b.status = std::isnan(fx) ? Status::not_finite : Status::converged;
       b.lo = x_prev, b.f_lo = f_prev, b.hi = x, b.f_hi = fx;
       return b;
     }
@@ -256,8 +247,25 @@ Bracket scan_geometric(F&& f, double start, double f_start, double first, double
     f_prev = fx;
   }
   b.status = Status::no_bracket;
-  b.lo = start, b.f_lo = f_start, b.hi = x_prev, b.f_hi = f_prev;
+  b.lo = x_start, b.f_lo = f_start, b.hi = x_prev, b.f_hi = f_prev;
   return b;
+}
+
+}  // namespace detail
+
+template <class F>
+Bracket scan_geometric(F&& f, double start, double f_start, double first, double last, const ScanOptions& o) {
+  detail::require(o.points >= 1, "ScanOptions::points must be at least 1");
+  detail::require(first > 0 && std::isfinite(last) && first < last, "the scan needs 0 < first < last");
+  detail::require(std::isfinite(start) && start < first, "the scan's start must be finite and below first");
+  Bracket b;
+  if (std::isnan(f_start)) {
+    b.status = Status::not_finite;
+    b.lo = b.hi = start;
+    return b;
+  }
+  const auto x_of = [&](int i) { return first * std::pow(last / first, static_cast<double>(i) / o.points); };
+  return detail::scan_points(f, x_of, 0, o.points, start, f_start, b);
 }
 
 template <class F>
@@ -265,28 +273,15 @@ Bracket scan_linear(F&& f, double first, double last, const ScanOptions& o) {
   detail::require(o.points >= 1, "ScanOptions::points must be at least 1");
   detail::check_interval(first, last);
   Bracket b;
-  double x_prev = first, f_prev = 0.0, f_first = 0.0;
-  for (int i = 0; i <= o.points; ++i) {
-    const double x = i == 0 ? first : first + (last - first) * (static_cast<double>(i) / o.points);
-    const double fx = f(x);
-    ++b.evaluations;
-    if (i == 0) f_first = fx;
-    if (std::isnan(fx)) {
-      b.status = Status::not_finite;
-      b.lo = x_prev, b.f_lo = f_prev, b.hi = x, b.f_hi = fx;
-      return b;
-    }
-    if (i > 0 && detail::positive(fx) != detail::positive(f_prev)) {
-      b.status = Status::converged;
-      b.lo = x_prev, b.f_lo = f_prev, b.hi = x, b.f_hi = fx;
-      return b;
-    }
-    x_prev = x;
-    f_prev = fx;
+  const double f_first = f(first);
+  ++b.evaluations;
+  if (std::isnan(f_first)) {
+    b.status = Status::not_finite;
+    b.lo = b.hi = first, b.f_lo = 0.0, b.f_hi = f_first;
+    return b;
   }
-  b.status = Status::no_bracket;
-  b.lo = first, b.f_lo = f_first, b.hi = x_prev, b.f_hi = f_prev;
-  return b;
+  const auto x_of = [&](int i) { return first + (last - first) * (static_cast<double>(i) / o.points); };
+  return detail::scan_points(f, x_of, 1, o.points, first, f_first, b);
 }
 
 template <class F>
