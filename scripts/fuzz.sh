@@ -1,14 +1,20 @@
 #!/usr/bin/env bash
-# Builds the libFuzzer targets with clang (ASan + UBSan) and runs each for N seconds
-# (default 30) from the corpus in fuzz/corpus (seeded with the bundled examples).
+# Builds every libFuzzer target (one per fuzz/fuzz_*.cpp; clang, ASan + UBSan; the fuzz
+# preset builds the server, which fuzz_http_request links) and runs each for N seconds
+# (default 30) from its corpus in build/fuzz/corpus (seeded with fuzz/corpus and the bundled
+# examples). A target that is not built, or that finds a crash, fails the run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-30}"
-cmake --preset fuzz >/dev/null
-cmake --build --preset fuzz -j"$(nproc)"
-for target in build/fuzz/fuzz/fuzz_*; do
-  [[ -x "$target" ]] || continue
-  name=$(basename "$target")
+launcher=()
+command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake --preset fuzz "${launcher[@]}" >/dev/null
+targets=()
+for src in fuzz/fuzz_*.cpp; do targets+=("$(basename "$src" .cpp)"); done
+cmake --build --preset fuzz -j"$(nproc)" --target "${targets[@]}"
+for name in "${targets[@]}"; do
+  target="build/fuzz/fuzz/$name"
+  [[ -x "$target" ]] || { echo "fuzz: $name was not built" >&2; exit 1; }
   corpus="build/fuzz/corpus/$name"
   mkdir -p "$corpus"
   cp -n fuzz/corpus/*.json examples/*.json "$corpus"/ 2>/dev/null || true
@@ -23,3 +29,4 @@ for target in build/fuzz/fuzz/fuzz_*; do
   "$target" -max_total_time="$seconds" -max_len="$max_len" -timeout=10 -rss_limit_mb=4096 -print_final_stats=1 \
     "${dict[@]}" "$corpus" 2>&1 | tail -n 12
 done
+echo "fuzz: ${#targets[@]} targets ran ${seconds}s each: ${targets[*]}"
