@@ -21,7 +21,8 @@
 #include "server/connection.hpp"
 #include "server/log.hpp"
 #include "server/routes.hpp"
-#include "server/store_sqlite.hpp"
+#include "server/store.hpp"
+#include "server/worker.hpp"
 
 namespace {
 
@@ -36,21 +37,25 @@ struct Harness {
   std::unique_ptr<ServerState> state;
   std::unique_ptr<HttpServer> server;
 
+  // The server as `rollres serve` builds it (job_options, survey_examples), on small limits:
+  // two workers, one reserved for synchronous requests (a job shard never holds up the next
+  // input), and every computation bounded by a short wall limit (sync and job).
   Harness() {
     char pattern[] = "/tmp/rollres-fuzz-XXXXXX";
     dir = ::mkdtemp(pattern);
     config.data_dir = dir;
-    config.workers = 1;
+    config.workers = 2;
+    config.sync_reserved = 1;
     config.max_body_bytes = 1 << 16;
     config.sync_wall_limit_s = 2;
+    config.job_wall_limit_s = 1;
     config.queue_limit = 8;
     config.job_retention_s = 1;  // keep the store small
     config.sync_queue_limit = 8;
     configure_logs("off");
-    store = std::make_unique<Store>(dir);
-    jobs = std::make_unique<JobManager>(*store, metrics,
-                                        JobOptions{1, config.queue_limit, 10.0, config.job_retention_s, 3});
-    state = std::make_unique<ServerState>(ServerState{config, *store, *jobs, metrics, {}});
+    store = open_store({config.store, config.data_dir, config.init_store});  // SQLite in dir
+    jobs = std::make_unique<JobManager>(*store, metrics, job_options(config, true));
+    state.reset(new ServerState{config, *store, *jobs, metrics, survey_examples()});  // atomics: built in place
     state->sync_queue_limit = config.sync_queue_limit;
     server = std::make_unique<HttpServer>(connection_limits(config));
     install_routes(*server, *state);

@@ -5,6 +5,7 @@
 #include <fstream>
 #include <memory>
 
+#include "api/dispatch.hpp"
 #include "tests/server/server_process.hpp"
 
 namespace rollres::testing {
@@ -92,6 +93,69 @@ TEST(Recovery, SigtermDrainsExitsZeroAndTheJobResumes) {
   EXPECT_EQ(j["interruptions"], 0);  // a drain is a clean stop, not an interruption
   const json result = json::parse(c.Get((location + "/result").c_str())->body);
   for (std::size_t i = 0; i < 24; ++i) EXPECT_EQ(result["values"][i], sum_of_squares(static_cast<long long>(i)));
+}
+
+// An elastic contour sweep (issue 14): each of its two shards runs 20 RPM-FLEXCOR passes on a
+// 200-element mesh with up to 1000 slop iterations each, seconds of CPU that look
+// uncancellable from outside (the flag is seen only between eigensolutions and slop steps).
+std::string slow_flex_sweep() {
+  json c = json::parse(api::example("aerobee150"));
+  c["options"] = {{"sweep", {{"parameter", "c_m0"}, {"values", {0.0005, 0.001}}}},
+                  {"variants", {"elastic"}},
+                  {"cg_tolerance", {{"gamma_family_deg", {0}}}},
+                  {"flexcor", {{"min_elements", 200}, {"elastic_modes", 80}, {"max_passes", 20}, {"max_slop_iterations", 1000}}}};
+  return c.dump();
+}
+
+// Waits for `location` to finish (a bound on the event, not on the machine's speed: the sweep
+// takes seconds quiet, minutes on a loaded machine); returns its result document.
+json finished_result(httplib::Client& c, const std::string& location, const std::string& log) {
+  const json j = poll_job(c, location, is_finished, 900s);
+  EXPECT_EQ(j.value("state", ""), "succeeded") << j.dump() << log;
+  auto r = c.Get((location + "/result").c_str());
+  return r && r->status == 200 ? json::parse(r->body) : json();
+}
+
+TEST(Recovery, SigtermDuringAFlexSweepExitsZeroWithinTheDrainTimeoutAndTheJobResumes) {
+  const std::string body = slow_flex_sweep();
+  json uninterrupted;
+  {
+    TempDir dir;
+    ServerProcess s(dir.path(), {"--workers", "2"});
+    s.start();
+    auto c = s.client();
+    auto r = c.Post("/v1/contours", body, "application/json");
+    ASSERT_TRUE(r && r->status == 202) << (r ? r->body : std::string("no reply"));
+    uninterrupted = finished_result(c, r->get_header_value("Location"), s.stderr_text());
+    ASSERT_TRUE(uninterrupted.contains("contours")) << uninterrupted.dump();
+  }
+  TempDir dir;
+  std::string location;
+  constexpr auto kDrain = 2s;
+  constexpr auto kMargin = 8s;  // the process's exit after the deadline, on a loaded machine
+  {
+    ServerProcess s(dir.path(), {"--workers", "1", "--drain-timeout-s", "2"});
+    s.start();
+    auto c = s.client();
+    auto r = c.Post("/v1/contours", body, "application/json");
+    ASSERT_TRUE(r && r->status == 202) << (r ? r->body : std::string("no reply"));
+    location = r->get_header_value("Location");
+    const json running = poll_job(c, location, [](const json& j) { return j["state"] == "running"; }, 60s);
+    ASSERT_EQ(running["state"], "running") << running.dump();
+    const auto code = s.stop(SIGTERM, kDrain + kMargin);
+    ASSERT_TRUE(code.has_value()) << "no exit within the 2 s drain timeout + 8 s of SIGTERM: " << s.stderr_text();
+    EXPECT_EQ(*code, 0) << s.stderr_text();
+    EXPECT_NE(s.stderr_text().find("SIGTERM"), std::string::npos) << s.stderr_text();
+  }
+  ServerProcess again(dir.path(), {"--workers", "2"});
+  again.start();
+  auto c = again.client();
+  const json before = json::parse(c.Get(location.c_str())->body);
+  EXPECT_LT(before["progress"]["done"], 2) << before.dump();  // the drain stopped a shard in flight
+  const json result = finished_result(c, location, again.stderr_text());
+  EXPECT_EQ(result["provenance"]["partial"], false) << result.dump().substr(0, 400);
+  EXPECT_EQ(result["contours"], uninterrupted["contours"]);  // no cancelled shard was kept as done
+  EXPECT_EQ(result, uninterrupted);  // the whole document, provenance included
 }
 
 // SIGKILLs the server once the job has `at_least` shards done; returns the job as last seen.
