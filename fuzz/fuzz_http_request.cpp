@@ -9,6 +9,7 @@
 // request id.
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <filesystem>
@@ -40,15 +41,18 @@ struct Harness {
   // The server as `rollres serve` builds it (job_options, survey_examples), on small limits:
   // two workers, one reserved for synchronous requests (a job shard never holds up the next
   // input), and every computation bounded by a short wall limit (sync and job).
+  // The store is SQLite in a temporary directory, on tmpfs when there is one (the same engine
+  // and statements; its synchronous commits then cost no disk flush), removed at exit.
   Harness() {
-    char pattern[] = "/tmp/rollres-fuzz-XXXXXX";
-    dir = ::mkdtemp(pattern);
+    std::string pattern = std::filesystem::is_directory("/dev/shm") ? "/dev/shm/rollres-fuzz-XXXXXX" : "/tmp/rollres-fuzz-XXXXXX";
+    if (::mkdtemp(pattern.data()) == nullptr) std::abort();
+    dir = pattern;
     config.data_dir = dir;
     config.workers = 2;
     config.sync_reserved = 1;
     config.max_body_bytes = 1 << 16;
-    config.sync_wall_limit_s = 2;
-    config.job_wall_limit_s = 1;
+    config.sync_wall_limit_s = 0.05;
+    config.job_wall_limit_s = 0.05;
     config.queue_limit = 8;
     config.job_retention_s = 1;  // keep the store small
     config.sync_queue_limit = 8;
@@ -64,9 +68,21 @@ struct Harness {
   }
 };
 
+Harness* the_harness = nullptr;
+
+// At the fuzzer's normal exit: stops the workers, then removes the store's directory.
+void remove_store() {
+  the_harness->jobs->shutdown(std::chrono::seconds(2));
+  std::error_code ignored;
+  std::filesystem::remove_all(the_harness->dir, ignored);
+}
+
 Harness& harness() {
-  static Harness* h = new Harness;  // never destroyed: the workers outlive the fuzzer's exit
-  return *h;
+  if (the_harness == nullptr) {
+    the_harness = new Harness;  // never destroyed: remove_store() stops what it started
+    std::atexit(remove_store);
+  }
+  return *the_harness;
 }
 
 [[noreturn]] void bug(const std::string& what, std::string_view reply) {
@@ -77,7 +93,7 @@ Harness& harness() {
 
 // Checks each reply in the output: a status line, headers, and (for an error) a problem
 // body. Replies are split by their Content-Length.
-void check_replies(std::string_view out) {
+void check_replies(std::string_view out, bool head_requested) {
   while (!out.empty()) {
     if (out.substr(0, 9) != "HTTP/1.1 " || out.size() < 12) bug("not an HTTP reply", out);
     const int status = std::atoi(std::string(out.substr(9, 3)).c_str());
@@ -88,13 +104,17 @@ void check_replies(std::string_view out) {
     std::size_t length = 0;
     if (const std::size_t cl = head.find("\r\nContent-Length: "); cl != std::string::npos)
       length = std::strtoul(head.c_str() + cl + 18, nullptr, 10);
-    // A reply to HEAD states the length of a body it does not carry.
-    if (status < 400 && out.substr(head_end + 4).substr(0, 9) == "HTTP/1.1 ") length = 0;
+    // A reply to HEAD, error or not, states the length of a body it does not carry: one that
+    // the next reply or the end of the output follows at once, when the input asked with HEAD.
+    const std::string_view rest = out.substr(head_end + 4);
+    const bool bodiless = head_requested && (rest.empty() || rest.substr(0, 9) == "HTTP/1.1 ");
+    if (bodiless) length = 0;
     if (head_end + 4 + length > out.size()) bug("a body shorter than its Content-Length", out);
     const std::string_view body = out.substr(head_end + 4, length);
     if (status == 500) bug("an internal error", out);
-    if (status >= 400 && status != 100) {
-      if (head.find("Content-Type: application/problem+json") == std::string::npos) bug("an error that is not problem+json", out);
+    if (status >= 400 && head.find("Content-Type: application/problem+json") == std::string::npos)
+      bug("an error that is not problem+json", out);
+    if (status >= 400 && !bodiless) {
       const nlohmann::json p = nlohmann::json::parse(body, nullptr, false);
       if (!p.is_object() || !p.contains("type") || !p.contains("detail") || p.value("status", 0) != status)
         bug("an error body that is not a problem", out);
@@ -116,6 +136,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   } catch (...) {
     bug("an exception of an unknown type left the request path", "");
   }
-  check_replies(out);
+  const std::string_view in(reinterpret_cast<const char*>(data), size);
+  check_replies(out, in.substr(0, 5) == "HEAD " || in.find("\nHEAD ") != std::string_view::npos);
   return 0;
 }

@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Builds every libFuzzer target (one per fuzz/fuzz_*.cpp; clang, ASan + UBSan; the fuzz
 # preset builds the server, which fuzz_http_request links) and runs each for N seconds
-# (default 30) from its corpus in build/fuzz/corpus (seeded with fuzz/corpus and the bundled
-# examples). A target that is not built, or that finds a crash, fails the run.
+# (default 30) from its corpus in build/fuzz/corpus/<target> (seeded with fuzz/corpus/<target>/,
+# or, for a target without its own seeds, with fuzz/corpus/*.json and the bundled examples).
+# A target that is not built, or that finds a crash, fails the run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-30}"
@@ -17,9 +18,14 @@ for name in "${targets[@]}"; do
   [[ -x "$target" ]] || { echo "fuzz: $name was not built" >&2; exit 1; }
   corpus="build/fuzz/corpus/$name"
   mkdir -p "$corpus"
-  cp -n fuzz/corpus/*.json examples/*.json "$corpus"/ 2>/dev/null || true
-  # A target's own seeds and dictionary: fuzz/corpus/<target>/ and fuzz/<target>.dict.
-  [[ -d "fuzz/corpus/$name" ]] && cp -n "fuzz/corpus/$name"/* "$corpus"/ 2>/dev/null || true
+  # A target's own seeds, fuzz/corpus/<target>/ (HTTP requests, headers, designs, motors);
+  # without them, the cases: fuzz/corpus/*.json and the bundled examples.
+  if [[ -d "fuzz/corpus/$name" ]]; then
+    cp -n "fuzz/corpus/$name"/* "$corpus"/ 2>/dev/null || true  # -n: some cp versions fail on a skip
+  else
+    cp -n fuzz/corpus/*.json examples/*.json "$corpus"/ 2>/dev/null || true
+  fi
+  # A target's own dictionary: fuzz/<target>.dict.
   dict=()
   [[ -f "fuzz/$name.dict" ]] && dict=(-dict="fuzz/$name.dict")
   # A target's own input size cap: the first word of fuzz/<target>.max_len (default 64 KiB).
