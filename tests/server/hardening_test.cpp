@@ -346,7 +346,7 @@ TEST_F(Hardening, AnOversizedHeadOrTooManyFieldsIs431) {
 // bytes with the status unchanged, and would a 200 result; found by fuzz_http_request).
 TEST_F(Hardening, ARangeHeaderIsIgnoredAndEveryReplyIsWhole) {
   const std::string aero = R"({"geometry": {"reference_diameter_m": 0.2, "nose": {"shape": "ogive", "length_m": 0.6},
-    "fins": [{"count": 4, "root_chord_m": 0.3, "tip_chord_m": 0.1, "span_m": 0.2, "sweep_m": 0.1, "root_le_x_m": 2.5}]})";
+    "fins": [{"count": 4, "root_chord_m": 0.3, "tip_chord_m": 0.1, "span_m": 0.2, "sweep_m": 0.1, "root_le_x_m": 2.5}]}})";
   for (const auto& [request, status] : std::vector<std::pair<std::string, int>>{
            {"GET /v1/jobs/0123456789abcdef0123456789abcdef HTTP/1.1\r\nHost: x\r\nRange: bytes=0-1\r\n\r\n", 404},
            {"POST /v1/motion HTTP/1.1\r\nHost: x\r\nRange: bytes=0-1\r\nContent-Type: application/json\r\n"
@@ -358,7 +358,9 @@ TEST_F(Hardening, ARangeHeaderIsIgnoredAndEveryReplyIsWhole) {
     EXPECT_EQ(reply.find("Content-Range"), std::string::npos) << reply.substr(0, 400);
     const json body = json::parse(body_of(reply), nullptr, false);
     EXPECT_TRUE(body.is_object()) << reply.substr(0, 400);
-    if (status >= 400) EXPECT_EQ(body.value("status", 0), status) << reply.substr(0, 400);
+    if (status >= 400) {
+      EXPECT_EQ(body.value("status", 0), status) << reply.substr(0, 400);
+    }
   }
   expect_alive();
 }
