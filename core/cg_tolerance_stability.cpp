@@ -110,8 +110,10 @@ struct Scan {
   std::vector<Locked> locked;
   double searched_min = 1, searched_max = 1;  // x p_res: where the trim was found
   bool trim_at_p_res = false;
+  bool cancelled = false;
 };
-Scan locked_states(const LockedFlight& f, const Vec5& start, double p_res, const LockStabilityOptions& o) {
+Scan locked_states(const LockedFlight& f, const Vec5& start, double p_res, const LockStabilityOptions& o,
+                   const std::atomic<bool>* cancel) {
   Scan scan;
   std::vector<Locked>& out = scan.locked;
   const double step = (o.p_max - o.p_min) / o.p_steps;
@@ -122,6 +124,10 @@ Scan locked_states(const LockedFlight& f, const Vec5& start, double p_res, const
     if (!ok) continue;
     scan.trim_at_p_res = true;
     while (true) {
+      if (cancel && cancel->load(std::memory_order_relaxed)) {
+        scan.cancelled = true;
+        return scan;
+      }
       const double next = ratio + dir * step;
       if (next < o.p_min - 1e-12 || next > o.p_max + 1e-12) break;
       Vec5 y_next = y;
@@ -160,7 +166,8 @@ const char* to_string(LockStability s) {
 }
 
 CgLockStability lock_stability(const Case& c, AeroModel model, double gamma_rad, double t, Side side, double dcg_m,
-                               double cg_angle_rad, double p_res, double pdot, const LockStabilityOptions& o) {
+                               double cg_angle_rad, double p_res, double pdot, const LockStabilityOptions& o,
+                               const std::atomic<bool>* cancel) {
   CgLockStability s;
   s.time_s = t, s.side = side, s.offset_m = o.offset_factor * dcg_m, s.cg_angle_rad = cg_angle_rad;
   Asymmetries a = c.asymmetries;
@@ -175,7 +182,11 @@ CgLockStability lock_stability(const Case& c, AeroModel model, double gamma_rad,
   const MotionState guess = steady_resonant_state(f.condition(), a, false, p_res < 0 ? -1.0 : 1.0, pdot);
   Vec5 start;
   start << guess.xi.real(), guess.xi.imag(), guess.w_c.real(), guess.w_c.imag(), p_res;
-  const Scan scan = locked_states(f, start, p_res, o);
+  const Scan scan = locked_states(f, start, p_res, o, cancel);
+  if (scan.cancelled) {
+    s.message = "cancelled: not checked";
+    return s;
+  }
   const std::vector<Locked>& found = scan.locked;
   s.locked_states = static_cast<int>(found.size());
   s.searched_min = scan.searched_min, s.searched_max = scan.searched_max;
@@ -245,7 +256,7 @@ std::vector<CgLockStability> lock_stability_per_member(const Case& c, AeroModel 
       out.push_back(s);
       continue;
     }
-    out.push_back(lock_stability(c, model, gamma, t, side, dcg, angle, v.p_res, pt.pdot_res, o));
+    out.push_back(lock_stability(c, model, gamma, t, side, dcg, angle, v.p_res, pt.pdot_res, o, hist.options().cancel));
   }
   return out;
 }

@@ -28,6 +28,7 @@
 // pdot_res < 0) finds no locked state there.
 #pragma once
 
+#include <atomic>
 #include <string>
 
 #include "core/case.hpp"
@@ -37,9 +38,11 @@ namespace rollres::core {
 
 // The locked state of family member j (every asymmetry rotated by its gamma, the offset at
 // cg_angle_rad) at time t, for the offset factor x dcg_m, spin target p_res (signed) and
-// pdot (the trajectory's pdot_res at t).
+// pdot (the trajectory's pdot_res at t). `cancel`, when set and raised, is seen at every step
+// of the continuation: the result is then unavailable ("cancelled").
 CgLockStability lock_stability(const Case& c, AeroModel model, double gamma_rad, double t, Side side, double dcg_m,
-                               double cg_angle_rad, double p_res, double pdot, const LockStabilityOptions& o = {});
+                               double cg_angle_rad, double p_res, double pdot, const LockStabilityOptions& o = {},
+                               const std::atomic<bool>* cancel = nullptr);
 
 // Per family member, at its own minimum over the history (the tolerance's member at the refined
 // tolerance point). unavailable where the minimum is none_needed or no point holds an offset.

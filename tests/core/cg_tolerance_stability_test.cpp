@@ -7,6 +7,7 @@
 // - the Aerobee 150 frozen at two times of its run (thresholds): tests/api/example_tolerance_test.cpp.
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 
 #include "core/cg_tolerance.hpp"
@@ -71,6 +72,21 @@ TEST(CgLockStability, UnderDragTheLockedStateIsAnAttractorAndTheMotionStaysLocke
   EXPECT_NEAR(s.offset_m, 1.1 * req.dcg_m, 1e-15);
   // The second method: released at that offset, the spin stays within 5% of p_res.
   EXPECT_LT(late_ratio_error(cs, s.offset_m, req.cg_angle_rad), 0.05);
+}
+
+// A raised cancel flag is seen inside the continuation (the check's bulk): the attractor case
+// above answers unavailable, "cancelled", instead of a verdict.
+TEST(CgLockStability, ARaisedCancelFlagStopsTheCheckWithoutAVerdict) {
+  const rc::Case cs = drag_case();
+  const rc::FlightCondition fc = rc::FlightModel(cs).at(0.0);
+  const rc::RequiredOffset req = requirement(cs, fc);
+  ASSERT_EQ(req.status, rc::CgPointStatus::offset_required);
+  std::atomic<bool> cancel{true};
+  const rc::CgLockStability s = rc::lock_stability(cs, rc::AeroModel::linear, 0.0, 0.0, rc::Side::two_sided, req.dcg_m,
+                                                   req.cg_angle_rad, fc.p_res(), 0.0, {}, &cancel);
+  EXPECT_EQ(s.status, rc::LockStability::unavailable);
+  EXPECT_EQ(s.message, "cancelled: not checked");
+  EXPECT_EQ(s.locked_states, 0);
 }
 
 // Below the requirement (0.9 x, the check's factor applied to the requirement itself): no
