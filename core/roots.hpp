@@ -251,6 +251,34 @@ Bracket scan_points(F&& f, X&& x_of, int i0, int points, double x_prev, double f
   return b;
 }
 
+// The one march of bracket_by_growth and bracket_by_ratio: x_{k+1} = next(x_k) from (x0, f0)
+// until the sign class changes (converged), a NaN (not_finite), past(x) (no_bracket, at the
+// last point) or max_steps (cap_reached, at the last point); the bracket is ordered lo <= hi.
+template <class F, class Next, class Past>
+Bracket march(F&& f, double x0, double f0, Next&& next, Past&& past, int max_steps) {
+  Bracket b;
+  double x_prev = x0, f_prev = f0;
+  const auto close = [&](Status s, double x, double fx) {
+    b.status = s;
+    const bool above = x > x_prev;
+    b.lo = above ? x_prev : x, b.f_lo = above ? f_prev : fx;
+    b.hi = above ? x : x_prev, b.f_hi = above ? fx : f_prev;
+    return b;
+  };
+  if (std::isnan(f0)) return close(Status::not_finite, x0, f0);
+  for (int k = 0; k < max_steps; ++k) {
+    const double x = next(x_prev);
+    if (past(x)) return close(Status::no_bracket, x_prev, f_prev);
+    const double fx = f(x);
+    ++b.evaluations;
+    if (std::isnan(fx)) return close(Status::not_finite, x, fx);
+    if (positive(fx) != positive(f_prev)) return close(Status::converged, x, fx);
+    x_prev = x;
+    f_prev = fx;
+  }
+  return close(Status::cap_reached, x_prev, f_prev);
+}
+
 }  // namespace detail
 
 template <class F>
@@ -290,28 +318,14 @@ Bracket bracket_by_growth(F&& f, double x0, double f0, double step, double limit
   detail::require(o.max_steps >= 1, "GrowthOptions::max_steps must be at least 1");
   detail::require(std::isfinite(x0) && std::isfinite(step) && step != 0, "the start and step must be finite, step nonzero");
   detail::require(!std::isnan(limit) && (step > 0 ? limit > x0 : limit < x0), "the limit must lie in the step's direction");
-  Bracket b;
-  double x_prev = x0, f_prev = f0, h = step;
-  auto close = [&](Status s, double x, double fx) {
-    b.status = s;
-    const bool up = x > x_prev;
-    b.lo = up ? x_prev : x, b.f_lo = up ? f_prev : fx;
-    b.hi = up ? x : x_prev, b.f_hi = up ? fx : f_prev;
-    return b;
-  };
-  if (std::isnan(f0)) return close(Status::not_finite, x0, f0);
-  for (int k = 0; k < o.max_steps; ++k) {
-    const double x = x_prev + h;
-    if (step > 0 ? x > limit : x < limit) return close(Status::no_bracket, x_prev, f_prev);
-    const double fx = f(x);
-    ++b.evaluations;
-    if (std::isnan(fx)) return close(Status::not_finite, x, fx);
-    if (detail::positive(fx) != detail::positive(f_prev)) return close(Status::converged, x, fx);
-    x_prev = x;
-    f_prev = fx;
+  double h = step;
+  const auto next = [&](double x) {
+    const double x_next = x + h;
     h *= o.growth;
-  }
-  return close(Status::cap_reached, x_prev, f_prev);
+    return x_next;
+  };
+  const auto past = [&](double x) { return step > 0 ? x > limit : x < limit; };
+  return detail::march(f, x0, f0, next, past, o.max_steps);
 }
 
 template <class F>
@@ -322,30 +336,14 @@ Bracket bracket_by_ratio(F&& f, double x0, double f0, double limit, const RatioO
   detail::require(o.max_steps >= 1, "RatioOptions::max_steps must be at least 1");
   detail::require(std::isfinite(x0) && x0 > 0, "the start must be finite and above 0");
   detail::require(!std::isnan(limit), "the limit must not be NaN");
-  Bracket b;
-  double x_prev = x0, f_prev = f0, r = o.ratio;
-  auto close = [&](Status s, double x, double fx) {
-    b.status = s;
-    const bool above = x > x_prev;
-    b.lo = above ? x_prev : x, b.f_lo = above ? f_prev : fx;
-    b.hi = above ? x : x_prev, b.f_hi = above ? fx : f_prev;
-    return b;
-  };
-  if (std::isnan(f0)) return close(Status::not_finite, x0, f0);
-  for (int k = 0; k < o.max_steps; ++k) {
-    const double x = x_prev * r;
+  double r = o.ratio;
+  const auto next = [&](double x) {
+    const double x_next = x * r;
     if (up) r = std::min(1.0 + 2.0 * (r - 1.0), o.max_ratio);
-    if (up ? x > limit : x < limit) return close(Status::no_bracket, x_prev, f_prev);
-    const double fx = f(x);
-    ++b.evaluations;
-    if (std::isnan(fx)) return close(Status::not_finite, x, fx);
-    if (detail::positive(fx) != detail::positive(f_prev)) return close(Status::converged, x, fx);
-    x_prev = x;
-    f_prev = fx;
-  }
-  b.status = Status::cap_reached;
-  b.lo = b.hi = x_prev, b.f_lo = b.f_hi = f_prev;
-  return b;
+    return x_next;
+  };
+  const auto past = [&](double x) { return up ? x > limit : x < limit; };
+  return detail::march(f, x0, f0, next, past, o.max_steps);
 }
 
 namespace detail {
