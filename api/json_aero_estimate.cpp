@@ -46,8 +46,9 @@ void check_reference(const core::AeroGeometry& g, const core::Vehicle& v, Reader
 }  // namespace
 
 const std::vector<double>& default_estimate_mach() {
-  static const std::vector<double> grid = {0.0, 0.3, 0.6, 0.8, 0.9, 1.1, 1.3, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0};
-  return grid;
+  // Never destroyed (read by workers, which may run while exit() destroys statics).
+  static const auto* grid = new std::vector<double>{0.0, 0.3, 0.6, 0.8, 0.9, 1.1, 1.3, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0};
+  return *grid;
 }
 
 core::RollModel read_roll_model(Reader& o) {

@@ -17,13 +17,15 @@ std::string Analysis::svg(const json&) const {
 }
 
 const std::vector<std::unique_ptr<Analysis>>& registry() {
-  static const std::vector<std::unique_ptr<Analysis>> all = [] {
-    std::vector<std::unique_ptr<Analysis>> v;
-    for (auto make : analysis_factories()) v.push_back(make());
-    if (const char* e = std::getenv("ROLLRES_ENABLE_SELFTEST"); e && std::strcmp(e, "1") == 0) v.push_back(make_selftest_analysis());
+  // Never destroyed: a worker may still run an analysis while exit() destroys statics
+  // (docs/architecture.md, "Threading model").
+  static const auto* all = [] {
+    auto* v = new std::vector<std::unique_ptr<Analysis>>;
+    for (auto make : analysis_factories()) v->push_back(make());
+    if (const char* e = std::getenv("ROLLRES_ENABLE_SELFTEST"); e && std::strcmp(e, "1") == 0) v->push_back(make_selftest_analysis());
     return v;
   }();
-  return all;
+  return *all;
 }
 
 const Analysis* find(std::string_view key) {
@@ -35,12 +37,12 @@ const Analysis* find(std::string_view key) {
 }
 
 const std::vector<AnalysisInfo>& analyses() {
-  static const std::vector<AnalysisInfo> all = [] {
-    std::vector<AnalysisInfo> v;
-    for (const auto& a : registry()) v.push_back(a->info());
+  static const auto* all = [] {  // never destroyed, as registry()
+    auto* v = new std::vector<AnalysisInfo>;
+    for (const auto& a : registry()) v->push_back(a->info());
     return v;
   }();
-  return all;
+  return *all;
 }
 
 const AnalysisInfo* find_analysis(std::string_view key) {

@@ -19,8 +19,8 @@ unsigned next_code_point(const std::string& s, std::size_t& i) {
 
 // The advance of one character in em: upper bounds of DejaVu Sans's widths by class.
 double advance_em(unsigned cp) {
-  static const std::string narrow = " .,:;'|!()[]{}ijlftr-/\\";
-  if (cp < 0x80 && narrow.find(static_cast<char>(cp)) != std::string::npos) return 0.42;
+  static constexpr std::string_view narrow = " .,:;'|!()[]{}ijlftr-/\\";
+  if (cp < 0x80 && narrow.find(static_cast<char>(cp)) != std::string_view::npos) return 0.42;
   if (cp == 'm' || cp == 'w' || cp == 'M' || cp == 'W' || cp == '%' || cp == '@') return 1.0;
   if (cp >= 'A' && cp <= 'Z') return 0.8;
   if (cp < 0x80) return 0.65;

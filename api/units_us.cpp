@@ -30,8 +30,9 @@ std::vector<Rule> load_rules() {
 }
 
 const std::vector<std::string>& coefficient_prefixes() {
-  static const std::vector<std::string> p = json::parse(units_table_json()).at("coefficient_prefixes");
-  return p;
+  // Never destroyed (read by workers, which may run while exit() destroys statics).
+  static const auto* p = new std::vector<std::string>(json::parse(units_table_json()).at("coefficient_prefixes"));
+  return *p;
 }
 
 bool is_coefficient(const std::string& name) {
@@ -186,8 +187,8 @@ std::string format_number(double v) {
 }  // namespace
 
 const std::vector<Rule>& rules() {
-  static const std::vector<Rule> r = load_rules();
-  return r;
+  static const auto* r = new std::vector<Rule>(load_rules());  // never destroyed, as above
+  return *r;
 }
 
 const Rule* si_rule(const std::string& name) {

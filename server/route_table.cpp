@@ -38,19 +38,20 @@ std::string regex_escape(const std::string& s) {
 }
 
 const std::vector<RouteDef>& route_table() {
-  static const std::vector<RouteDef> table = [] {
-    std::vector<RouteDef> t;
-    for (const auto& a : api::analyses()) t.push_back({a.path, {"POST"}});
-    t.push_back({"/v1/jobs", {"GET"}});
-    t.push_back({"/v1/jobs/{id}", {"GET", "DELETE"}});
-    t.push_back({"/v1/jobs/{id}/result", {"GET"}});
-    t.push_back({"/v1/examples", {"GET"}});
-    t.push_back({"/v1/examples/{name}", {"GET"}});
-    t.push_back({"/v1/import/openrocket", {"POST"}});
-    for (const char* p : {"/livez", "/readyz", "/metrics", "/openapi.yaml", "/ui"}) t.push_back({p, {"GET"}});
+  // Never destroyed: connection threads may still read it while exit() destroys statics.
+  static const auto* table = [] {
+    auto* t = new std::vector<RouteDef>;
+    for (const auto& a : api::analyses()) t->push_back({a.path, {"POST"}});
+    t->push_back({"/v1/jobs", {"GET"}});
+    t->push_back({"/v1/jobs/{id}", {"GET", "DELETE"}});
+    t->push_back({"/v1/jobs/{id}/result", {"GET"}});
+    t->push_back({"/v1/examples", {"GET"}});
+    t->push_back({"/v1/examples/{name}", {"GET"}});
+    t->push_back({"/v1/import/openrocket", {"POST"}});
+    for (const char* p : {"/livez", "/readyz", "/metrics", "/openapi.yaml", "/ui"}) t->push_back({p, {"GET"}});
     return t;
   }();
-  return table;
+  return *table;
 }
 
 const RouteDef* match_route(const std::string& path) {

@@ -679,17 +679,19 @@ std::optional<std::string> SqliteStore::result(const std::string& id) {
 }
 
 std::size_t SqliteStore::purge_finished_before(const std::string& cutoff) {
-  static const std::string kOld =
+  // A literal, not a std::string: the keeper thread may still run this while exit() destroys
+  // statics (docs/architecture.md, "Threading model").
+  static constexpr char kOld[] =
       "state IN ('succeeded', 'failed', 'cancelled') AND finished_at IS NOT NULL AND finished_at < ?1";
   return guarded(true, [&] {
     std::size_t purged = 0;
     transaction([&] {
       {
-        Stmt s(db_, "DELETE FROM shards WHERE job_id IN (SELECT id FROM jobs WHERE " + kOld + ")");
+        Stmt s(db_, std::string("DELETE FROM shards WHERE job_id IN (SELECT id FROM jobs WHERE ") + kOld + ")");
         s.bind(1, cutoff);
         s.step();
       }
-      Stmt s(db_, "DELETE FROM jobs WHERE " + kOld);
+      Stmt s(db_, std::string("DELETE FROM jobs WHERE ") + kOld);
       s.bind(1, cutoff);
       s.step();
       purged = static_cast<std::size_t>(sqlite3_changes(db_));

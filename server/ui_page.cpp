@@ -65,8 +65,8 @@ std::string build_page() {
 }  // namespace
 
 std::string_view ui_html() {
-  static const std::string page = build_page();
-  return page;
+  static const auto* page = new std::string(build_page());  // never destroyed, as route_table()
+  return *page;
 }
 
 }  // namespace rollres::server
