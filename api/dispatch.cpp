@@ -1,8 +1,12 @@
 #include "api/dispatch.hpp"
 
+#include <cmath>
+#include <optional>
+
 #include "api/analysis.hpp"
 #include "api/examples_data.hpp"
 #include "api/json_reader.hpp"
+#include "api/render_raster.hpp"
 #include "api/sha256.hpp"
 #include "api/units_us.hpp"
 
@@ -19,6 +23,40 @@ const Analysis& require(std::string_view name) {
 }
 
 Reply error_reply(const ApiError& e) { return {e.status(), "application/problem+json", problem_json(e)}; }
+
+// The pointer of the first non-finite number in a result, or nullopt. Results nest a few
+// levels; the walk is bounded by the depth they have.
+std::optional<std::string> first_non_finite(const json& j, const std::string& at = "") {
+  if (j.is_number_float()) {
+    if (!std::isfinite(j.get<double>())) return at.empty() ? std::string("/") : at;
+    return std::nullopt;
+  }
+  if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it)
+      if (auto p = first_non_finite(*it, at + "/" + escape_pointer(it.key()))) return p;
+  } else if (j.is_array()) {
+    for (std::size_t i = 0; i < j.size(); ++i)
+      if (auto p = first_non_finite(j[i], at + "/" + std::to_string(i))) return p;
+  }
+  return std::nullopt;
+}
+
+// The one rule for results (docs/service.md): a result with a non-finite number is never
+// "ok" under any analysis's status. Its status becomes "non_finite" with a sentence naming
+// the first such number; JSON shows those numbers as null.
+void refuse_non_finite(json& result, json& warnings) {
+  const auto where = first_non_finite(result);
+  if (!where) return;
+  const std::string sentence =
+      "the computation gave a non-finite number at " + *where +
+      " (shown as null): an input is outside what the model can represent; check the magnitudes of lengths, "
+      "masses and stiffnesses";
+  if (result.contains("status")) result["status_computed"] = result["status"];
+  result["status"] = "non_finite";
+  result["message"] = sentence;
+  if (warnings.is_null()) warnings = json::array();
+  if (warnings.is_array()) warnings.push_back(sentence);
+}
 
 // The canonical request as the analysis reads it: options.units, which only the output
 // conversion uses, removed.
@@ -56,7 +94,13 @@ Plan plan(std::string_view analysis, std::string_view body) {
 std::string run_shard(const Plan& p, std::size_t index, const RunContext& ctx) {
   const Analysis& a = require(p.analysis);
   if (index >= p.shards) throw std::out_of_range("shard index past the plan");
-  return a.run_shard(analysis_request(p.canonical_request), index, ctx).dump();
+  json shard = a.run_shard(analysis_request(p.canonical_request), index, ctx);
+  if (shard.is_object()) {  // before the text form, which writes a non-finite number as null
+    json warnings = shard.contains("warnings") ? shard["warnings"] : json();
+    refuse_non_finite(shard, warnings);
+    if (!warnings.is_null()) shard["warnings"] = std::move(warnings);
+  }
+  return shard.dump();
 }
 
 Reply render(std::string_view analysis, const std::string& result_json, Format format) {
@@ -65,6 +109,8 @@ Reply render(std::string_view analysis, const std::string& result_json, Format f
     if (format == Format::json) return {200, "application/json", result_json};
     const json result = json::parse(result_json);
     if (format == Format::csv) return {200, "text/csv; charset=utf-8", a.csv(result)};
+    if (format == Format::png) return {200, "image/png", raster::png_from_svg(a.svg(result))};
+    if (format == Format::pdf) return {200, "application/pdf", raster::pdf_from_svg(a.svg(result))};
     return {200, "image/svg+xml", a.svg(result)};
   } catch (const ApiError& e) {
     return error_reply(e);
@@ -83,10 +129,12 @@ Reply combine(const Plan& p, const std::vector<std::string>& shard_results, Form
     warnings = std::move(result["warnings"]);
     result.erase("warnings");
   }
+  if (result.is_object()) refuse_non_finite(result, warnings);
   result["provenance"] = {
       {"service", "rollres"},
       {"service_version", version()},
       {"analysis", p.analysis},
+      {"case_name", normalized.value("/vehicle/name"_json_pointer, normalized.value("name", std::string()))},
       {"request_sha256", p.request_sha256},
       {"model_variant", normalized.value("/options/aero_model"_json_pointer, std::string("linear"))},
       {"options", normalized.value("options", json::object())},
@@ -104,7 +152,8 @@ Reply combine(const Plan& p, const std::vector<std::string>& shard_results, Form
   return render(p.analysis, result.dump(), format);
 }
 
-Reply run(std::string_view analysis, std::string_view body, Format format, const RunContext& ctx) {
+Reply run(std::string_view analysis, std::string_view body, Format format, const RunContext& ctx,
+          std::optional<Units> units) {
   try {
     const Plan p = plan(analysis, body);
     std::vector<std::string> results(p.shards);
@@ -117,9 +166,12 @@ Reply run(std::string_view analysis, std::string_view body, Format format, const
       results[i] = run_shard(p, i, ctx);
       if (ctx.progress) ctx.progress(i + 1, p.shards);
     }
-    return in_units(combine(p, results, format, partial), result_units(p));
+    return in_units(combine(p, results, format, partial), units.value_or(result_units(p)));
   } catch (const ApiError& e) {
     return error_reply(e);
+  } catch (const std::exception& e) {
+    // A bug: the detail is for the caller's log (the server shows its client only a request id).
+    return error_reply(ApiError(ErrorCode::internal, std::string(analysis) + ": " + e.what()));
   }
 }
 

@@ -1,6 +1,10 @@
 #include "api/json_case.hpp"
 
+#include "api/json_aero_estimate.hpp"
+#include "api/json_aero_geometry.hpp"
+#include "api/json_structure.hpp"
 #include "api/json_trajectory.hpp"
+#include "api/physical_limits.hpp"
 #include "core/units.hpp"
 
 namespace rollres::api {
@@ -33,15 +37,32 @@ core::CoefficientTable read_table2d(Reader& parent, const char* key) {
         break;
       }
       for (std::size_t j = 0; j < row.size(); ++j) {
-        if (!row[j].is_number() || !std::isfinite(row[j].get<double>())) {
-          r.errors().add(p + "/" + std::to_string(j), "must be a finite number");
-          return t;
-        }
-        t.values.push_back(row[j].get<double>());
+        double x = 0.0;
+        if (!r.check_number(row[j], p + "/" + std::to_string(j), physical::aero_coefficient(), &x)) return t;
+        t.values.push_back(x);
       }
     }
   }
   return t;
+}
+
+// The parts only some analyses use (flex's structure, the fins' structure, the estimate's
+// geometry) are checked whatever the analysis, by their own readers: a case is valid or
+// not, not valid for one analysis and not for another. An analysis that reads a part again
+// reports each broken rule once (Errors::throw_if_any).
+void read_other_parts(Reader& vehicle, double reference_diameter_m) {
+  Errors& errors = vehicle.errors();
+  if (const json* s = vehicle.raw("structure")) read_structure({{"vehicle", {{"structure", *s}}}}, errors, false);
+  if (const json* f = vehicle.raw("fin_structure"))
+    read_fin_structure({{"vehicle", {{"fin_structure", *f}}}}, errors, false, reference_diameter_m);
+  if (vehicle.has("geometry")) {
+    Reader g = vehicle.object("geometry");
+    const std::size_t before = errors.list().size();
+    const core::AeroGeometry geometry = read_aero_geometry(g);
+    if (errors.list().size() == before) add_issues(errors, core::validate(geometry, g.pointer()));
+  } else {
+    vehicle.raw("geometry");
+  }
 }
 
 }  // namespace
@@ -55,8 +76,8 @@ core::Vehicle read_vehicle(Reader& r) { return read_vehicle(r, false); }
 core::Vehicle read_vehicle(Reader& r, bool stack_generated) {
   core::Vehicle v;
   if (auto n = r.optional_string("name")) v.name = *n;
-  v.reference_diameter_m = r.number("reference_diameter_m", Range::positive());
-  v.reference_area_m2 = r.optional_number("reference_area_m2", Range::positive());
+  v.reference_diameter_m = r.number("reference_diameter_m", physical::reference_diameter_m());
+  v.reference_area_m2 = r.optional_number("reference_area_m2", physical::reference_area_m2());
   {
     Reader f = r.object("fins");
     v.fins.count = static_cast<int>(f.integer("count", 4, 0, 16));
@@ -73,28 +94,31 @@ core::Vehicle read_vehicle(Reader& r, bool stack_generated) {
     v.mass.mass_kg = m.numbers("mass_kg");
     v.mass.pitch_inertia_kg_m2 = m.numbers("pitch_inertia_kg_m2");
     v.mass.roll_inertia_kg_m2 = m.numbers("roll_inertia_kg_m2");
-    v.mass.x_cg_m = m.numbers("x_cg_m");
+    v.mass.x_cg_m = m.numbers("x_cg_m", 1, physical::station_m(0.0));
   }
   if (stack_generated) {
     // filled from the stages
   } else if (r.has("propulsion")) {
     Reader p = r.object("propulsion");
     v.propulsion.time_s = p.numbers("time_s");
-    v.propulsion.thrust_n = p.numbers("thrust_n");
+    v.propulsion.thrust_n = p.numbers("thrust_n", 1, physical::thrust_n());
     v.propulsion.mass_flow_kg_s = p.numbers("mass_flow_kg_s");
-    v.propulsion.nozzle_x_m = p.number("nozzle_x_m", Range::non_negative());
+    v.propulsion.nozzle_x_m = p.number("nozzle_x_m", physical::station_m(0.0));
   } else {
     r.raw("propulsion");
     v.propulsion.nozzle_x_m = 0.0;
   }
-  {
-    Reader a = r.object("aero", true);
+  bool estimated_tables = false;
+  Reader a = r.object("aero", true);
+  if (a.has("estimate")) {
+    estimated_tables = read_estimated_aero(a, r, v);  // the columns and body lift from vehicle.geometry
+  } else {
     v.aero.mach = a.numbers("mach");
     const std::size_t n = v.aero.mach.size();
-    v.aero.c_n_alpha = a.numbers("c_n_alpha_per_rad");
-    v.aero.x_cp_m = a.numbers("x_cp_m");
+    v.aero.c_n_alpha = a.numbers("c_n_alpha_per_rad", 1, physical::aero_coefficient());
+    v.aero.x_cp_m = a.numbers("x_cp_m", 1, physical::station_m(0.0));
     auto optional_column = [&](const char* key) {
-      std::vector<double> c = a.numbers(key, 0);
+      std::vector<double> c = a.numbers(key, 0, physical::aero_coefficient());
       if (c.empty() && !a.has(key)) c.assign(n, 0.0);
       return c;
     };
@@ -104,25 +128,26 @@ core::Vehicle read_vehicle(Reader& r, bool stack_generated) {
     v.aero.c_l_delta = optional_column("c_l_delta_per_rad");
     v.aero.c_npa = optional_column("c_npa");
   }
+  a.finish();
   if (r.has("nonlinear")) {
     Reader nl = r.object("nonlinear");
-    v.nonlinear.moment_reference_x_m = nl.number("moment_reference_x_m", 0.0, Range::non_negative());
-    v.nonlinear.c_n = read_table2d(nl, "c_n");
-    v.nonlinear.c_m = read_table2d(nl, "c_m");
-    v.nonlinear.c_xi = read_table2d(nl, "c_xi");
-    v.nonlinear.c_ni = read_table2d(nl, "c_ni");
-    v.nonlinear.c_yi = read_table2d(nl, "c_yi");
-    v.nonlinear.c_mi = read_table2d(nl, "c_mi");
-    v.nonlinear.c_nyi = read_table2d(nl, "c_nyi");
-    v.nonlinear.c_li = read_table2d(nl, "c_li");
+    core::NonlinearAero user;
+    core::NonlinearAero& into = estimated_tables ? user : v.nonlinear;  // beside estimated tables: api/json_aero_estimate.hpp
+    into.moment_reference_x_m = nl.number("moment_reference_x_m", 0.0, physical::station_m(0.0));
+    into.c_n = read_table2d(nl, "c_n");
+    into.c_m = read_table2d(nl, "c_m");
+    into.c_xi = read_table2d(nl, "c_xi");
+    into.c_ni = read_table2d(nl, "c_ni");
+    into.c_yi = read_table2d(nl, "c_yi");
+    into.c_mi = read_table2d(nl, "c_mi");
+    into.c_nyi = read_table2d(nl, "c_nyi");
+    into.c_li = read_table2d(nl, "c_li");
+    if (estimated_tables) merge_nonlinear(user, nl, v);
   } else {
     r.raw("nonlinear");
   }
-  // Parts read by the analyses that use them (flex, fins, aero estimate).
-  r.raw("structure");
-  r.raw("fin_structure");
-  r.raw("geometry");
-  r.raw("source");
+  read_other_parts(r, v.reference_diameter_m);
+  r.raw("source");  // free-form provenance
   return v;
 }
 
@@ -161,7 +186,7 @@ core::Trajectory read_trajectory(Reader& r, std::optional<core::TrajectorySpec>*
   t.time_s = r.numbers("time_s", 2);
   t.velocity_m_s = r.numbers("velocity_m_s");
   t.altitude_m = r.numbers("altitude_m", 0);
-  t.qbar_pa = r.numbers("qbar_pa", 0);
+  t.qbar_pa = r.numbers("qbar_pa", 0, physical::dynamic_pressure_pa());
   t.mach = r.numbers("mach", 0);
   r.raw("source");
   return t;
@@ -188,6 +213,7 @@ core::Case read_case(Reader& root) {
   if (generate) {
     apply_generated_trajectory(*generate, c, root.errors());
     if (root.errors().list().size() != before) return c;
+    refine_estimated_pitch_damping(*root.raw("vehicle"), c.vehicle);  // aero.estimate's c_mq about the generated c.g.
   }
   add_issues(root.errors(), core::validate(c));
   return c;

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_set>
 
+#include "api/utf8.hpp"
 #include "core/format.hpp"
 
 namespace rollres::api {
@@ -63,6 +65,118 @@ bool is_marker(const json& v) {
   return v.is_string() && v.get_ref<const std::string&>().rfind(kNonFiniteMarker, 0) == 0;
 }
 
+// Where a parse stopped: the JSON Pointer of the value being read (or, in a key, of the
+// object that holds it). A SAX pass over the text, run only to explain an error.
+struct Location {
+  std::string pointer;
+  bool in_key = false;
+};
+
+class PointerTracker {
+ public:
+  using string_t = json::string_t;
+  bool null() { return value(); }
+  bool boolean(bool) { return value(); }
+  bool number_integer(json::number_integer_t) { return value(); }
+  bool number_unsigned(json::number_unsigned_t) { return value(); }
+  bool number_float(json::number_float_t, const string_t&) { return value(); }
+  bool string(string_t&) { return value(); }
+  bool binary(json::binary_t&) { return value(); }
+  bool start_object(std::size_t) { return open(false); }
+  bool start_array(std::size_t) { return open(true); }
+  bool end_object() { return close(); }
+  bool end_array() { return close(); }
+  bool key(string_t& k) {
+    if (!frames_.empty()) {
+      frames_.back().key = k;
+      frames_.back().have_key = true;
+    }
+    return true;
+  }
+  bool parse_error(std::size_t, const std::string&, const nlohmann::detail::exception&) { return false; }
+
+  Location location() const {
+    Location at;
+    for (const Frame& f : frames_) {
+      if (f.array) at.pointer += "/" + std::to_string(f.index);
+      else if (f.have_key) at.pointer += "/" + escape_pointer(f.key);
+      else at.in_key = &f == &frames_.back();
+    }
+    return at;
+  }
+
+ private:
+  struct Frame {
+    bool array = false;
+    std::size_t index = 0;
+    std::string key;
+    bool have_key = false;
+  };
+  bool value() {
+    if (frames_.empty()) return true;
+    Frame& f = frames_.back();
+    if (f.array) ++f.index;
+    else f.have_key = false;
+    return true;
+  }
+  bool open(bool array) {
+    frames_.push_back({array, 0, {}, false});
+    return true;
+  }
+  bool close() {
+    if (!frames_.empty()) frames_.pop_back();
+    return value();
+  }
+  std::vector<Frame> frames_;
+};
+
+Location locate(std::string_view text) {
+  PointerTracker tracker;
+  json::sax_parse(text.begin(), text.end(), &tracker, json::input_format_t::json, false);
+  return tracker.location();
+}
+
+// The offset of the bracket that opens level max_depth + 1, outside strings; nullopt when
+// the text never nests that deep.
+std::optional<std::size_t> too_deep(std::string_view text, std::size_t max_depth) {
+  std::size_t depth = 0;
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > max_depth) return i;
+    } else if ((c == ']' || c == '}') && depth > 0) {
+      --depth;
+    }
+  }
+  return std::nullopt;
+}
+
+std::string quoted(const std::string& pointer) { return pointer.empty() ? "the top level" : pointer; }
+
+std::string hex_byte(char c) {
+  static const char* digits = "0123456789abcdef";
+  const auto b = static_cast<unsigned char>(c);
+  return {digits[b >> 4], digits[b & 0xF]};
+}
+
+// A syntax error with the byte where the parser stopped and the pointer of the value it
+// was reading. nlohmann's message is kept without its prefix, shortened and made printable.
+ApiError syntax_error(std::string_view body, const json::parse_error& e) {
+  const std::size_t byte = e.byte > 0 ? e.byte - 1 : 0;  // e.byte counts from 1
+  const Location at = locate(body.substr(0, std::min(body.size(), e.byte)));
+  std::string reason = e.what();
+  if (const auto colon = reason.find(": "); colon != std::string::npos) reason = reason.substr(colon + 2);
+  const std::string sentence = "is not valid JSON at byte " + std::to_string(byte) + ": " + printable(reason, 160);
+  return ApiError(ErrorCode::malformed_json, "the body " + sentence + " (in " + quoted(at.pointer) + ")",
+                  {{at.pointer, sentence}});
+}
+
 }  // namespace
 
 std::string escape_pointer(const std::string& key) {
@@ -79,6 +193,20 @@ json parse_request(std::string_view body) {
   if (body.size() > Limits::kMaxBodyBytes)
     throw ApiError(ErrorCode::payload_too_large, "the body has " + std::to_string(body.size()) +
                                                      " bytes; the limit is " + std::to_string(Limits::kMaxBodyBytes));
+  if (const auto bad = first_invalid_utf8(body)) {
+    const Location at = locate(body.substr(0, *bad));
+    const std::string where = at.in_key ? "a key in " + quoted(at.pointer) : "the string at " + quoted(at.pointer);
+    const std::string what = "is not valid UTF-8 at byte " + std::to_string(*bad) + " (0x" + hex_byte(body[*bad]) +
+                             (at.in_key ? ", in a key)" : ")");
+    throw ApiError(ErrorCode::malformed_json, "the body is not valid UTF-8: byte " + std::to_string(*bad) + " in " + where,
+                   {{at.pointer, what}});
+  }
+  if (const auto deep = too_deep(body, Limits::kMaxDepth)) {
+    const Location at = locate(body.substr(0, *deep));
+    const std::string what = "nests arrays and objects deeper than " + std::to_string(Limits::kMaxDepth) +
+                             " levels (at byte " + std::to_string(*deep) + ")";
+    throw ApiError(ErrorCode::malformed_json, "the body " + what, {{at.pointer, what}});
+  }
   try {
     return json::parse(body);
   } catch (const json::parse_error& first) {
@@ -90,18 +218,39 @@ json parse_request(std::string_view body) {
       } catch (const json::exception&) {
       }
     }
-    throw ApiError(ErrorCode::malformed_json, first.what());
+    throw syntax_error(body, first);
   } catch (const json::exception& e) {
     // e.g. a number too large for a double
-    throw ApiError(ErrorCode::malformed_json, e.what());
+    throw ApiError(ErrorCode::malformed_json, std::string("the body is not valid JSON: ") + printable(e.what(), 200),
+                   {{"", "is not valid JSON"}});
   }
+}
+
+void Errors::add(std::string pointer, const OutOfBounds& b) {
+  list_.push_back({std::move(pointer), describe(b), "pointer", b});
+}
+
+std::string describe(const OutOfBounds& b, double unit_in_si) {
+  std::string s = std::string("must be ") + b.relation + " " + num(b.limit / unit_in_si) + ", is " + num(b.value / unit_in_si);
+  return b.rule ? s + ": " + b.rule : s;
 }
 
 void Errors::throw_if_any(const std::string& what) const {
   if (list_.empty()) return;
-  std::string detail = what + ": " + list_.front().pointer + " " + list_.front().detail;
-  if (list_.size() > 1) detail += " (and " + std::to_string(list_.size() - 1) + " more)";
-  throw ApiError(ErrorCode::invalid_case, detail, list_);
+  // A part read by two readers (the whole case, then an analysis's own) reports a broken
+  // rule twice: each is listed once, and at most kMaxListedErrors of them.
+  std::vector<FieldError> unique;
+  std::unordered_set<std::string> seen;
+  std::size_t total = 0;
+  for (const FieldError& e : list_) {
+    if (!seen.insert(e.pointer + '\n' + e.detail).second) continue;
+    ++total;
+    if (unique.size() < Limits::kMaxListedErrors) unique.push_back(e);
+  }
+  std::string detail = what + ": " + unique.front().pointer + " " + unique.front().detail;
+  if (total > 1) detail += " (and " + std::to_string(total - 1) + " more)";
+  if (total > unique.size()) detail += "; the first " + std::to_string(unique.size()) + " are listed";
+  throw ApiError(ErrorCode::invalid_case, detail, std::move(unique));
 }
 
 const json& Reader::empty_object() {
@@ -154,12 +303,8 @@ bool Reader::check_number(const json& v, const std::string& p, Range r, double* 
     err_->add(p, "must be a finite number");
     return false;
   }
-  if (r.lo_open ? !(x > r.lo) : x < r.lo) {
-    err_->add(p, "must be " + std::string(r.lo_open ? "> " : ">= ") + num(r.lo) + ", is " + num(x));
-    return false;
-  }
-  if (x > r.hi) {
-    err_->add(p, "must be <= " + num(r.hi) + ", is " + num(x));
+  if (const std::optional<core::Breach> b = r.bound.breach(x)) {
+    err_->add(p, OutOfBounds{x, b->limit, b->relation, r.rule});
     return false;
   }
   *out = x;

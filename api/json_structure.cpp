@@ -1,5 +1,7 @@
 #include "api/json_structure.hpp"
 
+#include "api/physical_limits.hpp"
+
 #include "core/units.hpp"
 
 namespace rollres::api {
@@ -57,10 +59,11 @@ std::optional<core::flex::Structure> read_structure(const json& request, Errors&
       seg.x_end_m = g.number("x_end_m");
       seg.rigid = g.boolean("rigid", false);
       // A rigid segment needs no EI (one given is kept, unused).
-      seg.ei_y_n_m2 = seg.rigid ? g.optional_number("ei_y_n_m2").value_or(0.0) : g.number("ei_y_n_m2");
-      seg.ei_z_n_m2 = seg.rigid ? g.optional_number("ei_z_n_m2").value_or(seg.ei_y_n_m2)
-                                : g.number("ei_z_n_m2", seg.ei_y_n_m2);
-      seg.gj_n_m2 = g.number("gj_n_m2");
+      const Range ei = physical::section_stiffness_n_m2();
+      seg.ei_y_n_m2 = seg.rigid ? g.optional_number("ei_y_n_m2", ei).value_or(0.0) : g.number("ei_y_n_m2", ei);
+      seg.ei_z_n_m2 = seg.rigid ? g.optional_number("ei_z_n_m2", ei).value_or(seg.ei_y_n_m2)
+                                : g.number("ei_z_n_m2", seg.ei_y_n_m2, ei);
+      seg.gj_n_m2 = g.number("gj_n_m2", ei);
       seg.mass_per_length_kg_m = g.number("mass_per_length_kg_m", 0.0);
       seg.roll_inertia_per_length_kg_m = g.number("roll_inertia_per_length_kg_m", 0.0);
       g.raw("source");
@@ -70,8 +73,8 @@ std::optional<core::flex::Structure> read_structure(const json& request, Errors&
       core::flex::Joint jt;
       if (auto n = jr.optional_string("name")) jt.name = *n;
       jt.x_m = jr.number("x_m");
-      jt.k_y_n_m_rad = jr.number("k_y_n_m_rad");
-      jt.k_z_n_m_rad = jr.number("k_z_n_m_rad", jt.k_y_n_m_rad);
+      jt.k_y_n_m_rad = jr.number("k_y_n_m_rad", physical::joint_stiffness_n_m_rad());
+      jt.k_z_n_m_rad = jr.number("k_z_n_m_rad", jt.k_y_n_m_rad, physical::joint_stiffness_n_m_rad());
       jt.slop_rad = units::deg_to_rad(jr.number("slop_deg", 0.0, Range::closed(0.0, 10.0)));
       jr.raw("source");
       s.joints.push_back(jt);
@@ -106,14 +109,14 @@ std::optional<FinStructure> read_fin_structure(const json& request, Errors& erro
   {
     Reader r(*j, "/vehicle/fin_structure", errors);
     auto& p = f.planform;
-    p.root_chord_m = r.number("root_chord_m", Range::positive());
-    p.tip_chord_m = r.number("tip_chord_m", Range::non_negative());
-    p.span_m = r.number("span_m", Range::positive());
-    p.sweep_m = r.number("sweep_m", 0.0);
-    p.root_thickness_m = r.number("root_thickness_m", Range::positive());
+    p.root_chord_m = r.number("root_chord_m", physical::dimension_m());
+    p.tip_chord_m = r.number("tip_chord_m", physical::dimension_m(0.0));
+    p.span_m = r.number("span_m", physical::dimension_m());
+    p.sweep_m = r.number("sweep_m", 0.0, physical::station_m());
+    p.root_thickness_m = r.number("root_thickness_m", physical::dimension_m());
     p.body_radius_m = r.number("body_radius_m", 0.5 * diameter_m, Range::non_negative());
     p.elastic_axis_chord_fraction = r.number("elastic_axis_chord_fraction", 0.5, Range::closed(0.0, 1.0));
-    f.shear_modulus_pa = r.number("shear_modulus_pa", 0.0, Range::non_negative());
+    f.shear_modulus_pa = r.number("shear_modulus_pa", 0.0, Range::positive());  // absent: no flutter estimate
     if (r.has("cells")) {
       Reader c = r.object("cells");
       core::fins::CellSection cs;
@@ -121,8 +124,8 @@ std::optional<FinStructure> read_fin_structure(const json& request, Errors& erro
       const long ncell = static_cast<long>(cs.cell_area_m2.size());
       each(c, "walls", true, 100, [&](Reader& w) {
         core::fins::Wall wall;
-        wall.length_m = w.number("length_m", Range::positive());
-        wall.thickness_m = w.number("thickness_m", Range::positive());
+        wall.length_m = w.number("length_m", physical::dimension_m());
+        wall.thickness_m = w.number("thickness_m", physical::dimension_m());
         wall.cell_a = static_cast<int>(w.integer("cell_a", 0, 0, std::max(0L, ncell - 1)));
         wall.cell_b = static_cast<int>(w.integer("cell_b", -1, -1, std::max(0L, ncell - 1)));
         if (wall.cell_b == wall.cell_a) errors.add(w.child("cell_b"), "a web joins two different cells");
@@ -134,12 +137,12 @@ std::optional<FinStructure> read_fin_structure(const json& request, Errors& erro
     }
     Reader b = r.object("torque_box", true);
     f.box.span_m = p.span_m;
-    f.box.root_width_m = b.number("root_width_m", Range::positive());
-    f.box.tip_width_m = b.number("tip_width_m", Range::positive());
-    f.box.root_depth_m = b.number("root_depth_m", Range::positive());
-    f.box.tip_depth_m = b.number("tip_depth_m", Range::positive());
-    f.box.ei_root_n_m2 = b.number("ei_root_n_m2", Range::positive());
-    const auto gj = b.optional_number("gj_root_n_m2", Range::positive());
+    f.box.root_width_m = b.number("root_width_m", physical::dimension_m());
+    f.box.tip_width_m = b.number("tip_width_m", physical::dimension_m());
+    f.box.root_depth_m = b.number("root_depth_m", physical::dimension_m());
+    f.box.tip_depth_m = b.number("tip_depth_m", physical::dimension_m());
+    f.box.ei_root_n_m2 = b.number("ei_root_n_m2", physical::section_stiffness_n_m2());
+    const auto gj = b.optional_number("gj_root_n_m2", physical::section_stiffness_n_m2());
     f.box.elastic_axis_tip_m = b.number("elastic_axis_tip_m", 0.0);
     if (errors.list().size() == before) {
       if (f.cells) {

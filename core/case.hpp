@@ -2,22 +2,20 @@
 // Plain structs in SI units and radians (docs/physics.md §0). Each part has a
 // validate() that lists every broken rule; the paths it reports are JSON Pointers into
 // the wire form of the case (api/ names fields the same, with angles in degrees).
+//
+// Thread safety: plain values. A const Case may be read from several threads at once;
+// the validate() functions are reentrant.
 #pragma once
 
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/rule.hpp"
 #include "core/table.hpp"
 
 namespace rollres::core {
 
-// One broken rule: where (a JSON Pointer into the request) and what is wrong.
-struct Issue {
-  std::string pointer;
-  std::string detail;
-};
-using Issues = std::vector<Issue>;
 
 // Mass properties against time (loaded to burnt out, all stages of the flight).
 struct MassProperties {

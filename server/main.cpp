@@ -1,5 +1,7 @@
-// rollres: `serve` starts the service; `run ANALYSIS FILE` runs one analysis offline;
-// `check DESIGN` gates a design; `import openrocket FILE.ork` makes a case of a design. Parsed by CLI11: each command has its own --help, each
+// rollres: `serve` starts the service; `worker` runs job shards from a shared store; `run
+// ANALYSIS FILE` runs one analysis offline; `check DESIGN` gates a design; `import
+// openrocket FILE.ork` makes a case of a design; `health` asks a running server's /livez.
+// Parsed by CLI11: each command has its own --help, each
 // option its environment variable, and the exit status is 0 pass, 1 fail, 2 usage or
 // invalid input, for every command.
 //
@@ -19,8 +21,10 @@
 #include "api/dispatch.hpp"
 #include "api/import_openrocket.hpp"
 #include "server/cli_check.hpp"
+#include "server/cli_health.hpp"
 #include "server/config.hpp"
 #include "server/serve.hpp"
+#include "server/worker.hpp"
 
 namespace {
 
@@ -34,12 +38,17 @@ std::string analysis_list() {
   return out;
 }
 
-// `rollres serve`: every flag of server/config.cpp, with its environment variable; the values
-// go back to parse_config() (flags override the environment, which overrides the defaults).
-void add_serve(CLI::App& app, int& exit_code) {
-  CLI::App* sub = app.add_subcommand("serve", "serve the HTTP API and the /ui page until SIGTERM or SIGINT");
+// Every flag of server/config.cpp on `sub`, with its environment variable; the values go
+// back to parse_config() (flags override the environment, which overrides the defaults).
+std::shared_ptr<std::vector<std::string>> add_config_options(CLI::App* sub) {
   auto args = std::make_shared<std::vector<std::string>>();
-  for (const rollres::server::ConfigFlag& f : rollres::server::config_flags())
+  for (const rollres::server::ConfigFlag& f : rollres::server::config_flags()) {
+    if (f.switch_only) {
+      sub->add_flag_function(
+             f.flag, [args, flag = f.flag](std::int64_t n) { if (n > 0) args->push_back(flag + "=1"); }, f.help)
+          ->envname(f.env);
+      continue;
+    }
     sub->add_option_function<std::string>(
            f.flag,
            [args, flag = f.flag](const std::string& v) {
@@ -48,8 +57,25 @@ void add_serve(CLI::App& app, int& exit_code) {
            f.help)
         ->envname(f.env)
         ->type_name("VALUE");
+  }
+  return args;
+}
+
+// `rollres serve`: the HTTP API and the /ui page.
+void add_serve(CLI::App& app, int& exit_code) {
+  CLI::App* sub = app.add_subcommand("serve", "serve the HTTP API and the /ui page until SIGTERM or SIGINT");
+  auto args = add_config_options(sub);
   sub->footer("exit status: 0 after a SIGTERM drain, 1 the data directory or port cannot be used, 2 a bad flag");
   sub->callback([args, &exit_code] { exit_code = rollres::server::run_serve(*args); });
+}
+
+// `rollres worker`: job shards from a shared (PostgreSQL) store, without HTTP.
+void add_worker(CLI::App& app, int& exit_code) {
+  CLI::App* sub = app.add_subcommand(
+      "worker", "run job shards from a shared PostgreSQL store (--store), without serving HTTP, until SIGTERM");
+  auto args = add_config_options(sub);
+  sub->footer("exit status: 0 after a SIGTERM drain, 1 the store cannot be used, 2 a bad flag or an SQLite store");
+  sub->callback([args, &exit_code] { exit_code = rollres::server::run_worker(*args); });
 }
 
 struct RunOptions {
@@ -58,7 +84,7 @@ struct RunOptions {
 
 const std::map<std::string, Format>& formats() {
   static const std::map<std::string, Format> m{
-      {"json", Format::json}, {"csv", Format::csv}, {"svg", Format::svg}};
+      {"json", Format::json}, {"csv", Format::csv}, {"svg", Format::svg}, {"png", Format::png}, {"pdf", Format::pdf}};
   return m;
 }
 
@@ -209,7 +235,7 @@ void add_import(CLI::App& app, int& exit_code) {
                                                          "default motor configuration's)")
       ->type_name("NAME");
   ork->add_option("--trajectory", o->options.trajectory, "where the trajectory comes from")
-      ->check(CLI::IsMember({"auto", "flight_data"}))
+      ->check(CLI::IsMember({"auto", "flight_data", "generate"}))
       ->capture_default_str();
   ork->add_option("--stages-attached", o->options.stages_attached, "the flight phase: this many fore stages still attached "
                                                                    "(0: all, from the launch)")
@@ -222,6 +248,17 @@ void add_import(CLI::App& app, int& exit_code) {
   ork->footer("warnings and what the case still needs go to standard error.\n"
               "exit status: 0 a case, 1 the import failed, 2 usage or a rejected file (its problem+json is the output)");
   ork->callback([o, &exit_code] { exit_code = run_import(*o); });
+}
+
+// `rollres health`: the container's HEALTHCHECK (GET /livez of a running server).
+void add_health(CLI::App& app, int& exit_code) {
+  CLI::App* sub = app.add_subcommand("health", "ask a running server's /livez (the container's HEALTHCHECK)");
+  auto url = std::make_shared<std::string>(rollres::server::default_health_url());
+  auto timeout_s = std::make_shared<int>(5);
+  sub->add_option("--url", *url, "what to ask")->envname("ROLLRES_HEALTH_URL")->capture_default_str()->type_name("URL");
+  sub->add_option("--timeout-s", *timeout_s, "connection and read timeout")->check(CLI::Range(1, 600))->capture_default_str();
+  sub->footer("exit status: 0 the server answered 200, 1 it did not, 2 usage");
+  sub->callback([url, timeout_s, &exit_code] { exit_code = rollres::server::run_health(*url, *timeout_s); });
 }
 
 // A usage error of `check` still leaves the JUnit file the CI report step looks for.
@@ -244,9 +281,11 @@ int main(int argc, char** argv) {
   app.footer(analysis_list() + "\n`rollres COMMAND --help` describes each command.");
   int exit_code = 0;
   add_serve(app, exit_code);
+  add_worker(app, exit_code);
   add_run(app, exit_code);
   add_check(app, exit_code);
   add_import(app, exit_code);
+  add_health(app, exit_code);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

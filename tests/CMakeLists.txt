@@ -29,7 +29,9 @@ endfunction()
 rollres_tests(core rollres_core)
 rollres_tests(api rollres_api nlohmann_json::nlohmann_json)
 rollres_tests(import rollres_import)
-rollres_tests(server rollres_server PkgConfig::HTTPLIB nlohmann_json::nlohmann_json SQLite::SQLite3)
+find_package(ZLIB REQUIRED)  # gzip request bodies in the server tests
+rollres_tests(server rollres_server PkgConfig::HTTPLIB nlohmann_json::nlohmann_json SQLite::SQLite3 PkgConfig::LIBPQ
+  ZLIB::ZLIB)
 
 # openapi.yaml checked by the pinned npm tools of tools/openapi: redocly lint, the TypeScript
 # types of openapi-typescript compiled with tsc, and the request examples (examples/*.json)
@@ -48,6 +50,13 @@ endforeach()
 # `cmake --install` into a prefix gives a working rollres (tests/support/install_check.cmake).
 add_test(NAME install_prefix COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${PROJECT_BINARY_DIR}
   -DPREFIX=${PROJECT_BINARY_DIR}/install-test -P ${CMAKE_CURRENT_SOURCE_DIR}/support/install_check.cmake)
+
+# The Dockerfile's requirements, without a Docker engine (tests/support/dockerfile_check.py).
+add_test(NAME dockerfile_check COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/support/dockerfile_check.py
+  ${PROJECT_SOURCE_DIR} $<TARGET_FILE:rollres>)
+# ... and each of its checks fails on a Dockerfile that breaks the requirement.
+add_test(NAME dockerfile_check_self_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/support/dockerfile_check.py
+  --self-test ${PROJECT_SOURCE_DIR})
 
 # The Python client (clients/python) against a real `rollres serve`, with Debian's python3
 # (and its python3-pandas for the DataFrame extra).

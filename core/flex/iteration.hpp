@@ -19,12 +19,14 @@
 // DELCG landed); the intercepts still use them.
 #pragma once
 
+#include <atomic>
 #include <functional>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/case.hpp"
+#include "core/cg_tolerance_form.hpp"
 #include "core/flex/aeroelastic.hpp"
 #include "core/flight_condition.hpp"
 #include "core/loads.hpp"
@@ -80,12 +82,15 @@ struct ToleranceMeasure {
 using ToleranceFunction = std::function<ToleranceMeasure(const Case&, double time_s)>;
 
 // DELCG over the trajectory (core::cg_tolerance with its default window, family {0} and the
-// `minimum` criterion); time_s is the time that set the tolerance.
-ToleranceMeasure delcg_tolerance(const Case& c, AeroModel model, bool seed_p_res);
+// `minimum` criterion); time_s is the time that set the tolerance. `cancel` (not owned) stops
+// the run within a history point (status "cancelled", no value).
+ToleranceMeasure delcg_tolerance(const Case& c, AeroModel model, bool seed_p_res,
+                                 DcgForm dcg_form = DcgForm::self_trim, const std::atomic<bool>* cancel = nullptr);
 
 // The single-point measure described above.
 ToleranceMeasure single_point_tolerance(const Case& c, AeroModel model, ToleranceKind kind, double time_s,
-                                        bool seed_p_res, int gamma_family = 24);
+                                        bool seed_p_res, int gamma_family = 24, DcgForm dcg_form = DcgForm::self_trim,
+                                        const std::atomic<bool>* cancel = nullptr);
 
 // The magnitude (C_m0 or eps) at which the roll balance holds with dcg = 0, for the case
 // that at_magnitude(mag) builds.
@@ -106,10 +111,15 @@ struct IterationOptions {
   std::optional<double> time_s;    // default: the nominal resonance time
   ToleranceKind tolerance = ToleranceKind::delcg;
   bool seed_p_res = false;
+  DcgForm dcg_form = DcgForm::self_trim;  // the DELCG form of the delcg tolerance (core/cg_tolerance.hpp)
   // Weight of the new pass's equivalent asymmetries (dC_m0, d eps, d a_n) against the
   // previous pass's, from pass 2 on; 1 takes the new ones as they are (the seed's passes).
   double relaxation = 1.0;
   RigidStateSource rigid_state = RigidStateSource::linear_trim;
+  // Set by another thread to stop soon (read before every pass; FlexModel reads its own
+  // FlexOptions::cancel inside a pass): the result has status "cancelled" and the passes so
+  // far. Not owned.
+  const std::atomic<bool>* cancel = nullptr;
 };
 
 struct FlexPass {
@@ -125,7 +135,7 @@ struct FlexPass {
 };
 
 struct IterationResult {
-  std::string status;   // converged, converged_without_tolerance, not_converged, divergence, no_tolerance
+  std::string status;   // converged, converged_without_tolerance, not_converged, divergence, no_tolerance, cancelled
   std::string converged_on;  // "tolerance" or "resonant_alpha_t"
   std::vector<std::string> warnings;  // e.g. a pass fell back to the linear trim
   std::string message;
@@ -135,6 +145,8 @@ struct IterationResult {
 };
 
 // `tolerance` defaults to single_point_tolerance with options.tolerance.
+// Thread safety: reentrant; runs on the calling thread and calls `tolerance` there, once per
+// pass. `flex` may be shared with other threads' iterations (FlexModel is immutable).
 IterationResult iterate_rpm_flexcor(const Case& rigid, AeroModel model, const FlexModel& flex,
                                     const IterationOptions& o, ToleranceFunction tolerance = {});
 

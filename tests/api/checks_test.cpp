@@ -111,13 +111,38 @@ TEST(ChecksCriteria, CgToleranceMarginIsTheRatioToTheExpectedOffset) {
   const json dflt = normalized_criterion({{"kind", "cg_tolerance_margin"}, {"expected_cg_offset_m", 0.003}});
   EXPECT_EQ(dflt["min_margin_factor"], 1.0);
   EXPECT_EQ(checks::evaluate(dflt, &r, "")["status"], "fail");
-  // No resonance, or no offset that can hold it: no steady lock-in at any offset.
-  for (const char* st : {"no_resonance", "no_offset_holds"}) {
-    const json none = {{"status", st}, {"message", "m"}, {"tolerance", nullptr}};
-    EXPECT_EQ(checks::evaluate(dflt, &none, "")["status"], "pass") << st;
-  }
+  // No resonance, or no valid time where an offset can hold it (with its lock-in margin):
+  // no steady lock-in at any offset, so no failure on a tolerance that does not exist.
+  const json no_res = {{"status", "no_resonance"}, {"message", "m"}, {"tolerance", nullptr}};
+  EXPECT_EQ(checks::evaluate(dflt, &no_res, "")["status"], "pass");
+  const json margin = {{"time_s", 41.0}, {"ratio", 0.4}, {"max_retarding_torque_nm", 2.0}, {"torque_surplus_nm", 5.0}};
+  const json nowhere = {{"status", "no_offset_holds_anywhere"}, {"message", "m"}, {"tolerance", nullptr}, {"lock_in_margin", margin}};
+  const json e2 = checks::evaluate(dflt, &nowhere, "");
+  EXPECT_EQ(e2["status"], "pass");
+  EXPECT_DOUBLE_EQ(e2["figures"]["lock_in_margin_ratio"].get<double>(), 0.4);
+  EXPECT_DOUBLE_EQ(e2["figures"]["lock_in_margin_time_s"].get<double>(), 41.0);
+  EXPECT_NE(e2["message"].get<std::string>().find("no_offset_holds_anywhere"), std::string::npos);
+  // Without a valid time to give the margin, nothing vouches for the verdict.
+  const json unvouched = {{"status", "no_offset_holds_anywhere"}, {"message", "m"}, {"tolerance", nullptr}, {"lock_in_margin", nullptr}};
+  EXPECT_EQ(checks::evaluate(dflt, &unvouched, "")["status"], "unavailable");
   const json broken = {{"status", "ok"}, {"tolerance", nullptr}};
   EXPECT_EQ(checks::evaluate(dflt, &broken, "")["status"], "unavailable");
+  // A fragile tolerance is reported beside the verdict.
+  const json fragile = {{"status", "ok"},
+                        {"tolerance", {{"dcg_m", 0.002}, {"time_s", 43.0}, {"fragile", true}, {"fragile_reason", "it rests on 1 sample"}}}};
+  const json e3 = checks::evaluate(pass, &fragile, "");
+  EXPECT_EQ(e3["status"], "pass");
+  EXPECT_EQ(e3["figures"]["fragile_tolerance"], true);
+  EXPECT_NE(e3["message"].get<std::string>().find("fragile_tolerance: it rests on 1 sample"), std::string::npos);
+  // Whether it is a threshold or only a bound, beside the margin.
+  json bound = fragile;
+  bound["tolerance"]["fragile"] = false;
+  bound["tolerance"]["kind"] = "bound";
+  bound["tolerance"]["lock"] = {{"stability", "not_attractor"}, {"message", "the locked state is unstable"}};
+  const json e4 = checks::evaluate(pass, &bound, "");
+  EXPECT_EQ(e4["figures"]["tolerance_kind"], "bound");
+  EXPECT_NE(e4["message"].get<std::string>().find("the tolerance is only a bound (the locked state is unstable)"), std::string::npos)
+      << e4["message"];
 }
 
 TEST(ChecksCriteria, FinDivergenceMargin) {
@@ -320,6 +345,8 @@ TEST(ChecksDesign, RealCgToleranceMarginAgainstTheEndpointsTolerance) {
   EXPECT_EQ(res["criteria"][1]["status"], "fail");
   EXPECT_NEAR(res["criteria"][0]["figures"]["margin_factor"].get<double>(), 3.0, 1e-12);
   EXPECT_DOUBLE_EQ(res["criteria"][0]["figures"]["tolerance_m"].get<double>(), dcg);
+  // Whether the tolerance is a threshold or only a bound, as the endpoint says.
+  EXPECT_EQ(res["criteria"][0]["figures"]["tolerance_kind"], tol["kind"]);
   EXPECT_EQ(res["passed"], false);
   EXPECT_EQ(res["analyses"].size(), 1u);  // cg-tolerance ran once for both
 }
@@ -349,9 +376,15 @@ TEST(ChecksJunit, WellFormedWithOneTestcasePerCriterion) {
                 {{"name", "no roll lock-in"}, {"kind", "no_lock_in"}, {"status", "pass"}, {"message", "ok"}, {"figures", json::object()}},
                 {{"name", "fins"}, {"kind", "fin_divergence_margin"}, {"status", "unavailable"}, {"message", "501"}, {"figures", json::object()}}}},
               {"provenance", {{"service_version", "0.1.0"}, {"request_sha256", "ab"}}}};
-  const std::string path = ::testing::TempDir() + "/checks_junit.xml";
+  // A file of this process's own: /tmp is shared by every test process on the machine.
+  char name[] = "/tmp/rollres_checks_junit_XXXXXX";
+  const int fd = ::mkstemp(name);
+  ASSERT_GE(fd, 0);
+  ::close(fd);
+  const std::string path = name;
   { std::ofstream(path) << checks::junit_xml(res, "design.json"); }
   const json s = rollres::testing::junit_summary(path);
+  std::remove(path.c_str());
   EXPECT_EQ(s["root"], "testsuites");
   ASSERT_EQ(s["suites"].size(), 1u);
   const json& suite = s["suites"][0];

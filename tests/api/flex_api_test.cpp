@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "api/dispatch.hpp"
@@ -144,6 +147,25 @@ TEST(FlexApi, IteratesAndReportsEveryPass) {
   EXPECT_TRUE(it.at("passes").at(1).at("change_fraction").is_number());
 }
 
+// options.dcg_form reaches the delcg tolerance of the iteration: pass 0 (the rigid case)
+// equals /v1/cg-tolerance of the same case with the same form and family {0}.
+TEST(FlexApi, DcgFormReachesTheDelcgTolerance) {
+  for (const char* form : {"self_trim", "seed_linear"}) {
+    json body = flex_case();
+    body["options"]["iterate"] = true;
+    body["options"]["max_passes"] = 1;
+    body["options"]["dcg_form"] = form;
+    const json r = run_json("flex", body, 200);
+    EXPECT_EQ(r.at("provenance").at("options").at("dcg_form"), form);
+    json cg = flex_case();
+    cg["options"] = {{"dcg_form", form}, {"gamma_family_deg", {0}}};
+    const json t = run_json("cg-tolerance", cg, 200);
+    ASSERT_EQ(t.at("status"), "ok") << t.dump().substr(0, 300);
+    EXPECT_DOUBLE_EQ(r.at("iteration").at("passes").at(0).at("tolerance").get<double>(),
+                     t.at("tolerance").at("dcg_m").get<double>()) << form;
+  }
+}
+
 TEST(FlexApi, BadStructuresAre422WithPointers) {
   {
     json b = flex_case();
@@ -165,6 +187,13 @@ TEST(FlexApi, BadStructuresAre422WithPointers) {
     b["vehicle"]["structure"]["blocks"][2]["length_m"] = 1.0;  // [2.0, 3.0] overlaps [0.9, 2.1]
     const json p = run_json("flex", b, 422);
     EXPECT_TRUE(has_pointer(p, "/vehicle/structure/blocks/2"));
+  }
+  {
+    json b = flex_case();
+    b["options"]["time_s"] = 120;  // the one trajectory-span rule of api/trajectory_span.hpp
+    const json p = run_json("flex", b, 422);
+    ASSERT_TRUE(has_pointer(p, "/options/time_s")) << p.dump();
+    EXPECT_EQ(p["errors"][0]["detail"], "must lie within the trajectory, which spans 0 to 100 s; is 120");
   }
   {
     json b = flex_case();
@@ -259,15 +288,17 @@ TEST(FlexApi, Aerobee150ExampleRunsWithItsTwelveJoints) {
   const json t = run_json("flex", tight, 200);
   EXPECT_GT(r.at("correction").at("equivalent_asymmetries").at("d_c_m0").get<double>(),
             t.at("correction").at("equivalent_asymmetries").at("d_c_m0").get<double>());
-  // With K_G the passes on this example do not settle: the time that sets the tolerance
-  // alternates between two points of the window, and the message says so with the range.
+  // On this example the passes do not settle, with K_G or without: the time that sets the
+  // tolerance alternates between points of the window (FLEXCOR at a resonant trim near its
+  // 15 deg bound gives large slop corrections), and the message says so with the range.
   json geometric = ex;
   geometric["options"]["geometric_stiffness"] = true;
   const json g = run_json("flex", geometric, 200);
-  EXPECT_EQ(g.at("iteration").at("status"), "not_converged");
-  const std::string why = g.at("iteration").at("message");
-  EXPECT_NE(why.find("the time that set the tolerance moved between passes"), std::string::npos) << why;
-  EXPECT_EQ(r.at("iteration").at("message").get<std::string>().find("moved between passes"), std::string::npos);
+  for (const json* it : {&g.at("iteration"), &r.at("iteration")}) {
+    EXPECT_EQ(it->at("status"), "not_converged");
+    const std::string why = it->at("message");
+    EXPECT_NE(why.find("the time that set the tolerance moved between passes"), std::string::npos) << why;
+  }
   // The derivative corrections do not depend on slop (it enters the constant column only).
   EXPECT_NEAR(r.at("correction").at("derivatives").at("d_c_m_alpha_per_rad").get<double>(),
               t.at("correction").at("derivatives").at("d_c_m_alpha_per_rad").get<double>(), 1e-9);
@@ -305,6 +336,102 @@ TEST(FlexApi, FinStructureGivesTheSameEffectivenessAsTheFinsEndpoint) {
   // load (3% of the loss here), by less than that whole increment.
   EXPECT_GT(std::fabs(with - without - direct), 1e-6 * std::fabs(direct));
   EXPECT_LT(std::fabs(with - without - direct), std::fabs(without));
+}
+
+}  // namespace
+}  // namespace rollres::api
+
+namespace rollres::api {
+namespace {
+
+// The mesh is bounded before any work starts (api/json_flex_options.hpp): the eigensolutions
+// are dense and cannot be interrupted, so their size is what bounds a cancellation's delay.
+TEST(FlexApi, TheMeshIsBoundedWithAPointerAndTheCount) {
+  json c = flex_case();
+  c["options"] = {{"min_elements", 401}};
+  EXPECT_TRUE(has_pointer(run_json("flex", c, 422), "/options/min_elements"));
+  c["options"] = {{"elastic_modes", 201}};
+  EXPECT_TRUE(has_pointer(run_json("flex", c, 422), "/options/elastic_modes"));
+  // 390 elements from min_elements, plus a break at each of 40 blocks: over 400.
+  c["options"] = {{"min_elements", 390}};
+  json& blocks = c["vehicle"]["structure"]["blocks"];
+  blocks = json::array();
+  for (int i = 0; i < 40; ++i) blocks.push_back({{"mass_kg", 10}, {"x_m", 0.1 + 0.19 * i + 0.003}});
+  const json p = run_json("flex", c, 422);
+  ASSERT_TRUE(has_pointer(p, "/options/min_elements")) << p.dump();
+  EXPECT_NE(p.dump().find("the limit is 400"), std::string::npos) << p.dump();
+  c["options"] = {{"min_elements", 300}};
+  run_json("flex", c, 200);
+}
+
+// Issue 14: after a synchronous request's 503 a flex run kept its worker for 220 s. The run
+// now sees RunContext::cancel between its uninterruptible steps (the eigensolutions, whose
+// size the mesh bound above caps; the planes and slop iterations of a correction; every
+// RPM-FLEXCOR pass: tests/core/flex/iteration_test.cpp counts the passes after the flag). Here
+// the wiring through the facade, by the event rather than this machine's speed: a flag set
+// before the shard stops it before the modes; a flag set while a long run (380 elements with
+// distributed mass, 200 modes, 20 passes to 1e-9) is under way stops it where it is, which
+// the result names, never after its 20 passes.
+TEST(FlexApi, ACancelledRunStopsWhereTheFlagIsSeen) {
+  json ex = json::parse(example("aerobee150"));
+  for (auto& s : ex["vehicle"]["structure"]["segments"]) s["mass_per_length_kg_m"] = 1.0;
+  ex["options"] = {{"min_elements", 380}, {"elastic_modes", 0}, {"iterate", true}, {"max_passes", 20},
+                   {"convergence_fraction", 1e-9}};
+  std::atomic<bool> cancel{true};
+  RunContext ctx;
+  ctx.cancel = &cancel;
+  // A plan's one shard run directly: api::run would skip a shard cancelled before it starts.
+  const Plan p = plan("flex", ex.dump());
+  const json before = json::parse(run_shard(p, 0, ctx));
+  EXPECT_EQ(before.at("status"), "cancelled");
+  EXPECT_EQ(before.at("message"), "the FLEXCOR run was cancelled while the modes were built");
+  EXPECT_FALSE(before.contains("modes"));
+
+  cancel = false;
+  std::thread setter([&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    cancel = true;
+  });
+  const Reply r = run("flex", ex.dump(), Format::json, ctx);
+  setter.join();
+  ASSERT_EQ(r.status, 200) << r.body.substr(0, 400);
+  const json j = json::parse(r.body);
+  EXPECT_EQ(j.at("status"), "cancelled") << r.body.substr(0, 400);
+  const std::string where = j.at("message");
+  EXPECT_EQ(where.rfind("the FLEXCOR run was cancelled ", 0), 0u) << where;
+  // Within the iteration it names the pass, one of the 20 (the flag is read before each).
+  if (where.find("iteration") != std::string::npos) {
+    const std::size_t at = where.find("pass ");
+    ASSERT_NE(at, std::string::npos) << where;
+    EXPECT_LT(std::stoi(where.substr(at + 5)), 20) << where;
+  }
+}
+
+// Issue 14: trajectory.generate.output_interval_s = 0.001 with max_time_s = 20 was a 500
+// ("CVodeGetDky outside the last step") on every analysis that flies the trajectory.
+TEST(TrajectoryApi, AFineOutputGridIsServedByEveryAnalysisThatFliesIt) {
+  json ex = json::parse(example("aerobee150"));
+  ex["trajectory"]["generate"]["output_interval_s"] = 0.001;
+  ex["trajectory"]["generate"]["max_time_s"] = 20;
+  const json t = run_json("trajectory", ex, 200);
+  EXPECT_EQ(t.at("status"), "time_limit");
+  EXPECT_EQ(t.at("series").at("time_s").size(), t.at("series").at("altitude_m").size());
+  EXPECT_GT(t.at("series").at("time_s").size(), 20000u);
+  json m = ex;
+  m["options"]["t_end_s"] = 19.0;
+  run_json("motion", m, 200);
+  run_json("resonance", ex, 200);
+}
+
+TEST(TrajectoryApi, ACancelledGenerationIsCancelled) {
+  json ex = json::parse(example("aerobee150"));
+  std::atomic<bool> cancel{true};
+  RunContext ctx;
+  ctx.cancel = &cancel;
+  // A plan with its one shard run directly: api::run would skip a cancelled shard.
+  const Plan p = plan("trajectory", ex.dump());
+  const json j = json::parse(run_shard(p, 0, ctx));
+  EXPECT_EQ(j.at("status"), "cancelled");
 }
 
 }  // namespace

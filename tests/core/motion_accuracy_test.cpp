@@ -2,10 +2,12 @@
 // default accuracy, meets its target, max_t |alpha_T - alpha_T,ref| <= accuracy alpha_s,
 // against a reference run at rtol 1e-12 (CVODE Adams, atol 1e-14), on the known-answer
 // cases of docs/physics.md §9, the lock-in cases (released from the steady resonant state,
-// 20% above and below the requirement) and the benchmark's Aerobee-class trajectory.
+// 20% above and below the requirement) and the benchmark's Aerobee-class trajectory, with
+// linear and with nonlinear principal aerodynamics (the same reference, same model).
 // The known-answer cases are also held to their closed forms.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -36,6 +38,7 @@ void PrintTo(const MethodCase& m, std::ostream* os) { *os << m.name; }
 struct MotionRun {
   Case c;
   MotionOptions o;
+  AeroModel model = AeroModel::linear;
 };
 
 MotionOptions window(double t_end, double interval) {
@@ -94,12 +97,17 @@ MotionRun lock_in(double factor) {
 
 MotionRun aerobee_trajectory() { return {bench::aerobee_class_case(), window(60.0, 0.1)}; }
 
+// The benchmark's nonlinear case: the same trajectory, principal C_N and C_m tabulated in angle.
+MotionRun aerobee_nonlinear() {
+  return {bench::aerobee_class_nonlinear_case(), window(60.0, 0.1), AeroModel::nonlinear};
+}
+
 MotionResult reference(const MotionRun& r) {
   MotionOptions o = r.o;
   o.integrator.method = Method::adams;
   o.integrator.rtol = 1e-12;
   o.integrator.atol = 1e-14;
-  return simulate_motion(r.c, AeroModel::linear, o);
+  return simulate_motion(r.c, r.model, o);
 }
 
 // max over the grid of |alpha_T - alpha_T,ref|.
@@ -115,6 +123,13 @@ double alpha_t_error(const MotionResult& a, const MotionResult& ref) {
   return worst;
 }
 
+double max_alpha_t(const MotionResult& r) {
+  double m = 0;
+  for (const auto& s : r.samples)
+    if (s.on_grid) m = std::max(m, s.alpha_t);
+  return m;
+}
+
 class Accuracy : public ::testing::TestWithParam<MethodCase> {
  protected:
   // The run at the default accuracy meets its target against the reference; returns it.
@@ -122,14 +137,16 @@ class Accuracy : public ::testing::TestWithParam<MethodCase> {
     MotionOptions o = r.o;
     o.integrator.method = GetParam().method;
     o.integrator.erk_table = GetParam().table;
-    const MotionResult got = simulate_motion(r.c, AeroModel::linear, o);
+    const MotionResult got = simulate_motion(r.c, r.model, o);
     EXPECT_EQ(got.status, MotionStatus::completed) << what << ": " << got.message;
     const MotionResult ref = reference(r);
-    const double target = kDefaultAccuracy * got.tolerances.alpha_t_scale_rad;
+    // The target holds relative to the scale and to the reference's own max alpha_T.
+    const double target = kDefaultAccuracy * std::min(got.tolerances.alpha_t_scale_rad, max_alpha_t(ref));
     const double err = alpha_t_error(got, ref);
     EXPECT_LE(err, target) << what << ": " << got.steps << " steps";
-    std::printf("  %-22s %-17s err/target %.3f  steps %ld  rhs %ld\n", what, GetParam().name, err / target, got.steps,
-                got.rhs_evaluations);
+    std::printf("  %-22s %-17s err/target %.3f  scale/max %.3f (%s)  steps %ld  rhs %ld\n", what, GetParam().name,
+                err / target, got.tolerances.alpha_t_scale_rad / max_alpha_t(ref), got.tolerances.alpha_t_scale_from,
+                got.steps, got.rhs_evaluations);
     EXPECT_FALSE(got.tolerances.rtol_given);
     EXPECT_EQ(got.tolerances.accuracy, kDefaultAccuracy);
     return got;
@@ -164,6 +181,8 @@ TEST_P(Accuracy, LockInCasesMeetTheTargetAndKeepTheirVerdicts) {
 }
 
 TEST_P(Accuracy, AerobeeClassTrajectoryMeetsTheTarget) { check("aerobee trajectory", aerobee_trajectory()); }
+
+TEST_P(Accuracy, AerobeeClassNonlinearAeroMeetsTheTarget) { check("aerobee nonlinear", aerobee_nonlinear()); }
 
 INSTANTIATE_TEST_SUITE_P(Methods, Accuracy,
                          ::testing::Values(MethodCase{"adams", Method::adams, Table::dormand_prince_5},
@@ -208,6 +227,30 @@ TEST(AccuracyOptions, ScaleIsTheStartTrimAndTolerancesFollowTheAccuracy) {
   EXPECT_NEAR(b.rtol / a.rtol, 1e-2, 1e-15);
   for (int i = 0; i < MotionState::kSize; ++i) EXPECT_NEAR(b.atol[i] / a.atol[i], 1e-2, 1e-15);
   EXPECT_NEAR(a.atol[2] / a.atol[0], fc.omega(), 1e-12 * fc.omega());  // w_c scales with omega
+}
+
+// The quasi-steady peak: with constant conditions it is the closed-form trim at the held
+// spin, or at the steady roll rate p_ss of the cant; on the trajectory it sets the scale,
+// above the start's trim and below the reference's max alpha_T.
+TEST(AccuracyOptions, QuasiSteadyPeakIsTheClosedFormTrimOfTheQuasiSteadySpin) {
+  const MotionRun held = held_at_resonance();
+  const FlightModel fh(held.c);
+  MotionState s0;
+  s0.p = held.o.initial.p_rad_s;
+  const double cant = held.c.vehicle.fins.cant_rad;
+  EXPECT_DOUBLE_EQ(quasi_steady_trim_peak(fh, 0.0, 300.0, held.c.asymmetries, cant, s0, true),
+                   std::abs(linear_steady_trim(fh.at(0.0), held.c.asymmetries, s0.p)));
+  const MotionRun up = spin_up_through_resonance();
+  const FlightModel fu(up.c);
+  const double p_ss = fu.at(0.0).p_ss(up.c.vehicle.fins.cant_rad);
+  EXPECT_NEAR(quasi_steady_trim_peak(fu, 0.0, 40.0, up.c.asymmetries, up.c.vehicle.fins.cant_rad, MotionState{}, false),
+              std::abs(linear_steady_trim(fu.at(0.0), up.c.asymmetries, p_ss)), 1e-12);
+  const MotionRun tr = aerobee_trajectory();
+  const MotionResult got = simulate_motion(tr.c, AeroModel::linear, tr.o);
+  EXPECT_STREQ(got.tolerances.alpha_t_scale_from, "quasi_steady_peak");
+  const FlightModel ft(tr.c);
+  EXPECT_GT(got.tolerances.alpha_t_scale_rad, alpha_t_scale(ft.at(0.0), tr.c.asymmetries, MotionState{}));
+  EXPECT_LT(got.tolerances.alpha_t_scale_rad, max_alpha_t(reference(tr)));
 }
 
 }  // namespace

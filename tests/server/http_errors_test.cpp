@@ -10,17 +10,13 @@
 namespace rollres::testing {
 namespace {
 
-class HttpErrors : public ::testing::Test {
+class HttpErrors : public SharedServerTest<HttpErrors> {
+ public:
+  static std::unique_ptr<ServerProcess> make_server(const TempDir& dir) {
+    return std::make_unique<ServerProcess>(dir.path(), std::vector<std::string>{"--workers", "1", "--max-body-bytes", "65536"});
+  }
+
  protected:
-  static void SetUpTestSuite() {
-    dir_ = new TempDir;
-    server_ = new ServerProcess(dir_->path(), {"--workers", "1", "--max-body-bytes", "65536"});
-    server_->start();
-  }
-  static void TearDownTestSuite() {
-    delete server_;
-    delete dir_;
-  }
   static httplib::Result post(const std::string& path, const std::string& body,
                               const std::string& type = "application/json") {
     auto c = server_->client();
@@ -43,11 +39,7 @@ class HttpErrors : public ::testing::Test {
       EXPECT_FALSE(e["detail"].get<std::string>().empty());
     }
   }
-  static TempDir* dir_;
-  static ServerProcess* server_;
 };
-TempDir* HttpErrors::dir_ = nullptr;
-ServerProcess* HttpErrors::server_ = nullptr;
 
 TEST_F(HttpErrors, MalformedJsonIs400) {
   for (const std::string body : {"{\"vehicle\": ", "not json", "", "{\"a\":1}}"}) {
@@ -165,9 +157,19 @@ TEST_F(HttpErrors, WrongMediaTypesAre415And406) {
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 415);
   auto c = server_->client();
-  r = c.Post("/v1/motion", {{"Accept", "application/pdf"}}, minimal_case().dump(), "application/json");
+  r = c.Post("/v1/motion", {{"Accept", "application/xml"}}, minimal_case().dump(), "application/json");
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 406);
+  // The plots as PNG and PDF (librsvg) are representations like the others.
+  r = c.Post("/v1/motion", {{"Accept", "application/pdf"}}, minimal_case().dump(), "application/json");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200);
+  EXPECT_EQ(r->get_header_value("Content-Type"), "application/pdf");
+  EXPECT_EQ(r->body.rfind("%PDF-", 0), 0u);
+  r = c.Post("/v1/motion", {{"Accept", "image/png"}}, minimal_case().dump(), "application/json");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200);
+  EXPECT_EQ(r->body.rfind("\x89PNG\r\n\x1a\n", 0), 0u);
 }
 
 TEST_F(HttpErrors, AValidCaseIsComputedOrOnlyTheAnalysisOwnPartsAreMissing) {
@@ -230,15 +232,6 @@ TEST_F(HttpErrors, CurlsDefaultContentTypeIsReadAsJsonBeyond8KiB) {
   EXPECT_EQ(after->status, 200);
 }
 
-// Reads one counter value from Prometheus text; 0 when absent.
-double metric(const std::string& text, const std::string& series) {
-  std::istringstream in(text);
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind(series + " ", 0) == 0) return std::stod(line.substr(series.size() + 1));
-  return 0;
-}
-
 TEST_F(HttpErrors, MetricsCountEveryStatusAndTheServerSurvives) {
   auto c = server_->client();
   const std::string before = c.Get("/metrics")->body;
@@ -255,11 +248,11 @@ TEST_F(HttpErrors, MetricsCountEveryStatusAndTheServerSurvives) {
   post("/v1/motion", "{\"pad\": \"" + std::string(70000, 'y') + "\"}");
   c.Get("/nowhere");
   const std::string after = c.Get("/metrics")->body;
-  EXPECT_EQ(metric(after, s400) - metric(before, s400), 2);
-  EXPECT_EQ(metric(after, s422) - metric(before, s422), 1);
-  EXPECT_EQ(metric(after, s413) - metric(before, s413), 1);
-  EXPECT_EQ(metric(after, s404) - metric(before, s404), 1);
-  EXPECT_EQ(metric(after, lat) - metric(before, lat), 4);
+  EXPECT_EQ(counter(after, s400) - counter(before, s400), 2);
+  EXPECT_EQ(counter(after, s422) - counter(before, s422), 1);
+  EXPECT_EQ(counter(after, s413) - counter(before, s413), 1);
+  EXPECT_EQ(counter(after, s404) - counter(before, s404), 1);
+  EXPECT_EQ(counter(after, lat) - counter(before, lat), 4);
   EXPECT_NE(after.find("# TYPE rollres_http_request_duration_seconds histogram"), std::string::npos);
   EXPECT_NE(after.find("rollres_jobs_queued "), std::string::npos);
   EXPECT_NE(after.find("rollres_integrator_steps_total "), std::string::npos);
