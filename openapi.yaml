@@ -573,6 +573,50 @@ paths:
         '413': {$ref: '#/components/responses/Problem'}
         '422': {$ref: '#/components/responses/Problem'}
         '429': {$ref: '#/components/responses/Problem'}
+  /v1/envelope:
+    post:
+      tags: [analyses]
+      summary: 'Design envelope: the limit of a design variable where a check criterion stops holding (always a job)'
+      description: |
+        A case, one or two design variables (`design`) and one criterion of /v1/checks
+        (`criterion`: `no_lock_in`, `max_alpha_t`, `cg_tolerance_margin`,
+        `fin_divergence_margin`). Each evaluation is the design check of that criterion on the
+        case with the variables set (docs/physics.md §12), so the criterion's rule is the
+        check's. The search: a grid pass over `points` evenly spaced values (and the case's own
+        value, the nominal), then bisection on every grid interval whose ends pass and fail,
+        until each bracket is within `tolerance` (default 1% of the range). Every crossing is
+        reported (a criterion that is not monotonic in the variable says so), each with its
+        `limit` on the side where the criterion holds, its final `bracket` and its kind
+        (`upper`: holds below; `lower`: holds above); `holds` lists the intervals where it
+        holds, `nominal` the limits around the case's own value, and `curve` every
+        evaluation with its outcome, margin (the criterion's graded figure where it has one)
+        and message. `runs` counts the evaluations. Two crossings inside one grid interval
+        cancel: refine the grid to see them.
+        Two variables give a grid of outcomes and margins, the edges whose ends pass and fail
+        refined by bisection, and the boundary traced through them (marching squares).
+        Limits: 201 points per axis, 1681 grid points in 2-D. The ends of each range must give
+        a case the service accepts (422 at `/design/from` or `/design/to` otherwise), a
+        pointer must name a number of the case, and the criterion must be one the case can
+        run (422 with the checks' pointers, under `/criterion`). Design values are SI, whatever
+        the case's units. One shard per grid point, then one per bisection stage: progress
+        counts them, a resumed job redoes only unfinished ones, a cancelled job's result
+        holds what was evaluated. `Accept: text/csv` gives one row per evaluation;
+        `image/svg+xml` plots the margin curve with the crossings (1-D) or the grid by
+        outcome with the boundary (2-D).
+      operationId: envelope
+      parameters:
+        - $ref: '#/components/parameters/IdempotencyKey'
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema: {$ref: '#/components/schemas/EnvelopeRequest'}
+      responses:
+        '202': {$ref: '#/components/responses/Accepted'}
+        '400': {$ref: '#/components/responses/Problem'}
+        '413': {$ref: '#/components/responses/Problem'}
+        '422': {$ref: '#/components/responses/Problem'}
+        '429': {$ref: '#/components/responses/Problem'}
   # ---- import: designs from other tools ---------------------------------------------------
   /v1/import/openrocket:
     post:
@@ -4981,6 +5025,93 @@ components:
           type: object
           description: Per analysis run, its HTTP status, result status, message and request_sha256.
           additionalProperties: {type: object}
+        provenance: {$ref: '#/components/schemas/Provenance'}
+    EnvelopeRequest:
+      type: object
+      additionalProperties: false
+      required: [vehicle, trajectory, design, criterion]
+      properties:
+        vehicle: {$ref: '#/components/schemas/Vehicle'}
+        asymmetries: {$ref: '#/components/schemas/Asymmetries'}
+        trajectory: {$ref: '#/components/schemas/Trajectory'}
+        options:
+          $ref: '#/components/schemas/CommonOptions'
+          description: Options passed to the analysis the criterion runs.
+        design:
+          description: One variable, or an array of one or two (two give a 2-D envelope).
+          oneOf:
+            - {$ref: '#/components/schemas/EnvelopeVariable'}
+            - {type: array, minItems: 1, maxItems: 2, items: {$ref: '#/components/schemas/EnvelopeVariable'}}
+        criterion: {$ref: '#/components/schemas/ChecksCriterion'}
+        analyses:
+          type: object
+          description: 'As in ChecksRequest (for example `motion: {options: {t_end_s: 60}}`).'
+          additionalProperties: {type: object}
+    EnvelopeVariable:
+      type: object
+      additionalProperties: false
+      required: [variable, from, to]
+      description: |
+        `variable` is a JSON Pointer to a number of the case (`/vehicle/fins/cant_deg`; its
+        value in the case is the nominal; `/vehicle/fins/count` takes integers), or a
+        structured change that keeps the case consistent:
+        `payload_mass_kg`, the total mass of a payload at `station_m` of which `included_kg`
+        is already in the case: the difference (with inertias m k^2 from the radii of
+        gyration) joins the mass table's rows, the carrying stage's loaded and burnt-out
+        properties (`stage`, default the last stage never dropped) and the structure's
+        blocks by the parallel-axis theorem;
+        `payload_length_m`, the forward body lengthened at the cut `station_m` (of which
+        `included_m` is in the case): every station aft of the cut moves aft with the aft
+        body's mass, the added section (`mass_per_length_kg_m`, a thin shell of
+        `section_radius_m`) joins the body, and the c.p. moves with the lift aft of the cut
+        (`forward_c_n_alpha_per_rad` stays);
+        `joint_count`, the structure's joints, added at the middle of the longest bay (a copy
+        of the nearest joint) or removed where two bays are shortest.
+        At the nominal value a variable leaves the case bit for bit as given.
+      properties:
+        variable: {type: string, maxLength: 500}
+        from: {type: number}
+        to: {type: number, description: '> from'}
+        points: {type: integer, minimum: 2, maximum: 201, default: 9, description: grid points, ends included}
+        tolerance: {type: number, exclusiveMinimum: 0, description: 'bracket width at which bisection stops (default (to - from) / 100; integers: adjacent values)'}
+        station_m: {type: number, minimum: 0, description: payload_mass_kg and payload_length_m}
+        included_kg: {type: number, minimum: 0, default: 0}
+        included_m: {type: number, minimum: 0, default: 0}
+        pitch_gyration_radius_m: {type: number, minimum: 0, default: 0}
+        roll_gyration_radius_m: {type: number, minimum: 0, default: 0}
+        stage: {type: integer, minimum: 0}
+        mass_per_length_kg_m: {type: number, minimum: 0}
+        section_radius_m: {type: number, minimum: 0, description: 'default: half the reference diameter'}
+        forward_mass_kg: {type: number, minimum: 0, description: 'default: the structure blocks forward of the cut'}
+        forward_x_cg_m: {type: number, minimum: 0}
+        forward_c_n_alpha_per_rad: {type: number, minimum: 0, default: 2}
+    EnvelopeResult:
+      type: object
+      required: [status, message, dimensions, design, criterion, curve, runs]
+      properties:
+        status: {type: string, enum: [found, holds_everywhere, fails_everywhere, undecided]}
+        message: {type: string}
+        dimensions: {type: integer, enum: [1, 2]}
+        design: {type: array, items: {type: object}, description: the variables with every default filled in}
+        criterion: {type: object}
+        monotonic: {type: boolean, description: '1-D: at most one crossing and every grid value decided'}
+        crossings:
+          type: array
+          items:
+            type: object
+            properties:
+              limit: {type: number, description: the bracket's end where the criterion holds}
+              kind: {type: string, enum: [upper, lower]}
+              bracket: {type: array, items: {type: number}}
+              status: {type: string, enum: [converged, open, unavailable]}
+              unavailable_at: {type: [number, 'null']}
+        holds: {type: array, items: {type: array, items: {type: number}}}
+        nominal: {type: object, description: '1-D: the case''s value, whether it holds, and the limits around it'}
+        curve: {type: array, items: {type: object}, description: every evaluation (value or values, stage, outcome, margin, message, figures)}
+        runs: {type: integer, description: evaluations of the criterion}
+        grid: {type: object, description: '2-D: the axes and the outcome and margin at each grid point'}
+        edges: {type: array, items: {type: object}, description: '2-D: grid edges that cross, refined'}
+        boundary: {type: array, items: {type: array, items: {type: array, items: {type: number}}}}
         provenance: {$ref: '#/components/schemas/Provenance'}
     TrajectoryGenerated:
       type: object

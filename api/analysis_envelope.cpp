@@ -76,9 +76,8 @@ json evaluate_point(const Request& r, const Values& x, const RunContext& ctx) {
   try {
     const Plan p = api::plan("checks", point_checks(r, x).dump());
     std::vector<std::string> shards(p.shards);
-    RunContext sub;
-    sub.cancel = ctx.cancel;
-    sub.integrator_steps = ctx.integrator_steps;
+    RunContext sub = ctx;  // the cancel flag and the counters; progress is the envelope's own
+    sub.progress = nullptr;
     for (std::size_t i = 0; i < p.shards; ++i) shards[i] = api::run_shard(p, i, sub);
     const json result = json::parse(api::combine(p, shards, Format::json).body);
     const json& c = result.at("criteria").at(0);

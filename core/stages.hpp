@@ -75,6 +75,8 @@ class StageModel {
   // sorted and unique.
   const std::vector<double>& discontinuities() const { return breaks_; }
   double burnout_s(std::size_t stage) const;
+  // The propellant mass of a stage (loaded - burnt_out, or derived from the impulse).
+  double propellant_kg(std::size_t stage) const { return prop_[stage]; }
   const std::vector<Stage>& stages() const { return stages_; }
   // Nozzle station of the last stage that is never dropped (for the case's propulsion).
   double sustainer_nozzle_x_m() const;
