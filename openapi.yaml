@@ -4077,6 +4077,13 @@ components:
         `fin_divergence_margin`: the fins' smallest divergence margin over the trajectory,
         q_div/qbar - 1 as /v1/fins/stiffness reports it, is at least `min_margin` (fins that
         cannot diverge pass).
+        `envelope_margin`: the design envelope of `analyses/envelope` (its `design`, one
+        variable, and its `criterion`, as /v1/envelope takes them) is run, and the flown value
+        (the case's own) must be inside each limit around it by at least `min_margin_fraction`
+        of the limit: (U - x)/|U| below an upper limit, (x - L)/|L| above a lower one ("the
+        flown payload is at least 15% below the limit": 0.15). A side with no limit in the
+        range passes when the range's end there is itself that far away, and is unavailable
+        otherwise (widen the range).
       properties:
         kind:
           type: string
@@ -4981,8 +4988,15 @@ components:
         `fin_divergence_margin`: the fins' smallest divergence margin over the trajectory,
         q_div/qbar - 1 as /v1/fins/stiffness reports it, is at least `min_margin` (fins that
         cannot diverge pass).
+        `envelope_margin`: the design envelope of `analyses/envelope` (its `design`, one
+        variable, and its `criterion`, as /v1/envelope takes them) is run, and the flown value
+        (the case's own) must be inside each limit around it by at least `min_margin_fraction`
+        of the limit: (U - x)/|U| below an upper limit, (x - L)/|L| above a lower one ("the
+        flown payload is at least 15% below the limit": 0.15). A side with no limit in the
+        range passes when the range's end there is itself that far away, and is unavailable
+        otherwise (widen the range).
       properties:
-        kind: {type: string, enum: [max_alpha_t, no_lock_in, cg_tolerance_margin, fin_divergence_margin]}
+        kind: {type: string, enum: [max_alpha_t, no_lock_in, cg_tolerance_margin, fin_divergence_margin, envelope_margin]}
         name: {type: string, maxLength: 200, description: 'shown in reports and JUnit; default: a description of the criterion'}
         max_alpha_t_deg: {type: number, exclusiveMinimum: 0, maximum: 90, description: required for max_alpha_t}
         from_s: {type: number, description: 'max_alpha_t window start (default: the start of the run)'}
@@ -4990,6 +5004,7 @@ components:
         expected_cg_offset_m: {type: number, exclusiveMinimum: 0, description: required for cg_tolerance_margin}
         min_margin_factor: {type: number, minimum: 1, default: 1}
         min_margin: {type: number, minimum: 0, default: 0.5, description: 'fin_divergence_margin: the least q_div/qbar - 1'}
+        min_margin_fraction: {type: number, minimum: 0, maximum: 1, description: 'envelope_margin (required): the least fraction of its limit by which the flown value must be inside it'}
     ChecksCriterionResult:
       type: object
       required: [name, kind, analysis, status, message, figures]

@@ -21,7 +21,7 @@ constexpr std::size_t kMaxCriteria = 100;
 json read_criterion(Reader& r) {
   json c = json::object();
   const std::string kind =
-      r.string("kind", "", {"max_alpha_t", "no_lock_in", "cg_tolerance_margin", "fin_divergence_margin"});
+      r.string("kind", "", {"max_alpha_t", "no_lock_in", "cg_tolerance_margin", "fin_divergence_margin", "envelope_margin"});
   if (!r.has("kind")) r.errors().add(r.child("kind"), "is required");
   const std::optional<std::string> name = r.optional_string("name", 200);
   c["kind"] = kind;
@@ -54,6 +54,11 @@ json read_criterion(Reader& r) {
     const double margin = r.number("min_margin", 0.5, Range::closed(0.0, 1e6));
     c["min_margin"] = margin;
     label << "fin divergence margin q_div/qbar - 1 >= " << margin;
+  } else if (kind == "envelope_margin") {
+    // The envelope (design and criterion) is given under analyses/envelope.
+    const double fraction = r.number("min_margin_fraction", Range::closed(0.0, 1.0));
+    c["min_margin_fraction"] = fraction;
+    label << "flown value at least " << 100 * fraction << "% inside the envelope's limit";
   }
   c["name"] = name ? *name : label.str();
   c["analysis"] = kind.empty() ? "" : checks::analysis_for(kind);

@@ -375,6 +375,9 @@ class EnvelopeAnalysis final : public Analysis {
     if (design.size() == 2 && points > kMaxGrid2d)
       errors.add("/design/1/points", "the 2-D grid would have " + std::to_string(points) + " points, above the limit of " + std::to_string(kMaxGrid2d));
     errors.throw_if_any("the envelope request has invalid fields");
+    if (request.contains("criterion") && request["criterion"].is_object() && request["criterion"].value("kind", json()) == "envelope_margin")
+      errors.add("/criterion/kind", "envelope_margin judges an envelope; an envelope's criterion must be one that judges a case");
+    errors.throw_if_any("the envelope request has invalid fields");
     json out = checks_normalized(request, errors);
     errors.throw_if_any("the envelope request has invalid fields");
     check_range_ends(request, design, errors);

@@ -27,7 +27,8 @@ json evaluate(const json& criterion, const json* analysis_result, const std::str
 // The criterion's margin, from an outcome of evaluate(): positive where it passes, in the
 // criterion's own terms (max_alpha_t: the limit less the peak, deg; cg_tolerance_margin: the
 // margin factor less the required factor; fin_divergence_margin: the margin less the required
-// margin). nullopt for a criterion without a graded figure (no_lock_in is a verdict) or an
+// margin; envelope_margin: the flown value's fraction inside its limit less the required
+// fraction). nullopt for a criterion without a graded figure (no_lock_in is a verdict) or an
 // outcome without the figure (unavailable, or a pass with no number, e.g. no resonance).
 std::optional<double> margin(const json& outcome);
 

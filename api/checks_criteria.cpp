@@ -199,12 +199,50 @@ json fin_divergence_margin(const json& c, const json& r) {
                  fig);
 }
 
+// ---- envelope ---------------------------------------------------------------------------------
+// The flown value (the case's own, the envelope's nominal) against each limit of the interval
+// where the envelope's criterion holds around it: the fraction (U - x)/|U| below an upper
+// limit U, (x - L)/|L| above a lower limit L; the least of them must reach min_margin_fraction.
+// A side without a limit in the range bounds the fraction by the range's end there; a bound
+// short of the requirement cannot decide (unavailable: widen the range).
+json envelope_margin(const json& c, const json& r) {
+  const double need = c.at("min_margin_fraction");
+  const json* n = member(r, {"/nominal"});
+  const json* d = member(r, {"/design/0"});
+  json fig = {{"min_margin_fraction", need}, {"envelope_status", result_status(r)}};
+  if (!n || !d || r.value("dimensions", 0) != 1 || !(*n)["value"].is_number())
+    return outcome(c, "unavailable", "the envelope result has no flown value to judge (a 1-D envelope's nominal)", fig);
+  const double x = (*n)["value"], from = d->at("from"), to = d->at("to");
+  fig["flown_value"] = x, fig["lower_limit"] = (*n)["lower_limit"], fig["upper_limit"] = (*n)["upper_limit"];
+  if (!(*n)["holds"].is_boolean()) return outcome(c, "unavailable", "the envelope could not decide the flown value " + fmt(x), fig);
+  if (!(*n)["holds"].get<bool>()) return outcome(c, "fail", "the flown value " + fmt(x) + " is outside the envelope", fig);
+  double least = std::numeric_limits<double>::infinity();
+  std::string short_side;
+  for (const bool upper : {true, false}) {
+    const json& lim = (*n)[upper ? "upper_limit" : "lower_limit"];
+    const double end = upper ? to : from;
+    if (lim.is_number()) {
+      const double l = lim.get<double>();
+      least = std::fmin(least, (upper ? l - x : x - l) / std::fabs(l));
+    } else if (end != x && (upper ? end - x : x - end) / std::fabs(end) < need) {
+      short_side = "the criterion holds to the range's end at " + fmt(end) + ", too close to tell: widen the range";
+    }
+  }
+  fig["margin_fraction"] = std::isfinite(least) ? json(least) : json();
+  const std::string said = "the flown value " + fmt(x) + (std::isfinite(least) ? " is " + fmt(100 * least, 3) + "% inside its nearest limit" : " has no limit in the range") +
+                           " (required " + fmt(100 * need, 3) + "%)";
+  if (std::isfinite(least) && least < need) return outcome(c, "fail", said, fig);
+  if (!short_side.empty()) return outcome(c, "unavailable", said + "; " + short_side, fig);
+  return outcome(c, "pass", said, fig);
+}
+
 }  // namespace
 
 const char* analysis_for(const std::string& kind) {
   if (kind == "max_alpha_t" || kind == "no_lock_in") return "motion";
   if (kind == "cg_tolerance_margin") return "cg-tolerance";
   if (kind == "fin_divergence_margin") return "fins/stiffness";
+  if (kind == "envelope_margin") return "envelope";
   return "";
 }
 
@@ -215,6 +253,7 @@ json evaluate(const json& c, const json* r, const std::string& unavailable_reaso
   if (kind == "no_lock_in") return no_lock_in(c, *r);
   if (kind == "cg_tolerance_margin") return cg_tolerance_margin(c, *r);
   if (kind == "fin_divergence_margin") return fin_divergence_margin(c, *r);
+  if (kind == "envelope_margin") return envelope_margin(c, *r);
   return outcome(c, "unavailable", "unknown criterion kind " + kind);
 }
 
@@ -228,6 +267,7 @@ std::optional<double> margin(const json& o) {
   if (kind == "max_alpha_t") return diff("max_alpha_t_deg", "peak_alpha_t_deg");
   if (kind == "cg_tolerance_margin") return diff("margin_factor", "min_margin_factor");
   if (kind == "fin_divergence_margin") return diff("min_divergence_margin", "min_margin");
+  if (kind == "envelope_margin") return diff("margin_fraction", "min_margin_fraction");
   return std::nullopt;
 }
 

@@ -2,7 +2,9 @@
 // (or +1 where it holds and -1 where it fails, for a criterion without a graded figure), the
 // grid pass and the bisection points apart, each crossing's limit marked. Two variables: the
 // grid points by outcome and the traced boundary, as the tolerance contours are drawn.
+#include <cctype>
 #include <cmath>
+#include <utility>
 
 #include "api/plots.hpp"
 #include "api/plots_util.hpp"
@@ -10,9 +12,20 @@
 namespace rollres::api::plots {
 namespace {
 
+// The variable with its unit, read from its name's suffix (the API's naming rule: the unit is
+// in the field name); a count or a bare number is "(-)".
 std::string variable_label(const json& d) {
   const std::string v = text(d, "/variable", "value");
-  return v;
+  static const std::pair<const char*, const char*> kUnits[] = {
+      {"_deg", "deg"}, {"_deg_s", "deg/s"}, {"_kg_m2", "kg m^2"}, {"_kg", "kg"}, {"_m", "m"},
+      {"_s", "s"},     {"_n", "N"},         {"_pa", "Pa"},        {"_per_rad", "1/rad"}};
+  const std::string leaf = v.substr(v.rfind('/') + 1);
+  const std::string field = std::isdigit(static_cast<unsigned char>(leaf.empty() ? 'x' : leaf[0])) ? v.substr(0, v.rfind('/')) : v;
+  for (const auto& [suffix, unit] : kUnits) {
+    const std::string s = suffix;
+    if (field.size() > s.size() && field.compare(field.size() - s.size(), s.size(), s) == 0) return v + " (" + unit + ")";
+  }
+  return v + " (-)";
 }
 
 svg::Plot one_variable(const json& r) {

@@ -38,6 +38,12 @@ const CHARTS = {
     { title: "allowable Δcg against magnitude", x: ["magnitude", Object.values(r.contours)[0].map((p) => p.magnitude)],
       ys: Object.entries(r.contours).map(([v, pts]) => [v + " (m)", pts.map((p) => p.dcg_allow_m)]) },
   ] : [],
+  // 1-D: the criterion's margin (or +1 holds, -1 fails) at every evaluation, by value.
+  envelope: (r) => r.dimensions === 1 && Array.isArray(r.curve) ? [
+    { title: "criterion margin along the design variable", x: [(r.design && r.design[0] && r.design[0].variable) || "value", r.curve.map((p) => p.value)],
+      ys: [[typeof (r.curve.find((p) => typeof p.margin === "number") || {}).margin === "number" ? "margin" : "+1 holds, −1 fails",
+            r.curve.map((p) => typeof p.margin === "number" ? p.margin : p.outcome === "pass" ? 1 : p.outcome === "fail" ? -1 : null)]] },
+  ] : [],
 };
 const PALETTE = ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#222222", "#8C564B"];
 

@@ -5,6 +5,7 @@
 // parallel-axis theorem), and the bad inputs as 422s with their pointers.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -15,6 +16,7 @@
 #include "core/units.hpp"
 #include "tests/support/facade_calls.hpp"
 #include "tests/support/wire_case.hpp"
+#include "tests/support/xml_summary.hpp"
 
 namespace rollres::api {
 namespace {
@@ -105,6 +107,20 @@ TEST(EnvelopeApi, ACriterionThatCrossesTwiceReportsBothCrossings) {
   EXPECT_LE(c1.at("limit").get<double>(), second + tol);
   EXPECT_NE(r.at("message").get<std::string>().find("not monotonic"), std::string::npos);
   ASSERT_EQ(r.at("holds").size(), 2u);
+
+  // The same request as SVG: one plot, the variable with its unit, both limits marked; as CSV,
+  // one row per evaluation under a header.
+  const Reply svg = run("envelope", body.dump(), Format::svg);
+  ASSERT_EQ(svg.status, 200) << svg.body.substr(0, 400);
+  const json sum = rollres::testing::svg_summary(svg.body, "envelope");
+  ASSERT_EQ(sum.at("plots").size(), 1u);
+  const json& plot = sum["plots"][0];
+  EXPECT_NE(plot["x"]["label"].get<std::string>().find("cant_deg (deg)"), std::string::npos) << plot["x"].dump();
+  EXPECT_EQ(plot.at("markers").size(), 2u) << plot.dump().substr(0, 2000);
+  const Reply csv = run("envelope", body.dump(), Format::csv);
+  ASSERT_EQ(csv.status, 200);
+  EXPECT_EQ(csv.body.rfind("/vehicle/fins/cant_deg,outcome,margin,stage,message\n", 0), 0u) << csv.body.substr(0, 200);
+  EXPECT_EQ(static_cast<std::size_t>(std::count(csv.body.begin(), csv.body.end(), '\n')), r.at("runs").get<std::size_t>() + 1);
 }
 
 TEST(EnvelopeApi, AZeroPayloadLeavesTheCaseBitForBitAndAPayloadFollowsTheParallelAxisTheorem) {
@@ -127,6 +143,44 @@ TEST(EnvelopeApi, AZeroPayloadLeavesTheCaseBitForBitAndAPayloadFollowsTheParalle
     EXPECT_NEAR(m["x_cg_m"][i].get<double>(), x, 1e-12);
     EXPECT_NEAR(m["pitch_inertia_kg_m2"][i].get<double>(), 1500 + 40 * 0.04 + 400 * (4 - x) * (4 - x) + 40 * (1.5 - x) * (1.5 - x), 1e-9);
     EXPECT_DOUBLE_EQ(m["roll_inertia_kg_m2"][i].get<double>(), 15.0);
+  }
+}
+
+// rollres check gates on the envelope: the flown payload (100 kg of the case's 400 kg, at
+// 4.3 m, aft of the c.g.) against the payload at which no_lock_in first fails. A payload aft
+// of the c.g. cuts the static margin, so p_res falls as the payload grows, to the spin at the
+// end of the run, p_ss (1 - e^{-60/tau}) (cant 0.238 deg): the limit solves
+// p_res(m) = omega(m) / sqrt(1 - Ix / I(m)), omega^2 = qbar A C_Na (x_cp - x_cg(m)) / I(m),
+// with x_cg and I of the parallel-axis theorem. Solved here by bisection on the closed form.
+TEST(EnvelopeApi, ACheckGatesOnTheFlownPayloadsFractionBelowItsLimit) {
+  json design = constant_case();
+  design["vehicle"]["fins"]["cant_deg"] = 0.238;
+  const double tol = 0.05;
+  design["analyses"]["envelope"] = {
+      {"design", {{"variable", "payload_mass_kg"}, {"from", 100}, {"to", 200}, {"station_m", 4.3}, {"included_kg", 100}, {"tolerance", tol}}},
+      {"criterion", {{"kind", "no_lock_in"}}},
+      {"analyses", design["analyses"]}};
+  design["analyses"].erase("motion");
+  const Spin s;
+  const double p_end = units::deg_to_rad(0.238) * 2 * s.V * 5 / (s.d * 20) * (1 - std::exp(-60 / s.tau));
+  auto p_res = [&](double dm) {
+    const double m = 400 + dm, x = 4 + dm * 0.3 / m, I = 1500 + 400 * (4 - x) * (4 - x) + dm * (4.3 - x) * (4.3 - x);
+    return std::sqrt(s.qA * 10 * (4.5 - x) / I) / std::sqrt(1 - 15 / I);
+  };
+  double lo = 0, hi = 100;
+  for (int i = 0; i < 200; ++i) (p_res(0.5 * (lo + hi)) > p_end ? lo : hi) = 0.5 * (lo + hi);
+  const double limit = 100 + lo;  // the total payload; about 122 kg
+  const double best = (limit - 100) / limit, worst = (limit - tol - 100) / (limit - tol);
+  for (const double need : {0.15, 0.2}) {
+    design["criteria"] = json::array({{{"kind", "envelope_margin"}, {"min_margin_fraction", need}}});
+    const json r = rollres::testing::run_json("checks", design, 200);
+    const json& c = r.at("criteria").at(0);
+    ASSERT_TRUE(c.at("figures").at("margin_fraction").is_number()) << c.dump();
+    const double f = c["figures"]["margin_fraction"];
+    EXPECT_LE(f, best) << c.dump();
+    EXPECT_GE(f, worst);
+    EXPECT_EQ(c.at("status"), need < worst ? "pass" : "fail") << c.dump();
+    EXPECT_NEAR(c["figures"]["upper_limit"].get<double>(), limit, tol);
   }
 }
 

@@ -108,7 +108,7 @@ TEST(UiPage, IsOneSelfContainedHtmlDocument) {
   for (const char* external : {"<link", "src=", "@import", "url(http", "fetch(\"http", "fetch('http"})
     EXPECT_EQ(page.find(external), std::string::npos) << external;
   // The registry's analyses are all offered.
-  for (const char* a : {"\"motion\"", "\"resonance\"", "\"cg-tolerance\"", "\"contours\"", "\"checks\""})
+  for (const char* a : {"\"motion\"", "\"resonance\"", "\"cg-tolerance\"", "\"contours\"", "\"checks\"", "\"envelope\""})
     EXPECT_NE(page.find(a), std::string::npos) << a;
   // uPlot is vendored with its licence; the form description came from openapi.yaml.
   EXPECT_NE(page.find("uPlot"), std::string::npos);
