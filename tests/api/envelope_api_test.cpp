@@ -12,6 +12,7 @@
 #include <string>
 
 #include "api/dispatch.hpp"
+#include "api/envelope_memo.hpp"
 #include "api/json_envelope.hpp"
 #include "core/units.hpp"
 #include "tests/support/facade_calls.hpp"
@@ -182,6 +183,38 @@ TEST(EnvelopeApi, ACheckGatesOnTheFlownPayloadsFractionBelowItsLimit) {
     EXPECT_EQ(c.at("status"), need < worst ? "pass" : "fail") << c.dump();
     EXPECT_NEAR(c["figures"]["upper_limit"].get<double>(), limit, tol);
   }
+}
+
+// Each shard is a pure function of the request and its index: shards run one at a time, each
+// with the evaluation memo emptied first (as on another replica, or after a restart), combine
+// to the result of one run. A raised cancel flag stops a shard without an evaluation, and
+// that non-answer is not remembered.
+TEST(EnvelopeApi, ShardsComputedApartCombineToTheSameResultAndCancellationIsNotRemembered) {
+  json body = constant_case();
+  body["analyses"]["motion"]["options"]["output_interval_s"] = 0.5;
+  body["design"] = {{"variable", "/vehicle/fins/cant_deg"}, {"from", 0.2}, {"to", 0.3}, {"points", 5}, {"tolerance", 0.005}};
+  body["criterion"] = {{"kind", "no_lock_in"}};
+  const Plan p = plan("envelope", body.dump());
+  ASSERT_GT(p.shards, 5u);  // 5 grid points, the nominal, and the bisection stages
+  std::atomic<bool> cancel{true};
+  RunContext stopped;
+  stopped.cancel = &cancel;
+  envelope::EvaluationMemo::instance().clear();
+  const json none = json::parse(run_shard(p, 0, stopped));
+  ASSERT_EQ(none.at("points").size(), 1u);
+  EXPECT_EQ(none["points"][0].at("outcome"), "unavailable");
+  EXPECT_EQ(none["points"][0].at("message").get<std::string>().rfind("not evaluated", 0), 0u) << none.dump();
+  EXPECT_EQ(envelope::EvaluationMemo::instance().size(), 0u);
+  std::vector<std::string> shards(p.shards);
+  for (std::size_t i = 0; i < p.shards; ++i) {
+    envelope::EvaluationMemo::instance().clear();
+    shards[i] = run_shard(p, i, {});
+  }
+  const json apart = json::parse(combine(p, shards, Format::json).body);
+  envelope::EvaluationMemo::instance().clear();
+  const json whole = run_json(body, 200);
+  for (const char* k : {"crossings", "curve", "holds", "runs", "status"}) EXPECT_EQ(apart.at(k), whole.at(k)) << k;
+  EXPECT_EQ(whole.at("crossings").size(), 2u);  // both, as in the test above (D = 10 s here)
 }
 
 TEST(EnvelopeApi, APointerThatDoesNotExistIsA422AtTheVariable) {
