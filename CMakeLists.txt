@@ -22,6 +22,7 @@ endif()
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(SUNDIALS REQUIRED COMPONENTS cvode arkode kinsol nvecserial sunmatrixdense sunlinsoldense)
+find_package(Boost 1.74 REQUIRED)  # headers only: Sobol points and distributions (core/monte_carlo*)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)
@@ -39,7 +40,7 @@ add_library(rollres_core STATIC ${ROLLRES_CORE_SRC})
 target_include_directories(rollres_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(rollres_core
   PUBLIC Eigen3::Eigen
-  PRIVATE SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::kinsol SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
+  PRIVATE Boost::headers SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::kinsol SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
 target_compile_options(rollres_core PRIVATE ${ROLLRES_WARNINGS})
 
 # ---- import: OpenRocket (.ork: libzip + pugixml) and RASP motor files into core types ------

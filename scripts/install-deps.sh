@@ -14,6 +14,7 @@ build_pkgs=(
   libpq-dev postgresql haproxy python3-yaml
   libzip-dev libpugixml-dev
   libcli11-dev librsvg2-dev
+  libboost-dev
   clang libclang-rt-14-dev
   python3-scipy python3-numpy python3-pandas python3-pil fonts-dejavu-core
   curl chromium wrk
