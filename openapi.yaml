@@ -4093,6 +4093,14 @@ components:
           properties:
             done: {type: integer, minimum: 0}
             total: {type: integer, minimum: 1}
+            work:
+              type: object
+              required: [unit, done, total]
+              description: 'the work of the finished shards in the analysis''s own unit (motion runs of a bisection, samples of a Monte Carlo), for analyses that count one; persisted with each shard, so it survives a restart'
+              properties:
+                unit: {type: string, enum: [runs, samples]}
+                done: {type: integer, minimum: 0}
+                total: {type: [integer, 'null'], minimum: 0, description: 'null when not known in advance (a bisection''s runs)'}
         created_at: {type: string, format: date-time}
         started_at: {type: [string, 'null'], format: date-time}
         finished_at: {type: [string, 'null'], format: date-time}

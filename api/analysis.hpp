@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,8 @@ class Analysis {
   // canonical request, echoed in provenance). Throws ApiError with every offending field.
   virtual json normalize(const json& request) const = 0;
   virtual std::size_t shard_count(const json& /*normalized*/) const { return 1; }
+  // The whole job's work in AnalysisInfo::work_unit, when known before it runs.
+  virtual std::optional<long> work_total(const json& /*normalized*/) const { return std::nullopt; }
   virtual json run_shard(const json& normalized, std::size_t index, const RunContext& ctx) const = 0;
   // Assembles the shard results (null entries for shards not done) into the result.
   virtual json combine(const json& /*normalized*/, std::vector<json> shards, bool /*partial*/) const {

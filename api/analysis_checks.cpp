@@ -188,6 +188,7 @@ class ChecksAnalysis final : public Analysis {
       RunContext sub;
       sub.cancel = ctx.cancel;
       sub.integrator_steps = ctx.integrator_steps;
+      sub.motion_runs = ctx.motion_runs;
       for (std::size_t i = 0; i < p.shards; ++i) {
         if (ctx.cancel && ctx.cancel->load()) {
           partial = true;

@@ -204,7 +204,8 @@ json verification_run(const ContourRequest& r, const core::Case& base, core::Aer
   mo.seed_p_res = r.cg.seed_p_res;
   mo.cancel = ctx.cancel;
   const core::MotionResult res = core::simulate_motion(c, m, mo);
-  if (ctx.integrator_steps) *ctx.integrator_steps += res.steps;
+  ctx.add_integrator_steps(res.steps);
+  ctx.add_motion_runs(1);
   return {{"factor", factor},
           {"dcg_m", a.cg_offset_m},
           {"status", core::to_string(res.status)},

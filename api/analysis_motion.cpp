@@ -231,7 +231,8 @@ class MotionAnalysis final : public Analysis {
     MotionRequest req = read_request(normalized, nullptr);
     req.options.cancel = ctx.cancel;  // a cancelled job stops within a step
     const core::MotionResult r = core::simulate_motion(req.c, req.model, req.options);
-    if (ctx.integrator_steps) ctx.integrator_steps->fetch_add(r.steps);
+    ctx.add_integrator_steps(r.steps);
+    ctx.add_motion_runs(1);
     return result_json(r, req.options);
   }
 

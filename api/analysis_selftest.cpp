@@ -3,6 +3,8 @@
 // `shard_ms` milliseconds, checking cancellation every 10 ms, and returns a deterministic
 // value (the sum of k^2 for k = 0..index), so that a resumed job can be compared with an
 // uninterrupted one. Optional `fail_shard` makes that shard throw (the "failed" state).
+// Its work unit is "samples": shard i counts i + 1 of them when it finishes, so a whole job's
+// is N (N + 1) / 2 (the job-progress tests' closed form).
 #include <chrono>
 #include <stdexcept>
 #include <thread>
@@ -16,7 +18,8 @@ namespace {
 class SelftestAnalysis final : public Analysis {
  public:
   AnalysisInfo info() const override {
-    return {"selftest", "/v1/selftest", "diagnostic: N sleeping shards (test-only, ROLLRES_ENABLE_SELFTEST=1)", false};
+    return {"selftest", "/v1/selftest", "diagnostic: N sleeping shards (test-only, ROLLRES_ENABLE_SELFTEST=1)", false,
+            "samples"};
   }
 
   json normalize(const json& request) const override {
@@ -37,6 +40,10 @@ class SelftestAnalysis final : public Analysis {
   }
 
   std::size_t shard_count(const json& n) const override { return n.at("shards").get<std::size_t>(); }
+  std::optional<long> work_total(const json& n) const override {
+    const long shards = n.at("shards").get<long>();
+    return shards * (shards + 1) / 2;
+  }
 
   json run_shard(const json& n, std::size_t index, const RunContext& ctx) const override {
     using clock = std::chrono::steady_clock;
@@ -47,6 +54,7 @@ class SelftestAnalysis final : public Analysis {
     }
     if (n.at("fail_shard").get<long>() == static_cast<long>(index))
       throw std::runtime_error("selftest shard " + std::to_string(index) + " failed as asked (fail_shard)");
+    ctx.add_work(static_cast<long>(index) + 1);
     long long sum = 0;  // sum of k^2, k = 0..index: index (index + 1) (2 index + 1) / 6
     for (std::size_t k = 0; k <= index; ++k) sum += static_cast<long long>(k * k);
     return {{"index", index}, {"value", sum}};

@@ -132,7 +132,7 @@ class TrajectoryAnalysis final : public Analysis {
     Parsed p = parse(normalized);
     p.spec.cancel = ctx.cancel;  // a cancelled job or an abandoned request stops within a step
     const core::TrajectoryResult r = core::generate_trajectory(p.spec, p.vehicle);
-    if (ctx.integrator_steps) *ctx.integrator_steps += r.steps;
+    ctx.add_integrator_steps(r.steps);
     json out;
     out["status"] = core::to_string(r.status);
     out["message"] = r.message;

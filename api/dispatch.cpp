@@ -88,6 +88,8 @@ Plan plan(std::string_view analysis, std::string_view body) {
   p.canonical_request = normalized.dump();
   p.request_sha256 = sha256_hex(p.canonical_request);
   p.shards = a.shard_count(normalized);
+  p.work_unit = a.info().work_unit;
+  if (!p.work_unit.empty()) p.work_total = a.work_total(normalized);
   return p;
 }
 

@@ -12,6 +12,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace rollres::api {
@@ -28,15 +29,35 @@ struct Reply {
 struct RunContext {
   const std::atomic<bool>* cancel = nullptr;  // set: stop soon, keep what is done
   std::function<void(std::size_t done, std::size_t total)> progress;  // shards done
-  // Counters for /metrics (integrator steps), added to by the analysis.
+  // Counters for /metrics, added to by the analysis: integrator steps, and full motion
+  // runs (core::simulate_motion calls, in any analysis).
   std::atomic<long>* integrator_steps = nullptr;
+  std::atomic<long>* motion_runs = nullptr;
+  // The shard's work done so far, in its analysis's AnalysisInfo::work_unit (job progress).
+  std::atomic<long>* work_done = nullptr;
+
+  void add_integrator_steps(long n) const {
+    if (integrator_steps) integrator_steps->fetch_add(n);
+  }
+  void add_motion_runs(long n) const {
+    if (motion_runs) motion_runs->fetch_add(n);
+  }
+  void add_work(long n) const {
+    if (work_done) work_done->fetch_add(n);
+  }
 };
 
 struct AnalysisInfo {
+  AnalysisInfo(std::string name_, std::string path_, std::string summary_, bool always_job_ = false,
+               std::string work_unit_ = {})
+      : name(std::move(name_)), path(std::move(path_)), summary(std::move(summary_)), always_job(always_job_),
+        work_unit(std::move(work_unit_)) {}
   std::string name;         // "motion", used in /v1/<path> and `rollres run <name>`
   std::string path;         // "/v1/motion"
   std::string summary;
   bool always_job = false;  // contour sweeps
+  // What a job's progress counts besides shards ("runs", "samples"); empty: shards only.
+  std::string work_unit;
 };
 const std::vector<AnalysisInfo>& analyses();
 const AnalysisInfo* find_analysis(std::string_view name_or_path);
@@ -48,6 +69,8 @@ struct Plan {
   std::string canonical_request;  // JSON text
   std::string request_sha256;
   std::size_t shards = 1;
+  std::string work_unit;              // AnalysisInfo::work_unit
+  std::optional<long> work_total;     // known in advance (samples), else nullopt (bisection runs)
 };
 
 // Validates the body. Throws ApiError (400/413/422) on bad input.

@@ -52,6 +52,16 @@ std::string random_hex(int words) {
   return out;
 }
 
+// Shards, and the work in the analysis's own unit when it counts one (docs/service.md, Jobs).
+json progress_json(const JobRecord& j) {
+  json out = {{"done", j.done}, {"total", j.shards}};
+  if (!j.work_unit.empty())
+    out["work"] = {{"unit", j.work_unit},
+                   {"done", j.work_done},
+                   {"total", j.work_total ? json(*j.work_total) : json()}};
+  return out;
+}
+
 bool finished_state(const std::string& s) { return s == "succeeded" || s == "failed" || s == "cancelled"; }
 
 }  // namespace
@@ -65,7 +75,7 @@ std::string job_json(const JobRecord& j) {
   json out = {{"id", j.id},
               {"analysis", j.analysis},
               {"state", j.state},
-              {"progress", {{"done", j.done}, {"total", j.shards}}},
+              {"progress", progress_json(j)},
               {"created_at", j.created_at},
               {"started_at", opt(j.started_at)},
               {"finished_at", opt(j.finished_at)},
@@ -253,6 +263,8 @@ Submitted JobManager::submit(const api::Plan& plan, const std::string& key) {
   rec.request = plan.canonical_request;
   rec.request_sha256 = plan.request_sha256;
   rec.shards = plan.shards;
+  rec.work_unit = plan.work_unit;
+  rec.work_total = plan.work_total;
   rec.created_at = utc_now();
   rec.idempotency_key = key;
   auto [stored, existing] = store_.insert_job(rec);
@@ -353,6 +365,7 @@ void JobManager::run_claimed(const std::shared_ptr<Running>& r, const JobRecord&
   plan.request_sha256 = job.request_sha256;
   plan.shards = job.shards;
   std::string result, problem;
+  std::atomic<long> work{0};  // this shard's, in the analysis's work unit
   if (!api::find_analysis(job.analysis)) {
     problem = api::problem_json(ErrorCode::not_found, "the job's analysis '" + job.analysis +
                                                           "' is not available in this server; the job cannot run");
@@ -360,6 +373,8 @@ void JobManager::run_claimed(const std::shared_ptr<Running>& r, const JobRecord&
     api::RunContext ctx;
     ctx.cancel = &r->cancel;
     ctx.integrator_steps = &metrics_.integrator_steps();
+    ctx.motion_runs = &metrics_.motion_runs();
+    ctx.work_done = &work;
     try {
       result = api::run_shard(plan, lease.index, ctx);
     } catch (const ApiError& e) {
@@ -389,7 +404,7 @@ void JobManager::run_claimed(const std::shared_ptr<Running>& r, const JobRecord&
     return;
   }
   PutResult put;
-  if (!with_retry("writing a shard result failed", [&] { put = store_.put_shard(owner_, lease, result); })) return;
+  if (!with_retry("writing a shard result failed", [&] { put = store_.put_shard(owner_, lease, result, work.load()); })) return;
   if (!put.written) {
     leases_lost_.fetch_add(1);
     log_note("rollres: job " + lease.job_id + " shard " + std::to_string(lease.index) +

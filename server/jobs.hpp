@@ -101,6 +101,7 @@ class JobManager {
   // store is shared; unchanged otherwise.
   std::string label_metrics(const std::string& text) const;
   std::atomic<long>& integrator_steps() { return metrics_.integrator_steps(); }
+  std::atomic<long>& motion_runs() { return metrics_.motion_runs(); }
   const std::string& replica() const { return options_.replica; }
 
  private:

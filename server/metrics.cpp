@@ -99,6 +99,9 @@ std::string Metrics::render(const Gauges& g) const {
   out += "# HELP rollres_integrator_steps_total ODE integrator steps taken by all analyses.\n"
          "# TYPE rollres_integrator_steps_total counter\n";
   out += "rollres_integrator_steps_total " + std::to_string(integrator_steps_.load()) + "\n";
+  out += "# HELP rollres_motion_runs_total Full motion runs (the RPM dynamic option) done by all analyses.\n"
+         "# TYPE rollres_motion_runs_total counter\n";
+  out += "rollres_motion_runs_total " + std::to_string(motion_runs_.load()) + "\n";
   return out;
 }
 

@@ -41,6 +41,7 @@ class Metrics {
   void shard_done() { shards_done_.fetch_add(1); }
   void jobs_purged(std::size_t n) { jobs_purged_.fetch_add(n); }
   std::atomic<long>& integrator_steps() { return integrator_steps_; }
+  std::atomic<long>& motion_runs() { return motion_runs_; }
   std::string render(const Gauges& g) const;
 
  private:
@@ -51,6 +52,7 @@ class Metrics {
   std::atomic<unsigned long long> shards_done_{0};
   std::atomic<unsigned long long> jobs_purged_{0};
   std::atomic<long> integrator_steps_{0};
+  std::atomic<long> motion_runs_{0};
 };
 
 }  // namespace rollres::server

@@ -44,12 +44,12 @@ struct WorkerCall {
 };
 
 // Runs on a worker. Every error becomes a reply here: nothing leaves the task.
-void run_call(WorkerCall& call, const Work& work, const std::string& request_id, std::atomic<long>* steps) {
+// `counters`: the /metrics counters the work adds to.
+void run_call(WorkerCall& call, const Work& work, const std::string& request_id, api::RunContext counters) {
   api::Reply r;
   try {
-    api::RunContext ctx;
+    api::RunContext ctx = std::move(counters);
     ctx.cancel = &call.cancel;
-    ctx.integrator_steps = steps;
     r = work(ctx);
   } catch (const ApiError& e) {
     r = {e.status(), kProblemType, api::problem_json(e, request_id)};
@@ -104,8 +104,12 @@ std::optional<api::Reply> on_worker(ServerState& st, Work work, Response& res) {
   }
   auto call = std::make_shared<WorkerCall>();
   call->slot.reset(new SyncSlot{st.sync_in_flight});  // the place taken above
-  std::atomic<long>* steps = &st.jobs.integrator_steps();
-  st.jobs.run_sync([call, work = std::move(work), id = this_request().id, steps] { run_call(*call, work, id, steps); });
+  api::RunContext counters;
+  counters.integrator_steps = &st.jobs.integrator_steps();
+  counters.motion_runs = &st.jobs.motion_runs();
+  st.jobs.run_sync([call, work = std::move(work), id = this_request().id, counters] {
+    run_call(*call, work, id, counters);
+  });
   if (!await_call(st, *call, res)) return std::nullopt;
   return std::move(call->reply);
 }

@@ -59,6 +59,9 @@ struct JobRecord {
   std::size_t shards = 1;
   std::string state = "queued";   // queued | running | succeeded | failed | cancelled
   std::size_t done = 0;           // shards finished
+  std::string work_unit;          // api::Plan::work_unit: "runs", "samples"; empty: shards only
+  std::optional<std::int64_t> work_total;  // api::Plan::work_total
+  std::int64_t work_done = 0;     // summed over the finished shards (put_shard's `work`)
   std::string created_at, started_at, finished_at;  // RFC 3339 UTC; empty when not yet
   std::string error;              // problem+json text for a failed job (or a stop's cause)
   bool partial = false;           // the stored result lacks some shards
@@ -144,8 +147,10 @@ class Store {
   virtual std::vector<LeaseStatus> renew(const std::string& replica, const std::vector<Lease>& leases,
                                          const StoreTuning& tuning) = 0;
   // Writes the result and releases the lease, if `lease` is still the shard's current one
-  // and held by `replica`.
-  virtual PutResult put_shard(const std::string& replica, const Lease& lease, const std::string& result) = 0;
+  // and held by `replica`; the job's work_done grows by `work` (a shard computed again after
+  // damage takes its work back off).
+  virtual PutResult put_shard(const std::string& replica, const Lease& lease, const std::string& result,
+                              std::int64_t work) = 0;
   // Gives the lease back (no interruption is counted); others may claim the shard at once.
   virtual void release(const std::string& replica, const Lease& lease) = 0;
   // The finished shards' results, by index; a damaged one is left out (and logged), so

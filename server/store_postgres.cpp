@@ -58,6 +58,13 @@ CREATE TABLE shards (
 CREATE INDEX shards_open ON shards (job_id, idx) WHERE result IS NULL;
 CREATE TABLE replicas (name TEXT PRIMARY KEY, seen_at DOUBLE PRECISION NOT NULL);
 )sql",
+    // 2: work progress (docs/service.md, Jobs).
+    R"sql(
+ALTER TABLE jobs ADD COLUMN work_unit TEXT;
+ALTER TABLE jobs ADD COLUMN work_total BIGINT;
+ALTER TABLE jobs ADD COLUMN work_done BIGINT NOT NULL DEFAULT 0;
+ALTER TABLE shards ADD COLUMN work BIGINT NOT NULL DEFAULT 0;
+)sql",
 };
 constexpr int kSchemaVersion = sizeof(kMigrations) / sizeof(kMigrations[0]);
 
@@ -73,7 +80,7 @@ std::string live_run_s() {
 std::string job_columns() {
   return "seq, id, analysis, request, request_sha256, shards, state, done, created_at, started_at, finished_at, error, "
          "partial, idempotency_key, " +
-         live_run_s() + ", interruptions, stop";
+         live_run_s() + ", interruptions, stop, work_unit, work_total, work_done";
 }
 
 std::string select_jobs(const std::string& where) { return "SELECT " + job_columns() + " FROM jobs j " + where; }
@@ -143,6 +150,9 @@ JobRecord read_job(const Result& r, int row) {
   j.run_s = r.real(row, 14);
   j.interruptions = static_cast<int>(r.integer(row, 15));
   j.stop = r.text(row, 16);
+  j.work_unit = r.text(row, 17);
+  if (!r.null(row, 18)) j.work_total = r.integer(row, 18);
+  j.work_done = r.integer(row, 19);
   return j;
 }
 
@@ -458,10 +468,12 @@ std::pair<JobRecord, bool> PostgresStore::insert_job(JobRecord j) {
     std::pair<JobRecord, bool> out;
     s.transaction([&] {
       const Result r = s.exec(
-          "INSERT INTO jobs (id, analysis, request, request_sha256, shards, state, created_at, idempotency_key) "
-          "VALUES ($1, $2, $3, $4, $5, $6, $7, $8) ON CONFLICT (idempotency_key) DO NOTHING RETURNING seq",
+          "INSERT INTO jobs (id, analysis, request, request_sha256, shards, state, created_at, idempotency_key, "
+          "work_unit, work_total) VALUES ($1, $2, $3, $4, $5, $6, $7, $8, $9, $10::bigint) "
+          "ON CONFLICT (idempotency_key) DO NOTHING RETURNING seq",
           {j.id, j.analysis, j.request, j.request_sha256, std::to_string(j.shards), j.state, j.created_at,
-           opt(j.idempotency_key)});
+           opt(j.idempotency_key), opt(j.work_unit),
+           j.work_total ? Param(std::to_string(*j.work_total)) : Param()});
       if (r.rows() == 0) {
         const Result prior = s.exec(select_jobs("WHERE idempotency_key = $1"), {j.idempotency_key});
         if (prior.rows() == 0) throw PgFailure("the idempotency key's job went while inserting", true);
@@ -637,14 +649,17 @@ std::vector<LeaseStatus> PostgresStore::renew(const std::string& replica, const 
   });
 }
 
-PutResult PostgresStore::put_shard(const std::string& replica, const Lease& l, const std::string& result) {
+PutResult PostgresStore::put_shard(const std::string& replica, const Lease& l, const std::string& result,
+                                   std::int64_t work) {
   return with_session(true, [&](Session& s) {
     const Result r = s.exec(
-        "WITH w AS (UPDATE shards SET result = $4, result_sha256 = $5, lease_owner = NULL, lease_expires = NULL "
-        "WHERE job_id = $1 AND idx = $2 AND lease_token = $3 AND lease_owner = $6 AND result IS NULL RETURNING job_id) "
-        "UPDATE jobs SET done = done + 1, " + advance_run() + " WHERE id IN (SELECT job_id FROM w) "
-        "RETURNING done >= shards",
-        {l.job_id, std::to_string(l.index), std::to_string(l.token), result, api::sha256_hex(result), replica});
+        "WITH w AS (UPDATE shards SET result = $4, result_sha256 = $5, lease_owner = NULL, lease_expires = NULL, "
+        "work = $7::bigint WHERE job_id = $1 AND idx = $2 AND lease_token = $3 AND lease_owner = $6 AND result IS NULL "
+        "RETURNING job_id) "
+        "UPDATE jobs SET done = done + 1, work_done = work_done + $7::bigint, " + advance_run() +
+            " WHERE id IN (SELECT job_id FROM w) RETURNING done >= shards",
+        {l.job_id, std::to_string(l.index), std::to_string(l.token), result, api::sha256_hex(result), replica,
+         std::to_string(work)});
     PutResult p;
     p.written = r.rows() == 1;
     p.complete = p.written && r.boolean(0, 0);
@@ -674,10 +689,15 @@ std::vector<std::pair<std::size_t, std::string>> PostgresStore::shards(const std
         continue;
       }
       s.transaction([&] {
+        // Computed again: the shard goes back to open, and its work off the job's.
         const Result u = s.exec(
-            "UPDATE shards SET result = NULL, result_sha256 = NULL WHERE job_id = $1 AND idx = $2 AND result IS NOT NULL",
+            "WITH old AS (SELECT work FROM shards WHERE job_id = $1 AND idx = $2 AND result IS NOT NULL FOR UPDATE) "
+            "UPDATE shards SET result = NULL, result_sha256 = NULL, work = 0 FROM old "
+            "WHERE job_id = $1 AND idx = $2 AND result IS NOT NULL RETURNING old.work",
             {id, r.text(i, 0)});
-        if (u.affected() == 1) s.exec("UPDATE jobs SET done = done - 1 WHERE id = $1 AND done > 0", {id});
+        if (u.rows() == 1)
+          s.exec("UPDATE jobs SET done = done - 1, work_done = GREATEST(0, work_done - $2::bigint) WHERE id = $1 AND done > 0",
+                 {id, u.text(0, 0)});
       });
     }
     return out;

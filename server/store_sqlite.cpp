@@ -14,7 +14,8 @@ namespace {
 // 1: the first store. 2: jobs.run_s, jobs.interruptions and jobs.checkpointed. 3: one row
 // per shard with its lease (owner, token) and interruption count, results checked by
 // SHA-256, jobs.stop and jobs.run_tick_at (shard_results and checkpointed retire).
-constexpr int kSchemaVersion = 3;
+// 4: work progress (jobs.work_unit, work_total, work_done; shards.work).
+constexpr int kSchemaVersion = 4;
 
 const char* kSchema = R"sql(
 CREATE TABLE jobs (
@@ -84,6 +85,14 @@ UPDATE shards SET lease_owner = '' WHERE (job_id, idx) IN (
 UPDATE jobs SET done = (SELECT COUNT(*) FROM shards s WHERE s.job_id = jobs.id AND s.result IS NOT NULL)
   WHERE state IN ('queued', 'running');
 DROP TABLE shard_results;
+)sql";
+
+// Applied to every store below version 4, a fresh one included (after the version-3 schema).
+const char* kMigrate3To4 = R"sql(
+ALTER TABLE jobs ADD COLUMN work_unit TEXT;
+ALTER TABLE jobs ADD COLUMN work_total INTEGER;
+ALTER TABLE jobs ADD COLUMN work_done INTEGER NOT NULL DEFAULT 0;
+ALTER TABLE shards ADD COLUMN work INTEGER NOT NULL DEFAULT 0;
 )sql";
 
 bool transient(int rc) {
@@ -168,7 +177,7 @@ double now_s() {
 
 constexpr const char* kJobColumns =
     "seq, id, analysis, request, request_sha256, shards, state, done, created_at, started_at, finished_at, error, "
-    "partial, idempotency_key, run_s, interruptions, stop, run_tick_at";
+    "partial, idempotency_key, run_s, interruptions, stop, run_tick_at, work_unit, work_total, work_done";
 
 // run_s is live: a running job adds the time since its last tick, when that is recent.
 JobRecord read_job(const Stmt& s, double now) {
@@ -194,6 +203,9 @@ JobRecord read_job(const Stmt& s, double now) {
     const double gap = now - s.real(17);
     if (gap >= 0 && gap <= kRunGapMax_s) j.run_s += gap;
   }
+  j.work_unit = s.text(18);
+  if (!s.null(19)) j.work_total = s.integer(19);
+  j.work_done = s.integer(20);
   return j;
 }
 
@@ -307,6 +319,7 @@ void SqliteStore::migrate(bool) {
         }
       }
     }
+    exec(kMigrate3To4);
     exec(("PRAGMA user_version=" + std::to_string(kSchemaVersion)).c_str());
   });
 }
@@ -386,10 +399,11 @@ std::pair<JobRecord, bool> SqliteStore::insert_job(JobRecord j) {
       {
         Stmt s(db_,
                "INSERT INTO jobs (id, analysis, request, request_sha256, shards, state, done, created_at, "
-               "idempotency_key) VALUES (?1, ?2, ?3, ?4, ?5, ?6, 0, ?7, ?8)");
+               "idempotency_key, work_unit, work_total) VALUES (?1, ?2, ?3, ?4, ?5, ?6, 0, ?7, ?8, ?9, ?10)");
         s.bind(1, j.id).bind(2, j.analysis).bind(3, j.request).bind(4, j.request_sha256);
         s.bind(5, static_cast<std::int64_t>(j.shards)).bind(6, j.state).bind(7, j.created_at);
-        s.bind_or_null(8, j.idempotency_key);
+        s.bind_or_null(8, j.idempotency_key).bind_or_null(9, j.work_unit);
+        if (j.work_total) s.bind(10, *j.work_total);
         s.step();
       }
       j.seq = sqlite3_last_insert_rowid(db_);
@@ -563,22 +577,24 @@ std::vector<LeaseStatus> SqliteStore::renew(const std::string& replica, const st
   });
 }
 
-PutResult SqliteStore::put_shard(const std::string& replica, const Lease& l, const std::string& result) {
+PutResult SqliteStore::put_shard(const std::string& replica, const Lease& l, const std::string& result,
+                                 std::int64_t work) {
   return guarded(true, [&] {
     PutResult r;
     transaction([&] {
       {
         Stmt s(db_,
-               "UPDATE shards SET result = ?5, result_sha256 = ?6, lease_owner = NULL "
+               "UPDATE shards SET result = ?5, result_sha256 = ?6, lease_owner = NULL, work = ?7 "
                "WHERE job_id = ?1 AND idx = ?2 AND lease_token = ?3 AND lease_owner = ?4 AND result IS NULL");
         s.bind(1, l.job_id).bind(2, static_cast<std::int64_t>(l.index)).bind(3, l.token).bind(4, replica);
-        s.bind(5, result).bind(6, api::sha256_hex(result));
+        s.bind(5, result).bind(6, api::sha256_hex(result)).bind(7, work);
         s.step();
         if (sqlite3_changes(db_) != 1) return;
       }
       r.written = true;
-      Stmt s(db_, "UPDATE jobs SET done = done + 1, " + advance_run(2) + " WHERE id = ?1 RETURNING done >= shards");
-      s.bind(1, l.job_id).bind(2, now_s());
+      Stmt s(db_, "UPDATE jobs SET done = done + 1, work_done = work_done + ?3, " + advance_run(2) +
+                      " WHERE id = ?1 RETURNING done >= shards");
+      s.bind(1, l.job_id).bind(2, now_s()).bind(3, work);
       if (s.step()) r.complete = s.integer(0) != 0;
       while (s.step()) {
       }
@@ -617,12 +633,18 @@ std::vector<std::pair<std::size_t, std::string>> SqliteStore::shards(const std::
       }
     }
     for (const std::int64_t idx : damaged) {
-      // Computed again: the shard goes back to open.
-      Stmt u(db_, "UPDATE shards SET result = NULL, result_sha256 = NULL WHERE job_id = ?1 AND idx = ?2");
+      // Computed again: the shard goes back to open, and its work off the job's.
+      std::int64_t work = 0;
+      {
+        Stmt w(db_, "SELECT work FROM shards WHERE job_id = ?1 AND idx = ?2");
+        w.bind(1, id).bind(2, idx);
+        if (w.step()) work = w.integer(0);
+      }
+      Stmt u(db_, "UPDATE shards SET result = NULL, result_sha256 = NULL, work = 0 WHERE job_id = ?1 AND idx = ?2");
       u.bind(1, id).bind(2, idx);
       u.step();
-      Stmt j(db_, "UPDATE jobs SET done = done - 1 WHERE id = ?1 AND done > 0");
-      j.bind(1, id);
+      Stmt j(db_, "UPDATE jobs SET done = done - 1, work_done = MAX(0, work_done - ?2) WHERE id = ?1 AND done > 0");
+      j.bind(1, id).bind(2, work);
       j.step();
     }
     return out;

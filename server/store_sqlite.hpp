@@ -38,7 +38,8 @@ class SqliteStore final : public Store {
   std::optional<ShardClaim> claim_shard(const std::string& replica, const StoreTuning& tuning) override;
   std::vector<LeaseStatus> renew(const std::string& replica, const std::vector<Lease>& leases,
                                  const StoreTuning& tuning) override;
-  PutResult put_shard(const std::string& replica, const Lease& lease, const std::string& result) override;
+  PutResult put_shard(const std::string& replica, const Lease& lease, const std::string& result,
+                      std::int64_t work) override;
   void release(const std::string& replica, const Lease& lease) override;
   std::vector<std::pair<std::size_t, std::string>> shards(const std::string& id) override;
 

@@ -264,6 +264,20 @@ TEST_F(HttpErrors, MetricsCountEveryStatusAndTheServerSurvives) {
   EXPECT_EQ(ready->status, 200);
 }
 
+// rollres_motion_runs_total counts full motion runs: one per computed /v1/motion, none for a
+// refused request.
+TEST_F(HttpErrors, MetricsCountMotionRuns) {
+  auto c = server_->client();
+  const double before = counter(c.Get("/metrics")->body, "rollres_motion_runs_total");
+  post("/v1/motion", "{");
+  auto r = post("/v1/motion", minimal_case().dump());
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 200) << r->body;
+  const std::string after = c.Get("/metrics")->body;
+  EXPECT_NE(after.find("# TYPE rollres_motion_runs_total counter"), std::string::npos);
+  EXPECT_EQ(counter(after, "rollres_motion_runs_total") - before, 1);
+}
+
 TEST_F(HttpErrors, OperationsRoutesServeTheirDocuments) {
   auto c = server_->client();
   auto spec = c.Get("/openapi.yaml");

@@ -59,6 +59,9 @@ TEST(Recovery, SigkillMidJobThenRestartFinishesWithTheUninterruptedResult) {
   const json j = poll_job(c, location, is_finished, 8000ms);
   ASSERT_EQ(j["state"], "succeeded") << j.dump() << again.stderr_text();
   EXPECT_EQ(j["progress"]["done"], 24);
+  // Work progress survives the kill, counted once per written shard: shard i is i + 1 samples.
+  EXPECT_EQ(j["progress"]["work"], (json{{"unit", "samples"}, {"done", 24 * 25 / 2}, {"total", 24 * 25 / 2}}))
+      << j.dump();
   // Only unfinished shards were redone: at most 24 - (what was seen done before the kill).
   const double redone = counter(c.Get("/metrics")->body, "rollres_shards_completed_total");
   EXPECT_LE(redone, 24 - done_before);
@@ -386,6 +389,36 @@ TEST(Recovery, AVersionTwoStoreKeepsItsCleanStop) {
   ASSERT_EQ(j["state"], "succeeded") << j.dump() << again.stderr_text();
   EXPECT_EQ(j["interruptions"], 0);  // checkpointed by a drain: not an interruption
   EXPECT_EQ(json::parse(c.Get((location + "/result").c_str())->body), uninterrupted_result());
+}
+
+// Version 3 (before work progress): the same job, killed after 3 shards, in a store whose
+// work columns are dropped again. It migrates, resumes, and counts the work of the shards
+// nothing: the job was accepted without a work unit, so its progress stays in shards.
+TEST(Recovery, AVersionThreeStoreIsMigratedAndItsJobsResume) {
+  TempDir dir;
+  std::string location;
+  {
+    ServerProcess s(dir.path(), {"--workers", "1"});
+    location = start_with_job(s, kSweep);
+    kill_when_done(s, location, 3);
+  }
+  ASSERT_TRUE(run_sql(dir / "rollres.db",
+                      "ALTER TABLE jobs DROP COLUMN work_unit; ALTER TABLE jobs DROP COLUMN work_total;"
+                      "ALTER TABLE jobs DROP COLUMN work_done; ALTER TABLE shards DROP COLUMN work;"
+                      "PRAGMA user_version = 3;"));
+  ServerProcess again(dir.path(), {"--workers", "2"});
+  again.start();
+  auto c = again.client();
+  const json j = poll_job(c, location, is_finished, 8000ms);
+  ASSERT_EQ(j["state"], "succeeded") << j.dump() << again.stderr_text();
+  EXPECT_EQ(json::parse(c.Get((location + "/result").c_str())->body), uninterrupted_result());
+  EXPECT_EQ(j["progress"]["done"], 24);
+  EXPECT_FALSE(j["progress"].contains("work")) << "a version-3 job has no work unit: " << j.dump();
+  // A job accepted after the migration counts its work.
+  auto r = submit(c, json{{"shards", 3}, {"shard_ms", 0}}.dump());
+  ASSERT_TRUE(r && r->status == 202) << (r ? r->body : std::string("no reply"));
+  const json k = poll_job(c, r->get_header_value("Location"), is_finished, 8000ms);
+  EXPECT_EQ(k["progress"]["work"], (json{{"unit", "samples"}, {"done", 6}, {"total", 6}})) << k.dump();
 }
 
 // Starts a server that must refuse to start; returns its exit code and stderr.

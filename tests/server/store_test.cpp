@@ -86,13 +86,13 @@ TEST_P(StoreProtocol, AStaleLeaseHolderCannotOverwriteTheResultOfTheOneThatTookI
   EXPECT_EQ(b->job.interruptions, 1);
 
   EXPECT_FALSE(store_->renew("a/1", {a->lease}, tuning_).at(0).held);
-  const auto put_b = store_->put_shard("b/1", b->lease, R"({"by":"b"})");
+  const auto put_b = store_->put_shard("b/1", b->lease, R"({"by":"b"})", 0);
   EXPECT_TRUE(put_b.written);
   EXPECT_TRUE(put_b.complete);
-  const auto put_a = store_->put_shard("a/1", a->lease, R"({"by":"a"})");
+  const auto put_a = store_->put_shard("a/1", a->lease, R"({"by":"a"})", 0);
   EXPECT_FALSE(put_a.written);
   // And b cannot write twice either.
-  EXPECT_FALSE(store_->put_shard("b/1", b->lease, R"({"by":"b again"})").written);
+  EXPECT_FALSE(store_->put_shard("b/1", b->lease, R"({"by":"b again"})", 0).written);
   const auto shards = store_->shards(job.id);
   ASSERT_EQ(shards.size(), 1u);
   EXPECT_EQ(shards[0].second, R"({"by":"b"})");
@@ -120,7 +120,7 @@ TEST_P(StoreProtocol, AShardWhoseRunsKeepDyingFailsItsJobInsteadOfBeingClaimedAg
   EXPECT_EQ(after->stop, "interrupted");
   EXPECT_EQ(after->interruptions, 2);
   EXPECT_NE(after->error.find("shard 0"), std::string::npos) << after->error;
-  EXPECT_FALSE(store_->put_shard("b/1", b->lease, "{}").written);
+  EXPECT_FALSE(store_->put_shard("b/1", b->lease, "{}", 0).written);
 }
 
 TEST_P(StoreProtocol, AReleasedLeaseIsClaimedAgainWithoutAnInterruptionAndItsHolderCannotWrite) {
@@ -134,8 +134,8 @@ TEST_P(StoreProtocol, AReleasedLeaseIsClaimedAgainWithoutAnInterruptionAndItsHol
   EXPECT_EQ(b->lease.index, 0u);
   EXPECT_FALSE(b->reclaimed);
   EXPECT_EQ(b->job.interruptions, 0);
-  EXPECT_FALSE(store_->put_shard("a/1", a->lease, "{}").written);
-  EXPECT_TRUE(store_->put_shard("b/1", b->lease, "{}").written);
+  EXPECT_FALSE(store_->put_shard("a/1", a->lease, "{}", 0).written);
+  EXPECT_TRUE(store_->put_shard("b/1", b->lease, "{}", 0).written);
 }
 
 TEST_P(StoreProtocol, AStopReachesTheHolderThroughTheRenewalAndSettlesOnceReleased) {
@@ -184,7 +184,7 @@ TEST_P(StoreProtocol, StoredResultsAreCheckedOnReadOnEveryEngine) {
   for (int i = 0; i < 2; ++i) {
     const auto c = store_->claim_shard("a/1", tuning_);
     ASSERT_TRUE(c);
-    ASSERT_TRUE(store_->put_shard("a/1", c->lease, "{\"i\":" + std::to_string(c->lease.index) + "}").written);
+    ASSERT_TRUE(store_->put_shard("a/1", c->lease, "{\"i\":" + std::to_string(c->lease.index) + "}", 0).written);
   }
   ASSERT_EQ(store_->shards(job.id).size(), 2u);
   tamper("UPDATE shards SET result = '{\"i\":9}' WHERE job_id = '" + job.id + "' AND idx = 1");
@@ -196,7 +196,7 @@ TEST_P(StoreProtocol, StoredResultsAreCheckedOnReadOnEveryEngine) {
   const auto again = store_->claim_shard("a/1", tuning_);
   ASSERT_TRUE(again) << "the damaged shard is open again";
   EXPECT_EQ(again->lease.index, 1u);
-  ASSERT_TRUE(store_->put_shard("a/1", again->lease, R"({"i":1})").written);
+  ASSERT_TRUE(store_->put_shard("a/1", again->lease, R"({"i":1})", 0).written);
   EXPECT_EQ(store_->shards(job.id).size(), 2u);
 
   ASSERT_TRUE(store_->finish(job.id, "succeeded", R"({"values":[0,1]})", "", false));
@@ -209,6 +209,57 @@ TEST_P(StoreProtocol, StoredResultsAreCheckedOnReadOnEveryEngine) {
     EXPECT_EQ(e.code(), api::ErrorCode::store_damaged);
     EXPECT_NE(std::string(e.what()).find(job.id), std::string::npos) << e.what();
   }
+}
+
+// Work progress (docs/service.md, Jobs): a job's work_done is the sum of its written shards'
+// work; a writer whose lease was taken over adds nothing, and a damaged shard opened again
+// takes its work back off until it is written again. The unit and total are kept as given.
+TEST_P(StoreProtocol, AJobsWorkIsTheSumOverItsWrittenShards) {
+  JobRecord j;
+  j.id = "work-job";
+  j.analysis = "selftest";
+  j.request = "{}";
+  j.request_sha256 = std::string(64, '0');
+  j.shards = 3;
+  j.created_at = server::utc_now();
+  j.work_unit = "samples";
+  j.work_total = 600;
+  const JobRecord job = store_->insert_job(j).first;
+  const JobRecord plain = new_job(1);
+  EXPECT_EQ(store_->job(plain.id)->work_unit, "");
+  EXPECT_FALSE(store_->job(plain.id)->work_total.has_value());
+
+  const std::int64_t work[3] = {250, 250, 100};
+  auto a0 = store_->claim_shard("a/1", tuning_);
+  ASSERT_TRUE(a0);
+  ASSERT_EQ(a0->job.id, job.id);
+  let_lease_expire();
+  const auto b0 = store_->claim_shard("b/1", tuning_);  // takes shard 0 over
+  ASSERT_TRUE(b0);
+  ASSERT_EQ(b0->lease.index, 0u);
+  EXPECT_FALSE(store_->put_shard("a/1", a0->lease, "{}", work[0]).written);
+  EXPECT_EQ(store_->job(job.id)->work_done, 0);
+  ASSERT_TRUE(store_->put_shard("b/1", b0->lease, R"({"i":0})", work[0]).written);
+  for (std::size_t i = 1; i < 3; ++i) {
+    const auto c = store_->claim_shard("a/1", tuning_);
+    ASSERT_TRUE(c);
+    ASSERT_EQ(c->lease.index, i);
+    ASSERT_TRUE(store_->put_shard("a/1", c->lease, "{\"i\":" + std::to_string(i) + "}", work[i]).written);
+  }
+  JobRecord now = *store_->job(job.id);
+  EXPECT_EQ(now.work_unit, "samples");
+  ASSERT_TRUE(now.work_total.has_value());
+  EXPECT_EQ(*now.work_total, 600);
+  EXPECT_EQ(now.work_done, 600);
+
+  tamper("UPDATE shards SET result = '{\"i\":9}' WHERE job_id = '" + job.id + "' AND idx = 1");
+  ASSERT_EQ(store_->shards(job.id).size(), 2u);
+  EXPECT_EQ(store_->job(job.id)->work_done, 350) << "the damaged shard's 250 are taken back";
+  const auto again = store_->claim_shard("a/1", tuning_);
+  ASSERT_TRUE(again);
+  ASSERT_EQ(again->lease.index, 1u);
+  ASSERT_TRUE(store_->put_shard("a/1", again->lease, R"({"i":1})", work[1]).written);
+  EXPECT_EQ(store_->job(job.id)->work_done, 600);
 }
 
 INSTANTIATE_TEST_SUITE_P(Engines, StoreProtocol, ::testing::Values(Engine::sqlite, Engine::postgresql), engine_name);
