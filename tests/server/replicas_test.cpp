@@ -274,7 +274,8 @@ TEST(Replicas, ReplicasStartingTogetherMigrateOnce) {
   }
   for (auto& s : servers) s->start_spawned();
   const std::string db = PostgresProcess::database_of(uri);
-  EXPECT_EQ(pg.sql(db, "SELECT COUNT(*) FROM rollres_schema").at(0), "1");
+  // One row per migration applied (versions 1 and 2), each once, by whichever replica won.
+  EXPECT_EQ(pg.sql(db, "SELECT string_agg(version::text, ',' ORDER BY version) FROM rollres_schema").at(0), "1,2");
   EXPECT_EQ(pg.sql(db, "SELECT COUNT(*) FROM replicas").at(0), "3");
 }
 
