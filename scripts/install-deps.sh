@@ -16,7 +16,7 @@ build_pkgs=(
   libcli11-dev librsvg2-dev
   clang libclang-rt-14-dev
   python3-scipy python3-numpy python3-pandas python3-pil fonts-dejavu-core
-  curl chromium wrk
+  curl jq chromium wrk
 )
 runtime_pkgs=(
   libsundials-cvode6 libsundials-arkode5 libsundials-kinsol6 libsundials-nvecserial6 libsundials-sunlinsol3 libsundials-sunmatrix4
@@ -26,7 +26,7 @@ runtime_pkgs=(
 
 # What only the tests, benchmarks and fuzzing need (left out by --build).
 test_only_pkgs=(libgtest-dev libgmock-dev libbenchmark-dev clang libclang-rt-14-dev python3-scipy python3-numpy
-  python3-pandas python3-pil curl chromium postgresql haproxy python3-yaml)
+  python3-pandas python3-pil curl jq chromium postgresql haproxy python3-yaml)
 
 if [[ "${1:-}" == "--runtime" ]]; then pkgs=("${runtime_pkgs[@]}"); else pkgs=("${build_pkgs[@]}"); fi
 if [[ "${1:-}" == "--build" ]]; then

@@ -58,6 +58,11 @@ add_test(NAME dockerfile_check COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_D
 add_test(NAME dockerfile_check_self_test COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/support/dockerfile_check.py
   --self-test ${PROJECT_SOURCE_DIR})
 
+# docs/ci-example.md run as written (its shell blocks, with jq and curl, against a real
+# `rollres serve`), and what it says `rollres check` prints compared with what it prints.
+add_test(NAME docs_ci_example COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/ci_example_test.py)
+set_tests_properties(docs_ci_example PROPERTIES TIMEOUT 900 ENVIRONMENT "ROLLRES_BINARY=$<TARGET_FILE:rollres>")
+
 # The Python client (clients/python) against a real `rollres serve`, with Debian's python3
 # (and its python3-pandas for the DataFrame extra).
 add_test(NAME python_client COMMAND /usr/bin/python3 -m unittest discover -v -s ${PROJECT_SOURCE_DIR}/clients/python/tests)
