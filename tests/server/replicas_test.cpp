@@ -279,6 +279,43 @@ TEST(Replicas, ReplicasStartingTogetherMigrateOnce) {
   EXPECT_EQ(pg.sql(db, "SELECT COUNT(*) FROM replicas").at(0), "3");
 }
 
+// A version-1 database (before work progress) with a job killed mid-run: the columns of
+// migration 2 dropped again and its row removed. A replica migrates it, resumes the job to
+// the uninterrupted result, and counts work only for jobs accepted after the migration.
+TEST(Replicas, AVersionOneDatabaseIsMigratedAndItsJobsResume) {
+  PostgresProcess& pg = shared_postgres();
+  const std::string uri = pg.fresh_database();
+  const std::string db = PostgresProcess::database_of(uri);
+  const std::string body = json{{"shards", 8}, {"shard_ms", 60}}.dump();
+  std::string location;
+  {
+    TempDir dir;
+    ServerProcess s(dir.path(), replica(uri, "old"));
+    s.start();
+    auto c = s.client();
+    auto r = submit(c, body);
+    ASSERT_TRUE(r && r->status == 202) << (r ? r->body : "no reply");
+    location = r->get_header_value("Location");
+    poll_job(c, location, [](const json& j) { return j["progress"]["done"] >= 2; });
+    ASSERT_EQ(s.stop(SIGKILL), 128 + SIGKILL);
+  }
+  pg.sql(db, "ALTER TABLE jobs DROP COLUMN work_unit, DROP COLUMN work_total, DROP COLUMN work_done; "
+             "ALTER TABLE shards DROP COLUMN work; DELETE FROM rollres_schema WHERE version = 2");
+  TempDir dir;
+  ServerProcess s(dir.path(), replica(uri, "new", {"--lease-s", "1"}));
+  s.start();
+  auto c = s.client();
+  const json j = poll_job(c, location, is_finished, 30000ms);
+  ASSERT_EQ(j["state"], "succeeded") << j.dump() << s.stderr_text();
+  EXPECT_EQ(c.Get((location + "/result").c_str())->body, uninterrupted(body));
+  EXPECT_FALSE(j["progress"].contains("work")) << j.dump();
+  EXPECT_EQ(pg.sql(db, "SELECT string_agg(version::text, ',' ORDER BY version) FROM rollres_schema").at(0), "1,2");
+  auto r = submit(c, json{{"shards", 3}, {"shard_ms", 0}}.dump());
+  ASSERT_TRUE(r && r->status == 202) << (r ? r->body : "no reply");
+  const json k = poll_job(c, r->get_header_value("Location"), is_finished, 10000ms);
+  EXPECT_EQ(k["progress"]["work"], (json{{"unit", "samples"}, {"done", 6}, {"total", 6}})) << k.dump();
+}
+
 // `rollres worker`: runs shards without serving HTTP.
 class WorkerProcess {
  public:
