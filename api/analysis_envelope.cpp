@@ -357,7 +357,8 @@ void check_range_ends(const json& request, const json& design, Errors& errors) {
 class EnvelopeAnalysis final : public Analysis {
  public:
   AnalysisInfo info() const override {
-    return {"envelope", "/v1/envelope", "design envelopes: the limit of a design variable where a check criterion stops holding", true};
+    return {"envelope", "/v1/envelope", "design envelopes: the limit of a design variable where a check criterion stops holding", true,
+            "runs"};
   }
 
   json normalize(const json& request) const override {
@@ -400,6 +401,7 @@ class EnvelopeAnalysis final : public Analysis {
     if (index < first.size()) {
       json e = evaluate(r, sha, first[index], ctx);
       e["stage"] = 0;
+      ctx.add_work(1);  // progress in runs: the evaluations this shard answers for
       return {{"stage", 0}, {"points", json::array({e})}};
     }
     const int stage = static_cast<int>(index - first.size()) + 1;
@@ -407,6 +409,7 @@ class EnvelopeAnalysis final : public Analysis {
     json points = json::array();
     for (const json& p : s.points)
       if (p["stage"] == stage) points.push_back(p);
+    ctx.add_work(static_cast<long>(points.size()));
     return {{"stage", stage}, {"points", std::move(points)}};
   }
 

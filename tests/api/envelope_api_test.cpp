@@ -215,6 +215,16 @@ TEST(EnvelopeApi, ShardsComputedApartCombineToTheSameResultAndCancellationIsNotR
   const json whole = run_json(body, 200);
   for (const char* k : {"crossings", "curve", "holds", "runs", "status"}) EXPECT_EQ(apart.at(k), whole.at(k)) << k;
   EXPECT_EQ(whole.at("crossings").size(), 2u);  // both, as in the test above (D = 10 s here)
+  // Counted for /metrics and job progress: in one process (one memo) every evaluation is one
+  // motion run, made once, and each shard's work is the runs it answers for.
+  envelope::EvaluationMemo::instance().clear();
+  std::atomic<long> motion_runs{0}, work{0};
+  RunContext counted;
+  counted.motion_runs = &motion_runs;
+  counted.work_done = &work;
+  for (std::size_t i = 0; i < p.shards; ++i) run_shard(p, i, counted);
+  EXPECT_EQ(motion_runs.load(), whole.at("runs").get<long>());
+  EXPECT_EQ(work.load(), whole.at("runs").get<long>());
 }
 
 TEST(EnvelopeApi, APointerThatDoesNotExistIsA422AtTheVariable) {
