@@ -197,8 +197,8 @@ class Analyses(unittest.TestCase):
                 if e.get("units") == "us":
                     case = dict(to_us(case), units="us")
                 with self.subTest(operation=operation, example=e["example"]):
-                    if method == "contours":  # always a job: accepted, then cancelled
-                        job = c.submit("contours", case)
+                    if method in ("contours", "envelope"):  # always a job: accepted, then cancelled
+                        job = c.submit(method, case)
                         self.assertIn(job.state, ("queued", "running"))
                         c.cancel(job)
                         continue

@@ -32,8 +32,9 @@ ANALYSES: Dict[str, str] = {
     "trajectory": "trajectory",
     "aero_estimate": "aero/estimate",
     "checks": "checks",
+    "envelope": "envelope",
 }
-_ALWAYS_JOB = {"contours"}
+_ALWAYS_JOB = {"contours", "envelope"}
 _FORMATS = {"json": "application/json", "csv": "text/csv", "svg": "image/svg+xml"}
 _FINISHED = {"succeeded", "failed", "cancelled"}
 
@@ -273,6 +274,12 @@ class Client:
         """A design check: a case plus ``criteria``; ``passed`` says whether it passes
         (``POST /v1/checks``)."""
         return self.analyze("checks", design, **kw)
+
+    def envelope(self, request: Case, **kw: Any) -> Any:
+        """A design envelope: a case plus ``design`` and ``criterion``; the limit where the
+        criterion stops holding, every crossing and the margin curve (``POST /v1/envelope``,
+        always a job: this submits it, waits with ``progress``, and returns the result)."""
+        return self.analyze("envelope", request, **kw)
 
     # ---- jobs -----------------------------------------------------------------------------
 
