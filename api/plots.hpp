@@ -35,4 +35,8 @@ std::string flex_svg(const json& result);
 // divergence and flutter margins against time, the least margins marked.
 std::string fins_svg(const json& result);
 
+// Lock-in threshold: the dynamic threshold (and the largest passing offset) against the
+// offset orientation relative to the trim direction, with the steady tolerance as a line.
+std::string lock_in_threshold_svg(const json& result);
+
 }  // namespace rollres::api::plots

@@ -34,6 +34,20 @@ double edge_time(double t0, double r0, double t1, double r1, double band) {
 
 std::string num(double v) { return format_number(v, 4); }
 
+// The smallest ratio from the first arrival at resonance (the run's start inside the band,
+// or the first crossing of 1) to the end; NaN when resonance is never reached.
+double min_ratio_after_resonance(const LockInInput& in) {
+  double from = std::numeric_limits<double>::infinity();
+  if (!in.ratio.empty() && inside(in.ratio.front(), in.band)) from = in.time_s.front();
+  if (!in.crossings_s.empty()) from = std::fmin(from, in.crossings_s.front());
+  double lowest = std::numeric_limits<double>::quiet_NaN();
+  if (!std::isfinite(from)) return lowest;
+  if (!in.crossings_s.empty() && in.crossings_s.front() == from) lowest = 1.0;  // the crossing itself
+  for (std::size_t i = 0; i < in.time_s.size(); ++i)
+    if (in.time_s[i] >= from && std::isfinite(in.ratio[i]) && !(in.ratio[i] >= lowest)) lowest = in.ratio[i];
+  return lowest;
+}
+
 }  // namespace
 
 LockInSummary diagnose_lock_in(const LockInInput& in) {
@@ -84,12 +98,16 @@ LockInSummary diagnose_lock_in(const LockInInput& in) {
     if (!b.resonant) continue;
     reached = true;
     const double len = b.exit_s - b.enter_s;
-    if (len >= in.lock_in_duration_s || (b.open_at_end && in.reached_window_end)) locked = true;
+    if (!locked && (len >= in.lock_in_duration_s || (b.open_at_end && in.reached_window_end))) {
+      locked = true;
+      out.lock_in_start_s = b.enter_s;
+    }
     if (b.open_at_end) ends_resonant = true;
     else out.breakout_time_s = b.exit_s;
   }
   // Breakout is leaving resonance for good: none when the run ends at resonance.
   if (ends_resonant) out.breakout_time_s.reset();
+  out.min_ratio_after_resonance = min_ratio_after_resonance(in);
 
   if (in.limit_exceeded) {
     out.verdict = LockInVerdict::limit_exceeded;

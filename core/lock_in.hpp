@@ -44,6 +44,11 @@ struct LockInSummary {
   double longest_interval_s = 0;
   std::optional<double> breakout_time_s;  // exit of the last resonant interval; none if the run ends in one
   double closest_ratio = 0;  // the |p|/p_res closest to 1 (for no_resonance)
+  // The smallest |p|/p_res from the moment resonance is first reached (the first crossing of
+  // 1, or the start when it is inside the band) to the end: below 1 the spin was held back
+  // at or under p_res. NaN when resonance is never reached.
+  double min_ratio_after_resonance = 0;
+  std::optional<double> lock_in_start_s;  // entry of the resonant interval that made the lock-in
   std::string message;       // one sentence
 };
 
