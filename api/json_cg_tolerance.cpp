@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "api/trajectory_span.hpp"
 #include "core/units.hpp"
 
 namespace rollres::api {
@@ -23,19 +24,39 @@ std::vector<double> default_family_deg(int fins) {
 
 }  // namespace
 
+namespace {
+// The validity guards and the refinement (docs/physics.md §4, step 3; core/cg_tolerance.hpp).
+void read_validity_options(Reader& o, core::CgToleranceOptions& g, json& echo) {
+  g.validity_guards = o.boolean("validity_guards", g.validity_guards);
+  const double max_trim_deg = o.number("max_trim_deg", units::rad_to_deg(g.max_trim_rad), {0.0, 90.0, true});
+  g.max_trim_rad = deg_to_rad(max_trim_deg);
+  g.near_singular_fraction = o.number("near_singular_fraction", g.near_singular_fraction, Range::closed(0.0, 1.0));
+  g.discontinuity_guard_s = o.number("discontinuity_guard_s", g.discontinuity_guard_s, Range::closed(0.0, 100.0));
+  g.refine = o.boolean("refine", g.refine);
+  g.refine_change = o.number("refine_change", g.refine_change, {0.0, 1.0, true});
+  echo["validity_guards"] = g.validity_guards;
+  echo["max_trim_deg"] = max_trim_deg;
+  echo["near_singular_fraction"] = g.near_singular_fraction;
+  echo["discontinuity_guard_s"] = g.discontinuity_guard_s;
+  echo["refine"] = g.refine;
+  echo["refine_change"] = g.refine_change;
+}
+}  // namespace
+
+core::DcgForm read_dcg_form(Reader& o, json& echo) {
+  const std::string form = o.string("dcg_form", "self_trim", {"self_trim", "seed_linear"});
+  echo["dcg_form"] = form;
+  return form == "seed_linear" ? core::DcgForm::seed_linear : core::DcgForm::self_trim;
+}
+
 core::CgToleranceOptions read_cg_tolerance_options(Reader& o, const core::Case& c, bool case_ok,
                                                    const CommonOptions& common, json& echo) {
   Errors& errors = o.errors();
   core::CgToleranceOptions g;
   g.seed_p_res = common.seed_p_res;
-  const double t0 = case_ok ? c.trajectory.time_s.front() : -INFINITY;
-  const double t1 = case_ok ? c.trajectory.time_s.back() : INFINITY;
-  const std::string span = case_ok ? std::to_string(t0) + " to " + std::to_string(t1) + " s" : "";
 
   g.times_s = o.numbers("times_s", 0);
-  for (std::size_t i = 0; i < g.times_s.size(); ++i)
-    if (g.times_s[i] < t0 || g.times_s[i] > t1)
-      errors.add(o.child("times_s") + "/" + std::to_string(i), "must lie within the trajectory, " + span);
+  if (case_ok) check_within_trajectory(errors, o.child("times_s"), g.times_s, c);
   echo["times_s"] = g.times_s.empty() ? json() : json(g.times_s);
 
   std::vector<double> family_deg;
@@ -51,14 +72,13 @@ core::CgToleranceOptions read_cg_tolerance_options(Reader& o, const core::Case& 
   const std::string criterion = o.string("criterion", "minimum", {"minimum", "gamma_intersection"});
   g.criterion = criterion == "gamma_intersection" ? core::CgCriterion::gamma_intersection : core::CgCriterion::minimum;
   echo["criterion"] = criterion;
+  g.dcg_form = read_dcg_form(o, echo);
   {
     Reader w = o.object("window");
     g.window_start_s = w.optional_number("start_s");
     g.window_end_s = w.optional_number("end_s");
-    if (g.window_start_s && (*g.window_start_s < t0 || *g.window_start_s > t1))
-      errors.add(w.child("start_s"), "must lie within the trajectory, " + span);
-    if (g.window_end_s && (*g.window_end_s < t0 || *g.window_end_s > t1))
-      errors.add(w.child("end_s"), "must lie within the trajectory, " + span);
+    if (case_ok && g.window_start_s) check_within_trajectory(errors, w.child("start_s"), *g.window_start_s, c);
+    if (case_ok && g.window_end_s) check_within_trajectory(errors, w.child("end_s"), *g.window_end_s, c);
     if (g.window_start_s && g.window_end_s && *g.window_end_s < *g.window_start_s)
       errors.add(w.child("end_s"), "must not be before start_s");
     // null: the nominal resonance crossing / the end of the trajectory.
@@ -72,6 +92,7 @@ core::CgToleranceOptions read_cg_tolerance_options(Reader& o, const core::Case& 
   echo["derivative_step_s"] = g.derivative_step_s;
   g.orientation_samples = static_cast<int>(o.integer("orientation_samples", g.orientation_samples, 3, 3600));
   echo["orientation_samples"] = g.orientation_samples;
+  read_validity_options(o, g, echo);
   return g;
 }
 

@@ -39,4 +39,12 @@ std::string fins_svg(const json& result);
 // offset orientation relative to the trim direction, with the steady tolerance as a line.
 std::string lock_in_threshold_svg(const json& result);
 
+// Trajectory: altitude and downrange, Mach, dynamic pressure, thrust and drag against time,
+// the flight events marked.
+std::string trajectory_svg(const json& result);
+
+// Aero estimate: C_Na and x_cp (total and per component), C_ld and C_lp against Mach, the
+// transonic blend's edges marked.
+std::string aero_estimate_svg(const json& result);
+
 }  // namespace rollres::api::plots

@@ -12,7 +12,14 @@
 //   theory for a body of revolution: C_Na = 2 (A_aft - A_fore) / A_ref, acting at
 //   x_cp = x + (L A_aft - V) / (A_aft - A_fore), V the component's volume (a cone gives
 //   2/3 L; a tangent ogive of fineness 5, 0.466 L as Barrowman tabulates). Mach independent.
-//   Fin-body interference K_T(B) = 1 + R / (s + R) on the fins' normal force.
+//   Fin-body interference (EstimateOptions::interference), tau = R / (s + R):
+//   barrowman (default): K_T(B) = 1 + tau on the fins alone, no carry-over (Barrowman 1967,
+//     and OpenRocket: the spec's worked example and the OpenRocket comparisons hold with it);
+//   slender_body: the fins in the presence of the body K_W(B) and the lift they carry over
+//     onto the body K_B(W) of slender-body theory (W. C. Pitts, J. N. Nielsen and
+//     G. E. Kaattari, NACA Report 1307, 1957), summed as (1 + tau)^2, the carry-over acting
+//     at the fins' centre of pressure: the component build-up of missile aerodynamics. An
+//     option, not the default: docs/physics.md §11 gives what it does on the Aerobee 150.
 // - Fins: core/barrowman_fins.hpp (subsonic Barrowman/Diederich with Prandtl-Glauert;
 //   supersonic linear theory with the tip Mach-cone loss; a transonic blend between).
 // - Roll (docs/physics.md §11, roll models): strip theory along the fin span. Per strip at
@@ -49,6 +56,9 @@ struct NoseCone {
   double shape_parameter = 0;  // k of power (0 < k <= 1), parabolic (0..1), haack (0..1/3)
 };
 
+// The nose's radius at x from its tip (0 <= x <= length_m) for the base radius given.
+double nose_radius(const NoseCone& n, double base_radius_m, double x_m);
+
 struct ConicalTransition {  // shoulder (d_aft > d_fore) or boattail (d_aft < d_fore)
   double x_m = 0;           // station of its fore end from the nose tip
   double length_m = 0;
@@ -56,12 +66,22 @@ struct ConicalTransition {  // shoulder (d_aft > d_fore) or boattail (d_aft < d_
   double aft_diameter_m = 0;
 };
 
+// A launch lug or rail button beside the body, for the drag only (core/barrowman_drag.hpp).
+struct LaunchGuide {
+  double outer_radius_m = 0;
+  double inner_radius_m = 0;  // 0: solid (a rail button, as the lug of its frontal area)
+  double length_m = 0;
+  int count = 1;
+};
+
 struct AeroGeometry {
   double reference_diameter_m = 0;
-  double length_m = 0;  // body length, nose tip to base; 0: not given (no body lift)
+  double length_m = 0;  // body length, nose tip to base; 0: not given (no body lift, no drag)
+  double roughness_m = 60e-6;  // surface roughness height, for the skin friction (core/barrowman_drag.hpp)
   NoseCone nose;
   std::vector<ConicalTransition> transitions;
   std::vector<TrapezoidalFins> fin_sets;  // usually one
+  std::vector<LaunchGuide> launch_guides;
 };
 
 // Issues with pointers into the wire form rooted at prefix ("/geometry").
@@ -70,8 +90,14 @@ Issues validate(const AeroGeometry& g, const std::string& prefix);
 enum class RollModel { strip_theory, openrocket_like };
 const char* to_string(RollModel m);
 
+enum class Interference { slender_body, barrowman };
+const char* to_string(Interference i);
+// The factor on the fins-alone normal force (header comment), tau = R / (s + R).
+double fin_body_interference(double tau, Interference model);
+
 struct EstimateOptions {
   RollModel roll_model = RollModel::strip_theory;  // docs/physics.md §11: chosen by evidence
+  Interference interference = Interference::barrowman;     // docs/physics.md §11
   double x_cg_m = -1.0;                            // < 0: no C_mq
 };
 
@@ -121,10 +147,24 @@ NormalForce normal_force(const AeroEstimate& e, const BodyPlanform& body, double
 
 // C_N(alpha, M) and C_m(alpha, M) about the nose tip (moment_reference_x_m = 0), in the
 // form of a case's vehicle.nonlinear. Angles in radians, from 0, strictly increasing.
+// Of the options, the interference model matters (not the roll model or the c.g.).
 NonlinearAero estimate_nonlinear(const AeroGeometry& g, const std::vector<double>& mach,
-                                 const std::vector<double>& angle_rad);
+                                 const std::vector<double>& angle_rad, const EstimateOptions& options = {});
 // The default angles of those tables: 0..30 deg.
 std::vector<double> default_nonlinear_angles_rad();
+
+// The seed's induced-roll shape (docs/physics.md §2 and §11), C_lI(alpha_T, M) sin(N phi_a), from
+// its two vortex parameters, not from geometry: C_lI = 4 peak (a/a*)(1 - a/a*), zero at 0 and at
+// alpha* (where the fin-vortex roll changes sign, the seed's alpha*), the peak at a*/2, negative
+// beyond alpha*; no Mach dependence. Tabulated on angle_rad (from 0, increasing) with alpha*/2
+// and alpha* added as knots, so that the table's linear interpolation keeps the zero and the peak.
+struct InducedRollShape {
+  double alpha_star_rad = 0;  // > 0
+  double peak = 0;            // C_lI at alpha*/2, either sign
+};
+double induced_roll(const InducedRollShape& s, double alpha_rad);
+CoefficientTable induced_roll_table(const InducedRollShape& s, const std::vector<double>& mach,
+                                    const std::vector<double>& angle_rad);
 
 // The sources and validity statements, one sentence each (for results).
 std::vector<std::string> aero_estimate_notes();

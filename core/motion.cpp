@@ -71,11 +71,12 @@ void MotionModel::derivatives(double t, const double* y, double* ydot) const {
   d.pack(ydot);
 }
 
-MotionState steady_resonant_state(const FlightCondition& fc, const Asymmetries& a, bool seed_p_res) {
+MotionState steady_resonant_state(const FlightCondition& fc, const Asymmetries& a, bool seed_p_res, double spin_sign,
+                                  double pdot) {
   MotionState s;
   const LinearTrimTerms t = linear_trim_terms(fc, a);
-  s.p = fc.p_res(seed_p_res);
-  s.xi = linear_steady_trim(t, s.p, 0.0);
+  s.p = (spin_sign < 0 ? -1.0 : 1.0) * fc.p_res(seed_p_res);
+  s.xi = linear_steady_trim(t, s.p, pdot);
   // d xi/dt = 0 with linear loads: w_c = (i p + a) xi - f.
   s.w_c = (kI * s.p + t.a) * s.xi - t.f;
   return s;
@@ -109,36 +110,28 @@ Issues validate(const MotionOptions& o, const FlightModel& flight, const std::st
   auto add = [&](const std::string& p, const std::string& d) { out.push_back({pre + p, d}); };
   const double tb = flight.t_begin(), te = flight.t_end();
   const double t0 = o.t_start_s.value_or(tb), t1 = o.t_end_s.value_or(te);
-  if (!std::isfinite(t0) || t0 < tb || t0 >= te)
-    add("/t_start_s", "must lie within the trajectory, which spans " + num(tb) + " to " + num(te) + " s; is " + num(t0));
+  check(out, pre + "/t_start_s", t0, TimeSpan{tb, te});
   if (!std::isfinite(t1) || t1 > te)
     add("/t_end_s", "is past the end of the trajectory (" + num(te) + " s): the trajectory is too short for the requested time; is " + num(t1));
   else if (!(t1 > t0))
     add("/t_end_s", "must be after t_start_s (" + num(t0) + " s); is " + num(t1));
   if (t1 - t0 > o.max_simulated_time_s)
     add("/t_end_s", "the simulated time " + num(t1 - t0) + " s exceeds the limit of " + num(o.max_simulated_time_s) + " s");
-  if (!(o.output_interval_s > 0) || !std::isfinite(o.output_interval_s)) {
-    add("/output_interval_s", "must be > 0");
-  } else if (t1 > t0) {
+  if (check(out, pre + "/output_interval_s", o.output_interval_s, Bound::above(0).in("s")) && t1 > t0) {
     const double rows = std::floor((t1 - t0) / o.output_interval_s + 1e-9) + 1.0;
     if (rows > double(o.max_output_rows))
       add("/output_interval_s", "gives " + num(rows) + " output rows over the window; the limit is " +
                                     std::to_string(o.max_output_rows) + ": use a longer interval or a shorter window");
   }
-  if (!(o.alpha_t_limit_rad > 0) || !(o.alpha_t_limit_rad <= units::kPi / 2))
-    add("/alpha_t_limit_deg", "must be > 0 and <= 90 deg; is " + num(units::rad_to_deg(o.alpha_t_limit_rad)));
-  if (!(o.lock_in_duration_s > 0) || !std::isfinite(o.lock_in_duration_s)) add("/lock_in_duration_s", "must be > 0");
-  if (!(o.lock_in_band > 0 && o.lock_in_band <= 0.5)) add("/lock_in_band", "must be > 0 and <= 0.5");
-  if (!(o.accuracy >= kMinAccuracy && o.accuracy <= kMaxAccuracy))
-    add("/accuracy", "must be between " + num(kMinAccuracy) + " and " + num(kMaxAccuracy) + "; is " + num(o.accuracy));
+  check(out, pre + "/alpha_t_limit_deg", units::rad_to_deg(o.alpha_t_limit_rad), Bound::above_to(0, 90).in("deg"));
+  check(out, pre + "/lock_in_duration_s", o.lock_in_duration_s, Bound::above(0).in("s"));
+  check(out, pre + "/lock_in_band", o.lock_in_band, Bound::above_to(0, 0.5));
+  check(out, pre + "/accuracy", o.accuracy, Bound::closed(kMinAccuracy, kMaxAccuracy));
   MotionTolerances given;  // the ranges of what is given (the derived ones are in range)
   given.rtol = o.integrator.rtol.value_or(1e-8);
   std::fill(std::begin(given.atol), std::end(given.atol), o.integrator.atol.value_or(1e-10));
   given.atol_given = true;
-  if (const std::string e = check(integrator_options(o.integrator, given)); !e.empty()) {
-    const std::string field = e.substr(0, e.find(' '));  // check() names the field first
-    add("/integrator/" + field, e);
-  }
+  for (auto& i : check(integrator_options(o.integrator, given), pre + "/integrator")) out.push_back(std::move(i));
   const InitialState& s = o.initial;
   if (s.start == StartMode::given) {
     if (std::abs(cplx(s.beta_rad, s.alpha_rad)) >= o.alpha_t_limit_rad && o.alpha_t_limit_rad > 0)
@@ -238,6 +231,7 @@ class Runner {
   void on_resonance(double t_prev, double t, double f);
   void emit_grid(double t_upto);
   void fail(MotionResult& r, double t_prev, const double* y_prev, bool too_many);
+  bool beyond_budget(MotionResult& r, double t, const double* y);
   void finish(MotionResult& r, double t_stop, const double* y_stop);
 
   const MotionOptions& o_;
@@ -248,6 +242,7 @@ class Runner {
   double t0_ = 0, t1_ = 0, limit2_ = 0;
   std::vector<Breakpoint> breaks_;
   std::size_t next_break_ = 0;  // the breakpoint that ends the current segment
+  long next_projection_ = 0;    // the step count of beyond_budget's next look
   // The right-hand side is evaluated within the current segment's open interval (lo, hi):
   // one-sided limits at its breakpoints.
   double lo_ = -std::numeric_limits<double>::infinity(), hi_ = std::numeric_limits<double>::infinity();
@@ -269,7 +264,13 @@ MotionState Runner::initial_state() const {
   const InitialState& in = o_.initial;
   MotionState s;
   if (in.start == StartMode::steady_resonant) {
-    s = steady_resonant_state(flight_.at(t0_), asym_, o_.seed_p_res);
+    // The spin's direction is that of p_ss; a released spin follows p_res(t) (docs/physics.md §4).
+    const FlightCondition fc = flight_.at(t0_);
+    const double p_ss = fc.p_ss(loads_.fins().cant_rad), sigma = std::isfinite(p_ss) && p_ss < 0 ? -1.0 : 1.0;
+    const double h = 0.01, t1 = std::min(t0_ + h, flight_.t_end());
+    const double pdot =
+        o_.hold_spin || !(t1 > t0_) ? 0.0 : sigma * (flight_.at(t1).p_res(o_.seed_p_res) - fc.p_res(o_.seed_p_res)) / (t1 - t0_);
+    s = steady_resonant_state(fc, asym_, o_.seed_p_res, sigma, pdot);
   } else {
     s.xi = cplx(in.beta_rad, in.alpha_rad);
     s.w_c = cplx(-in.r_rad_s, in.q_rad_s);
@@ -280,7 +281,8 @@ MotionState Runner::initial_state() const {
 }
 
 void Runner::make_integrator_for(const MotionState& s0) {
-  tol_ = derive_tolerances(o_.accuracy, o_.integrator, flight_.at(t0_), asym_, s0);
+  const double peak = quasi_steady_trim_peak(flight_, t0_, t1_, asym_, loads_.fins().cant_rad, s0, o_.hold_spin);
+  tol_ = derive_tolerances(o_.accuracy, o_.integrator, flight_.at(t0_), asym_, s0, peak);
   ode_ = make_integrator(
       kN, [this](double t, const double* y, double* yd) { model_.derivatives(std::clamp(t, lo_, hi_), y, yd); },
       integrator_options(o_.integrator, tol_));
@@ -466,6 +468,31 @@ void Runner::fail(MotionResult& r, double t_prev, const double* y_prev, bool too
   finish(r, t_prev, y_prev);
 }
 
+// The step budget's early stop. A step size that collapses (stiff roll damping, a pitch
+// frequency far beyond any flight's) would spend all of max_steps before failing. Looking at
+// 1%, 2%, 4%, ... of max_steps, the run stops as soon as the pace so far would need more
+// than kBudgetMargin times max_steps for the whole window; the margin leaves room for steps
+// that grow later (the pace of a run is not uniform), so a run this stops would have failed
+// at max_steps.
+bool Runner::beyond_budget(MotionResult& r, double t, const double* y) {
+  constexpr double kBudgetMargin = 10.0;
+  const long steps = ode_->steps(), max_steps = o_.integrator.max_steps;
+  if (next_projection_ == 0) next_projection_ = std::max(1000L, max_steps / 100);
+  if (steps < next_projection_) return false;
+  next_projection_ = 2 * steps;
+  const double covered = (t - t0_) / (t1_ - t0_);
+  const double needed = covered > 0 ? static_cast<double>(steps) / covered : std::numeric_limits<double>::infinity();
+  if (needed <= kBudgetMargin * static_cast<double>(max_steps)) return false;
+  r.status = MotionStatus::integrator_failed;
+  r.message = "The integrator stopped at t = " + num(t) + " s: " + std::to_string(steps) + " steps covered " +
+              num(100.0 * covered) + "% of the window, a pace that needs about " + num(needed) +
+              " steps for all of it, over " + num(kBudgetMargin) + " times max_steps = " + std::to_string(max_steps) +
+              " (the step size collapsed: the motion is stiff or very fast; check the magnitudes of the inputs, "
+              "or use integrator.method bdf for stiff roll damping).";
+  finish(r, t, y);
+  return true;
+}
+
 MotionResult Runner::run() {
   MotionResult r;
   double y[kN], y_prev[kN];
@@ -504,6 +531,7 @@ MotionResult Runner::run() {
       r.message = "The run was cancelled at t = " + num(t) + " s; the result so far is kept.";
       break;
     }
+    if (beyond_budget(r, t, y_prev)) return r;
     if (t >= t1_) {
       r.status = MotionStatus::completed;
       r.message = "The run reached the end of the window at t = " + num(t) + " s" +

@@ -49,6 +49,11 @@ struct MotionState {
 //   dp/dt    = L / Ix            (0 with hold_spin)
 //   dphi/dt  = p
 //   d(theta_nr + i psi_nr)/dt = (q + i r) e^{i phi},  q + i r = -i w_c
+//
+// Thread safety: not thread-safe, although its methods are const. derivatives() and
+// loads() update mutable per-run caches (the clamp bits, the last flight condition) without
+// synchronization: one MotionModel belongs to one integration on one thread. The
+// FlightModel and LoadModel it refers to may be shared by models on other threads.
 class MotionModel {
  public:
   // Keeps references: flight and loads must outlive the model.
@@ -78,7 +83,7 @@ class MotionModel {
 
 enum class StartMode {
   given,            // the initial state below
-  steady_resonant,  // p = p_res(t0); xi = linear_steady_trim at that p; w_c = (i p + a) xi - f
+  steady_resonant,  // p = sign(p_ss) p_res(t0); xi = linear_steady_trim at that p; w_c = (i p + a) xi - f
 };
 
 struct InitialState {
@@ -99,7 +104,7 @@ inline constexpr double kDefaultAccuracy = 1e-6;
 struct MotionIntegratorOptions {
   // The default: the fastest method that meets the default accuracy on every case of
   // bench/bench_motion_precision (README, "Motion: accuracy and integrators").
-  IntegratorOptions::Method method = IntegratorOptions::Method::adams;
+  IntegratorOptions::Method method = IntegratorOptions::Method::erk;
   IntegratorOptions::ErkTable erk_table = IntegratorOptions::ErkTable::dormand_prince_5;
   std::optional<double> rtol;  // given: used as is; else derived from the accuracy
   std::optional<double> atol;  // given: every component; else per component from the accuracy
@@ -114,6 +119,7 @@ struct MotionIntegratorOptions {
 struct MotionTolerances {
   double accuracy = kDefaultAccuracy;  // target error of alpha_T(t), relative to alpha_t_scale_rad
   double alpha_t_scale_rad = 0;        // known before the run (motion_tolerances.hpp)
+  const char* alpha_t_scale_from = "start";  // "start" (trim, initial motion or floor) | "quasi_steady_peak"
   double rate_scale_rad_s = 0;         // the pitch frequency that scales w_c's tolerance
   double rtol = 0;
   double atol[MotionState::kSize] = {};  // per component, in MotionState's packing order
@@ -193,7 +199,11 @@ struct MotionResult {
 // Integrates the case. Throws std::invalid_argument when the options do not validate.
 MotionResult simulate_motion(const Case& c, AeroModel model, const MotionOptions& options);
 
-// The steady resonant start of StartMode::steady_resonant at the condition fc (linear trim).
-MotionState steady_resonant_state(const FlightCondition& fc, const Asymmetries& a, bool seed_p_res);
+// The steady resonant start of StartMode::steady_resonant at the condition fc (linear trim):
+// p = sigma p_res with sigma the sign of p_ss (the spin's direction, as /v1/resonance and
+// /v1/cg-tolerance take it), and the trim at spin rate pdot (sigma dp_res/dt along the
+// trajectory for a released spin, 0 with the spin held).
+MotionState steady_resonant_state(const FlightCondition& fc, const Asymmetries& a, bool seed_p_res,
+                                  double spin_sign = 1.0, double pdot = 0.0);
 
 }  // namespace rollres::core

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/linear_trim.hpp"
+#include "core/roots.hpp"
 
 namespace rollres::core {
 
@@ -23,6 +24,13 @@ const char* to_string(SeedStatus s) {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr int kRefineIterations = 100;  // the crossing's refinement (its tolerance: SeedOptions::tolerance)
+// The seed's stepping: down by 1/4 at most 60 times to a start with p1 < p2, then up by
+// SeedOptions::step_factor (the cap is never reached before alpha_max: the ratio's excess over
+// 1, at least 2e-4, doubles each step).
+constexpr double kDownRatio = 0.25;
+constexpr int kDownSteps = 60;
+constexpr int kUpSteps = 2100;
 
 // p1 and p2 (magnitudes) and the pieces of K at one alpha_T.
 struct Step {
@@ -168,6 +176,104 @@ class SeedProblem {
 
 }  // namespace
 
+namespace {
+
+// The bracket [lo, hi] of g = kappa (p1 - p2) from negative to positive, and f at its ends.
+struct SeedBracket {
+  double lo = 0, hi = 0;
+  Step s_lo, s_hi;
+};
+
+SeedResonance failed(SeedStatus st, const std::string& msg, const SeedProblem& sp) {
+  SeedResonance out;
+  out.status = st;
+  out.message = msg;
+  out.evaluations = sp.evaluations;
+  out.assembled = sp.fast();
+  out.clamps = sp.clamps;
+  return out;
+}
+
+double g_of(const Step& st, double kappa) { return kappa * (st.s1 - st.s2); }
+
+// Step alpha_T upward from a small value until p1 > p2 (the seed's stepping). A hint (a
+// neighbouring solution: the previous time point, or another orientation of the family) only
+// moves the start of the upward stepping to just below it, once p1 < p2 is confirmed there;
+// the steps then grow back to step_factor. Fills `out` and returns false on a failure.
+bool step_upward(SeedProblem& sp, const SeedOptions& o, double alpha_lin, double kappa, double alpha_hint,
+                 double hint_spread, SeedBracket& b, SeedResonance& out) {
+  double lo = o.alpha_start_ratio * alpha_lin;
+  Step s_lo = sp.at(lo);
+  auto usable = [](const Step& st) { return std::isfinite(st.s1) && !std::isnan(st.s2); };
+  if (usable(s_lo) && g_of(s_lo, kappa) >= 0) {
+    // Down on -g (p1 >= p2 keeps stepping, a zero included); the last point is the new start.
+    auto minus_g = [&](double alpha) {
+      s_lo = sp.at(alpha);
+      lo = alpha;
+      return usable(s_lo) ? -g_of(s_lo, kappa) : kNaN;
+    };
+    const roots::Bracket down = roots::bracket_by_ratio(minus_g, lo, -g_of(s_lo, kappa), 0.0, {kDownRatio, kDownRatio, kDownSteps});
+    if (down.status == roots::Status::cap_reached)
+      return out = failed(SeedStatus::no_intersection, "p1 exceeded p2 at every alpha_T stepped down to", sp), false;
+  }
+  if (!std::isfinite(s_lo.s1))
+    return out = failed(SeedStatus::statically_unstable, "no restoring moment at small alpha_T", sp), false;
+  if (std::isnan(s_lo.s2)) return out = failed(SeedStatus::negative_damping, "the local damping b is not positive", sp), false;
+  const double spread = std::clamp(hint_spread, 1e-4, 0.25);
+  double factor = o.step_factor;
+  if (alpha_hint > lo && alpha_hint < o.alpha_max_rad) {
+    const double a = (1.0 - spread) * alpha_hint;
+    const Step sa = sp.at(a);
+    if (std::isfinite(sa.s1) && !std::isnan(sa.s2) && g_of(sa, kappa) < 0) {
+      lo = a;
+      s_lo = sa;
+      factor = std::min(1.0 + 2.0 * spread, o.step_factor);
+    }
+  }
+  Step s_hi = s_lo;
+  auto g = [&](double alpha) {
+    s_lo = s_hi;
+    s_hi = sp.at(alpha);
+    return usable(s_hi) ? g_of(s_hi, kappa) : kNaN;
+  };
+  const roots::Bracket up = roots::bracket_by_ratio(g, lo, g_of(s_lo, kappa), o.alpha_max_rad, {factor, o.step_factor, kUpSteps});
+  if (up.status == roots::Status::no_bracket || up.status == roots::Status::cap_reached)
+    return out = failed(SeedStatus::no_intersection, "p1 did not exceed p2 below the largest alpha_T searched", sp), false;
+  if (!std::isfinite(s_hi.s1))
+    return out = failed(SeedStatus::statically_unstable, "the restoring moment vanished before p1 met p2", sp), false;
+  if (std::isnan(s_hi.s2))
+    return out = failed(SeedStatus::negative_damping, "the local damping b became negative", sp), false;
+  b = {up.lo, up.hi, s_lo, s_hi};
+  return true;
+}
+
+// Refine the crossing of g = p1 - p2 inside [lo, hi] by Dekker's scheme with the
+// Anderson-Bjorck modification (roots::anderson_bjorck), to SeedOptions::tolerance relative.
+// Where g is undefined (the restoring moment vanished inside the bracket) the root lies below:
+// that point becomes the upper end. Returns alpha_p and its step in s_m; NaN when the bracket
+// holds no change of sign (the downward steps never reached p1 < p2).
+double refine_crossing(SeedProblem& sp, const SeedOptions& o, double kappa, SeedBracket b, Step& s_m) {
+  s_m = b.s_hi;
+  auto g = [&](double alpha) {
+    s_m = sp.at(alpha);
+    return g_of(s_m, kappa);
+  };
+  roots::AndersonBjorckOptions ab;
+  ab.x = {0.0, o.tolerance};
+  ab.max_iterations = kRefineIterations;
+  ab.nan_past_root = true;
+  const roots::Root r = roots::anderson_bjorck(g, b.lo, g_of(b.s_lo, kappa), b.hi, g_of(b.s_hi, kappa), ab);
+  if (r.status == roots::Status::no_bracket) return kNaN;
+  double m = r.x;
+  if (!std::isfinite(s_m.s1) || !std::isfinite(s_m.s2)) {
+    m = r.hi;
+    s_m = sp.at(m);
+  }
+  return m;
+}
+
+}  // namespace
+
 SeedResonance seed_resonance(const LoadModel& loads, const FlightCondition& fc, double pdot, double spin_sign,
                              const SeedOptions& o, double alpha_hint, double hint_spread) {
   SeedResonance out;
@@ -196,7 +302,6 @@ SeedResonance seed_resonance(const LoadModel& loads, const FlightCondition& fc, 
     out.message = "the damping b is not positive: no bounded steady resonance";
     return out;
   }
-  // Step alpha_T upward from a small value until p1 > p2.
   const double alpha_lin = std::abs(f0) / std::max(std::fabs(p_lin * b_lin + pdot), 1e-3 * std::fabs(p_lin) * b_lin);
   // The sign of Im K at resonance, from the linear terms: p b + pdot, which turns negative
   // when the resonant spin falls faster than the damping rate (the trim then leads by
@@ -206,102 +311,12 @@ SeedResonance seed_resonance(const LoadModel& loads, const FlightCondition& fc, 
   const double tau = im_k < 0 ? -1.0 : 1.0;
   const double kappa = sigma * tau;
   sp.set_direction(tau * f0 / std::abs(f0), kappa, std::min(alpha_lin, 0.5 * o.alpha_max_rad));
-  double lo = o.alpha_start_ratio * alpha_lin;
-  Step s_lo = sp.at(lo);
-  auto g_of = [kappa](const Step& st) { return kappa * (st.s1 - st.s2); };
-  for (int i = 0; i < 60 && std::isfinite(s_lo.s1) && !std::isnan(s_lo.s2) && g_of(s_lo) >= 0; ++i) {
-    lo *= 0.25;
-    s_lo = sp.at(lo);
-  }
-  auto fail = [&](SeedStatus st, const std::string& msg) {
-    out.status = st;
-    out.message = msg;
-    out.evaluations = sp.evaluations;
-    out.assembled = sp.fast();
-    out.clamps = sp.clamps;
-    return out;
-  };
-  if (!std::isfinite(s_lo.s1)) return fail(SeedStatus::statically_unstable, "no restoring moment at small alpha_T");
-  if (std::isnan(s_lo.s2)) return fail(SeedStatus::negative_damping, "the local damping b is not positive");
-  // A hint (a neighbouring solution: the previous time point, or another orientation of
-  // the family) only moves the start of the upward stepping to just below it, once p1 < p2
-  // is confirmed there; the steps then grow back to step_factor.
-  const double spread = std::clamp(hint_spread, 1e-4, 0.25);
-  double factor = o.step_factor;
-  if (alpha_hint > lo && alpha_hint < o.alpha_max_rad) {
-    const double a = (1.0 - spread) * alpha_hint;
-    const Step sa = sp.at(a);
-    if (std::isfinite(sa.s1) && !std::isnan(sa.s2) && g_of(sa) < 0) {
-      lo = a;
-      s_lo = sa;
-      factor = std::min(1.0 + 2.0 * spread, o.step_factor);
-    }
-  }
-  double hi = lo;
-  Step s_hi = s_lo;
-  while (true) {
-    hi = lo * factor;
-    factor = std::min(1.0 + 2.0 * (factor - 1.0), o.step_factor);
-    if (hi > o.alpha_max_rad)
-      return fail(SeedStatus::no_intersection, "p1 did not exceed p2 below the largest alpha_T searched");
-    s_hi = sp.at(hi);
-    if (!std::isfinite(s_hi.s1))
-      return fail(SeedStatus::statically_unstable, "the restoring moment vanished before p1 met p2");
-    if (std::isnan(s_hi.s2)) return fail(SeedStatus::negative_damping, "the local damping b became negative");
-    if (g_of(s_hi) > 0) break;
-    lo = hi;
-    s_lo = s_hi;
-  }
-  // Refine the crossing of g = p1 - p2 inside [lo, hi] (Dekker's scheme): a secant step
-  // through the last two evaluations when it falls inside the bracket, else regula falsi
-  // with the Anderson-Bjorck modification (when the new point falls on the same side
-  // twice, the far end's g is scaled by 1 - g_new / g_old, or halved if that is not
-  // positive); bisection where g is unbounded. Done when the bracket is within the
-  // tolerance, or when the next secant correction is (the iterates converge superlinearly,
-  // mostly from one side: the bracket would close only evaluations later).
-  double g_lo = g_of(s_lo), g_hi = g_of(s_hi);
-  double x_last = hi, g_last = g_hi, x_before = lo, g_before = g_lo;  // the two latest evaluations
-  int side = 0;
-  Step s_m = s_hi;
-  double m = hi;
-  for (int it = 0; it < 100 && (hi - lo) > o.tolerance * hi; ++it) {
-    m = x_last - g_last * (x_last - x_before) / (g_last - g_before);  // secant
-    if (!(m > lo && m < hi)) m = (lo * g_hi - hi * g_lo) / (g_hi - g_lo);  // regula falsi
-    if (!(m > lo && m < hi)) m = 0.5 * (lo + hi);
-    s_m = sp.at(m);
-    double g = g_of(s_m);
-    if (std::isnan(g)) {  // the restoring moment vanished inside the bracket: keep below it
-      hi = m;
-      g_hi = 1.0;
-      side = 0;
-      x_last = hi, g_last = g_hi, x_before = lo, g_before = g_lo;
-      continue;
-    }
-    auto scale = [](double g_new, double g_old) {
-      const double f = 1.0 - g_new / g_old;
-      return f > 0 && std::isfinite(f) ? f : 0.5;
-    };
-    if (g > 0) {
-      if (side == 1) g_lo *= scale(g, g_hi);
-      hi = m;
-      g_hi = g;
-      side = 1;
-    } else {
-      if (side == -1) g_hi *= scale(g, g_lo);
-      lo = m;
-      g_lo = g;
-      side = -1;
-    }
-    x_before = x_last, g_before = g_last;
-    x_last = m, g_last = g;
-    // The next secant correction estimates the error of m (superlinear convergence).
-    const double correction = g_last * (x_last - x_before) / (g_last - g_before);
-    if (g == 0 || std::fabs(correction) <= o.tolerance * m) break;
-  }
-  if (!std::isfinite(s_m.s1) || !std::isfinite(s_m.s2)) {
-    m = hi;
-    s_m = sp.at(m);
-  }
+  SeedBracket bracket;
+  if (!step_upward(sp, o, alpha_lin, kappa, alpha_hint, hint_spread, bracket, out)) return out;
+  Step s_m;
+  const double m = refine_crossing(sp, o, kappa, bracket, s_m);
+  if (std::isnan(m))
+    return failed(SeedStatus::no_intersection, "p1 exceeded p2 at every alpha_T stepped down to", sp);
   out.status = SeedStatus::ok;
   out.message = "p1 met p2 (the seed's point B)";
   out.alpha_p = m;
@@ -311,8 +326,7 @@ SeedResonance seed_resonance(const LoadModel& loads, const FlightCondition& fc, 
   out.forcing = std::abs(sp.forcing_at(out.p));
   out.xi = m * sp.direction();
   const double k = sp.terms().k;
-  out.k_value = cplx(s_m.omega2 - (1.0 - k) * out.p * out.p - s_m.a * sp.terms().m_q,
-                     out.p * s_m.big_b - s_m.nu + pdot);
+  out.k_value = cplx(s_m.omega2 - (1.0 - k) * out.p * out.p - s_m.a * sp.terms().m_q, out.p * s_m.big_b - s_m.nu + pdot);
   out.c_n_slope = s_m.c_n_slope;
   out.evaluations = sp.evaluations;
   out.assembled = sp.fast();

@@ -53,6 +53,8 @@ struct Stage {
 Issues validate(const std::vector<Stage>& stages, const std::string& prefix);
 
 // The stack as a function of time. Construct from validated stages (throws otherwise).
+// Thread safety: immutable after construction; at() and the accessors may be called from
+// several threads at once.
 class StageModel {
  public:
   explicit StageModel(std::vector<Stage> stages);
@@ -73,7 +75,6 @@ class StageModel {
   // sorted and unique.
   const std::vector<double>& discontinuities() const { return breaks_; }
   double burnout_s(std::size_t stage) const;
-  double propellant_kg(std::size_t stage) const { return prop_[stage]; }
   const std::vector<Stage>& stages() const { return stages_; }
   // Nozzle station of the last stage that is never dropped (for the case's propulsion).
   double sustainer_nozzle_x_m() const;

@@ -1,5 +1,6 @@
 #include "server/config.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <stdexcept>
 #include <optional>
@@ -15,6 +16,7 @@ struct Field {
   const char* env;
   const char* help;
   void (*set)(Config&, const std::string&);
+  bool switch_only = false;  // a switch: no value on the command line ("1" from the environment)
 };
 
 long to_long(const std::string& name, const std::string& v, long lo, long hi) {
@@ -45,10 +47,18 @@ const Field kFields[] = {
      [](Config& c, const std::string& v) { c.port = int(to_long("port", v, 0, 65535)); }},
     {"--data-dir", "ROLLRES_DATA_DIR", "job store directory (default ./data)",
      [](Config& c, const std::string& v) { c.data_dir = v; }},
-    {"--workers", "ROLLRES_WORKERS", "analysis worker threads (default: the core count)",
-     [](Config& c, const std::string& v) { c.workers = int(to_long("workers", v, 1, 256)); }},
-    {"--http-threads", "ROLLRES_HTTP_THREADS", "connection threads (default 8)",
-     [](Config& c, const std::string& v) { c.http_threads = int(to_long("http-threads", v, 1, 256)); }},
+    {"--workers", "ROLLRES_WORKERS",
+     "analysis worker threads (default: the core count); 0 runs no job shards (an API-only replica: synchronous "
+     "requests get one thread)",
+     [](Config& c, const std::string& v) { c.workers = int(to_long("workers", v, 0, 256)); }},
+    {"--http-threads", "ROLLRES_HTTP_THREADS",
+     "deprecated and ignored: each connection has its own thread, up to --max-connections",
+     [](Config& c, const std::string& v) {
+       (void)to_long("http-threads", v, 1, 256);
+       const std::string note = "--http-threads (ROLLRES_HTTP_THREADS) is deprecated and ignored: each connection "
+                                "has its own thread, up to --max-connections (default 512)";
+       if (std::find(c.notes.begin(), c.notes.end(), note) == c.notes.end()) c.notes.push_back(note);
+     }},
     {"--max-body-bytes", "ROLLRES_MAX_BODY_BYTES", "largest request body (default 8388608)",
      [](Config& c, const std::string& v) { c.max_body_bytes = std::size_t(to_long("max-body-bytes", v, 1024, 1L << 30)); }},
     {"--queue-limit", "ROLLRES_QUEUE_LIMIT", "queued jobs before 429 (default 64)",
@@ -68,10 +78,51 @@ const Field kFields[] = {
      [](Config& c, const std::string& v) { c.sync_wall_limit_s = to_double("sync-wall-limit-s", v, 1, 3600); }},
     {"--keep-alive-max", "ROLLRES_KEEP_ALIVE_MAX", "requests per keep-alive connection (default 1000)",
      [](Config& c, const std::string& v) { c.keep_alive_max = int(to_long("keep-alive-max", v, 1, 1000000)); }},
-    {"--read-timeout-s", "ROLLRES_READ_TIMEOUT_S", "socket read timeout (default 30)",
+    {"--read-timeout-s", "ROLLRES_READ_TIMEOUT_S",
+     "longest silence within a request body, and longest stall of a reply (default 10)",
      [](Config& c, const std::string& v) { c.read_timeout_s = int(to_long("read-timeout-s", v, 1, 3600)); }},
+    {"--max-connections", "ROLLRES_MAX_CONNECTIONS",
+     "open connections served at once; past it a new connection gets 503 with Retry-After (default 512)",
+     [](Config& c, const std::string& v) { c.max_connections = std::size_t(to_long("max-connections", v, 1, 100000)); }},
+    {"--header-timeout-s", "ROLLRES_HEADER_TIMEOUT_S", "time for a whole request head to arrive, then 408 (default 10)",
+     [](Config& c, const std::string& v) { c.header_timeout_s = to_double("header-timeout-s", v, 0.1, 3600); }},
+    {"--body-timeout-s", "ROLLRES_BODY_TIMEOUT_S", "time for a whole request body to arrive, then 408 (default 60)",
+     [](Config& c, const std::string& v) { c.body_timeout_s = to_double("body-timeout-s", v, 0.1, 3600); }},
+    {"--keep-alive-timeout-s", "ROLLRES_KEEP_ALIVE_TIMEOUT_S",
+     "how long an idle keep-alive connection stays open (default 5)",
+     [](Config& c, const std::string& v) { c.keep_alive_timeout_s = to_double("keep-alive-timeout-s", v, 0.1, 3600); }},
+    {"--max-header-bytes", "ROLLRES_MAX_HEADER_BYTES", "largest request head, then 431 (default 16384)",
+     [](Config& c, const std::string& v) { c.max_header_bytes = std::size_t(to_long("max-header-bytes", v, 1024, 1L << 20)); }},
+    {"--max-headers", "ROLLRES_MAX_HEADERS", "most header fields in a request, then 431 (default 100)",
+     [](Config& c, const std::string& v) { c.max_headers = std::size_t(to_long("max-headers", v, 1, 10000)); }},
+    {"--sync-queue-limit", "ROLLRES_SYNC_QUEUE_LIMIT",
+     "analysis requests waiting on or running on a worker, then 503 with Retry-After (default: 4 per worker, at least 8)",
+     [](Config& c, const std::string& v) { c.sync_queue_limit = std::size_t(to_long("sync-queue-limit", v, 1, 100000)); }},
+    {"--auth-token-file", "ROLLRES_AUTH_TOKEN_FILE",
+     "bearer tokens, one a line: /v1/* and /metrics then need 'Authorization: Bearer <token>' (default: no auth)",
+     [](Config& c, const std::string& v) { c.auth_token_file = v; }},
+    {"--access-log", "ROLLRES_ACCESS_LOG", "where the JSON-lines access log goes: stderr, off, or a file (default stderr)",
+     [](Config& c, const std::string& v) { c.access_log = v; }},
     {"--port-file", "ROLLRES_PORT_FILE", "write the bound port to this file once listening",
      [](Config& c, const std::string& v) { c.port_file = v; }},
+    {"--store", "ROLLRES_STORE",
+     "the job store: sqlite:PATH (default sqlite:<data-dir>/rollres.db) or postgresql://user@host:port/db, which "
+     "any number of replicas share",
+     [](Config& c, const std::string& v) { c.store = v; }},
+    {"--init-store", "ROLLRES_INIT_STORE", "accept a store file that exists but holds no schema, and create one",
+     [](Config& c, const std::string& v) { c.init_store = v != "0"; }, true},
+    {"--drain-timeout-s", "ROLLRES_DRAIN_TIMEOUT_S",
+     "after SIGTERM, running shards may finish this long; the rest are checkpointed and resume (default 30)",
+     [](Config& c, const std::string& v) { c.drain_timeout_s = to_double("drain-timeout-s", v, 0.5, 3600); }},
+    {"--sync-reserved-workers", "ROLLRES_SYNC_RESERVED_WORKERS",
+     "workers that job shards may not use, kept for synchronous requests (default: a quarter, rounded up; 0 with "
+     "one worker)",
+     [](Config& c, const std::string& v) { c.sync_reserved = int(to_long("sync-reserved-workers", v, 0, 256)); }},
+    {"--replica-id", "ROLLRES_REPLICA_ID", "this replica's name in /metrics and the logs (default: the host name)",
+     [](Config& c, const std::string& v) { c.replica_id = v; }},
+    {"--lease-s", "ROLLRES_LEASE_S",
+     "a running shard's lease: a replica that dies loses its shards to the others after this long (default 10)",
+     [](Config& c, const std::string& v) { c.lease_s = to_double("lease-s", v, 1, 600); }},
 };
 
 }  // namespace
@@ -85,6 +136,11 @@ Config parse_config(const std::vector<std::string>& args) {
     std::string value;
     for (const Field& f : kFields) {
       const std::string flag = f.flag;
+      if (args[i] == flag && f.switch_only) {
+        match = &f;
+        value = "1";
+        break;
+      }
       if (args[i] == flag) {
         if (i + 1 >= args.size()) throw std::invalid_argument(flag + " needs a value");
         match = &f;
@@ -100,7 +156,8 @@ Config parse_config(const std::vector<std::string>& args) {
     if (!match) throw std::invalid_argument("unknown option '" + args[i] + "' (see rollres --help)");
     match->set(c, value);
   }
-  if (c.workers == 0) c.workers = std::max(1, int(std::thread::hardware_concurrency()));
+  if (c.workers < 0) c.workers = std::max(1, int(std::thread::hardware_concurrency()));
+  if (c.sync_queue_limit == 0) c.sync_queue_limit = std::max<std::size_t>(8, 4 * static_cast<std::size_t>(c.workers));
   return c;
 }
 
@@ -112,7 +169,7 @@ std::string config_help() {
 
 std::vector<ConfigFlag> config_flags() {
   std::vector<ConfigFlag> out;
-  for (const Field& f : kFields) out.push_back({f.flag, f.env, f.help});
+  for (const Field& f : kFields) out.push_back({f.flag, f.env, f.help, f.switch_only});
   return out;
 }
 

@@ -3,6 +3,7 @@
 #include <httplib.h>
 
 #include <map>
+#include <optional>
 #include <memory>
 #include <string>
 
@@ -11,7 +12,10 @@
 #include "api/json_reader.hpp"
 #include "server/http_negotiation.hpp"
 #include "server/parse_integer.hpp"
+#include "server/replies.hpp"
+#include "server/request_context.hpp"
 #include "server/routes.hpp"
+#include "server/routes_internal.hpp"
 
 namespace rollres::server {
 namespace {
@@ -66,10 +70,11 @@ struct Upload {
 };
 
 // The parts of a multipart body, by name; each part's bytes count against the body limit.
-Upload read_multipart(const httplib::ContentReader& read, Response& res) {
+Upload read_multipart(const httplib::ContentReader& read, std::size_t limit, Response& res) {
   std::map<std::string, std::string> parts, names;
   std::string* current = nullptr;  // null: a part past the limit or repeated, drained unread
   bool too_many = false;
+  std::size_t total = 0;  // decoded bytes, against --max-body-bytes
   const bool ok = read(
       [&](const httplib::MultipartFormData& f) {
         current = nullptr;
@@ -82,12 +87,16 @@ Upload read_multipart(const httplib::ContentReader& read, Response& res) {
         return true;
       },
       [&](const char* data, std::size_t n) {
+        total += n;
+        if (total > limit) return false;
         if (current) current->append(data, n);
         return true;
       });
   if (too_many) refuse(ErrorCode::invalid_case, "", "the multipart body repeats a part or has more than 8 parts; send `design` and, optionally, `motor`");
   if (!ok) {
-    if (res.status == 413) refuse(ErrorCode::payload_too_large, "", "the request body is larger than the limit (--max-body-bytes)");
+    close_after_reply(res);
+    if (res.status == 413 || total > limit || this_request().body_over_limit)
+      refuse(ErrorCode::payload_too_large, "", "the request body is larger than the limit (--max-body-bytes)");
     refuse(ErrorCode::malformed_json, "", "the multipart body could not be read");
   }
   Upload u;
@@ -102,17 +111,14 @@ Upload read_multipart(const httplib::ContentReader& read, Response& res) {
 }
 
 // The whole body is read (so that keep-alive stays in step) before it is judged.
-Upload read_upload(const Request& req, const httplib::ContentReader& read, Response& res) {
-  if (req.is_multipart_form_data()) return read_multipart(read, res);
+// Counted against --max-body-bytes after decoding (routes_internal.hpp, read_body).
+std::optional<Upload> read_upload(const Request& req, const httplib::ContentReader& read, std::size_t limit,
+                                  Response& res) {
+  if (req.is_multipart_form_data()) return read_multipart(read, limit, res);
   Upload u;
-  const bool ok = read([&u](const char* data, std::size_t n) {
-    u.design.append(data, n);
-    return true;
-  });
-  if (!ok) {
-    if (res.status == 413) refuse(ErrorCode::payload_too_large, "", "the request body is larger than the limit (--max-body-bytes)");
-    refuse(ErrorCode::malformed_json, "", "the request body could not be read");
-  }
+  auto body = read_body(req, read, limit, res);
+  if (!body) return std::nullopt;
+  u.design = std::move(*body);
   if (!raw_design_type(media_type(req.get_header_value("Content-Type"))))
     refuse(ErrorCode::unsupported_media, "",
            "the body is '" + req.get_header_value("Content-Type") +
@@ -124,7 +130,9 @@ Upload read_upload(const Request& req, const httplib::ContentReader& read, Respo
 
 void install_import_routes(httplib::Server& svr, ServerState& st) {
   svr.Post(kPath, [&st](const Request& req, Response& res, const httplib::ContentReader& read) {
-    auto upload = std::make_shared<Upload>(read_upload(req, read, res));
+    auto read_in = read_upload(req, read, st.config.max_body_bytes, res);
+    if (!read_in) return;
+    auto upload = std::make_shared<Upload>(std::move(*read_in));
     const auto format = negotiate(req.get_header_value("Accept"));
     const api::ImportOptions options = read_options(req);
     if (!format || *format != api::Format::json)

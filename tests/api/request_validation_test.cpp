@@ -90,6 +90,39 @@ TEST(RequestValidation, EachBrokenRuleIs422WithItsPointer) {
     }
 }
 
+// One rule for a time given against the trajectory (api/trajectory_span.hpp): every analysis
+// that takes one refuses a time outside [0, 100] s with the same sentence at its pointer.
+TEST(RequestValidation, ATimeOutsideTheTrajectoryIsOneRuleWithOneSentence) {
+  struct Place {
+    const char* analysis;
+    std::string pointer;
+    void (*set)(json&);
+  };
+  const Place places[] = {
+      {"resonance", "/options/times_s/1", [](json& j) { j["options"]["times_s"] = {50, 100.5}; }},
+      {"resonance", "/options/response_curve/time_s",
+       [](json& j) { j["options"]["response_curve"] = {{"time_s", 100.5}}; }},
+      {"cg-tolerance", "/options/times_s/1", [](json& j) { j["options"]["times_s"] = {50, 100.5}; }},
+      {"cg-tolerance", "/options/window/start_s", [](json& j) { j["options"]["window"] = {{"start_s", 100.5}}; }},
+      {"cg-tolerance", "/options/window/end_s", [](json& j) { j["options"]["window"] = {{"end_s", 100.5}}; }},
+      {"fins/stiffness", "/options/times_s/1", [](json& j) {
+         j = testing::with_fin_structure(j);
+         j["options"]["times_s"] = {50, 100.5};
+       }},
+  };
+  for (const Place& place : places) {
+    json j = minimal_case();
+    place.set(j);
+    const ApiError e = plan_error(place.analysis, j.dump());
+    EXPECT_EQ(e.status(), 422) << place.analysis << " " << place.pointer;
+    const auto at = std::find_if(e.errors().begin(), e.errors().end(),
+                                 [&](const FieldError& f) { return f.pointer == place.pointer; });
+    ASSERT_NE(at, e.errors().end()) << place.analysis << " " << place.pointer << " -> " << problem_json(e);
+    EXPECT_EQ(at->detail, "must lie within the trajectory, which spans 0 to 100 s; is 100.5")
+        << place.analysis << " " << place.pointer;
+  }
+}
+
 TEST(RequestValidation, BareNanAndInfinityAre422AtTheirField) {
   std::string body = minimal_case().dump();
   const std::string needle = "\"c_m0\":0.001";
@@ -112,6 +145,27 @@ TEST(RequestValidation, NumberOverflowIsRejected) {
   body.replace(body.find("0.001"), 5, "1e999");
   const ApiError e = plan_error("resonance", body);
   EXPECT_TRUE(e.status() == 400 || e.status() == 422);
+}
+
+TEST(RequestValidation, NestingDeeperThan64LevelsIs400NamingTheByteAndThePointer) {
+  // 200,000 nested arrays used to overflow the stack of `rollres run` (a recursive copy).
+  const std::string deep = "{\"vehicle\": " + std::string(200000, '[') + std::string(200000, ']') + "}";
+  for (const char* a : kCaseAnalyses) {
+    const ApiError e = plan_error(a, deep);
+    EXPECT_EQ(e.status(), 400) << a;
+    // The top-level object is level 1, so the array that opens level 65 is at byte 12 + 63.
+    EXPECT_NE(std::string(e.what()).find("deeper than 64 levels (at byte 75)"), std::string::npos) << e.what();
+    ASSERT_FALSE(e.errors().empty());
+    EXPECT_EQ(e.errors()[0].pointer.rfind("/vehicle/0/0/", 0), 0u) << e.errors()[0].pointer.substr(0, 80);
+  }
+  // 64 levels parse: the unknown key that holds them is the error (422), not the depth.
+  json j = minimal_case();
+  j["deep"] = json::parse(std::string(63, '[') + std::string(63, ']'));
+  EXPECT_EQ(plan_error("resonance", j.dump()).status(), 422);
+  // Brackets inside strings (escaped quotes included) do not nest.
+  j = minimal_case();
+  j["vehicle"]["name"] = "\"" + std::string(150, '[') + "\\\"";  // names are at most 200 characters
+  EXPECT_NO_THROW((void)plan("resonance", j.dump()));
 }
 
 TEST(RequestValidation, OversizedBodyIs413) {

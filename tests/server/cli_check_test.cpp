@@ -18,8 +18,16 @@ namespace {
 
 using json = nlohmann::json;
 
+// A directory of this test process's own. ::testing::TempDir() is /tmp, shared by every test
+// process on the machine (other checkouts' suites too): fixed names there raced, a
+// concurrent run removing or rewriting usage_junit.xml between this test's write and read.
+const std::string& scratch() {
+  static const rollres::testing::TempDir dir;
+  return dir.path();
+}
+
 std::string write_temp(const std::string& name, const std::string& text) {
-  const std::string path = ::testing::TempDir() + "/" + name;
+  const std::string path = scratch() + "/" + name;
   std::ofstream(path, std::ios::binary) << text;
   return path;
 }
@@ -36,6 +44,7 @@ int check(const std::vector<std::string>& words) {
     else if (words[i] == "--output") o.output = words[++i];
     else if (words[i] == "--quiet") o.quiet = true;
     else if (words[i] == "--server") o.server = words[++i];
+    else if (words[i] == "--token-file") o.token_file = words[++i];
     else o.design = words[i];
   }
   return run_check(o);
@@ -60,7 +69,7 @@ void expect_one_failed_case(const std::string& junit, const std::string& why) {
 }
 
 TEST(CliCheck, UsageAndUnreadableFilesExitTwoAndStillWriteJunit) {
-  const std::string junit = ::testing::TempDir() + "/usage_junit.xml";
+  const std::string junit = scratch() + "/usage_junit.xml";
   std::remove(junit.c_str());
   EXPECT_EQ(check({"/nonexistent/design.json", "--junit", junit}), 2);
   expect_one_failed_case(junit, "cannot read /nonexistent/design.json");
@@ -76,8 +85,8 @@ TEST(CliCheck, UsageAndUnreadableFilesExitTwoAndStillWriteJunit) {
 TEST(CliCheck, InvalidDesignExitsTwoWithTheProblemAsAFailedTestCase) {
   json d = rollres::testing::minimal_wire_case();
   d["criteria"] = {{{"kind", "max_alpha_t"}}};  // the limit is missing
-  const std::string out = ::testing::TempDir() + "/invalid_out.json";
-  const std::string junit = ::testing::TempDir() + "/invalid_junit.xml";
+  const std::string out = scratch() + "/invalid_out.json";
+  const std::string junit = scratch() + "/invalid_junit.xml";
   std::remove(junit.c_str());
   EXPECT_EQ(check({write_temp("invalid.json", d.dump()), "--output", out, "--quiet", "--junit", junit}), 2);
   const json p = json::parse(read_file(out));
@@ -95,8 +104,8 @@ TEST(CliCheck, FailingDesignExitsOneAndJunitNamesEachCriterion) {
   d["criteria"] = {{{"kind", "max_alpha_t"}, {"name", "alpha_T under 10 deg"}, {"max_alpha_t_deg", 10.0}},
                    {{"kind", "no_lock_in"}, {"name", "no lock-in"}},
                    {{"kind", "max_alpha_t"}, {"name", "alpha_T under 1e-6 deg"}, {"max_alpha_t_deg", 1e-6}}};
-  const std::string junit = ::testing::TempDir() + "/cli_junit.xml";
-  const std::string out = ::testing::TempDir() + "/cli_out.json";
+  const std::string junit = scratch() + "/cli_junit.xml";
+  const std::string out = scratch() + "/cli_out.json";
   const int rc = check({write_temp("design.json", d.dump()), "--junit", junit, "--output", out, "--quiet"});
   const json res = json::parse(read_file(out));
   EXPECT_EQ(rc, res["passed"].get<bool>() ? 0 : 1);
@@ -129,8 +138,8 @@ TEST(CliCheck, ChecksOnARunningServer) {
   rollres::testing::ServerProcess server(data.path());
   server.start();
   const std::string url = "http://127.0.0.1:" + std::to_string(server.port());
-  const std::string local_out = ::testing::TempDir() + "/local.json", remote_out = ::testing::TempDir() + "/remote.json";
-  const std::string junit = ::testing::TempDir() + "/remote_junit.xml";
+  const std::string local_out = scratch() + "/local.json", remote_out = scratch() + "/remote_out.json";
+  const std::string junit = scratch() + "/remote_junit.xml";
   EXPECT_EQ(check({design, "--output", local_out, "--quiet"}), 1);
   EXPECT_EQ(check({design, "--output", remote_out, "--quiet", "--server", url, "--junit", junit}), 1);
   const json local = json::parse(read_file(local_out)), remote = json::parse(read_file(remote_out));
@@ -141,6 +150,38 @@ TEST(CliCheck, ChecksOnARunningServer) {
   server.stop(SIGTERM);
   EXPECT_EQ(check({design, "--quiet", "--server", url, "--junit", junit}), 1);
   expect_one_failed_case(junit, "no answer from " + url);
+}
+
+// Against a server run with --auth-token-file: --token-file takes the token from a file of
+// the server's own format (comments and blank lines skipped), or ROLLRES_TOKEN_FILE does;
+// without it, or with a wrong one, the check exits 2 saying the server refused, and the JUnit
+// file says so too.
+TEST(CliCheck, ChecksOnAServerThatNeedsAToken) {
+  json d = rollres::testing::minimal_wire_case();
+  d["criteria"] = {{{"kind", "max_alpha_t"}, {"name", "alpha_T under 10 deg"}, {"max_alpha_t_deg", 10.0}}};
+  rollres::testing::TempDir dir;
+  const std::string design = dir.path() + "/design.json", junit = dir.path() + "/junit.xml";
+  const std::string tokens = dir.path() + "/tokens", wrong = dir.path() + "/wrong", empty = dir.path() + "/empty";
+  std::ofstream(design) << d.dump();
+  std::ofstream(tokens) << "# CI\n\n  check-token.7  \nsecond-token\n";
+  std::ofstream(wrong) << "not-the-token\n";
+  std::ofstream(empty) << "# nothing here\n\n";
+  rollres::testing::ServerProcess server(dir.path() + "/data", {"--workers", "1", "--auth-token-file", tokens});
+  server.start();
+  const std::string url = "http://127.0.0.1:" + std::to_string(server.port());
+  const int passed_or_failed = check({design, "--quiet", "--server", url, "--token-file", tokens, "--junit", junit});
+  EXPECT_TRUE(passed_or_failed == 0 || passed_or_failed == 1) << passed_or_failed;
+  EXPECT_EQ(passed_or_failed, check({design, "--quiet"})) << "the verdict of the same design checked here";
+  EXPECT_EQ(rollres::testing::junit_summary(junit)["suites"][0]["cases"].size(), 1u);
+  EXPECT_EQ(binary("check " + design + " --quiet --server " + url, "ROLLRES_TOKEN_FILE=" + tokens), passed_or_failed)
+      << "the token file from ROLLRES_TOKEN_FILE";
+  EXPECT_EQ(binary("check " + design + " --quiet --server " + url), 2);
+  EXPECT_EQ(check({design, "--quiet", "--server", url, "--junit", junit}), 2);
+  expect_one_failed_case(junit, "401");
+  EXPECT_EQ(check({design, "--quiet", "--server", url, "--token-file", wrong, "--junit", junit}), 2);
+  expect_one_failed_case(junit, "401");
+  EXPECT_EQ(check({design, "--quiet", "--server", url, "--token-file", empty, "--junit", junit}), 2);
+  expect_one_failed_case(junit, "holds no token");
 }
 
 }  // namespace

@@ -8,6 +8,8 @@
 #include <string>
 #include <sys/wait.h>
 
+#include "tests/server/server_process.hpp"
+
 namespace {
 
 struct Output {
@@ -28,6 +30,13 @@ Output sh(const std::string& args, const std::string& env = {}) {
   return o;
 }
 
+// A directory of this test process's own (::testing::TempDir() is /tmp, shared by every
+// test process on the machine, other checkouts' suites included).
+const std::string& scratch() {
+  static const rollres::testing::TempDir dir;
+  return dir.path();
+}
+
 const std::string kExample = std::string(ROLLRES_SOURCE_DIR) + "/examples/aerobee150.json";
 
 TEST(Cli, RunPrintsTheResultWithProvenance) {
@@ -46,16 +55,51 @@ TEST(Cli, FormatCsvAndSvg) {
   ASSERT_EQ(svg.code, 0);
   EXPECT_EQ(svg.out.rfind("<svg", 0), 0u);
   EXPECT_EQ(sh("run motion " + kExample + " --format xml").code, 2);
+  // PNG and PDF through librsvg: a real PNG of the page's size (760 px wide at 2x) and a PDF.
+  const std::string png = scratch() + "/motion.png";
+  ASSERT_EQ(sh("run motion " + kExample + " --format png -o " + png).code, 0);
+  std::ifstream in(png, std::ios::binary);
+  std::string head(24, '\0');
+  in.read(head.data(), 24);
+  EXPECT_EQ(head.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  const auto be32 = [&](std::size_t at) {
+    return (unsigned(static_cast<unsigned char>(head[at])) << 24) | (unsigned(static_cast<unsigned char>(head[at + 1])) << 16) |
+           (unsigned(static_cast<unsigned char>(head[at + 2])) << 8) | unsigned(static_cast<unsigned char>(head[at + 3]));
+  };
+  EXPECT_EQ(be32(16), 1520u);  // IHDR width: 760 SVG px at scale 2
+  EXPECT_GT(be32(20), 1520u);  // five plots stacked
+  const Output pdf = sh("run motion " + kExample + " --format pdf");
+  ASSERT_EQ(pdf.code, 0);
+  EXPECT_EQ(pdf.out.rfind("%PDF-", 0), 0u);
+  EXPECT_NE(pdf.out.find("/Count 1"), std::string::npos);  // one page
 }
 
 TEST(Cli, InvalidCaseExitsTwoWithProblemJson) {
-  const std::string bad = ::testing::TempDir() + "/bad_case.json";
+  const std::string bad = scratch() + "/bad_case.json";
   std::ofstream(bad) << R"({"vehicle": {"colour": "red"}})";
   const Output o = sh("run motion " + bad);
   EXPECT_EQ(o.code, 2);  // invalid input, as a usage error
   const auto j = nlohmann::json::parse(o.out);
   EXPECT_EQ(j.at("status"), 422);
   EXPECT_FALSE(j.at("errors").empty());
+}
+
+TEST(Cli, ADeeplyNestedCaseExitsTwoWithAProblemNotACrash) {
+  // 200,000 nested arrays (a 1.2 MB file with spaces) once segfaulted `rollres run motion`.
+  const std::string deep = scratch() + "/deep_case.json";
+  {
+    std::ofstream f(deep);
+    f << "{\"vehicle\": ";
+    for (int i = 0; i < 200000; ++i) f << "[ ";
+    for (int i = 0; i < 200000; ++i) f << "] ";
+    f << "}";
+  }
+  const Output o = sh("run motion " + deep);
+  EXPECT_EQ(o.code, 2) << o.out.substr(0, 300);
+  const auto j = nlohmann::json::parse(o.out);
+  EXPECT_EQ(j.at("status"), 400);
+  EXPECT_NE(j.at("detail").get<std::string>().find("deeper than 64 levels"), std::string::npos) << o.out.substr(0, 300);
+  EXPECT_EQ(j.at("errors").at(0).at("pointer").get<std::string>().rfind("/vehicle/0/0/", 0), 0u);
 }
 
 TEST(Cli, MisuseExitsTwoEverywhere) {

@@ -11,6 +11,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -93,6 +94,10 @@ class ServerProcess {
   // Starts the server and waits (up to 10 s) for it to be ready. Fails the test otherwise.
   void start() {
     spawn();
+    start_spawned();
+  }
+  // The waiting half of start(), after spawn(): several servers can then start together.
+  void start_spawned() {
     const std::string port_file = log_dir_ + "/port";
     const auto deadline = std::chrono::steady_clock::now() + 10s;
     while (std::chrono::steady_clock::now() < deadline) {
@@ -134,6 +139,7 @@ class ServerProcess {
   }
 
   int port() const { return port_; }
+  pid_t pid() const { return pid_; }
   httplib::Client client() const {
     httplib::Client c("127.0.0.1", port_);
     c.set_connection_timeout(2s);
@@ -152,9 +158,44 @@ class ServerProcess {
   int port_ = 0;
 };
 
+// A test suite that shares one real server, started once for the suite in its own temporary
+// directory: Suite::make_server(dir) builds it (its flags, and any file it reads).
+template <class Suite>
+class SharedServerTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = std::make_unique<TempDir>();
+    server_ = Suite::make_server(*dir_);
+    server_->start();
+  }
+  static void TearDownTestSuite() {
+    server_.reset();
+    dir_.reset();
+  }
+  static inline std::unique_ptr<TempDir> dir_;
+  static inline std::unique_ptr<ServerProcess> server_;
+};
+
 inline json body_json(const httplib::Result& r) {
   return r ? json::parse(r->body, nullptr, false) : json();
 }
+
+// One series of a /metrics text (`name` or `name{labels}` exactly as served); nullopt when the
+// text has no such line.
+inline std::optional<double> metric_value(const std::string& text, const std::string& series) {
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind(series + " ", 0) == 0) return std::stod(line.substr(series.size() + 1));
+  return std::nullopt;
+}
+
+// A series that must be there (a gauge, a counter the server always serves): -1 when absent,
+// so that any expected value fails.
+inline double metric(const std::string& text, const std::string& series) { return metric_value(text, series).value_or(-1); }
+
+// A counter, which Prometheus text leaves out until its first increment: 0 when absent.
+inline double counter(const std::string& text, const std::string& series) { return metric_value(text, series).value_or(0); }
 
 // Polls GET url until pred(job) holds or the timeout passes; returns the last job seen.
 template <class Pred>
