@@ -37,6 +37,28 @@ namespace {
 
 std::string num(double v) { return format_number(v, 4); }
 
+// The points of a geometric scan from `first` to `last` with a ratio of at most `growth`.
+int scan_points(double first, double last, double growth) {
+  return std::max(1, static_cast<int>(std::ceil(std::log(last / first) / std::log(growth) - 1e-9)));
+}
+
+// Halvings that take a bracket [h / growth, h] to (hi - lo) <= tol * hi (hi >= h / growth,
+// so the width must fall below tol h / growth from h (1 - 1 / growth)), and one spare.
+int bisection_cap(const ThresholdOptions& o) {
+  return static_cast<int>(std::ceil(std::log2((o.growth - 1.0) / o.relative_tolerance))) + 1;
+}
+
+}  // namespace
+
+long max_runs(const ThresholdOptions& o) {
+  const double d0 = std::clamp(o.start_offset_m, o.min_offset_m, o.max_offset_m);
+  const long up = d0 < o.max_offset_m ? scan_points(d0, o.max_offset_m, o.growth) + 1 : 1;
+  const long down = d0 > o.min_offset_m ? scan_points(o.min_offset_m, d0, o.growth) + 1 : 1;
+  return 1 + std::max(up, down + 1) + bisection_cap(o);
+}
+
+namespace {
+
 // Ends a search early: a run that could not be completed, or a cancelled job.
 struct SearchStop {
   ThresholdStatus status;
@@ -66,6 +88,9 @@ class Runner {
     r.min_ratio_after_resonance = m.lock_in.min_ratio_after_resonance;
     r.lock_in_start_s = m.lock_in.lock_in_start_s;
     r.stop_s = m.t_stop_s;
+    r.end_ratio = m.samples.empty() ? std::numeric_limits<double>::quiet_NaN() : std::fabs(m.samples.back().p_over_p_res);
+    r.held_below = !r.fails && m.lock_in.verdict == LockInVerdict::passes_through &&
+                   r.end_ratio < 1.0 - motion_.lock_in_band;
     r.steps = m.steps;
     r.message = m.status == MotionStatus::completed || m.status == MotionStatus::alpha_limit_exceeded ? m.lock_in.message
                                                                                                        : m.message;
@@ -87,11 +112,6 @@ class Runner {
   MotionOptions motion_;
   ThresholdResult& out_;
 };
-
-// The points of a geometric scan from `first` to `last` with a ratio of at most `growth`.
-int scan_points(double first, double last, double growth) {
-  return std::max(1, static_cast<int>(std::ceil(std::log(last / first) / std::log(growth) - 1e-9)));
-}
 
 // From d0 (passes) upward: the bracket [passes, fails], or no_bracket up to max_offset_m.
 roots::Bracket bracket_up(Runner& run, double d0, const ThresholdOptions& o) {
@@ -129,7 +149,7 @@ roots::Bracket bracket_down(Runner& run, double d0, const ThresholdOptions& o) {
 void finish_found(Runner& run, double lo, double hi, const ThresholdOptions& o, ThresholdResult& r) {
   roots::BisectionOptions bo;
   bo.x = {0.0, o.relative_tolerance};
-  bo.max_iterations = 200;
+  bo.max_iterations = bisection_cap(o);
   const roots::Root root = roots::bisect_boundary([&](double d) { return run.fails(d); }, lo, false, hi, true, bo);
   r.status = ThresholdStatus::found;
   r.threshold_m = root.hi;
@@ -193,8 +213,6 @@ double trim_direction(const Case& c, AeroModel model, double t) {
 }
 
 namespace {
-
-bool holds_offset(CgPointStatus s) { return s == CgPointStatus::offset_required || s == CgPointStatus::none_needed; }
 
 // The history point nearest t.
 const CgTimePoint* nearest_point(const CgToleranceResult& steady, double t) {

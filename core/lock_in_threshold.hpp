@@ -44,6 +44,12 @@ struct ThresholdOptions {
 // Every rule the options break ("" when none); names follow the wire form.
 std::string check(const ThresholdOptions& o);
 
+// The most motion runs one search makes with these options (the bound of a shard's cost):
+// the start, a geometric scan of ratio <= growth to either end (and the zero-offset run when
+// it locks at the minimum), and the bisection from a bracket of ratio growth down to the
+// relative tolerance.
+long max_runs(const ThresholdOptions& o);
+
 enum class ThresholdStatus {
   found,              // lo passes, hi fails, hi - lo within the tolerance
   no_lock_in_below,   // every run up to max_offset_m passes
@@ -64,6 +70,10 @@ struct ThresholdRun {
   double min_ratio_after_resonance = 0;  // NaN: resonance never reached
   std::optional<double> lock_in_start_s;  // locked_in: entry of the interval that locked
   double stop_s = 0;                      // where the run stopped (the limit, or the window's end)
+  double end_ratio = 0;                   // |p| / p_res at the stop (NaN where p_res = 0)
+  // Not failing, yet it reached resonance and ends below 1 - band: the spin is held under
+  // p_res, outside the band the verdict looks at (a lock-in below the band, or a late dip).
+  bool held_below = false;
   long steps = 0;
   std::string message;  // the verdict's sentence, or why the run failed
 };
