@@ -36,6 +36,8 @@ json run_json(const core::ThresholdRun& r) {
           {"min_p_over_p_res", finite(r.min_ratio_after_resonance)},
           {"lock_in_start_s", optional_time(r.lock_in_start_s)},
           {"stop_s", r.stop_s},
+          {"end_p_over_p_res", finite(r.end_ratio)},
+          {"held_below", r.held_below},
           {"steps", r.steps},
           {"message", r.message}};
 }
@@ -49,9 +51,11 @@ struct Steady {
   double trim_direction_rad = 0;
 };
 
-Steady steady_of(const ThresholdRequest& req) {
+Steady steady_of(const ThresholdRequest& req, const RunContext& ctx) {
   Steady s;
-  s.result = core::cg_tolerance(req.c, req.model, req.steady);
+  core::CgToleranceOptions o = req.steady;
+  o.cancel = ctx.cancel;
+  s.result = core::cg_tolerance(req.c, req.model, o);
   s.has_tolerance = s.result.status == core::CgStatus::ok && s.result.tolerance_m > 0;
   s.reference_time_s = s.result.status == core::CgStatus::ok ? s.result.tolerance_time_s
                        : s.result.crossing_found          ? s.result.crossing_time_s
@@ -99,6 +103,7 @@ json orientation_json(const ThresholdRequest& req, const Steady& steady, std::si
               {"start_offset_m", o.start_offset_m},
               {"runs", std::move(runs)},
               {"run_count", t.runs.size()},
+              {"max_runs", core::max_runs(o)},
               {"steps", t.steps}};
   const double tol = steady.result.tolerance_m;
   out["ratio_to_steady"] = has_threshold && steady.has_tolerance ? finite(t.threshold_m / tol) : json();
@@ -114,6 +119,17 @@ json orientation_json(const ThresholdRequest& req, const Steady& steady, std::si
     out["below_steady"] = nullptr;
   }
   return out;
+}
+
+// A run that passes by its verdict while the spin ends held under p_res, out of the band.
+std::string held_below_warning(double orientation_deg, const json& run) {
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "at %.4g deg from the trim direction the run at dcg = %.4g m ends at %.3g p_res, below the "
+                "lock-in band: its verdict is passes_through, so it does not count as a lock-in (a wider "
+                "options.motion.lock_in_band would count it)",
+                orientation_deg, run.at("dcg_m").get<double>(), run.at("end_p_over_p_res").get<double>());
+  return buf;
 }
 
 // The lowest threshold over the finished orientations (nullptr when none has one).
@@ -171,12 +187,15 @@ class LockInThresholdAnalysis final : public Analysis {
 
   json run_shard(const json& normalized, std::size_t index, const RunContext& ctx) const override {
     const ThresholdRequest req = read_threshold_request(normalized, nullptr);
-    const Steady steady = steady_of(req);
+    const Steady steady = steady_of(req, ctx);
     json out = orientation_json(req, steady, index, ctx);
     out["steady"] = steady_json(steady);
     out["reference"] = {{"time_s", steady.reference_time_s}, {"trim_direction_deg", rad_to_deg(steady.trim_direction_rad)}};
     json warnings = json::array();
     for (const auto& w : core::describe_clamps(steady.result.clamps)) warnings.push_back(w);
+    for (const json& r : out.at("runs"))
+      if (r.at("held_below").get<bool>())
+        warnings.push_back(held_below_warning(out.at("orientation_deg").get<double>(), r));
     out["warnings"] = std::move(warnings);
     return out;
   }
