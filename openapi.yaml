@@ -296,7 +296,9 @@ paths:
         /v1/cg-tolerance tolerance of the case at that magnitude with the c.g. offset removed.
         Optional verification runs the motion option along the trajectory with the offset at
         inside_factor and outside_factor times the allowable value, at the orientation that
-        set it. One shard per magnitude: progress counts magnitudes, a resumed job redoes
+        set it; with `verify.mode: threshold` it runs instead the dynamic lock-in threshold
+        search of /v1/lock-in-threshold at each point (`threshold`: threshold_m, below_m,
+        ratio_to_steady, runs), the dynamic contour drawn beside the steady one. One shard per magnitude: progress counts magnitudes, a resumed job redoes
         only unfinished ones, and a cancelled job's result holds the finished magnitudes.
         Limit: 500 magnitudes. The `elastic` variant runs the RPM-FLEXCOR iteration (/v1/flex)
         on `vehicle.structure` (with `vehicle.fin_structure`'s fins coupled, when given) at every
@@ -4834,9 +4836,13 @@ components:
           additionalProperties: false
           properties:
             enabled: {type: boolean, default: false}
+            mode: {type: string, enum: [runs, threshold], default: runs, description: '`runs`: two motion runs at inside_factor and outside_factor times the allowable offset; `threshold`: the dynamic lock-in threshold of /v1/lock-in-threshold at each point (at the orientation and on the family member that set it, from the allowable offset), reported as `threshold` and drawn as the dynamic contour beside the steady one'}
             inside_factor: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.8}
             outside_factor: {type: number, minimum: 1, maximum: 100, default: 1.2}
             output_interval_s: {type: number, exclusiveMinimum: 0, maximum: 100, default: 0.5}
+            threshold:
+              type: object
+              description: 'mode threshold only: the search options of /v1/lock-in-threshold (relative_tolerance, growth, max_offset_m, min_offset_m, start_offset_m, alpha_t_limit_deg, motion)'
     ContoursResult:
       type: object
       properties:

@@ -1,8 +1,10 @@
 // POST /v1/contours: tolerance contours (docs/physics.md §5) — the allowable c.g.
 // offset against an asymmetry magnitude (C_m0 at fixed eps, or eps at fixed C_m0), per model
 // variant, with the intercepts at dcg = 0 and their change between variants, and optional
-// dynamic verification runs just inside and outside the contour. Always a job: one shard
-// per magnitude, so a resumed job redoes only unfinished magnitudes.
+// dynamic verification runs just inside and outside the contour, or (verify.mode threshold)
+// the dynamic lock-in threshold at each point (core/lock_in_threshold.hpp): the dynamic contour
+// beside the steady one. Always a job: one shard per magnitude, so a resumed job redoes only
+// unfinished magnitudes.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -13,10 +15,12 @@
 #include "api/plots.hpp"
 #include "api/json_cg_tolerance.hpp"
 #include "api/json_flex_options.hpp"
+#include "api/json_lock_in_threshold.hpp"
 #include "api/json_structure.hpp"
 #include "core/cg_tolerance.hpp"
 #include "core/contour.hpp"
 #include "core/flex/iteration.hpp"
+#include "core/lock_in_threshold.hpp"
 #include "core/motion.hpp"
 #include "core/units.hpp"
 
@@ -39,9 +43,11 @@ const char* name(Variant v) {
 
 struct Verify {
   bool enabled = false;
+  bool threshold = false;       // mode threshold: the dynamic threshold instead of the two runs
   double inside_factor = 0.8;   // dcg = factor * allowable: expected to pass through
   double outside_factor = 1.2;  // expected to lock in or be captured for a while
   double output_interval_s = 0.5;
+  ThresholdRequest search;      // mode threshold: verify.threshold, the search's options
 };
 
 struct ContourRequest {
@@ -143,17 +149,28 @@ void read_flexcor(Reader& o, bool case_ok, ContourRequest& out, json& echo) {
   }
 }
 
-// options.verify: the dynamic verification runs.
-void read_verify(Reader& o, ContourRequest& out, json& echo) {
+// options.verify: the dynamic verification runs (mode runs), or the dynamic threshold at each
+// point (mode threshold, its search options under verify.threshold as /v1/lock-in-threshold's).
+void read_verify(Reader& o, bool case_ok, const CommonOptions& common, ContourRequest& out, json& echo) {
   Reader v = o.object("verify");
   out.verify.enabled = v.boolean("enabled", false);
+  out.verify.threshold = v.string("mode", "runs", {"runs", "threshold"}) == "threshold";
   out.verify.inside_factor = v.number("inside_factor", 0.8, {0.0, 1.0, true});
   out.verify.outside_factor = v.number("outside_factor", 1.2, Range::closed(1.0, 100.0));
   out.verify.output_interval_s = v.number("output_interval_s", 0.5, {0.0, 100.0, true});
   echo["verify"] = {{"enabled", out.verify.enabled},
+                    {"mode", out.verify.threshold ? "threshold" : "runs"},
                     {"inside_factor", out.verify.inside_factor},
                     {"outside_factor", out.verify.outside_factor},
                     {"output_interval_s", out.verify.output_interval_s}};
+  if (out.verify.threshold) {
+    Reader t = v.object("threshold");
+    json t_echo = json::object();
+    read_threshold_search(t, out.c, case_ok, common, out.verify.search, t_echo);
+    echo["verify"]["threshold"] = std::move(t_echo);
+  } else if (v.raw("threshold")) {
+    v.errors().add(v.child("threshold"), "applies to mode threshold only");
+  }
 }
 
 ContourRequest read_request(const json& request, json* echo_out) {
@@ -169,7 +186,7 @@ ContourRequest read_request(const json& request, json* echo_out) {
     read_sweep(o, out, echo);
     read_variants(request, o, common, out, echo);
     read_flexcor(o, case_ok, out, echo);
-    read_verify(o, out, echo);
+    read_verify(o, case_ok, common, out, echo);
   });
   if (echo_out) *echo_out = std::move(echo);
   return out;
@@ -187,16 +204,23 @@ core::Case at_magnitude(const ContourRequest& r, double magnitude) {
   return c;
 }
 
-// A motion run along the trajectory with the offset `dcg` at the orientation that set the
-// tolerance (every asymmetry rotated by that family member's gamma).
-json verification_run(const ContourRequest& r, const core::Case& base, core::AeroModel m, const core::CgToleranceResult& t,
-                      double factor, const RunContext& ctx) {
+// The family member that set the tolerance: every asymmetry rotated by its gamma.
+core::Case member_case(const ContourRequest& r, const core::Case& base, const core::CgToleranceResult& t) {
   core::Case c = base;
   const double gamma = r.cg.gamma_family_rad.empty() ? 0.0 : r.cg.gamma_family_rad[t.tolerance_gamma_index];
   auto& a = c.asymmetries;
   a.c_m0_angle_rad += gamma;
   a.thrust_misalignment_angle_rad += gamma;
   a.nozzle_offset_angle_rad += gamma;
+  return c;
+}
+
+// A motion run along the trajectory with the offset `dcg` at the orientation that set the
+// tolerance, on the member that set it.
+json verification_run(const ContourRequest& r, const core::Case& base, core::AeroModel m, const core::CgToleranceResult& t,
+                      double factor, const RunContext& ctx) {
+  core::Case c = member_case(r, base, t);
+  auto& a = c.asymmetries;
   a.cg_offset_m = factor * t.tolerance_m;
   a.cg_offset_angle_rad = t.tolerance_cg_angle_rad;
   core::MotionOptions mo;
@@ -211,6 +235,26 @@ json verification_run(const ContourRequest& r, const core::Case& base, core::Aer
           {"verdict", core::to_string(res.lock_in.verdict)},
           {"peak_alpha_t_deg", rad_to_deg(res.peak_alpha_t)},
           {"time_near_resonance_s", res.lock_in.time_near_resonance_s}};
+}
+
+// The dynamic threshold at the point (mode threshold): the search of /v1/lock-in-threshold on
+// the member that set the tolerance, at the orientation that set it, from the tolerance.
+json threshold_point(const ContourRequest& r, const core::Case& base, core::AeroModel m, const core::CgToleranceResult& t,
+                     const RunContext& ctx) {
+  core::ThresholdOptions o = r.verify.search.search;
+  o.motion.seed_p_res = r.cg.seed_p_res;
+  o.motion.cancel = ctx.cancel;
+  o.start_offset_m = r.verify.search.start_offset_m.value_or(t.tolerance_m);
+  const core::ThresholdResult th = core::lock_in_threshold(member_case(r, base, t), m, t.tolerance_cg_angle_rad, o);
+  if (ctx.integrator_steps) *ctx.integrator_steps += th.steps;
+  const bool has = th.status == core::ThresholdStatus::found || th.status == core::ThresholdStatus::locked_at_minimum;
+  return {{"status", core::to_string(th.status)},
+          {"message", th.message},
+          {"threshold_m", has ? finite(th.threshold_m) : json()},
+          {"below_m", finite(th.below_m)},
+          {"ratio_to_steady", has ? finite(th.threshold_m / t.tolerance_m) : json()},
+          {"runs", th.runs.size()},
+          {"max_runs", core::max_runs(o)}};
 }
 
 class ContoursAnalysis final : public Analysis {
@@ -269,7 +313,9 @@ class ContoursAnalysis final : public Analysis {
         p["gamma_deg"] = rad_to_deg(gamma);
         p["cg_orientation_deg"] = rad_to_deg(t.tolerance_cg_angle_rad);
         p["point_status"] = core::to_string(t.tolerance_point_status);
-        if (r.verify.enabled && t.tolerance_m > 0) {
+        if (r.verify.enabled && r.verify.threshold && t.tolerance_m > 0) {
+          p["threshold"] = threshold_point(r, vc, m, t, ctx);
+        } else if (r.verify.enabled && t.tolerance_m > 0) {
           p["verification"] = {verification_run(r, vc, m, t, r.verify.inside_factor, ctx),
                                verification_run(r, vc, m, t, r.verify.outside_factor, ctx)};
         }

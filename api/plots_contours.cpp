@@ -61,12 +61,18 @@ std::string contours_svg(const json& r) {
   if (r.contains("contours") && r["contours"].is_object())
     for (const auto& [variant, points] : r["contours"].items()) {
       svg::Series s{variant, {}, {}, svg::Style::line_points, false};
+      svg::Series dynamic{variant + " dynamic threshold", {}, {}, svg::Style::line_points, false};
       for (const auto& pt : points) {
         s.x.push_back(number(pt, "/magnitude"));
         s.y.push_back(number(pt, "/dcg_allow_m") * kMillimetresPerMetre);
         add_verification(pt, verification);
+        if (pt.contains("threshold")) {
+          dynamic.x.push_back(number(pt, "/magnitude"));
+          dynamic.y.push_back(number(pt, "/threshold/threshold_m") * kMillimetresPerMetre);
+        }
       }
       p.series.push_back(std::move(s));
+      if (!dynamic.x.empty()) p.series.push_back(std::move(dynamic));
       const double x = number(r, ("/intercepts/" + variant).c_str());
       if (std::isfinite(x)) p.markers.push_back({x, variant + " intercept " + format(x, 4)});
     }

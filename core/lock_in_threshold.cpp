@@ -68,8 +68,8 @@ struct SearchStop {
 // The motion runs of one orientation, each offset run once (the searches revisit ends).
 class Runner {
  public:
-  Runner(const Case& c, AeroModel model, double angle, const MotionOptions& mo, ThresholdResult& out)
-      : case_(c), model_(model), motion_(mo), out_(out) {
+  Runner(const Case& c, AeroModel model, double angle, const ThresholdOptions& o, ThresholdResult& out)
+      : case_(c), model_(model), motion_(o.motion), after_run_(o.after_run), out_(out) {
     case_.asymmetries.cg_offset_angle_rad = angle;
   }
 
@@ -96,6 +96,7 @@ class Runner {
                                                                                                        : m.message;
     out_.steps += m.steps;
     out_.runs.push_back(r);
+    if (after_run_) after_run_();
     if (m.status == MotionStatus::cancelled) throw SearchStop{ThresholdStatus::cancelled, "the search was cancelled"};
     if (m.status == MotionStatus::integrator_failed)
       throw SearchStop{ThresholdStatus::integrator_failed,
@@ -110,6 +111,7 @@ class Runner {
   Case case_;
   AeroModel model_;
   MotionOptions motion_;
+  const std::function<void()>& after_run_;
   ThresholdResult& out_;
 };
 
@@ -169,7 +171,7 @@ ThresholdResult lock_in_threshold(const Case& c, AeroModel model, double cg_angl
   ThresholdResult r;
   r.cg_angle_rad = cg_angle_rad;
   r.threshold_m = r.below_m = std::numeric_limits<double>::quiet_NaN();
-  Runner run(c, model, cg_angle_rad, o.motion, r);
+  Runner run(c, model, cg_angle_rad, o, r);
   const double d0 = std::clamp(o.start_offset_m, o.min_offset_m, o.max_offset_m);
   try {
     if (!run.fails(d0)) {

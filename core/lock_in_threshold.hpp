@@ -22,6 +22,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,6 +40,9 @@ struct ThresholdOptions {
   double max_offset_m = 0;         // the upward bracket's end (> d0 is not required)
   double min_offset_m = 0;         // the downward bracket's end (0 < min <= d0)
   double growth = 2.0;             // bracket step ratio (> 1)
+  // Called after every motion run (the analysis counts runs for /metrics and job progress);
+  // empty: nothing. Called on the search's thread; it must not throw.
+  std::function<void()> after_run;
 };
 
 // Every rule the options break ("" when none); names follow the wire form.

@@ -34,6 +34,11 @@ const CHARTS = {
     { title: "pitch mode shapes", x: ["station (m)", col(r, "modes.station_m")],
       ys: (getAt(r, ["modes", "pitch"]) || []).slice(0, 3).map((m, i) => ["mode " + (i + 1) + " (" + formatNumber(m.frequency_hz) + " Hz)", m.deflection]) },
   ],
+  "lock-in-threshold": (r) => [
+    { title: "dynamic lock-in threshold against the offset orientation", x: ["orientation from the trim direction (deg)", rows(r, "orientations", "orientation_deg")],
+      ys: [["threshold (m)", rows(r, "orientations", "threshold_m")], ["largest passing offset (m)", rows(r, "orientations", "below_m")],
+           ["steady tolerance (m)", (rows(r, "orientations", "orientation_deg") || []).map(() => getAt(r, ["steady", "tolerance_m"]))]] },
+  ],
   contours: (r) => Object.entries(r.contours || {}).slice(0, 1).length ? [
     { title: "allowable Δcg against magnitude", x: ["magnitude", Object.values(r.contours)[0].map((p) => p.magnitude)],
       ys: Object.entries(r.contours).map(([v, pts]) => [v + " (m)", pts.map((p) => p.dcg_allow_m)]) },

@@ -192,5 +192,39 @@ TEST(LockInThresholdApi, BadOptionsAre422WithPointers) {
   EXPECT_TRUE(has_pointer(json::parse(nan.body), "/options/relative_tolerance")) << nan.body;
 }
 
+// /v1/contours with verify.mode threshold: at constant conditions (released from the steady
+// resonant state) the dynamic contour brackets the steady one at every magnitude, and each
+// point's search is the one /v1/lock-in-threshold makes at that orientation.
+TEST(LockInThresholdApi, ContoursThresholdModeBracketsTheSteadyContour) {
+  json body = lock_in_case_json();
+  body["options"]["sweep"] = {{"parameter", "c_m0"}, {"values", {0.01, 0.02}}};
+  body["options"]["variants"] = {"rigid_linear"};
+  body["options"]["verify"] = {{"enabled", true}, {"mode", "threshold"}, {"threshold", {{"motion", released_motion()}}}};
+  const json r = rollres::testing::run_json("contours", body, 200);
+  const json& pts = r.at("contours").at("rigid_linear");
+  ASSERT_EQ(pts.size(), 2u);
+  for (const json& p : pts) {
+    ASSERT_TRUE(p.at("dcg_allow_m").is_number()) << p.dump();
+    const double steady = p.at("dcg_allow_m");
+    const json& t = p.at("threshold");
+    ASSERT_EQ(t.at("status"), "found") << t.dump();
+    const double hi = t.at("threshold_m"), lo = t.at("below_m");
+    EXPECT_LE(hi - lo, 0.02 * hi);
+    EXPECT_LE(lo, steady) << p.dump();
+    EXPECT_GE(hi, steady) << p.dump();
+    EXPECT_FALSE(p.contains("verification"));
+  }
+  // The larger trim needs the smaller offset (docs/physics.md §4: K1 grows with the trim).
+  EXPECT_GT(pts[0].at("dcg_allow_m").get<double>(), pts[1].at("dcg_allow_m").get<double>());
+  const Reply svg = run("contours", body.dump(), Format::svg);
+  ASSERT_EQ(svg.status, 200);
+  EXPECT_NE(svg.body.find("rigid_linear dynamic threshold"), std::string::npos);
+  // verify.threshold without mode threshold, and an unknown mode, are 422s.
+  body["options"]["verify"].erase("mode");
+  EXPECT_TRUE(has_pointer(rollres::testing::run_json("contours", body, 422), "/options/verify/threshold"));
+  body["options"]["verify"]["mode"] = "guess";
+  EXPECT_TRUE(has_pointer(rollres::testing::run_json("contours", body, 422), "/options/verify/mode"));
+}
+
 }  // namespace
 }  // namespace rollres::api

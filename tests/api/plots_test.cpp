@@ -204,6 +204,34 @@ TEST(CgTolerancePlots, FamilyInMillimetresWithTheToleranceAndCrossingMarked) {
   EXPECT_DOUBLE_EQ(f["markers"][1]["x"].get<double>(), 55.0);
 }
 
+// Lock-in threshold: the threshold and the largest passing offset in mm against the
+// orientation, a gap where none locks in, the steady tolerance as the reference line and the
+// steady worst orientation marked.
+TEST(LockInThresholdPlots, ThresholdAgainstOrientationWithTheSteadyToleranceLine) {
+  json orientations = json::array();
+  for (int j = 0; j < 6; ++j) {
+    const bool found = j != 3;
+    orientations.push_back({{"orientation_deg", 60.0 * j},
+                            {"threshold_m", found ? json(0.004 + 0.001 * j) : json()},
+                            {"below_m", found ? json(0.0039 + 0.001 * j) : json(0.1)}});
+  }
+  const json r = {{"status", "completed"},
+                  {"message", "the lowest dynamic threshold is 4 mm"},
+                  {"steady", {{"status", "ok"}, {"tolerance_m", 0.0012}, {"cg_orientation_relative_deg", 10.0}}},
+                  {"orientations", orientations}};
+  const json s = svg_summary(lock_in_threshold_svg(r));
+  ASSERT_EQ(s["plots"].size(), 1u);
+  const json& p = s["plots"][0];
+  expect_axes_with_units(p);
+  EXPECT_EQ(p["y"]["label"], "c.g. offset (mm)");
+  ASSERT_EQ(p["series"].size(), 2u);
+  EXPECT_EQ(points_of(p["series"][0]), 5u);  // the orientation without a threshold is a gap
+  ASSERT_EQ(p["reflines"].size(), 1u);
+  EXPECT_DOUBLE_EQ(p["reflines"][0]["y"].get<double>(), 1.2);  // 0.0012 m in mm
+  ASSERT_EQ(p["markers"].size(), 1u);
+  EXPECT_DOUBLE_EQ(p["markers"][0]["x"].get<double>(), 10.0);
+}
+
 // FLEXCOR: the three lowest pitch mode shapes (a fourth is not drawn), the deflection in mm
 // with both planes, and the tolerance per pass; a result with nothing to draw is a 406.
 TEST(FlexPlots, ModeShapesDeflectionAndPasses) {

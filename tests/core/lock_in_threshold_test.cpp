@@ -76,8 +76,11 @@ TEST(LockInThreshold, AtConstantConditionsItBracketsTheSteadyRequirement) {
 TEST(LockInThreshold, FromAboveItStepsDownToTheSameRequirement) {
   const rc::Case cs = lock_in_case();
   const rc::RequiredOffset req = steady_requirement(cs);
-  const rc::ThresholdOptions o = released(400.0, 1.5 * req.dcg_m);
+  rc::ThresholdOptions o = released(400.0, 1.5 * req.dcg_m);
+  std::size_t counted = 0;
+  o.after_run = [&] { ++counted; };
   const rc::ThresholdResult t = rc::lock_in_threshold(cs, rc::AeroModel::linear, req.cg_angle_rad, o);
+  EXPECT_EQ(counted, t.runs.size());
   ASSERT_EQ(t.status, rc::ThresholdStatus::found) << t.message;
   EXPECT_LE(t.threshold_m - t.below_m, o.relative_tolerance * t.threshold_m);
   EXPECT_LE(t.below_m, req.dcg_m);

@@ -27,13 +27,14 @@ ANALYSES: Dict[str, str] = {
     "resonance": "resonance",
     "cg_tolerance": "cg-tolerance",
     "contours": "contours",
+    "lock_in_threshold": "lock-in-threshold",
     "flex": "flex",
     "fins_stiffness": "fins/stiffness",
     "trajectory": "trajectory",
     "aero_estimate": "aero/estimate",
     "checks": "checks",
 }
-_ALWAYS_JOB = {"contours"}
+_ALWAYS_JOB = {"contours", "lock-in-threshold"}
 _FORMATS = {"json": "application/json", "csv": "text/csv", "svg": "image/svg+xml"}
 _FINISHED = {"succeeded", "failed", "cancelled"}
 
@@ -249,6 +250,12 @@ class Client:
         """Tolerance contours over C_m0 or thrust misalignment (``POST /v1/contours``,
         always a job: this submits it, waits with ``progress``, and returns the result)."""
         return self.analyze("contours", case, **kw)
+
+    def lock_in_threshold(self, case: Case, **kw: Any) -> Any:
+        """The dynamic lock-in threshold per c.g.-offset orientation, beside the steady
+        tolerance (``POST /v1/lock-in-threshold``, always a job: this submits it, waits with
+        ``progress``, and returns the result)."""
+        return self.analyze("lock-in-threshold", case, **kw)
 
     def flex(self, case: Case, **kw: Any) -> Any:
         """FLEXCOR: beam modes, the steady aeroelastic corrections and the RPM-FLEXCOR
