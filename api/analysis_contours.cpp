@@ -245,9 +245,10 @@ json threshold_point(const ContourRequest& r, const core::Case& base, core::Aero
   core::ThresholdOptions o = r.verify.search.search;
   o.motion.seed_p_res = r.cg.seed_p_res;
   o.motion.cancel = ctx.cancel;
+  o.after_run = [&ctx] { ctx.add_motion_runs(1); };
   o.start_offset_m = r.verify.search.start_offset_m.value_or(t.tolerance_m);
   const core::ThresholdResult th = core::lock_in_threshold(member_case(r, base, t), m, t.tolerance_cg_angle_rad, o);
-  if (ctx.integrator_steps) *ctx.integrator_steps += th.steps;
+  ctx.add_integrator_steps(th.steps);
   const bool has = th.status == core::ThresholdStatus::found || th.status == core::ThresholdStatus::locked_at_minimum;
   return {{"status", core::to_string(th.status)},
           {"message", th.message},

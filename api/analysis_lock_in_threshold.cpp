@@ -83,10 +83,14 @@ json steady_json(const Steady& s) {
 json orientation_json(const ThresholdRequest& req, const Steady& steady, std::size_t index, const RunContext& ctx) {
   core::ThresholdOptions o = req.search;
   o.motion.cancel = ctx.cancel;
+  o.after_run = [&ctx] {  // /metrics and the job's progress, in runs
+    ctx.add_motion_runs(1);
+    ctx.add_work(1);
+  };
   o.start_offset_m = req.start_offset_m.value_or(steady.has_tolerance ? steady.result.tolerance_m : o.max_offset_m / 64);
   const double relative = req.orientations_rad.at(index);
   const core::ThresholdResult t = core::lock_in_threshold(req.c, req.model, steady.trim_direction_rad + relative, o);
-  if (ctx.integrator_steps) ctx.integrator_steps->fetch_add(t.steps);
+  ctx.add_integrator_steps(t.steps);
   const bool has_threshold = t.status == core::ThresholdStatus::found || t.status == core::ThresholdStatus::locked_at_minimum;
   json runs = json::array();
   for (const auto& r : t.runs) runs.push_back(run_json(r));
@@ -172,7 +176,7 @@ class LockInThresholdAnalysis final : public Analysis {
     return {"lock-in-threshold", "/v1/lock-in-threshold",
             "the dynamic lock-in threshold: the smallest c.g. offset at which the motion locks in, per orientation, "
             "beside the steady tolerance",
-            true};
+            true, "runs"};
   }
 
   json normalize(const json& request) const override {

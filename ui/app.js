@@ -158,7 +158,9 @@ async function poll(loc) {
     const pr = job.progress || {};
     if (pr.total) { $("progress").max = pr.total; $("progress").value = pr.done || 0; }
     ui.progress = pr;
-    const frac = pr.total ? " " + (pr.done || 0) + "/" + pr.total : "";
+    const w = pr.work;  // work units besides shards (runs, samples): total null when not known in advance
+    const frac = (pr.total ? " " + (pr.done || 0) + "/" + pr.total : "") +
+      (w && w.unit ? ", " + (w.done || 0) + (w.total ? "/" + w.total : "") + " " + w.unit : "");
     setState("running", "job " + (state || "?") + frac);
     if (state === "succeeded" || state === "cancelled") {
       $("cancel").disabled = true;

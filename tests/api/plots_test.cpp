@@ -225,7 +225,8 @@ TEST(LockInThresholdPlots, ThresholdAgainstOrientationWithTheSteadyToleranceLine
   expect_axes_with_units(p);
   EXPECT_EQ(p["y"]["label"], "c.g. offset (mm)");
   ASSERT_EQ(p["series"].size(), 2u);
-  EXPECT_EQ(points_of(p["series"][0]), 5u);  // the orientation without a threshold is a gap
+  EXPECT_EQ(p["series"][0]["circles"].size(), 5u);
+  EXPECT_EQ(p["series"][0]["polylines"].size(), 2u);  // the orientation without a threshold is a gap
   ASSERT_EQ(p["reflines"].size(), 1u);
   EXPECT_DOUBLE_EQ(p["reflines"][0]["y"].get<double>(), 1.2);  // 0.0012 m in mm
   ASSERT_EQ(p["markers"].size(), 1u);
