@@ -156,6 +156,7 @@ json worst_of(const std::vector<json>& orientations) {
 std::string summary_message(const json& worst, const json& steady, std::size_t done, std::size_t total) {
   char buf[320];
   const std::string of = std::to_string(done) + " of " + std::to_string(total) + " orientations";
+  if (done == 0) return "no orientation was computed (" + of + ")";
   if (worst.is_null()) return "no orientation locks in up to max_offset_m (" + of + ")";
   const double thr = worst.at("threshold_m");
   if (worst.at("ratio_to_steady").is_number()) {
