@@ -408,6 +408,25 @@ TEST(UiPage, AJobShowsItsProgress) {
   EXPECT_NE(s["status"].get<std::string>().find("/10"), std::string::npos) << s["status"];
 }
 
+// The dynamic lock-in threshold (always a job): its progress counts runs besides
+// orientations (progress.work), and its chart is the threshold against the orientation.
+TEST(UiPage, TheLockInThresholdRunsAsAJobCountingRunsAndDrawsItsChart) {
+  Server server;
+  json c = json::parse(std::ifstream(std::string(ROLLRES_SOURCE_DIR) + "/examples/aerobee150.json"));
+  c["options"] = {{"aero_model", "linear"}, {"orientations", 4}};
+  const std::string done = "document.body.dataset.state === \"done\" && rollresUi.progress && rollresUi.progress.work && "
+                           "rollresUi.progress.work.unit === \"runs\" && rollresUi.progress.work.done >= 4";
+  const json s = browse(server, "#example=aerobee150", "lock_in_threshold",
+                        step(kReady, run_request_js("lock-in-threshold", c.dump())) + final_state(done));
+  ASSERT_FALSE(s.is_null());
+  ASSERT_EQ(s["state"], "done") << "status line: " << s["status"] << "\nsummary: " << s["summary"];
+  EXPECT_TRUE(s["job_url"].is_string());
+  ASSERT_FALSE(s["charts"].empty()) << s["charts"].dump();
+  EXPECT_NE(s["charts"][0]["title"].get<std::string>().find("lock-in threshold"), std::string::npos) << s["charts"].dump();
+  EXPECT_EQ(s["charts"][0]["series"], 3) << "threshold, largest passing offset, steady tolerance";
+  ASSERT_FALSE(s["plots"].empty()) << "the SVG figure";
+}
+
 TEST(UiPage, ACancelledJobSaysSoAndStopsItsProgressBar) {
   Server server;
   const std::string running = "document.body.dataset.state === \"running\" && rollresUi.jobUrl && "
