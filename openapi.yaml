@@ -574,6 +574,48 @@ paths:
         '422': {$ref: '#/components/responses/Problem'}
         '429': {$ref: '#/components/responses/Problem'}
   # ---- import: designs from other tools ---------------------------------------------------
+  /v1/monte-carlo:
+    post:
+      tags: [analyses]
+      summary: Monte Carlo lock-in probability over dispersed build tolerances (always a job)
+      description: |
+        Runs the full motion (/v1/motion) of each of `options.samples` (at most 1,000,000)
+        samples of the case with `options.dispersions` applied, and reports the lock-in
+        probability with its Wilson and Clopper-Pearson intervals at `options.confidence`, the
+        probability that peak alpha_T reaches `options.exceedance_alpha_t_deg`, the quantiles of
+        peak alpha_T, the convergence of the estimate against the sample count, and the drivers
+        (Spearman rank correlations of each dispersed input with lock-in and with peak
+        alpha_T, sorted). Sample i is a pure function of (seed, i): `sampling: random` hashes
+        (seed, i, dimension) (SplitMix64's finalizer), `sobol` takes point i of the Sobol
+        sequence with a seed-derived digital shift (not Owen scrambling), so a resumed or
+        redistributed job gives the same bytes. One shard per `options.shard_size` samples
+        (default 250); job progress counts samples. The probability leaves out samples without
+        a verdict (integrator_failed, invalid_sample: a sampled case that breaks a rule of the
+        case model); `upper_counting_failures` is Wilson's upper bound with them counted as
+        lock-ins, the bound `rollres check`'s `max_lock_in_probability` gates on. A
+        distribution's parameters carry the unit (mean_m, sigma_deg), so a US case writes
+        mean_in. With `Accept: text/csv` the job's result is
+        one row per sample (outcome, peak alpha_T, time near resonance, min p/p_res, inputs);
+        with `Accept: image/svg+xml` the convergence, the peak alpha_T histogram, the drivers
+        and the samples over the two strongest drivers.
+      operationId: monteCarlo
+      parameters:
+        - $ref: '#/components/parameters/IdempotencyKey'
+        - $ref: '#/components/parameters/AcceptUnits'
+      requestBody:
+        required: true
+        content:
+          application/json:
+            schema:
+              anyOf: [{$ref: '#/components/schemas/MonteCarloRequest'}, {$ref: '#/components/schemas/MonteCarloRequestUs'}]
+            examples:
+              aerobee150_monteCarlo: {$ref: '#/components/examples/aerobee150_monteCarlo'}
+      responses:
+        '202': {$ref: '#/components/responses/Accepted'}
+        '400': {$ref: '#/components/responses/Problem'}
+        '413': {$ref: '#/components/responses/Problem'}
+        '422': {$ref: '#/components/responses/Problem'}
+        '429': {$ref: '#/components/responses/Problem'}
   /v1/import/openrocket:
     post:
       tags: [import]
@@ -1176,7 +1218,7 @@ components:
             structure: "12 joints (seed, flight 4.81, docs/physics.md §10). Synthesized: joint stations 30, 60, 90, 115, 140, 165, 190, 215, 240, 262, 280, 295 in; one point mass block per bay holding the bay's share of the component masses at 40 s (sustainer 72% burnt; fins lumped over 264-303 in); airframe EI = E pi R^3 t with E = 70 GPa and a 0.05 in wall, GJ = EI/1.3; joint stiffness EI / 1 m; slop 0.005 deg"
         asymmetries:
           cg_offset_m: 0.01
-          cg_offset_angle_deg: 108.0
+          cg_offset_angle_deg: 108
           c_m0: 0.0005
           c_m0_angle_deg: 0
           thrust_misalignment_deg: 0.3
@@ -2176,7 +2218,7 @@ components:
             structure: "12 joints (seed, flight 4.81, docs/physics.md §10). Synthesized: joint stations 30, 60, 90, 115, 140, 165, 190, 215, 240, 262, 280, 295 in; one point mass block per bay holding the bay's share of the component masses at 40 s (sustainer 72% burnt; fins lumped over 264-303 in); airframe EI = E pi R^3 t with E = 70 GPa and a 0.05 in wall, GJ = EI/1.3; joint stiffness EI / 1 m; slop 0.005 deg"
         asymmetries:
           cg_offset_m: 0.01
-          cg_offset_angle_deg: 108.0
+          cg_offset_angle_deg: 108
           c_m0: 0.0005
           c_m0_angle_deg: 0
           thrust_misalignment_deg: 0.3
@@ -2507,7 +2549,7 @@ components:
             torque_box: { root_width_m: 0.3, tip_width_m: 0.3, root_depth_m: 0.012, tip_depth_m: 0.012, gj_root_n_m2: 4000, ei_root_n_m2: 12000 }
         asymmetries:
           cg_offset_m: 0.01
-          cg_offset_angle_deg: 108.0
+          cg_offset_angle_deg: 108
           c_m0: 0.0005
           c_m0_angle_deg: 0
           thrust_misalignment_deg: 0.3
@@ -2824,7 +2866,7 @@ components:
             structure: "12 joints (seed, flight 4.81, docs/physics.md §10). Synthesized: joint stations 30, 60, 90, 115, 140, 165, 190, 215, 240, 262, 280, 295 in; one point mass block per bay holding the bay's share of the component masses at 40 s (sustainer 72% burnt; fins lumped over 264-303 in); airframe EI = E pi R^3 t with E = 70 GPa and a 0.05 in wall, GJ = EI/1.3; joint stiffness EI / 1 m; slop 0.005 deg"
         asymmetries:
           cg_offset_m: 0.01
-          cg_offset_angle_deg: 108.0
+          cg_offset_angle_deg: 108
           c_m0: 0.0005
           c_m0_angle_deg: 0
           thrust_misalignment_deg: 0.3
@@ -2870,6 +2912,335 @@ components:
           - { kind: max_alpha_t, max_alpha_t_deg: 5 }
           - { kind: no_lock_in }
           - { kind: cg_tolerance_margin, expected_cg_offset_m: 0.0005, min_margin_factor: 2 }
+    aerobee150_monteCarlo:
+      summary: "examples/aerobee150.json with 1000 samples, linear aero: the c.g. offset per axis, the thrust misalignment and the mass dispersed"
+      value:
+        vehicle:
+          name: Aerobee 150 (flight 4.81 class)
+          reference_diameter_m: 0.381
+          fins: { count: 4, cant_deg: 0.15, fin1_roll_deg: 0 }
+          aero:
+            mach: [ 0, 0.3, 0.599, 0.609, 0.8, 0.9, 1.1, 1.2, 1.5, 2, 3, 4, 5, 6 ]
+            c_n_alpha_per_rad: [ 30.4569, 31.2219, 32.2505, 18.4972, 18.9076, 19.6443, 21.1176, 21.8542, 24.0642, 22.2308, 18.5638, 14.8969, 13.751, 12.6051 ]
+            x_cp_m: [ 6.80861, 6.78166, 6.78015, 4.98034, 4.99046, 4.99696, 5.25089, 5.35827, 5.62433, 5.77142, 5.44525, 5.12091, 4.83087, 4.57355 ]
+            c_a: [ 0.45, 0.45, 0.4566, 0.457267, 0.47, 0.55, 0.75, 0.74, 0.62, 0.5, 0.38, 0.32, 0.28, 0.26 ]
+            c_mq: [ -2685.24, -2706.31, -2773.81, -425.639, -427.346, -428.45, -478.592, -504.104, -582.42, -637.186, -531.231, -459.87, -412.426, -378.932 ]
+            c_lp: [ -56.1521, -56.61, -58.0763, -7.69639, -7.75162, -7.78734, -9.29475, -10.0485, -12.3096, -13.4934, -9.9644, -7.80639, -6.40884, -5.43458 ]
+            c_l_delta_per_rad: [ 4.60826, 4.61891, 4.6513, 4.65277, 4.68616, 4.70776, 5.61905, 6.07469, 7.44162, 8.15727, 6.02387, 4.71927, 3.8744, 3.28542 ]
+            c_npa: [ 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0 ]
+          geometry:
+            reference_diameter_m: 0.381
+            nose: { shape: ogive, length_m: 1.143 }
+            fins:
+              - { count: 4, root_chord_m: 0.9906, tip_chord_m: 0.6858, span_m: 0.233451, sweep_m: 0.3048, root_le_x_m: 6.7056 }
+          structure:
+            blocks:
+              - { mass_kg: 34.0194, x_m: 0.381, length_m: 0, pitch_inertia_kg_m2: 1.95474, roll_inertia_kg_m2: 0.617287 }
+              - { mass_kg: 34.0194, x_m: 1.143, length_m: 0, pitch_inertia_kg_m2: 1.95474, roll_inertia_kg_m2: 0.617287 }
+              - { mass_kg: 26.2619, x_m: 1.92664, length_m: 0, pitch_inertia_kg_m2: 1.509, roll_inertia_kg_m2: 0.476526 }
+              - { mass_kg: 23.2167, x_m: 2.6035, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 3.2385, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 3.8735, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 4.5085, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 23.2167, x_m: 5.1435, length_m: 0, pitch_inertia_kg_m2: 0.990766, roll_inertia_kg_m2: 0.421271 }
+              - { mass_kg: 16.8242, x_m: 5.69647, length_m: 0, pitch_inertia_kg_m2: 0.717965, roll_inertia_kg_m2: 0.305277 }
+              - { mass_kg: 2.85115, x_m: 6.3754, length_m: 0, pitch_inertia_kg_m2: 0.100058, roll_inertia_kg_m2: 0.0517345 }
+              - { mass_kg: 33.3359, x_m: 6.95747, length_m: 0, pitch_inertia_kg_m2: 0.883132, roll_inertia_kg_m2: 0.604885 }
+              - { mass_kg: 43.4243, x_m: 7.3025, length_m: 0, pitch_inertia_kg_m2: 0.919263, roll_inertia_kg_m2: 0.78794 }
+              - { mass_kg: 23.1596, x_m: 7.5946, length_m: 0, pitch_inertia_kg_m2: 0.289806, roll_inertia_kg_m2: 0.420235 }
+            segments:
+              - { x_start_m: 0, x_end_m: 0.762, ei_y_n_m2: 1930800, ei_z_n_m2: 1930800, gj_n_m2: 1485230 }
+              - { x_start_m: 0.762, x_end_m: 1.524, ei_y_n_m2: 1930800, ei_z_n_m2: 1930800, gj_n_m2: 1485230 }
+              - { x_start_m: 1.524, x_end_m: 2.286, ei_y_n_m2: 1930800, ei_z_n_m2: 1930800, gj_n_m2: 1485230 }
+              - { x_start_m: 2.286, x_end_m: 2.921, ei_y_n_m2: 1930800, ei_z_n_m2: 1930800, gj_n_m2: 1485230 }
+              - { x_start_m: 2.921, x_end_m: 3.556, ei_y_n_m2: 1930800, ei_z_n_m2: 1930800, gj_n_m2: 1485230 }
+              - { x_start_m: 3.556, x_end_m: 4.191, ei_y_n_m2: 1930800, ei_z_n_m2: 1930800, gj_n_m2: 1485230 }
+              - { x_start_m: 4.191, x_end_m: 4.826, ei_y_n_m2: 1930800, ei_z_n_m2: 1930800, gj_n_m2: 1485230 }
+              - { x_start_m: 4.826, x_end_m: 5.461, ei_y_n_m2: 1930800, ei_z_n_m2: 1930800, gj_n_m2: 1485230 }
+              - { x_start_m: 5.461, x_end_m: 6.096, ei_y_n_m2: 1930800, ei_z_n_m2: 1930800, gj_n_m2: 1485230 }
+              - { x_start_m: 6.096, x_end_m: 6.6548, ei_y_n_m2: 1930800, ei_z_n_m2: 1930800, gj_n_m2: 1485230 }
+              - { x_start_m: 6.6548, x_end_m: 7.112, ei_y_n_m2: 1930800, ei_z_n_m2: 1930800, gj_n_m2: 1485230 }
+              - { x_start_m: 7.112, x_end_m: 7.493, ei_y_n_m2: 1930800, ei_z_n_m2: 1930800, gj_n_m2: 1485230 }
+              - { x_start_m: 7.493, x_end_m: 7.6962, ei_y_n_m2: 1930800, ei_z_n_m2: 1930800, gj_n_m2: 1485230 }
+            joints:
+              - { name: J1, x_m: 0.762, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
+              - { name: J2, x_m: 1.524, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
+              - { name: J3, x_m: 2.286, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
+              - { name: J4, x_m: 2.921, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
+              - { name: J5, x_m: 3.556, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
+              - { name: J6, x_m: 4.191, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
+              - { name: J7, x_m: 4.826, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
+              - { name: J8, x_m: 5.461, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
+              - { name: J9, x_m: 6.096, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
+              - { name: J10, x_m: 6.6548, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
+              - { name: J11, x_m: 7.112, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
+              - { name: J12, x_m: 7.493, k_y_n_m_rad: 1930800, k_z_n_m_rad: 1930800, slop_deg: 0.005 }
+          nonlinear:
+            c_li:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ 0, 0 ]
+                - [ 0.000117187, 0.000117187 ]
+                - [ 0.00021875, 0.00021875 ]
+                - [ 0.000304687, 0.000304687 ]
+                - [ 0.000375, 0.000375 ]
+                - [ 0.000429688, 0.000429688 ]
+                - [ 0.00046875, 0.00046875 ]
+                - [ 0.000492188, 0.000492188 ]
+                - [ 0.0005, 0.0005 ]
+                - [ 0.000492188, 0.000492188 ]
+                - [ 0.00046875, 0.00046875 ]
+                - [ 0.000429687, 0.000429687 ]
+                - [ 0.000375, 0.000375 ]
+                - [ 0.000304688, 0.000304688 ]
+                - [ 0.00021875, 0.00021875 ]
+                - [ 0.000117188, 0.000117188 ]
+                - [ 0, 0 ]
+                - [ -0.000132813, -0.000132813 ]
+                - [ -0.00028125, -0.00028125 ]
+                - [ -0.000445312, -0.000445312 ]
+                - [ -0.000625, -0.000625 ]
+                - [ -0.000820313, -0.000820313 ]
+                - [ -0.00103125, -0.00103125 ]
+                - [ -0.00125781, -0.00125781 ]
+                - [ -0.0015, -0.0015 ]
+                - [ -0.00175781, -0.00175781 ]
+                - [ -0.00203125, -0.00203125 ]
+                - [ -0.00232031, -0.00232031 ]
+                - [ -0.002625, -0.002625 ]
+                - [ -0.00294531, -0.00294531 ]
+                - [ -0.00328125, -0.00328125 ]
+                - [ -0.00363281, -0.00363281 ]
+                - [ -0.004, -0.004 ]
+                - [ -0.00438281, -0.00438281 ]
+                - [ -0.00478125, -0.00478125 ]
+                - [ -0.00519531, -0.00519531 ]
+                - [ -0.005625, -0.005625 ]
+                - [ -0.00607031, -0.00607031 ]
+                - [ -0.00653125, -0.00653125 ]
+                - [ -0.00700781, -0.00700781 ]
+                - [ -0.0075, -0.0075 ]
+                - [ -0.00800781, -0.00800781 ]
+                - [ -0.00853125, -0.00853125 ]
+                - [ -0.00907031, -0.00907031 ]
+                - [ -0.009625, -0.009625 ]
+                - [ -0.0101953, -0.0101953 ]
+                - [ -0.0107812, -0.0107812 ]
+                - [ -0.0113828, -0.0113828 ]
+                - [ -0.012, -0.012 ]
+                - [ -0.0126328, -0.0126328 ]
+                - [ -0.0132813, -0.0132813 ]
+                - [ -0.0139453, -0.0139453 ]
+                - [ -0.014625, -0.014625 ]
+                - [ -0.0153203, -0.0153203 ]
+                - [ -0.0160313, -0.0160313 ]
+                - [ -0.0167578, -0.0167578 ]
+                - [ -0.0175, -0.0175 ]
+                - [ -0.0182578, -0.0182578 ]
+                - [ -0.0190313, -0.0190313 ]
+                - [ -0.0198203, -0.0198203 ]
+                - [ -0.020625, -0.020625 ]
+            c_yi:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ 0, 0 ]
+                - [ 0.00000380772, 0.00000380772 ]
+                - [ 0.0000152309, 0.0000152309 ]
+                - [ 0.0000342695, 0.0000342695 ]
+                - [ 0.0000609235, 0.0000609235 ]
+                - [ 0.0000951929, 0.0000951929 ]
+                - [ 0.000137078, 0.000137078 ]
+                - [ 0.000186578, 0.000186578 ]
+                - [ 0.000243694, 0.000243694 ]
+                - [ 0.000308425, 0.000308425 ]
+                - [ 0.000380772, 0.000380772 ]
+                - [ 0.000460734, 0.000460734 ]
+                - [ 0.000548311, 0.000548311 ]
+                - [ 0.000643504, 0.000643504 ]
+                - [ 0.000746313, 0.000746313 ]
+                - [ 0.000856736, 0.000856736 ]
+                - [ 0.000974776, 0.000974776 ]
+                - [ 0.00110043, 0.00110043 ]
+                - [ 0.0012337, 0.0012337 ]
+                - [ 0.00137459, 0.00137459 ]
+                - [ 0.00152309, 0.00152309 ]
+                - [ 0.0016792, 0.0016792 ]
+                - [ 0.00184294, 0.00184294 ]
+                - [ 0.00201428, 0.00201428 ]
+                - [ 0.00219325, 0.00219325 ]
+                - [ 0.00237982, 0.00237982 ]
+                - [ 0.00257402, 0.00257402 ]
+                - [ 0.00277583, 0.00277583 ]
+                - [ 0.00298525, 0.00298525 ]
+                - [ 0.00320229, 0.00320229 ]
+                - [ 0.00342695, 0.00342695 ]
+                - [ 0.00365922, 0.00365922 ]
+                - [ 0.0038991, 0.0038991 ]
+                - [ 0.0041466, 0.0041466 ]
+                - [ 0.00440172, 0.00440172 ]
+                - [ 0.00466445, 0.00466445 ]
+                - [ 0.0049348, 0.0049348 ]
+                - [ 0.00521277, 0.00521277 ]
+                - [ 0.00549834, 0.00549834 ]
+                - [ 0.00579154, 0.00579154 ]
+                - [ 0.00609235, 0.00609235 ]
+                - [ 0.00640077, 0.00640077 ]
+                - [ 0.00671681, 0.00671681 ]
+                - [ 0.00704047, 0.00704047 ]
+                - [ 0.00737174, 0.00737174 ]
+                - [ 0.00771063, 0.00771063 ]
+                - [ 0.00805713, 0.00805713 ]
+                - [ 0.00841125, 0.00841125 ]
+                - [ 0.00877298, 0.00877298 ]
+                - [ 0.00914233, 0.00914233 ]
+                - [ 0.00951929, 0.00951929 ]
+                - [ 0.00990387, 0.00990387 ]
+                - [ 0.0102961, 0.0102961 ]
+                - [ 0.0106959, 0.0106959 ]
+                - [ 0.0111033, 0.0111033 ]
+                - [ 0.0115183, 0.0115183 ]
+                - [ 0.011941, 0.011941 ]
+                - [ 0.0123713, 0.0123713 ]
+                - [ 0.0128092, 0.0128092 ]
+                - [ 0.0132547, 0.0132547 ]
+                - [ 0.0137078, 0.0137078 ]
+            c_nyi:
+              angle_deg: [ 0, 0.5, 1, 1.5, 2, 2.5, 3, 3.5, 4, 4.5, 5, 5.5, 6, 6.5, 7, 7.5, 8, 8.5, 9, 9.5, 10, 10.5, 11, 11.5, 12, 12.5, 13, 13.5, 14, 14.5, 15, 15.5, 16, 16.5, 17, 17.5, 18, 18.5, 19, 19.5, 20, 20.5, 21, 21.5, 22, 22.5, 23, 23.5, 24, 24.5, 25, 25.5, 26, 26.5, 27, 27.5, 28, 28.5, 29, 29.5, 30 ]
+              mach: [ 0, 6 ]
+              values:
+                - [ -0, -0 ]
+                - [ -0.00000761544, -0.00000761544 ]
+                - [ -0.0000304617, -0.0000304617 ]
+                - [ -0.0000685389, -0.0000685389 ]
+                - [ -0.000121847, -0.000121847 ]
+                - [ -0.000190386, -0.000190386 ]
+                - [ -0.000274156, -0.000274156 ]
+                - [ -0.000373156, -0.000373156 ]
+                - [ -0.000487388, -0.000487388 ]
+                - [ -0.00061685, -0.00061685 ]
+                - [ -0.000761544, -0.000761544 ]
+                - [ -0.000921468, -0.000921468 ]
+                - [ -0.00109662, -0.00109662 ]
+                - [ -0.00128701, -0.00128701 ]
+                - [ -0.00149263, -0.00149263 ]
+                - [ -0.00171347, -0.00171347 ]
+                - [ -0.00194955, -0.00194955 ]
+                - [ -0.00220086, -0.00220086 ]
+                - [ -0.0024674, -0.0024674 ]
+                - [ -0.00274917, -0.00274917 ]
+                - [ -0.00304617, -0.00304617 ]
+                - [ -0.00335841, -0.00335841 ]
+                - [ -0.00368587, -0.00368587 ]
+                - [ -0.00402857, -0.00402857 ]
+                - [ -0.00438649, -0.00438649 ]
+                - [ -0.00475965, -0.00475965 ]
+                - [ -0.00514803, -0.00514803 ]
+                - [ -0.00555165, -0.00555165 ]
+                - [ -0.0059705, -0.0059705 ]
+                - [ -0.00640458, -0.00640458 ]
+                - [ -0.00685389, -0.00685389 ]
+                - [ -0.00731843, -0.00731843 ]
+                - [ -0.00779821, -0.00779821 ]
+                - [ -0.00829321, -0.00829321 ]
+                - [ -0.00880344, -0.00880344 ]
+                - [ -0.00932891, -0.00932891 ]
+                - [ -0.0098696, -0.0098696 ]
+                - [ -0.0104255, -0.0104255 ]
+                - [ -0.0109967, -0.0109967 ]
+                - [ -0.0115831, -0.0115831 ]
+                - [ -0.0121847, -0.0121847 ]
+                - [ -0.0128015, -0.0128015 ]
+                - [ -0.0134336, -0.0134336 ]
+                - [ -0.0140809, -0.0140809 ]
+                - [ -0.0147435, -0.0147435 ]
+                - [ -0.0154213, -0.0154213 ]
+                - [ -0.0161143, -0.0161143 ]
+                - [ -0.0168225, -0.0168225 ]
+                - [ -0.017546, -0.017546 ]
+                - [ -0.0182847, -0.0182847 ]
+                - [ -0.0190386, -0.0190386 ]
+                - [ -0.0198077, -0.0198077 ]
+                - [ -0.0205921, -0.0205921 ]
+                - [ -0.0213918, -0.0213918 ]
+                - [ -0.0222066, -0.0222066 ]
+                - [ -0.0230367, -0.0230367 ]
+                - [ -0.023882, -0.023882 ]
+                - [ -0.0247425, -0.0247425 ]
+                - [ -0.0256183, -0.0256183 ]
+                - [ -0.0265093, -0.0265093 ]
+                - [ -0.0274156, -0.0274156 ]
+          source:
+            reference_diameter_m: "15 in: docs/physics.md §10 (Aerobee 150/150A, secondary sources, representative)"
+            length: about 303 in (docs/physics.md §10); the sustainer and payload, the booster adds a synthesized 80 in aft
+            fins: "four fins (150A, docs/physics.md §10); cant 0.15 deg: seed, flight 4.81 (docs/physics.md §10); fin 1 on +y (convention)"
+            geometry: "fin root 39 in and tip 27 in: docs/physics.md §10 (150A). Calibrated to seed section 2.4: resonance near 58,000 ft, the fin span 9.19 in (the 150A's is about 16 in; flight 4.81 flew an Aerobee 150), solved by scripts/make_examples.py so that |p_ss|/p_res reaches 1 at 58,000 ft (57999 ft at 38.15 s). Synthesized: leading-edge sweep 12 in (unswept trailing edge), root leading edge at 264 in (trailing edge at the tail, 303 in), tangent-ogive nose of 45 in (3 calibres)"
+            aero.c_n_alpha_per_rad: "measured C_Na (docs/physics.md §10): 0.30-0.33 /deg subsonic (0.30 assigned to M 0 and 0.33 to M 0.8: synthesized assignment), 0.42 at M 1.5, 0.26 at M 4, 0.22 at M 6; linear in Mach between, converted to per rad. Up to M 0.599 (the boost, flown with the booster attached) the booster fins' Barrowman C_Na is added"
+            aero.x_cp_m: "synthesized: Barrowman estimate of `geometry` (rollres aero/estimate). Up to the separation Mach, the boost configuration: the sustainer's measured C_Na at its Barrowman x_cp and the booster's four uncanted fins (synthesized: root 36 in, tip 18 in, span 18 in, sweep 18 in, root leading edge at 347 in) at theirs"
+            aero.c_l_delta_per_rad, aero.c_lp: "synthesized: strip theory on `geometry` (rollres aero/estimate, core/barrowman.hpp); C_lp of the boost rows includes the booster fins (uncanted, so C_ld does not)"
+            aero.c_mq: "synthesized: quasi-steady Barrowman component sum (rollres aero/estimate) about the c.g. at 40 s, x_cg = 4.220 m (boost rows: with the booster fins)"
+            aero.c_a: "synthesized: representative slender finned rocket values, not measured for this vehicle"
+            aero.c_npa: not estimated (0)
+            nonlinear: "synthesized induced roll in the seed's form (docs/physics.md §2): C_lI(alpha_T) sin(4 phi_a) = 0.002 (a/a*)(1 - a/a*) sin(4 phi_a), changing sign at alpha* = 8 deg (peak 0.0005 at 4 deg: the seed scaled flight 4.81's induced roll data by 1/10), an induced side force C_YI = 0.05 a^2 sin(4 phi_a) and yaw moment C_nI = -0.1 a^2 sin(4 phi_a) (a in rad); tabulated every 0.5 deg to 30 deg; no Mach dependence; principal C_N, C_m linear (aero)"
+            mass, propulsion: filled by the service from trajectory.generate.stages
+            structure: "12 joints (seed, flight 4.81, docs/physics.md §10). Synthesized: joint stations 30, 60, 90, 115, 140, 165, 190, 215, 240, 262, 280, 295 in; one point mass block per bay holding the bay's share of the component masses at 40 s (sustainer 72% burnt; fins lumped over 264-303 in); airframe EI = E pi R^3 t with E = 70 GPa and a 0.05 in wall, GJ = EI/1.3; joint stiffness EI / 1 m; slop 0.005 deg"
+        asymmetries:
+          cg_offset_m: 0.01
+          cg_offset_angle_deg: 108
+          c_m0: 0.0005
+          c_m0_angle_deg: 0
+          thrust_misalignment_deg: 0.3
+          thrust_misalignment_angle_deg: 90
+          nozzle_offset_m: 0
+          nozzle_offset_angle_deg: 0
+          source: "synthesized (not from flight 4.81). Calibrated to seed section 2.4, for the rigid run lock-in around 40 s and breakout near 43 s: thrust misalignment 0.30 deg at 90 deg, large enough that an offset can hold resonance under thrust (K1^2 >= 4 K2 D_t, docs/physics.md §4) and that the passage from rest is captured (at 0.25 deg no offset of 4-32 mm at any orientation stays in the +-5% band longer than 1.6 s); the c.g. offset of 10 mm at 108 deg, inside the plateau where the capture lasts longest with a clean breakout (9-12 mm at 95-125 deg give the same exit within 0.3 s; from 0.325 deg, offsets above 7 mm drag the spin below p_res instead). The offset sits 18 deg from the worst orientation of the vehicle as flown (89.2-89.8 deg over the run) on purpose: there 10 mm drags the spin below p_res (then the alpha limit) and 8 mm breaks out at 41.6 s. The tolerance's own worst orientation is 161.2 deg, for another member of the trim-plane family: the rigid run from launch enters the +-5% band at 39.5 s and breaks out at 42.2 s, upward to p_ss (passes_through). C_m0 0.0005 (representative)"
+        trajectory:
+          generate:
+            launch_elevation_deg: 87
+            rail_length_m: 43
+            launch_altitude_m: 0
+            end: apogee
+            output_interval_s: 0.5
+            stages:
+              - name: boost
+                ignition_s: 0
+                thrust_n: 80068
+                burn_time_s: 2.5
+                specific_impulse_s: 200
+                loaded: { mass_kg: 244.94, pitch_inertia_kg_m2: 86.5025, roll_inertia_kg_m2: 4.44446, x_cg_m: 8.7122 }
+                burnt_out: { mass_kg: 142.882, pitch_inertia_kg_m2: 50.4598, roll_inertia_kg_m2: 2.5926, x_cg_m: 8.7122 }
+                nozzle_x_m: 9.7282
+                separation_s: 2.5
+              - name: sustainer
+                ignition_s: 2.5
+                thrust_n: 18237.7
+                burn_time_s: 52
+                specific_impulse_s: 198
+                loaded: { mass_kg: 681.296, pitch_inertia_kg_m2: 2657.24, roll_inertia_kg_m2: 14.6149, x_cg_m: 3.96941 }
+                burnt_out: { mass_kg: 194.138, pitch_inertia_kg_m2: 1801, roll_inertia_kg_m2: 5.77535, x_cg_m: 4.56062 }
+                nozzle_x_m: 7.6962
+          source:
+            boost: "about 18,000 lbf for 2.5 s (docs/physics.md §10). Synthesized: booster 540 lb loaded, 315 lb burnt out (Isp 200 s gives the 225 lb of propellant from the 45,000 lbf s impulse), 80 in long aft of the sustainer, four fins; separation at burnout"
+            sustainer: "about 4,100 lbf for about 52 s, Isp about 198 s, propellant about 1,074 lb, dry mass about 278 lb (docs/physics.md §10). Ignition at boost burnout: docs/physics.md §10 says a boost of about 2.5 s, then a sustainer"
+            payload: "synthesized: 150 lb (the vehicle class), uniform over the first 60 in"
+            inertias: "synthesized from component masses (scripts/make_examples.py): payload 150 lb solid 0-60 in; propellant 1,074 lb solid 62-232 in (the tanks behind the payload); tanks and airframe 60 lb shell 60-270 in; engine and tail 170 lb solid 270-303 in (engine, thrust structure, pressurization: the dry mass's split is synthesized, so that the c.g. moves aft as the propellant burns); fins 4 x 12 lb plates; booster solid 303-383 in; all 15 in diameter"
+            launch: "synthesized: elevation 87 deg, rail (tower) 43 m, launch at sea level (flight 4.81's range is not given in the spec)"
+            nozzle_x_m: "synthesized: at the aft end of each stage (sustainer 303 in, booster 383 in)"
+            end, output_interval_s: "choices, not data: to apogee, sampled every 0.5 s"
+        options:
+          aero_model: linear
+          p_res_form: exact
+          samples: 1000
+          seed: 1
+          sampling: random
+          dispersions:
+            cg_offset:
+              y: { distribution: normal, mean_m: 0, sigma_m: 0.004 }
+              z: { distribution: normal, mean_m: 0, sigma_m: 0.004 }
+            thrust_misalignment:
+              magnitude: { distribution: normal, mean_deg: 0, sigma_deg: 0.05, lower_deg: 0 }
+            mass_scale: { distribution: normal, mean: 1, sigma: 0.01 }
   # ---- END request examples
   parameters:
     JobId:
@@ -2913,6 +3284,7 @@ components:
               - {$ref: '#/components/schemas/TrajectoryResult'}
               - {$ref: '#/components/schemas/AeroEstimateResult'}
               - {$ref: '#/components/schemas/ChecksResult'}
+              - {$ref: '#/components/schemas/MonteCarloResult'}
               - {$ref: '#/components/schemas/Result'}
         text/csv:
           schema: {type: string}
@@ -4033,10 +4405,13 @@ components:
         `fin_divergence_margin`: the fins' smallest divergence margin over the trajectory,
         q_div/qbar - 1 as /v1/fins/stiffness reports it, is at least `min_margin` (fins that
         cannot diverge pass).
+        `max_lock_in_probability`: the Monte Carlo's (/v1/monte-carlo, its options under
+        `analyses["monte-carlo"]`) upper bound of Wilson's interval at `confidence`, with every
+        sample without a verdict counted as a lock-in, is at most `max_probability`.
       properties:
         kind:
           type: string
-          enum: [ max_alpha_t, no_lock_in, cg_tolerance_margin, fin_divergence_margin ]
+          enum: [ max_alpha_t, no_lock_in, cg_tolerance_margin, fin_divergence_margin, max_lock_in_probability ]
         name:
           type: string
           maxLength: 200
@@ -4058,6 +4433,168 @@ components:
           minimum: 0
           default: 0.5
           description: "fin_divergence_margin: the least q_div/qbar - 1"
+        max_probability:
+          type: number
+          minimum: 0
+          maximum: 1
+          description: required for max_lock_in_probability
+        confidence:
+          type: number
+          minimum: 0.5
+          exclusiveMaximum: 1
+          default: 0.95
+          description: "max_lock_in_probability: the confidence level of the bound"
+    MonteCarloRequestUs:
+      type: object
+      additionalProperties: false
+      required: [ vehicle, trajectory, options, units ]
+      properties:
+        units:
+          type: string
+          const: us
+          description: this case is in US customary units
+        vehicle:
+          $ref: "#/components/schemas/VehicleUs"
+        asymmetries:
+          $ref: "#/components/schemas/AsymmetriesUs"
+        trajectory:
+          $ref: "#/components/schemas/TrajectoryUs"
+        options:
+          $ref: "#/components/schemas/MonteCarloOptionsUs"
+      description: 'MonteCarloRequest in US customary units (`"units": "us"`), generated from it with api/units_us.json.'
+    MonteCarloOptionsUs:
+      type: object
+      additionalProperties: false
+      required: [ dispersions ]
+      description: "MonteCarloOptions in US customary units (`\"units\": \"us\"`), generated from it with api/units_us.json. MonteCarloOptions: The motion options of every run (as /v1/motion's, without hold_spin; output_interval_s defaults to the whole window), and the ensemble's."
+      properties:
+        units:
+          $ref: "#/components/schemas/ResultUnits"
+        aero_model:
+          type: string
+          enum: [ auto, linear, nonlinear ]
+          default: auto
+        p_res_form:
+          type: string
+          enum: [ exact, seed ]
+          default: exact
+        t_start_s: { type: number }
+        t_end_s: { type: number }
+        output_interval_s:
+          type: number
+          exclusiveMinimum: 0
+          description: "default: the whole window (the verdict and peak come from the internal steps and refined events); min_p_over_p_res is taken on these rows"
+        alpha_t_limit_deg: { type: number, exclusiveMinimum: 0, maximum: 90, default: 30 }
+        lock_in_duration_s: { type: number, exclusiveMinimum: 0, default: 10 }
+        lock_in_band: { type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.05 }
+        initial:
+          $ref: "#/components/schemas/MotionInitialState"
+        accuracy: { type: number, minimum: 1e-12, maximum: 0.01, default: 0.000001 }
+        integrator:
+          $ref: "#/components/schemas/MotionIntegrator"
+        dispersions:
+          $ref: "#/components/schemas/DispersionsUs"
+        samples: { type: integer, minimum: 1, maximum: 1000000, default: 1000 }
+        seed: { type: integer, minimum: 0, maximum: 9007199254740991, default: 1 }
+        sampling:
+          type: string
+          enum: [ random, sobol ]
+          default: random
+        shard_size: { type: integer, minimum: 1, maximum: 100000, default: 250, description: samples per shard }
+        confidence: { type: number, minimum: 0.5, exclusiveMaximum: 1, default: 0.95 }
+        exceedance_alpha_t_deg:
+          type: number
+          exclusiveMinimum: 0
+          maximum: 90
+          description: "default: alpha_t_limit_deg; at most that (every run stops there)"
+    DispersionsUs:
+      type: object
+      additionalProperties: false
+      properties:
+        cg_offset:
+          $ref: "#/components/schemas/VectorDispersionMUs"
+        thrust_misalignment:
+          $ref: "#/components/schemas/VectorDispersionDeg"
+        nozzle_offset:
+          $ref: "#/components/schemas/VectorDispersionMUs"
+        c_m0:
+          $ref: "#/components/schemas/VectorDispersionPlain"
+        fin_cant:
+          type: object
+          additionalProperties: false
+          required: [ misalignment, trim_c_m0_per_deg ]
+          description: "Per fin: the roll drive follows the mean cant; uneven cants add C_m0 along each fin's normal force (docs/physics.md §13)."
+          properties:
+            mean_cant:
+              $ref: "#/components/schemas/DistributionDeg"
+            misalignment:
+              $ref: "#/components/schemas/DistributionDeg"
+            trim_c_m0_per_deg:
+              type: number
+              minimum: -1
+              maximum: 1
+              description: C_m0 of one degree of one fin's misalignment
+        mass_scale:
+          $ref: "#/components/schemas/DistributionPlain"
+        pitch_inertia_scale:
+          $ref: "#/components/schemas/DistributionPlain"
+        roll_inertia_scale:
+          $ref: "#/components/schemas/DistributionPlain"
+        x_cg_scale:
+          $ref: "#/components/schemas/DistributionPlain"
+        c_n_alpha_scale:
+          $ref: "#/components/schemas/DistributionPlain"
+        c_l_delta_scale:
+          $ref: "#/components/schemas/DistributionPlain"
+        c_lp_scale:
+          $ref: "#/components/schemas/DistributionPlain"
+        x_cp_scale:
+          $ref: "#/components/schemas/DistributionPlain"
+      description: 'Dispersions in US customary units (`"units": "us"`), generated from it with api/units_us.json.'
+    VectorDispersionMUs:
+      type: object
+      additionalProperties: false
+      description: "VectorDispersionM in US customary units (`\"units\": \"us\"`), generated from it with api/units_us.json. VectorDispersionM: A lateral offset (m). Either magnitude with orientation (default uniform over 0-360 deg), or y and z; added to the case's own."
+      properties:
+        magnitude:
+          $ref: "#/components/schemas/DistributionMUs"
+        orientation:
+          $ref: "#/components/schemas/DistributionDeg"
+        y:
+          $ref: "#/components/schemas/DistributionMUs"
+        z:
+          $ref: "#/components/schemas/DistributionMUs"
+    DistributionMUs:
+      type: object
+      additionalProperties: false
+      required: [ distribution ]
+      description: 'DistributionM in US customary units (`"units": "us"`), generated from it with api/units_us.json. DistributionM: A length distribution (m).'
+      properties:
+        distribution:
+          type: string
+          enum: [ normal, uniform, fixed ]
+        mean_in:
+          type: number
+          description: "length, in in: mean_m = mean_in x 0.0254: normal"
+        sigma_in:
+          type: number
+          minimum: 0
+          description: "length, in in: sigma_m = sigma_in x 0.0254: normal"
+        lower_in:
+          type: number
+          description: "length, in in: lower_m = lower_in x 0.0254: normal: truncated below here"
+        upper_in:
+          type: number
+          description: "length, in in: upper_m = upper_in x 0.0254: normal: truncated above here"
+        low_in:
+          type: number
+          description: "length, in in: low_m = low_in x 0.0254: uniform"
+        high_in:
+          type: number
+          description: "length, in in: high_m = high_in x 0.0254: uniform; at least low"
+        value_in:
+          type: number
+          description: "length, in in: value_m = value_in x 0.0254: fixed"
     # ---- END US customary request schemas
     CaseUnits:
       type: string
@@ -4426,6 +4963,161 @@ components:
               variant: {type: string}
               reference: {type: string}
               intercept_change_percent: {type: [number, 'null']}
+        provenance: {$ref: '#/components/schemas/Provenance'}
+    MonteCarloRequest:
+      type: object
+      additionalProperties: false
+      required: [vehicle, trajectory, options]
+      properties:
+        units: {$ref: '#/components/schemas/CaseUnits'}
+        vehicle: {$ref: '#/components/schemas/Vehicle'}
+        asymmetries: {$ref: '#/components/schemas/Asymmetries'}
+        trajectory: {$ref: '#/components/schemas/Trajectory'}
+        options: {$ref: '#/components/schemas/MonteCarloOptions'}
+    MonteCarloOptions:
+      type: object
+      additionalProperties: false
+      required: [dispersions]
+      description: 'The motion options of every run (as /v1/motion''s, without hold_spin; output_interval_s defaults to the whole window), and the ensemble''s.'
+      properties:
+        units: {$ref: '#/components/schemas/ResultUnits'}
+        aero_model: {type: string, enum: [auto, linear, nonlinear], default: auto}
+        p_res_form: {type: string, enum: [exact, seed], default: exact}
+        t_start_s: {type: number}
+        t_end_s: {type: number}
+        output_interval_s: {type: number, exclusiveMinimum: 0, description: 'default: the whole window (the verdict and peak come from the internal steps and refined events); min_p_over_p_res is taken on these rows'}
+        alpha_t_limit_deg: {type: number, exclusiveMinimum: 0, maximum: 90, default: 30}
+        lock_in_duration_s: {type: number, exclusiveMinimum: 0, default: 10}
+        lock_in_band: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.05}
+        initial: {$ref: '#/components/schemas/MotionInitialState'}
+        accuracy: {type: number, minimum: 1.0e-12, maximum: 1.0e-2, default: 1.0e-6}
+        integrator: {$ref: '#/components/schemas/MotionIntegrator'}
+        dispersions: {$ref: '#/components/schemas/Dispersions'}
+        samples: {type: integer, minimum: 1, maximum: 1000000, default: 1000}
+        seed: {type: integer, minimum: 0, maximum: 9007199254740991, default: 1}
+        sampling: {type: string, enum: [random, sobol], default: random}
+        shard_size: {type: integer, minimum: 1, maximum: 100000, default: 250, description: samples per shard}
+        confidence: {type: number, minimum: 0.5, exclusiveMaximum: 1, default: 0.95}
+        exceedance_alpha_t_deg: {type: number, exclusiveMinimum: 0, maximum: 90, description: 'default: alpha_t_limit_deg; at most that (every run stops there)'}
+    DistributionM:
+      type: object
+      additionalProperties: false
+      required: [distribution]
+      description: 'A length distribution (m).'
+      properties:
+        distribution: {type: string, enum: [normal, uniform, fixed]}
+        mean_m: {type: number, description: normal}
+        sigma_m: {type: number, minimum: 0, description: normal}
+        lower_m: {type: number, description: 'normal: truncated below here'}
+        upper_m: {type: number, description: 'normal: truncated above here'}
+        low_m: {type: number, description: uniform}
+        high_m: {type: number, description: 'uniform; at least low'}
+        value_m: {type: number, description: fixed}
+    DistributionDeg:
+      type: object
+      additionalProperties: false
+      required: [distribution]
+      description: 'An angle distribution (deg).'
+      properties:
+        distribution: {type: string, enum: [normal, uniform, fixed]}
+        mean_deg: {type: number, description: normal}
+        sigma_deg: {type: number, minimum: 0, description: normal}
+        lower_deg: {type: number, description: 'normal: truncated below here'}
+        upper_deg: {type: number, description: 'normal: truncated above here'}
+        low_deg: {type: number, description: uniform}
+        high_deg: {type: number, description: 'uniform; at least low'}
+        value_deg: {type: number, description: fixed}
+    DistributionPlain:
+      type: object
+      additionalProperties: false
+      required: [distribution]
+      description: 'A distribution of a coefficient or a scale factor.'
+      properties:
+        distribution: {type: string, enum: [normal, uniform, fixed]}
+        mean: {type: number, description: normal}
+        sigma: {type: number, minimum: 0, description: normal}
+        lower: {type: number, description: 'normal: truncated below here'}
+        upper: {type: number, description: 'normal: truncated above here'}
+        low: {type: number, description: uniform}
+        high: {type: number, description: 'uniform; at least low'}
+        value: {type: number, description: fixed}
+    VectorDispersionM:
+      type: object
+      additionalProperties: false
+      description: 'A lateral offset (m). Either magnitude with orientation (default uniform over 0-360 deg), or y and z; added to the case''s own.'
+      properties:
+        magnitude: {$ref: '#/components/schemas/DistributionM'}
+        orientation: {$ref: '#/components/schemas/DistributionDeg'}
+        y: {$ref: '#/components/schemas/DistributionM'}
+        z: {$ref: '#/components/schemas/DistributionM'}
+    VectorDispersionDeg:
+      type: object
+      additionalProperties: false
+      description: 'A lateral angle (deg). Either magnitude with orientation (default uniform over 0-360 deg), or y and z; added to the case''s own.'
+      properties:
+        magnitude: {$ref: '#/components/schemas/DistributionDeg'}
+        orientation: {$ref: '#/components/schemas/DistributionDeg'}
+        y: {$ref: '#/components/schemas/DistributionDeg'}
+        z: {$ref: '#/components/schemas/DistributionDeg'}
+    VectorDispersionPlain:
+      type: object
+      additionalProperties: false
+      description: 'A lateral coefficient (C_m0). Either magnitude with orientation (default uniform over 0-360 deg), or y and z; added to the case''s own.'
+      properties:
+        magnitude: {$ref: '#/components/schemas/DistributionPlain'}
+        orientation: {$ref: '#/components/schemas/DistributionDeg'}
+        y: {$ref: '#/components/schemas/DistributionPlain'}
+        z: {$ref: '#/components/schemas/DistributionPlain'}
+    Dispersions:
+      type: object
+      additionalProperties: false
+      properties:
+        cg_offset: {$ref: '#/components/schemas/VectorDispersionM'}
+        thrust_misalignment: {$ref: '#/components/schemas/VectorDispersionDeg'}
+        nozzle_offset: {$ref: '#/components/schemas/VectorDispersionM'}
+        c_m0: {$ref: '#/components/schemas/VectorDispersionPlain'}
+        fin_cant:
+          type: object
+          additionalProperties: false
+          required: [misalignment, trim_c_m0_per_deg]
+          description: 'Per fin: the roll drive follows the mean cant; uneven cants add C_m0 along each fin''s normal force (docs/physics.md §13).'
+          properties:
+            mean_cant: {$ref: '#/components/schemas/DistributionDeg'}
+            misalignment: {$ref: '#/components/schemas/DistributionDeg'}
+            trim_c_m0_per_deg: {type: number, minimum: -1, maximum: 1, description: 'C_m0 of one degree of one fin''s misalignment'}
+        mass_scale: {$ref: '#/components/schemas/DistributionPlain'}
+        pitch_inertia_scale: {$ref: '#/components/schemas/DistributionPlain'}
+        roll_inertia_scale: {$ref: '#/components/schemas/DistributionPlain'}
+        x_cg_scale: {$ref: '#/components/schemas/DistributionPlain'}
+        c_n_alpha_scale: {$ref: '#/components/schemas/DistributionPlain'}
+        c_l_delta_scale: {$ref: '#/components/schemas/DistributionPlain'}
+        c_lp_scale: {$ref: '#/components/schemas/DistributionPlain'}
+        x_cp_scale: {$ref: '#/components/schemas/DistributionPlain'}
+    MonteCarloResult:
+      type: object
+      properties:
+        status: {type: string, enum: [completed, partial]}
+        message: {type: string}
+        samples_requested: {type: integer}
+        samples_done: {type: integer}
+        shards_done: {type: integer}
+        outcomes: {type: object, description: 'counts by outcome: locked_in, passes_through, no_resonance, limit_exceeded, integrator_failed, invalid_sample', additionalProperties: {type: integer}}
+        lock_in_probability:
+          type: object
+          properties:
+            estimate: {type: [number, 'null']}
+            confidence: {type: number}
+            evaluated: {type: integer, description: samples with a verdict (the denominator)}
+            locked_in: {type: integer}
+            wilson: {type: object, properties: {lower: {type: [number, 'null']}, upper: {type: [number, 'null']}}}
+            clopper_pearson: {type: object, properties: {lower: {type: [number, 'null']}, upper: {type: [number, 'null']}}}
+            upper_counting_failures: {type: [number, 'null'], description: 'Wilson''s upper bound over all samples with those without a verdict counted as lock-ins'}
+        exceedance: {type: object, description: 'alpha_t_deg, samples, estimate, wilson'}
+        peak_alpha_t_deg: {type: object, description: 'quantiles [{q, alpha_t_deg}] at 0.01 0.05 0.25 0.5 0.75 0.95 0.99, mean, max'}
+        convergence: {type: array, items: {type: object, description: 'samples, locked_in, estimate, lower, upper (Wilson) after the first samples'}}
+        drivers: {type: array, items: {type: object, description: 'input, with_lock_in, with_peak_alpha_t (null when undefined)'}}
+        failures: {type: array, items: {type: object, description: 'index, outcome, message (at most 20 per shard)'}}
+        samples: {type: object, description: 'per sample, by index: outcome, peak_alpha_t_deg, time_near_resonance_s, min_p_over_p_res (from the first arrival at resonance; null without one), and inputs {name: values}'}
         provenance: {$ref: '#/components/schemas/Provenance'}
     CgToleranceRequest:
       type: object
@@ -4945,8 +5637,11 @@ components:
         `fin_divergence_margin`: the fins' smallest divergence margin over the trajectory,
         q_div/qbar - 1 as /v1/fins/stiffness reports it, is at least `min_margin` (fins that
         cannot diverge pass).
+        `max_lock_in_probability`: the Monte Carlo's (/v1/monte-carlo, its options under
+        `analyses["monte-carlo"]`) upper bound of Wilson's interval at `confidence`, with every
+        sample without a verdict counted as a lock-in, is at most `max_probability`.
       properties:
-        kind: {type: string, enum: [max_alpha_t, no_lock_in, cg_tolerance_margin, fin_divergence_margin]}
+        kind: {type: string, enum: [max_alpha_t, no_lock_in, cg_tolerance_margin, fin_divergence_margin, max_lock_in_probability]}
         name: {type: string, maxLength: 200, description: 'shown in reports and JUnit; default: a description of the criterion'}
         max_alpha_t_deg: {type: number, exclusiveMinimum: 0, maximum: 90, description: required for max_alpha_t}
         from_s: {type: number, description: 'max_alpha_t window start (default: the start of the run)'}
@@ -4954,6 +5649,8 @@ components:
         expected_cg_offset_m: {type: number, exclusiveMinimum: 0, description: required for cg_tolerance_margin}
         min_margin_factor: {type: number, minimum: 1, default: 1}
         min_margin: {type: number, minimum: 0, default: 0.5, description: 'fin_divergence_margin: the least q_div/qbar - 1'}
+        max_probability: {type: number, minimum: 0, maximum: 1, description: required for max_lock_in_probability}
+        confidence: {type: number, minimum: 0.5, exclusiveMaximum: 1, default: 0.95, description: 'max_lock_in_probability: the confidence level of the bound'}
     ChecksCriterionResult:
       type: object
       required: [name, kind, analysis, status, message, figures]

@@ -21,7 +21,8 @@ constexpr std::size_t kMaxCriteria = 100;
 json read_criterion(Reader& r) {
   json c = json::object();
   const std::string kind =
-      r.string("kind", "", {"max_alpha_t", "no_lock_in", "cg_tolerance_margin", "fin_divergence_margin"});
+      r.string("kind", "", {"max_alpha_t", "no_lock_in", "cg_tolerance_margin", "fin_divergence_margin",
+                            "max_lock_in_probability"});
   if (!r.has("kind")) r.errors().add(r.child("kind"), "is required");
   const std::optional<std::string> name = r.optional_string("name", 200);
   c["kind"] = kind;
@@ -50,6 +51,12 @@ json read_criterion(Reader& r) {
     c["expected_cg_offset_m"] = expected;
     c["min_margin_factor"] = factor;
     label << "c.g. tolerance >= " << factor << " x expected offset " << expected << " m";
+  } else if (kind == "max_lock_in_probability") {
+    const double max_p = r.number("max_probability", Range::closed(0.0, 1.0));
+    const double confidence = r.number("confidence", 0.95, {core::Bound{0.5, 1.0, false, true}});
+    c["max_probability"] = max_p;
+    c["confidence"] = confidence;
+    label << "lock-in probability <= " << max_p << " at " << confidence * 100 << "% confidence (Monte Carlo)";
   } else if (kind == "fin_divergence_margin") {
     const double margin = r.number("min_margin", 0.5, Range::closed(0.0, 1e6));
     c["min_margin"] = margin;

@@ -10,6 +10,7 @@
 
 #include "api/checks.hpp"
 #include "api/render_svg.hpp"
+#include "core/monte_carlo_stats.hpp"
 
 namespace rollres::api::checks {
 namespace {
@@ -199,12 +200,41 @@ json fin_divergence_margin(const json& c, const json& r) {
                  fig);
 }
 
+// ---- Monte Carlo ------------------------------------------------------------------------------
+// Gated on the upper bound of the interval at the criterion's confidence, with every sample
+// without a verdict counted as a lock-in (core::mc::upper_counting_failures).
+json max_lock_in_probability(const json& c, const json& r) {
+  const double max_p = c.at("max_probability"), confidence = c.at("confidence");
+  json fig = {{"max_probability", max_p}, {"confidence", confidence}, {"monte_carlo_status", result_status(r)}};
+  const json* locked = member(r, {"/lock_in_probability/locked_in"});
+  const json* evaluated = member(r, {"/lock_in_probability/evaluated"});
+  const json* samples = member(r, {"/samples_done"});
+  if (!locked || !evaluated || !samples || !locked->is_number_integer() || !evaluated->is_number_integer() ||
+      !samples->is_number_integer() || samples->get<long>() <= 0)
+    return outcome(c, "unavailable", "the Monte Carlo result has no samples (lock_in_probability, samples_done)", fig);
+  if (result_status(r) != "completed")
+    return outcome(c, "unavailable", "the Monte Carlo job did not run every sample: " + r.value("message", std::string()), fig);
+  const long k = *locked, n = *evaluated, all = *samples;
+  const double upper = core::mc::upper_counting_failures(k, n, all, confidence);
+  fig["samples"] = all;
+  fig["evaluated"] = n;
+  fig["locked_in"] = k;
+  fig["estimate"] = n > 0 ? json(static_cast<double>(k) / static_cast<double>(n)) : json();
+  fig["upper_bound"] = upper;
+  const std::string figures = std::to_string(k) + " of " + std::to_string(n) + " samples locked in" +
+                              (all > n ? " (" + std::to_string(all - n) + " without a verdict, counted as lock-ins)" : "") +
+                              "; upper bound " + fmt(upper, 3) + " at " + fmt(confidence * 100, 3) + "% confidence, allowed " +
+                              fmt(max_p, 3);
+  return outcome(c, upper <= max_p ? "pass" : "fail", figures, fig);
+}
+
 }  // namespace
 
 const char* analysis_for(const std::string& kind) {
   if (kind == "max_alpha_t" || kind == "no_lock_in") return "motion";
   if (kind == "cg_tolerance_margin") return "cg-tolerance";
   if (kind == "fin_divergence_margin") return "fins/stiffness";
+  if (kind == "max_lock_in_probability") return "monte-carlo";
   return "";
 }
 
@@ -215,6 +245,7 @@ json evaluate(const json& c, const json* r, const std::string& unavailable_reaso
   if (kind == "no_lock_in") return no_lock_in(c, *r);
   if (kind == "cg_tolerance_margin") return cg_tolerance_margin(c, *r);
   if (kind == "fin_divergence_margin") return fin_divergence_margin(c, *r);
+  if (kind == "max_lock_in_probability") return max_lock_in_probability(c, *r);
   return outcome(c, "unavailable", "unknown criterion kind " + kind);
 }
 

@@ -43,4 +43,9 @@ std::string trajectory_svg(const json& result);
 // transonic blend's edges marked.
 std::string aero_estimate_svg(const json& result);
 
+// Monte Carlo: the lock-in probability and its interval against the sample count, the
+// histogram of peak alpha_T, the drivers' rank correlations, and the samples over the two
+// strongest drivers by outcome.
+std::string monte_carlo_svg(const json& result);
+
 }  // namespace rollres::api::plots

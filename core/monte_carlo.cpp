@@ -426,8 +426,7 @@ EnsembleSummary summarize(const std::vector<SampleResult>& results, const std::v
     s.probability = s.exceedance_probability = nan;
     s.wilson = s.clopper_pearson = s.exceedance_wilson = {nan, nan};
   }
-  const long failed = s.samples - s.evaluated;
-  s.upper_counting_failures = s.samples > 0 ? wilson(s.locked_in + failed, s.samples, confidence).upper : 1.0;
+  s.upper_counting_failures = upper_counting_failures(s.locked_in, s.evaluated, s.samples, confidence);
   fill_peak_statistics(s, std::move(peaks));
   s.convergence = convergence(hits, confidence);
   s.drivers = drivers_of(results, in, values);

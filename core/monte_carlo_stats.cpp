@@ -37,6 +37,11 @@ Interval clopper_pearson(long k, long n, double confidence) {
   return out;
 }
 
+double upper_counting_failures(long locked_in, long evaluated, long samples, double confidence) {
+  if (samples <= 0) return 1.0;
+  return wilson(locked_in + (samples - evaluated), samples, confidence).upper;
+}
+
 double quantile_sorted(const std::vector<double>& s, double q) {
   if (s.empty()) return std::numeric_limits<double>::quiet_NaN();
   const double h = q * static_cast<double>(s.size() - 1);

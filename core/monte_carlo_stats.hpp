@@ -22,6 +22,11 @@ Interval wilson(long k, long n, double confidence);
 //   lower = B^-1((1-c)/2; k, n-k+1), upper = B^-1((1+c)/2; k+1, n-k); 0 and 1 at the ends.
 Interval clopper_pearson(long k, long n, double confidence);
 
+// The bound a design is gated on: Wilson's upper bound over all `samples` with every sample
+// without a verdict (samples - evaluated) counted as a lock-in, so that no failed run can hide
+// one. 1 when there are no samples.
+double upper_counting_failures(long locked_in, long evaluated, long samples, double confidence);
+
 // The q-quantile (0 <= q <= 1) of sorted values by linear interpolation between order
 // statistics (Hyndman and Fan's type 7, numpy's default). NaN when empty.
 double quantile_sorted(const std::vector<double>& sorted, double q);

@@ -38,6 +38,11 @@ const CHARTS = {
     { title: "allowable Δcg against magnitude", x: ["magnitude", Object.values(r.contours)[0].map((p) => p.magnitude)],
       ys: Object.entries(r.contours).map(([v, pts]) => [v + " (m)", pts.map((p) => p.dcg_allow_m)]) },
   ] : [],
+  "monte-carlo": (r) => [
+    { title: "lock-in probability against the sample count", x: ["samples", rows(r, "convergence", "samples")],
+      ys: [["estimate", rows(r, "convergence", "estimate")], ["interval, lower", rows(r, "convergence", "lower")],
+           ["interval, upper", rows(r, "convergence", "upper")]] },
+  ],
 };
 const PALETTE = ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#222222", "#8C564B"];
 

@@ -1,0 +1,81 @@
+// A 10,000-sample Monte Carlo (issue 15) on the Aerobee 150 example, linear aero, through the
+// facade as the job workers run it: shards on one worker and on two (threads taking shards
+// from a shared counter), against a plain loop of the same 10,000 motion runs called on core
+// directly (the sampled cases built before the clock starts). MC(1) / plain is the per-sample
+// overhead of the analysis (drawing, JSON shards, combine and statistics); MC(1) / MC(2) the
+// parallel speed-up on this machine. Run it on a quiet machine (README, "Monte Carlo").
+#include <benchmark/benchmark.h>
+
+#include <nlohmann/json.hpp>
+
+#include <atomic>
+#include <thread>
+#include <vector>
+
+#include "api/dispatch.hpp"
+#include "api/json_monte_carlo.hpp"
+#include "core/monte_carlo.hpp"
+
+namespace {
+
+using json = nlohmann::json;
+namespace mc = rollres::core::mc;
+
+constexpr long kSamples = 10'000;
+
+// A normal distribution, its parameters in `unit` ("_m", "_deg" or "").
+json normal(double mean, double sigma, const std::string& unit = "") {
+  return {{"distribution", "normal"}, {"mean" + unit, mean}, {"sigma" + unit, sigma}};
+}
+
+json request() {
+  json c = json::parse(rollres::api::example("aerobee150"));
+  c["options"] = {{"aero_model", "linear"},
+                  {"samples", kSamples},
+                  {"seed", 1},
+                  {"dispersions",
+                   {{"cg_offset", {{"y", normal(0.0, 0.004, "_m")}, {"z", normal(0.0, 0.004, "_m")}}},
+                    {"thrust_misalignment", {{"magnitude", normal(0.0, 0.05, "_deg")}}},
+                    {"mass_scale", normal(1.0, 0.01)},
+                    {"c_lp_scale", normal(1.0, 0.05)}}}};
+  return c;
+}
+
+void run_with_workers(const rollres::api::Plan& p, int workers) {
+  std::vector<std::string> results(p.shards);
+  std::atomic<std::size_t> next{0};
+  auto work = [&] {
+    for (std::size_t i; (i = next.fetch_add(1)) < p.shards;) results[i] = rollres::api::run_shard(p, i, {});
+  };
+  std::vector<std::thread> pool;
+  for (int w = 0; w < workers; ++w) pool.emplace_back(work);
+  for (auto& t : pool) t.join();
+  benchmark::DoNotOptimize(rollres::api::combine(p, results, rollres::api::Format::json));
+}
+
+void BM_MonteCarlo10k(benchmark::State& state) {
+  const rollres::api::Plan p = rollres::api::plan("monte-carlo", request().dump());
+  const int workers = static_cast<int>(state.range(0));
+  for (auto _ : state) run_with_workers(p, workers);
+  state.counters["workers"] = workers;
+  state.counters["samples_per_s"] = benchmark::Counter(static_cast<double>(kSamples), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_MonteCarlo10k)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+
+// The same runs without the analysis: core::simulate_motion on each sampled case, in one loop.
+void BM_PlainMotionLoop10k(benchmark::State& state) {
+  const rollres::api::MonteCarloRequest r = rollres::api::read_monte_carlo_request(request(), nullptr);
+  const std::vector<mc::Input> in = mc::inputs(r.dispersions, r.c.vehicle.fins.count);
+  mc::UnitSampler sampler(r.sampling, r.seed, in.size());
+  std::vector<rollres::core::Case> cases;
+  for (long i = 0; i < kSamples; ++i)
+    cases.push_back(mc::apply(r.c, r.dispersions, mc::sample_values(in, sampler, static_cast<std::uint64_t>(i))));
+  for (auto _ : state)
+    for (const auto& c : cases) benchmark::DoNotOptimize(rollres::core::simulate_motion(c, r.model, r.motion).peak_alpha_t);
+  state.counters["samples_per_s"] = benchmark::Counter(static_cast<double>(kSamples), benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_PlainMotionLoop10k)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+
+}  // namespace
+
+BENCHMARK_MAIN();

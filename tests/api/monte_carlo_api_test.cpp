@@ -1,0 +1,183 @@
+// POST /v1/monte-carlo through the facade: each sample's verdict is that of /v1/motion on the
+// sampled case (a second path to the same run); shards in any order combine to the same bytes;
+// a cancelled job's finished shards make a partial result; the CSV and the plots; bad input
+// is a 422 with a pointer.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "api/dispatch.hpp"
+#include "api/errors.hpp"
+#include "api/units_us.hpp"
+
+namespace rollres::api {
+namespace {
+
+using json = nlohmann::json;
+
+// A normal distribution, its parameters in `unit` ("_m", "_deg" or "").
+json normal(double mean, double sigma, const std::string& unit = "") {
+  return {{"distribution", "normal"}, {"mean" + unit, mean}, {"sigma" + unit, sigma}};
+}
+
+const json kOffsetPerAxis = {{"y", normal(0.0, 0.004, "_m")}, {"z", normal(0.0, 0.004, "_m")}};
+
+// The Aerobee 150 example, linear aero, with the c.g. offset per axis and the mass dispersed
+// (the trajectory, generated from the nominal stages, stays as it is: the motion is about a
+// predetermined trajectory, docs/physics.md §2).
+json mc_request(long samples, long shard_size, const std::string& sampling = "random",
+                json dispersions = {{"cg_offset", kOffsetPerAxis}, {"mass_scale", normal(1.0, 0.02)}}) {
+  json c = json::parse(example("aerobee150"));
+  c["options"] = {{"aero_model", "linear"}, {"samples", samples}, {"shard_size", shard_size},
+                  {"seed", 7},              {"sampling", sampling}, {"dispersions", std::move(dispersions)}};
+  return c;
+}
+
+// Wire round trips (degrees, inches) move the inputs by an ulp; near resonance the adaptive
+// steps then differ and peak alpha_T moves by up to ~1e-5 relative (measured). A unit error
+// would be a factor of 39 (inches) or 57 (degrees).
+constexpr double kRoundTripPeak = 1e-3;
+
+TEST(MonteCarloApi, ShardsInAnyOrderCombineToTheSameBytes) {
+  const json req = mc_request(24, 5);
+  const Plan p = plan("monte-carlo", req.dump());
+  ASSERT_EQ(p.shards, 5u);  // 5 + 5 + 5 + 5 + 4
+  std::vector<std::string> forward(p.shards), backward(p.shards);
+  for (std::size_t i = 0; i < p.shards; ++i) forward[i] = run_shard(p, i, {});
+  for (std::size_t i = p.shards; i-- > 0;) backward[i] = run_shard(p, i, {});
+  EXPECT_EQ(forward, backward);
+  const Reply a = combine(p, forward, Format::json), b = combine(p, backward, Format::json);
+  ASSERT_EQ(a.status, 200) << a.body;
+  EXPECT_EQ(a.body, b.body);
+  const Reply whole = run("monte-carlo", req.dump(), Format::json);
+  EXPECT_EQ(whole.body, a.body);
+  const json r = json::parse(a.body);
+  EXPECT_EQ(r.at("samples_done"), 24);
+  EXPECT_EQ(r.at("samples").at("index").size(), 24u);
+  long total = 0;
+  for (const auto& [k, v] : r.at("outcomes").items()) total += v.get<long>();
+  EXPECT_EQ(total, 24);
+}
+
+// Sample i replayed through /v1/motion: the sampled case (its inputs from the result) gives
+// the same verdict and peak alpha_T.
+TEST(MonteCarloApi, EachSampleIsTheMotionRunOfItsSampledCase) {
+  const json r = json::parse(run("monte-carlo", mc_request(6, 6, "random", {{"cg_offset", kOffsetPerAxis}}).dump(), Format::json).body);
+  const json& s = r.at("samples");
+  for (std::size_t k = 0; k < 6; ++k) {
+    json c = json::parse(example("aerobee150"));
+    const double y = s.at("inputs").at("cg_offset.y_m")[k], z = s.at("inputs").at("cg_offset.z_m")[k];
+    const double y0 = 0.01 * std::cos(108.0 * M_PI / 180), z0 = 0.01 * std::sin(108.0 * M_PI / 180);
+    c["asymmetries"]["cg_offset_m"] = std::hypot(y0 + y, z0 + z);
+    c["asymmetries"]["cg_offset_angle_deg"] = std::atan2(z0 + z, y0 + y) * 180 / M_PI;
+    const double t_end = r.at("provenance").at("options").at("t_end_s");
+    const double t_start = r.at("provenance").at("options").at("t_start_s");
+    c["options"] = {{"aero_model", "linear"}, {"output_interval_s", t_end - t_start}};
+    const json m = json::parse(run("motion", c.dump(), Format::json).body);
+    ASSERT_TRUE(m.contains("summary")) << m.dump().substr(0, 300);
+    EXPECT_EQ(m.at("summary").at("verdict"), s.at("outcome")[k]) << k;
+    EXPECT_NEAR(m.at("summary").at("peak_alpha_t_deg").get<double>(), s.at("peak_alpha_t_deg")[k].get<double>(),
+                kRoundTripPeak * s.at("peak_alpha_t_deg")[k].get<double>())
+        << k;
+  }
+}
+
+TEST(MonteCarloApi, CancelledJobKeepsFinishedShardsAsAPartialResult) {
+  const Plan p = plan("monte-carlo", mc_request(20, 5).dump());
+  std::vector<std::string> shards(p.shards);
+  shards[2] = run_shard(p, 2, {});
+  const json r = json::parse(combine(p, shards, Format::json, true).body);
+  EXPECT_EQ(r.at("status"), "partial");
+  EXPECT_EQ(r.at("samples_done"), 5);
+  EXPECT_EQ(r.at("samples").at("index")[0], 10);
+  EXPECT_TRUE(r.at("provenance").at("partial").get<bool>());
+}
+
+TEST(MonteCarloApi, CsvHasOneRowPerSampleAndThePlotsRender) {
+  const Reply whole = run("monte-carlo", mc_request(12, 4, "sobol").dump(), Format::json);
+  ASSERT_EQ(whole.status, 200) << whole.body;
+  const Reply csv = render("monte-carlo", whole.body, Format::csv);
+  ASSERT_EQ(csv.status, 200);
+  EXPECT_EQ(std::count(csv.body.begin(), csv.body.end(), '\n'), 13);
+  EXPECT_EQ(csv.body.rfind("index,outcome,peak_alpha_t_deg,time_near_resonance_s,min_p_over_p_res,cg_offset.y_m", 0), 0u);
+  const Reply svg = render("monte-carlo", whole.body, Format::svg);
+  ASSERT_EQ(svg.status, 200);
+  EXPECT_NE(svg.body.find("lock-in probability against the sample count"), std::string::npos);
+  EXPECT_NE(svg.body.find("samples over the two strongest drivers"), std::string::npos);
+}
+
+// The same request written in US customary units (every SI field of the case and the
+// dispersions' parameters renamed and converted, e.g. mean_m -> mean_in) runs the same samples:
+// the dispersions are converted on arrival like any other field.
+TEST(MonteCarloApi, AUsCaseIsTheSameMonteCarlo) {
+  const json si = mc_request(8, 4);
+  json us = si;
+  units::result_to_us(us);
+  us["units"] = "us";
+  ASSERT_TRUE(us["options"]["dispersions"]["cg_offset"]["y"].contains("sigma_in")) << us["options"]["dispersions"].dump();
+  const json a = json::parse(run("monte-carlo", si.dump(), Format::json).body);
+  const json b = json::parse(run("monte-carlo", us.dump(), Format::json, {}, Units::si).body);
+  ASSERT_TRUE(b.contains("samples")) << b.dump().substr(0, 400);
+  EXPECT_EQ(a.at("samples").at("outcome"), b.at("samples").at("outcome"));
+  for (std::size_t k = 0; k < 8; ++k) {
+    const double pa = a["samples"]["peak_alpha_t_deg"][k], pb = b["samples"]["peak_alpha_t_deg"][k];
+    EXPECT_NEAR(pa, pb, kRoundTripPeak * pa) << k;
+    const double ya = a["samples"]["inputs"]["cg_offset.y_m"][k], yb = b["samples"]["inputs"]["cg_offset.y_m"][k];
+    EXPECT_NEAR(ya, yb, 1e-17) << k;  // an ulp of 4 mm
+  }
+}
+
+ApiError plan_error(const json& req) {
+  try {
+    (void)plan("monte-carlo", req.dump());
+  } catch (const ApiError& e) {
+    return e;
+  }
+  ADD_FAILURE() << "accepted " << req.dump().substr(0, 200);
+  return ApiError(ErrorCode::internal, "none");
+}
+
+bool points_to(const ApiError& e, const std::string& ptr) {
+  return std::any_of(e.errors().begin(), e.errors().end(), [&](const FieldError& f) { return f.pointer == ptr; });
+}
+
+TEST(MonteCarloApi, BadDispersionsAre422WithPointers) {
+  const std::string d = "/options/dispersions";
+  {
+    json req = mc_request(10, 5);
+    req["options"]["dispersions"]["cg_offset"]["y"]["distribution"] = "lognormal";
+    const ApiError e = plan_error(req);
+    EXPECT_EQ(e.code(), ErrorCode::invalid_case);
+    EXPECT_TRUE(points_to(e, d + "/cg_offset/y/distribution")) << e.detail();
+  }
+  {
+    json req = mc_request(10, 5);
+    req["options"]["dispersions"]["mass_scale"]["sigma"] = -0.1;
+    EXPECT_TRUE(points_to(plan_error(req), d + "/mass_scale/sigma"));
+  }
+  {
+    json req = mc_request(1'000'001, 250);
+    EXPECT_TRUE(points_to(plan_error(req), "/options/samples"));
+  }
+  {
+    json req = mc_request(10, 5);
+    req["options"]["dispersions"]["cg_ofset"] = {{"y", normal(0, 0.001, "_m")}};
+    EXPECT_TRUE(points_to(plan_error(req), d + "/cg_ofset"));
+  }
+  {
+    json req = mc_request(10, 5);
+    req["options"]["dispersions"]["fin_cant"] = {{"misalignment", normal(0, 0.02, "_deg")}};  // no trim coefficient
+    EXPECT_TRUE(points_to(plan_error(req), d + "/fin_cant/trim_c_m0_per_deg"));
+  }
+  {
+    json req = mc_request(10, 5);
+    req["options"].erase("dispersions");
+    EXPECT_TRUE(points_to(plan_error(req), d));
+  }
+}
+
+}  // namespace
+}  // namespace rollres::api
