@@ -21,17 +21,16 @@ namespace {
 using json = nlohmann::json;
 namespace mc = rollres::core::mc;
 
-constexpr long kSamples = 10'000;
 
 // A normal distribution, its parameters in `unit` ("_m", "_deg" or "").
 json normal(double mean, double sigma, const std::string& unit = "") {
   return {{"distribution", "normal"}, {"mean" + unit, mean}, {"sigma" + unit, sigma}};
 }
 
-json request() {
+json request(long samples) {
   json c = json::parse(rollres::api::example("aerobee150"));
   c["options"] = {{"aero_model", "linear"},
-                  {"samples", kSamples},
+                  {"samples", samples},
                   {"seed", 1},
                   {"dispersions",
                    {{"cg_offset", {{"y", normal(0.0, 0.004, "_m")}, {"z", normal(0.0, 0.004, "_m")}}},
@@ -53,28 +52,34 @@ void run_with_workers(const rollres::api::Plan& p, int workers) {
   benchmark::DoNotOptimize(rollres::api::combine(p, results, rollres::api::Format::json));
 }
 
-void BM_MonteCarlo10k(benchmark::State& state) {
-  const rollres::api::Plan p = rollres::api::plan("monte-carlo", request().dump());
-  const int workers = static_cast<int>(state.range(0));
+// Args: samples, workers.
+void BM_MonteCarlo(benchmark::State& state) {
+  const long samples = state.range(0);
+  const rollres::api::Plan p = rollres::api::plan("monte-carlo", request(samples).dump());
+  const int workers = static_cast<int>(state.range(1));
   for (auto _ : state) run_with_workers(p, workers);
   state.counters["workers"] = workers;
-  state.counters["samples_per_s"] = benchmark::Counter(static_cast<double>(kSamples), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["samples_per_s"] = benchmark::Counter(static_cast<double>(samples), benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(BM_MonteCarlo10k)->Arg(1)->Arg(2)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+// The figure (10,000 samples), and a 1,000-sample set for a quick look.
+BENCHMARK(BM_MonteCarlo)->Args({10'000, 1})->Args({10'000, 2})->Args({1'000, 1})->Args({1'000, 2})
+    ->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 // The same runs without the analysis: core::simulate_motion on each sampled case, in one loop.
-void BM_PlainMotionLoop10k(benchmark::State& state) {
-  const rollres::api::MonteCarloRequest r = rollres::api::read_monte_carlo_request(request(), nullptr);
+// Arg: samples.
+void BM_PlainMotionLoop(benchmark::State& state) {
+  const long samples = state.range(0);
+  const rollres::api::MonteCarloRequest r = rollres::api::read_monte_carlo_request(request(samples), nullptr);
   const std::vector<mc::Input> in = mc::inputs(r.dispersions, r.c.vehicle.fins.count);
   mc::UnitSampler sampler(r.sampling, r.seed, in.size());
   std::vector<rollres::core::Case> cases;
-  for (long i = 0; i < kSamples; ++i)
+  for (long i = 0; i < samples; ++i)
     cases.push_back(mc::apply(r.c, r.dispersions, mc::sample_values(in, sampler, static_cast<std::uint64_t>(i))));
   for (auto _ : state)
     for (const auto& c : cases) benchmark::DoNotOptimize(rollres::core::simulate_motion(c, r.model, r.motion).peak_alpha_t);
-  state.counters["samples_per_s"] = benchmark::Counter(static_cast<double>(kSamples), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["samples_per_s"] = benchmark::Counter(static_cast<double>(samples), benchmark::Counter::kIsIterationInvariantRate);
 }
-BENCHMARK(BM_PlainMotionLoop10k)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
+BENCHMARK(BM_PlainMotionLoop)->Arg(10'000)->Arg(1'000)->Unit(benchmark::kSecond)->UseRealTime()->Iterations(1);
 
 }  // namespace
 

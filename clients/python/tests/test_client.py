@@ -188,7 +188,7 @@ class Analyses(unittest.TestCase):
         # real server: the schema and the service agree on what a request is.
         c = client()
         by_operation = {"cgTolerance": "cg_tolerance", "finsStiffness": "fins_stiffness",
-                        "aeroEstimate": "aero_estimate"}
+                        "aeroEstimate": "aero_estimate", "monteCarlo": "monte_carlo"}
         for operation, listed in request_examples().items():
             method = by_operation.get(operation, operation)
             self.assertIn(method, rollres.ANALYSES)
@@ -197,8 +197,8 @@ class Analyses(unittest.TestCase):
                 if e.get("units") == "us":
                     case = dict(to_us(case), units="us")
                 with self.subTest(operation=operation, example=e["example"]):
-                    if method == "contours":  # always a job: accepted, then cancelled
-                        job = c.submit("contours", case)
+                    if method in ("contours", "monte_carlo"):  # always a job: accepted, then cancelled
+                        job = c.submit(rollres.ANALYSES[method], case)
                         self.assertIn(job.state, ("queued", "running"))
                         c.cancel(job)
                         continue

@@ -32,8 +32,9 @@ ANALYSES: Dict[str, str] = {
     "trajectory": "trajectory",
     "aero_estimate": "aero/estimate",
     "checks": "checks",
+    "monte_carlo": "monte-carlo",
 }
-_ALWAYS_JOB = {"contours"}
+_ALWAYS_JOB = {"contours", "monte-carlo"}
 _FORMATS = {"json": "application/json", "csv": "text/csv", "svg": "image/svg+xml"}
 _FINISHED = {"succeeded", "failed", "cancelled"}
 
@@ -249,6 +250,11 @@ class Client:
         """Tolerance contours over C_m0 or thrust misalignment (``POST /v1/contours``,
         always a job: this submits it, waits with ``progress``, and returns the result)."""
         return self.analyze("contours", case, **kw)
+
+    def monte_carlo(self, case: Case, **kw: Any) -> Any:
+        """The lock-in probability over dispersed build tolerances (``POST /v1/monte-carlo``,
+        always a job: this submits it, waits with ``progress``, and returns the result)."""
+        return self.analyze("monte-carlo", case, **kw)
 
     def flex(self, case: Case, **kw: Any) -> Any:
         """FLEXCOR: beam modes, the steady aeroelastic corrections and the RPM-FLEXCOR
