@@ -6,11 +6,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include <atomic>
-#include <thread>
 #include <vector>
 
 #include "api/dispatch.hpp"
+#include "bench/facade_workers.hpp"
 
 namespace {
 
@@ -29,22 +28,10 @@ rollres::api::Plan contour_plan() {
   return rollres::api::plan("contours", c.dump());
 }
 
-void run_with_workers(const rollres::api::Plan& p, int workers) {
-  std::vector<std::string> results(p.shards);
-  std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    for (std::size_t i; (i = next.fetch_add(1)) < p.shards;) results[i] = rollres::api::run_shard(p, i, {});
-  };
-  std::vector<std::thread> pool;
-  for (int w = 0; w < workers; ++w) pool.emplace_back(work);
-  for (auto& t : pool) t.join();
-  benchmark::DoNotOptimize(rollres::api::combine(p, results, rollres::api::Format::json));
-}
-
 void BM_Contour50x12x1000(benchmark::State& state) {
   const rollres::api::Plan p = contour_plan();
   const int workers = static_cast<int>(state.range(0));
-  for (auto _ : state) run_with_workers(p, workers);
+  for (auto _ : state) rollres::bench::run_with_workers(p, workers);
   state.counters["workers"] = workers;
   state.counters["magnitudes"] = static_cast<double>(p.shards);
 }

@@ -8,11 +8,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include <atomic>
-#include <thread>
 #include <vector>
 
 #include "api/dispatch.hpp"
+#include "bench/facade_workers.hpp"
 #include "api/json_monte_carlo.hpp"
 #include "core/monte_carlo.hpp"
 
@@ -40,24 +39,12 @@ json request(long samples) {
   return c;
 }
 
-void run_with_workers(const rollres::api::Plan& p, int workers) {
-  std::vector<std::string> results(p.shards);
-  std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    for (std::size_t i; (i = next.fetch_add(1)) < p.shards;) results[i] = rollres::api::run_shard(p, i, {});
-  };
-  std::vector<std::thread> pool;
-  for (int w = 0; w < workers; ++w) pool.emplace_back(work);
-  for (auto& t : pool) t.join();
-  benchmark::DoNotOptimize(rollres::api::combine(p, results, rollres::api::Format::json));
-}
-
 // Args: samples, workers.
 void BM_MonteCarlo(benchmark::State& state) {
   const long samples = state.range(0);
   const rollres::api::Plan p = rollres::api::plan("monte-carlo", request(samples).dump());
   const int workers = static_cast<int>(state.range(1));
-  for (auto _ : state) run_with_workers(p, workers);
+  for (auto _ : state) rollres::bench::run_with_workers(p, workers);
   state.counters["workers"] = workers;
   state.counters["samples_per_s"] = benchmark::Counter(static_cast<double>(samples), benchmark::Counter::kIsIterationInvariantRate);
 }

@@ -10,8 +10,8 @@
 #include <cmath>
 
 #include "api/dispatch.hpp"
-#include "api/errors.hpp"
 #include "api/units_us.hpp"
+#include "tests/support/facade_calls.hpp"
 
 namespace rollres::api {
 namespace {
@@ -130,53 +130,29 @@ TEST(MonteCarloApi, AUsCaseIsTheSameMonteCarlo) {
   }
 }
 
-ApiError plan_error(const json& req) {
-  try {
-    (void)plan("monte-carlo", req.dump());
-  } catch (const ApiError& e) {
-    return e;
-  }
-  ADD_FAILURE() << "accepted " << req.dump().substr(0, 200);
-  return ApiError(ErrorCode::internal, "none");
-}
-
-bool points_to(const ApiError& e, const std::string& ptr) {
-  return std::any_of(e.errors().begin(), e.errors().end(), [&](const FieldError& f) { return f.pointer == ptr; });
-}
-
 TEST(MonteCarloApi, BadDispersionsAre422WithPointers) {
+  using testing::has_pointer;
   const std::string d = "/options/dispersions";
-  {
-    json req = mc_request(10, 5);
-    req["options"]["dispersions"]["cg_offset"]["y"]["distribution"] = "lognormal";
-    const ApiError e = plan_error(req);
-    EXPECT_EQ(e.code(), ErrorCode::invalid_case);
-    EXPECT_TRUE(points_to(e, d + "/cg_offset/y/distribution")) << e.detail();
-  }
-  {
-    json req = mc_request(10, 5);
-    req["options"]["dispersions"]["mass_scale"]["sigma"] = -0.1;
-    EXPECT_TRUE(points_to(plan_error(req), d + "/mass_scale/sigma"));
-  }
-  {
-    json req = mc_request(1'000'001, 250);
-    EXPECT_TRUE(points_to(plan_error(req), "/options/samples"));
-  }
-  {
-    json req = mc_request(10, 5);
-    req["options"]["dispersions"]["cg_ofset"] = {{"y", normal(0, 0.001, "_m")}};
-    EXPECT_TRUE(points_to(plan_error(req), d + "/cg_ofset"));
-  }
-  {
-    json req = mc_request(10, 5);
-    req["options"]["dispersions"]["fin_cant"] = {{"misalignment", normal(0, 0.02, "_deg")}};  // no trim coefficient
-    EXPECT_TRUE(points_to(plan_error(req), d + "/fin_cant/trim_c_m0_per_deg"));
-  }
-  {
-    json req = mc_request(10, 5);
-    req["options"].erase("dispersions");
-    EXPECT_TRUE(points_to(plan_error(req), d));
-  }
+  auto problem = [](const json& req) { return testing::run_json("monte-carlo", req, 422); };
+  json req = mc_request(10, 5);
+  req["options"]["dispersions"]["cg_offset"]["y"]["distribution"] = "lognormal";
+  EXPECT_TRUE(has_pointer(problem(req), d + "/cg_offset/y/distribution"));
+  req = mc_request(10, 5);
+  req["options"]["dispersions"]["mass_scale"]["sigma"] = -0.1;
+  EXPECT_TRUE(has_pointer(problem(req), d + "/mass_scale/sigma"));
+  req = mc_request(10, 5);
+  req["options"]["dispersions"]["cg_offset"]["y"]["sigma_m"] = -0.1;  // the unit stays in the pointer
+  EXPECT_TRUE(has_pointer(problem(req), d + "/cg_offset/y/sigma_m"));
+  EXPECT_TRUE(has_pointer(problem(mc_request(1'000'001, 250)), "/options/samples"));
+  req = mc_request(10, 5);
+  req["options"]["dispersions"]["cg_ofset"] = {{"y", normal(0, 0.001, "_m")}};
+  EXPECT_TRUE(has_pointer(problem(req), d + "/cg_ofset"));
+  req = mc_request(10, 5);
+  req["options"]["dispersions"]["fin_cant"] = {{"misalignment", normal(0, 0.02, "_deg")}};  // no trim coefficient
+  EXPECT_TRUE(has_pointer(problem(req), d + "/fin_cant/trim_c_m0_per_deg"));
+  req = mc_request(10, 5);
+  req["options"].erase("dispersions");
+  EXPECT_TRUE(has_pointer(problem(req), d));
 }
 
 }  // namespace

@@ -7,7 +7,7 @@
 
 #include "api/checks.hpp"
 #include "api/dispatch.hpp"
-#include "api/errors.hpp"
+#include "tests/support/facade_calls.hpp"
 
 namespace rollres::api {
 namespace {
@@ -85,14 +85,8 @@ TEST(MonteCarloCheck, TheCheckRunsTheMonteCarloThroughTheFacade) {
 }
 
 TEST(MonteCarloCheck, BadCriterionIs422WithAPointer) {
-  try {
-    (void)plan("checks", design({{"kind", "max_lock_in_probability"}, {"max_probability", 1.5}}, 8).dump());
-    ADD_FAILURE() << "accepted";
-  } catch (const ApiError& e) {
-    bool found = false;
-    for (const auto& f : e.errors()) found = found || f.pointer == "/criteria/0/max_probability";
-    EXPECT_TRUE(found) << e.detail();
-  }
+  const json d = design({{"kind", "max_lock_in_probability"}, {"max_probability", 1.5}}, 8);
+  EXPECT_TRUE(testing::has_pointer(testing::run_json("checks", d, 422), "/criteria/0/max_probability"));
 }
 
 }  // namespace
