@@ -1,5 +1,5 @@
 // POST /v1/monte-carlo: the lock-in probability over the build tolerances (docs/physics.md
-// §13, docs/service.md "Monte Carlo"). Always a job: one shard per block of samples
+// §12, docs/service.md "Monte Carlo"). Always a job: one shard per block of samples
 // (options.shard_size, default 250). A shard holds only its samples' outcomes; sample i's
 // inputs are a pure function of (seed, i) and are drawn again in combine(), so shards computed
 // in any order, on any worker or replica, or after a resume combine to the same bytes.

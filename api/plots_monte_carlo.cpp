@@ -1,4 +1,4 @@
-// Monte Carlo plots (docs/physics.md §13): the convergence of the lock-in probability with its
+// Monte Carlo plots (docs/physics.md §12): the convergence of the lock-in probability with its
 // interval, the histogram of peak α_T, the drivers as stems (rank correlations), and the
 // samples over the two strongest drivers, one series (symbol) per outcome.
 #include <algorithm>

@@ -1,4 +1,4 @@
-// The statistics of a Monte Carlo ensemble (docs/physics.md §13), in one place: binomial
+// The statistics of a Monte Carlo ensemble (docs/physics.md §12), in one place: binomial
 // confidence intervals, quantiles, the convergence table and the drivers (rank correlations).
 //
 // Thread safety: pure functions of their arguments.

@@ -8,10 +8,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "api/dispatch.hpp"
 #include "api/units_us.hpp"
 #include "tests/support/facade_calls.hpp"
+#include "tests/support/xml_summary.hpp"
 
 namespace rollres::api {
 namespace {
@@ -105,8 +107,18 @@ TEST(MonteCarloApi, CsvHasOneRowPerSampleAndThePlotsRender) {
   EXPECT_EQ(csv.body.rfind("index,outcome,peak_alpha_t_deg,time_near_resonance_s,min_p_over_p_res,cg_offset.y_m", 0), 0u);
   const Reply svg = render("monte-carlo", whole.body, Format::svg);
   ASSERT_EQ(svg.status, 200);
-  EXPECT_NE(svg.body.find("lock-in probability against the sample count"), std::string::npos);
-  EXPECT_NE(svg.body.find("samples over the two strongest drivers"), std::string::npos);
+  // Four plots, laid out cleanly (svg_summary fails on colliding labels); the scatter has one
+  // series per outcome over the two strongest drivers' inputs.
+  const json s = testing::svg_summary(svg.body);
+  ASSERT_EQ(s["plots"].size(), 4u);
+  EXPECT_NE(s["plots"][0]["title"].get<std::string>().find("lock-in probability"), std::string::npos);
+  EXPECT_EQ(s["plots"][0]["series"].size(), 3u);  // the estimate and the interval's two sides
+  EXPECT_EQ(s["plots"][2]["series"].size(), 2u);  // the correlations with lock-in and with the peak
+  const json r = json::parse(whole.body);
+  std::set<std::string> outcomes;
+  for (const auto& o : r["samples"]["outcome"]) outcomes.insert(o.get<std::string>());
+  EXPECT_EQ(s["plots"][3]["series"].size(), outcomes.size());
+  EXPECT_EQ(s["plots"][3]["x"]["label"], r["drivers"][0]["input"]);
 }
 
 // The same request written in US customary units (every SI field of the case and the

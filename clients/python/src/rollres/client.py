@@ -27,6 +27,7 @@ ANALYSES: Dict[str, str] = {
     "resonance": "resonance",
     "cg_tolerance": "cg-tolerance",
     "contours": "contours",
+    "lock_in_threshold": "lock-in-threshold",
     "flex": "flex",
     "fins_stiffness": "fins/stiffness",
     "trajectory": "trajectory",
@@ -34,7 +35,7 @@ ANALYSES: Dict[str, str] = {
     "checks": "checks",
     "monte_carlo": "monte-carlo",
 }
-_ALWAYS_JOB = {"contours", "monte-carlo"}
+_ALWAYS_JOB = {"contours", "lock-in-threshold", "monte-carlo"}
 _FORMATS = {"json": "application/json", "csv": "text/csv", "svg": "image/svg+xml"}
 _FINISHED = {"succeeded", "failed", "cancelled"}
 
@@ -250,6 +251,12 @@ class Client:
         """Tolerance contours over C_m0 or thrust misalignment (``POST /v1/contours``,
         always a job: this submits it, waits with ``progress``, and returns the result)."""
         return self.analyze("contours", case, **kw)
+
+    def lock_in_threshold(self, case: Case, **kw: Any) -> Any:
+        """The dynamic lock-in threshold per c.g.-offset orientation, beside the steady
+        tolerance (``POST /v1/lock-in-threshold``, always a job: this submits it, waits with
+        ``progress``, and returns the result)."""
+        return self.analyze("lock-in-threshold", case, **kw)
 
     def monte_carlo(self, case: Case, **kw: Any) -> Any:
         """The lock-in probability over dispersed build tolerances (``POST /v1/monte-carlo``,
