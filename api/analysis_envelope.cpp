@@ -1,4 +1,4 @@
-// POST /v1/envelope: design envelopes (docs/physics.md §12). A case, one or two design
+// POST /v1/envelope: design envelopes (docs/physics.md §13). A case, one or two design
 // variables (api/json_envelope.hpp) and one criterion of `rollres check` in; the limiting
 // values where the criterion stops holding out, found by the staged search of
 // core/envelope.hpp, with the criterion's margin along the range.

@@ -1,5 +1,5 @@
 // The design variables of POST /v1/envelope on the wire (openapi.yaml EnvelopeVariable), and
-// their application to a wire case (docs/physics.md §12). Internal to api/.
+// their application to a wire case (docs/physics.md §13). Internal to api/.
 //
 // A variable is one of:
 // - a JSON Pointer to a number of the case ("/vehicle/fins/cant_deg"); the case's own value is

@@ -1,4 +1,4 @@
-// Envelope plots (docs/physics.md §12). One variable: the criterion's margin along the range
+// Envelope plots (docs/physics.md §13). One variable: the criterion's margin along the range
 // (or +1 where it holds and -1 where it fails, for a criterion without a graded figure), the
 // grid pass and the bisection points apart, each crossing's limit marked. Two variables: the
 // grid points by outcome and the traced boundary, as the tolerance contours are drawn.

@@ -1,4 +1,4 @@
-// Design envelopes (docs/physics.md §12): where a design criterion stops holding as one or
+// Design envelopes (docs/physics.md §13): where a design criterion stops holding as one or
 // two design variables change. The criterion is a black box that says, for one value of the
 // variables, whether it holds (pass), does not (fail) or cannot tell (unavailable), with an
 // optional margin; this file only searches.

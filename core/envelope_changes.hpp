@@ -1,4 +1,4 @@
-// Structured design changes of an envelope (docs/physics.md §12): changes that keep a case
+// Structured design changes of an envelope (docs/physics.md §13): changes that keep a case
 // consistent, applied to the parts of a case they touch. Mass properties combine by the
 // parallel-axis theorem (docs/physics.md §8, the stack):
 //   m = sum m_i,  x_cg = sum m_i x_i / m,  I = sum (I_i + m_i (x_i - x_cg)^2),  Ix = sum Ix_i.
@@ -64,7 +64,7 @@ StageMass lengthened_carrier(const StageMass& body, const Lengthening& l);
 // added cylinder carries no normal force (slender-body theory, docs/physics.md §11).
 double lengthened_x_cp(double x_cp_m, double c_n_alpha, const Lengthening& l);
 
-// The structure with `count` joints (docs/physics.md §12): joints are added one at a time
+// The structure with `count` joints (docs/physics.md §13): joints are added one at a time
 // at the middle of the longest bay (between consecutive joints, or a joint and an end of
 // the body), each a copy of the joint nearest to it (the forward one on a tie), or removed
 // one at a time, the joint whose two bays together are the shortest first (the forward one

@@ -1,4 +1,4 @@
-// The statistics of a Monte Carlo ensemble (docs/physics.md §13), in one place: binomial
+// The statistics of a Monte Carlo ensemble (docs/physics.md §12), in one place: binomial
 // confidence intervals, quantiles, the convergence table and the drivers (rank correlations).
 //
 // Thread safety: pure functions of their arguments.
@@ -21,6 +21,11 @@ Interval wilson(long k, long n, double confidence);
 // The exact (Clopper-Pearson) interval from the beta quantiles:
 //   lower = B^-1((1-c)/2; k, n-k+1), upper = B^-1((1+c)/2; k+1, n-k); 0 and 1 at the ends.
 Interval clopper_pearson(long k, long n, double confidence);
+
+// The bound a design is gated on: Wilson's upper bound over all `samples` with every sample
+// without a verdict (samples - evaluated) counted as a lock-in, so that no failed run can hide
+// one. 1 when there are no samples.
+double upper_counting_failures(long locked_in, long evaluated, long samples, double confidence);
 
 // The q-quantile (0 <= q <= 1) of sorted values by linear interpolation between order
 // statistics (Hyndman and Fan's type 7, numpy's default). NaN when empty.

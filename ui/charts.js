@@ -49,6 +49,11 @@ const CHARTS = {
       ys: [[typeof (r.curve.find((p) => typeof p.margin === "number") || {}).margin === "number" ? "margin" : "+1 holds, −1 fails",
             r.curve.map((p) => typeof p.margin === "number" ? p.margin : p.outcome === "pass" ? 1 : p.outcome === "fail" ? -1 : null)]] },
   ] : [],
+  "monte-carlo": (r) => [
+    { title: "lock-in probability against the sample count", x: ["samples", rows(r, "convergence", "samples")],
+      ys: [["estimate", rows(r, "convergence", "estimate")], ["interval, lower", rows(r, "convergence", "lower")],
+           ["interval, upper", rows(r, "convergence", "upper")]] },
+  ],
 };
 const PALETTE = ["#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#222222", "#8C564B"];
 

@@ -34,8 +34,9 @@ ANALYSES: Dict[str, str] = {
     "aero_estimate": "aero/estimate",
     "checks": "checks",
     "envelope": "envelope",
+    "monte_carlo": "monte-carlo",
 }
-_ALWAYS_JOB = {"contours", "lock-in-threshold", "envelope"}
+_ALWAYS_JOB = {"contours", "lock-in-threshold", "monte-carlo", "envelope"}
 _FORMATS = {"json": "application/json", "csv": "text/csv", "svg": "image/svg+xml"}
 _FINISHED = {"succeeded", "failed", "cancelled"}
 
@@ -257,6 +258,11 @@ class Client:
         tolerance (``POST /v1/lock-in-threshold``, always a job: this submits it, waits with
         ``progress``, and returns the result)."""
         return self.analyze("lock-in-threshold", case, **kw)
+
+    def monte_carlo(self, case: Case, **kw: Any) -> Any:
+        """The lock-in probability over dispersed build tolerances (``POST /v1/monte-carlo``,
+        always a job: this submits it, waits with ``progress``, and returns the result)."""
+        return self.analyze("monte-carlo", case, **kw)
 
     def flex(self, case: Case, **kw: Any) -> Any:
         """FLEXCOR: beam modes, the steady aeroelastic corrections and the RPM-FLEXCOR
