@@ -240,6 +240,12 @@ class HttpServer::Stream final : public httplib::Stream {
     }
   }
   std::string_view head() const { return std::string_view(buf_).substr(0, head_length_); }
+  // Removes the head's fields named `name` before httplib reads the head.
+  void drop_field(std::string_view name) {
+    const std::string kept = without_field(head(), name);
+    buf_.replace(0, head_length_, kept);
+    head_length_ = kept.size();
+  }
 
   // The request's raw-byte budget and body deadline, once its head is accepted.
   void begin_request(const HeadVerdict& v) {
@@ -443,6 +449,7 @@ bool HttpServer::serve_one(Stream& s, bool first, bool last) {
     refuse(s, v.status, v.detail, v.method, v.target, v.header);
     return false;
   }
+  s.drop_field("Range");  // ignored (RFC 9110 section 14.2): every reply is whole; see without_field
   s.begin_request(v);
   begin_request(new_request_id());
   const bool closing = last || stopping_.load();

@@ -9,6 +9,8 @@
 //   new connection gets an immediate 503 with Retry-After and is closed;
 // - a request's head is read whole under one deadline (header_timeout) and a size cap, and
 //   checked (server/http_head.hpp) before httplib sees it: 431, 400, 411, 413 or 408;
+// - a Range field is dropped from the head before httplib reads it (RFC 9110 section 14.2
+//   lets a server ignore Range): every reply is whole, and a malformed Range is no 416;
 // - the body is read under its own deadline (body_timeout), a silence limit per read
 //   (read_timeout) and a cap on the raw bytes; the routes cap the decoded bytes;
 // - idle keep-alive connections wait in poll(2) for keep_alive_timeout, and close at once

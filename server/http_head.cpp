@@ -127,6 +127,23 @@ std::size_t head_length(std::string_view buffer) {
   return end == std::string_view::npos ? end : end + 4;
 }
 
+std::string without_field(std::string_view head, std::string_view name) {
+  std::string out;
+  bool dropped = false;
+  for (std::size_t at = 0; at < head.size();) {
+    const std::size_t lf = head.find('\n', at);
+    const std::size_t end = lf == std::string_view::npos ? head.size() : lf + 1;
+    const std::string_view line = head.substr(at, end - at);
+    const std::size_t colon = line.find(':');
+    // A field name is a token; in the request line a space comes before any ':'.
+    const bool drop = colon != std::string_view::npos && iequals(line.substr(0, colon), name);
+    if (drop) dropped = true;
+    else out += line;
+    at = end;
+  }
+  return dropped ? out : std::string(head);
+}
+
 HeadVerdict check_head(std::string_view head, const HeadLimits& limits) {
   HeadVerdict v;
   if (head.size() > limits.max_header_bytes)

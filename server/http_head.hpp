@@ -40,4 +40,11 @@ std::size_t head_length(std::string_view buffer);
 // Checks a complete head, as found by head_length.
 HeadVerdict check_head(std::string_view head, const HeadLimits& limits);
 
+// The head without its fields named `name` (case-insensitive), for a head that check_head
+// accepted (CRLF lines, token names); the head itself when it has none. The connection layer
+// drops Range this way before httplib reads the head: RFC 9110 section 14.2 lets a server
+// ignore Range, so every reply is whole and a malformed Range is no error (httplib would
+// slice a valid one's reply and answer 416 to an invalid one before routing).
+std::string without_field(std::string_view head, std::string_view name);
+
 }  // namespace rollres::server

@@ -43,11 +43,6 @@ void check_token(const ServerState& st, const Request& req) {
 // A bodiless request that no route takes is answered here, before httplib would wait for
 // a body that a bodiless DELETE never sends.
 HandlerResponse before_routing(const ServerState& st, const Request& req, Response& res) {
-  // Whole bodies only: httplib slices every routed body by a Range header, a problem and a
-  // 200 result included, with the status unchanged (fuzz_http_request: a 400 of 2 bytes).
-  // RFC 9110 section 14.2 lets a server ignore Range. The Request is a non-const local of
-  // httplib's process_request, handed to this hook as const; its parsed ranges are cleared.
-  const_cast<Request&>(req).ranges.clear();
   RequestContext& ctx = this_request();
   const std::string given = req.get_header_value("X-Request-Id");
   const bool id_ok = given.empty() || valid_request_id(given);

@@ -342,8 +342,9 @@ TEST_F(Hardening, AnOversizedHeadOrTooManyFieldsIs431) {
   expect_alive();
 }
 
-// A Range header is ignored: every reply is whole (httplib sliced a problem to its first
-// bytes with the status unchanged, and would a 200 result; found by fuzz_http_request).
+// A Range header is ignored, valid or not: every reply is whole (httplib sliced a problem to
+// its first bytes with the status unchanged, and would a 200 result; found by
+// fuzz_http_request), and a malformed Range is no 416 before routing.
 TEST_F(Hardening, ARangeHeaderIsIgnoredAndEveryReplyIsWhole) {
   const std::string aero = R"({"geometry": {"reference_diameter_m": 0.2, "nose": {"shape": "ogive", "length_m": 0.6},
     "fins": [{"count": 4, "root_chord_m": 0.3, "tip_chord_m": 0.1, "span_m": 0.2, "sweep_m": 0.1, "root_le_x_m": 2.5}]}})";
@@ -352,7 +353,10 @@ TEST_F(Hardening, ARangeHeaderIsIgnoredAndEveryReplyIsWhole) {
            {"POST /v1/motion HTTP/1.1\r\nHost: x\r\nRange: bytes=0-1\r\nContent-Type: application/json\r\n"
             "Content-Length: 2\r\n\r\n{]", 400},
            {"POST /v1/aero/estimate HTTP/1.1\r\nHost: x\r\nRange: bytes=2-5\r\nContent-Type: application/json\r\n"
-            "Content-Length: " + std::to_string(aero.size()) + "\r\n\r\n" + aero, 200}}) {
+            "Content-Length: " + std::to_string(aero.size()) + "\r\n\r\n" + aero, 200},
+           {"GET /livez HTTP/1.1\r\nHost: x\r\nRange: lines=0-1\r\n\r\n", 200},
+           {"GET /livez HTTP/1.1\r\nrange: bytes=5-1\r\nHost: x\r\nRANGE: bytes=abc\r\n\r\n", 200},
+           {"GET /v1/jobs/0123456789abcdef0123456789abcdef HTTP/1.1\r\nHost: x\r\nRange: bytes=z\r\n\r\n", 404}}) {
     const std::string reply = raw(request);
     EXPECT_EQ(status_of(reply), status) << reply.substr(0, 400);
     EXPECT_EQ(reply.find("Content-Range"), std::string::npos) << reply.substr(0, 400);

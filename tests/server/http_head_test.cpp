@@ -71,5 +71,22 @@ TEST(HttpHead, SizesAndCountsPastTheirLimits) {
   EXPECT_EQ(check_head("DELETE /v1/jobs/x HTTP/1.1\r\nHost: x\r\n\r\n", small).status, 0);  // a bodiless DELETE
 }
 
+// The connection layer drops Range this way: every field of that name, whatever its case
+// and value, and nothing else (not a longer name, not the request line, not the blank line).
+TEST(HttpHead, WithoutFieldDropsEveryFieldOfThatNameOnly) {
+  EXPECT_EQ(without_field("\r\nGET /x:Range: HTTP/1.1\r\nrange: bytes=0-1\r\nHost: x\r\nX-Range: 1\r\n"
+                          "Ranges: 2\r\nRANGE: lines=z\r\n\r\n",
+                          "Range"),
+            "\r\nGET /x:Range: HTTP/1.1\r\nHost: x\r\nX-Range: 1\r\nRanges: 2\r\n\r\n");
+  const std::string none = "GET / HTTP/1.1\r\nHost: x\r\n\r\n";
+  EXPECT_EQ(without_field(none, "Range"), none);
+  // What is left is still a head that the guard accepts, with the same framing.
+  const std::string post = "POST /v1/motion HTTP/1.1\r\nRange: bytes=0-1\r\nContent-Length: 2\r\n\r\n";
+  const HeadVerdict v = check_head(without_field(post, "Range"), HeadLimits{});
+  EXPECT_EQ(v.status, 0) << v.detail;
+  EXPECT_EQ(v.content_length, 2u);
+  EXPECT_EQ(head_length(without_field(post, "Range")), post.size() - 18);  // "Range: bytes=0-1\r\n"
+}
+
 }  // namespace
 }  // namespace rollres::server
