@@ -6,6 +6,17 @@
 if(NOT TARGET rollres_server)
   message(FATAL_ERROR "the fuzz targets need the server (fuzz_http_request): configure with ROLLRES_SERVER=ON, as the fuzz preset does")
 endif()
+# Coverage feedback is for what the targets aim at: parsing, validation, routing, error
+# rendering. core/'s numerical code (integrators, solvers, physics models) is built with
+# ASan/UBSan but without coverage instrumentation: in fuzz_http_request it runs on worker
+# threads under a 50 ms wall limit, so its edges depend on timing and on which earlier input
+# a worker is still finishing (noise that libFuzzer would take for new features), and its
+# ~40% of the counters cost every run of every target their scan. core/'s checking of a case
+# and its messages (case, rule, format) keep coverage.
+file(GLOB_RECURSE ROLLRES_FUZZ_NO_COVERAGE CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.cpp)
+list(FILTER ROLLRES_FUZZ_NO_COVERAGE EXCLUDE REGEX "/core/(case|rule|format)\\.cpp$")
+set_property(SOURCE ${ROLLRES_FUZZ_NO_COVERAGE} DIRECTORY ${PROJECT_SOURCE_DIR} APPEND PROPERTY COMPILE_OPTIONS
+             -fno-sanitize-coverage=inline-8bit-counters,indirect-calls,trace-cmp,pc-table)
 file(GLOB ROLLRES_FUZZ_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(src ${ROLLRES_FUZZ_SRC})
   get_filename_component(name ${src} NAME_WE)
