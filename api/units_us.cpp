@@ -55,6 +55,21 @@ void scale(json& v, double f, int depth = 0) {
 
 bool skipped(const std::string& key) { return key == "source"; }
 
+// The rule of a key spelled in US units (and not also an SI name), or nullptr.
+const Rule* us_spelling(const std::string& key) { return si_rule(key) ? nullptr : us_rule(key); }
+
+// Whether any key the walk would read is spelled in US units. An SI case without one needs
+// no walk: the walk would rename nothing and find nothing to reject. Read only, no pointers.
+bool has_us_spelling(const json& v, int depth = 0) {
+  if (depth >= kMaxDepth) return false;
+  if (v.is_array())
+    return std::any_of(v.begin(), v.end(), [&](const json& e) { return has_us_spelling(e, depth + 1); });
+  if (!v.is_object()) return false;
+  for (const auto& [key, value] : v.items())
+    if (!skipped(key) && (us_spelling(key) || has_us_spelling(value, depth + 1))) return true;
+  return false;
+}
+
 struct Walk {
   Boundary& b;
   Errors& errors;
@@ -107,8 +122,7 @@ struct Walk {
 
   // An SI case's field: a US spelling is a mixed-unit case.
   void reject_us(const std::string& key, const std::string& user) {
-    if (si_rule(key)) return;
-    if (const Rule* r = us_rule(key))
+    if (const Rule* r = us_spelling(key))
       errors.add(user, "a US customary field in an SI case: declare \"units\": \"us\" at the top of the case, or write " +
                            si_name(key, *r));
   }
@@ -284,7 +298,7 @@ Boundary case_to_si(json& request) {
   b.output = out.value_or(b.input);
   request.erase("units");
   if (options) options->erase("units");
-  Walk{b, errors}.node(request, "", "");
+  if (b.input == System::us || has_us_spelling(request)) Walk{b, errors}.node(request, "", "");
   errors.throw_if_any("the case mixes unit systems");
   return b;
 }
