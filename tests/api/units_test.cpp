@@ -229,6 +229,22 @@ TEST(Units, MixedUnitCaseIs422NamingTheField) {
   EXPECT_TRUE(has_pointer(p, "/trajectory/generate/launch_altitude_in")) << p.dump();
 }
 
+// An SI case is read without the renaming walk unless a key is spelled in US units
+// (case_to_si's fast path): one in an array's element still makes it a mixed case, and a
+// US-looking key in a `source` note, which the walk never reads, still does not.
+TEST(Units, AUsSpellingDeepInAnSiCaseIsFoundAndOneInASourceNoteIsNot) {
+  json si = bundled("aerobee150");
+  si["vehicle"]["structure"]["blocks"][1].erase("mass_kg");
+  si["vehicle"]["structure"]["blocks"][1]["mass_lbm"] = 10;
+  json p = run_json("motion", si, 422);
+  EXPECT_TRUE(has_pointer(p, "/vehicle/structure/blocks/1/mass_lbm")) << p.dump();
+  EXPECT_NE(p.dump().find("a US customary field in an SI case"), std::string::npos) << p.dump();  // not just unknown
+  si = bundled("aerobee150");
+  si["vehicle"]["source"]["mass_lbm"] = "as weighed";
+  si["vehicle"]["source"]["span_in"] = "from the drawing";
+  run_json("resonance", si, 200);
+}
+
 TEST(Units, ErrorsPointAtTheFieldAsSpelled) {
   json us = us_twin(bundled("aerobee350"));
   us["vehicle"]["reference_diameter_in"] = -15;
