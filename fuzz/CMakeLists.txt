@@ -10,9 +10,12 @@ endif()
 # rendering. core/'s numerical code (integrators, solvers, physics models) is built with
 # ASan/UBSan but without coverage instrumentation: in fuzz_http_request it runs on worker
 # threads under a 50 ms wall limit, so its edges depend on timing and on which earlier input
-# a worker is still finishing (noise that libFuzzer would take for new features), and its
-# ~40% of the counters cost every run of every target their scan. core/'s checking of a case
-# and its messages (case, rule, format) keep coverage.
+# a worker is still finishing (noise that libFuzzer takes for new features: the same seeds
+# replayed twice gave features differing by 8% and 17% with core/ instrumented, 0.1% and 3%
+# without). It was half of fuzz_http_request's counters (110,802 -> 54,538); the runs per CPU
+# second barely moved.
+# core/'s checking of a case and its messages (case, rule, format) keep coverage, and
+# fuzz_request's plan() still drives the numerical code (trajectory generation) under ASan.
 file(GLOB_RECURSE ROLLRES_FUZZ_NO_COVERAGE CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/*.cpp)
 list(FILTER ROLLRES_FUZZ_NO_COVERAGE EXCLUDE REGEX "/core/(case|rule|format)\\.cpp$")
 set_property(SOURCE ${ROLLRES_FUZZ_NO_COVERAGE} DIRECTORY ${PROJECT_SOURCE_DIR} APPEND PROPERTY COMPILE_OPTIONS
