@@ -1,4 +1,4 @@
-// Monte Carlo lock-in probability (docs/physics.md §13): the build tolerances as
+// Monte Carlo lock-in probability (docs/physics.md §12): the build tolerances as
 // distributions, applied to a case to give sample i, and the motion run of each sample.
 //
 // Sample i is a pure function of (seed, i): its unit point comes from a counter-based

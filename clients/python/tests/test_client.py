@@ -188,7 +188,8 @@ class Analyses(unittest.TestCase):
         # real server: the schema and the service agree on what a request is.
         c = client()
         by_operation = {"cgTolerance": "cg_tolerance", "finsStiffness": "fins_stiffness",
-                        "aeroEstimate": "aero_estimate", "lockInThreshold": "lock_in_threshold"}
+                        "aeroEstimate": "aero_estimate", "lockInThreshold": "lock_in_threshold",
+                        "monteCarlo": "monte_carlo"}
         for operation, listed in request_examples().items():
             method = by_operation.get(operation, operation)
             self.assertIn(method, rollres.ANALYSES)
@@ -197,7 +198,7 @@ class Analyses(unittest.TestCase):
                 if e.get("units") == "us":
                     case = dict(to_us(case), units="us")
                 with self.subTest(operation=operation, example=e["example"]):
-                    if method in ("contours", "lock_in_threshold"):  # always a job: accepted, then cancelled
+                    if method in ("contours", "lock_in_threshold", "monte_carlo"):  # always a job: accepted, then cancelled
                         job = c.submit(rollres.ANALYSES[method], case)
                         self.assertIn(job.state, ("queued", "running"))
                         c.cancel(job)

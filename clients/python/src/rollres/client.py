@@ -33,8 +33,9 @@ ANALYSES: Dict[str, str] = {
     "trajectory": "trajectory",
     "aero_estimate": "aero/estimate",
     "checks": "checks",
+    "monte_carlo": "monte-carlo",
 }
-_ALWAYS_JOB = {"contours", "lock-in-threshold"}
+_ALWAYS_JOB = {"contours", "lock-in-threshold", "monte-carlo"}
 _FORMATS = {"json": "application/json", "csv": "text/csv", "svg": "image/svg+xml"}
 _FINISHED = {"succeeded", "failed", "cancelled"}
 
@@ -256,6 +257,11 @@ class Client:
         tolerance (``POST /v1/lock-in-threshold``, always a job: this submits it, waits with
         ``progress``, and returns the result)."""
         return self.analyze("lock-in-threshold", case, **kw)
+
+    def monte_carlo(self, case: Case, **kw: Any) -> Any:
+        """The lock-in probability over dispersed build tolerances (``POST /v1/monte-carlo``,
+        always a job: this submits it, waits with ``progress``, and returns the result)."""
+        return self.analyze("monte-carlo", case, **kw)
 
     def flex(self, case: Case, **kw: Any) -> Any:
         """FLEXCOR: beam modes, the steady aeroelastic corrections and the RPM-FLEXCOR
