@@ -20,10 +20,13 @@ file(GLOB_RECURSE ROLLRES_FUZZ_NO_COVERAGE CONFIGURE_DEPENDS ${PROJECT_SOURCE_DI
 list(FILTER ROLLRES_FUZZ_NO_COVERAGE EXCLUDE REGEX "/core/(case|rule|format)\\.cpp$")
 set_property(SOURCE ${ROLLRES_FUZZ_NO_COVERAGE} DIRECTORY ${PROJECT_SOURCE_DIR} APPEND PROPERTY COMPILE_OPTIONS
              -fno-sanitize-coverage=inline-8bit-counters,indirect-calls,trace-cmp,pc-table)
+# The sanitizers the targets link with; CMAKE_CXX_FLAGS must compile with the same ones. The
+# fuzz preset (CI) uses address,undefined; a long run may use undefined alone (README).
+set(ROLLRES_FUZZ_SANITIZERS "address,undefined" CACHE STRING "sanitizers of the fuzz targets, besides fuzzer")
 file(GLOB ROLLRES_FUZZ_SRC CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 foreach(src ${ROLLRES_FUZZ_SRC})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE rollres_server PkgConfig::HTTPLIB nlohmann_json::nlohmann_json)
-  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,${ROLLRES_FUZZ_SANITIZERS})
 endforeach()
