@@ -3,10 +3,13 @@
 # preset builds the server, which fuzz_http_request links) and runs each for N seconds
 # (default 30) from its corpus in build/fuzz/corpus/<target> (seeded with fuzz/corpus/<target>/,
 # or, for a target without its own seeds, with fuzz/corpus/*.json and the bundled examples).
-# A target that is not built, or that finds a crash, fails the run.
+# A target that is not built, or that finds a crash or undefined behaviour, fails the run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds="${1:-30}"
+# UBSan's checks are built recoverable (-fsanitize=undefined): without halt_on_error a report
+# would print and the run go on, so undefined behaviour would never fail the run.
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-halt_on_error=1:print_stacktrace=1}"
 launcher=()
 command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 cmake --preset fuzz "${launcher[@]}" >/dev/null
