@@ -137,6 +137,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     bug("an exception of an unknown type left the request path", "");
   }
   const std::string_view in(reinterpret_cast<const char*>(data), size);
-  check_replies(out, in.substr(0, 5) == "HEAD " || in.find("\nHEAD ") != std::string_view::npos);
+  // A request may start anywhere a body ended, not only at the start of a line: "HEAD "
+  // anywhere in the input may be one (long run 7: a HEAD right after a body's last byte).
+  check_replies(out, in.find("HEAD ") != std::string_view::npos);
   return 0;
 }
