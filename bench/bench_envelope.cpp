@@ -9,14 +9,13 @@
 
 #include <nlohmann/json.hpp>
 
-#include <atomic>
 #include <stdexcept>
-#include <thread>
 #include <vector>
 
 #include "api/dispatch.hpp"
 #include "api/envelope_memo.hpp"
 #include "api/json_envelope.hpp"
+#include "bench/facade_workers.hpp"
 
 namespace {
 
@@ -34,15 +33,7 @@ json envelope_request() {
 
 json run_envelope(const api::Plan& p, int workers) {
   api::envelope::EvaluationMemo::instance().clear();
-  std::vector<std::string> results(p.shards);
-  std::atomic<std::size_t> next{0};
-  auto work = [&] {
-    for (std::size_t i; (i = next.fetch_add(1)) < p.shards;) results[i] = api::run_shard(p, i, {});
-  };
-  std::vector<std::thread> pool;
-  for (int w = 0; w < workers; ++w) pool.emplace_back(work);
-  for (auto& t : pool) t.join();
-  const api::Reply r = api::combine(p, results, api::Format::json);
+  const api::Reply r = api::combine(p, rollres::bench::run_shards_with_workers(p, workers), api::Format::json);
   if (r.status != 200) throw std::runtime_error("envelope: " + r.body.substr(0, 300));
   return json::parse(r.body);
 }

@@ -13,7 +13,8 @@
 
 namespace rollres::bench {
 
-inline void run_with_workers(const api::Plan& p, int workers) {
+// Every shard's result, computed by `workers` threads.
+inline std::vector<std::string> run_shards_with_workers(const api::Plan& p, int workers) {
   std::vector<std::string> results(p.shards);
   std::atomic<std::size_t> next{0};
   auto work = [&] {
@@ -22,7 +23,11 @@ inline void run_with_workers(const api::Plan& p, int workers) {
   std::vector<std::thread> pool;
   for (int w = 0; w < workers; ++w) pool.emplace_back(work);
   for (auto& t : pool) t.join();
-  benchmark::DoNotOptimize(api::combine(p, results, api::Format::json));
+  return results;
+}
+
+inline void run_with_workers(const api::Plan& p, int workers) {
+  benchmark::DoNotOptimize(api::combine(p, run_shards_with_workers(p, workers), api::Format::json));
 }
 
 }  // namespace rollres::bench

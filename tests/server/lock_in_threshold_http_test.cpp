@@ -2,6 +2,7 @@
 // progress counts runs besides orientations (progress.work, unit "runs", no total known in
 // advance), and /metrics' rollres_motion_runs_total grows by the runs the result reports.
 #include "tests/server/server_process.hpp"
+#include "tests/support/lock_in_wire_case.hpp"
 
 namespace rollres::testing {
 namespace {
@@ -16,22 +17,10 @@ class LockInThresholdHttp : public SharedServerTest<LockInThresholdHttp> {
 // The constant-conditions lock-in vehicle (tests/support/known_cases lock_in_case), two
 // orientations, runs released from the steady resonant state for 100 s.
 json threshold_request() {
-  json body = json::parse(R"({
-    "vehicle": {
-      "name": "constant-conditions lock-in vehicle",
-      "reference_diameter_m": 0.381,
-      "fins": {"count": 4, "cant_deg": 0.5},
-      "mass": {"time_s": [0, 500], "mass_kg": [400, 400], "pitch_inertia_kg_m2": [1500, 1500],
-               "roll_inertia_kg_m2": [15, 15], "x_cg_m": [4, 4]},
-      "aero": {"mach": [0.5, 3.0], "c_n_alpha_per_rad": [10, 10], "x_cp_m": [4.5, 4.5], "c_a": [0.3, 0.3],
-               "c_mq": [-200, -200], "c_lp": [-20, -20], "c_l_delta_per_rad": [5, 5], "c_npa": [0, 0]}
-    },
-    "asymmetries": {"c_m0": 0.02, "c_m0_angle_deg": 30},
-    "trajectory": {"time_s": [0, 500], "velocity_m_s": [500, 500], "qbar_pa": [20000, 20000], "mach": [1.5, 1.5]},
-    "options": {"aero_model": "linear", "orientations": 2, "cg_tolerance": {"gamma_family_deg": [0]},
-                "motion": {"t_start_s": 0, "t_end_s": 100, "initial": {"start": "steady_resonant"},
-                           "lock_in_duration_s": 100}}
-  })");
+  json body = lock_in_case_json();
+  body["options"]["orientations"] = 2;
+  body["options"]["motion"] = {
+      {"t_start_s", 0}, {"t_end_s", 100}, {"initial", {{"start", "steady_resonant"}}}, {"lock_in_duration_s", 100}};
   return body;
 }
 
