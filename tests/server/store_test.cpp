@@ -48,7 +48,8 @@ class StoreProtocol : public ::testing::TestWithParam<Engine> {
     sqlite3_close(db);
     ASSERT_EQ(rc, SQLITE_OK) << why;
   }
-  JobRecord new_job(std::size_t shards) {
+  // A selftest job of `shards` shards, not yet inserted.
+  JobRecord job_record(std::size_t shards) {
     JobRecord j;
     j.id = "job" + std::to_string(++jobs_);
     j.analysis = "selftest";
@@ -56,8 +57,9 @@ class StoreProtocol : public ::testing::TestWithParam<Engine> {
     j.request_sha256 = std::string(64, '0');
     j.shards = shards;
     j.created_at = server::utc_now();
-    return store_->insert_job(j).first;
+    return j;
   }
+  JobRecord new_job(std::size_t shards) { return store_->insert_job(job_record(shards)).first; }
   // Makes a's lease stale: on PostgreSQL by letting it expire; on SQLite, whose leases are
   // the one live process's, any other owner already sees it as a dead holder's.
   void let_lease_expire() {
@@ -215,13 +217,7 @@ TEST_P(StoreProtocol, StoredResultsAreCheckedOnReadOnEveryEngine) {
 // work; a writer whose lease was taken over adds nothing, and a damaged shard opened again
 // takes its work back off until it is written again. The unit and total are kept as given.
 TEST_P(StoreProtocol, AJobsWorkIsTheSumOverItsWrittenShards) {
-  JobRecord j;
-  j.id = "work-job";
-  j.analysis = "selftest";
-  j.request = "{}";
-  j.request_sha256 = std::string(64, '0');
-  j.shards = 3;
-  j.created_at = server::utc_now();
+  JobRecord j = job_record(3);
   j.work_unit = "samples";
   j.work_total = 600;
   const JobRecord job = store_->insert_job(j).first;
