@@ -60,6 +60,9 @@ class LoadModel {
   void set_asymmetries(const Asymmetries& a);
   const Fins& fins() const { return fins_; }
   AeroModel model() const { return model_; }
+  // Whether the loads are smooth in the angles: no nonlinear principal or induced table is
+  // used (tables linear in angle put a kink at every table angle).
+  bool smooth_in_angle() const { return !nonlinear_principal_ && !induced_; }
 
   // The principal coefficients in one body plane at angle a (rad), odd in a.
   // Exposed for the steady solvers' secant and local-slope forms (docs/physics.md §3).

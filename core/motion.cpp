@@ -185,6 +185,41 @@ std::vector<Breakpoint> breakpoints(const Case& c, double t0, double t1) {
 }
 
 constexpr int kN = MotionState::kSize;
+// A segment may use the non-rolling coordinates only when |p|/p_res lies this many band
+// widths outside 1 at its start (Runner::prefer_nonrolling).
+constexpr double kNonrollingBands = 3.0;
+
+// The integrated coordinates of a segment (docs/physics.md §2, "Integration"): the body
+// axes' packing, or (xi, w_c) seen from the non-rolling frame, xi_nr = xi e^{i phi} and
+// w_nr = w_c e^{i phi}, the rest unchanged. In thin air the body-axis state turns at the
+// roll rate p while the non-rolling one moves at the precession rate k p; under dynamic
+// pressure the trim is steady in the body axes and turns at p in the non-rolling frame.
+// |xi_nr| = |xi|, so alpha_T and its derivative read the same in both.
+
+// y with (xi, w_c) multiplied by e (|e| = 1), into out.
+void turn_xi_w(const double* y, cplx e, double* out) {
+  const cplx xi = cplx(y[0], y[1]) * e, w = cplx(y[2], y[3]) * e;
+  std::copy(y, y + kN, out);
+  out[0] = xi.real();
+  out[1] = xi.imag();
+  out[2] = w.real();
+  out[3] = w.imag();
+}
+cplx roll_turn(const double* y) { return std::polar(1.0, y[5]); }  // e^{i phi}
+void to_nonrolling(const double* body, double* nr) { turn_xi_w(body, roll_turn(body), nr); }
+void to_body(const double* nr, double* body) { turn_xi_w(nr, std::conj(roll_turn(nr)), body); }
+
+// d/dt of the non-rolling coordinates from the body-axis derivatives at the same state,
+// e = e^{i phi}: d xi_nr/dt = (d xi/dt + i p xi) e, and likewise w_nr.
+void nonrolling_derivatives(const double* body, const double* body_dot, cplx e, double* nr_dot) {
+  double turning[kN];
+  std::copy(body_dot, body_dot + kN, turning);
+  turning[0] -= body[4] * body[1];  // + Re(i p xi)
+  turning[1] += body[4] * body[0];
+  turning[2] -= body[4] * body[3];
+  turning[3] += body[4] * body[2];
+  turn_xi_w(turning, e, nr_dot);
+}
 
 class Runner {
  public:
@@ -205,7 +240,9 @@ class Runner {
   MotionSample sample(double t, const double* y, unsigned events) const {
     MotionSample s;
     s.time_s = t;
-    s.state = MotionState::unpack(y);
+    double body[kN];
+    to_body_frame(y, body);
+    s.state = MotionState::unpack(body);
     const FlightCondition fc = model_.condition(t);
     s.roll = model_.loads(fc, s.state).roll;
     s.alpha_t = std::abs(s.state.xi);
@@ -221,6 +258,12 @@ class Runner {
     const double pr = cached ? cached->p_res(o_.seed_p_res) : flight_.at(t).p_res(o_.seed_p_res);
     return pr > 0 ? std::fabs(p) / pr - 1.0 : std::numeric_limits<double>::quiet_NaN();
   }
+  void to_body_frame(const double* y, double* body) const {
+    if (nonrolling_) to_body(y, body);
+    else std::copy(y, y + kN, body);
+  }
+  bool prefer_nonrolling(double t, const double* body) const;
+  bool choose_frame(double t, double* y, double* y_prev);
   MotionState initial_state() const;
   void make_integrator_for(const MotionState& s0);
   void enter_segment(std::size_t i);
@@ -248,6 +291,7 @@ class Runner {
   double lo_ = -std::numeric_limits<double>::infinity(), hi_ = std::numeric_limits<double>::infinity();
   MotionTolerances tol_;
   std::unique_ptr<OdeIntegrator> ode_;
+  bool nonrolling_ = false;  // the current segment's integrated coordinates (see to_nonrolling)
 
   // Running state of the sweep over internal steps.
   std::vector<MotionSample> grid_, events_;
@@ -284,8 +328,52 @@ void Runner::make_integrator_for(const MotionState& s0) {
   const double peak = quasi_steady_trim_peak(flight_, t0_, t1_, asym_, loads_.fins().cant_rad, s0, o_.hold_spin);
   tol_ = derive_tolerances(o_.accuracy, o_.integrator, flight_.at(t0_), asym_, s0, peak);
   ode_ = make_integrator(
-      kN, [this](double t, const double* y, double* yd) { model_.derivatives(std::clamp(t, lo_, hi_), y, yd); },
+      kN,
+      [this](double t, const double* y, double* yd) {
+        if (!nonrolling_) return model_.derivatives(std::clamp(t, lo_, hi_), y, yd);
+        const cplx e = roll_turn(y);
+        double body[kN], body_dot[kN];
+        turn_xi_w(y, std::conj(e), body);
+        model_.derivatives(std::clamp(t, lo_, hi_), body, body_dot);
+        nonrolling_derivatives(body, body_dot, e, yd);
+      },
       integrator_options(o_.integrator, tol_));
+}
+
+// Whether the non-rolling coordinates move slower than the body's at (t, body): the rate of
+// (xi, w_c) in each, weighed as the error test weighs it (rtol |y| + atol), the current
+// frame kept unless the other is twice as slow (a change restarts the integrator).
+bool Runner::prefer_nonrolling(double t, const double* body) const {
+  // Near resonance the body axes' shorter steps keep the band's short visits in the trace.
+  const double offset = resonance_offset(std::clamp(t, lo_, hi_), body[4]);
+  if (!(std::fabs(offset) > kNonrollingBands * o_.lock_in_band)) return false;
+  double body_dot[kN], nr_dot[kN];
+  model_.derivatives(std::clamp(t, lo_, hi_), body, body_dot);
+  nonrolling_derivatives(body, body_dot, roll_turn(body), nr_dot);
+  auto rate = [&](const double* d) {
+    double sum = 0;
+    for (int i = 0; i < 4; i += 2) {
+      const double w = tol_.rtol * std::hypot(body[i], body[i + 1]) + tol_.atol[i];
+      sum += std::hypot(d[i], d[i + 1]) / w;
+    }
+    return sum;
+  };
+  const double b = rate(body_dot), n = rate(nr_dot);
+  return nonrolling_ ? !(b < 0.5 * n) : n < 0.5 * b;
+}
+
+// The frame of the segment starting at t; converts y and y_prev if it changes. Returns
+// whether it changed.
+bool Runner::choose_frame(double t, double* y, double* y_prev) {
+  double body[kN], body_prev[kN];
+  to_body_frame(y, body);
+  const bool nr = o_.integrator.nonrolling_segments && loads_.smooth_in_angle() && prefer_nonrolling(t, body);
+  if (nr == nonrolling_) return false;
+  to_body_frame(y_prev, body_prev);
+  nonrolling_ = nr;
+  if (nr) to_nonrolling(body, y), to_nonrolling(body_prev, y_prev);
+  else std::copy(body, body + kN, y), std::copy(body_prev, body_prev + kN, y_prev);
+  return true;
 }
 
 // Segment i runs from breakpoint i - 1 (or t0) to breakpoint i (or t1).
@@ -501,6 +589,7 @@ MotionResult Runner::run() {
   std::copy(y, y + kN, y_prev);
   make_integrator_for(s0);
   enter_segment(0);
+  choose_frame(t0_, y, y_prev);
   ode_->reset(t0_, y);
   if (!start(r, y)) return r;
 
@@ -541,7 +630,8 @@ MotionResult Runner::run() {
     if (t >= t_out) {  // a breakpoint: the next segment, on the far side of it
       const bool jump = breaks_[next_break_].discontinuous;
       enter_segment(next_break_ + 1);
-      ode_->breakpoint(t, y, jump);
+      const bool frame_changed = choose_frame(t, y, y_prev);
+      ode_->breakpoint(t, y, jump || frame_changed);
     }
   }
   finish(r, t, y_prev);

@@ -113,6 +113,10 @@ struct MotionIntegratorOptions {
   long max_steps = 5'000'000;  // over the whole run
   int max_order = 0;           // CVODE only; 0: its default
   bool short_vector_kernels = true;  // core/nvector_kernels.hpp (false: the library's, for benchmarks)
+  // Each segment integrated in the coordinates that move slower, body or non-rolling axes
+  // (docs/physics.md §2, "Integration"), when the loads are smooth in the angles; false: the
+  // body axes throughout (the tests' second path to the same motion, and benchmarks).
+  bool nonrolling_segments = true;
 };
 
 // The tolerances a run used, and where they came from (provenance).
