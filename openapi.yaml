@@ -6443,6 +6443,12 @@ components:
       properties:
         verdict: {type: string, enum: [passes_through, locked_in, limit_exceeded, no_resonance]}
         verdict_message: {type: string}
+        lock_in_cause:
+          type: [string, 'null']
+          enum: [within_band, held_below, null]
+          description: 'locked_in only: within_band, a resonant interval within the band lasted lock_in_duration_s or to the end; held_below, after reaching p_res the spin stayed under it (in or below the band) that long or to the end while the fins'' steady spin p_ss lay above p_res (docs/physics.md §2)'
+        lock_in_start_s: {type: [number, 'null'], description: 'locked_in: where the interval or stretch that locked began'}
+        min_p_over_p_res_after_resonance: {type: [number, 'null'], description: 'the smallest |p|/p_res over the integrator''s internal steps from the first arrival at resonance on; null when never reached'}
         resonance_crossings_s: {type: array, items: {type: number}, description: 'times where |p|/p_res passes through 1 (root-found)'}
         time_near_resonance_s: {type: number, description: total time within the band}
         longest_time_near_resonance_s: {type: number}

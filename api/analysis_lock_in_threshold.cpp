@@ -125,13 +125,14 @@ json orientation_json(const ThresholdRequest& req, const Steady& steady, std::si
   return out;
 }
 
-// A run that passes by its verdict while the spin ends held under p_res, out of the band.
+// A run that passes by its verdict while the spin ends under p_res, out of the band (a spin
+// held there while the fins drive it above p_res is locked_in, docs/physics.md §2).
 std::string held_below_warning(double orientation_deg, const json& run) {
-  char buf[320];
+  char buf[480];
   std::snprintf(buf, sizeof buf,
                 "at %.4g deg from the trim direction the run at dcg = %.4g m ends at %.3g p_res, below the "
-                "lock-in band: its verdict is passes_through, so it does not count as a lock-in (a wider "
-                "options.motion.lock_in_band would count it)",
+                "lock-in band: its verdict is passes_through because the fins' steady spin did not lie above "
+                "p_res throughout, so the spin was left behind by resonance rather than held under it",
                 orientation_deg, run.at("dcg_m").get<double>(), run.at("end_p_over_p_res").get<double>());
   return buf;
 }

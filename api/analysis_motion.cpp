@@ -108,6 +108,9 @@ json result_json(const core::MotionResult& r, const core::MotionOptions& o) {
   json summary = {
       {"verdict", core::to_string(li.verdict)},
       {"verdict_message", li.message},
+      {"lock_in_cause", li.cause == core::LockInCause::none ? json(nullptr) : json(core::to_string(li.cause))},
+      {"lock_in_start_s", optional_time(li.lock_in_start_s)},
+      {"min_p_over_p_res_after_resonance", finite(li.min_ratio_after_resonance)},
       {"resonance_crossings_s", li.crossings_s},
       {"time_near_resonance_s", li.time_near_resonance_s},
       {"longest_time_near_resonance_s", li.longest_interval_s},

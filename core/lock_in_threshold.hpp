@@ -75,8 +75,9 @@ struct ThresholdRun {
   std::optional<double> lock_in_start_s;  // locked_in: entry of the interval that locked
   double stop_s = 0;                      // where the run stopped (the limit, or the window's end)
   double end_ratio = 0;                   // |p| / p_res at the stop (NaN where p_res = 0)
-  // Not failing, yet it reached resonance and ends below 1 - band: the spin is held under
-  // p_res, outside the band the verdict looks at (a lock-in below the band, or a late dip).
+  // Not failing, yet it reached resonance and ends below 1 - band. A spin held under p_res
+  // while the fins drive it above is locked_in (LockInCause::held_below), so this is a spin
+  // left behind by p_res (the steady spin not above it throughout), or a late dip.
   bool held_below = false;
   long steps = 0;
   std::string message;  // the verdict's sentence, or why the run failed

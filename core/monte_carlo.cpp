@@ -310,19 +310,6 @@ Outcome outcome_of(LockInVerdict v) {
   return Outcome::no_resonance;
 }
 
-// The smallest |p|/p_res from the first row at resonance (a crossing, or inside the band) on.
-double min_ratio_after_resonance(const MotionResult& r, double band) {
-  double out = std::numeric_limits<double>::quiet_NaN();
-  bool reached = false;
-  for (const MotionSample& s : r.samples) {
-    const double ratio = std::fabs(s.p_over_p_res);
-    if (!std::isfinite(ratio)) continue;
-    reached = reached || s.is(MotionSample::resonance_crossing) || std::fabs(ratio - 1.0) <= band;
-    if (reached) out = std::isnan(out) ? ratio : std::min(out, ratio);
-  }
-  return out;
-}
-
 }  // namespace
 
 SampleResult run_sample(const Case& c, AeroModel model, const MotionOptions& options) {
@@ -346,7 +333,7 @@ SampleResult run_sample(const Case& c, AeroModel model, const MotionOptions& opt
   out.steps = r.steps;
   out.peak_alpha_t_rad = r.peak_alpha_t;
   out.time_near_resonance_s = r.lock_in.time_near_resonance_s;
-  out.min_p_over_p_res_after_resonance = min_ratio_after_resonance(r, options.lock_in_band);
+  out.min_p_over_p_res_after_resonance = r.lock_in.min_ratio_after_resonance;  // over the internal steps
   if (r.status == MotionStatus::integrator_failed || r.status == MotionStatus::cancelled) {
     out.outcome = Outcome::integrator_failed;
     out.message = r.message;

@@ -133,8 +133,9 @@ struct SampleResult {
   Outcome outcome = Outcome::no_resonance;
   double peak_alpha_t_rad = 0.0;
   double time_near_resonance_s = 0.0;
-  // The smallest |p|/p_res on the output rows from the first arrival at resonance on (how far
-  // the spin fell back below it); NaN when the spin never reached resonance.
+  // The smallest |p|/p_res over the integrator's internal steps from the first arrival at
+  // resonance on (LockInSummary::min_ratio_after_resonance: how far the spin fell back below
+  // it), whatever the output rows; NaN when the spin never reached resonance.
   double min_p_over_p_res_after_resonance = 0.0;
   long steps = 0;
   std::string message;  // why, for integrator_failed and invalid_sample

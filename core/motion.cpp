@@ -434,6 +434,8 @@ void Runner::finish(MotionResult& r, double t_stop, const double* y_stop) {
   trace_.lock_in_duration_s = o_.lock_in_duration_s;
   trace_.reached_window_end = r.status == MotionStatus::completed;
   trace_.limit_exceeded = r.status == MotionStatus::alpha_limit_exceeded;
+  if (!o_.hold_spin)
+    trace_.steady_ratio_at = [this](double t) { return steady_spin_ratio(flight_.at(t), loads_.fins().cant_rad, o_.seed_p_res); };
   r.lock_in = diagnose_lock_in(trace_);
   r.clamps = model_.clamps();
 }

@@ -12,7 +12,10 @@
 #include <cmath>
 
 #include "core/cg_tolerance.hpp"
+#include "core/linear_trim.hpp"
 #include "core/lock_in_threshold.hpp"
+#include "core/roots.hpp"
+#include "core/steady_state.hpp"
 #include "core/units.hpp"
 #include "tests/support/known_cases.hpp"
 
@@ -70,9 +73,7 @@ TEST(LockInThreshold, AtConstantConditionsItBracketsTheSteadyRequirement) {
   EXPECT_LE(static_cast<long>(t.runs.size()), rc::max_runs(o));
 }
 
-// Started above the requirement, the search steps down instead, to the same bracket. (At
-// 3x the requirement the release transient leaves the spin held at 0.92 p_res, outside the
-// verdict's 5% band: passes_through; the analysis warns of such runs, see held_below.)
+// Started above the requirement, the search steps down instead, to the same bracket.
 TEST(LockInThreshold, FromAboveItStepsDownToTheSameRequirement) {
   const rc::Case cs = lock_in_case();
   const rc::RequiredOffset req = steady_requirement(cs);
@@ -88,17 +89,74 @@ TEST(LockInThreshold, FromAboveItStepsDownToTheSameRequirement) {
   EXPECT_LE(static_cast<long>(t.runs.size()), rc::max_runs(o));
 }
 
-// Held below resonance out of the band: the run passes by its verdict, and says so.
-TEST(LockInThreshold, ARunHeldBelowTheBandIsMarked) {
+// The spin a steady state holds below resonance (pdot = 0): the highest p < p_res where the
+// roll moment of the steady trim at p (Newton on the section-2 equations, offset included)
+// changes sign from driving (below) to braking (above), by bisection on that sign.
+double held_spin_ratio(const rc::Case& cs) {
+  const rc::FlightCondition fc = rc::FlightModel(cs).at(0.0);
+  const rc::LoadModel loads(cs.vehicle, cs.asymmetries, rc::AeroModel::linear);
+  const rc::SteadyEquations eq(loads, fc);
+  const double p_res = fc.p_res();
+  auto roll_moment = [&](double ratio) {
+    const double p = ratio * p_res;
+    rc::SteadyPoint guess;
+    guess.xi = rc::linear_steady_trim(fc, cs.asymmetries, p);
+    guess.w_c = eq.transverse_rate_for(guess.xi, p);
+    const rc::SteadySolution s = rc::solve_steady(eq, p, 0.0, guess);
+    EXPECT_EQ(s.status, rc::SteadyStatus::converged) << s.message;
+    return loads.evaluate(fc, {s.state.xi, s.state.w_c, p}).roll.total();
+  };
+  double hi = 1.0;
+  EXPECT_LT(roll_moment(hi), 0.0);  // the offset holds resonance: braking at p_res
+  double lo = hi;
+  while (lo > 0.5 && roll_moment(lo) < 0.0) lo -= 0.01;
+  const rc::roots::Root r = rc::roots::bisect([&](double x) { return roll_moment(x); }, lo, roll_moment(lo),
+                                              lo + 0.01, roll_moment(lo + 0.01), {{1e-12, 0.0}});
+  EXPECT_EQ(r.status, rc::roots::Status::converged);
+  return r.x;
+}
+
+// Far above the requirement (3x) the release transient leaves the spin held under p_res and
+// below the 5% band, where the fins would drive it to p_ss = 2 p_res: locked_in, held_below,
+// at the spin where the steady roll moment balances.
+TEST(LockInThreshold, ARunHeldBelowTheBandIsLockedIn) {
+  rc::Case cs = lock_in_case();
+  const rc::RequiredOffset req = steady_requirement(cs);
+  const rc::ThresholdOptions o = released(400.0, 3.0 * req.dcg_m);
+  cs.asymmetries.cg_offset_m = 3.0 * req.dcg_m;
+  cs.asymmetries.cg_offset_angle_rad = req.cg_angle_rad;
+  const rc::MotionResult m = rc::simulate_motion(cs, rc::AeroModel::linear, o.motion);
+  ASSERT_EQ(m.status, rc::MotionStatus::completed) << m.message;
+  EXPECT_EQ(m.lock_in.verdict, rc::LockInVerdict::locked_in) << m.lock_in.message;
+  EXPECT_EQ(m.lock_in.cause, rc::LockInCause::held_below);
+  // The transient swings the spin down and back through p_res; the hold starts at the last
+  // crossing, down through 1.
+  ASSERT_FALSE(m.lock_in.crossings_s.empty());
+  EXPECT_EQ(m.lock_in.lock_in_start_s, m.lock_in.crossings_s.back());
+  const double end_ratio = std::fabs(m.samples.back().p_over_p_res), held = held_spin_ratio(cs);
+  EXPECT_LT(end_ratio, 1.0 - o.motion.lock_in_band);
+  EXPECT_NEAR(end_ratio, held, 1e-6);  // measured: equal to 1e-9 after 390 s held
+
+  // The search run there fails, and is not marked as held below a passing verdict.
+  rc::ThresholdOptions one = o;
+  one.max_offset_m = 3.0 * req.dcg_m;
+  const rc::ThresholdResult t = rc::lock_in_threshold(lock_in_case(), rc::AeroModel::linear, req.cg_angle_rad, one);
+  ASSERT_FALSE(t.runs.empty());
+  EXPECT_TRUE(t.runs.front().fails);
+  EXPECT_FALSE(t.runs.front().held_below);
+}
+
+// Started at 3x, where the spin is held below the band, the search now steps down (the
+// verdict is monotonic in the offset there) to the same bracket.
+TEST(LockInThreshold, FromFarAboveItStepsDownToTheSameRequirement) {
   const rc::Case cs = lock_in_case();
   const rc::RequiredOffset req = steady_requirement(cs);
-  rc::ThresholdOptions o = released(400.0, 3.0 * req.dcg_m);
-  o.max_offset_m = 3.0 * req.dcg_m;
+  const rc::ThresholdOptions o = released(400.0, 3.0 * req.dcg_m);
   const rc::ThresholdResult t = rc::lock_in_threshold(cs, rc::AeroModel::linear, req.cg_angle_rad, o);
-  ASSERT_FALSE(t.runs.empty());
-  EXPECT_FALSE(t.runs.front().fails);
-  EXPECT_TRUE(t.runs.front().held_below);
-  EXPECT_LT(t.runs.front().end_ratio, 0.95);
+  ASSERT_EQ(t.status, rc::ThresholdStatus::found) << t.message;
+  EXPECT_LE(t.below_m, req.dcg_m);
+  EXPECT_GE(t.threshold_m, req.dcg_m);
+  EXPECT_LE(t.threshold_m - t.below_m, o.relative_tolerance * t.threshold_m);
 }
 
 // Opposite the trim direction the offset's roll moment drives the spin on: below a

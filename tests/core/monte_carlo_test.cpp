@@ -190,6 +190,35 @@ bool locks_in(double dcg) {
   return run_sample(c, AeroModel::linear, released_run()).outcome == Outcome::locked_in;
 }
 
+// The minimum p/p_res after resonance is that of the integrator's internal steps, not of the
+// output rows: released above the requirement the spin swings down and back between the rows
+// of the whole-window grid (start, crossings, peak, end). The second method: the same run on a
+// 2 ms output grid. Its rows' minimum and the steps' agree to the steps' resolution (measured:
+// 7.5e-6 to 9.4e-5 from 1.1x to 2.5x, steps ~60 ms), while the whole-window rows miss it by
+// 6.5e-3 and 8.7e-3. (At 3x the spin reverses: |p| passes through 0 within a step, and the
+// steps' minimum is 5e-4, the 2 ms grid's 1.3e-4.)
+TEST(MonteCarloSample, TheMinimumRatioLiesBetweenTheOutputRows) {
+  for (double factor : {1.6, 2.5}) {
+    Case c = testing::lock_in_case();
+    c.asymmetries.cg_offset_m = factor * 0.021832;
+    c.asymmetries.cg_offset_angle_rad = c.asymmetries.c_m0_angle_rad;
+    const MotionOptions whole = released_run();
+    const SampleResult s = run_sample(c, AeroModel::linear, whole);
+    EXPECT_EQ(s.outcome, Outcome::locked_in) << factor;
+    auto rows_min = [&](double interval_s) {
+      MotionOptions o = whole;
+      o.output_interval_s = interval_s;
+      double lowest = 1.0;  // released at p_res: every row is from resonance on
+      for (const MotionSample& m : simulate_motion(c, AeroModel::linear, o).samples)
+        lowest = std::min(lowest, std::fabs(m.p_over_p_res));
+      return lowest;
+    };
+    const double dense = rows_min(2e-3), coarse = rows_min(whole.output_interval_s);
+    EXPECT_NEAR(s.min_p_over_p_res_after_resonance, dense, 2e-4) << factor;
+    EXPECT_GT(coarse - dense, 5e-3) << factor;  // the rows' minimum would be wrong
+  }
+}
+
 // The second method: bisection of single motion runs on the offset, to 1e-5 relative.
 double bisected_threshold(double lo, double hi) {
   EXPECT_FALSE(locks_in(lo));
