@@ -227,6 +227,169 @@ TEST(EnvelopeApi, ShardsComputedApartCombineToTheSameResultAndCancellationIsNotR
   EXPECT_EQ(work.load(), whole.at("runs").get<long>());
 }
 
+// The structured changes on the Aerobee 150 example (a generated trajectory, a structure),
+// each checked against sums written here apart from core/envelope_changes.cpp: first moments
+// and second moments about the nose tip (I_o = I + m x^2, then I = I_o - m x^2 back at the
+// new c.g.), and the stations moved by hand.
+struct ExampleChanges {
+  json base = without_nonlinear(json::parse(example("aerobee150")));
+
+  // Without the nonlinear tables, which a lengthening does not move (a 422 says so).
+  static json without_nonlinear(json c) {
+    c["vehicle"].erase("nonlinear");
+    return c;
+  }
+  envelope::Variable variable(const json& d) const {
+    json req = base;
+    req["design"] = d;
+    Errors errors;
+    const json design = envelope::read_design(req, errors);
+    EXPECT_TRUE(errors.empty()) << d.dump();
+    return envelope::variable(design[0]);
+  }
+  json changed(const envelope::Variable& v, double value) const {
+    json c = base;
+    envelope::apply(c, v, value);
+    EXPECT_NO_THROW(plan("motion", c.dump())) << v.name << " = " << value << " gives a case the readers refuse";
+    return c;
+  }
+  static const json& stage(const json& c, int i) { return c["trajectory"]["generate"]["stages"][i]; }
+  static const json& blocks(const json& c) { return c["vehicle"]["structure"]["blocks"]; }
+};
+
+// A body (m, x, I) after parts of it move and parts join it, by moments about the nose tip.
+struct Moments {
+  double m, mx, io;  // mass, first moment, pitch second moment about x = 0
+  explicit Moments(const json& body)
+      : m(body["mass_kg"]), mx(m * body["x_cg_m"].get<double>()),
+        io(body["pitch_inertia_kg_m2"].get<double>() + m * std::pow(body["x_cg_m"].get<double>(), 2)) {}
+  void add(double dm, double x, double own_inertia = 0) { m += dm, mx += dm * x, io += own_inertia + dm * x * x; }
+  void move(double dm, double x, double dx) { mx += dm * dx, io += dm * ((x + dx) * (x + dx) - x * x); }
+  void expect_is(const json& body, const std::string& what) const {
+    const double x = mx / m;
+    EXPECT_NEAR(body["mass_kg"].get<double>(), m, 1e-12 * m) << what;
+    EXPECT_NEAR(body["x_cg_m"].get<double>(), x, 1e-12 * std::fabs(x)) << what;
+    EXPECT_NEAR(body["pitch_inertia_kg_m2"].get<double>(), io - m * x * x, 1e-11 * io) << what;
+  }
+};
+
+TEST(EnvelopeApi, StructuredChangesAtTheirNominalLeaveTheExampleBitForBit) {
+  const ExampleChanges e;
+  const envelope::Variable mass = e.variable({{"variable", "payload_mass_kg"}, {"from", 0}, {"to", 50}, {"station_m", 1.143}});
+  const envelope::Variable length =
+      e.variable({{"variable", "payload_length_m"}, {"from", 0}, {"to", 0.5}, {"station_m", 2.0}, {"mass_per_length_kg_m", 20}});
+  const envelope::Variable joints = e.variable({{"variable", "joint_count"}, {"from", 10}, {"to", 14}});
+  for (const auto& [v, nominal] : {std::pair{mass, 0.0}, std::pair{length, 0.0}, std::pair{joints, 12.0}}) {
+    json same = e.base;
+    envelope::apply(same, v, nominal);
+    EXPECT_EQ(same.dump(), e.base.dump()) << v.name;
+  }
+  // With the nonlinear tables the lengthening is refused at the variable.
+  json nonlinear = json::parse(example("aerobee150"));
+  nonlinear["design"] = {{"variable", "payload_length_m"}, {"from", 0}, {"to", 0.5}, {"station_m", 2.0}, {"mass_per_length_kg_m", 20}};
+  Errors errors;
+  envelope::read_design(nonlinear, errors);
+  ASSERT_FALSE(errors.empty());
+  EXPECT_EQ(errors.list().front().pointer, "/design/variable");
+}
+
+// 30 kg at the second block's station (1.143 m): the sustainer (the stage never dropped)
+// takes it loaded and burnt out, the booster is untouched, and the block at that station
+// takes it whole (a point mass at its own station: its inertias stay).
+TEST(EnvelopeApi, APayloadOnTheExampleJoinsTheSustainerAndTheBlockByTheParallelAxisTheorem) {
+  const ExampleChanges e;
+  const double dm = 30, xp = 1.143;
+  const json heavy = e.changed(e.variable({{"variable", "payload_mass_kg"}, {"from", 0}, {"to", 50}, {"station_m", xp}}), dm);
+  for (const char* state : {"loaded", "burnt_out"}) {
+    Moments expected(e.stage(e.base, 1)[state]);
+    expected.add(dm, xp);
+    expected.expect_is(e.stage(heavy, 1)[state], state);
+    EXPECT_EQ(e.stage(heavy, 1)[state]["roll_inertia_kg_m2"], e.stage(e.base, 1)[state]["roll_inertia_kg_m2"]);
+  }
+  EXPECT_EQ(e.stage(heavy, 0), e.stage(e.base, 0));  // the booster
+  const json &b0 = e.blocks(e.base), &b1 = e.blocks(heavy);
+  ASSERT_EQ(b1.size(), b0.size());
+  for (std::size_t i = 0; i < b0.size(); ++i) {
+    json want = b0[i];
+    if (i == 1) want["mass_kg"] = b0[i]["mass_kg"].get<double>() + dm;
+    EXPECT_EQ(b1[i], want) << i;
+  }
+}
+
+// 0.4 m more forward body at 2.0 m, 20 kg/m: every station aft of the cut moves aft by 0.4 m
+// (blocks, segments, joints, fins, nozzles, the booster), the sustainer's part aft of the
+// cut moves with them and the 8 kg section (a rod of 0.4 m at 2.2 m, a shell of the
+// reference radius) joins it; the lift aft of the cut (C_Na less the nose's 2 per rad) moves
+// aft too, so C_Na x_cp grows by (C_Na - 2) dL.
+TEST(EnvelopeApi, ALengtheningOnTheExampleMovesTheAftStationsAndAddsTheSection) {
+  const ExampleChanges e;
+  const double cut = 2.0, dl = 0.4, ms = 20 * dl, xs = cut + dl / 2, r = 0.381 / 2;
+  const json longer = e.changed(
+      e.variable({{"variable", "payload_length_m"}, {"from", 0}, {"to", 0.5}, {"station_m", cut}, {"mass_per_length_kg_m", 20}}), dl);
+  auto moved = [&](double x) { return x > cut ? x + dl : x; };
+  double mf = 0, mxf = 0;  // the blocks forward of the cut: the part that stays
+  for (const json& b : e.blocks(e.base))
+    if (b["x_m"].get<double>() <= cut) mf += b["mass_kg"].get<double>(), mxf += b["mass_kg"].get<double>() * b["x_m"].get<double>();
+  ASSERT_EQ(mf, 34.0194 + 34.0194 + 26.2619);
+  for (const char* state : {"loaded", "burnt_out"}) {
+    const json& before = e.stage(e.base, 1)[state];
+    Moments expected(before);
+    const double ma = expected.m - mf, xa = (expected.mx - mxf) / ma;
+    expected.move(ma, xa, dl);
+    expected.add(ms, xs, ms * dl * dl / 12);
+    expected.expect_is(e.stage(longer, 1)[state], state);
+    EXPECT_NEAR(e.stage(longer, 1)[state]["roll_inertia_kg_m2"].get<double>(), before["roll_inertia_kg_m2"].get<double>() + ms * r * r, 1e-12);
+  }
+  EXPECT_EQ(e.stage(longer, 0)["loaded"]["x_cg_m"].get<double>(), 8.7122 + dl);  // the booster, wholly aft
+  EXPECT_EQ(e.stage(longer, 0)["burnt_out"]["pitch_inertia_kg_m2"], e.stage(e.base, 0)["burnt_out"]["pitch_inertia_kg_m2"]);
+  EXPECT_EQ(e.stage(longer, 0)["nozzle_x_m"].get<double>(), 9.7282 + dl);
+  EXPECT_EQ(e.stage(longer, 1)["nozzle_x_m"].get<double>(), 7.6962 + dl);
+  EXPECT_EQ(longer["vehicle"]["geometry"]["fins"][0]["root_le_x_m"].get<double>(), 6.7056 + dl);
+  EXPECT_EQ(longer["vehicle"]["geometry"]["nose"], e.base["vehicle"]["geometry"]["nose"]);
+  const json &b0 = e.blocks(e.base), &b1 = e.blocks(longer);
+  ASSERT_EQ(b1.size(), b0.size() + 1);
+  for (std::size_t i = 0; i < b0.size(); ++i) EXPECT_EQ(b1[i]["x_m"].get<double>(), moved(b0[i]["x_m"])) << i;
+  EXPECT_EQ(b1.back()["mass_kg"].get<double>(), ms);
+  EXPECT_EQ(b1.back()["x_m"].get<double>(), xs);
+  const json &s0 = e.base["vehicle"]["structure"], &s1 = longer["vehicle"]["structure"];
+  for (std::size_t i = 0; i < s0["segments"].size(); ++i) {
+    EXPECT_EQ(s1["segments"][i]["x_start_m"].get<double>(), moved(s0["segments"][i]["x_start_m"])) << i;
+    EXPECT_EQ(s1["segments"][i]["x_end_m"].get<double>(), moved(s0["segments"][i]["x_end_m"])) << i;
+  }
+  EXPECT_EQ(s1["segments"].back()["x_end_m"].get<double>(), 7.6962 + dl);  // the body is dL longer
+  for (std::size_t i = 0; i < s0["joints"].size(); ++i) EXPECT_EQ(s1["joints"][i]["x_m"].get<double>(), moved(s0["joints"][i]["x_m"])) << i;
+  const json &a0 = e.base["vehicle"]["aero"], &a1 = longer["vehicle"]["aero"];
+  for (std::size_t i = 0; i < a0["x_cp_m"].size(); ++i) {
+    const double cna = a0["c_n_alpha_per_rad"][i];
+    EXPECT_NEAR(cna * a1["x_cp_m"][i].get<double>(), cna * a0["x_cp_m"][i].get<double>() + (cna - 2) * dl, 1e-12 * cna * 10) << i;
+  }
+}
+
+// 12 joints to 14: the three forward bays are the longest (0.762 m each, J1 at 0.762, J2 at
+// 1.524); the first new joint halves the first (0.381 m), the second the next longest, the
+// bay J1-J2 (1.143 m); each copies the joint forward of it (J1 for both, the nose having
+// none), and the twelve given joints stay as they were. 12 to 11 removes the joint whose
+// two bays are the shortest: J12 (7.112 .. 7.6962 m).
+TEST(EnvelopeApi, AJointCountOnTheExampleAddsJointsInTheLongestBaysAndKeepsTheOthers) {
+  const ExampleChanges e;
+  const envelope::Variable joints = e.variable({{"variable", "joint_count"}, {"from", 10}, {"to", 14}});
+  const json& given = e.base["vehicle"]["structure"]["joints"];
+  const json more = e.changed(joints, 14)["vehicle"]["structure"]["joints"];
+  ASSERT_EQ(more.size(), 14u);
+  json want = json::array();
+  for (const auto& [x, name] : {std::pair{0.381, "added 1"}, std::pair{1.143, "added 2"}}) {
+    json j = given[0];
+    j["x_m"] = x, j["name"] = name;
+    want.push_back(j);
+  }
+  EXPECT_EQ(more[0], want[0]);
+  EXPECT_EQ(more[1], given[0]);
+  EXPECT_EQ(more[2], want[1]);
+  for (std::size_t i = 1; i < given.size(); ++i) EXPECT_EQ(more[i + 2], given[i]) << i;
+  const json fewer = e.changed(joints, 11)["vehicle"]["structure"]["joints"];
+  ASSERT_EQ(fewer.size(), 11u);
+  for (std::size_t i = 0; i < 11; ++i) EXPECT_EQ(fewer[i], given[i]) << i;
+}
 TEST(EnvelopeApi, APointerThatDoesNotExistIsA422AtTheVariable) {
   json body = constant_case();
   body["design"] = {{"variable", "/vehicle/fins/cant_angle_deg"}, {"from", 0.1}, {"to", 0.3}};
