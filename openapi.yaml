@@ -643,11 +643,15 @@ paths:
         Limits: 201 points per axis, 1681 grid points in 2-D. The ends of each range must give
         a case the service accepts (422 at `/design/from` or `/design/to` otherwise), a
         pointer must name a number of the case, and the criterion must be one the case can
-        run (422 with the checks' pointers, under `/criterion`). In a US customary case the
-        variable's members with a unit in their name (`station_in`) are converted as the case
-        is, but `from`, `to` and `tolerance` are in the SI unit of the variable (kg for
-        `payload_mass_kg`, m for `payload_length_m`) and a pointer names the SI field
-        (`/vehicle/fins/cant_deg`). One shard per grid point, then one per bisection stage: progress
+        run (422 with the checks' pointers, under `/criterion`). In a US customary case
+        (`"units": "us"`) the variable is spelled in US units like every field:
+        `payload_mass_lbm` (`from`, `to`, `tolerance` in lbm, `station_in`, `included_lbm`),
+        `payload_length_in`, a pointer to the field as the case spells it
+        (`/vehicle/mass/x_cg_in/0`: `from`/`to` in inches); an SI spelling there (or a US one
+        in an SI case) is a 422 at `/design/variable`. The result in US units (the case's, or
+        `options.units`, or Accept-Units) gives every value of a variable in them: the design
+        echo, crossings, holds, nominal, curve, CSV column, and in 2-D the grid, edges and
+        boundary; messages keep SI figures. One shard per grid point, then one per bisection stage: progress
         counts them, a resumed job redoes only unfinished ones, a cancelled job's result
         holds what was evaluated. `Accept: text/csv` gives one row per evaluation;
         `image/svg+xml` plots the margin curve with the crossings (1-D) or the grid by
@@ -655,6 +659,7 @@ paths:
       operationId: envelope
       parameters:
         - $ref: '#/components/parameters/IdempotencyKey'
+        - $ref: '#/components/parameters/AcceptUnits'
       requestBody:
         required: true
         content:
@@ -5268,6 +5273,10 @@ components:
       additionalProperties: false
       required: [ vehicle, trajectory, design, criterion, units ]
       properties:
+        units:
+          type: string
+          const: us
+          description: this case is in US customary units
         vehicle:
           $ref: "#/components/schemas/VehicleUs"
         asymmetries:
@@ -5299,7 +5308,9 @@ components:
       required: [ variable, from, to ]
       description: |-
         EnvelopeVariable in US customary units (`"units": "us"`), generated from it with api/units_us.json. EnvelopeVariable: `variable` is a JSON Pointer to a number of the case (`/vehicle/fins/cant_deg`; its
-        value in the case is the nominal; `/vehicle/fins/count` takes integers), or a
+        value in the case is the nominal; `/vehicle/fins/count` takes integers; `from`, `to`
+        and `tolerance` are in the unit of the field it names, and in a US case it names
+        the field as the case spells it, `payload_mass_lbm`, `/vehicle/mass/x_cg_in/0`), or a
         structured change that keeps the case consistent:
         `payload_mass_kg`, the total mass of a payload at `station_m` of which `included_kg`
         is already in the case: the difference (with inertias m k^2 from the radii of
@@ -6701,6 +6712,7 @@ components:
       additionalProperties: false
       required: [vehicle, trajectory, design, criterion]
       properties:
+        units: {$ref: '#/components/schemas/CaseUnits'}
         vehicle: {$ref: '#/components/schemas/Vehicle'}
         asymmetries: {$ref: '#/components/schemas/Asymmetries'}
         trajectory: {$ref: '#/components/schemas/Trajectory'}
@@ -6723,7 +6735,9 @@ components:
       required: [variable, from, to]
       description: |
         `variable` is a JSON Pointer to a number of the case (`/vehicle/fins/cant_deg`; its
-        value in the case is the nominal; `/vehicle/fins/count` takes integers), or a
+        value in the case is the nominal; `/vehicle/fins/count` takes integers; `from`, `to`
+        and `tolerance` are in the unit of the field it names, and in a US case it names
+        the field as the case spells it, `payload_mass_lbm`, `/vehicle/mass/x_cg_in/0`), or a
         structured change that keeps the case consistent:
         `payload_mass_kg`, the total mass of a payload at `station_m` of which `included_kg`
         is already in the case: the difference (with inertias m k^2 from the radii of

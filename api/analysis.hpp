@@ -34,6 +34,10 @@ class Analysis {
   // Optional renderings of a combined result; throw ApiError(not_acceptable) when absent.
   virtual std::string csv(const json& result) const;
   virtual std::string svg(const json& result) const;
+  // A combined result asked for in US units: the fields whose unit is not in their name (an
+  // envelope's design axis), converted here; units::result_to_us renames and converts the
+  // fields whose name carries their unit afterwards.
+  virtual void values_to_us(json& /*result*/) const {}
 };
 
 // The canonical request of normalize(): the request with its `options` replaced by the

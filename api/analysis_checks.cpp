@@ -11,6 +11,7 @@
 #include "api/analysis_factories.hpp"
 #include "api/checks.hpp"
 #include "api/json_case.hpp"
+#include "api/json_envelope.hpp"
 
 namespace rollres::api {
 namespace {
@@ -282,6 +283,13 @@ class ChecksAnalysis final : public Analysis {
             {"counts", {{"pass", passed}, {"fail", failed}, {"unavailable", unavailable}}},
             {"criteria", criteria},
             {"analyses", summary}};
+  }
+
+  // An envelope_margin's flown value and limits are values of its design variable.
+  void values_to_us(json& result) const override {
+    if (!result.contains("criteria") || !result["criteria"].is_array()) return;
+    for (json& c : result["criteria"])
+      if (c.is_object() && c.value("kind", json()) == "envelope_margin" && c.contains("figures")) envelope::margin_figures_to_us(c["figures"]);
   }
 
   // One row per criterion.

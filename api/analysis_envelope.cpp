@@ -435,6 +435,7 @@ class EnvelopeAnalysis final : public Analysis {
 
   std::string csv(const json& result) const override;
   std::string svg(const json& result) const override { return plots::envelope_svg(result); }
+  void values_to_us(json& result) const override { ae::result_values_to_us(result); }
 };
 
 // One row per evaluation, by value.

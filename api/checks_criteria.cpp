@@ -214,6 +214,7 @@ json envelope_margin(const json& c, const json& r) {
   if (!n || !d || r.value("dimensions", 0) != 1 || !(*n)["value"].is_number())
     return outcome(c, "unavailable", "the envelope result has no flown value to judge (a 1-D envelope's nominal)", fig);
   const double x = (*n)["value"], from = d->at("from"), to = d->at("to");
+  fig["variable"] = d->value("variable", json());  // the unit of the three values that follow
   fig["flown_value"] = x, fig["lower_limit"] = (*n)["lower_limit"], fig["upper_limit"] = (*n)["upper_limit"];
   if (!(*n)["holds"].is_boolean()) return outcome(c, "unavailable", "the envelope could not decide the flown value " + fmt(x), fig);
   if (!(*n)["holds"].get<bool>()) return outcome(c, "fail", "the flown value " + fmt(x) + " is outside the envelope", fig);

@@ -199,6 +199,7 @@ Reply in_units(Reply reply, Units to) {
   if (to == Units::si || reply.status != 200) return reply;
   if (reply.content_type.rfind("application/json", 0) == 0) {
     json r = json::parse(reply.body);
+    if (const Analysis* a = find(r.value("/provenance/analysis"_json_pointer, std::string()))) a->values_to_us(r);
     units::result_to_us(r);
     if (r.contains("provenance") && r["provenance"].is_object()) r["provenance"]["units"] = "us";
     reply.body = r.dump();

@@ -1,9 +1,11 @@
 // Reading the design variables of an envelope request (api/json_envelope.hpp).
 #include "api/json_envelope.hpp"
 
+#include <array>
 #include <cmath>
 
 #include "api/json_case.hpp"
+#include "api/units_us.hpp"
 
 namespace rollres::api::envelope {
 namespace {
@@ -218,6 +220,87 @@ Variable variable(const json& e) {
     l.forward_c_n_alpha = e.at("forward_c_n_alpha_per_rad");
   }
   return v;
+}
+
+namespace {
+
+// The size in SI of one US unit of a variable's value: 1 for a variable without a unit.
+double us_unit_of(const json& variable_name) {
+  const units::Rule* r = variable_name.is_string() ? units::named_si_rule(variable_name.get<std::string>()) : nullptr;
+  return r ? r->factor : 1.0;
+}
+
+// v / f for a number (null and absent members stay as they are; f = 1 leaves integers).
+void in_us(json& v, double f) {
+  if (v.is_number() && f != 1.0) v = v.get<double>() / f;
+}
+
+void member_in_us(json& object, const char* key, double f) {
+  if (object.is_object() && object.contains(key)) in_us(object[key], f);
+}
+
+void each_in_us(json& array, double f) {
+  if (array.is_array())
+    for (json& v : array) in_us(v, f);
+}
+
+// A crossing (a 1-D crossing, a 2-D edge's bracket along its axis) in the unit f.
+void crossing_in_us(json& c, double f) {
+  member_in_us(c, "limit", f);
+  member_in_us(c, "unavailable_at", f);
+  if (c.contains("bracket")) each_in_us(c["bracket"], f);
+}
+
+// Each [a, b] pair of `pairs` with a / fa and b / fb.
+void pairs_in_us(json& pairs, const std::array<double, 2>& f) {
+  if (!pairs.is_array()) return;
+  for (json& p : pairs)
+    if (p.is_array() && p.size() == 2) in_us(p[0], f[0]), in_us(p[1], f[1]);
+}
+
+void result_2d_in_us(json& r, const std::array<double, 2>& f) {
+  if (json* g = r.contains("grid") ? &r["grid"] : nullptr) {
+    if (g->contains("a")) each_in_us((*g)["a"], f[0]);
+    if (g->contains("b")) each_in_us((*g)["b"], f[1]);
+  }
+  const json& design = r["design"];
+  if (r.contains("edges") && r["edges"].is_array())
+    for (json& e : r["edges"]) {
+      if (!e.is_object()) continue;
+      const std::size_t along = e.value("along", json()) == design[1].value("variable", json()) ? 1 : 0;
+      crossing_in_us(e, f[along]);
+      member_in_us(e, "at", f[1 - along]);
+      if (e.contains("along") && e["along"].is_string()) e["along"] = units::named_us_spelling(e["along"].get<std::string>());
+    }
+  if (r.contains("boundary") && r["boundary"].is_array())
+    for (json& line : r["boundary"]) pairs_in_us(line, f);
+  if (r.contains("curve") && r["curve"].is_array())
+    for (json& p : r["curve"])
+      if (p.contains("values") && p["values"].is_array() && p["values"].size() == 2) in_us(p["values"][0], f[0]), in_us(p["values"][1], f[1]);
+}
+
+}  // namespace
+
+void result_values_to_us(json& r) {
+  if (!r.is_object() || !r.contains("design") || !r["design"].is_array() || r["design"].empty()) return;
+  const json& design = r["design"];
+  const std::array<double, 2> f{us_unit_of(design[0].value("variable", json())),
+                                design.size() > 1 ? us_unit_of(design[1].value("variable", json())) : 1.0};
+  if (design.size() == 2) return result_2d_in_us(r, f);
+  if (r.contains("crossings") && r["crossings"].is_array())
+    for (json& c : r["crossings"]) crossing_in_us(c, f[0]);
+  if (r.contains("holds") && r["holds"].is_array())
+    for (json& h : r["holds"]) each_in_us(h, f[0]);
+  if (r.contains("nominal"))
+    for (const char* k : {"value", "lower_limit", "upper_limit"}) member_in_us(r["nominal"], k, f[0]);
+  if (r.contains("curve") && r["curve"].is_array())
+    for (json& p : r["curve"]) member_in_us(p, "value", f[0]);
+}
+
+void margin_figures_to_us(json& figures) {
+  if (!figures.is_object()) return;
+  const double f = us_unit_of(figures.value("variable", json()));
+  for (const char* k : {"flown_value", "lower_limit", "upper_limit"}) member_in_us(figures, k, f);
 }
 
 }  // namespace rollres::api::envelope

@@ -52,4 +52,12 @@ Variable variable(const json& canonical_entry);
 // trajectory members). Throws ApiError(invalid_case) when the change cannot be made there.
 void apply(json& request, const Variable& v, double value);
 
+// US customary results (docs/service.md "Units"): the values of the design variables in an
+// envelope result (crossings, holds, nominal, curve; 2-D: grid, edges, boundary), and the
+// flown value and limits of an envelope_margin criterion's figures, divided by the unit of
+// the variable they are values of (units::named_si_rule of its name); called before
+// units::result_to_us, which renames the design members themselves.
+void result_values_to_us(json& envelope_result);
+void margin_figures_to_us(json& envelope_margin_figures);
+
 }  // namespace rollres::api::envelope

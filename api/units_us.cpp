@@ -55,6 +55,56 @@ void scale(json& v, double f, int depth = 0) {
 
 bool skipped(const std::string& key) { return key == "source"; }
 
+// api/units_us.json "named_field": the member that names a field, and its members in that
+// field's unit.
+struct NamedField {
+  std::string member;
+  std::vector<std::string> in_its_unit;
+};
+
+const NamedField& named_field() {
+  static const auto* n = [] {  // never destroyed, as above
+    const json t = json::parse(units_table_json()).at("named_field");
+    return new NamedField{t.at("member").get<std::string>(), t.at("in_its_unit").get<std::vector<std::string>>()};
+  }();
+  return *n;
+}
+
+// The keys of a name: a JSON Pointer's keys (as written, escapes kept), or the name itself.
+std::vector<std::string> keys_of(const std::string& name) {
+  if (name.empty() || name[0] != '/') return {name};
+  std::vector<std::string> keys;
+  for (std::size_t at = 1;;) {
+    const std::size_t slash = name.find('/', at);
+    keys.push_back(name.substr(at, slash == std::string::npos ? std::string::npos : slash - at));
+    if (slash == std::string::npos) return keys;
+    at = slash + 1;
+  }
+}
+
+// The name with every key through `rename`.
+template <class F>
+std::string map_keys(const std::string& name, F&& rename) {
+  const bool pointer = !name.empty() && name[0] == '/';
+  std::string out;
+  for (const std::string& k : keys_of(name)) out += (pointer ? "/" : "") + rename(k);
+  return out;
+}
+
+// The key that gives a name its unit: its last key that is not an array index.
+std::optional<std::string> unit_key(const std::string& name) {
+  const std::vector<std::string> keys = keys_of(name);
+  for (auto k = keys.rbegin(); k != keys.rend(); ++k)
+    if (k->empty() || k->find_first_not_of("0123456789") != std::string::npos) return *k;
+  return std::nullopt;
+}
+
+// The member of an object that names a field, when it is a string.
+const json* naming_member(const json& object) {
+  const auto it = object.find(named_field().member);
+  return it != object.end() && it->is_string() ? &*it : nullptr;
+}
+
 // The rule of a key spelled in US units (and not also an SI name), or nullptr.
 const Rule* us_spelling(const std::string& key) { return si_rule(key) ? nullptr : us_rule(key); }
 
@@ -67,6 +117,9 @@ bool has_us_spelling(const json& v, int depth = 0) {
   if (!v.is_object()) return false;
   for (const auto& [key, value] : v.items())
     if (!skipped(key) && (us_spelling(key) || has_us_spelling(value, depth + 1))) return true;
+  if (const json* n = naming_member(v))
+    for (const std::string& k : keys_of(n->get<std::string>()))
+      if (us_spelling(k)) return true;
   return false;
 }
 
@@ -98,11 +151,37 @@ struct Walk {
       if (out.contains(si_key)) errors.add(user, "names the same field as another member of this object");
       out[si_key] = std::move(value);
     }
+    named(out, user_ptr);
     v = std::move(out);
   }
 
   // A US case's field: its SI name, the value converted.
   std::string from_us(const std::string& key, json& value, const std::string& user) {
+    const std::string s = key_to_si(key, user);
+    if (s != key) scale(value, us_rule(key)->factor);
+    return s;
+  }
+
+  // An object whose member names a field (api/units_us.json "named_field"): in a US case the
+  // name spelled in SI and its values converted with it; in an SI case a US spelling rejected.
+  void named(json& object, const std::string& user_ptr) {
+    const json* n = naming_member(object);
+    if (!n) return;
+    const std::string name = n->get<std::string>(), user = user_ptr + "/" + escape_pointer(named_field().member);
+    if (b.input != System::us) {
+      for (const std::string& k : keys_of(name)) reject_us(k, user);
+      return;
+    }
+    const std::string si = map_keys(name, [&](const std::string& k) { return key_to_si(k, user); });
+    object[named_field().member] = si;
+    if (const Rule* r = named_si_rule(si))
+      for (const std::string& m : named_field().in_its_unit)
+        if (object.contains(m)) scale(object[m], r->factor);
+  }
+
+  // A key's SI spelling in a US case; the key itself (with an error when it is spelled in SI
+  // or is no US spelling) otherwise.
+  std::string key_to_si(const std::string& key, const std::string& user) {
     if (const Rule* si = si_rule(key)) {
       errors.add(user, "an SI field in a US customary case (\"units\": \"us\"): write " + us_name(key, *si) + " (" +
                            si->what + " in " + unit_label(*si) + ")");
@@ -116,7 +195,6 @@ struct Walk {
       errors.add(user, "not a US customary spelling: " + s + " is written " + us_name(s, *back) + " in a US case");
       return key;
     }
-    scale(value, r->factor);
     return s;
   }
 
@@ -149,6 +227,13 @@ void to_us(json& v, int depth = 0) {
       to_us(value, depth + 1);
     }
     out[k] = std::move(value);
+  }
+  if (const json* n = naming_member(out)) {  // api/units_us.json "named_field"
+    const std::string name = n->get<std::string>();
+    if (const Rule* r = named_si_rule(name))
+      for (const std::string& m : named_field().in_its_unit)
+        if (out.contains(m)) scale(out[m], 1 / r->factor);
+    out[named_field().member] = named_us_spelling(name);
   }
   v = std::move(out);
 }
@@ -187,8 +272,8 @@ const Rule* header_rule(const std::string& cell, std::string* us_cell) {
   const std::size_t space = head.rfind(' ');
   const std::size_t start = space == std::string::npos ? 0 : space + 1;
   const std::string field = head.substr(start);
-  const Rule* r = si_rule(field);
-  if (r) *us_cell = head.substr(0, start) + us_name(field, *r) + cell.substr(bracket);
+  const Rule* r = named_si_rule(field);  // a field's name, or a pointer to one (an envelope's variable)
+  if (r) *us_cell = head.substr(0, start) + named_us_spelling(field) + cell.substr(bracket);
   return r;
 }
 
@@ -222,6 +307,18 @@ const Rule* us_rule(const std::string& name) {
 std::string us_name(const std::string& si, const Rule& r) { return si.substr(0, si.size() - r.si.size()) + r.us; }
 std::string si_name(const std::string& us, const Rule& r) { return us.substr(0, us.size() - r.us.size()) + r.si; }
 
+const Rule* named_si_rule(const std::string& name) {
+  const std::optional<std::string> k = unit_key(name);
+  return k ? si_rule(*k) : nullptr;
+}
+
+std::string named_us_spelling(const std::string& name) {
+  return map_keys(name, [](const std::string& k) {
+    const Rule* r = si_rule(k);
+    return r ? us_name(k, *r) : k;
+  });
+}
+
 const char* name(System s) { return s == System::us ? "us" : "si"; }
 
 std::optional<System> parse(const std::string& value) {
@@ -248,15 +345,8 @@ namespace {
 // The conversion rule of the field a pointer names (its last key; an element of a table
 // takes its table's), or nullptr.
 const Rule* rule_of_pointer(const std::string& pointer) {
-  std::size_t end = pointer.size();
-  while (end > 0) {
-    const std::size_t slash = pointer.rfind('/', end - 1);
-    if (slash == std::string::npos) return nullptr;
-    const std::string key = pointer.substr(slash + 1, end - slash - 1);
-    if (key.empty() || key.find_first_not_of("0123456789") != std::string::npos) return us_rule(key);
-    end = slash;
-  }
-  return nullptr;
+  const std::optional<std::string> k = unit_key(pointer);
+  return k ? us_rule(*k) : nullptr;
 }
 
 void replace_all(std::string& text, const std::string& from, const std::string& to) {

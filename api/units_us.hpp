@@ -37,6 +37,13 @@ const Rule* us_rule(const std::string& name);
 std::string us_name(const std::string& si_name, const Rule& r);
 std::string si_name(const std::string& us_name, const Rule& r);
 
+// A field named by a value (api/units_us.json "named_field": a design envelope's `variable`):
+// a field name (payload_mass_kg), or a JSON Pointer whose last key that is not an array index
+// gives the unit (/vehicle/mass/x_cg_m/0). The rule of its SI spelling, or nullptr; and the
+// same name spelled in US units (every key of a pointer renamed by its rule).
+const Rule* named_si_rule(const std::string& name_or_pointer);
+std::string named_us_spelling(const std::string& si_name_or_pointer);
+
 // What case_to_si found: the system the case is written in, the system its results are
 // asked for in (options.units, else the case's), and for each renamed field its SI JSON
 // Pointer and the pointer as the user spelled it.

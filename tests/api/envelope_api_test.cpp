@@ -14,6 +14,7 @@
 #include "api/dispatch.hpp"
 #include "api/envelope_memo.hpp"
 #include "api/json_envelope.hpp"
+#include "api/units_us.hpp"
 #include "core/units.hpp"
 #include "tests/support/facade_calls.hpp"
 #include "tests/support/wire_case.hpp"
@@ -46,11 +47,11 @@ json constant_case() {
 
 // The closed forms of the constant case.
 struct Spin {
-  double V = 500, d = 0.381, qA = 20000 * units::kPi * 0.381 * 0.381 / 4;
+  double V = 500, d = 0.381, qA = 20000 * rollres::units::kPi * 0.381 * 0.381 / 4;
   double tau = 2 * V * 15 / (qA * d * d * 20);                        // roll time constant
   double p_res = std::sqrt(qA * 10 * 0.5 / 1500) / std::sqrt(1 - 0.01);  // omega / sqrt(1 - k)
   // The cant whose steady spin is `p`: delta = -p d C_lp / (2 V C_ld), in degrees.
-  double cant_deg(double p) const { return units::rad_to_deg(p * d * 20 / (2 * V * 5)); }
+  double cant_deg(double p) const { return rollres::units::rad_to_deg(p * d * 20 / (2 * V * 5)); }
 };
 
 TEST(EnvelopeApi, FindsTheCantWhoseSpinReachesResonanceWithinTheBisectionTolerance) {
@@ -163,7 +164,7 @@ TEST(EnvelopeApi, ACheckGatesOnTheFlownPayloadsFractionBelowItsLimit) {
       {"analyses", design["analyses"]}};
   design["analyses"].erase("motion");
   const Spin s;
-  const double p_end = units::deg_to_rad(0.238) * 2 * s.V * 5 / (s.d * 20) * (1 - std::exp(-60 / s.tau));
+  const double p_end = rollres::units::deg_to_rad(0.238) * 2 * s.V * 5 / (s.d * 20) * (1 - std::exp(-60 / s.tau));
   auto p_res = [&](double dm) {
     const double m = 400 + dm, x = 4 + dm * 0.3 / m, I = 1500 + 400 * (4 - x) * (4 - x) + dm * (4.3 - x) * (4.3 - x);
     return std::sqrt(s.qA * 10 * (4.5 - x) / I) / std::sqrt(1 - 15 / I);
@@ -462,6 +463,179 @@ TEST(EnvelopeApi, TwoVariablesTraceTheBoundaryOnTheGridEdges) {
       const double slack = 0.5 * (0.01 * v[1].get<double>() + 0.1 * v[0].get<double>());
       EXPECT_TRUE(std::fabs(prod - k1) <= slack || std::fabs(prod - k2) <= slack) << v.dump();
     }
+}
+
+// ---- US customary requests (docs/service.md "Units") -------------------------------------------
+// A US request spells the design variable in its units (payload_mass_lbm, a pointer to the
+// field as the case spells it) and gives from/to/tolerance in them; its SI twin here is written
+// by hand with NIST SP 811's exact factors. The US envelope is the SI twin's, every value of
+// a variable divided by its unit.
+constexpr double kLbm = 0.45359237, kIn = 0.0254;
+
+// The gate test's case (cant 0.238 deg: the payload limit is near 122 kg), in US units: the
+// case by the library's outbound conversion, the design as given.
+json with_design(json c, const json& design) {
+  c["vehicle"]["fins"]["cant_deg"] = 0.238;
+  c["analyses"]["motion"]["options"]["output_interval_s"] = 0.5;
+  c["design"] = design;
+  c["criterion"] = {{"kind", "no_lock_in"}};
+  return c;
+}
+
+json us_request(const json& design) {
+  json c = constant_case();
+  units::result_to_us(c);
+  c["units"] = "us";
+  return with_design(c, design);
+}
+
+json si_twin_request(const json& design) { return with_design(constant_case(), design); }
+
+// us * f agrees with si to 1e-12 relative, number by number (arrays alike); nulls alike.
+void expect_converted(const json& us, const json& si, double f, const std::string& what) {
+  if (si.is_array()) {
+    ASSERT_TRUE(us.is_array()) << what;
+    ASSERT_EQ(us.size(), si.size()) << what;
+    for (std::size_t i = 0; i < si.size(); ++i) expect_converted(us[i], si[i], f, what + "/" + std::to_string(i));
+    return;
+  }
+  if (!si.is_number()) {
+    EXPECT_EQ(us, si) << what;
+    return;
+  }
+  ASSERT_TRUE(us.is_number()) << what << ": " << us.dump();
+  EXPECT_NEAR(us.get<double>() * f, si.get<double>(), 1e-12 * std::fabs(si.get<double>())) << what;
+}
+
+const json kPayloadLbm = {{"variable", "payload_mass_lbm"}, {"from", 220}, {"to", 330}, {"points", 5},
+                          {"station_in", 170}, {"included_lbm", 220}, {"tolerance", 0.5}};
+const json kPayloadKg = {{"variable", "payload_mass_kg"}, {"from", 220 * kLbm}, {"to", 330 * kLbm}, {"points", 5},
+                         {"station_m", 170 * kIn}, {"included_kg", 220 * kLbm}, {"tolerance", 0.5 * kLbm}};
+
+TEST(EnvelopeApi, AUsRequestGivesItsSiTwinsEnvelopeInPoundsAndInches) {
+  envelope::EvaluationMemo::instance().clear();
+  const json us = run_json(us_request(kPayloadLbm), 200);
+  const json si = run_json(si_twin_request(kPayloadKg), 200);
+  EXPECT_EQ(us.at("provenance").at("units"), "us");
+  const json& d = us.at("design").at(0);
+  EXPECT_EQ(d.at("variable"), "payload_mass_lbm");
+  expect_converted(d.at("station_in"), si["design"][0]["station_m"], kIn, "station");
+  for (const char* k : {"from", "to", "tolerance", "nominal"}) expect_converted(d.at(k), si["design"][0][k], kLbm, k);
+  expect_converted(d.at("included_lbm"), si["design"][0]["included_kg"], kLbm, "included");
+  EXPECT_NEAR(d["from"].get<double>(), 220, 1e-12);
+  EXPECT_NEAR(d["tolerance"].get<double>(), 0.5, 1e-14);
+  ASSERT_EQ(us.at("crossings").size(), 1u) << us.dump().substr(0, 2000);
+  ASSERT_EQ(si.at("crossings").size(), 1u);
+  for (const char* k : {"limit", "bracket", "unavailable_at"}) expect_converted(us["crossings"][0][k], si["crossings"][0][k], kLbm, k);
+  EXPECT_EQ(us["crossings"][0]["kind"], "upper");
+  EXPECT_EQ(us["crossings"][0]["status"], "converged");
+  expect_converted(us.at("holds"), si.at("holds"), kLbm, "holds");
+  for (const char* k : {"value", "lower_limit", "upper_limit"}) expect_converted(us["nominal"][k], si["nominal"][k], kLbm, k);
+  EXPECT_EQ(us["nominal"]["holds"], si["nominal"]["holds"]);
+  ASSERT_EQ(us.at("curve").size(), si.at("curve").size());
+  for (std::size_t i = 0; i < si["curve"].size(); ++i) {
+    expect_converted(us["curve"][i]["value"], si["curve"][i]["value"], kLbm, "curve");
+    EXPECT_EQ(us["curve"][i]["outcome"], si["curve"][i]["outcome"]) << i;
+  }
+  EXPECT_EQ(us.at("runs"), si.at("runs"));
+  // The limit itself, against the closed form of the gate test below (station 4.318 m):
+  // within the bracket, on the side that holds.
+  const Spin s;
+  const double p_end = rollres::units::deg_to_rad(0.238) * 2 * s.V * 5 / (s.d * 20) * (1 - std::exp(-60 / s.tau));
+  const double xp = 170 * kIn, m0 = 220 * kLbm;
+  auto p_res = [&](double dm) {
+    const double m = 400 + dm, x = 4 + dm * (xp - 4) / m, I = 1500 + 400 * (4 - x) * (4 - x) + dm * (xp - x) * (xp - x);
+    return std::sqrt(s.qA * 10 * (4.5 - x) / I) / std::sqrt(1 - 15 / I);
+  };
+  double lo = 0, hi = 200;
+  for (int i = 0; i < 200; ++i) (p_res(0.5 * (lo + hi)) > p_end ? lo : hi) = 0.5 * (lo + hi);
+  const double limit_lbm = (m0 + lo) / kLbm;
+  EXPECT_LE(us["crossings"][0]["limit"].get<double>(), limit_lbm);
+  EXPECT_GE(us["crossings"][0]["limit"].get<double>(), limit_lbm - 0.5);
+  // CSV in US units: the variable's column renamed and in lbm.
+  const Reply csv = run("envelope", us_request(kPayloadLbm).dump(), Format::csv);
+  ASSERT_EQ(csv.status, 200);
+  ASSERT_EQ(csv.body.rfind("payload_mass_lbm,outcome,margin,stage,message\n", 0), 0u) << csv.body.substr(0, 200);
+  const std::string row = csv.body.substr(csv.body.find('\n') + 1);
+  EXPECT_NEAR(std::stod(row.substr(0, row.find(','))), us["curve"][0]["value"].get<double>(), 1e-8);
+}
+
+// Two variables, one of them a pointer to a field the US case spells in inches: the grid, the
+// refined edges (each along its own variable, at the other's value) and the boundary in the
+// request's units.
+TEST(EnvelopeApi, AUsTwoDimensionalEnvelopeIsItsSiTwinsInTheRequestsUnits) {
+  json payload = kPayloadLbm, payload_kg = kPayloadKg;
+  payload["points"] = payload_kg["points"] = 3;
+  payload["tolerance"] = 5, payload_kg["tolerance"] = 5 * kLbm;
+  const json diameter = {{"variable", "/vehicle/reference_diameter_in"}, {"from", 14.5}, {"to", 15.5}, {"points", 3}, {"tolerance", 0.05}};
+  const json diameter_m = {{"variable", "/vehicle/reference_diameter_m"}, {"from", 14.5 * kIn}, {"to", 15.5 * kIn}, {"points", 3}, {"tolerance", 0.05 * kIn}};
+  const json us = run_json(us_request(json::array({payload, diameter})), 200);
+  const json si = run_json(si_twin_request(json::array({payload_kg, diameter_m})), 200);
+  EXPECT_EQ(us.at("design").at(1).at("variable"), "/vehicle/reference_diameter_in");
+  expect_converted(us["design"][1]["nominal"], si["design"][1]["nominal"], kIn, "nominal diameter");
+  expect_converted(us.at("grid").at("a"), si["grid"]["a"], kLbm, "grid a");
+  expect_converted(us["grid"]["b"], si["grid"]["b"], kIn, "grid b");
+  EXPECT_EQ(us["grid"]["outcome"], si["grid"]["outcome"]);
+  ASSERT_EQ(us.at("edges").size(), si.at("edges").size());
+  ASSERT_GE(si["edges"].size(), 1u) << si.dump().substr(0, 2000);
+  for (std::size_t i = 0; i < si["edges"].size(); ++i) {
+    const json &u = us["edges"][i], &e = si["edges"][i];
+    const bool mass = e["along"] == "payload_mass_kg";
+    EXPECT_EQ(u["along"], mass ? "payload_mass_lbm" : "/vehicle/reference_diameter_in") << i;
+    expect_converted(u["limit"], e["limit"], mass ? kLbm : kIn, "edge limit");
+    expect_converted(u["bracket"], e["bracket"], mass ? kLbm : kIn, "edge bracket");
+    expect_converted(u["at"], e["at"], mass ? kIn : kLbm, "edge at");
+  }
+  ASSERT_EQ(us.at("boundary").size(), si.at("boundary").size());
+  for (std::size_t l = 0; l < si["boundary"].size(); ++l)
+    for (std::size_t k = 0; k < si["boundary"][l].size(); ++k) {
+      expect_converted(us["boundary"][l][k][0], si["boundary"][l][k][0], kLbm, "boundary a");
+      expect_converted(us["boundary"][l][k][1], si["boundary"][l][k][1], kIn, "boundary b");
+    }
+  ASSERT_EQ(us.at("curve").size(), si.at("curve").size());
+  for (std::size_t i = 0; i < si["curve"].size(); ++i) {
+    expect_converted(us["curve"][i]["values"][0], si["curve"][i]["values"][0], kLbm, "curve a");
+    expect_converted(us["curve"][i]["values"][1], si["curve"][i]["values"][1], kIn, "curve b");
+  }
+  const Reply csv = run("envelope", us_request(json::array({payload, diameter})).dump(), Format::csv);
+  EXPECT_EQ(csv.body.rfind("payload_mass_lbm,/vehicle/reference_diameter_in,outcome,", 0), 0u) << csv.body.substr(0, 200);
+}
+
+// The variable is spelled in the case's system, like every field: an SI spelling in a US
+// case, or a US one in an SI case, is a 422 at the variable that says how to write it.
+TEST(EnvelopeApi, AVariableSpelledInTheOtherSystemIsA422AtTheVariable) {
+  for (const auto& [spelled, write] : {std::pair{"payload_mass_kg", "payload_mass_lbm"}, std::pair{"/vehicle/reference_diameter_m", "reference_diameter_in"}}) {
+    json d = kPayloadLbm;
+    d["variable"] = spelled;
+    const json p = run_json(us_request(d), 422);
+    EXPECT_TRUE(has_pointer(p, "/design/variable")) << p.dump();
+    EXPECT_NE(p.dump().find(write), std::string::npos) << p.dump();
+  }
+  json d = kPayloadKg;
+  d["variable"] = "payload_mass_lbm";
+  const json p = run_json(si_twin_request(d), 422);
+  EXPECT_TRUE(has_pointer(p, "/design/variable")) << p.dump();
+  EXPECT_NE(p.dump().find("payload_mass_kg"), std::string::npos) << p.dump();
+}
+
+// rollres check's envelope_margin on a US case: the envelope under analyses/envelope in US
+// units, the flown value and limits in the figures in them, the fraction unitless.
+TEST(EnvelopeApi, AUsCheckOfTheEnvelopeMarginGivesItsFiguresInPounds) {
+  auto check = [](json c, const json& design) {
+    json env = {{"design", design}, {"criterion", {{"kind", "no_lock_in"}}}, {"analyses", c["analyses"]}};
+    c.erase("design"), c.erase("criterion");
+    c["analyses"]["envelope"] = env;
+    c["analyses"].erase("motion");
+    c["criteria"] = json::array({{{"kind", "envelope_margin"}, {"min_margin_fraction", 0.1}}});
+    return rollres::testing::run_json("checks", c, 200).at("criteria").at(0);
+  };
+  const json us = check(us_request(kPayloadLbm), kPayloadLbm), si = check(si_twin_request(kPayloadKg), kPayloadKg);
+  EXPECT_EQ(us.at("status"), si.at("status")) << us.dump();
+  const json &fu = us.at("figures"), &fs = si.at("figures");
+  EXPECT_EQ(fu.at("variable"), "payload_mass_lbm");
+  for (const char* k : {"flown_value", "lower_limit", "upper_limit"}) expect_converted(fu.at(k), fs.at(k), kLbm, k);
+  EXPECT_NEAR(fu.at("flown_value").get<double>(), 220, 1e-9);
+  EXPECT_NEAR(fu.at("margin_fraction").get<double>(), fs.at("margin_fraction").get<double>(), 1e-12);
 }
 
 }  // namespace
