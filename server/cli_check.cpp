@@ -1,16 +1,20 @@
 // `rollres check DESIGN.json [--junit FILE] [--output FILE] [--quiet] [--server URL [--token-file FILE]]`
 //
 // Runs POST /v1/checks, in-process through the same facade as the server (api::run), or on a
-// running server (--server), prints the result JSON on standard output and a PASS/FAIL table
+// running server (--server) as a job, so that no synchronous limit stops it; prints the result JSON on standard output and a PASS/FAIL table
 // on standard error, and writes JUnit XML (one testcase per criterion) for the CI system on
 // every exit: a design that cannot be judged is one failed testcase saying why.
 #include "server/cli_check.hpp"
 
 #include <httplib.h>
 
+#include <algorithm>
+#include <chrono>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -60,8 +64,29 @@ std::string first_token(const std::string& text) {
   return "";
 }
 
-// POST /v1/checks on a running server. A transport failure is a 503-like reply of our own;
-// an unusable token file a 400-like one (a usage error, exit 2).
+// The finished job at `location` (a 202's Location): polled at the pace its Retry-After asks
+// (1 s, at most 10 s), then its result, or the problem of a failed job, as the server gives it.
+api::Reply await_job(httplib::Client& cli, const httplib::Headers& headers, const std::string& location) {
+  for (;;) {
+    const auto j = cli.Get(location.c_str(), headers);
+    if (!j) return {503, "text/plain", "no answer about the check's job " + location + " (" + httplib::to_string(j.error()) + ")"};
+    const json job = json::parse(j->body, nullptr, false);
+    if (j->status != 200 || !job.is_object()) return {j->status, j->get_header_value("Content-Type"), j->body};
+    const std::string state = job.value("state", "");
+    if (state == "succeeded" || state == "failed" || state == "cancelled") {
+      const std::string result = job.value("/links/result"_json_pointer, location + "/result");
+      const auto r = cli.Get(result.c_str(), headers);
+      if (!r) return {503, "text/plain", "no answer with the check's result " + result + " (" + httplib::to_string(r.error()) + ")"};
+      return {r->status, r->get_header_value("Content-Type"), r->body};
+    }
+    const int wait_s = std::clamp(std::atoi(j->get_header_value("Retry-After").c_str()), 1, 10);
+    std::this_thread::sleep_for(std::chrono::seconds(wait_s));
+  }
+}
+
+// POST /v1/checks on a running server, as a job (Prefer: respond-async): a check may run
+// longer than the server's synchronous limit (an envelope, a Monte Carlo). A transport failure
+// is a 503-like reply of our own; an unusable token file a 400-like one (a usage error, exit 2).
 api::Reply post_to_server(const CheckOptions& o, const std::string& body) {
   std::string text, token;
   if (!o.token_file.empty()) {
@@ -74,8 +99,11 @@ api::Reply post_to_server(const CheckOptions& o, const std::string& body) {
   cli.set_read_timeout(3600);
   httplib::Headers headers{{"Accept", "application/json"}};
   if (!token.empty()) headers.emplace("Authorization", "Bearer " + token);
-  const auto r = cli.Post("/v1/checks", headers, body, "application/json");
+  httplib::Headers post = headers;
+  post.emplace("Prefer", "respond-async");
+  const auto r = cli.Post("/v1/checks", post, body, "application/json");
   if (!r) return {503, "text/plain", "no answer from " + o.server + " (" + httplib::to_string(r.error()) + ")"};
+  if (r->status == 202 && r->has_header("Location")) return await_job(cli, headers, r->get_header_value("Location"));
   return {r->status, r->get_header_value("Content-Type"), r->body};
 }
 

@@ -147,6 +147,16 @@ TEST(CliCheck, ChecksOnARunningServer) {
   ASSERT_EQ(remote["criteria"].size(), 2u);
   for (std::size_t i = 0; i < 2; ++i) EXPECT_EQ(remote["criteria"][i]["status"], local["criteria"][i]["status"]);
   EXPECT_EQ(rollres::testing::junit_summary(junit)["suites"][0]["cases"].size(), 2u);
+  // It ran as a job (Prefer: respond-async), which no synchronous wall-clock limit stops: a
+  // check of an envelope or a Monte Carlo may take longer than --sync-wall-limit-s.
+  auto c = server.client();
+  const auto jobs = c.Get("/v1/jobs");
+  ASSERT_TRUE(jobs);
+  const json listed = json::parse(jobs->body);
+  ASSERT_EQ(listed.at("jobs").size(), 1u) << jobs->body;
+  EXPECT_EQ(listed["jobs"][0].at("analysis"), "checks");
+  EXPECT_EQ(listed["jobs"][0].at("state"), "succeeded");
+  EXPECT_EQ(listed["jobs"][0].at("request_sha256"), local["provenance"]["request_sha256"]);
   server.stop(SIGTERM);
   EXPECT_EQ(check({design, "--quiet", "--server", url, "--junit", junit}), 1);
   expect_one_failed_case(junit, "no answer from " + url);

@@ -427,6 +427,26 @@ TEST(UiPage, TheLockInThresholdRunsAsAJobCountingRunsAndDrawsItsChart) {
   ASSERT_FALSE(s["plots"].empty()) << "the SVG figure";
 }
 
+// A 1-D envelope (three grid values and the bisection of the one bracket that crosses, at
+// about 13 kg): a job whose progress counts runs, drawn as the margin curve along the variable.
+TEST(UiPage, TheEnvelopeRunsAsAJobCountingRunsAndDrawsItsMarginCurve) {
+  Server server;
+  json c = json::parse(std::ifstream(std::string(ROLLRES_SOURCE_DIR) + "/examples/aerobee150.json"));
+  c["design"] = {{"variable", "payload_mass_kg"}, {"from", 0}, {"to", 30}, {"points", 3}, {"station_m", 1.143}, {"tolerance", 5}};
+  c["criterion"] = {{"kind", "no_lock_in"}};
+  const std::string done = "document.body.dataset.state === \"done\" && rollresUi.progress && rollresUi.progress.work && "
+                           "rollresUi.progress.work.unit === \"runs\" && rollresUi.progress.work.done >= 4";
+  const json s = browse(server, "#example=aerobee150", "envelope", step(kReady, run_request_js("envelope", c.dump())) + final_state(done));
+  ASSERT_FALSE(s.is_null());
+  ASSERT_EQ(s["state"], "done") << "status line: " << s["status"] << "\nsummary: " << s["summary"];
+  EXPECT_TRUE(s["job_url"].is_string());
+  ASSERT_FALSE(s["charts"].empty()) << s["charts"].dump();
+  EXPECT_NE(s["charts"][0]["title"].get<std::string>().find("criterion margin along the design variable"), std::string::npos)
+      << s["charts"].dump();
+  EXPECT_EQ(s["charts"][0]["series"], 1);
+  ASSERT_FALSE(s["plots"].empty()) << "the SVG figure";
+}
+
 TEST(UiPage, ACancelledJobSaysSoAndStopsItsProgressBar) {
   Server server;
   const std::string running = "document.body.dataset.state === \"running\" && rollresUi.jobUrl && "
