@@ -626,7 +626,8 @@ paths:
       description: |
         A case, one or two design variables (`design`) and one criterion of /v1/checks
         (`criterion`: `no_lock_in`, `max_alpha_t`, `cg_tolerance_margin`,
-        `fin_divergence_margin`). Each evaluation is the design check of that criterion on the
+        `fin_divergence_margin`, `max_lock_in_probability` with the Monte Carlo's options under
+        `analyses/monte-carlo`). Each evaluation is the design check of that criterion on the
         case with the variables set (docs/physics.md §13), so the criterion's rule is the
         check's. The search: a grid pass over `points` evenly spaced values (and the case's own
         value, the nominal), then bisection on every grid interval whose ends pass and fail,

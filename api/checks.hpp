@@ -28,7 +28,8 @@ json evaluate(const json& criterion, const json* analysis_result, const std::str
 // criterion's own terms (max_alpha_t: the limit less the peak, deg; cg_tolerance_margin: the
 // margin factor less the required factor; fin_divergence_margin: the margin less the required
 // margin; envelope_margin: the flown value's fraction inside its limit less the required
-// fraction). nullopt for a criterion without a graded figure (no_lock_in is a verdict) or an
+// fraction; max_lock_in_probability: the allowed probability less the gated upper bound).
+// nullopt for a criterion without a graded figure (no_lock_in is a verdict) or an
 // outcome without the figure (unavailable, or a pass with no number, e.g. no resonance).
 std::optional<double> margin(const json& outcome);
 

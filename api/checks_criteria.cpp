@@ -300,6 +300,7 @@ std::optional<double> margin(const json& o) {
   if (kind == "cg_tolerance_margin") return diff("margin_factor", "min_margin_factor");
   if (kind == "fin_divergence_margin") return diff("min_divergence_margin", "min_margin");
   if (kind == "envelope_margin") return diff("margin_fraction", "min_margin_fraction");
+  if (kind == "max_lock_in_probability") return diff("max_probability", "upper_bound");
   return std::nullopt;
 }
 

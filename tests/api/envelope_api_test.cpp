@@ -391,6 +391,29 @@ TEST(EnvelopeApi, AJointCountOnTheExampleAddsJointsInTheLongestBaysAndKeepsTheOt
   ASSERT_EQ(fewer.size(), 11u);
   for (std::size_t i = 0; i < 11; ++i) EXPECT_EQ(fewer[i], given[i]) << i;
 }
+// The lock-in probability (a Monte Carlo of every evaluation) is a criterion like the others:
+// its margin along the curve is the allowed probability less the gated upper bound, positive
+// exactly where the check passes.
+TEST(EnvelopeApi, TheLockInProbabilityIsACriterionWithItsBoundAsTheMargin) {
+  json body = constant_case();
+  body.erase("analyses");
+  body["analyses"]["monte-carlo"]["options"] = {
+      {"t_end_s", 60}, {"samples", 12}, {"dispersions", {{"c_l_delta_scale", {{"distribution", "uniform"}, {"low", 0.9}, {"high", 1.1}}}}}};
+  body["design"] = {{"variable", "/vehicle/fins/cant_deg"}, {"from", 0.2}, {"to", 0.3}, {"points", 3}};
+  body["criterion"] = {{"kind", "max_lock_in_probability"}, {"max_probability", 0.3}};
+  const json r = run_json(body, 200);
+  ASSERT_GE(r.at("curve").size(), 3u) << r.dump().substr(0, 2000);
+  std::size_t passed = 0;
+  for (const json& p : r["curve"]) {
+    ASSERT_TRUE(p.at("margin").is_number()) << p.dump();
+    EXPECT_DOUBLE_EQ(p["margin"].get<double>(), 0.3 - p.at("figures").at("upper_bound").get<double>());
+    EXPECT_EQ(p.at("outcome"), p["margin"].get<double>() >= 0 ? "pass" : "fail") << p.dump();
+    passed += p["outcome"] == "pass";
+  }
+  EXPECT_GT(passed, 0u);
+  EXPECT_LT(passed, r["curve"].size()) << "near cant 0.25 deg the spin ends near p_res: lock-ins";
+}
+
 TEST(EnvelopeApi, APointerThatDoesNotExistIsA422AtTheVariable) {
   json body = constant_case();
   body["design"] = {{"variable", "/vehicle/fins/cant_angle_deg"}, {"from", 0.1}, {"to", 0.3}};
