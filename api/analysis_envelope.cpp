@@ -27,6 +27,7 @@
 #include "api/json_envelope.hpp"
 #include "api/plots.hpp"
 #include "api/sha256.hpp"
+#include "api/units_us.hpp"
 
 namespace rollres::api {
 namespace {
@@ -207,45 +208,54 @@ json nominal_json(const ce::Result1D& r, const ce::Axis& a) {
   return out;
 }
 
-std::string status_1d(const ce::Result1D& r, std::string& message, const std::string& var, const std::string& crit) {
+std::string status_1d(const ce::Result1D& r) {
   const bool decided = std::all_of(r.grid_outcomes.begin(), r.grid_outcomes.end(),
                                    [](const ce::Evaluation& e) { return e.outcome != ce::Outcome::unavailable; });
   const bool closed = std::all_of(r.crossings.begin(), r.crossings.end(),
                                   [](const ce::Crossing& c) { return c.status == ce::BracketStatus::converged; });
+  if (r.crossings.empty() && decided) return r.grid_outcomes.front().outcome == ce::Outcome::pass ? "holds_everywhere" : "fails_everywhere";
+  return decided && closed ? "found" : "undecided";
+}
+
+// The 1-D result's sentence, from its own members (status, crossings, the grid pass in the
+// curve), so that a result converted to other units says it in them; `var` names the variable.
+std::string message_1d(const json& r, const std::string& var) {
+  const std::string crit = r["criterion"].value("name", std::string("the criterion")), status = r.value("status", "");
+  std::vector<double> grid;
+  bool decided = true;
+  for (const json& p : r["curve"])
+    if (p.value("stage", -1) == 0) grid.push_back(p["value"].get<double>()), decided = decided && p["outcome"] != "unavailable";
   std::ostringstream m;
-  std::string status;
-  if (r.crossings.empty() && decided) {
-    const bool pass = r.grid_outcomes.front().outcome == ce::Outcome::pass;
-    status = pass ? "holds_everywhere" : "fails_everywhere";
-    m << crit << (pass ? " holds" : " fails") << " at every value of " << var << " evaluated, from " << fmt(r.grid.front())
-      << " to " << fmt(r.grid.back()) << ": the limit, if any, lies outside the range";
-  } else {
-    status = decided && closed ? "found" : "undecided";
-    m << crit << " crosses " << r.crossings.size() << (r.crossings.size() == 1 ? " time" : " times") << " in " << var;
-    for (const ce::Crossing& c : r.crossings)
-      m << "; holds " << (c.upper() ? "up to " : "from ") << fmt(c.passing()) << " (fails " << (c.upper() ? "from " : "up to ")
-        << fmt(c.upper() ? c.hi : c.lo) << (c.status == ce::BracketStatus::converged ? "" : ", bracket not closed") << ")";
-    if (!decided) m << "; some grid values could not be decided (see the curve's messages)";
-    if (r.crossings.size() > 1) m << "; the criterion is not monotonic in " << var;
+  if (status == "holds_everywhere" || status == "fails_everywhere") {
+    m << crit << (status == "holds_everywhere" ? " holds" : " fails") << " at every value of " << var << " evaluated, from "
+      << fmt(*std::min_element(grid.begin(), grid.end())) << " to " << fmt(*std::max_element(grid.begin(), grid.end()))
+      << ": the limit, if any, lies outside the range.";
+    return m.str();
   }
-  message = m.str() + ".";
-  return status;
+  const json& crossings = r["crossings"];
+  m << crit << " crosses " << crossings.size() << (crossings.size() == 1 ? " time" : " times") << " in " << var;
+  for (const json& c : crossings) {
+    const bool upper = c["kind"] == "upper";
+    m << "; holds " << (upper ? "up to " : "from ") << fmt(c["limit"].get<double>()) << " (fails " << (upper ? "from " : "up to ")
+      << fmt(c["bracket"][upper ? 1 : 0].get<double>()) << (c["status"] == "converged" ? "" : ", bracket not closed") << ")";
+  }
+  if (!decided) m << "; some grid values could not be decided (see the curve's messages)";
+  if (crossings.size() > 1) m << "; the criterion is not monotonic in " << var;
+  return m.str() + ".";
 }
 
 json result_1d(const Request& rq, const Searched& s, const json& normalized) {
   const ce::Result1D& r = *s.one;
   const ae::Variable& v = rq.vars[0];
-  const std::string crit = normalized["criterion"].value("name", std::string("the criterion"));
-  std::string message;
-  const std::string status = status_1d(r, message, v.name, crit);
+  const std::string status = status_1d(r);
   json crossings = json::array();
   for (const ce::Crossing& c : r.crossings) crossings.push_back(crossing_json(c));
   json holds = json::array();
   for (const ce::Interval& h : r.holds) holds.push_back({h.lo, h.hi});
   std::size_t not_run = 0;
   for (const json& p : s.points) not_run += p["message"].get<std::string>().rfind("not evaluated", 0) == 0;
-  return {{"status", status},
-          {"message", message},
+  json out = {{"status", status},
+          {"message", ""},
           {"dimensions", 1},
           {"design", normalized["design"]},
           {"criterion", normalized["criterion"]},
@@ -257,6 +267,8 @@ json result_1d(const Request& rq, const Searched& s, const json& normalized) {
           {"runs", s.points.size() - not_run},
           {"grid_points", r.grid.size()},
           {"bisection_stages", r.stages_run}};
+  out["message"] = message_1d(out, v.name);
+  return out;
 }
 
 json result_2d(const Request& rq, const Searched& s, const json& normalized) {
@@ -435,7 +447,14 @@ class EnvelopeAnalysis final : public Analysis {
 
   std::string csv(const json& result) const override;
   std::string svg(const json& result) const override { return plots::envelope_svg(result); }
-  void values_to_us(json& result) const override { ae::result_values_to_us(result); }
+  void values_to_us(json& result) const override {
+    ae::result_values_to_us(result);
+    const bool one = result.contains("design") && result["design"].is_array() && result["design"].size() == 1;
+    const json* v = one ? &result["design"][0]["variable"] : nullptr;
+    const std::string status = result.value("status", "");
+    if (result.value("dimensions", 0) == 1 && v && v->is_string() && status != "non_finite")
+      result["message"] = message_1d(result, units::named_us_spelling(v->get<std::string>()));
+  }
 };
 
 // One row per evaluation, by value.

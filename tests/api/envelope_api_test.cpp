@@ -561,6 +561,11 @@ TEST(EnvelopeApi, AUsRequestGivesItsSiTwinsEnvelopeInPoundsAndInches) {
     EXPECT_EQ(us["curve"][i]["outcome"], si["curve"][i]["outcome"]) << i;
   }
   EXPECT_EQ(us.at("runs"), si.at("runs"));
+  // The sentence too: "... in payload_mass_lbm; holds up to <limit in lbm> (fails from ...)".
+  char limit[80];
+  std::snprintf(limit, sizeof limit, "holds up to %.6g (fails from %.6g)", us["crossings"][0]["limit"].get<double>(),
+                us["crossings"][0]["bracket"][1].get<double>());
+  EXPECT_NE(us.at("message").get<std::string>().find(std::string("in payload_mass_lbm; ") + limit), std::string::npos) << us["message"];
   // The limit itself, against the closed form of the gate test below (station 4.318 m):
   // within the bracket, on the side that holds.
   const Spin s;
