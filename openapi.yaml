@@ -652,7 +652,7 @@ paths:
         in an SI case) is a 422 at `/design/variable`. The result in US units (the case's, or
         `options.units`, or Accept-Units) gives every value of a variable in them: the design
         echo, crossings, holds, nominal, curve, CSV column, and in 2-D the grid, edges and
-        boundary; messages keep SI figures. One shard per grid point, then one per bisection stage: progress
+        boundary, and the 1-D `message` (other sentences, e.g. the curve's, keep SI figures). One shard per grid point, then one per bisection stage: progress
         counts them, a resumed job redoes only unfinished ones, a cancelled job's result
         holds what was evaluated. `Accept: text/csv` gives one row per evaluation;
         `image/svg+xml` plots the margin curve with the crossings (1-D) or the grid by
