@@ -217,6 +217,27 @@ std::string status_1d(const ce::Result1D& r) {
   return decided && closed ? "found" : "undecided";
 }
 
+// Whether the criterion gave the same outcome and figures at every decided evaluation (two or
+// more): its analysis then does not read the variable in this case, and a flat envelope would
+// say nothing about it.
+bool same_everywhere(const json& curve) {
+  const json* first = nullptr;
+  int decided = 0;
+  for (const json& p : curve) {
+    if (p.value("outcome", "") == "unavailable") continue;
+    ++decided;
+    if (!first) first = &p;
+    else if (p["outcome"] != (*first)["outcome"] || p["figures"] != (*first)["figures"]) return false;
+  }
+  return decided >= 2;
+}
+
+std::string same_everywhere_sentence(const std::string& var) {
+  return "the criterion gave the same outcome and figures at every value of " + var + ": its analysis does not read " + var +
+         " in this case, so this envelope says nothing about it (vehicle.structure, which joint_count changes, is read only "
+         "by /v1/flex and /v1/contours, which no check criterion runs)";
+}
+
 // The 1-D result's sentence, from its own members (status, crossings, the grid pass in the
 // curve), so that a result converted to other units says it in them; `var` names the variable.
 std::string message_1d(const json& r, const std::string& var) {
@@ -229,7 +250,7 @@ std::string message_1d(const json& r, const std::string& var) {
   if (status == "holds_everywhere" || status == "fails_everywhere") {
     m << crit << (status == "holds_everywhere" ? " holds" : " fails") << " at every value of " << var << " evaluated, from "
       << fmt(*std::min_element(grid.begin(), grid.end())) << " to " << fmt(*std::max_element(grid.begin(), grid.end()))
-      << ": the limit, if any, lies outside the range.";
+      << (same_everywhere(r["curve"]) ? "; but " + same_everywhere_sentence(var) : ": the limit, if any, lies outside the range") << ".";
     return m.str();
   }
   const json& crossings = r["crossings"];
@@ -268,6 +289,7 @@ json result_1d(const Request& rq, const Searched& s, const json& normalized) {
           {"grid_points", r.grid.size()},
           {"bisection_stages", r.stages_run}};
   out["message"] = message_1d(out, v.name);
+  if (same_everywhere(out["curve"])) out["warnings"] = json::array({same_everywhere_sentence(v.name)});
   return out;
 }
 
@@ -308,7 +330,7 @@ json result_2d(const Request& rq, const Searched& s, const json& normalized) {
     << r.boundary.size() << (r.boundary.size() == 1 ? " line" : " lines");
   if (r.ambiguous_cells) m << " (" << r.ambiguous_cells << " saddle cells resolved by the corners' mean margin)";
   if (!decided) m << "; some grid points could not be decided (see the curve's messages)";
-  return {{"status", status},           {"message", m.str() + "."},
+  json out = {{"status", status},           {"message", m.str() + "."},
           {"dimensions", 2},            {"design", normalized["design"]},
           {"criterion", normalized["criterion"]},
           {"grid", {{"a", r.grid_a}, {"b", r.grid_b}, {"outcome", std::move(outcome)}, {"margin", std::move(margin)}}},
@@ -316,6 +338,8 @@ json result_2d(const Request& rq, const Searched& s, const json& normalized) {
           {"ambiguous_cells", r.ambiguous_cells},
           {"curve", curve_json(s)},     {"runs", s.points.size()},
           {"bisection_stages", r.stages_run}};
+  if (same_everywhere(out["curve"])) out["warnings"] = json::array({same_everywhere_sentence(rq.vars[0].name + " and " + rq.vars[1].name)});
+  return out;
 }
 
 // The pointer of a design variable as the user wrote it: "/design" (one object) or

@@ -414,6 +414,30 @@ TEST(EnvelopeApi, TheLockInProbabilityIsACriterionWithItsBoundAsTheMargin) {
   EXPECT_LT(passed, r["curve"].size()) << "near cant 0.25 deg the spin ends near p_res: lock-ins";
 }
 
+// A variable the criterion's analysis does not read: the joint count changes only
+// vehicle.structure, which the motion (no_lock_in) never reads, so every evaluation is the same
+// case to it. The envelope says so, in its sentence and its warnings, instead of a bare
+// "holds everywhere"; a variable that matters (the cant above) gets no such warning.
+TEST(EnvelopeApi, AVariableTheCriterionDoesNotReadIsSaidToSayNothing) {
+  json body = json::parse(example("aerobee150"));
+  body["design"] = {{"variable", "joint_count"}, {"from", 10}, {"to", 14}, {"points", 3}};
+  body["criterion"] = {{"kind", "no_lock_in"}};
+  body["analyses"]["motion"]["options"]["t_end_s"] = 20;
+  const json r = run_json(body, 200);
+  ASSERT_EQ(r.at("curve").size(), 3u) << r.dump().substr(0, 1500);
+  EXPECT_EQ(r["curve"][0]["figures"], r["curve"][2]["figures"]);
+  const std::string said = "the criterion gave the same outcome and figures at every value of joint_count";
+  EXPECT_NE(r.at("message").get<std::string>().find(said), std::string::npos) << r["message"];
+  const json& w = r.at("provenance").at("warnings");
+  EXPECT_TRUE(std::any_of(w.begin(), w.end(), [&](const json& s) { return s.get<std::string>().rfind(said, 0) == 0; })) << w.dump();
+  json cant = constant_case();
+  cant["design"] = {{"variable", "/vehicle/fins/cant_deg"}, {"from", 0.2}, {"to", 0.21}, {"points", 2}};
+  cant["criterion"] = {{"kind", "no_lock_in"}};
+  const json c = run_json(cant, 200);
+  EXPECT_EQ(c.at("message").get<std::string>().find("the same outcome"), std::string::npos) << c["message"];
+  EXPECT_EQ(c.at("provenance").at("warnings"), json::array()) << c["provenance"].dump();
+}
+
 TEST(EnvelopeApi, APointerThatDoesNotExistIsA422AtTheVariable) {
   json body = constant_case();
   body["design"] = {{"variable", "/vehicle/fins/cant_angle_deg"}, {"from", 0.1}, {"to", 0.3}};
