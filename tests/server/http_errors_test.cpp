@@ -303,6 +303,13 @@ TEST_F(HttpErrors, OperationsRoutesServeTheirDocuments) {
                         "application/json");
       ASSERT_TRUE(run);
       EXPECT_EQ(run->status, 202) << e["name"] << " on " << a << ": " << run->body;
+      // Only the acceptance is under test. On one worker the next request's checking would
+      // queue behind this job's shards (up to a shard's length), so the job is cancelled.
+      if (run->status == 202) {
+        auto stop = c.Delete(run->get_header_value("Location").c_str());
+        ASSERT_TRUE(stop);
+        EXPECT_EQ(stop->status, 200) << stop->body;
+      }
     }
   }
   auto missing = c.Get("/v1/examples/no-such-example");
