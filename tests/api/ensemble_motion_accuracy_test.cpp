@@ -9,7 +9,7 @@
 // run with non-rolling segments meets A min(alpha_s, max alpha_T,ref) against the reference
 // on a 0.1 s grid (the change of coordinates is exact). The default's own alpha_T error is
 // printed, not held to A alpha_s: on this 246 s window (alpha_T grows to 10-30 alpha_s in
-// thin air) it is 1-6 times that (README, "Monte Carlo"), as it was in the body axes.
+// thin air) it is 0.75-5.4 times that, and it was 2.3-8.5 times that in the body axes.
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
