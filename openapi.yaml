@@ -5427,6 +5427,12 @@ components:
           enum: [ random, sobol ]
           default: random
         shard_size: { type: integer, minimum: 1, maximum: 100000, default: 250, description: samples per shard }
+        listed_samples:
+          type: integer
+          minimum: 0
+          maximum: 10000
+          default: 1000
+          description: samples listed in the JSON result (the first by index); text/csv of the job gives every sample
         confidence: { type: number, minimum: 0.5, exclusiveMaximum: 1, default: 0.95 }
         exceedance_alpha_t_deg:
           type: number
@@ -6005,6 +6011,7 @@ components:
         seed: {type: integer, minimum: 0, maximum: 9007199254740991, default: 1}
         sampling: {type: string, enum: [random, sobol], default: random}
         shard_size: {type: integer, minimum: 1, maximum: 100000, default: 250, description: samples per shard}
+        listed_samples: {type: integer, minimum: 0, maximum: 10000, default: 1000, description: 'samples listed in the JSON result (the first by index); text/csv of the job gives every sample'}
         confidence: {type: number, minimum: 0.5, exclusiveMaximum: 1, default: 0.95}
         exceedance_alpha_t_deg: {type: number, exclusiveMinimum: 0, maximum: 90, description: 'default: alpha_t_limit_deg; at most that (every run stops there)'}
     DistributionM:
@@ -6121,11 +6128,13 @@ components:
             clopper_pearson: {type: object, properties: {lower: {type: [number, 'null']}, upper: {type: [number, 'null']}}}
             upper_counting_failures: {type: [number, 'null'], description: 'Wilson''s upper bound over all samples with those without a verdict counted as lock-ins'}
         exceedance: {type: object, description: 'alpha_t_deg, samples, estimate, wilson'}
-        peak_alpha_t_deg: {type: object, description: 'quantiles [{q, alpha_t_deg}] at 0.01 0.05 0.25 0.5 0.75 0.95 0.99, mean, max'}
+        peak_alpha_t_deg: {type: object, description: 'quantiles [{q, alpha_t_deg}] at 0.01 0.05 0.25 0.5 0.75 0.95 0.99, mean, max, and histogram {edges_deg (41), counts (40)} from 0 to the largest over the samples with a verdict (null when none)'}
         convergence: {type: array, items: {type: object, description: 'samples, locked_in, estimate, lower, upper (Wilson) after the first samples'}}
         drivers: {type: array, items: {type: object, description: 'input, with_lock_in, with_peak_alpha_t (null when undefined)'}}
-        failures: {type: array, items: {type: object, description: 'index, outcome, message (at most 20 per shard)'}}
-        samples: {type: object, description: 'per sample, by index: outcome, peak_alpha_t_deg, time_near_resonance_s, min_p_over_p_res (from the first arrival at resonance; null without one), and inputs {name: values}'}
+        failures: {type: array, items: {type: object, description: 'index, outcome, message of the first 100 samples without a verdict (at most 20 per shard)'}}
+        failures_total: {type: integer, description: samples without a verdict (integrator_failed or invalid_sample)}
+        samples_listed: {type: integer, description: 'min(listed_samples, samples_done): the samples in `samples`'}
+        samples: {type: object, description: 'the first listed_samples samples, by index: outcome, peak_alpha_t_deg, time_near_resonance_s, min_p_over_p_res (over the internal steps from the first arrival at resonance; null without one), and inputs {name: values}. The result''s size does not grow with the samples; text/csv of the job has one row per sample, every sample (made from the shards the store keeps)'}
         provenance: {$ref: '#/components/schemas/Provenance'}
     CgToleranceRequest:
       type: object

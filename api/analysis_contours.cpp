@@ -391,31 +391,45 @@ class ContoursAnalysis final : public Analysis {
 
   std::string svg(const json& result) const override { return plots::contours_svg(result); }
 
-  // One row per magnitude, one column pair per variant.
+  // One row per magnitude, columns per variant: the steady allowable offset, its time and
+  // status; with verify.mode threshold also the dynamic contour (the point's dynamic threshold,
+  // its search status and its ratio to the steady offset).
   std::string csv(const json& result) const override {
     const json& contours = result.at("contours");
+    const bool dynamic = result.value("/provenance/options/verify/enabled"_json_pointer, false) &&
+                         result.value("/provenance/options/verify/mode"_json_pointer, std::string()) == "threshold";
     std::string out = result.at("parameter").get<std::string>();
-    for (const auto& [v, pts] : contours.items()) out += ",dcg_allow_m[" + v + "],time_s[" + v + "],status[" + v + "]";
+    for (const auto& [v, pts] : contours.items()) {
+      out += ",dcg_allow_m[" + v + "],time_s[" + v + "],status[" + v + "]";
+      if (dynamic) out += ",dynamic_threshold_m[" + v + "],dynamic_status[" + v + "],dynamic_ratio_to_steady[" + v + "]";
+    }
     out += '\n';
     if (contours.empty()) return out;
     const std::size_t n = contours.begin()->size();
     char buf[64];
+    auto put = [&](const json& v) {
+      out += ',';
+      if (v.is_number()) {
+        std::snprintf(buf, sizeof buf, "%.10g", v.get<double>());
+        out += buf;
+      } else if (v.is_string()) {
+        out += v.get<std::string>();
+      }
+    };
+    const json none;
     for (std::size_t i = 0; i < n; ++i) {
       std::snprintf(buf, sizeof buf, "%.10g", (*contours.begin())[i].at("magnitude").get<double>());
       out += buf;
       for (const auto& [v, pts] : contours.items()) {
         const json& p = pts[i];
-        out += ',';
-        if (p.at("dcg_allow_m").is_number()) {
-          std::snprintf(buf, sizeof buf, "%.10g", p.at("dcg_allow_m").get<double>());
-          out += buf;
-        }
-        out += ',';
-        if (p.contains("time_s")) {
-          std::snprintf(buf, sizeof buf, "%.10g", p.at("time_s").get<double>());
-          out += buf;
-        }
-        out += ',' + p.at("status").get<std::string>();
+        put(p.at("dcg_allow_m"));
+        put(p.value("time_s", none));
+        put(p.at("status"));
+        if (!dynamic) continue;
+        const json& t = p.contains("threshold") ? p.at("threshold") : none;
+        put(t.is_object() ? t.at("threshold_m") : none);
+        put(t.is_object() ? t.at("status") : none);
+        put(t.is_object() ? t.at("ratio_to_steady") : none);
       }
       out += '\n';
     }

@@ -3,6 +3,9 @@
 // (options.shard_size, default 250). A shard holds only its samples' outcomes; sample i's
 // inputs are a pure function of (seed, i) and are drawn again in combine(), so shards computed
 // in any order, on any worker or replica, or after a resume combine to the same bytes.
+// The result's size does not grow with the samples: it lists the first options.listed_samples
+// of them (for the scatter plot) and a histogram of peak alpha_T; the CSV of every sample is
+// made from the shards (csv_from_shards: the job store keeps them), drawing the inputs again.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -22,6 +25,8 @@ namespace mc = core::mc;
 using units::rad_to_deg;
 
 constexpr std::size_t kMaxListedFailures = 20;  // per shard: failed or invalid samples with their message
+constexpr std::size_t kMaxResultFailures = 100;  // in the result, over the shards in index order
+constexpr int kHistogramBins = 40;               // of peak alpha_T, from 0 to the largest
 
 json finite(double v) { return std::isfinite(v) ? json(v) : json(); }
 
@@ -72,7 +77,8 @@ struct Collected {
   std::vector<long> index;
   std::vector<mc::SampleResult> results;
   std::vector<double> min_ratio;
-  json failures = json::array();
+  json failures = json::array();  // the first kMaxResultFailures
+  long failures_total = 0;         // samples without a verdict, listed or not
   std::size_t shards_done = 0;
 };
 
@@ -93,8 +99,10 @@ Collected collect(const std::vector<json>& shards) {
       c.index.push_back(first + static_cast<long>(k));
       c.results.push_back(std::move(r));
     }
-    for (const json& f : s.at("failures")) c.failures.push_back(f);
+    for (const json& f : s.at("failures"))
+      if (c.failures.size() < kMaxResultFailures) c.failures.push_back(f);
   }
+  for (const mc::SampleResult& r : c.results) c.failures_total += mc::evaluated(r.outcome) ? 0 : 1;
   return c;
 }
 
@@ -128,10 +136,16 @@ json summary_json(const mc::EnsembleSummary& s, const MonteCarloRequest& r) {
           {"drivers", std::move(drivers)}};
 }
 
-// The per-sample columns of the result (the CSV's rows), inputs in wire units.
-json samples_json(const Collected& c, const std::vector<mc::Input>& in, const std::vector<std::vector<double>>& values) {
-  json outcome = json::array(), peak = json::array(), near = json::array(), ratio = json::array();
-  for (std::size_t k = 0; k < c.results.size(); ++k) {
+// An input's value on the wire (degrees for angles).
+double wire_value(const mc::Input& in, double v) { return in.angle ? rad_to_deg(v) : v; }
+
+// The first `listed` samples (in index order) as columns, inputs in wire units.
+json samples_json(const Collected& c, const std::vector<mc::Input>& in, const std::vector<std::vector<double>>& values,
+                  std::size_t listed) {
+  const std::size_t n = std::min(listed, c.results.size());
+  json index = json::array(), outcome = json::array(), peak = json::array(), near = json::array(), ratio = json::array();
+  for (std::size_t k = 0; k < n; ++k) {
+    index.push_back(c.index[k]);
     outcome.push_back(mc::to_string(c.results[k].outcome));
     peak.push_back(rad_to_deg(c.results[k].peak_alpha_t_rad));
     near.push_back(c.results[k].time_near_resonance_s);
@@ -140,13 +154,60 @@ json samples_json(const Collected& c, const std::vector<mc::Input>& in, const st
   json inputs = json::object();
   for (std::size_t d = 0; d < in.size(); ++d) {
     json col = json::array();
-    for (const auto& v : values) col.push_back(in[d].angle ? rad_to_deg(v[d]) : v[d]);
+    for (std::size_t k = 0; k < n; ++k) col.push_back(wire_value(in[d], values[k][d]));
     inputs[in[d].name] = std::move(col);
   }
-  return {{"index", c.index}, {"outcome", std::move(outcome)}, {"peak_alpha_t_deg", std::move(peak)},
+  return {{"index", std::move(index)}, {"outcome", std::move(outcome)}, {"peak_alpha_t_deg", std::move(peak)},
           {"time_near_resonance_s", std::move(near)}, {"min_p_over_p_res", std::move(ratio)},
           {"inputs", std::move(inputs)}};
 }
+
+// Peak alpha_T of the samples with a verdict in kHistogramBins bins from 0 to the largest.
+json histogram_json(const Collected& c) {
+  std::vector<double> peaks_deg;
+  for (const mc::SampleResult& r : c.results)
+    if (mc::evaluated(r.outcome)) peaks_deg.push_back(rad_to_deg(r.peak_alpha_t_rad));
+  if (peaks_deg.empty()) return nullptr;
+  const double top = *std::max_element(peaks_deg.begin(), peaks_deg.end());
+  const mc::Histogram h = mc::histogram(peaks_deg, 0.0, top > 0 ? top : 1.0, kHistogramBins);
+  return {{"edges_deg", h.edges}, {"counts", h.counts}};
+}
+
+// The CSV: one row per sample, index, outcome, peak alpha_T, time near resonance, min p/p_res,
+// then the inputs in wire units, by name. The one writer of the result's and the shards' CSV.
+class SampleCsv {
+ public:
+  explicit SampleCsv(std::vector<std::string> input_names) : names_(std::move(input_names)) {
+    order_.resize(names_.size());
+    for (std::size_t d = 0; d < order_.size(); ++d) order_[d] = d;
+    std::sort(order_.begin(), order_.end(), [&](std::size_t a, std::size_t b) { return names_[a] < names_[b]; });
+    out_ = "index,outcome,peak_alpha_t_deg,time_near_resonance_s,min_p_over_p_res";
+    for (std::size_t d : order_) out_ += "," + names_[d];
+    out_ += '\n';
+  }
+  // inputs in the order of the names given to the constructor.
+  void row(long index, const std::string& outcome, double peak_deg, double near_s, const json& min_ratio,
+           const std::vector<double>& inputs) {
+    out_ += std::to_string(index) + "," + outcome;
+    put(peak_deg);
+    put(near_s);
+    if (min_ratio.is_number()) put(min_ratio.get<double>());
+    else out_ += ',';
+    for (std::size_t d : order_) put(inputs[d]);
+    out_ += '\n';
+  }
+  std::string take() { return std::move(out_); }
+
+ private:
+  void put(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, ",%.10g", v);
+    out_ += buf;
+  }
+  std::vector<std::string> names_;
+  std::vector<std::size_t> order_;
+  std::string out_;
+};
 
 json warnings_of(const mc::EnsembleSummary& s) {
   json w = json::array();
@@ -208,37 +269,56 @@ class MonteCarloAnalysis final : public Analysis {
     out["samples_done"] = c.results.size();
     out["shards_done"] = c.shards_done;
     out["failures"] = c.failures;
-    out["samples"] = samples_json(c, in, values);
+    out["failures_total"] = c.failures_total;
+    out["peak_alpha_t_deg"]["histogram"] = histogram_json(c);
+    out["samples_listed"] = std::min(static_cast<std::size_t>(r.listed_samples), c.results.size());
+    out["samples"] = samples_json(c, in, values, static_cast<std::size_t>(r.listed_samples));
     out["warnings"] = warnings_of(s);
     return out;
   }
 
   std::string svg(const json& result) const override { return plots::monte_carlo_svg(result); }
 
-  // One row per sample: index, outcome, peak alpha_T, time near resonance, min p/p_res, inputs.
+  // The listed samples of a combined result (a job's CSV is shards_csv(), every sample).
   std::string csv(const json& result) const override {
     const json& s = result.at("samples");
-    const json& inputs = s.at("inputs");
-    std::string out = "index,outcome,peak_alpha_t_deg,time_near_resonance_s,min_p_over_p_res";
-    for (const auto& [name, col] : inputs.items()) out += "," + name;
-    out += '\n';
-    char buf[32];
-    auto put = [&](const json& v) {
-      out += ',';
-      if (v.is_number()) {
-        std::snprintf(buf, sizeof buf, "%.10g", v.get<double>());
-        out += buf;
-      }
-    };
+    std::vector<std::string> names;
+    for (const auto& [name, col] : s.at("inputs").items()) names.push_back(name);
+    SampleCsv out(names);
+    std::vector<double> inputs(names.size());
     for (std::size_t k = 0; k < s.at("index").size(); ++k) {
-      out += std::to_string(s.at("index")[k].get<long>()) + "," + s.at("outcome")[k].get<std::string>();
-      put(s.at("peak_alpha_t_deg")[k]);
-      put(s.at("time_near_resonance_s")[k]);
-      put(s.at("min_p_over_p_res")[k]);
-      for (const auto& [name, col] : inputs.items()) put(col[k]);
-      out += '\n';
+      for (std::size_t d = 0; d < names.size(); ++d) inputs[d] = s.at("inputs").at(names[d])[k].get<double>();
+      out.row(s.at("index")[k].get<long>(), s.at("outcome")[k].get<std::string>(), s.at("peak_alpha_t_deg")[k].get<double>(),
+              s.at("time_near_resonance_s")[k].get<double>(), s.at("min_p_over_p_res")[k], inputs);
     }
-    return out;
+    return out.take();
+  }
+
+  // Every sample of the finished shards, in index order, written shard by shard; the inputs
+  // drawn again from (seed, i).
+  bool csv_from_shards() const override { return true; }
+  std::string shards_csv(const json& normalized, const std::vector<std::string>& shard_results) const override {
+    const MonteCarloRequest r = read_monte_carlo_request(normalized, nullptr);
+    const std::vector<mc::Input> in = mc::inputs(r.dispersions, r.c.vehicle.fins.count);
+    std::vector<std::string> names;
+    for (const mc::Input& i : in) names.push_back(i.name);
+    SampleCsv out(names);
+    mc::UnitSampler sampler(r.sampling, r.seed, in.size());
+    std::vector<double> wire(in.size());
+    for (const std::string& text : shard_results) {
+      if (text.empty()) continue;
+      const json shard = json::parse(text);
+      const long first = shard.at("first").get<long>();
+      const json& outcome = shard.at("outcome");
+      for (std::size_t k = 0; k < outcome.size(); ++k) {
+        const long i = first + static_cast<long>(k);
+        const std::vector<double> values = mc::sample_values(in, sampler, static_cast<std::uint64_t>(i));
+        for (std::size_t d = 0; d < in.size(); ++d) wire[d] = wire_value(in[d], values[d]);
+        out.row(i, outcome[k].get<std::string>(), rad_to_deg(shard.at("peak_alpha_t_rad")[k].get<double>()),
+                shard.at("time_near_resonance_s")[k].get<double>(), shard.at("min_p_over_p_res")[k], wire);
+      }
+    }
+    return out.take();
   }
 };
 

@@ -119,8 +119,20 @@ Reply render(std::string_view analysis, const std::string& result_json, Format f
   }
 }
 
+bool csv_from_shards(std::string_view analysis) { return require(analysis).csv_from_shards(); }
+
+Reply shards_csv(const Plan& p, const std::vector<std::string>& shard_results) {
+  try {
+    const Analysis& a = require(p.analysis);
+    return {200, "text/csv; charset=utf-8", a.shards_csv(analysis_request(p.canonical_request), shard_results)};
+  } catch (const ApiError& e) {
+    return error_reply(e);
+  }
+}
+
 Reply combine(const Plan& p, const std::vector<std::string>& shard_results, Format format, bool partial) {
   const Analysis& a = require(p.analysis);
+  if (format == Format::csv && a.csv_from_shards()) return shards_csv(p, shard_results);
   const json normalized = json::parse(p.canonical_request);
   std::vector<json> shards;
   shards.reserve(shard_results.size());

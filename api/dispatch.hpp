@@ -83,6 +83,11 @@ Reply combine(const Plan& plan, const std::vector<std::string>& shard_results, F
               bool partial = false);
 // Renders an already-combined JSON result in another format (CSV, SVG, PNG, PDF).
 Reply render(std::string_view analysis, const std::string& result_json, Format format);
+// Whether the analysis makes its CSV from the shard results (the Monte Carlo's samples): the
+// job store then keeps a finished job's shards, and its CSV is shards_csv() of them.
+bool csv_from_shards(std::string_view analysis);
+// That CSV, from the shard results in index order (empty entries for shards not done).
+Reply shards_csv(const Plan& plan, const std::vector<std::string>& shard_results);
 
 // US customary units (api/units_us.hpp, docs/service.md "Units"). A case may be written in
 // either system ("units": "us" converts it to SI in plan(), and errors point at the fields

@@ -134,6 +134,7 @@ MonteCarloRequest read_monte_carlo_request(const json& request, json* echo_out) 
     out.sampling = o.string("sampling", "random", {"random", "sobol"}) == "sobol" ? core::mc::Sampling::sobol
                                                                                   : core::mc::Sampling::random;
     out.shard_size = o.integer("shard_size", out.shard_size, 1, 100'000);
+    out.listed_samples = o.integer("listed_samples", out.listed_samples, 0, kMaxListedSamples);
     out.confidence = o.number("confidence", out.confidence, {core::Bound{0.5, 1.0, false, true}});
     const double limit_deg = units::rad_to_deg(out.motion.alpha_t_limit_rad);
     const double exceed_deg = o.number("exceedance_alpha_t_deg", limit_deg, Range::above_to(0.0, 90.0));
@@ -145,6 +146,7 @@ MonteCarloRequest read_monte_carlo_request(const json& request, json* echo_out) 
     echo["seed"] = out.seed;
     echo["sampling"] = core::mc::to_string(out.sampling);
     echo["shard_size"] = out.shard_size;
+    echo["listed_samples"] = out.listed_samples;
     echo["confidence"] = out.confidence;
     echo["exceedance_alpha_t_deg"] = exceed_deg;
   });

@@ -12,8 +12,6 @@
 namespace rollres::api::plots {
 namespace {
 
-constexpr int kHistogramBins = 30;
-
 svg::Plot convergence_plot(const json& r) {
   svg::Plot p = titled("lock-in probability against the sample count", "samples (-)", "P(lock-in) (-)");
   svg::Series est{"estimate", {}, {}, svg::Style::line_points};
@@ -31,22 +29,15 @@ svg::Plot convergence_plot(const json& r) {
   return p;
 }
 
-// The histogram of peak alpha_T as a staircase over equal bins.
+// The result's histogram of peak alpha_T (every sample with a verdict) as a staircase.
 svg::Plot histogram_plot(const json& r) {
   svg::Plot p = titled("distribution of peak α_{T}", "peak α_{T} (deg)", "samples per bin (-)");
-  std::vector<double> v;
-  for (double x : column(r, "/samples/peak_alpha_t_deg"))
-    if (std::isfinite(x)) v.push_back(x);
+  const std::vector<double> edges = column(r, "/peak_alpha_t_deg/histogram/edges_deg");
+  const std::vector<double> counts = column(r, "/peak_alpha_t_deg/histogram/counts");
   svg::Series s{"samples", {}, {}, svg::Style::line};
-  if (!v.empty()) {
-    const auto [lo_it, hi_it] = std::minmax_element(v.begin(), v.end());
-    const double lo = *lo_it, width = (*hi_it > lo ? *hi_it - lo : 1.0) / kHistogramBins;
-    std::vector<double> counts(kHistogramBins, 0.0);
-    for (double x : v) counts[std::min(kHistogramBins - 1, static_cast<int>((x - lo) / width))] += 1;
-    for (int b = 0; b < kHistogramBins; ++b) {
-      s.x.insert(s.x.end(), {lo + b * width, lo + (b + 1) * width});
-      s.y.insert(s.y.end(), {counts[static_cast<std::size_t>(b)], counts[static_cast<std::size_t>(b)]});
-    }
+  for (std::size_t b = 0; b + 1 < edges.size() && b < counts.size(); ++b) {
+    s.x.insert(s.x.end(), {edges[b], edges[b + 1]});
+    s.y.insert(s.y.end(), {counts[b], counts[b]});
   }
   p.series = {s};
   const double limit = number(r, "/exceedance/alpha_t_deg");
@@ -111,6 +102,8 @@ svg::Plot scatter_plot(const json& r) {
     s.y.push_back(y[k]);
   }
   for (auto& [o, s] : by) p.series.push_back(std::move(s));
+  const double listed = number(r, "/samples_listed"), done = number(r, "/samples_done");
+  if (listed < done) p.note = "the first " + format(listed, 6) + " of " + format(done, 7) + " samples";
   return p;
 }
 

@@ -106,4 +106,17 @@ void sort_drivers(std::vector<Driver>& drivers) {
   });
 }
 
+Histogram histogram(const std::vector<double>& x, double lo, double hi, int bins) {
+  if (bins < 1 || !(lo < hi)) throw std::invalid_argument("histogram: needs bins >= 1 and lo < hi");
+  Histogram h;
+  for (int b = 0; b <= bins; ++b) h.edges.push_back(lo + (hi - lo) * b / bins);
+  h.counts.assign(static_cast<std::size_t>(bins), 0);
+  for (double v : x) {
+    if (!(v >= lo && v <= hi)) continue;
+    const auto b = std::min(static_cast<long>((v - lo) / (hi - lo) * bins), static_cast<long>(bins) - 1);
+    ++h.counts[static_cast<std::size_t>(b)];
+  }
+  return h;
+}
+
 }  // namespace rollres::core::mc

@@ -31,6 +31,14 @@ double upper_counting_failures(long locked_in, long evaluated, long samples, dou
 // statistics (Hyndman and Fan's type 7, numpy's default). NaN when empty.
 double quantile_sorted(const std::vector<double>& sorted, double q);
 
+// Counts in `bins` equal bins over [lo, hi] (a value at hi goes in the last bin; values
+// outside are not counted): edges has bins + 1 entries. bins >= 1 and lo < hi.
+struct Histogram {
+  std::vector<double> edges;
+  std::vector<long> counts;
+};
+Histogram histogram(const std::vector<double>& x, double lo, double hi, int bins);
+
 // Ranks 1..n with ties given their average rank.
 std::vector<double> ranks(const std::vector<double>& x);
 // Spearman's rank correlation: Pearson's correlation of the ranks. NaN when x or y is

@@ -469,7 +469,7 @@ void JobManager::finalize(const JobRecord& job) {
   }
   bool mine = false;
   try {
-    mine = store_.finish(job.id, state, result, error, partial);
+    mine = store_.finish(job.id, state, result, error, partial, api::csv_from_shards(job.analysis));
   } catch (const std::exception& e) {
     log_store_error("finishing a job failed (the keeper retries)", e);
     return;

@@ -106,6 +106,28 @@ void failed_result(const JobRecord& stored, Response& res) {
   res.set_content(job.error, kProblemType);
 }
 
+// The CSV of an analysis that makes it from the shards the store kept (api::csv_from_shards);
+// nullopt when the store kept none (a job finished by an earlier version): the result's CSV.
+std::optional<api::Reply> csv_from_kept_shards(const ServerState& st, const JobRecord& job) {
+  std::vector<std::string> texts(job.shards);
+  std::size_t present = 0;
+  for (auto& [index, text] : st.store.shards(job.id))
+    if (index < texts.size() && texts[index].empty()) {
+      texts[index] = std::move(text);
+      ++present;
+    }
+  if (present == 0) return std::nullopt;
+  if (present < job.done)  // a damaged shard (the store logged it): the CSV would lack its samples
+    throw ApiError(ErrorCode::store_damaged, "job " + job.id + ": " + std::to_string(present) + " of its " +
+                                                 std::to_string(job.done) + " finished shards could be read");
+  api::Plan plan;
+  plan.analysis = job.analysis;
+  plan.canonical_request = job.request;
+  plan.request_sha256 = job.request_sha256;
+  plan.shards = job.shards;
+  return api::shards_csv(plan, texts);
+}
+
 void get_result(const ServerState& st, const std::string& id, const Request& req, Response& res) {
   const auto job = find_job(st, id);
   if (!job) return problem(res, ErrorCode::not_found, no_job(st.config, id));
@@ -125,7 +147,10 @@ void get_result(const ServerState& st, const std::string& id, const Request& req
   const auto units = accept_units(req.get_header_value("Accept-Units"));  // 406 unless si or us
   const auto result = st.store.result(id);
   if (!result) return problem(res, ErrorCode::internal, "job " + id + " finished without a stored result");
-  reply(res, api::in_units(api::render(job->analysis, *result, *format), units.value_or(api::result_units(*result))));
+  const api::Units to = units.value_or(api::result_units(*result));
+  if (*format == api::Format::csv && api::csv_from_shards(job->analysis))
+    if (auto csv = csv_from_kept_shards(st, *job)) return reply(res, api::in_units(std::move(*csv), to));
+  reply(res, api::in_units(api::render(job->analysis, *result, *format), to));
 }
 
 }  // namespace

@@ -162,9 +162,10 @@ class Store {
   // (only job `id` when it is not empty).
   virtual std::vector<JobRecord> settle_candidates(const std::string& id) = 0;
   // Records the final state of an unfinished job; false when it was already finished.
-  // A job with a result drops its shard rows.
+  // A job with a result drops its shard rows, unless keep_shards (an analysis whose CSV is
+  // made from them, api::csv_from_shards): they then go with the job when it is purged.
   virtual bool finish(const std::string& id, const std::string& state, const std::string& result,
-                      const std::string& error, bool partial) = 0;
+                      const std::string& error, bool partial, bool keep_shards = false) = 0;
   // The stored result, checked against its SHA-256; throws api::ApiError(store_damaged)
   // (and logs why) when it does not match.
   virtual std::optional<std::string> result(const std::string& id) = 0;

@@ -716,7 +716,7 @@ std::vector<JobRecord> PostgresStore::settle_candidates(const std::string& id) {
 }
 
 bool PostgresStore::finish(const std::string& id, const std::string& state, const std::string& result,
-                           const std::string& error, bool partial) {
+                           const std::string& error, bool partial, bool keep_shards) {
   return with_session(true, [&](Session& s) {
     bool done = false;
     s.transaction([&] {
@@ -727,7 +727,7 @@ bool PostgresStore::finish(const std::string& id, const std::string& state, cons
            partial ? "true" : "false", utc_now()});
       done = r.affected() == 1;
       // A stored result holds the finished shards: their rows are no longer needed.
-      if (done && !result.empty()) s.exec("DELETE FROM shards WHERE job_id = $1", {id});
+      if (done && !result.empty() && !keep_shards) s.exec("DELETE FROM shards WHERE job_id = $1", {id});
     });
     return done;
   });

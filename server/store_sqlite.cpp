@@ -665,7 +665,7 @@ std::vector<JobRecord> SqliteStore::settle_candidates(const std::string& id) {
 }
 
 bool SqliteStore::finish(const std::string& id, const std::string& state, const std::string& result,
-                         const std::string& error, bool partial) {
+                         const std::string& error, bool partial, bool keep_shards) {
   return guarded(true, [&] {
     bool done = false;
     transaction([&] {
@@ -679,7 +679,7 @@ bool SqliteStore::finish(const std::string& id, const std::string& state, const 
         done = sqlite3_changes(db_) == 1;
       }
       // A stored result holds the finished shards: their rows are no longer needed.
-      if (done && !result.empty()) {
+      if (done && !result.empty() && !keep_shards) {
         Stmt s(db_, "DELETE FROM shards WHERE job_id = ?1");
         s.bind(1, id);
         s.step();

@@ -45,7 +45,7 @@ class SqliteStore final : public Store {
 
   std::vector<JobRecord> settle_candidates(const std::string& id) override;
   bool finish(const std::string& id, const std::string& state, const std::string& result, const std::string& error,
-              bool partial) override;
+              bool partial, bool keep_shards = false) override;
   std::optional<std::string> result(const std::string& id) override;
   std::size_t purge_finished_before(const std::string& cutoff) override;
   void probe() override;

@@ -41,7 +41,9 @@ const CHARTS = {
   ],
   contours: (r) => Object.entries(r.contours || {}).slice(0, 1).length ? [
     { title: "allowable Δcg against magnitude", x: ["magnitude", Object.values(r.contours)[0].map((p) => p.magnitude)],
-      ys: Object.entries(r.contours).map(([v, pts]) => [v + " (m)", pts.map((p) => p.dcg_allow_m)]) },
+      // verify.mode threshold: each variant's dynamic contour beside its steady one.
+      ys: Object.entries(r.contours).flatMap(([v, pts]) => [[v + " (m)", pts.map((p) => p.dcg_allow_m)]].concat(
+        pts.some((p) => p.threshold) ? [[v + " dynamic threshold (m)", pts.map((p) => (p.threshold ? p.threshold.threshold_m : null))]] : [])) },
   ] : [],
   // 1-D: the criterion's margin (or +1 holds, -1 fails) at every evaluation, by value.
   envelope: (r) => r.dimensions === 1 && Array.isArray(r.curve) ? [

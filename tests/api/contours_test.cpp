@@ -88,6 +88,7 @@ TEST(Contours, ShardsOneByOneCombineToTheSameResult) {
   // The CSV has a header and one row per magnitude.
   const Reply csv = render("contours", whole.body, Format::csv);
   EXPECT_EQ(std::count(csv.body.begin(), csv.body.end(), '\n'), 5);
+  EXPECT_EQ(csv.body.find("dynamic"), std::string::npos);  // the dynamic columns are verify.mode threshold's
 }
 
 TEST(Contours, CancelledSweepKeepsFinishedMagnitudes) {

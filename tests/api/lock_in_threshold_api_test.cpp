@@ -10,6 +10,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <string>
 
@@ -202,6 +203,26 @@ TEST(LockInThresholdApi, ContoursThresholdModeBracketsTheSteadyContour) {
   const Reply svg = run("contours", body.dump(), Format::svg);
   ASSERT_EQ(svg.status, 200);
   EXPECT_NE(svg.body.find("rigid_linear dynamic threshold"), std::string::npos);
+  // The CSV has the dynamic contour beside the steady one: each row's threshold, status and
+  // ratio are the JSON point's.
+  const Reply csv = render("contours", r.dump(), Format::csv);
+  ASSERT_EQ(csv.status, 200);
+  std::istringstream lines(csv.body);
+  std::string line;
+  std::getline(lines, line);
+  EXPECT_EQ(line, "c_m0,dcg_allow_m[rigid_linear],time_s[rigid_linear],status[rigid_linear],"
+                  "dynamic_threshold_m[rigid_linear],dynamic_status[rigid_linear],dynamic_ratio_to_steady[rigid_linear]");
+  for (const json& p : pts) {
+    ASSERT_TRUE(std::getline(lines, line));
+    std::vector<std::string> cells;
+    std::istringstream row(line);
+    for (std::string cell; std::getline(row, cell, ',');) cells.push_back(cell);
+    ASSERT_EQ(cells.size(), 7u) << line;
+    const json& t = p.at("threshold");
+    EXPECT_NEAR(std::stod(cells[4]), t.at("threshold_m").get<double>(), 1e-9 * t.at("threshold_m").get<double>());
+    EXPECT_EQ(cells[5], t.at("status").get<std::string>());
+    EXPECT_NEAR(std::stod(cells[6]), t.at("ratio_to_steady").get<double>(), 1e-9);
+  }
   // verify.threshold without mode threshold, and an unknown mode, are 422s.
   body["options"]["verify"].erase("mode");
   EXPECT_TRUE(has_pointer(rollres::testing::run_json("contours", body, 422), "/options/verify/threshold"));

@@ -98,6 +98,58 @@ TEST(MonteCarloApi, CancelledJobKeepsFinishedShardsAsAPartialResult) {
   EXPECT_TRUE(r.at("provenance").at("partial").get<bool>());
 }
 
+// Shards as run_block writes them, with made-up outcomes (no motion runs): combine's size
+// against the sample count.
+std::vector<std::string> made_up_shards(long samples, long shard_size) {
+  const char* outcomes[] = {"locked_in", "passes_through", "no_resonance", "passes_through", "integrator_failed"};
+  std::vector<std::string> out;
+  for (long first = 0; first < samples; first += shard_size) {
+    json s = {{"first", first}, {"outcome", json::array()}, {"peak_alpha_t_rad", json::array()},
+              {"time_near_resonance_s", json::array()}, {"min_p_over_p_res", json::array()}, {"failures", json::array()}};
+    for (long i = first; i < std::min(samples, first + shard_size); ++i) {
+      const std::string o = outcomes[(i * 7919) % 5];
+      s["outcome"].push_back(o);
+      s["peak_alpha_t_rad"].push_back(0.001 * static_cast<double>((i * 104729) % 997));
+      s["time_near_resonance_s"].push_back(0.01 * static_cast<double>(i % 101));
+      s["min_p_over_p_res"].push_back(o == "no_resonance" ? json() : json(0.5 + 0.0001 * static_cast<double>(i % 1000)));
+      if (o == "integrator_failed") s["failures"].push_back({{"index", i}, {"outcome", o}, {"message", "made up"}});
+    }
+    out.push_back(s.dump());
+  }
+  return out;
+}
+
+// The result lists the first listed_samples samples and a histogram: its size does not grow
+// with the samples (only the convergence table's 1-2-5 rows do, a few per decade). The CSV
+// of every sample comes from the shards, and the result's CSV is its head.
+TEST(MonteCarloApi, TheResultSizeDoesNotGrowWithTheSamples) {
+  std::size_t sizes[2] = {};
+  const long counts[2] = {2'000, 200'000};
+  for (int n = 0; n < 2; ++n) {
+    const Plan p = plan("monte-carlo", mc_request(counts[n], 1000).dump());
+    const std::vector<std::string> shards = made_up_shards(counts[n], 1000);
+    const Reply r = combine(p, shards, Format::json);
+    ASSERT_EQ(r.status, 200) << r.body.substr(0, 400);
+    sizes[n] = r.body.size();
+    const json result = json::parse(r.body);
+    EXPECT_EQ(result.at("samples_done"), counts[n]);
+    EXPECT_EQ(result.at("samples_listed"), 1000);
+    EXPECT_EQ(result.at("samples").at("index").size(), 1000u);
+    EXPECT_EQ(result.at("failures").size(), 100u);  // of failures_total
+    EXPECT_EQ(result.at("failures_total"), counts[n] / 5);
+    long binned = 0;
+    for (const auto& c : result.at("peak_alpha_t_deg").at("histogram").at("counts")) binned += c.get<long>();
+    EXPECT_EQ(binned, result.at("lock_in_probability").at("evaluated").get<long>());
+    const Reply all = combine(p, shards, Format::csv);
+    ASSERT_EQ(all.status, 200) << all.body.substr(0, 400);
+    EXPECT_EQ(std::count(all.body.begin(), all.body.end(), '\n'), counts[n] + 1);
+    const Reply head = render("monte-carlo", r.body, Format::csv);
+    ASSERT_EQ(head.status, 200);
+    EXPECT_EQ(all.body.compare(0, head.body.size(), head.body), 0) << head.body.substr(0, 300);
+  }
+  EXPECT_LT(sizes[1], sizes[0] + 2000) << sizes[0] << " bytes at " << counts[0] << " samples";
+}
+
 TEST(MonteCarloApi, CsvHasOneRowPerSampleAndThePlotsRender) {
   const Reply whole = run("monte-carlo", mc_request(12, 4, "sobol").dump(), Format::json);
   ASSERT_EQ(whole.status, 200) << whole.body;

@@ -1,6 +1,8 @@
 // /v1/monte-carlo as a job on real server processes: the result is byte for byte the same with
 // 1 and 2 workers, and after a SIGKILL mid-job and a restart; progress counts samples; every
 // run is counted in /metrics.
+#include <algorithm>
+
 #include "api/dispatch.hpp"
 #include "tests/server/server_process.hpp"
 
@@ -9,6 +11,7 @@ namespace {
 
 constexpr long kSamples = 120;
 constexpr long kShard = 6;  // 20 shards
+constexpr long kListed = 10;  // samples listed in the result; the CSV has every one
 
 // A normal distribution, its parameters in `unit` ("_m", "_deg" or "").
 json normal(double mean, double sigma, const std::string& unit = "") {
@@ -21,6 +24,7 @@ std::string mc_body() {
                   {"samples", kSamples},
                   {"shard_size", kShard},
                   {"seed", 3},
+                  {"listed_samples", kListed},
                   {"dispersions",
                    {{"cg_offset", {{"y", normal(0.0, 0.004, "_m")}, {"z", normal(0.0, 0.004, "_m")}}},
                     {"thrust_misalignment", {{"magnitude", normal(0.3, 0.05, "_deg")}}},
@@ -59,9 +63,22 @@ TEST(MonteCarloJobs, OneAndTwoWorkersGiveTheSameBytes) {
     TempDir dir;
     ServerProcess s(dir.path(), {"--workers", "2"});
     s.start();
-    ASSERT_FALSE(run_job(s, [](const std::string&) { return true; }).empty());
+    std::string location;
+    const std::string result = run_job(s, [&](const std::string& l) {
+      location = l;
+      return true;
+    });
+    ASSERT_FALSE(result.empty());
     auto c = s.client();
     EXPECT_EQ(counter(c.Get("/metrics")->body, "rollres_motion_runs_total"), kSamples);
+    // The result lists kListed samples; its CSV, made from the shards the store kept, has
+    // them all, and its head is the listed samples' CSV.
+    EXPECT_EQ(json::parse(result)["samples"]["index"].size(), static_cast<std::size_t>(kListed));
+    auto csv = c.Get((location + "/result").c_str(), {{"Accept", "text/csv"}});
+    ASSERT_TRUE(csv && csv->status == 200) << (csv ? csv->body : std::string("no reply"));
+    EXPECT_EQ(std::count(csv->body.begin(), csv->body.end(), '\n'), kSamples + 1);
+    const std::string head = api::render("monte-carlo", result, api::Format::csv).body;
+    EXPECT_EQ(csv->body.compare(0, head.size(), head), 0) << head.substr(0, 300);
   }
   const std::string one = result_with_workers("1");
   const std::string two = result_with_workers("2");

@@ -162,6 +162,27 @@ TEST_P(StoreProtocol, AStopReachesTheHolderThroughTheRenewalAndSettlesOnceReleas
   EXPECT_EQ(store_->job(job.id)->state, "cancelled");
 }
 
+// A finished job drops its shard rows, unless it keeps them (an analysis whose CSV is made
+// from them, the Monte Carlo's samples); kept ones go with the job when it is purged.
+TEST_P(StoreProtocol, AFinishedJobKeepsItsShardsOnlyWhenAsked) {
+  const JobRecord dropped = new_job(1), kept = new_job(2);
+  for (int n = 0; n < 3; ++n) {
+    const auto c = store_->claim_shard("a/1", tuning_);
+    ASSERT_TRUE(c);
+    ASSERT_TRUE(store_->put_shard("a/1", c->lease, "{\"n\":" + std::to_string(n) + "}", 0).written);
+  }
+  ASSERT_TRUE(store_->finish(dropped.id, "succeeded", "{}", "", false));
+  ASSERT_TRUE(store_->finish(kept.id, "succeeded", "{}", "", false, true));
+  EXPECT_TRUE(store_->shards(dropped.id).empty());
+  const auto shards = store_->shards(kept.id);
+  ASSERT_EQ(shards.size(), 2u);
+  EXPECT_EQ(shards[0].first, 0u);
+  EXPECT_EQ(shards[1].first, 1u);
+  EXPECT_FALSE(store_->claim_shard("a/1", tuning_)) << "a finished job's shards are not claimed";
+  EXPECT_EQ(store_->purge_finished_before("9999-12-31T23:59:59Z"), 2u);
+  EXPECT_TRUE(store_->shards(kept.id).empty());
+}
+
 TEST_P(StoreProtocol, TheIdempotencyKeyNamesOneJob) {
   JobRecord j;
   j.id = "first";

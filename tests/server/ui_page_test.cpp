@@ -427,6 +427,26 @@ TEST(UiPage, TheLockInThresholdRunsAsAJobCountingRunsAndDrawsItsChart) {
   ASSERT_FALSE(s["plots"].empty()) << "the SVG figure";
 }
 
+// The Monte Carlo (always a job): its progress counts samples besides shards, and its chart
+// is the convergence of the lock-in probability with its interval.
+TEST(UiPage, TheMonteCarloRunsAsAJobCountingSamplesAndDrawsItsChart) {
+  Server server;
+  json c = json::parse(std::ifstream(std::string(ROLLRES_SOURCE_DIR) + "/examples/aerobee150.json"));
+  c["options"] = {{"aero_model", "linear"}, {"samples", 8}, {"shard_size", 2},
+                  {"dispersions", {{"mass_scale", {{"distribution", "normal"}, {"mean", 1.0}, {"sigma", 0.02}}}}}};
+  const std::string done = "document.body.dataset.state === \"done\" && rollresUi.progress && rollresUi.progress.work && "
+                           "rollresUi.progress.work.unit === \"samples\" && rollresUi.progress.work.done === 8";
+  const json s = browse(server, "#example=aerobee150", "monte_carlo",
+                        step(kReady, run_request_js("monte-carlo", c.dump())) + final_state(done));
+  ASSERT_FALSE(s.is_null());
+  ASSERT_EQ(s["state"], "done") << "status line: " << s["status"] << "\nsummary: " << s["summary"];
+  EXPECT_TRUE(s["job_url"].is_string());
+  ASSERT_FALSE(s["charts"].empty()) << s["charts"].dump();
+  EXPECT_NE(s["charts"][0]["title"].get<std::string>().find("lock-in probability"), std::string::npos) << s["charts"].dump();
+  EXPECT_EQ(s["charts"][0]["series"], 3) << "estimate, interval lower and upper";
+  ASSERT_FALSE(s["plots"].empty()) << "the SVG figure";
+}
+
 TEST(UiPage, ACancelledJobSaysSoAndStopsItsProgressBar) {
   Server server;
   const std::string running = "document.body.dataset.state === \"running\" && rollresUi.jobUrl && "
