@@ -19,35 +19,19 @@
 #include "bench/facade_workers.hpp"
 #include "api/json_monte_carlo.hpp"
 #include "core/monte_carlo.hpp"
+#include "tests/support/aerobee_monte_carlo_case.hpp"
 
 namespace {
 
 using json = nlohmann::json;
 namespace mc = rollres::core::mc;
 
-
-// A normal distribution, its parameters in `unit` ("_m", "_deg" or "").
-json normal(double mean, double sigma, const std::string& unit = "") {
-  return {{"distribution", "normal"}, {"mean" + unit, mean}, {"sigma" + unit, sigma}};
-}
-
-json request(long samples) {
-  json c = json::parse(rollres::api::example("aerobee150"));
-  c["options"] = {{"aero_model", "linear"},
-                  {"samples", samples},
-                  {"seed", 1},
-                  {"dispersions",
-                   {{"cg_offset", {{"y", normal(0.0, 0.004, "_m")}, {"z", normal(0.0, 0.004, "_m")}}},
-                    {"thrust_misalignment", {{"magnitude", normal(0.0, 0.05, "_deg")}}},
-                    {"mass_scale", normal(1.0, 0.01)},
-                    {"c_lp_scale", normal(1.0, 0.05)}}}};
-  return c;
-}
+using rollres::testing::aerobee_monte_carlo_request;
 
 // Args: samples, workers.
 void BM_MonteCarlo(benchmark::State& state) {
   const long samples = state.range(0);
-  const rollres::api::Plan p = rollres::api::plan("monte-carlo", request(samples).dump());
+  const rollres::api::Plan p = rollres::api::plan("monte-carlo", aerobee_monte_carlo_request(samples).dump());
   const int workers = static_cast<int>(state.range(1));
   for (auto _ : state) rollres::bench::run_with_workers(p, workers);
   state.counters["workers"] = workers;
@@ -71,7 +55,7 @@ std::vector<rollres::core::Case> sampled_cases(const rollres::api::MonteCarloReq
 // Arg: samples.
 void BM_PlainMotionLoop(benchmark::State& state) {
   const long samples = state.range(0);
-  const rollres::api::MonteCarloRequest r = rollres::api::read_monte_carlo_request(request(samples), nullptr);
+  const rollres::api::MonteCarloRequest r = rollres::api::read_monte_carlo_request(aerobee_monte_carlo_request(samples), nullptr);
   const std::vector<rollres::core::Case> cases = sampled_cases(r, samples);
   for (auto _ : state)
     for (const auto& c : cases) benchmark::DoNotOptimize(rollres::core::simulate_motion(c, r.model, r.motion).peak_alpha_t);
@@ -87,7 +71,7 @@ namespace {
 // the work of the last one: steps, right-hand-side evaluations, segments, output rows, and
 // the process's CPU time per run.
 int single(long n) {
-  const rollres::api::MonteCarloRequest r = rollres::api::read_monte_carlo_request(request(n), nullptr);
+  const rollres::api::MonteCarloRequest r = rollres::api::read_monte_carlo_request(aerobee_monte_carlo_request(n), nullptr);
   const std::vector<rollres::core::Case> cases = sampled_cases(r, n);
   const std::clock_t c0 = std::clock();
   rollres::core::MotionResult last;

@@ -23,6 +23,7 @@
 #include "api/json_monte_carlo.hpp"
 #include "core/monte_carlo.hpp"
 #include "core/motion.hpp"
+#include "tests/support/aerobee_monte_carlo_case.hpp"
 
 namespace rollres::api {
 namespace {
@@ -30,22 +31,9 @@ namespace {
 using json = nlohmann::json;
 namespace mc = core::mc;
 
-json normal(double mean, double sigma, const std::string& unit = "") {
-  return {{"distribution", "normal"}, {"mean" + unit, mean}, {"sigma" + unit, sigma}};
-}
-
 // bench/bench_monte_carlo.cpp's request.
 MonteCarloRequest aerobee_request(long samples) {
-  json c = json::parse(example("aerobee150"));
-  c["options"] = {{"aero_model", "linear"},
-                  {"samples", samples},
-                  {"seed", 1},
-                  {"dispersions",
-                   {{"cg_offset", {{"y", normal(0.0, 0.004, "_m")}, {"z", normal(0.0, 0.004, "_m")}}},
-                    {"thrust_misalignment", {{"magnitude", normal(0.0, 0.05, "_deg")}}},
-                    {"mass_scale", normal(1.0, 0.01)},
-                    {"c_lp_scale", normal(1.0, 0.05)}}}};
-  return read_monte_carlo_request(c, nullptr);
+  return read_monte_carlo_request(testing::aerobee_monte_carlo_request(samples), nullptr);
 }
 
 // The nominal case, then samples 0 .. n - 1.
