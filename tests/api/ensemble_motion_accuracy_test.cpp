@@ -8,8 +8,10 @@
 // verdict, and the time near resonance and the stop within A times the window. The same tight
 // run with non-rolling segments meets A min(alpha_s, max alpha_T,ref) against the reference
 // on a 0.1 s grid (the change of coordinates is exact). The default's own alpha_T error is
-// printed, not held to A alpha_s: on this 246 s window (alpha_T grows to 10-30 alpha_s in
-// thin air) it is 0.75-5.4 times that, and it was 2.3-8.5 times that in the body axes.
+// printed, not held to A min(alpha_s, max alpha_T,ref): on this 246 s window (alpha_T grows
+// to 10-30 alpha_s in thin air) it is 0.75-11.7 times that over these seven runs (this test's
+// output), and 2.3-8.5 times that for the default in the body axes (nonrolling_segments
+// false; measured 2026-12-18).
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -24,6 +26,7 @@
 #include "core/monte_carlo.hpp"
 #include "core/motion.hpp"
 #include "tests/support/aerobee_monte_carlo_case.hpp"
+#include "tests/support/motion_compare.hpp"
 
 namespace rollres::api {
 namespace {
@@ -48,14 +51,7 @@ std::vector<core::Case> nominal_and_samples(const MonteCarloRequest& r, long n) 
 
 // max |alpha_T - alpha_T,ref| over the grid rows both runs reached.
 double alpha_t_error(const core::MotionResult& a, const core::MotionResult& ref) {
-  std::vector<double> ra;
-  for (const auto& s : ref.samples)
-    if (s.on_grid) ra.push_back(s.alpha_t);
-  std::size_t i = 0;
-  double worst = 0;
-  for (const auto& s : a.samples)
-    if (s.on_grid && i < ra.size()) worst = std::max(worst, std::fabs(s.alpha_t - ra[i++]));
-  return worst;
+  return testing::alpha_t_difference(a, ref).max_rad;
 }
 
 double max_alpha_t(const core::MotionResult& r) {

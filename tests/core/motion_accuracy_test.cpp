@@ -17,6 +17,7 @@
 #include "core/motion_tolerances.hpp"
 #include "core/units.hpp"
 #include "tests/support/known_cases.hpp"
+#include "tests/support/motion_compare.hpp"
 
 namespace rollres::core {
 namespace {
@@ -110,17 +111,11 @@ MotionResult reference(const MotionRun& r) {
   return simulate_motion(r.c, r.model, o);
 }
 
-// max over the grid of |alpha_T - alpha_T,ref|.
+// max over the grid of |alpha_T - alpha_T,ref|; both runs give the same grid.
 double alpha_t_error(const MotionResult& a, const MotionResult& ref) {
-  std::vector<double> ra;
-  for (const auto& s : ref.samples)
-    if (s.on_grid) ra.push_back(s.alpha_t);
-  std::size_t i = 0;
-  double worst = 0;
-  for (const auto& s : a.samples)
-    if (s.on_grid) worst = std::max(worst, std::fabs(s.alpha_t - ra.at(i++)));
-  EXPECT_EQ(i, ra.size());
-  return worst;
+  const testing::AlphaTDifference d = testing::alpha_t_difference(a, ref);
+  EXPECT_EQ(d.rows, d.ref_rows);
+  return d.max_rad;
 }
 
 double max_alpha_t(const MotionResult& r) {
