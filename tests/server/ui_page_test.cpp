@@ -145,6 +145,18 @@ json browse(const Server& server, const std::string& hash, const std::string& na
 // A shell-quoted step for ui_browser.py: wait until `cond`, then run `action`.
 std::string step(const std::string& cond, const std::string& action) { return "--step '" + cond + ";;" + action + "' "; }
 std::string final_state(const std::string& cond) { return "--final '" + cond + "' "; }
+
+// A job run from the page finished, and its first chart's title holds `title_part` with
+// `series` series (`series_are` names them), beside the SVG figure.
+void expect_job_drew_chart(const json& s, const std::string& title_part, int series, const std::string& series_are) {
+  ASSERT_FALSE(s.is_null());
+  ASSERT_EQ(s["state"], "done") << "status line: " << s["status"] << "\nsummary: " << s["summary"];
+  EXPECT_TRUE(s["job_url"].is_string());
+  ASSERT_FALSE(s["charts"].empty()) << s["charts"].dump();
+  EXPECT_NE(s["charts"][0]["title"].get<std::string>().find(title_part), std::string::npos) << s["charts"].dump();
+  EXPECT_EQ(s["charts"][0]["series"], series) << series_are;
+  ASSERT_FALSE(s["plots"].empty()) << "the SVG figure";
+}
 const std::string kReady = "document.body.dataset.state === \"ready\"";
 
 // A contour sweep with the motion verification: a job of 10 shards that takes seconds.
@@ -418,13 +430,7 @@ TEST(UiPage, TheLockInThresholdRunsAsAJobCountingRunsAndDrawsItsChart) {
                            "rollresUi.progress.work.unit === \"runs\" && rollresUi.progress.work.done >= 4";
   const json s = browse(server, "#example=aerobee150", "lock_in_threshold",
                         step(kReady, run_request_js("lock-in-threshold", c.dump())) + final_state(done));
-  ASSERT_FALSE(s.is_null());
-  ASSERT_EQ(s["state"], "done") << "status line: " << s["status"] << "\nsummary: " << s["summary"];
-  EXPECT_TRUE(s["job_url"].is_string());
-  ASSERT_FALSE(s["charts"].empty()) << s["charts"].dump();
-  EXPECT_NE(s["charts"][0]["title"].get<std::string>().find("lock-in threshold"), std::string::npos) << s["charts"].dump();
-  EXPECT_EQ(s["charts"][0]["series"], 3) << "threshold, largest passing offset, steady tolerance";
-  ASSERT_FALSE(s["plots"].empty()) << "the SVG figure";
+  expect_job_drew_chart(s, "lock-in threshold", 3, "threshold, largest passing offset, steady tolerance");
 }
 
 // The Monte Carlo (always a job): its progress counts samples besides shards, and its chart
@@ -438,13 +444,7 @@ TEST(UiPage, TheMonteCarloRunsAsAJobCountingSamplesAndDrawsItsChart) {
                            "rollresUi.progress.work.unit === \"samples\" && rollresUi.progress.work.done === 8";
   const json s = browse(server, "#example=aerobee150", "monte_carlo",
                         step(kReady, run_request_js("monte-carlo", c.dump())) + final_state(done));
-  ASSERT_FALSE(s.is_null());
-  ASSERT_EQ(s["state"], "done") << "status line: " << s["status"] << "\nsummary: " << s["summary"];
-  EXPECT_TRUE(s["job_url"].is_string());
-  ASSERT_FALSE(s["charts"].empty()) << s["charts"].dump();
-  EXPECT_NE(s["charts"][0]["title"].get<std::string>().find("lock-in probability"), std::string::npos) << s["charts"].dump();
-  EXPECT_EQ(s["charts"][0]["series"], 3) << "estimate, interval lower and upper";
-  ASSERT_FALSE(s["plots"].empty()) << "the SVG figure";
+  expect_job_drew_chart(s, "lock-in probability", 3, "estimate, interval lower and upper");
 }
 
 // A 1-D envelope (three grid values and the bisection of the one bracket that crosses, at
@@ -457,14 +457,7 @@ TEST(UiPage, TheEnvelopeRunsAsAJobCountingRunsAndDrawsItsMarginCurve) {
   const std::string done = "document.body.dataset.state === \"done\" && rollresUi.progress && rollresUi.progress.work && "
                            "rollresUi.progress.work.unit === \"runs\" && rollresUi.progress.work.done >= 4";
   const json s = browse(server, "#example=aerobee150", "envelope", step(kReady, run_request_js("envelope", c.dump())) + final_state(done));
-  ASSERT_FALSE(s.is_null());
-  ASSERT_EQ(s["state"], "done") << "status line: " << s["status"] << "\nsummary: " << s["summary"];
-  EXPECT_TRUE(s["job_url"].is_string());
-  ASSERT_FALSE(s["charts"].empty()) << s["charts"].dump();
-  EXPECT_NE(s["charts"][0]["title"].get<std::string>().find("criterion margin along the design variable"), std::string::npos)
-      << s["charts"].dump();
-  EXPECT_EQ(s["charts"][0]["series"], 1);
-  ASSERT_FALSE(s["plots"].empty()) << "the SVG figure";
+  expect_job_drew_chart(s, "criterion margin along the design variable", 1, "the margin curve");
 }
 
 TEST(UiPage, ACancelledJobSaysSoAndStopsItsProgressBar) {
