@@ -91,11 +91,24 @@ int single(long n) {
   return 0;
 }
 
+// --mc=N: the Monte Carlo analysis of N samples on one worker, as BM_MonteCarlo runs it (for
+// callgrind: its count minus that of --single=N is the analysis's own per-sample work).
+int analysis(long n) {
+  const rollres::api::Plan p = rollres::api::plan("monte-carlo", aerobee_monte_carlo_request(n).dump());
+  const std::clock_t c0 = std::clock();
+  rollres::bench::run_with_workers(p, 1);
+  std::printf("%ld samples in %zu shards: %.2f ms CPU per sample\n", n, p.shards,
+              1e3 * double(std::clock() - c0) / CLOCKS_PER_SEC / double(n));
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  for (int i = 1; i < argc; ++i)
+  for (int i = 1; i < argc; ++i) {
     if (std::strncmp(argv[i], "--single=", 9) == 0) return single(std::max(1L, std::atol(argv[i] + 9)));
+    if (std::strncmp(argv[i], "--mc=", 5) == 0) return analysis(std::max(1L, std::atol(argv[i] + 5)));
+  }
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

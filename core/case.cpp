@@ -47,7 +47,8 @@ class Checker {
       add(p, "has " + std::to_string(v.size()) + " values but its abscissa has " + std::to_string(n));
       return;
     }
-    for (std::size_t i = 0; i < v.size(); ++i) check(out_, p + "/" + std::to_string(i), v[i], bound);
+    for (std::size_t i = 0; i < v.size(); ++i)  // the pointer is built only for a value it rejects
+      if (!bound.admits(v[i])) check(out_, p + "/" + std::to_string(i), v[i], bound);
   }
 
   void scalar(double v, const std::string& p, const Bound& bound) { check(out_, p, v, bound); }

@@ -129,20 +129,24 @@ double table_time(const std::vector<std::pair<double, double>>& jumps, double t,
 }
 }  // namespace
 
+FlightCondition FlightModel::at(double t, Limit side) const { return at(t, side, nullptr); }
+
 // The tables of one input table share its abscissa (the constructor builds them from the
-// same vector), so each group is searched once.
-FlightCondition FlightModel::at(double t, Limit side) const {
+// same vector), so each group is searched once; from the cursor's cells when there is one
+// (nullptr: a search of each group).
+FlightCondition FlightModel::at(double t, Limit side, Cursor* cursor) const {
   FlightCondition fc;
   fc.time_s = t;
   std::uint32_t cl = 0;
-  auto locate = [&cl](const Table1D& lead, double x, std::uint32_t bit) {
-    const Bracket b = lead.locate(x);
+  auto locate = [&cl](const Table1D& lead, double x, std::size_t* hint, std::uint32_t bit = 0) {
+    const Bracket b = hint ? lead.locate(x, hint) : lead.locate(x);
     if (b.clamped) cl |= bit;
     return b;
   };
+  auto hint = [cursor](std::size_t Cursor::*cell) { return cursor ? &(cursor->*cell) : nullptr; };
   auto take = [](const Table1D& tab, const Bracket& b) { return tab.empty() ? 0.0 : tab.value_at(b); };
 
-  const Bracket bt = locate(velocity_, t, kClampTrajectory);
+  const Bracket bt = locate(velocity_, t, hint(&Cursor::trajectory), kClampTrajectory);
   fc.velocity_m_s = velocity_.value_at(bt);
   if (altitude_form_) {
     fc.altitude_m = altitude_.value_at(bt);
@@ -155,7 +159,7 @@ FlightCondition FlightModel::at(double t, Limit side) const {
     fc.qbar_pa = qbar_.value_at(bt);
     fc.mach = mach_.value_at(bt);
   }
-  const Bracket bm = locate(mass_, mass_jumps_.empty() ? t : table_time(mass_jumps_, t, side), kClampMass);
+  const Bracket bm = locate(mass_, mass_jumps_.empty() ? t : table_time(mass_jumps_, t, side), hint(&Cursor::mass), kClampMass);
   fc.mass_kg = mass_.value_at(bm);
   fc.pitch_inertia_kg_m2 = pitch_inertia_.value_at(bm);
   fc.roll_inertia_kg_m2 = roll_inertia_.value_at(bm);
@@ -165,12 +169,13 @@ FlightCondition FlightModel::at(double t, Limit side) const {
   const bool after = side == Limit::after;
   if (!thrust_.empty() && (off_before_front_ && !after ? t > thrust_.front_x() : t >= thrust_.front_x()) &&
       (off_after_back_ && after ? t < thrust_.back_x() : t <= thrust_.back_x())) {
-    const Bracket bp = thrust_.locate(propulsion_jumps_.empty() ? t : table_time(propulsion_jumps_, t, side));
+    const Bracket bp =
+        locate(thrust_, propulsion_jumps_.empty() ? t : table_time(propulsion_jumps_, t, side), hint(&Cursor::propulsion));
     fc.thrust_n = thrust_.value_at(bp);
     fc.mass_flow_kg_s = take(mass_flow_, bp);
   }
   fc.nozzle_arm_m = nozzle_x_m_ - fc.x_cg_m;
-  const Bracket ba = locate(c_n_alpha_, fc.mach, kClampAeroMach);
+  const Bracket ba = locate(c_n_alpha_, fc.mach, hint(&Cursor::mach), kClampAeroMach);
   fc.c_n_alpha = c_n_alpha_.value_at(ba);
   fc.x_cp_m = x_cp_.value_at(ba);
   fc.c_a = take(c_a_, ba);

@@ -80,10 +80,19 @@ class FlightModel {
   // Throws std::invalid_argument on a case that does not validate (call validate first).
   explicit FlightModel(const Case& c);
 
+  // The table cells of a caller's last lookup, the hint of its next (Grid::locate with a
+  // hint): a run's lookups move forward in small steps, so they seldom search. One per
+  // caller (it is written by at); any value gives the same conditions.
+  struct Cursor {
+    std::size_t trajectory = 0, mass = 0, propulsion = 0, mach = 0;
+  };
+
   // The condition at t. At a jump (and inside its narrow segment) `side` picks the limit:
   // `after` (the default) is the state after the event, as the trajectory reports it at
   // the event's time (at burnout, thrust 0); `before` the limit from before.
   FlightCondition at(double t, Limit side = Limit::after) const;
+  // The same condition, the tables searched from *cursor's cells (updated).
+  FlightCondition at(double t, Limit side, Cursor* cursor) const;
   // The times of the jumps strictly inside (t_begin, t_end), sorted and unique (a jump
   // written as a narrow segment is at its first row).
   const std::vector<double>& jumps() const { return jump_times_; }

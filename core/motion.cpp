@@ -56,8 +56,12 @@ Loads MotionModel::loads(const FlightCondition& fc, const MotionState& s) const 
 }
 
 void MotionModel::derivatives(double t, const double* y, double* ydot) const {
+  derivatives(t, y, ydot, std::polar(1.0, y[5]));
+}
+
+void MotionModel::derivatives(double t, const double* y, double* ydot, cplx roll_turn) const {
   const MotionState s = MotionState::unpack(y);
-  if (t != last_.time_s) last_ = flight_.at(t);  // corrector iterations repeat the same t
+  if (t != last_.time_s) last_ = flight_.at(t, Limit::after, &cursor_);  // corrector iterations repeat the same t
   const FlightCondition& fc = last_;
   const Loads l = loads(fc, s);
   const double mV = fc.mass_kg * fc.velocity_m_s;
@@ -67,7 +71,7 @@ void MotionModel::derivatives(double t, const double* y, double* ydot) const {
   d.w_c = kI * l.moment_nm / fc.pitch_inertia_kg_m2 - kI * (1.0 - k) * s.p * s.w_c;
   d.p = hold_spin_ ? 0.0 : l.roll.total() / fc.roll_inertia_kg_m2;
   d.phi = s.p;
-  d.attitude_nr = (-kI * s.w_c) * std::polar(1.0, s.phi);  // (q + i r) e^{i phi}
+  d.attitude_nr = (-kI * s.w_c) * roll_turn;  // (q + i r) e^{i phi}
   d.pack(ydot);
 }
 
@@ -255,7 +259,7 @@ class Runner {
   // |p| / p_res(t) - 1, NaN when there is no resonance at t.
   double resonance_offset(double t, double p) const {
     const FlightCondition* cached = model_.last_condition(t);
-    const double pr = cached ? cached->p_res(o_.seed_p_res) : flight_.at(t).p_res(o_.seed_p_res);
+    const double pr = cached ? cached->p_res(o_.seed_p_res) : model_.condition(t).p_res(o_.seed_p_res);
     return pr > 0 ? std::fabs(p) / pr - 1.0 : std::numeric_limits<double>::quiet_NaN();
   }
   void to_body_frame(const double* y, double* body) const {
@@ -334,7 +338,7 @@ void Runner::make_integrator_for(const MotionState& s0) {
         const cplx e = roll_turn(y);
         double body[kN], body_dot[kN];
         turn_xi_w(y, std::conj(e), body);
-        model_.derivatives(std::clamp(t, lo_, hi_), body, body_dot);
+        model_.derivatives(std::clamp(t, lo_, hi_), body, body_dot, e);
         nonrolling_derivatives(body, body_dot, e, yd);
       },
       integrator_options(o_.integrator, tol_));

@@ -50,8 +50,9 @@ struct MotionState {
 //   dphi/dt  = p
 //   d(theta_nr + i psi_nr)/dt = (q + i r) e^{i phi},  q + i r = -i w_c
 //
-// Thread safety: not thread-safe, although its methods are const. derivatives() and
-// loads() update mutable per-run caches (the clamp bits, the last flight condition) without
+// Thread safety: not thread-safe, although its methods are const. derivatives(), condition()
+// and loads() update mutable per-run caches (the clamp bits, the last flight condition and
+// the flight tables' cursor) without
 // synchronization: one MotionModel belongs to one integration on one thread. The
 // FlightModel and LoadModel it refers to may be shared by models on other threads.
 class MotionModel {
@@ -60,8 +61,10 @@ class MotionModel {
   MotionModel(const FlightModel& flight, const LoadModel& loads, bool hold_spin);
 
   void derivatives(double t, const double* y, double* ydot) const;
+  // The same, given roll_turn = e^{i phi} of y (a caller that has it saves its sine and cosine).
+  void derivatives(double t, const double* y, double* ydot, cplx roll_turn) const;
   // The flight condition and loads at (t, y), for sampling.
-  FlightCondition condition(double t) const { return flight_.at(t); }
+  FlightCondition condition(double t) const { return flight_.at(t, Limit::after, &cursor_); }
   Loads loads(const FlightCondition& fc, const MotionState& s) const;
 
   // Table clamps met by any evaluation so far (ClampBit).
@@ -79,6 +82,7 @@ class MotionModel {
   bool hold_spin_;
   mutable std::uint32_t clamps_ = 0;
   mutable FlightCondition last_{std::numeric_limits<double>::quiet_NaN()};
+  mutable FlightModel::Cursor cursor_;
 };
 
 enum class StartMode {

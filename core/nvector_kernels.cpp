@@ -148,6 +148,20 @@ int linear_combination(int nvec, Real* c, N_Vector* X, N_Vector z) {
   const sunindextype n = len(z);
   Real* zd = dat(z);
   const Real* x0 = dat(X[0]);
+  bool z_is_a_later_term = false;  // then each term must read z as the sum so far
+  for (int j = 1; j < nvec; ++j) z_is_a_later_term |= dat(X[j]) == zd;
+  if (n == kMotionLength && !z_is_a_later_term) {
+    // The motion state: the sum in registers, the same operations in the same order.
+    Real sum[kMotionLength];
+    for (sunindextype i = 0; i < kMotionLength; ++i) sum[i] = c[0] * x0[i];
+    for (int j = 1; j < nvec; ++j) {
+      const Real* xd = dat(X[j]);
+      const Real cj = c[j];
+      for (sunindextype i = 0; i < kMotionLength; ++i) sum[i] += cj * xd[i];
+    }
+    for (sunindextype i = 0; i < kMotionLength; ++i) zd[i] = sum[i];
+    return 0;
+  }
   each(n, [&](sunindextype i) { zd[i] = c[0] * x0[i]; });
   for (int j = 1; j < nvec; ++j) {
     const Real* xd = dat(X[j]);

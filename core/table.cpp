@@ -33,6 +33,17 @@ void require_finite(const std::vector<double>& v, const char* what) {
 }
 }  // namespace
 
+namespace {
+// Cell i of g holding x (g[i] <= x < g[i+1], or x = g.back() in the last cell).
+Bracket cell(const std::vector<double>& g, std::size_t i, double x) {
+  Bracket b;
+  b.i = i;
+  b.width = g[i + 1] - g[i];
+  b.frac = (x - g[i]) / b.width;
+  return b;
+}
+}  // namespace
+
 Bracket bracket(const std::vector<double>& g, double x) {
   Bracket b;
   const std::size_t n = g.size();
@@ -55,10 +66,7 @@ Bracket bracket(const std::vector<double>& g, double x) {
     return b;
   }
   const auto it = std::upper_bound(g.begin(), g.end(), x);
-  b.i = static_cast<std::size_t>(it - g.begin()) - 1;
-  b.width = g[b.i + 1] - g[b.i];
-  b.frac = (x - g[b.i]) / b.width;
-  return b;
+  return cell(g, static_cast<std::size_t>(it - g.begin()) - 1, x);
 }
 
 Grid::Grid(const std::vector<double>& g) {
@@ -74,16 +82,28 @@ Grid::Grid(const std::vector<double>& g) {
 Bracket Grid::locate(const std::vector<double>& g, double x) const {
   const std::size_t n = g.size();
   if (!uniform_ || !(x > g.front()) || !(x < g.back())) return bracket(g, x);
-  Bracket b;
   std::size_t i = static_cast<std::size_t>((x - g.front()) * inv_step_);
   if (i > n - 2) i = n - 2;
   // Rounding in (x - x0)/h may land one cell off near a node: step to the cell holding x,
   // the same cell bracket() picks (a node belongs to the segment on its right).
   while (i > 0 && x < g[i]) --i;
   while (i + 2 < n && x >= g[i + 1]) ++i;
-  b.i = i;
-  b.width = g[i + 1] - g[i];
-  b.frac = (x - g[i]) / b.width;
+  return cell(g, i, x);
+}
+
+Bracket Grid::locate(const std::vector<double>& g, double x, std::size_t* hint) const {
+  const std::size_t n = g.size(), h = *hint;
+  // Strictly inside the grid the cell with g[i] <= x < g[i+1] is bracket()'s; at or past
+  // an end (and for a one-point grid) locate() decides. Cells h, h + 1 and h - 1 are
+  // tried (h - 1 wraps to a huge index for h = 0, which fails i < n - 1 like any stale h).
+  if (x > g.front() && x < g.back())
+    for (const std::size_t i : {h, h + 1, h - 1})
+      if (i < n - 1 && g[i] <= x && x < g[i + 1]) {  // n >= 2 here
+        *hint = i;
+        return cell(g, i, x);
+      }
+  const Bracket b = locate(g, x);
+  *hint = b.i;
   return b;
 }
 

@@ -45,6 +45,11 @@ class Grid {
   Grid() = default;
   explicit Grid(const std::vector<double>& g);
   Bracket locate(const std::vector<double>& g, double x) const;
+  // The same bracket, found first in the cell *hint or the next one (lookups that move
+  // forward in small steps, e.g. along a run's time), else by locate(); *hint becomes the
+  // bracket's cell. Any value of *hint gives the same result: a stale one (from another
+  // grid, or out of range) only costs the search.
+  Bracket locate(const std::vector<double>& g, double x, std::size_t* hint) const;
 
  private:
   bool uniform_ = false;
@@ -71,6 +76,7 @@ class Table1D {
   // once, then read each column at the bracket. b must come from a table whose x() equals
   // this one's.
   Bracket locate(double x) const { return gx_.locate(x_, x); }
+  Bracket locate(double x, std::size_t* hint) const { return gx_.locate(x_, x, hint); }
   double value_at(const Bracket& b) const {
     if (x_.size() == 1) return y_[0];
     return y_[b.i] + b.frac * (y_[b.i + 1] - y_[b.i]);

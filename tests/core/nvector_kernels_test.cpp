@@ -140,11 +140,13 @@ TEST_P(KernelsTest, ReductionsInTheSameOrder) {
 TEST_P(KernelsTest, FusedAndVectorArrayOperations) {
   double c[kVectors] = {1.0, -0.5, 2.0, 1e-3, -1.0, 0.25};
   for (int nvec = 1; nvec <= 4; ++nvec) {
-    for (int alias = 0; alias < 2; ++alias) {  // z separate, z == X[0] (Nordsieck updates)
-      fill(unsigned(40 + nvec * 2 + alias));
+    // z separate (ERK stages), z == X[0] (Nordsieck updates), z == the last term (each
+    // term then reads the sum so far, as the library's fallback does).
+    for (int alias = 0; alias < 3; ++alias) {
+      fill(unsigned(40 + nvec * 3 + alias));
       for (auto* v : {&lib_, &fast_}) {
         N_Vector X[4] = {(*v)[0], (*v)[1], (*v)[2], (*v)[3]};
-        N_VLinearCombination(nvec, c, X, alias ? (*v)[0] : (*v)[5]);
+        N_VLinearCombination(nvec, c, X, alias == 0 ? (*v)[5] : alias == 1 ? (*v)[0] : (*v)[nvec - 1]);
       }
       expect_same("N_VLinearCombination");
     }

@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
+#include <utility>
 
 namespace rollres::core {
 namespace {
@@ -94,6 +96,43 @@ TEST(Grid, UniformLocateAgreesWithBinarySearch) {
   for (double node : g) {
     EXPECT_EQ(grid.locate(g, node).i, bracket(g, node).i) << node;
     EXPECT_DOUBLE_EQ(grid.locate(g, node).frac, bracket(g, node).frac) << node;
+  }
+}
+
+// A lookup from a hint (the cell of a caller's last lookup) gives the binary search's bracket
+// bit for bit, whatever the hint: the query order (forward in small steps, backward, random,
+// at nodes, outside the grid) and stale hints (from another grid, out of range, the largest
+// index) change only the cost. The hint ends on the bracket's cell.
+TEST(Grid, HintedLocateAgreesWithBinarySearchForAnyHint) {
+  std::vector<double> uneven, even;
+  for (int i = 0; i <= 40; ++i) uneven.push_back(0.5 * i + 0.01 * i * i);
+  for (int i = 0; i <= 12; ++i) even.push_back(0.25 * i);
+  const std::vector<double> one_point{2.0};
+  std::vector<double> xs;
+  for (int k = -50; k <= 3000; ++k) xs.push_back(0.011 * k);  // forward in small steps
+  for (int k = 3000; k >= -50; k -= 7) xs.push_back(0.0113 * k);  // backward
+  std::uint64_t state = 12345;
+  for (int k = 0; k < 500; ++k) {  // random order (a fixed LCG)
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    xs.push_back(-2.0 + 40.0 * double(state >> 11) / double(1ULL << 53));
+  }
+  for (const std::vector<double>* g : {&std::as_const(uneven), &std::as_const(even), &one_point}) {
+    for (double node : *g) xs.push_back(node);
+    const Grid grid(*g);
+    for (const std::size_t start : {std::size_t(0), std::size_t(5), std::size_t(39), std::size_t(1000), SIZE_MAX}) {
+      std::size_t hint = start;
+      for (const double x : xs) {
+        std::size_t stale = start;  // a hint that never follows the lookups
+        for (std::size_t* h : {&hint, &stale}) {
+          const Bracket a = grid.locate(*g, x, h), b = bracket(*g, x);
+          ASSERT_EQ(a.i, b.i) << x;
+          ASSERT_EQ(a.frac, b.frac) << x;
+          ASSERT_EQ(a.width, b.width) << x;
+          ASSERT_EQ(a.clamped, b.clamped) << x;
+          ASSERT_EQ(*h, b.i) << x;
+        }
+      }
+    }
   }
 }
 
