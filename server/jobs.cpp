@@ -68,7 +68,7 @@ bool finished_state(const std::string& s) { return s == "succeeded" || s == "fai
 
 std::string new_job_id() { return random_hex(4); }
 
-std::string job_json(const JobRecord& j) {
+json job_value(const JobRecord& j) {
   auto opt = [](const std::string& s) { return s.empty() ? json() : json(s); };
   // A stop's cause is the job's error once it has failed; while it settles, none is shown.
   const bool show_error = j.state == "failed" && !j.error.empty();
@@ -86,8 +86,10 @@ std::string job_json(const JobRecord& j) {
               {"error", show_error ? json::parse(j.error, nullptr, false) : json()},
               {"links", {{"self", "/v1/jobs/" + j.id}, {"result", "/v1/jobs/" + j.id + "/result"}}}};
   if (!j.idempotency_key.empty()) out["idempotency_key"] = j.idempotency_key;
-  return out.dump();
+  return out;
 }
+
+std::string job_json(const JobRecord& j) { return job_value(j).dump(); }
 
 JobManager::JobManager(Store& store, Metrics& metrics, JobOptions options)
     : store_(store), metrics_(metrics), options_(std::move(options)) {

@@ -23,6 +23,8 @@
 #include <thread>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "api/dispatch.hpp"
 #include "server/metrics.hpp"
 #include "server/store.hpp"
@@ -152,7 +154,8 @@ class JobManager {
   mutable std::atomic<std::size_t> last_queued_{0};
 };
 
-// The job as the API shows it (docs/service.md, Jobs): JSON text.
+// The job as the API shows it (docs/service.md, Jobs): the value, and its JSON text.
+nlohmann::json job_value(const JobRecord& job);
 std::string job_json(const JobRecord& job);
 // 32 hex digits from 128 random bits.
 std::string new_job_id();

@@ -71,7 +71,7 @@ void list_jobs(Store& store, const Request& req, Response& res) {
     jobs.pop_back();
     out["next_cursor"] = std::to_string(jobs.back().seq);
   }
-  for (const auto& j : jobs) out["jobs"].push_back(json::parse(job_json(for_client(j))));
+  for (const auto& j : jobs) out["jobs"].push_back(job_value(for_client(j)));
   json_reply(res, 200, out.dump());
 }
 

@@ -135,7 +135,8 @@ class Store {
   virtual std::pair<JobRecord, bool> insert_job(JobRecord job) = 0;
   virtual std::optional<JobRecord> job(const std::string& id) = 0;
   virtual std::optional<JobRecord> job_by_idempotency_key(const std::string& key) = 0;
-  // Newest first; jobs with seq < before (0: from the newest).
+  // Newest first; jobs with seq < before (0: from the newest). A listing shows no request, so
+  // the records' `request` is left empty (a request is up to --max-body-bytes).
   virtual std::vector<JobRecord> list_jobs(std::size_t limit, std::int64_t before) = 0;
   virtual std::size_t queued_jobs() = 0;  // accepted and not started, in every process
   // Sets a stop request on an unfinished job that has none; true when set. Other

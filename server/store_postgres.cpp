@@ -77,13 +77,16 @@ std::string live_run_s() {
          " - run_tick_at BETWEEN 0 AND " + std::to_string(kRunGapMax_s) + " THEN " + kNow + " - run_tick_at ELSE 0 END";
 }
 
-std::string job_columns() {
-  return "seq, id, analysis, request, request_sha256, shards, state, done, created_at, started_at, finished_at, error, "
+std::string job_columns(bool with_request = true) {
+  return std::string("seq, id, analysis, ") + (with_request ? "request" : "'' AS request") +
+         ", request_sha256, shards, state, done, created_at, started_at, finished_at, error, "
          "partial, idempotency_key, " +
          live_run_s() + ", interruptions, stop, work_unit, work_total, work_done";
 }
 
-std::string select_jobs(const std::string& where) { return "SELECT " + job_columns() + " FROM jobs j " + where; }
+std::string select_jobs(const std::string& where, bool with_request = true) {
+  return "SELECT " + job_columns(with_request) + " FROM jobs j " + where;
+}
 
 std::string advance_run() {
   return std::string("run_s = run_s + CASE WHEN run_tick_at IS NOT NULL AND ") + kNow + " - run_tick_at BETWEEN 0 AND " +
@@ -508,7 +511,7 @@ std::optional<JobRecord> PostgresStore::job_by_idempotency_key(const std::string
 
 std::vector<JobRecord> PostgresStore::list_jobs(std::size_t limit, std::int64_t before) {
   return with_session(false, [&](Session& s) {
-    return read_jobs(s.exec(select_jobs("WHERE ($1::bigint = 0 OR seq < $1::bigint) ORDER BY seq DESC LIMIT $2"),
+    return read_jobs(s.exec(select_jobs("WHERE ($1::bigint = 0 OR seq < $1::bigint) ORDER BY seq DESC LIMIT $2", false),
                             {std::to_string(before), std::to_string(limit)}));
   });
 }

@@ -209,7 +209,11 @@ JobRecord read_job(const Stmt& s, double now) {
   return j;
 }
 
-std::string select_jobs(const std::string& where) { return std::string("SELECT ") + kJobColumns + " FROM jobs " + where; }
+std::string select_jobs(const std::string& where, bool with_request = true) {
+  std::string columns = kJobColumns;
+  if (!with_request) columns.replace(columns.find(", request,"), 10, ", '' AS request,");
+  return "SELECT " + columns + " FROM jobs " + where;
+}
 
 // The run-time tick of a job as SQL: ?N is now (seconds since the epoch).
 std::string advance_run(int now_param) {
@@ -440,7 +444,7 @@ std::optional<JobRecord> SqliteStore::job_by_idempotency_key(const std::string& 
 
 std::vector<JobRecord> SqliteStore::list_jobs(std::size_t limit, std::int64_t before) {
   return guarded(false, [&] {
-    Stmt s(db_, select_jobs("WHERE (?1 = 0 OR seq < ?1) ORDER BY seq DESC LIMIT ?2"));
+    Stmt s(db_, select_jobs("WHERE (?1 = 0 OR seq < ?1) ORDER BY seq DESC LIMIT ?2", false));
     s.bind(1, before).bind(2, static_cast<std::int64_t>(limit));
     std::vector<JobRecord> out;
     const double now = now_s();
