@@ -199,6 +199,29 @@ TEST_P(StoreProtocol, TheIdempotencyKeyNamesOneJob) {
   EXPECT_FALSE(store_->job("second"));
 }
 
+// The listing (Store::list_jobs): newest first, `before` a cursor on seq, and no request
+// in the records (a request is up to --max-body-bytes; the listing shows none).
+TEST_P(StoreProtocol, TheListingIsNewestFirstPagesBySeqAndCarriesNoRequest) {
+  std::vector<std::string> ids;
+  for (int i = 0; i < 5; ++i) ids.push_back(new_job(1).id);
+  const std::vector<JobRecord> first = store_->list_jobs(3, 0);
+  ASSERT_EQ(first.size(), 3u);
+  EXPECT_EQ(first[0].id, ids[4]);
+  EXPECT_EQ(first[2].id, ids[2]);
+  EXPECT_GT(first[0].seq, first[1].seq);
+  const std::vector<JobRecord> rest = store_->list_jobs(3, first.back().seq);
+  ASSERT_EQ(rest.size(), 2u);
+  EXPECT_EQ(rest[0].id, ids[1]);
+  EXPECT_EQ(rest[1].id, ids[0]);
+  for (const auto* page : {&first, &rest})
+    for (const JobRecord& j : *page) {
+      EXPECT_TRUE(j.request.empty()) << j.id;
+      EXPECT_EQ(j.request_sha256, std::string(64, '0')) << j.id;
+      EXPECT_EQ(j.analysis, "selftest");
+    }
+  EXPECT_EQ(store_->job(ids[0])->request, "{}");  // one job, read by id, keeps its request
+}
+
 // Stored results are checked on read against the SHA-256 written with them, by one check
 // for both engines (Store::verified_shard, Store::verified_result): a damaged shard result is
 // left out and its shard opened again; a damaged job result is refused as store_damaged.
