@@ -6146,7 +6146,7 @@ components:
         failures: {type: array, items: {type: object, description: 'index, outcome, message of the first 100 samples without a verdict (at most 20 per shard)'}}
         failures_total: {type: integer, description: samples without a verdict (integrator_failed or invalid_sample)}
         samples_listed: {type: integer, description: 'min(listed_samples, samples_done): the samples in `samples`'}
-        samples: {type: object, description: 'the first listed_samples samples, by index: outcome, peak_alpha_t_deg, time_near_resonance_s, min_p_over_p_res (over the internal steps from the first arrival at resonance; null without one), and inputs {name: values}. The result''s size does not grow with the samples; text/csv of the job has one row per sample, every sample (made from the shards the store keeps)'}
+        samples: {type: object, description: 'the first listed_samples samples, by index: outcome, peak_alpha_t_deg, time_near_resonance_s, min_p_over_p_res (over the internal steps from the first arrival at resonance; null without one), and inputs {name: values}. The result''s size does not grow with the samples; text/csv of the job has one row per sample, every sample (made from the shards the store keeps, and sent as it is written: Transfer-Encoding chunked)'}
         provenance: {$ref: '#/components/schemas/Provenance'}
     CgToleranceRequest:
       type: object

@@ -35,9 +35,9 @@ class Analysis {
   virtual std::string csv(const json& result) const;
   // True when the CSV is made from the shard results rather than from the combined result
   // (whose size then need not grow with the rows): the job store keeps the shards of such a
-  // job after it finishes, and shards_csv() renders them.
+  // job after it finishes, and shard_csv() writes it (in SI) a shard at a time.
   virtual bool csv_from_shards() const { return false; }
-  virtual std::string shards_csv(const json& /*normalized*/, const std::vector<std::string>& /*shard_results*/) const {
+  virtual std::unique_ptr<ShardCsv> shard_csv(const json& /*normalized*/) const {
     throw ApiError(ErrorCode::not_acceptable, info().name + " makes no CSV from its shards");
   }
   virtual std::string svg(const json& result) const;

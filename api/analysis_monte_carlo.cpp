@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
+#include <utility>
 
 #include "api/analysis.hpp"
 #include "api/analysis_factories.hpp"
@@ -196,7 +198,8 @@ class SampleCsv {
     for (std::size_t d : order_) put(inputs[d]);
     out_ += '\n';
   }
-  std::string take() { return std::move(out_); }
+  // What was written since the last take(): first the header, then the rows.
+  std::string take() { return std::exchange(out_, std::string()); }
 
  private:
   void put(double v) {
@@ -294,33 +297,51 @@ class MonteCarloAnalysis final : public Analysis {
     return out.take();
   }
 
-  // Every sample of the finished shards, in index order, written shard by shard; the inputs
-  // drawn again from (seed, i).
+  // Every sample of the finished shards, in index order, written shard by shard.
   bool csv_from_shards() const override { return true; }
-  std::string shards_csv(const json& normalized, const std::vector<std::string>& shard_results) const override {
-    const MonteCarloRequest r = read_monte_carlo_request(normalized, nullptr);
-    const std::vector<mc::Input> in = mc::inputs(r.dispersions, r.c.vehicle.fins.count);
-    std::vector<std::string> names;
-    for (const mc::Input& i : in) names.push_back(i.name);
-    SampleCsv out(names);
-    mc::UnitSampler sampler(r.sampling, r.seed, in.size());
-    std::vector<double> wire(in.size());
-    for (const std::string& text : shard_results) {
-      if (text.empty()) continue;
-      const json shard = json::parse(text);
-      const long first = shard.at("first").get<long>();
-      const json& outcome = shard.at("outcome");
-      for (std::size_t k = 0; k < outcome.size(); ++k) {
-        const long i = first + static_cast<long>(k);
-        const std::vector<double> values = mc::sample_values(in, sampler, static_cast<std::uint64_t>(i));
-        for (std::size_t d = 0; d < in.size(); ++d) wire[d] = wire_value(in[d], values[d]);
-        out.row(i, outcome[k].get<std::string>(), rad_to_deg(shard.at("peak_alpha_t_rad")[k].get<double>()),
-                shard.at("time_near_resonance_s")[k].get<double>(), shard.at("min_p_over_p_res")[k], wire);
-      }
-    }
-    return out.take();
-  }
+  std::unique_ptr<ShardCsv> shard_csv(const json& normalized) const override;
 };
+
+// A shard's rows: its outcomes and figures, with the inputs drawn again from (seed, i).
+class MonteCarloShardCsv final : public ShardCsv {
+ public:
+  explicit MonteCarloShardCsv(const json& normalized)
+      : r_(read_monte_carlo_request(normalized, nullptr)),
+        in_(mc::inputs(r_.dispersions, r_.c.vehicle.fins.count)),
+        sampler_(r_.sampling, r_.seed, in_.size()),
+        out_(names(in_)),
+        wire_(in_.size()) {}
+  std::string header() override { return out_.take(); }
+  std::string rows(const std::string& shard_result) override {
+    const json shard = json::parse(shard_result);
+    const long first = shard.at("first").get<long>();
+    const json& outcome = shard.at("outcome");
+    for (std::size_t k = 0; k < outcome.size(); ++k) {
+      const long i = first + static_cast<long>(k);
+      const std::vector<double> values = mc::sample_values(in_, sampler_, static_cast<std::uint64_t>(i));
+      for (std::size_t d = 0; d < in_.size(); ++d) wire_[d] = wire_value(in_[d], values[d]);
+      out_.row(i, outcome[k].get<std::string>(), rad_to_deg(shard.at("peak_alpha_t_rad")[k].get<double>()),
+               shard.at("time_near_resonance_s")[k].get<double>(), shard.at("min_p_over_p_res")[k], wire_);
+    }
+    return out_.take();
+  }
+
+ private:
+  static std::vector<std::string> names(const std::vector<mc::Input>& in) {
+    std::vector<std::string> out;
+    for (const mc::Input& i : in) out.push_back(i.name);
+    return out;
+  }
+  MonteCarloRequest r_;
+  std::vector<mc::Input> in_;
+  mc::UnitSampler sampler_;
+  SampleCsv out_;
+  std::vector<double> wire_;
+};
+
+std::unique_ptr<ShardCsv> MonteCarloAnalysis::shard_csv(const json& normalized) const {
+  return std::make_unique<MonteCarloShardCsv>(normalized);
+}
 
 }  // namespace
 

@@ -121,10 +121,35 @@ Reply render(std::string_view analysis, const std::string& result_json, Format f
 
 bool csv_from_shards(std::string_view analysis) { return require(analysis).csv_from_shards(); }
 
+namespace {
+
+// A writer's lines in US units (units::CsvToUs): its header renamed, its rows converted.
+class UsShardCsv final : public ShardCsv {
+ public:
+  explicit UsShardCsv(std::unique_ptr<ShardCsv> si) : si_(std::move(si)) {}
+  std::string header() override { return to_us_.lines(si_->header()); }
+  std::string rows(const std::string& shard_result) override { return to_us_.lines(si_->rows(shard_result)); }
+
+ private:
+  std::unique_ptr<ShardCsv> si_;
+  units::CsvToUs to_us_;
+};
+
+}  // namespace
+
+std::unique_ptr<ShardCsv> shards_csv_writer(const Plan& p, Units to) {
+  std::unique_ptr<ShardCsv> si = require(p.analysis).shard_csv(analysis_request(p.canonical_request));
+  if (to == Units::si) return si;
+  return std::make_unique<UsShardCsv>(std::move(si));
+}
+
 Reply shards_csv(const Plan& p, const std::vector<std::string>& shard_results) {
   try {
-    const Analysis& a = require(p.analysis);
-    return {200, "text/csv; charset=utf-8", a.shards_csv(analysis_request(p.canonical_request), shard_results)};
+    const std::unique_ptr<ShardCsv> w = shards_csv_writer(p, Units::si);
+    std::string csv = w->header();
+    for (const std::string& text : shard_results)
+      if (!text.empty()) csv += w->rows(text);
+    return {200, "text/csv; charset=utf-8", std::move(csv)};
   } catch (const ApiError& e) {
     return error_reply(e);
   }

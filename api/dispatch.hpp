@@ -9,6 +9,7 @@
 #include <atomic>
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -86,13 +87,26 @@ Reply render(std::string_view analysis, const std::string& result_json, Format f
 // Whether the analysis makes its CSV from the shard results (the Monte Carlo's samples): the
 // job store then keeps a finished job's shards, and its CSV is shards_csv() of them.
 bool csv_from_shards(std::string_view analysis);
-// That CSV, from the shard results in index order (empty entries for shards not done).
-Reply shards_csv(const Plan& plan, const std::vector<std::string>& shard_results);
+
 
 // US customary units (api/units_us.hpp, docs/service.md "Units"). A case may be written in
 // either system ("units": "us" converts it to SI in plan(), and errors point at the fields
 // as spelled); results are computed and stored in SI and converted on the way out.
 enum class Units { si, us };
+
+// That CSV, from the shard results in index order (empty entries for shards not done).
+Reply shards_csv(const Plan& plan, const std::vector<std::string>& shard_results);
+// The same CSV written a shard at a time, so that a download holds one shard, not the whole
+// table (up to 1e6 samples): header() once, then rows() of each finished shard's result in
+// index order, in the units asked for. Not thread-safe: one writer per download.
+class ShardCsv {
+ public:
+  virtual ~ShardCsv() = default;
+  virtual std::string header() = 0;
+  virtual std::string rows(const std::string& shard_result) = 0;
+};
+// Throws ApiError(not_acceptable) for an analysis that makes no CSV from its shards.
+std::unique_ptr<ShardCsv> shards_csv_writer(const Plan& plan, Units to);
 
 // plan + all shards + combine, in `units` when given (an Accept-Units header), else in the
 // units the request asked for; errors become problem+json replies, never exceptions (an

@@ -395,33 +395,40 @@ Boundary case_to_si(json& request) {
 
 void result_to_us(json& result) { to_us(result); }
 
-std::string csv_to_us(const std::string& csv) {
-  std::istringstream in(csv);
-  std::string line, out;
-  std::vector<const Rule*> column;
-  bool header = true;
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells = split_csv_line(line);
-    if (header) {
-      for (std::string& c : cells) {
-        std::string us;
-        const Rule* r = header_rule(c, &us);
-        column.push_back(r);
-        if (r) c = us;
-      }
-      header = false;
-    } else {
-      for (std::size_t i = 0; i < cells.size() && i < column.size(); ++i) {
-        if (!column[i] || cells[i].empty()) continue;
-        char* end = nullptr;
-        const double v = std::strtod(cells[i].c_str(), &end);
-        if (end && *end == '\0') cells[i] = format_number(v / column[i]->factor);
-      }
+std::string CsvToUs::line(const std::string& text) {
+  std::vector<std::string> cells = split_csv_line(text);
+  if (header_) {
+    for (std::string& c : cells) {
+      std::string us;
+      const Rule* r = header_rule(c, &us);
+      column_.push_back(r);
+      if (r) c = us;
     }
-    for (std::size_t i = 0; i < cells.size(); ++i) out += (i ? "," : "") + cells[i];
-    out += '\n';
+    header_ = false;
+  } else {
+    for (std::size_t i = 0; i < cells.size() && i < column_.size(); ++i) {
+      if (!column_[i] || cells[i].empty()) continue;
+      char* end = nullptr;
+      const double v = std::strtod(cells[i].c_str(), &end);
+      if (end && *end == '\0') cells[i] = format_number(v / column_[i]->factor);
+    }
+  }
+  std::string out;
+  for (std::size_t i = 0; i < cells.size(); ++i) out += (i ? "," : "") + cells[i];
+  out += '\n';
+  return out;
+}
+
+std::string CsvToUs::lines(std::string_view csv) {
+  std::string out;
+  while (!csv.empty()) {
+    const std::size_t end = csv.find('\n');
+    out += line(std::string(csv.substr(0, end)));
+    csv.remove_prefix(end == std::string_view::npos ? csv.size() : end + 1);
   }
   return out;
 }
+
+std::string csv_to_us(const std::string& csv) { return CsvToUs().lines(csv); }
 
 }  // namespace rollres::api::units

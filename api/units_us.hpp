@@ -10,6 +10,7 @@
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -68,6 +69,17 @@ Boundary case_to_si(json& request);
 void result_to_us(json& result);
 // A CSV table whose header names SI fields: the columns renamed and converted.
 std::string csv_to_us(const std::string& csv);
+// The same, a piece at a time (a CSV written as it is sent): the first line given is the
+// header; each call takes whole lines and returns them converted.
+class CsvToUs {
+ public:
+  std::string lines(std::string_view csv);
+
+ private:
+  std::string line(const std::string& text);
+  std::vector<const Rule*> column_;
+  bool header_ = true;
+};
 
 const char* name(System s);
 std::optional<System> parse(const std::string& value);  // "si" | "us", any case

@@ -9,6 +9,7 @@
 // request id.
 #include <unistd.h>
 
+#include <charconv>
 #include <chrono>
 #include <cstdlib>
 #include <cstring>
@@ -91,8 +92,25 @@ Harness& harness() {
   std::abort();
 }
 
+// The length of a chunked body at the start of `rest` (RFC 9112 section 7.1: hex sizes, no
+// extensions or trailers from this server), up to and with its last chunk; npos when cut short.
+std::size_t chunked_length(std::string_view rest) {
+  std::size_t at = 0;
+  for (;;) {
+    const std::size_t eol = rest.find("\r\n", at);
+    if (eol == std::string_view::npos || eol == at) return std::string_view::npos;
+    std::size_t size = 0;
+    const auto [end, ec] = std::from_chars(rest.data() + at, rest.data() + eol, size, 16);
+    if (ec != std::errc() || end != rest.data() + eol || size > rest.size()) return std::string_view::npos;
+    at = eol + 2 + size;
+    if (at + 2 > rest.size() || rest.substr(at, 2) != "\r\n") return std::string_view::npos;
+    at += 2;
+    if (size == 0) return at;
+  }
+}
+
 // Checks each reply in the output: a status line, headers, and (for an error) a problem
-// body. Replies are split by their Content-Length.
+// body. Replies are split by their Content-Length, or their chunks (a job's CSV).
 void check_replies(std::string_view out, bool head_requested) {
   while (!out.empty()) {
     if (out.substr(0, 9) != "HTTP/1.1 " || out.size() < 12) bug("not an HTTP reply", out);
@@ -109,6 +127,11 @@ void check_replies(std::string_view out, bool head_requested) {
     const std::string_view rest = out.substr(head_end + 4);
     const bool bodiless = head_requested && (rest.empty() || rest.substr(0, 9) == "HTTP/1.1 ");
     if (bodiless) length = 0;
+    else if (head.find("\r\nTransfer-Encoding: chunked") != std::string::npos) {
+      length = chunked_length(rest);
+      if (length == std::string_view::npos) bug("a chunked body cut short", out);
+      if (status >= 400) bug("a chunked error reply", out);
+    }
     if (head_end + 4 + length > out.size()) bug("a body shorter than its Content-Length", out);
     const std::string_view body = out.substr(head_end + 4, length);
     if (status == 500) bug("an internal error", out);

@@ -72,16 +72,19 @@ void configure_logs(const std::string& access_log) {
     }
   }
   auto logger = make_logger("access", std::move(sink));
+  if (access_log == "off") logger->set_level(spdlog::level::off);  // log_access() then builds no line
   std::lock_guard<std::mutex> lock(logs().mutex);
   logs().access = std::move(logger);
 }
 
 void log_access(const AccessRecord& r) {
   try {
+    const std::shared_ptr<spdlog::logger> logger = get(true);
+    if (!logger->should_log(spdlog::level::info)) return;
     nlohmann::json j = {{"level", "info"},     {"log", "access"},       {"method", r.method},
                         {"path", r.path},      {"status", r.status},    {"bytes", r.bytes},
                         {"duration_ms", std::round(r.seconds * 1e6) / 1e3}, {"request_id", r.request_id}};
-    get(true)->info(members(j));
+    logger->info(members(j));
   } catch (...) {
   }
 }

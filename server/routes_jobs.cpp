@@ -1,10 +1,12 @@
 // GET /v1/jobs, GET and DELETE /v1/jobs/{id}, GET /v1/jobs/{id}/result.
 #include <limits>
+#include <memory>
 
 #include <nlohmann/json.hpp>
 
 #include "api/utf8.hpp"
 #include "server/http_negotiation.hpp"
+#include "server/log.hpp"
 #include "server/parse_integer.hpp"
 #include "server/replies.hpp"
 #include "server/request_checks.hpp"
@@ -106,17 +108,59 @@ void failed_result(const JobRecord& stored, Response& res) {
   res.set_content(job.error, kProblemType);
 }
 
-// The CSV of an analysis that makes it from the shards the store kept (api::csv_from_shards);
-// nullopt when the store kept none (a job finished by an earlier version): the result's CSV.
-std::optional<api::Reply> csv_from_kept_shards(const ServerState& st, const JobRecord& job) {
-  std::vector<std::string> texts(job.shards);
-  std::size_t present = 0;
-  for (auto& [index, text] : st.store.shards(job.id))
-    if (index < texts.size() && texts[index].empty()) {
-      texts[index] = std::move(text);
-      ++present;
+// A job's CSV made from the shards the store kept (api::csv_from_shards) is sent as it is
+// written, kCsvShardPage shards at a time: a download of 1e6 samples holds one page of
+// shards and their rows, never the whole table.
+constexpr std::size_t kCsvShardPage = 16;
+
+// How many kept shards can be read (each is checked against its SHA-256), a page at a time.
+std::size_t readable_shards(Store& store, const std::string& id) {
+  std::size_t n = 0;
+  for (std::size_t next = 0;;) {
+    const auto page = store.shards(id, next, kCsvShardPage);
+    if (page.empty()) return n;
+    n += page.size();
+    next = page.back().first + 1;
+  }
+}
+
+// The writing of one download, on the connection's thread (httplib calls it per chunk).
+struct CsvDownload {
+  Store& store;
+  std::string job_id;
+  std::size_t shards_expected;
+  std::unique_ptr<api::ShardCsv> writer;
+  std::size_t next = 0, shards_sent = 0;
+  bool header_sent = false;
+
+  // Writes the next chunk; false cuts the reply short (its chunked body then has no end, so
+  // the client sees an incomplete download): a shard became unreadable after the count.
+  bool write(httplib::DataSink& sink) {
+    std::string text = header_sent ? std::string() : writer->header();
+    header_sent = true;
+    const auto page = store.shards(job_id, next, kCsvShardPage);
+    for (const auto& [index, result] : page) {
+      text += writer->rows(result);
+      next = index + 1;
     }
-  if (present == 0) return std::nullopt;
+    shards_sent += page.size();
+    if (!text.empty() && !sink.write(text.data(), text.size())) return false;
+    if (!page.empty()) return true;
+    if (shards_sent < shards_expected) {
+      log_note("rollres: job " + job_id + ": the CSV download stopped after " + std::to_string(shards_sent) + " of " +
+               std::to_string(shards_expected) + " shards (a shard could no longer be read)");
+      return false;
+    }
+    sink.done();
+    return true;
+  }
+};
+
+// False when the store kept no shards (a job finished by an earlier version): the result's
+// CSV is then the answer.
+bool send_csv_from_kept_shards(const ServerState& st, const JobRecord& job, api::Units to, Response& res) {
+  const std::size_t present = readable_shards(st.store, job.id);
+  if (present == 0) return false;
   if (present < job.done)  // a damaged shard (the store logged it): the CSV would lack its samples
     throw ApiError(ErrorCode::store_damaged, "job " + job.id + ": " + std::to_string(present) + " of its " +
                                                  std::to_string(job.done) + " finished shards could be read");
@@ -125,7 +169,17 @@ std::optional<api::Reply> csv_from_kept_shards(const ServerState& st, const JobR
   plan.canonical_request = job.request;
   plan.request_sha256 = job.request_sha256;
   plan.shards = job.shards;
-  return api::shards_csv(plan, texts);
+  auto download = std::make_shared<CsvDownload>(CsvDownload{st.store, job.id, present, api::shards_csv_writer(plan, to)});
+  res.status = 200;
+  res.set_chunked_content_provider("text/csv; charset=utf-8", [download](std::size_t, httplib::DataSink& sink) {
+    try {
+      return download->write(sink);
+    } catch (const std::exception& e) {  // nothing may leave into httplib's writer
+      log_note("rollres: job " + download->job_id + ": the CSV download failed: " + e.what());
+      return false;
+    }
+  });
+  return true;
 }
 
 void get_result(const ServerState& st, const std::string& id, const Request& req, Response& res) {
@@ -148,8 +202,8 @@ void get_result(const ServerState& st, const std::string& id, const Request& req
   const auto result = st.store.result(id);
   if (!result) return problem(res, ErrorCode::internal, "job " + id + " finished without a stored result");
   const api::Units to = units.value_or(api::result_units(*result));
-  if (*format == api::Format::csv && api::csv_from_shards(job->analysis))
-    if (auto csv = csv_from_kept_shards(st, *job)) return reply(res, api::in_units(std::move(*csv), to));
+  if (*format == api::Format::csv && api::csv_from_shards(job->analysis) && send_csv_from_kept_shards(st, *job, to, res))
+    return;
   reply(res, api::in_units(api::render(job->analysis, *result, *format), to));
 }
 

@@ -24,6 +24,7 @@
 #include <memory>
 #include <optional>
 #include <stdexcept>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -155,8 +156,13 @@ class Store {
   // Gives the lease back (no interruption is counted); others may claim the shard at once.
   virtual void release(const std::string& replica, const Lease& lease) = 0;
   // The finished shards' results, by index; a damaged one is left out (and logged), so
-  // that it is computed again.
-  virtual std::vector<std::pair<std::size_t, std::string>> shards(const std::string& id) = 0;
+  // that it is computed again. A page of them: the first `count` finished shards whose
+  // index is at least `first` (a damaged one among them is left out of the page).
+  virtual std::vector<std::pair<std::size_t, std::string>> shards(const std::string& id, std::size_t first,
+                                                                  std::size_t count) = 0;
+  std::vector<std::pair<std::size_t, std::string>> shards(const std::string& id) {
+    return shards(id, 0, std::numeric_limits<std::size_t>::max());
+  }
 
   // ---- settling ----
   // Unfinished jobs that are complete, or stopped with no live lease: ready to finish

@@ -51,7 +51,9 @@ class PostgresStore final : public Store {
   PutResult put_shard(const std::string& replica, const Lease& lease, const std::string& result,
                       std::int64_t work) override;
   void release(const std::string& replica, const Lease& lease) override;
-  std::vector<std::pair<std::size_t, std::string>> shards(const std::string& id) override;
+  using Store::shards;
+  std::vector<std::pair<std::size_t, std::string>> shards(const std::string& id, std::size_t first,
+                                                          std::size_t count) override;
 
   std::vector<JobRecord> settle_candidates(const std::string& id) override;
   bool finish(const std::string& id, const std::string& state, const std::string& result, const std::string& error,

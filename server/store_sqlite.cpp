@@ -3,6 +3,7 @@
 #include <sqlite3.h>
 
 #include <chrono>
+#include <limits>
 #include <filesystem>
 #include <iostream>
 
@@ -207,6 +208,12 @@ JobRecord read_job(const Stmt& s, double now) {
   if (!s.null(19)) j.work_total = s.integer(19);
   j.work_done = s.integer(20);
   return j;
+}
+
+// A count or an index as SQL's 64-bit integer; past its range, the largest.
+std::int64_t sql_count(std::size_t n) {
+  return n > static_cast<std::size_t>(std::numeric_limits<std::int64_t>::max()) ? std::numeric_limits<std::int64_t>::max()
+                                                                                 : static_cast<std::int64_t>(n);
 }
 
 std::string select_jobs(const std::string& where, bool with_request = true) {
@@ -620,13 +627,16 @@ void SqliteStore::release(const std::string& replica, const Lease& l) {
   emit({StoreEvent::work, l.job_id});
 }
 
-std::vector<std::pair<std::size_t, std::string>> SqliteStore::shards(const std::string& id) {
+std::vector<std::pair<std::size_t, std::string>> SqliteStore::shards(const std::string& id, std::size_t first,
+                                                                     std::size_t count) {
   return guarded(false, [&] {
     std::vector<std::pair<std::size_t, std::string>> out;
     std::vector<std::int64_t> damaged;
     {
-      Stmt s(db_, "SELECT idx, result, result_sha256 FROM shards WHERE job_id = ?1 AND result IS NOT NULL ORDER BY idx");
-      s.bind(1, id);
+      Stmt s(db_,
+             "SELECT idx, result, result_sha256 FROM shards WHERE job_id = ?1 AND result IS NOT NULL AND idx >= ?2 "
+             "ORDER BY idx LIMIT ?3");
+      s.bind(1, id).bind(2, sql_count(first)).bind(3, sql_count(count));
       while (s.step()) {
         std::string text = s.text(1);
         if (!verified_shard(id, s.integer(0), text, s.text(2))) {

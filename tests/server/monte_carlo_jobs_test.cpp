@@ -2,8 +2,10 @@
 // 1 and 2 workers, and after a SIGKILL mid-job and a restart; progress counts samples; every
 // run is counted in /metrics.
 #include <algorithm>
+#include <sstream>
 
 #include "api/dispatch.hpp"
+#include "api/units_us.hpp"
 #include "tests/server/server_process.hpp"
 
 namespace rollres::testing {
@@ -79,6 +81,18 @@ TEST(MonteCarloJobs, OneAndTwoWorkersGiveTheSameBytes) {
     EXPECT_EQ(std::count(csv->body.begin(), csv->body.end(), '\n'), kSamples + 1);
     const std::string head = api::render("monte-carlo", result, api::Format::csv).body;
     EXPECT_EQ(csv->body.compare(0, head.size(), head), 0) << head.substr(0, 300);
+    // Sent as it is written, a page of shards at a time (20 shards: more than one page), with
+    // the rows in sample order; in US units, the same table as the whole-table conversion.
+    EXPECT_EQ(csv->get_header_value("Transfer-Encoding"), "chunked");
+    EXPECT_FALSE(csv->has_header("Content-Length"));
+    std::istringstream rows(csv->body);
+    std::string line;
+    std::getline(rows, line);
+    for (long i = 0; std::getline(rows, line); ++i) EXPECT_EQ(line.substr(0, line.find(',')), std::to_string(i));
+    auto us = c.Get((location + "/result").c_str(), {{"Accept", "text/csv"}, {"Accept-Units", "us"}});
+    ASSERT_TRUE(us && us->status == 200) << (us ? us->body : std::string("no reply"));
+    EXPECT_EQ(us->body, api::units::csv_to_us(csv->body));
+    EXPECT_NE(us->body, csv->body);  // the example's dispersions include a c.g. offset in m
   }
   const std::string one = result_with_workers("1");
   const std::string two = result_with_workers("2");

@@ -183,6 +183,36 @@ TEST_P(StoreProtocol, AFinishedJobKeepsItsShardsOnlyWhenAsked) {
   EXPECT_TRUE(store_->shards(kept.id).empty());
 }
 
+// Kept shards read a page at a time (a job's CSV download): the pages are in index order,
+// start at `first` (which need not be a shard's index), hold at most `count`, and together are
+// the whole read.
+TEST_P(StoreProtocol, KeptShardsAreReadInPagesInIndexOrder) {
+  const JobRecord job = new_job(5);
+  for (int n = 0; n < 5; ++n) {
+    const auto c = store_->claim_shard("a/1", tuning_);
+    ASSERT_TRUE(c);
+    ASSERT_TRUE(store_->put_shard("a/1", c->lease, "{\"n\":" + std::to_string(c->lease.index) + "}", 0).written);
+  }
+  ASSERT_TRUE(store_->finish(job.id, "succeeded", "{}", "", false, true));
+  const auto all = store_->shards(job.id);
+  ASSERT_EQ(all.size(), 5u);
+  std::vector<std::pair<std::size_t, std::string>> paged;
+  for (std::size_t next = 0;;) {
+    const auto page = store_->shards(job.id, next, 2);
+    if (page.empty()) break;
+    EXPECT_LE(page.size(), 2u);
+    paged.insert(paged.end(), page.begin(), page.end());
+    next = page.back().first + 1;
+  }
+  EXPECT_EQ(paged, all);
+  for (std::size_t i = 0; i < all.size(); ++i) EXPECT_EQ(all[i].second, "{\"n\":" + std::to_string(i) + "}");
+  const auto tail = store_->shards(job.id, 3, 10);
+  ASSERT_EQ(tail.size(), 2u);
+  EXPECT_EQ(tail[0].first, 3u);
+  EXPECT_TRUE(store_->shards(job.id, 5, 10).empty());
+  EXPECT_TRUE(store_->shards(job.id, 0, 0).empty());
+}
+
 TEST_P(StoreProtocol, TheIdempotencyKeyNamesOneJob) {
   JobRecord j;
   j.id = "first";
