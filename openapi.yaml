@@ -652,7 +652,9 @@ paths:
         in an SI case) is a 422 at `/design/variable`. The result in US units (the case's, or
         `options.units`, or Accept-Units) gives every value of a variable in them: the design
         echo, crossings, holds, nominal, curve, CSV column, and in 2-D the grid, edges and
-        boundary, and the 1-D `message` (other sentences, e.g. the curve's, keep SI figures). One shard per grid point, then one per bisection stage: progress
+        boundary, and the 1-D `message` (other sentences, e.g. the curve's, keep SI figures). One shard per grid point, then
+        `evaluations_per_stage` (default 2) per bisection stage, so that two workers evaluate
+        a stage at once (two brackets' midpoints, or one bracket cut in thirds): progress
         counts them, a resumed job redoes only unfinished ones, a cancelled job's result
         holds what was evaluated. `Accept: text/csv` gives one row per evaluation;
         `image/svg+xml` plots the margin curve with the crossings (1-D) or the grid by
@@ -5298,6 +5300,16 @@ components:
                 $ref: "#/components/schemas/EnvelopeVariableUs"
         criterion:
           $ref: "#/components/schemas/ChecksCriterionUs"
+        evaluations_per_stage:
+          type: integer
+          minimum: 1
+          maximum: 16
+          default: 2
+          description: |
+            Evaluations of each bisection stage, spread over the open brackets (each at least
+            one; one bracket with 2 is cut in thirds, with 3 in quarters), one shard each, so
+            that as many workers evaluate a stage at once. The result depends on it, never on
+            the workers that ran it. 1 is plain bisection (fewest runs on one worker).
         analyses:
           type: object
           description: "As in ChecksRequest (for example `motion: {options: {t_end_s: 60}}`)."
@@ -6741,6 +6753,16 @@ components:
             - {$ref: '#/components/schemas/EnvelopeVariable'}
             - {type: array, minItems: 1, maxItems: 2, items: {$ref: '#/components/schemas/EnvelopeVariable'}}
         criterion: {$ref: '#/components/schemas/ChecksCriterion'}
+        evaluations_per_stage:
+          type: integer
+          minimum: 1
+          maximum: 16
+          default: 2
+          description: |
+            Evaluations of each bisection stage, spread over the open brackets (each at least
+            one; one bracket with 2 is cut in thirds, with 3 in quarters), one shard each, so
+            that as many workers evaluate a stage at once. The result depends on it, never on
+            the workers that ran it. 1 is plain bisection (fewest runs on one worker).
         analyses:
           type: object
           description: 'As in ChecksRequest (for example `motion: {options: {t_end_s: 60}}`).'
@@ -6809,6 +6831,8 @@ components:
         nominal: {type: object, description: '1-D: the case''s value, whether it holds, and the limits around it'}
         curve: {type: array, items: {type: object}, description: 'every evaluation: value (or values), stage, outcome, margin, message, figures'}
         runs: {type: integer, description: evaluations of the criterion}
+        bisection_stages: {type: integer, description: stages after the grid pass that evaluated something}
+        evaluations_per_stage: {type: integer, description: the request's (default 2)}
         grid: {type: object, description: '2-D: the axes and the outcome and margin at each grid point'}
         edges: {type: array, items: {type: object}, description: '2-D: grid edges that cross, refined'}
         boundary: {type: array, items: {type: array, items: {type: array, items: {type: number}}}}

@@ -8,10 +8,13 @@
 // lives in one place (api/checks_criteria.cpp), and a criterion that needs an analysis the
 // case cannot run is a 422 here, as it is there.
 //
-// Always a job. Shards: one per grid point (stage 0), then one per bisection stage. A stage's
-// shard replays the search up to that stage, taking the earlier evaluations from the memo
-// (api/envelope_memo.hpp) or computing them again, so each shard is a pure function of the
-// canonical request and its index; combine() replays the whole search on the shards' points.
+// Always a job. Shards: one per grid point (stage 0), then `evaluations_per_stage` per
+// bisection stage (slot k of a stage evaluates the stage's points k, k + n, ...: with n = 2, two
+// workers evaluate a stage at once, two brackets' midpoints or one bracket's two interior
+// points). A stage's shard replays the search up to that stage, taking the earlier
+// evaluations from the memo (api/envelope_memo.hpp: waiting for a worker computing one) or
+// computing them again, so each shard is a pure function of the canonical request and its
+// index; combine() replays the whole search on the shards' points.
 #include <algorithm>
 #include <array>
 #include <cstdio>
@@ -37,16 +40,19 @@ namespace ae = envelope;
 using Values = std::array<double, 2>;
 
 constexpr std::size_t kMaxGrid2d = 1681;  // 41 x 41 points
+constexpr int kDefaultPointsPerStage = 2;  // two workers evaluate each bisection stage
 
 // The parts of a canonical request an evaluation needs.
 struct Request {
   std::vector<ae::Variable> vars;
   json checks;  // the design check of one criterion, for the case as given
+  int per_stage = 1;  // evaluations per bisection stage (1 in a canonical request from before)
 };
 
 Request parse(const json& normalized) {
   Request r;
   for (const json& v : normalized.at("design")) r.vars.push_back(ae::variable(v));
+  r.per_stage = normalized.value("evaluations_per_stage", 1);
   r.checks = json::object();
   for (const char* k : {"vehicle", "asymmetries", "trajectory", "options", "analyses"})
     if (normalized.contains(k)) r.checks[k] = normalized[k];
@@ -134,29 +140,43 @@ int stages(const Request& r) {
   return std::max(ce::bisection_stages(a), ce::bisection_stages(b));
 }
 
-// Runs the search with `eval` (JSON evaluations) up to `last` stages (all when negative);
-// `points` receives each evaluation's JSON with its stage.
+// Runs the search with `eval` (JSON evaluations of a stage's values, `skipped` for those it
+// leaves to another shard) up to `last` stages (all when negative); `points` receives each
+// evaluation's JSON with its stage, the skipped ones left out.
 struct Searched {
   std::optional<ce::Result1D> one;
   std::optional<ce::Result2D> two;
   std::vector<json> points;  // in the order made, each with "stage"
 };
+using JsonBatch = std::function<std::vector<json>(const std::vector<Values>&, int stage)>;
 
-Searched search(const Request& r, const std::function<json(const Values&)>& eval, int last) {
+Searched search(const Request& r, const JsonBatch& eval, int last) {
   Searched s;
-  auto f = [&](const Values& x) {
-    s.points.push_back(eval(x));
-    return to_core(s.points.back());
+  auto f = [&](const std::vector<Values>& xs, int stage) {
+    std::vector<ce::Evaluation> out;
+    for (json& e : eval(xs, stage)) {
+      out.push_back(to_core(e));
+      if (e.value("skipped", false)) continue;
+      e["stage"] = stage;
+      s.points.push_back(std::move(e));
+    }
+    return out;
   };
-  // The stage of each point is the core's; the core calls eval once per distinct value.
-  if (r.vars.size() == 1) {
-    s.one = ce::search_1d(r.vars[0].axis, [&](double x) { return f({x, 0.0}); }, last);
-    for (std::size_t k = 0; k < s.points.size(); ++k) s.points[k]["stage"] = s.one->points[k].stage;
-  } else {
-    s.two = ce::search_2d(r.vars[0].axis, r.vars[1].axis, [&](double x, double y) { return f({x, y}); }, last);
-    for (std::size_t k = 0; k < s.points.size(); ++k) s.points[k]["stage"] = s.two->points[k].stage;
-  }
+  ce::SearchOptions o;
+  o.stages = last;
+  o.points_per_stage = r.per_stage;
+  if (r.vars.size() == 1) s.one = ce::search_1d(r.vars[0].axis, f, o);
+  else s.two = ce::search_2d(r.vars[0].axis, r.vars[1].axis, f, o);
   return s;
+}
+
+// A batch evaluated value by value.
+JsonBatch each(const std::function<json(const Values&)>& eval) {
+  return [eval](const std::vector<Values>& xs, int) {
+    std::vector<json> out;
+    for (const Values& x : xs) out.push_back(eval(x));
+    return out;
+  };
 }
 
 std::string fmt(double v) {
@@ -287,7 +307,8 @@ json result_1d(const Request& rq, const Searched& s, const json& normalized) {
           {"curve", curve_json(s)},
           {"runs", s.points.size() - not_run},
           {"grid_points", r.grid.size()},
-          {"bisection_stages", r.stages_run}};
+          {"bisection_stages", r.stages_run},
+          {"evaluations_per_stage", rq.per_stage}};
   out["message"] = message_1d(out, v.name);
   if (same_everywhere(out["curve"])) out["warnings"] = json::array({same_everywhere_sentence(v.name)});
   return out;
@@ -337,7 +358,7 @@ json result_2d(const Request& rq, const Searched& s, const json& normalized) {
           {"edges", std::move(edges)},  {"boundary", std::move(boundary)},
           {"ambiguous_cells", r.ambiguous_cells},
           {"curve", curve_json(s)},     {"runs", s.points.size()},
-          {"bisection_stages", r.stages_run}};
+          {"bisection_stages", r.stages_run}, {"evaluations_per_stage", rq.per_stage}};
   if (same_everywhere(out["curve"])) out["warnings"] = json::array({same_everywhere_sentence(rq.vars[0].name + " and " + rq.vars[1].name)});
   return out;
 }
@@ -399,9 +420,11 @@ class EnvelopeAnalysis final : public Analysis {
 
   json normalize(const json& request) const override {
     Errors errors;
+    long per_stage = kDefaultPointsPerStage;
     {
       Reader root(request, "", errors);
       for (const char* k : {"vehicle", "asymmetries", "trajectory", "options", "design", "criterion", "analyses"}) root.raw(k);
+      per_stage = root.integer("evaluations_per_stage", kDefaultPointsPerStage, 1, ce::kMaxPointsPerStage);
     }
     errors.throw_if_any("the envelope request has invalid fields");
     if (!request.contains("criterion") || !request["criterion"].is_object())
@@ -422,12 +445,13 @@ class EnvelopeAnalysis final : public Analysis {
     out["criterion"] = out["criteria"][0];
     out.erase("criteria");
     out["design"] = design;
+    out["evaluations_per_stage"] = per_stage;
     return out;
   }
 
   std::size_t shard_count(const json& normalized) const override {
     const Request r = parse(normalized);
-    return stage0(r).size() + static_cast<std::size_t>(stages(r));
+    return stage0(r).size() + static_cast<std::size_t>(stages(r)) * static_cast<std::size_t>(r.per_stage);
   }
 
   json run_shard(const json& normalized, std::size_t index, const RunContext& ctx) const override {
@@ -440,13 +464,26 @@ class EnvelopeAnalysis final : public Analysis {
       ctx.add_work(1);  // progress in runs: the evaluations this shard answers for
       return {{"stage", 0}, {"points", json::array({e})}};
     }
-    const int stage = static_cast<int>(index - first.size()) + 1;
-    const Searched s = search(r, [&](const Values& x) { return evaluate(r, sha, x, ctx); }, stage);
+    const std::size_t per = static_cast<std::size_t>(r.per_stage), j = index - first.size();
+    const int stage = static_cast<int>(j / per) + 1;
+    const std::size_t slot = j % per;
+    // The earlier stages in full (from the memo), and this slot's share of this stage.
+    const Searched s = search(
+        r,
+        [&](const std::vector<Values>& xs, int at) {
+          std::vector<json> out;
+          for (std::size_t k = 0; k < xs.size(); ++k) {
+            const bool mine = at < stage || k % per == slot;
+            out.push_back(mine ? evaluate(r, sha, xs[k], ctx) : json{{"outcome", "unavailable"}, {"margin", nullptr}, {"skipped", true}});
+          }
+          return out;
+        },
+        stage);
     json points = json::array();
     for (const json& p : s.points)
       if (p["stage"] == stage) points.push_back(p);
     ctx.add_work(static_cast<long>(points.size()));
-    return {{"stage", stage}, {"points", std::move(points)}};
+    return {{"stage", stage}, {"slot", slot}, {"points", std::move(points)}};
   }
 
   json combine(const json& normalized, std::vector<json> shards, bool /*partial*/) const override {
@@ -461,10 +498,10 @@ class EnvelopeAnalysis final : public Analysis {
     }
     const Searched s = search(
         r,
-        [&](const Values& x) {
+        each([&](const Values& x) {
           const auto it = table.find(x);
           return it != table.end() ? it->second : unavailable(x, r.vars.size(), "not evaluated: the job stopped before this point");
-        },
+        }),
         -1);
     return r.vars.size() == 1 ? result_1d(r, s, normalized) : result_2d(r, s, normalized);
   }

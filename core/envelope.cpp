@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <stdexcept>
 
 namespace rollres::core::envelope {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string num(double v) {
   char b[40];
@@ -14,32 +14,32 @@ std::string num(double v) {
   return b;
 }
 
-// The sign class roots::bisect works on: pass > 0, fail <= 0, unavailable NaN (stops it).
-double sign_of(const Evaluation& e) {
-  return e.outcome == Outcome::pass ? 1.0 : e.outcome == Outcome::fail ? -1.0 : kNaN;
-}
-
 bool decided(const Evaluation& e) { return e.outcome != Outcome::unavailable; }
 
-// The criterion at distinct values, each evaluated once and recorded with its stage.
+// The criterion at distinct values, each evaluated once (a stage's new values in one batch)
+// and recorded with its stage.
 class Memo {
  public:
-  Memo(const std::function<Evaluation(double, double)>& f, std::vector<Point>& points) : f_(f), points_(points) {}
-  Evaluation at(double a, double b) {
-    const auto key = std::make_pair(a, b);
-    const auto it = seen_.find(key);
-    if (it != seen_.end()) return it->second;
-    const Evaluation e = f_(a, b);
-    points_.push_back({{a, b}, e, stage});
-    seen_.emplace(key, e);
-    return e;
+  Memo(const BatchEval& f, std::vector<Point>& points) : f_(f), points_(points) {}
+  // Evaluates the values not seen before (each once, in order of first appearance).
+  void evaluate(const std::vector<Values>& xs, int stage) {
+    std::vector<Values> fresh;
+    for (const Values& x : xs)
+      if (!seen_.count(x) && std::find(fresh.begin(), fresh.end(), x) == fresh.end()) fresh.push_back(x);
+    if (fresh.empty()) return;
+    const std::vector<Evaluation> e = f_(fresh, stage);
+    if (e.size() != fresh.size()) throw std::logic_error("envelope: a batch evaluation returned the wrong count");
+    for (std::size_t k = 0; k < fresh.size(); ++k) {
+      points_.push_back({fresh[k], e[k], stage});
+      seen_.emplace(fresh[k], e[k]);
+    }
   }
-  int stage = 0;
+  const Evaluation& at(const Values& x) const { return seen_.at(x); }
 
  private:
-  const std::function<Evaluation(double, double)>& f_;
+  const BatchEval& f_;
   std::vector<Point>& points_;
-  std::map<std::pair<double, double>, Evaluation> seen_;
+  std::map<Values, Evaluation> seen_;
 };
 
 bool within(double lo, double hi, double tol) { return hi - lo <= tol * (1.0 + 1e-9); }
@@ -54,24 +54,75 @@ Crossing make_crossing(const Axis& axis, double x0, const Evaluation& e0, double
   return c;
 }
 
-// One bisection stage on an open bracket: roots::bisect limited to one iteration. `at`
-// evaluates the criterion at a value of the line's variable.
-void step(Crossing& c, const Axis& axis, const std::function<Evaluation(double)>& at) {
-  if (c.status != BracketStatus::open) return;
-  roots::BisectionOptions o;
-  o.x = {tolerance_of(axis), 0.0};
-  o.max_iterations = 1;
-  const double f_lo = c.lo_outcome == Outcome::pass ? 1.0 : -1.0;
-  const roots::Root r = roots::bisect([&](double m) { return sign_of(at(value_of(axis, m))); }, c.line_lo, f_lo,
-                                      c.line_hi, -f_lo, o);
-  if (r.status == roots::Status::not_finite) {
-    c.status = BracketStatus::unavailable;
-    c.unavailable_at = value_of(axis, r.x);
-    return;
+// A bracket on a line of the grid: the line's variable (axis 0 or 1) and the other's value.
+struct Line {
+  Crossing* c = nullptr;
+  const Axis* axis = nullptr;
+  int along = 0;
+  double fixed = 0.0;
+  Values at(double line_x) const {
+    const double v = value_of(*axis, line_x);
+    return along == 0 ? Values{v, fixed} : Values{fixed, v};
   }
-  c.line_lo = r.lo, c.line_hi = r.hi;
-  c.lo = value_of(axis, r.lo), c.hi = value_of(axis, r.hi);
-  if (r.status == roots::Status::converged || within(r.lo, r.hi, tolerance_of(axis))) c.status = BracketStatus::converged;
+};
+
+// The n interior points cutting [lo, hi] in n + 1 equal parts (n = 1: the midpoint).
+std::vector<double> interior(double lo, double hi, int n) {
+  std::vector<double> out;
+  for (int i = 1; i <= n; ++i) out.push_back((lo * (n + 1 - i) + hi * i) / (n + 1));
+  return out;
+}
+
+// Keeps the first subinterval from the lower end whose ends differ; an undecided point stops
+// the bracket with the subinterval below it.
+void narrow(const Line& l, const std::vector<double>& xs, const Memo& memo) {
+  Crossing& c = *l.c;
+  double prev = c.line_lo, hi = c.line_hi;
+  for (double m : xs) {
+    const Evaluation& e = memo.at(l.at(m));
+    if (e.outcome == Outcome::unavailable) {
+      c.status = BracketStatus::unavailable;
+      c.unavailable_at = value_of(*l.axis, m);
+      hi = c.line_hi;
+      break;
+    }
+    if (e.outcome != c.lo_outcome) {
+      hi = m;
+      break;
+    }
+    prev = m;
+  }
+  c.line_lo = prev, c.line_hi = hi;
+  c.lo = value_of(*l.axis, prev), c.hi = value_of(*l.axis, hi);
+  if (c.status == BracketStatus::open && within(prev, hi, tolerance_of(*l.axis))) c.status = BracketStatus::converged;
+}
+
+// One stage on the open lines: `per_stage` interior points spread over them (each at least
+// one, the first ones one more). False when no line is open.
+bool run_stage(const std::vector<Line>& lines, Memo& memo, int per_stage, int stage) {
+  std::vector<const Line*> open;
+  for (const Line& l : lines)
+    if (l.c->status == BracketStatus::open) open.push_back(&l);
+  if (open.empty()) return false;
+  const int n = static_cast<int>(open.size()), share = std::max(1, per_stage / n), extra = n < per_stage ? per_stage % n : 0;
+  std::vector<std::vector<double>> xs(open.size());
+  std::vector<Values> batch;
+  for (int k = 0; k < n; ++k) {
+    xs[static_cast<std::size_t>(k)] = interior(open[k]->c->line_lo, open[k]->c->line_hi, share + (k < extra ? 1 : 0));
+    for (double m : xs[static_cast<std::size_t>(k)]) batch.push_back(open[k]->at(m));
+  }
+  memo.evaluate(batch, stage);
+  for (int k = 0; k < n; ++k) narrow(*open[k], xs[static_cast<std::size_t>(k)], memo);
+  return true;
+}
+
+// Stages 1 ... (o.stages, or every one) of the lines; returns the last stage that evaluated.
+int run_stages(const std::vector<Line>& lines, Memo& memo, int all, const SearchOptions& o) {
+  const int last = o.stages < 0 ? all : std::min(o.stages, all);
+  const int per_stage = std::clamp(o.points_per_stage, 1, kMaxPointsPerStage);
+  int run = 0;
+  for (int s = 1; s <= last && run_stage(lines, memo, per_stage, s); ++s) run = s;
+  return run;
 }
 
 // The intervals of the grid where the criterion holds, their ends moved to the crossings'
@@ -167,12 +218,14 @@ bool Result1D::monotonic() const {
   return std::all_of(grid_outcomes.begin(), grid_outcomes.end(), decided);
 }
 
-Result1D search_1d(const Axis& a, const std::function<Evaluation(double)>& eval, int stages) {
+Result1D search_1d(const Axis& a, const BatchEval& eval, const SearchOptions& o) {
   Result1D r;
-  const std::function<Evaluation(double, double)> f2 = [&](double x, double) { return eval(x); };
-  Memo memo(f2, r.points);
+  Memo memo(eval, r.points);
   r.grid = grid(a);
-  for (double x : r.grid) r.grid_outcomes.push_back(memo.at(x, 0.0));
+  std::vector<Values> g;
+  for (double x : r.grid) g.push_back({x, 0.0});
+  memo.evaluate(g, 0);
+  for (const Values& x : g) r.grid_outcomes.push_back(memo.at(x));
   std::vector<std::size_t> lower_index;  // the grid point below each crossing
   for (std::size_t i = 0; i + 1 < r.grid.size(); ++i) {
     const Evaluation &e0 = r.grid_outcomes[i], &e1 = r.grid_outcomes[i + 1];
@@ -181,17 +234,29 @@ Result1D search_1d(const Axis& a, const std::function<Evaluation(double)>& eval,
       lower_index.push_back(i);
     }
   }
-  const int last = stages < 0 ? bisection_stages(a) : std::min(stages, bisection_stages(a));
-  const std::function<Evaluation(double)> at = [&](double v) { return memo.at(v, 0.0); };
-  for (int s = 1; s <= last; ++s) {
-    memo.stage = s;
-    r.stages_run = s;
-    for (Crossing& c : r.crossings) step(c, a, at);
-  }
+  std::vector<Line> lines;
+  for (Crossing& c : r.crossings) lines.push_back({&c, &a, 0, 0.0});
+  r.stages_run = run_stages(lines, memo, bisection_stages(a), o);
   std::vector<const Crossing*> after(r.grid.size(), nullptr);
   for (std::size_t k = 0; k < r.crossings.size(); ++k) after[lower_index[k]] = &r.crossings[k];
   r.holds = holding_intervals(r, after);
   return r;
+}
+
+// Evaluates a batch one value at a time.
+static BatchEval one_at_a_time(const std::function<Evaluation(double, double)>& eval) {
+  return [&eval](const std::vector<Values>& xs, int) {
+    std::vector<Evaluation> out;
+    for (const Values& x : xs) out.push_back(eval(x[0], x[1]));
+    return out;
+  };
+}
+
+Result1D search_1d(const Axis& a, const std::function<Evaluation(double)>& eval, int stages) {
+  const std::function<Evaluation(double, double)> f2 = [&](double x, double) { return eval(x); };
+  SearchOptions o;
+  o.stages = stages;
+  return search_1d(a, one_at_a_time(f2), o);
 }
 
 namespace {
@@ -292,28 +357,29 @@ std::vector<std::vector<std::array<double, 2>>> join(const Result2D& r, const st
 
 }  // namespace
 
-Result2D search_2d(const Axis& a, const Axis& b, const std::function<Evaluation(double, double)>& eval, int stages) {
+Result2D search_2d(const Axis& a, const Axis& b, const BatchEval& eval, const SearchOptions& o) {
   Result2D r;
   Memo memo(eval, r.points);
   Axis ga = a, gb = b;
   ga.nominal.reset(), gb.nominal.reset();
   r.grid_a = grid(ga), r.grid_b = grid(gb);
+  std::vector<Values> g;
   for (double x : r.grid_a)
-    for (double y : r.grid_b) r.grid_outcomes.push_back(memo.at(x, y));
+    for (double y : r.grid_b) g.push_back({x, y});
+  memo.evaluate(g, 0);
+  for (const Values& x : g) r.grid_outcomes.push_back(memo.at(x));
   r.edges = grid_edges(ga, gb, r);
-  const int all = std::max(bisection_stages(ga), bisection_stages(gb));
-  const int last = stages < 0 ? all : std::min(stages, all);
-  for (int s = 1; s <= last; ++s) {
-    memo.stage = s;
-    r.stages_run = s;
-    for (Edge& e : r.edges) {
-      const double fixed = e.fixed;
-      if (e.axis == 0) step(e.bracket, ga, [&](double v) { return memo.at(v, fixed); });
-      else step(e.bracket, gb, [&](double v) { return memo.at(fixed, v); });
-    }
-  }
+  std::vector<Line> lines;
+  for (Edge& e : r.edges) lines.push_back({&e.bracket, e.axis == 0 ? &ga : &gb, e.axis, e.fixed});
+  r.stages_run = run_stages(lines, memo, std::max(bisection_stages(ga), bisection_stages(gb)), o);
   r.boundary = join(r, cell_segments(r, r.ambiguous_cells));
   return r;
+}
+
+Result2D search_2d(const Axis& a, const Axis& b, const std::function<Evaluation(double, double)>& eval, int stages) {
+  SearchOptions o;
+  o.stages = stages;
+  return search_2d(a, b, one_at_a_time(eval), o);
 }
 
 }  // namespace rollres::core::envelope

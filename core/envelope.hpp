@@ -11,17 +11,25 @@
 //             fails bracket a crossing; every crossing is found here, so a criterion that is
 //             not monotonic in the variable reports all of them (as far as the grid resolves
 //             them: two crossings inside one grid interval cancel and are not seen).
-//   stage s   one bisection step (core/roots.hpp, roots::bisect with one iteration) on every
-//             bracket not yet within its axis's tolerance; bisection_stages() stages close
-//             the widest grid interval. A midpoint the criterion cannot decide stops that
-//             bracket (status unavailable) with the bracket it had.
+//   stage s   one step on every bracket not yet within its axis's tolerance: a stage
+//             evaluates `points_per_stage` interior points spread over the open brackets (each
+//             at least one): one open bracket and 2 points cut it in thirds, two brackets are
+//             each bisected; the bracket kept is the first subinterval, from its lower end,
+//             whose ends differ. With one point per stage this is bisection (core/roots.hpp's
+//             midpoint). bisection_stages() stages close the widest grid interval whatever
+//             the points per stage (a stage shrinks each bracket at least by half). An
+//             interior point the criterion cannot decide stops that bracket (status
+//             unavailable) with the subinterval below it.
+// The points of a stage are evaluated as one batch (BatchEval), so that a caller can spread
+// them over workers (api/analysis_envelope.cpp: one shard per point of a stage).
 // In 2-D the brackets are the grid's edges (along either axis) whose ends pass and fail; the
 // boundary is traced through their refined crossings by marching squares.
 //
 // Integer variables (joint_count, fins/count) are evaluated at floor(x): brackets close to
 // adjacent integers (tolerance 0.5), and each distinct value is evaluated once.
 //
-// Thread-safety: every function is reentrant; eval is called from the caller's thread only.
+// Thread-safety: every function is reentrant; eval is called from the caller's thread only
+// (a BatchEval may spread its batch over threads and return when all are done).
 #pragma once
 
 #include <array>
@@ -106,8 +114,21 @@ struct Result1D {
   bool monotonic() const;                 // at most one crossing and every grid point decided
 };
 
-// The grid pass and `stages` bisection stages (every stage when negative). eval(value)
-// returns the Evaluation; it is called once per distinct value.
+// How a search spends its evaluations.
+struct SearchOptions {
+  int stages = -1;           // stages after the grid pass (every stage when negative)
+  int points_per_stage = 1;  // interior points a stage evaluates (1 ... kMaxPointsPerStage)
+};
+constexpr int kMaxPointsPerStage = 16;
+
+// The evaluations of one stage's distinct new values (1-D: x[1] is 0), in order; stage 0 is
+// the grid pass. Returns one Evaluation per value.
+using Values = std::array<double, 2>;
+using BatchEval = std::function<std::vector<Evaluation>(const std::vector<Values>& values, int stage)>;
+
+// The grid pass and the stages. Each distinct value is evaluated once.
+Result1D search_1d(const Axis& a, const BatchEval& eval, const SearchOptions& o = {});
+// The same with one point per stage, evaluating one value at a time.
 Result1D search_1d(const Axis& a, const std::function<Evaluation(double)>& eval, int stages = -1);
 
 // ---- two variables ----------------------------------------------------------------------
@@ -133,6 +154,7 @@ struct Result2D {
   int stages_run = 0;
 };
 
+Result2D search_2d(const Axis& a, const Axis& b, const BatchEval& eval, const SearchOptions& o = {});
 Result2D search_2d(const Axis& a, const Axis& b, const std::function<Evaluation(double, double)>& eval,
                    int stages = -1);
 

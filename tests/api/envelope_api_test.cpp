@@ -10,6 +10,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "api/dispatch.hpp"
 #include "api/envelope_memo.hpp"
@@ -226,6 +228,64 @@ TEST(EnvelopeApi, ShardsComputedApartCombineToTheSameResultAndCancellationIsNotR
   for (std::size_t i = 0; i < p.shards; ++i) run_shard(p, i, counted);
   EXPECT_EQ(motion_runs.load(), whole.at("runs").get<long>());
   EXPECT_EQ(work.load(), whole.at("runs").get<long>());
+}
+
+// Every shard of a plan, computed by `workers` threads taking indices from a shared counter
+// (as the job workers take a job's shards), with the evaluation memo emptied first.
+std::vector<std::string> shards_on_workers(const Plan& p, int workers) {
+  envelope::EvaluationMemo::instance().clear();
+  std::vector<std::string> out(p.shards);
+  std::atomic<std::size_t> next{0};
+  std::vector<std::thread> pool;
+  for (int w = 0; w < workers; ++w)
+    pool.emplace_back([&] {
+      for (std::size_t i; (i = next.fetch_add(1)) < p.shards;) out[i] = run_shard(p, i, {});
+    });
+  for (std::thread& t : pool) t.join();
+  return out;
+}
+
+// Two evaluations a bisection stage (the default): with one bracket they cut it in thirds, so
+// the cant whose spin reaches p_res (the closed form of the first test) is found within the
+// tolerance, on the passing side, in fewer stages than bisection, and the result is the same
+// bit for bit whether one worker or two compute the shards. One evaluation a stage (the
+// bisection) finds the same limit within the tolerance.
+TEST(EnvelopeApi, TwoEvaluationsAStageFindTheClosedFormLimitAndOneOrTwoWorkersGiveTheSameResult) {
+  json body = constant_case();
+  body["analyses"]["motion"]["options"]["output_interval_s"] = 0.5;
+  const double tol = 2e-4;
+  // Up to the nominal 0.25: the band's second crossing (near 0.2545 here) lies above.
+  body["design"] = {{"variable", "/vehicle/fins/cant_deg"}, {"from", 0.2}, {"to", 0.25}, {"points", 5}, {"tolerance", tol}};
+  body["criterion"] = {{"kind", "no_lock_in"}};
+  const Spin s;
+  const double limit = s.cant_deg(s.p_res / (1 - std::exp(-60 / s.tau)));
+  const Plan p = plan("envelope", body.dump());
+  // 5 grid points (the nominal is the last), then 2 shards a stage; the spacing 0.0125 needs
+  // ceil(log2(62.5)) = 6 bisection stages.
+  EXPECT_EQ(p.shards, 5u + 2u * 6u);
+  const json one = json::parse(combine(p, shards_on_workers(p, 1), Format::json).body);
+  const json two = json::parse(combine(p, shards_on_workers(p, 2), Format::json).body);
+  for (const char* k : {"crossings", "curve", "holds", "runs", "status", "bisection_stages"}) EXPECT_EQ(one.at(k), two.at(k)) << k;
+  ASSERT_EQ(two.at("crossings").size(), 1u) << two.dump().substr(0, 2000);
+  const json& c = two["crossings"][0];
+  EXPECT_EQ(c.at("status"), "converged");
+  EXPECT_LE(c.at("limit").get<double>(), limit);
+  EXPECT_GE(c.at("limit").get<double>(), limit - tol);
+  EXPECT_GE(c["bracket"][1].get<double>(), limit);
+  // Thirds: 0.0125 / 3^4 = 1.5e-4 <= tol, so 4 stages of two runs.
+  EXPECT_EQ(two.at("bisection_stages"), 4);
+  EXPECT_EQ(two.at("runs"), 5 + 2 * 4);
+  EXPECT_EQ(two.at("evaluations_per_stage"), 2);
+
+  body["evaluations_per_stage"] = 1;
+  const json bisected = run_json(body, 200);
+  const json& b = bisected["crossings"][0];
+  EXPECT_LE(b.at("limit").get<double>(), limit);
+  EXPECT_GE(b.at("limit").get<double>(), limit - tol);
+  EXPECT_EQ(bisected.at("bisection_stages"), 6);
+  EXPECT_EQ(bisected.at("runs"), 5 + 6);
+  body["evaluations_per_stage"] = 0;
+  EXPECT_TRUE(has_pointer(run_json(body, 422), "/evaluations_per_stage"));
 }
 
 // The structured changes on the Aerobee 150 example (a generated trajectory, a structure),

@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <cstring>
+#include <functional>
+#include <map>
 
 #include "core/envelope_changes.hpp"
 
@@ -130,6 +132,104 @@ TEST(EnvelopeSearch, EachStageIsAPrefixOfTheWholeSearch) {
       EXPECT_EQ(part.points[k].x[0], all.points[k].x[0]);
       EXPECT_EQ(part.points[k].stage, all.points[k].stage);
     }
+  }
+}
+
+// A batch evaluator of f that records each stage's batch sizes.
+struct Batches {
+  std::function<Evaluation(double)> f;
+  std::map<int, std::vector<std::size_t>> sizes;  // per stage, the size of each batch
+  BatchEval eval() {
+    return [this](const std::vector<Values>& xs, int stage) {
+      sizes[stage].push_back(xs.size());
+      std::vector<Evaluation> out;
+      for (const Values& x : xs) out.push_back(f(x[0]));
+      return out;
+    };
+  }
+};
+
+SearchOptions per_stage(int n, int stages = -1) {
+  SearchOptions o;
+  o.points_per_stage = n, o.stages = stages;
+  return o;
+}
+
+// One bracket and two points a stage: the bracket shrinks to a third per stage, so the grid
+// spacing 0.5 closes to 1e-3 in ceil(log3(500)) = 6 stages of two points (bisection: 9 of one),
+// and the limit is within the tolerance of the root, on the side where the criterion holds.
+TEST(EnvelopeSearch, TwoPointsAStageCutOneBracketInThirdsToTheSameTolerance) {
+  const double root = std::sqrt(2.0);
+  const Axis a = axis(0.0, 3.0, 7, 1e-3);
+  Batches b{[&](double x) { return pass_if(x < root, root - x); }, {}};
+  const Result1D r = search_1d(a, b.eval(), per_stage(2));
+  ASSERT_EQ(r.crossings.size(), 1u);
+  const Crossing& c = r.crossings[0];
+  EXPECT_EQ(c.status, BracketStatus::converged);
+  EXPECT_LE(c.lo, root);
+  EXPECT_GT(c.hi, root);
+  EXPECT_LE(c.hi - c.lo, 1e-3 * (1 + 1e-9));
+  EXPECT_GE(c.passing(), root - 1e-3);
+  EXPECT_EQ(r.stages_run, 6);
+  EXPECT_EQ(b.sizes[0], std::vector<std::size_t>{7});
+  for (int s = 1; s <= 6; ++s) EXPECT_EQ(b.sizes[s], std::vector<std::size_t>{2}) << s;
+  EXPECT_EQ(r.points.size(), 7u + 12u);
+  // The thirds of the bracket, exactly: each stage's points are lo + (hi - lo) i / 3.
+  const Point& p1 = r.points[7];
+  const Point& p2 = r.points[8];
+  EXPECT_DOUBLE_EQ(p1.x[0], 1.0 + 0.5 / 3);
+  EXPECT_DOUBLE_EQ(p2.x[0], 1.0 + 1.0 / 3);
+  // With one point a stage the same search is the bisection, to the same tolerance.
+  const Result1D one = search_1d(a, [&](double x) { return pass_if(x < root, root - x); });
+  EXPECT_EQ(one.stages_run, 9);
+  EXPECT_LE(std::fabs(one.crossings[0].passing() - c.passing()), 1e-3);
+}
+
+// Two brackets and two points a stage: each bracket is bisected, exactly as with one point a
+// stage (the same values, in the same order), two values per batch.
+TEST(EnvelopeSearch, TwoPointsAStageBisectTwoBracketsAsOnePointAStageDoes) {
+  const Axis a = axis(0.0, 4.0, 9, 1e-4);
+  auto f = [](double x) { return pass_if(x <= 1.1 || x >= 2.3); };
+  Batches b{f, {}};
+  const Result1D two = search_1d(a, b.eval(), per_stage(2));
+  const Result1D one = search_1d(a, f);
+  ASSERT_EQ(two.crossings.size(), 2u);
+  ASSERT_EQ(two.points.size(), one.points.size());
+  for (std::size_t k = 0; k < one.points.size(); ++k) EXPECT_EQ(two.points[k].x[0], one.points[k].x[0]) << k;
+  for (std::size_t k = 0; k < 2; ++k) EXPECT_EQ(two.crossings[k].passing(), one.crossings[k].passing());
+  for (int s = 1; s <= two.stages_run; ++s) EXPECT_EQ(b.sizes[s], std::vector<std::size_t>{2}) << s;
+}
+
+// Three points on one bracket cut it in quarters; an interior point the criterion cannot decide
+// stops the bracket with the subinterval below it (which still brackets the crossing).
+TEST(EnvelopeSearch, AnUndecidedInteriorPointStopsTheBracketKeepingTheSubintervalBelow) {
+  const Axis a = axis(0.0, 8.0, 9, 1e-3);
+  // One crossing in [6, 7] at 6.3; undecided on (6.45, 6.55), the second quarter point.
+  Batches b{[](double x) { return x > 6.45 && x < 6.55 ? Evaluation{} : pass_if(x < 6.3); }, {}};
+  const Result1D r = search_1d(a, b.eval(), per_stage(3));
+  ASSERT_EQ(r.crossings.size(), 1u);
+  const Crossing& c = r.crossings[0];
+  EXPECT_EQ(c.status, BracketStatus::unavailable);
+  ASSERT_TRUE(c.unavailable_at);
+  EXPECT_EQ(*c.unavailable_at, 6.5);
+  EXPECT_EQ(c.lo, 6.25);  // the first quarter point passed
+  EXPECT_EQ(c.hi, 7.0);
+  EXPECT_EQ(r.stages_run, 1);
+}
+
+// A shard of stage s runs the search with `stages = s`: with two points a stage too, its
+// evaluations are exactly the first ones of the whole search.
+TEST(EnvelopeSearch, EachStageOfTwoPointsIsAPrefixOfTheWholeSearch) {
+  const Axis a = axis(0.0, 4.0, 5, 1e-3);
+  const double root = 2.7182818;
+  Batches b{[&](double x) { return pass_if(x < root); }, {}};
+  const Result1D all = search_1d(a, b.eval(), per_stage(2));
+  for (int s = 0; s <= all.stages_run; ++s) {
+    const Result1D part = search_1d(a, b.eval(), per_stage(2, s));
+    std::size_t n = 0;
+    for (const Point& p : all.points) n += p.stage <= s;
+    ASSERT_EQ(part.points.size(), n) << s;
+    for (std::size_t k = 0; k < n; ++k) EXPECT_EQ(part.points[k].x[0], all.points[k].x[0]);
   }
 }
 
