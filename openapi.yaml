@@ -5337,6 +5337,12 @@ components:
         (`forward_c_n_alpha_per_rad` stays);
         `joint_count`, the structure's joints, added at the middle of the longest bay (a copy
         of the nearest joint) or removed where two bays are shortest.
+        A variable that changes only `vehicle.structure` (`joint_count`, a pointer into it)
+        needs a criterion whose analysis reads the structure; every check criterion runs the
+        rigid vehicle (the structure is read only by /v1/flex and the elastic contours), so
+        such an envelope is a 422 at `variable` naming the criterion, not a flat answer.
+        Integer variables (`joint_count`, `/vehicle/fins/count`) are JSON integers in the
+        result and the CSV.
         At the nominal value a variable leaves the case bit for bit as given.
       properties:
         variable: { type: string, maxLength: 500 }
@@ -6789,6 +6795,12 @@ components:
         (`forward_c_n_alpha_per_rad` stays);
         `joint_count`, the structure's joints, added at the middle of the longest bay (a copy
         of the nearest joint) or removed where two bays are shortest.
+        A variable that changes only `vehicle.structure` (`joint_count`, a pointer into it)
+        needs a criterion whose analysis reads the structure; every check criterion runs the
+        rigid vehicle (the structure is read only by /v1/flex and the elastic contours), so
+        such an envelope is a 422 at `variable` naming the criterion, not a flat answer.
+        Integer variables (`joint_count`, `/vehicle/fins/count`) are JSON integers in the
+        result and the CSV.
         At the nominal value a variable leaves the case bit for bit as given.
       properties:
         variable: {type: string, maxLength: 500}

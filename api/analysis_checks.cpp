@@ -12,6 +12,7 @@
 #include "api/checks.hpp"
 #include "api/json_case.hpp"
 #include "api/json_envelope.hpp"
+#include "api/units_us.hpp"
 
 namespace rollres::api {
 namespace {
@@ -289,7 +290,14 @@ class ChecksAnalysis final : public Analysis {
   void values_to_us(json& result) const override {
     if (!result.contains("criteria") || !result["criteria"].is_array()) return;
     for (json& c : result["criteria"])
-      if (c.is_object() && c.value("kind", json()) == "envelope_margin" && c.contains("figures")) envelope::margin_figures_to_us(c["figures"]);
+      if (c.is_object() && c.value("kind", json()) == "envelope_margin" && c.contains("figures")) {
+        envelope::margin_figures_to_us(c["figures"]);
+        if (c["figures"].contains("flown_value")) {  // the sentence in US units, the variable as the result spells it
+          json f = c["figures"];
+          if (f["variable"].is_string()) f["variable"] = units::named_us_spelling(f["variable"].get<std::string>());
+          c["message"] = checks::envelope_margin_message(f);
+        }
+      }
   }
 
   // One row per criterion.

@@ -254,8 +254,7 @@ bool same_everywhere(const json& curve) {
 
 std::string same_everywhere_sentence(const std::string& var) {
   return "the criterion gave the same outcome and figures at every value of " + var + ": its analysis does not read " + var +
-         " in this case, so this envelope says nothing about it (vehicle.structure, which joint_count changes, is read only "
-         "by /v1/flex and /v1/contours, which no check criterion runs)";
+         " in this case, so this envelope says nothing about it";
 }
 
 // The 1-D result's sentence, from its own members (status, crossings, the grid pass in the
@@ -390,6 +389,23 @@ json checks_normalized(const json& request, Errors& errors) {
   return json();
 }
 
+// A variable that changes only vehicle.structure (joint_count, a pointer into it) moves no
+// criterion whose analysis does not read the structure: a flat envelope would say nothing,
+// so it is a 422 naming both.
+void check_variables_are_read(const json& request, const json& design, const json& criterion, Errors& errors) {
+  if (checks::reads_structure(criterion)) return;
+  for (std::size_t k = 0; k < design.size(); ++k) {
+    const std::string name = design[k].value("variable", std::string());
+    if (name != "joint_count" && name.rfind("/vehicle/structure/", 0) != 0) continue;
+    errors.add(design_pointer(request, k) + "/variable",
+               name.substr(0, 200) + " changes only vehicle.structure, which the criterion " + criterion.value("kind", std::string()) +
+                   " does not read (its analysis, " + criterion.value("analysis", std::string()) +
+                   ", runs the rigid vehicle): the envelope would be flat and say nothing about " + name.substr(0, 200) +
+                   ". vehicle.structure is read only by /v1/flex (FLEXCOR: joint slop and bending corrections) and the elastic "
+                   "variant of /v1/contours, which no check criterion runs");
+  }
+}
+
 // Each end of each range must give a case the service accepts: the schema's bounds for the
 // field, and every rule across fields (read by the same readers as every analysis).
 void check_range_ends(const json& request, const json& design, Errors& errors) {
@@ -439,6 +455,8 @@ class EnvelopeAnalysis final : public Analysis {
       errors.add("/criterion/kind", "envelope_margin judges an envelope; an envelope's criterion must be one that judges a case");
     errors.throw_if_any("the envelope request has invalid fields");
     json out = checks_normalized(request, errors);
+    errors.throw_if_any("the envelope request has invalid fields");
+    check_variables_are_read(request, design, out["criteria"][0], errors);
     errors.throw_if_any("the envelope request has invalid fields");
     check_range_ends(request, design, errors);
     errors.throw_if_any("the envelope request has invalid fields");
@@ -503,7 +521,9 @@ class EnvelopeAnalysis final : public Analysis {
           return it != table.end() ? it->second : unavailable(x, r.vars.size(), "not evaluated: the job stopped before this point");
         }),
         -1);
-    return r.vars.size() == 1 ? result_1d(r, s, normalized) : result_2d(r, s, normalized);
+    json out = r.vars.size() == 1 ? result_1d(r, s, normalized) : result_2d(r, s, normalized);
+    ae::integer_values(out);
+    return out;
   }
 
   std::string csv(const json& result) const override;

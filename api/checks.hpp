@@ -19,6 +19,16 @@ using json = nlohmann::json;
 // The analysis a criterion kind needs ("motion", "cg-tolerance", "fins/stiffness").
 const char* analysis_for(const std::string& kind);
 
+// Whether a normalized criterion's analysis reads vehicle.structure (the FLEXCOR model:
+// /v1/flex, the elastic variant of /v1/contours). No criterion's does yet, so a design
+// variable that changes only the structure (joint_count) cannot move any criterion.
+bool reads_structure(const json& criterion);
+
+// The sentence of an envelope_margin outcome, made from its figures alone (flown_value,
+// flown_holds, margin_fraction, open_range_end, variable), so that figures converted to US
+// units (api/json_envelope.hpp margin_figures_to_us) say it in them.
+std::string envelope_margin_message(const json& figures);
+
 // Evaluates one normalized criterion against the combined result of its analysis (or an
 // "unavailable" reason when the analysis gave none). Returns
 // {name, kind, analysis, status: pass|fail|unavailable, message, figures}.

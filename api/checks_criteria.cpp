@@ -214,12 +214,12 @@ json envelope_margin(const json& c, const json& r) {
   if (!n || !d || r.value("dimensions", 0) != 1 || !(*n)["value"].is_number())
     return outcome(c, "unavailable", "the envelope result has no flown value to judge (a 1-D envelope's nominal)", fig);
   const double x = (*n)["value"], from = d->at("from"), to = d->at("to");
-  fig["variable"] = d->value("variable", json());  // the unit of the three values that follow
+  fig["variable"] = d->value("variable", json());  // the unit of the values that follow
   fig["flown_value"] = x, fig["lower_limit"] = (*n)["lower_limit"], fig["upper_limit"] = (*n)["upper_limit"];
-  if (!(*n)["holds"].is_boolean()) return outcome(c, "unavailable", "the envelope could not decide the flown value " + fmt(x), fig);
-  if (!(*n)["holds"].get<bool>()) return outcome(c, "fail", "the flown value " + fmt(x) + " is outside the envelope", fig);
+  fig["flown_holds"] = (*n)["holds"];
+  if (!(*n)["holds"].is_boolean()) return outcome(c, "unavailable", envelope_margin_message(fig), fig);
+  if (!(*n)["holds"].get<bool>()) return outcome(c, "fail", envelope_margin_message(fig), fig);
   double least = std::numeric_limits<double>::infinity();
-  std::string short_side;
   for (const bool upper : {true, false}) {
     const json& lim = (*n)[upper ? "upper_limit" : "lower_limit"];
     const double end = upper ? to : from;
@@ -227,14 +227,13 @@ json envelope_margin(const json& c, const json& r) {
       const double l = lim.get<double>();
       least = std::fmin(least, (upper ? l - x : x - l) / std::fabs(l));
     } else if (end != x && (upper ? end - x : x - end) / std::fabs(end) < need) {
-      short_side = "the criterion holds to the range's end at " + fmt(end) + ", too close to tell: widen the range";
+      fig["open_range_end"] = end;
     }
   }
   fig["margin_fraction"] = std::isfinite(least) ? json(least) : json();
-  const std::string said = "the flown value " + fmt(x) + (std::isfinite(least) ? " is " + fmt(100 * least, 3) + "% inside its nearest limit" : " has no limit in the range") +
-                           " (required " + fmt(100 * need, 3) + "%)";
+  const std::string said = envelope_margin_message(fig);
   if (std::isfinite(least) && least < need) return outcome(c, "fail", said, fig);
-  if (!short_side.empty()) return outcome(c, "unavailable", said + "; " + short_side, fig);
+  if (fig.contains("open_range_end")) return outcome(c, "unavailable", said, fig);
   return outcome(c, "pass", said, fig);
 }
 
@@ -275,6 +274,26 @@ const char* analysis_for(const std::string& kind) {
   if (kind == "envelope_margin") return "envelope";
   if (kind == "max_lock_in_probability") return "monte-carlo";
   return "";
+}
+
+std::string envelope_margin_message(const json& f) {
+  const std::string var = f.value("variable", json()).is_string() ? " of " + f["variable"].get<std::string>() : "";
+  const std::string x = fmt(f.value("flown_value", kNaN)) + var;
+  const json& holds = f.contains("flown_holds") ? f["flown_holds"] : json();
+  if (!holds.is_boolean()) return "the envelope could not decide the flown value " + x;
+  if (!holds.get<bool>()) return "the flown value " + x + " is outside the envelope";
+  const json& least = f.contains("margin_fraction") ? f["margin_fraction"] : json();
+  std::string said = "the flown value " + x +
+                     (least.is_number() ? " is " + fmt(100 * least.get<double>(), 3) + "% inside its nearest limit" : " has no limit in the range") +
+                     " (required " + fmt(100 * f.value("min_margin_fraction", kNaN), 3) + "%)";
+  if (f.contains("open_range_end") && f["open_range_end"].is_number())
+    said += "; the criterion holds to the range's end at " + fmt(f["open_range_end"].get<double>()) + ", too close to tell: widen the range";
+  return said;
+}
+
+bool reads_structure(const json& criterion) {
+  const std::string a = criterion.value("analysis", std::string());
+  return a == "flex" || a == "contours";
 }
 
 json evaluate(const json& c, const json* r, const std::string& unavailable_reason) {

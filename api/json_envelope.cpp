@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cmath>
+#include <functional>
 
 #include "api/json_case.hpp"
 #include "api/units_us.hpp"
@@ -230,53 +231,78 @@ double us_unit_of(const json& variable_name) {
   return r ? r->factor : 1.0;
 }
 
-// v / f for a number (null and absent members stay as they are; f = 1 leaves integers).
-void in_us(json& v, double f) {
-  if (v.is_number() && f != 1.0) v = v.get<double>() / f;
+// f(value, k) on a number of a result that is a value of design variable k (null and absent
+// members are left out).
+using ValueFn = std::function<void(json& value, std::size_t variable)>;
+
+void member_of(json& object, const char* key, std::size_t k, const ValueFn& f) {
+  if (object.is_object() && object.contains(key) && object[key].is_number()) f(object[key], k);
 }
 
-void member_in_us(json& object, const char* key, double f) {
-  if (object.is_object() && object.contains(key)) in_us(object[key], f);
-}
-
-void each_in_us(json& array, double f) {
+void each_of(json& array, std::size_t k, const ValueFn& f) {
   if (array.is_array())
-    for (json& v : array) in_us(v, f);
+    for (json& v : array)
+      if (v.is_number()) f(v, k);
 }
 
-// A crossing (a 1-D crossing, a 2-D edge's bracket along its axis) in the unit f.
-void crossing_in_us(json& c, double f) {
-  member_in_us(c, "limit", f);
-  member_in_us(c, "unavailable_at", f);
-  if (c.contains("bracket")) each_in_us(c["bracket"], f);
+// A crossing (a 1-D crossing, a 2-D edge's bracket along its axis) of variable k.
+void crossing_of(json& c, std::size_t k, const ValueFn& f) {
+  member_of(c, "limit", k, f);
+  member_of(c, "unavailable_at", k, f);
+  if (c.contains("bracket")) each_of(c["bracket"], k, f);
 }
 
-// Each [a, b] pair of `pairs` with a / fa and b / fb.
-void pairs_in_us(json& pairs, const std::array<double, 2>& f) {
-  if (!pairs.is_array()) return;
-  for (json& p : pairs)
-    if (p.is_array() && p.size() == 2) in_us(p[0], f[0]), in_us(p[1], f[1]);
+// An [a, b] pair: a of variable 0, b of variable 1.
+void pair_of(json& p, const ValueFn& f) {
+  if (!p.is_array() || p.size() != 2) return;
+  for (std::size_t k = 0; k < 2; ++k)
+    if (p[k].is_number()) f(p[k], k);
 }
 
-void result_2d_in_us(json& r, const std::array<double, 2>& f) {
+void result_2d_values(json& r, const ValueFn& f) {
   if (json* g = r.contains("grid") ? &r["grid"] : nullptr) {
-    if (g->contains("a")) each_in_us((*g)["a"], f[0]);
-    if (g->contains("b")) each_in_us((*g)["b"], f[1]);
+    if (g->contains("a")) each_of((*g)["a"], 0, f);
+    if (g->contains("b")) each_of((*g)["b"], 1, f);
   }
   const json& design = r["design"];
   if (r.contains("edges") && r["edges"].is_array())
     for (json& e : r["edges"]) {
       if (!e.is_object()) continue;
       const std::size_t along = e.value("along", json()) == design[1].value("variable", json()) ? 1 : 0;
-      crossing_in_us(e, f[along]);
-      member_in_us(e, "at", f[1 - along]);
-      if (e.contains("along") && e["along"].is_string()) e["along"] = units::named_us_spelling(e["along"].get<std::string>());
+      crossing_of(e, along, f);
+      member_of(e, "at", 1 - along, f);
     }
   if (r.contains("boundary") && r["boundary"].is_array())
-    for (json& line : r["boundary"]) pairs_in_us(line, f);
+    for (json& line : r["boundary"])
+      if (line.is_array())
+        for (json& v : line) pair_of(v, f);
   if (r.contains("curve") && r["curve"].is_array())
     for (json& p : r["curve"])
-      if (p.contains("values") && p["values"].is_array() && p["values"].size() == 2) in_us(p["values"][0], f[0]), in_us(p["values"][1], f[1]);
+      if (p.is_object() && p.contains("values")) pair_of(p["values"], f);
+}
+
+// Every value of a design variable in an envelope result (1-D: crossings, holds, nominal,
+// curve; 2-D: grid, edges, boundary, curve). False when the result has no design.
+bool each_variable_value(json& r, const ValueFn& f) {
+  if (!r.is_object() || !r.contains("design") || !r["design"].is_array() || r["design"].empty()) return false;
+  if (r["design"].size() == 2) {
+    result_2d_values(r, f);
+    return true;
+  }
+  if (r.contains("crossings") && r["crossings"].is_array())
+    for (json& c : r["crossings"]) crossing_of(c, 0, f);
+  if (r.contains("holds") && r["holds"].is_array())
+    for (json& h : r["holds"]) each_of(h, 0, f);
+  if (r.contains("nominal"))
+    for (const char* k : {"value", "lower_limit", "upper_limit"}) member_of(r["nominal"], k, 0, f);
+  if (r.contains("curve") && r["curve"].is_array())
+    for (json& p : r["curve"]) member_of(p, "value", 0, f);
+  return true;
+}
+
+// v / f for a number (f = 1 leaves integers as they are).
+void in_us(json& v, double f) {
+  if (v.is_number() && f != 1.0) v = v.get<double>() / f;
 }
 
 }  // namespace
@@ -286,21 +312,33 @@ void result_values_to_us(json& r) {
   const json& design = r["design"];
   const std::array<double, 2> f{us_unit_of(design[0].value("variable", json())),
                                 design.size() > 1 ? us_unit_of(design[1].value("variable", json())) : 1.0};
-  if (design.size() == 2) return result_2d_in_us(r, f);
-  if (r.contains("crossings") && r["crossings"].is_array())
-    for (json& c : r["crossings"]) crossing_in_us(c, f[0]);
-  if (r.contains("holds") && r["holds"].is_array())
-    for (json& h : r["holds"]) each_in_us(h, f[0]);
-  if (r.contains("nominal"))
-    for (const char* k : {"value", "lower_limit", "upper_limit"}) member_in_us(r["nominal"], k, f[0]);
-  if (r.contains("curve") && r["curve"].is_array())
-    for (json& p : r["curve"]) member_in_us(p, "value", f[0]);
+  each_variable_value(r, [&](json& v, std::size_t k) { in_us(v, f[k]); });
+  if (design.size() == 2 && r.contains("edges") && r["edges"].is_array())
+    for (json& e : r["edges"])
+      if (e.is_object() && e.contains("along") && e["along"].is_string()) e["along"] = units::named_us_spelling(e["along"].get<std::string>());
+}
+
+void integer_values(json& r) {
+  if (!r.is_object() || !r.contains("design") || !r["design"].is_array()) return;
+  std::array<bool, 2> integer{false, false};
+  for (std::size_t k = 0; k < r["design"].size() && k < 2; ++k) {
+    json& d = r["design"][k];
+    integer[k] = d.value("integer", false);
+    if (integer[k])
+      for (const char* m : {"from", "to", "nominal"})
+        if (d.contains(m) && d[m].is_number()) d[m] = std::llround(d[m].get<double>());
+  }
+  if (integer[0] || integer[1])
+    each_variable_value(r, [&](json& v, std::size_t k) {
+      if (integer[k] && std::isfinite(v.get<double>())) v = std::llround(v.get<double>());
+    });
 }
 
 void margin_figures_to_us(json& figures) {
   if (!figures.is_object()) return;
   const double f = us_unit_of(figures.value("variable", json()));
-  for (const char* k : {"flown_value", "lower_limit", "upper_limit"}) member_in_us(figures, k, f);
+  for (const char* k : {"flown_value", "lower_limit", "upper_limit", "open_range_end"})
+    if (figures.contains(k)) in_us(figures[k], f);
 }
 
 }  // namespace rollres::api::envelope

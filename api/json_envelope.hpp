@@ -58,6 +58,9 @@ void apply(json& request, const Variable& v, double value);
 // the variable they are values of (units::named_si_rule of its name); called before
 // units::result_to_us, which renames the design members themselves.
 void result_values_to_us(json& envelope_result);
+// The values of an integer variable (joint_count, /vehicle/fins/count) as JSON integers, in
+// the design echo and everywhere result_values_to_us converts (so the CSV prints 12, not 12.0).
+void integer_values(json& envelope_result);
 void margin_figures_to_us(json& envelope_margin_figures);
 
 }  // namespace rollres::api::envelope

@@ -478,15 +478,18 @@ TEST(EnvelopeApi, TheLockInProbabilityIsACriterionWithItsBoundAsTheMargin) {
 // vehicle.structure, which the motion (no_lock_in) never reads, so every evaluation is the same
 // case to it. The envelope says so, in its sentence and its warnings, instead of a bare
 // "holds everywhere"; a variable that matters (the cant above) gets no such warning.
+// The nozzle offset's angle with no nozzle offset moves nothing: the motion runs are the same
+// at every value, and the result says so instead of a bare "holds everywhere".
 TEST(EnvelopeApi, AVariableTheCriterionDoesNotReadIsSaidToSayNothing) {
-  json body = json::parse(example("aerobee150"));
-  body["design"] = {{"variable", "joint_count"}, {"from", 10}, {"to", 14}, {"points", 3}};
+  json body = constant_case();
+  body["analyses"]["motion"]["options"]["output_interval_s"] = 0.5;
+  body["asymmetries"] = {{"nozzle_offset_m", 0.0}, {"nozzle_offset_angle_deg", 0.0}};
+  body["design"] = {{"variable", "/asymmetries/nozzle_offset_angle_deg"}, {"from", 0}, {"to", 90}, {"points", 3}};
   body["criterion"] = {{"kind", "no_lock_in"}};
-  body["analyses"]["motion"]["options"]["t_end_s"] = 20;
   const json r = run_json(body, 200);
   ASSERT_EQ(r.at("curve").size(), 3u) << r.dump().substr(0, 1500);
   EXPECT_EQ(r["curve"][0]["figures"], r["curve"][2]["figures"]);
-  const std::string said = "the criterion gave the same outcome and figures at every value of joint_count";
+  const std::string said = "the criterion gave the same outcome and figures at every value of /asymmetries/nozzle_offset_angle_deg";
   EXPECT_NE(r.at("message").get<std::string>().find(said), std::string::npos) << r["message"];
   const json& w = r.at("provenance").at("warnings");
   EXPECT_TRUE(std::any_of(w.begin(), w.end(), [&](const json& s) { return s.get<std::string>().rfind(said, 0) == 0; })) << w.dump();
@@ -496,6 +499,51 @@ TEST(EnvelopeApi, AVariableTheCriterionDoesNotReadIsSaidToSayNothing) {
   const json c = run_json(cant, 200);
   EXPECT_EQ(c.at("message").get<std::string>().find("the same outcome"), std::string::npos) << c["message"];
   EXPECT_EQ(c.at("provenance").at("warnings"), json::array()) << c["provenance"].dump();
+}
+
+// joint_count (and a pointer into vehicle.structure) changes only the structure, which no
+// check criterion's analysis reads: a 422 at the variable naming the criterion, before
+// anything runs, instead of a flat envelope (walked on the Aerobee 150: "holds everywhere").
+TEST(EnvelopeApi, AStructureOnlyVariableWithACriterionThatDoesNotReadTheStructureIsA422) {
+  json body = json::parse(example("aerobee150"));
+  body["criterion"] = {{"kind", "no_lock_in"}};
+  for (const json& design : {json{{"variable", "joint_count"}, {"from", 10}, {"to", 14}, {"points", 3}},
+                             json{{"variable", "/vehicle/structure/joints/0/slop_deg"}, {"from", 0}, {"to", 0.05}}}) {
+    body["design"] = design;
+    const json p = run_json(body, 422);
+    ASSERT_TRUE(has_pointer(p, "/design/variable")) << p.dump();
+    const std::string said = p.at("errors")[0].at("detail");
+    for (const char* named : {"no_lock_in", "motion", "vehicle.structure", "/v1/flex"})
+      EXPECT_NE(said.find(named), std::string::npos) << named << ": " << said;
+    EXPECT_NE(said.find(design["variable"].get<std::string>()), std::string::npos) << said;
+  }
+  body["criterion"] = {{"kind", "cg_tolerance_margin"}, {"expected_cg_offset_m", 0.001}};
+  body["design"] = json::array({{{"variable", "payload_mass_kg"}, {"from", 0}, {"to", 10}, {"station_m", 1.0}},
+                                {{"variable", "joint_count"}, {"from", 10}, {"to", 14}}});
+  const json p = run_json(body, 422);
+  EXPECT_TRUE(has_pointer(p, "/design/1/variable")) << p.dump();
+  EXPECT_FALSE(has_pointer(p, "/design/0/variable")) << p.dump();
+}
+
+// An integer variable's values are JSON integers everywhere (the design echo, the curve, the
+// nominal) and integers in the CSV: 4, not 4.0.
+TEST(EnvelopeApi, AnIntegerVariablesValuesAreIntegersInTheResultAndTheCsv) {
+  json body = constant_case();
+  body["analyses"]["motion"]["options"]["output_interval_s"] = 0.5;
+  body["analyses"]["motion"]["options"]["t_end_s"] = 5;
+  body["design"] = {{"variable", "/vehicle/fins/count"}, {"from", 3}, {"to", 6}, {"points", 4}};
+  body["criterion"] = {{"kind", "no_lock_in"}};
+  const json r = run_json(body, 200);
+  const json& d = r.at("design").at(0);
+  EXPECT_TRUE(d.at("integer").get<bool>());
+  for (const char* k : {"from", "to", "nominal"}) EXPECT_TRUE(d.at(k).is_number_integer()) << k << ": " << d.dump();
+  EXPECT_TRUE(r.at("nominal").at("value").is_number_integer()) << r["nominal"].dump();
+  ASSERT_EQ(r.at("curve").size(), 4u);
+  for (const json& p : r["curve"]) EXPECT_TRUE(p.at("value").is_number_integer()) << p["value"].dump();
+  const Reply csv = run("envelope", body.dump(), Format::csv);
+  ASSERT_EQ(csv.status, 200);
+  for (const char* row : {"\n3,", "\n4,", "\n5,", "\n6,"}) EXPECT_NE(csv.body.find(row), std::string::npos) << row << csv.body.substr(0, 400);
+  EXPECT_EQ(csv.body.find(".0,"), std::string::npos) << csv.body.substr(0, 400);
 }
 
 TEST(EnvelopeApi, APointerThatDoesNotExistIsA422AtTheVariable) {
@@ -748,6 +796,9 @@ TEST(EnvelopeApi, AUsCheckOfTheEnvelopeMarginGivesItsFiguresInPounds) {
   for (const char* k : {"flown_value", "lower_limit", "upper_limit"}) expect_converted(fu.at(k), fs.at(k), kLbm, k);
   EXPECT_NEAR(fu.at("flown_value").get<double>(), 220, 1e-9);
   EXPECT_NEAR(fu.at("margin_fraction").get<double>(), fs.at("margin_fraction").get<double>(), 1e-12);
+  // The sentence says it in pounds: the flown 220 lbm (99.79 kg in the SI twin).
+  EXPECT_EQ(us.at("message").get<std::string>().rfind("the flown value 220 of payload_mass_lbm is ", 0), 0u) << us["message"];
+  EXPECT_EQ(si.at("message").get<std::string>().rfind("the flown value 99.79 of payload_mass_kg is ", 0), 0u) << si["message"];
 }
 
 }  // namespace
