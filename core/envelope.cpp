@@ -7,7 +7,6 @@
 namespace rollres::core::envelope {
 namespace {
 
-
 std::string num(double v) {
   char b[40];
   std::snprintf(b, sizeof b, "%.10g", v);

@@ -21,7 +21,8 @@
 //             interior point the criterion cannot decide stops that bracket (status
 //             unavailable) with the subinterval below it.
 // The points of a stage are evaluated as one batch (BatchEval), so that a caller can spread
-// them over workers (api/analysis_envelope.cpp: one shard per point of a stage).
+// them over workers (api/analysis_envelope.cpp: points_per_stage shards a stage, slot k taking
+// the batch's values k, k + n, ...).
 // In 2-D the brackets are the grid's edges (along either axis) whose ends pass and fail; the
 // boundary is traced through their refined crossings by marching squares.
 //
