@@ -10,6 +10,8 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "api/dispatch.hpp"
 #include "api/envelope_memo.hpp"
@@ -228,6 +230,64 @@ TEST(EnvelopeApi, ShardsComputedApartCombineToTheSameResultAndCancellationIsNotR
   EXPECT_EQ(work.load(), whole.at("runs").get<long>());
 }
 
+// Every shard of a plan, computed by `workers` threads taking indices from a shared counter
+// (as the job workers take a job's shards), with the evaluation memo emptied first.
+std::vector<std::string> shards_on_workers(const Plan& p, int workers) {
+  envelope::EvaluationMemo::instance().clear();
+  std::vector<std::string> out(p.shards);
+  std::atomic<std::size_t> next{0};
+  std::vector<std::thread> pool;
+  for (int w = 0; w < workers; ++w)
+    pool.emplace_back([&] {
+      for (std::size_t i; (i = next.fetch_add(1)) < p.shards;) out[i] = run_shard(p, i, {});
+    });
+  for (std::thread& t : pool) t.join();
+  return out;
+}
+
+// Two evaluations a bisection stage (the default): with one bracket they cut it in thirds, so
+// the cant whose spin reaches p_res (the closed form of the first test) is found within the
+// tolerance, on the passing side, in fewer stages than bisection, and the result is the same
+// bit for bit whether one worker or two compute the shards. One evaluation a stage (the
+// bisection) finds the same limit within the tolerance.
+TEST(EnvelopeApi, TwoEvaluationsAStageFindTheClosedFormLimitAndOneOrTwoWorkersGiveTheSameResult) {
+  json body = constant_case();
+  body["analyses"]["motion"]["options"]["output_interval_s"] = 0.5;
+  const double tol = 2e-4;
+  // Up to the nominal 0.25: the band's second crossing (near 0.2545 here) lies above.
+  body["design"] = {{"variable", "/vehicle/fins/cant_deg"}, {"from", 0.2}, {"to", 0.25}, {"points", 5}, {"tolerance", tol}};
+  body["criterion"] = {{"kind", "no_lock_in"}};
+  const Spin s;
+  const double limit = s.cant_deg(s.p_res / (1 - std::exp(-60 / s.tau)));
+  const Plan p = plan("envelope", body.dump());
+  // 5 grid points (the nominal is the last), then 2 shards a stage; the spacing 0.0125 needs
+  // ceil(log2(62.5)) = 6 bisection stages.
+  EXPECT_EQ(p.shards, 5u + 2u * 6u);
+  const json one = json::parse(combine(p, shards_on_workers(p, 1), Format::json).body);
+  const json two = json::parse(combine(p, shards_on_workers(p, 2), Format::json).body);
+  for (const char* k : {"crossings", "curve", "holds", "runs", "status", "bisection_stages"}) EXPECT_EQ(one.at(k), two.at(k)) << k;
+  ASSERT_EQ(two.at("crossings").size(), 1u) << two.dump().substr(0, 2000);
+  const json& c = two["crossings"][0];
+  EXPECT_EQ(c.at("status"), "converged");
+  EXPECT_LE(c.at("limit").get<double>(), limit);
+  EXPECT_GE(c.at("limit").get<double>(), limit - tol);
+  EXPECT_GE(c["bracket"][1].get<double>(), limit);
+  // Thirds: 0.0125 / 3^4 = 1.5e-4 <= tol, so 4 stages of two runs.
+  EXPECT_EQ(two.at("bisection_stages"), 4);
+  EXPECT_EQ(two.at("runs"), 5 + 2 * 4);
+  EXPECT_EQ(two.at("evaluations_per_stage"), 2);
+
+  body["evaluations_per_stage"] = 1;
+  const json bisected = run_json(body, 200);
+  const json& b = bisected["crossings"][0];
+  EXPECT_LE(b.at("limit").get<double>(), limit);
+  EXPECT_GE(b.at("limit").get<double>(), limit - tol);
+  EXPECT_EQ(bisected.at("bisection_stages"), 6);
+  EXPECT_EQ(bisected.at("runs"), 5 + 6);
+  body["evaluations_per_stage"] = 0;
+  EXPECT_TRUE(has_pointer(run_json(body, 422), "/evaluations_per_stage"));
+}
+
 // The structured changes on the Aerobee 150 example (a generated trajectory, a structure),
 // each checked against sums written here apart from core/envelope_changes.cpp: first moments
 // and second moments about the nose tip (I_o = I + m x^2, then I = I_o - m x^2 back at the
@@ -418,15 +478,18 @@ TEST(EnvelopeApi, TheLockInProbabilityIsACriterionWithItsBoundAsTheMargin) {
 // vehicle.structure, which the motion (no_lock_in) never reads, so every evaluation is the same
 // case to it. The envelope says so, in its sentence and its warnings, instead of a bare
 // "holds everywhere"; a variable that matters (the cant above) gets no such warning.
+// The nozzle offset's angle with no nozzle offset moves nothing: the motion runs are the same
+// at every value, and the result says so instead of a bare "holds everywhere".
 TEST(EnvelopeApi, AVariableTheCriterionDoesNotReadIsSaidToSayNothing) {
-  json body = json::parse(example("aerobee150"));
-  body["design"] = {{"variable", "joint_count"}, {"from", 10}, {"to", 14}, {"points", 3}};
+  json body = constant_case();
+  body["analyses"]["motion"]["options"]["output_interval_s"] = 0.5;
+  body["asymmetries"] = {{"nozzle_offset_m", 0.0}, {"nozzle_offset_angle_deg", 0.0}};
+  body["design"] = {{"variable", "/asymmetries/nozzle_offset_angle_deg"}, {"from", 0}, {"to", 90}, {"points", 3}};
   body["criterion"] = {{"kind", "no_lock_in"}};
-  body["analyses"]["motion"]["options"]["t_end_s"] = 20;
   const json r = run_json(body, 200);
   ASSERT_EQ(r.at("curve").size(), 3u) << r.dump().substr(0, 1500);
   EXPECT_EQ(r["curve"][0]["figures"], r["curve"][2]["figures"]);
-  const std::string said = "the criterion gave the same outcome and figures at every value of joint_count";
+  const std::string said = "the criterion gave the same outcome and figures at every value of /asymmetries/nozzle_offset_angle_deg";
   EXPECT_NE(r.at("message").get<std::string>().find(said), std::string::npos) << r["message"];
   const json& w = r.at("provenance").at("warnings");
   EXPECT_TRUE(std::any_of(w.begin(), w.end(), [&](const json& s) { return s.get<std::string>().rfind(said, 0) == 0; })) << w.dump();
@@ -436,6 +499,51 @@ TEST(EnvelopeApi, AVariableTheCriterionDoesNotReadIsSaidToSayNothing) {
   const json c = run_json(cant, 200);
   EXPECT_EQ(c.at("message").get<std::string>().find("the same outcome"), std::string::npos) << c["message"];
   EXPECT_EQ(c.at("provenance").at("warnings"), json::array()) << c["provenance"].dump();
+}
+
+// joint_count (and a pointer into vehicle.structure) changes only the structure, which no
+// check criterion's analysis reads: a 422 at the variable naming the criterion, before
+// anything runs, instead of a flat envelope (walked on the Aerobee 150: "holds everywhere").
+TEST(EnvelopeApi, AStructureOnlyVariableWithACriterionThatDoesNotReadTheStructureIsA422) {
+  json body = json::parse(example("aerobee150"));
+  body["criterion"] = {{"kind", "no_lock_in"}};
+  for (const json& design : {json{{"variable", "joint_count"}, {"from", 10}, {"to", 14}, {"points", 3}},
+                             json{{"variable", "/vehicle/structure/joints/0/slop_deg"}, {"from", 0}, {"to", 0.05}}}) {
+    body["design"] = design;
+    const json p = run_json(body, 422);
+    ASSERT_TRUE(has_pointer(p, "/design/variable")) << p.dump();
+    const std::string said = p.at("errors")[0].at("detail");
+    for (const char* named : {"no_lock_in", "motion", "vehicle.structure", "/v1/flex"})
+      EXPECT_NE(said.find(named), std::string::npos) << named << ": " << said;
+    EXPECT_NE(said.find(design["variable"].get<std::string>()), std::string::npos) << said;
+  }
+  body["criterion"] = {{"kind", "cg_tolerance_margin"}, {"expected_cg_offset_m", 0.001}};
+  body["design"] = json::array({{{"variable", "payload_mass_kg"}, {"from", 0}, {"to", 10}, {"station_m", 1.0}},
+                                {{"variable", "joint_count"}, {"from", 10}, {"to", 14}}});
+  const json p = run_json(body, 422);
+  EXPECT_TRUE(has_pointer(p, "/design/1/variable")) << p.dump();
+  EXPECT_FALSE(has_pointer(p, "/design/0/variable")) << p.dump();
+}
+
+// An integer variable's values are JSON integers everywhere (the design echo, the curve, the
+// nominal) and integers in the CSV: 4, not 4.0.
+TEST(EnvelopeApi, AnIntegerVariablesValuesAreIntegersInTheResultAndTheCsv) {
+  json body = constant_case();
+  body["analyses"]["motion"]["options"]["output_interval_s"] = 0.5;
+  body["analyses"]["motion"]["options"]["t_end_s"] = 5;
+  body["design"] = {{"variable", "/vehicle/fins/count"}, {"from", 3}, {"to", 6}, {"points", 4}};
+  body["criterion"] = {{"kind", "no_lock_in"}};
+  const json r = run_json(body, 200);
+  const json& d = r.at("design").at(0);
+  EXPECT_TRUE(d.at("integer").get<bool>());
+  for (const char* k : {"from", "to", "nominal"}) EXPECT_TRUE(d.at(k).is_number_integer()) << k << ": " << d.dump();
+  EXPECT_TRUE(r.at("nominal").at("value").is_number_integer()) << r["nominal"].dump();
+  ASSERT_EQ(r.at("curve").size(), 4u);
+  for (const json& p : r["curve"]) EXPECT_TRUE(p.at("value").is_number_integer()) << p["value"].dump();
+  const Reply csv = run("envelope", body.dump(), Format::csv);
+  ASSERT_EQ(csv.status, 200);
+  for (const char* row : {"\n3,", "\n4,", "\n5,", "\n6,"}) EXPECT_NE(csv.body.find(row), std::string::npos) << row << csv.body.substr(0, 400);
+  EXPECT_EQ(csv.body.find(".0,"), std::string::npos) << csv.body.substr(0, 400);
 }
 
 TEST(EnvelopeApi, APointerThatDoesNotExistIsA422AtTheVariable) {
@@ -688,6 +796,9 @@ TEST(EnvelopeApi, AUsCheckOfTheEnvelopeMarginGivesItsFiguresInPounds) {
   for (const char* k : {"flown_value", "lower_limit", "upper_limit"}) expect_converted(fu.at(k), fs.at(k), kLbm, k);
   EXPECT_NEAR(fu.at("flown_value").get<double>(), 220, 1e-9);
   EXPECT_NEAR(fu.at("margin_fraction").get<double>(), fs.at("margin_fraction").get<double>(), 1e-12);
+  // The sentence says it in pounds: the flown 220 lbm (99.79 kg in the SI twin).
+  EXPECT_EQ(us.at("message").get<std::string>().rfind("the flown value 220 of payload_mass_lbm is ", 0), 0u) << us["message"];
+  EXPECT_EQ(si.at("message").get<std::string>().rfind("the flown value 99.79 of payload_mass_kg is ", 0), 0u) << si["message"];
 }
 
 }  // namespace
