@@ -6389,7 +6389,7 @@ components:
         lock_in_duration_s: {type: number, exclusiveMinimum: 0, default: 10, description: 'time within the band, after reaching resonance, that counts as lock-in'}
         lock_in_band: {type: number, exclusiveMinimum: 0, maximum: 0.5, default: 0.05, description: '|p|/p_res within 1 +- band is "at resonance"'}
         initial: {$ref: '#/components/schemas/MotionInitialState'}
-        accuracy: {type: number, minimum: 1.0e-12, maximum: 1.0e-2, default: 1.0e-6, description: 'target error of alpha_T(t) relative to its scale, the largest of the closed-form linear steady trim at the start (at the initial spin), the initial alpha_T, the initial transverse rate over the pitch frequency, 1e-6 rad, and the largest closed-form trim of the quasi-steady spin (p_ss of the cant, or the held spin) on the trajectory''s points within the window (reported as integrator.alpha_t_scale_deg and alpha_t_scale_from). rtol and a per-component atol follow from it (each method has its own measured factor) unless integrator.rtol or integrator.atol is given.'}
+        accuracy: {type: number, minimum: 1.0e-12, maximum: 1.0e-2, default: 1.0e-6, description: 'target error of alpha_T(t) relative to its scale, the largest of the closed-form linear steady trim at the start (at the initial spin), the initial alpha_T, the initial transverse rate over the pitch frequency, 1e-6 rad, and the largest closed-form trim of the quasi-steady spin (p_ss of the cant, or the held spin) on the trajectory''s points within the window (reported as integrator.alpha_t_scale_deg and alpha_t_scale_from). A per-component atol follows from it (each method has its own measured factor) and rtol is held at 1e-14, so the error test is absolute, unless integrator.rtol or integrator.atol is given.'}
         integrator: {$ref: '#/components/schemas/MotionIntegrator'}
     MotionInitialState:
       type: object
@@ -6412,7 +6412,7 @@ components:
       properties:
         method: {type: string, enum: [adams, bdf, erk], default: erk, description: 'CVODE Adams, CVODE BDF, or ARKODE explicit Runge-Kutta with erk_table (the default, with Dormand-Prince 5: the fastest that meets the default accuracy on every case of bench/bench_motion_precision, README)'}
         erk_table: {type: string, enum: [dormand_prince_5, verner_6, fehlberg_8], default: dormand_prince_5, description: 'the embedded table of method erk (order of the solution: 5, 6, 8)'}
-        rtol: {type: [number, 'null'], minimum: 1.0e-14, maximum: 1.0e-2, default: null, description: 'null: derived from options.accuracy'}
+        rtol: {type: [number, 'null'], minimum: 1.0e-14, maximum: 1.0e-2, default: null, description: 'null: 1e-14 (the error test is absolute: atol follows from options.accuracy)'}
         atol: {type: [number, 'null'], exclusiveMinimum: 0, maximum: 1, default: null, description: 'every state component (rad, rad/s); null: per component from options.accuracy'}
         min_step_s: {type: number, minimum: 0, default: 0, description: 0 is no minimum}
         max_step_s: {type: number, minimum: 0, default: 0, description: 0 is no maximum}

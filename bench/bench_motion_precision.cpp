@@ -218,7 +218,7 @@ void measure_case(const BenchCase& bc, const std::vector<double>& ref, std::vect
   for (const Config& k : kConfigs)
     for (const double acc : kTolerances) {
       const core::MotionOptions o = options(k, acc);
-      if (core::tolerance_factors(k.method, k.table).rtol * acc < 1e-13) continue;
+      if (core::tolerance_factor(k.method, k.table) * acc < 1e-13) continue;
       const core::MotionResult r = core::simulate_motion(bc.c, bc.model, o);
       Point p;
       p.case_name = bc.name;

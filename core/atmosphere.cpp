@@ -48,6 +48,14 @@ const std::array<Layer, 8>& layers() {
 
 }  // namespace
 
+std::vector<double> us76_kink_altitudes_m() {
+  std::vector<double> z;
+  const auto& l = layers();
+  for (std::size_t i = 1; i < l.size(); ++i)  // Z = r0 H / (r0 - H)
+    z.push_back(units::kEarthRadius * l[i].base_h_m / (units::kEarthRadius - l[i].base_h_m));
+  return z;
+}
+
 double geopotential_altitude_m(double z) { return units::kEarthRadius * z / (units::kEarthRadius + z); }
 
 AtmosphereState us76(double z) {

@@ -1,6 +1,8 @@
 // US Standard Atmosphere 1976 by geometric altitude (docs/physics.md §8).
 #pragma once
 
+#include <vector>
+
 namespace rollres::core {
 
 struct AtmosphereState {
@@ -20,6 +22,11 @@ struct AtmosphereState {
 // density is within 2% of US76 at 90 km and 10% at 100 km (tested), where qbar is about
 // 1 Pa at 1 km/s, which is why it suffices for roll resonance.
 AtmosphereState us76(double geometric_altitude_m);
+
+// The geometric altitudes where the lapse rate changes: the bases of the layers above the
+// first and the top of the model (86 km), ascending. Density, speed of sound and Mach have
+// kinks there (core/motion_breakpoints.hpp stops the integrator at their crossings).
+std::vector<double> us76_kink_altitudes_m();
 
 // Geopotential altitude for a geometric altitude (r0 Z / (r0 + Z)).
 double geopotential_altitude_m(double geometric_altitude_m);

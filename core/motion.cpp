@@ -9,6 +9,7 @@
 
 #include "core/format.hpp"
 #include "core/linear_trim.hpp"
+#include "core/motion_breakpoints.hpp"
 #include "core/motion_tolerances.hpp"
 #include "core/roots.hpp"
 #include "core/units.hpp"
@@ -153,37 +154,6 @@ double refine_root(F&& f, double a, double fa, double b, double fb) {
   return roots::illinois(f, a, fa, b, fb).x;
 }
 
-// A breakpoint of the right-hand side in time: a point of a time table, where the
-// interpolated inputs have a kink, or an end of the propulsion table with the motor
-// running there, where thrust and mass flow jump (discontinuous).
-struct Breakpoint {
-  double t = 0;
-  bool discontinuous = false;
-};
-
-std::vector<Breakpoint> breakpoints(const Case& c, double t0, double t1) {
-  std::vector<Breakpoint> b;
-  auto add = [&](double t, bool jump) {
-    if (t > t0 && t < t1) b.push_back({t, jump});
-  };
-  for (const double t : c.trajectory.time_s) add(t, false);
-  for (const double t : c.vehicle.mass.time_s) add(t, false);
-  const Propulsion& pr = c.vehicle.propulsion;
-  for (std::size_t i = 0; i < pr.time_s.size(); ++i) {
-    const bool end = i == 0 || i + 1 == pr.time_s.size();
-    const bool on = (i < pr.thrust_n.size() && pr.thrust_n[i] != 0.0) ||
-                    (i < pr.mass_flow_kg_s.size() && pr.mass_flow_kg_s[i] != 0.0);
-    add(pr.time_s[i], end && on);
-  }
-  std::sort(b.begin(), b.end(), [](const Breakpoint& x, const Breakpoint& y) { return x.t < y.t; });
-  std::vector<Breakpoint> merged;
-  for (const Breakpoint& x : b) {
-    if (!merged.empty() && merged.back().t == x.t) merged.back().discontinuous |= x.discontinuous;
-    else merged.push_back(x);
-  }
-  return merged;
-}
-
 constexpr int kN = MotionState::kSize;
 // A segment may use the non-rolling coordinates only when |p|/p_res lies this many band
 // widths outside 1 at its start (Runner::prefer_nonrolling).
@@ -231,7 +201,7 @@ class Runner {
     t0_ = o.t_start_s.value_or(flight_.t_begin());
     t1_ = o.t_end_s.value_or(flight_.t_end());
     limit2_ = o.alpha_t_limit_rad * o.alpha_t_limit_rad;
-    breaks_ = breakpoints(c, t0_, t1_);
+    breaks_ = plan_breakpoints(c, flight_, t0_, t1_);
   }
 
   MotionResult run();

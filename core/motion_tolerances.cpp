@@ -8,20 +8,20 @@
 
 namespace rollres::core {
 
-ToleranceFactors tolerance_factors(IntegratorOptions::Method m, IntegratorOptions::ErkTable t) {
+double tolerance_factor(IntegratorOptions::Method m, IntegratorOptions::ErkTable t) {
   using M = IntegratorOptions::Method;
   using T = IntegratorOptions::ErkTable;
   switch (m) {
-    case M::adams: return {1e-3, 1e-3};
-    case M::bdf: return {1.5e-4, 1.5e-4};
+    case M::adams: return 1e-3;
+    case M::bdf: return 1.5e-4;
     case M::erk:
       switch (t) {
-        case T::dormand_prince_5: return {3e-3, 3e-3};
-        case T::verner_6: return {4e-6, 4e-6};
-        case T::fehlberg_8: return {5e-4, 5e-4};
+        case T::dormand_prince_5: return 3e-3;
+        case T::verner_6: return 4e-6;
+        case T::fehlberg_8: return 5e-4;
       }
   }
-  return {};
+  return 1;
 }
 
 double alpha_t_scale(const FlightCondition& fc0, const Asymmetries& a, const MotionState& s0) {
@@ -61,14 +61,14 @@ MotionTolerances derive_tolerances(double accuracy, const MotionIntegratorOption
   t.alpha_t_scale_rad = std::max(start, quasi_steady_peak_rad);
   t.alpha_t_scale_from = quasi_steady_peak_rad > start ? "quasi_steady_peak" : "start";
   t.rate_scale_rad_s = fc0.omega() > 0 ? fc0.omega() : 1.0;
-  const ToleranceFactors c = tolerance_factors(o.method, o.erk_table);
+  const double c = tolerance_factor(o.method, o.erk_table);
   t.rtol_given = o.rtol.has_value();
   t.atol_given = o.atol.has_value();
-  t.rtol = o.rtol ? *o.rtol : std::clamp(c.rtol * accuracy, 1e-14, 1e-2);
+  t.rtol = o.rtol ? *o.rtol : kDerivedRtol;
   const double alpha = t.alpha_t_scale_rad, w = t.rate_scale_rad_s;
   const double scale[MotionState::kSize] = {alpha, alpha, alpha * w, alpha * w, 1.0, 1.0, alpha, alpha};
   for (int i = 0; i < MotionState::kSize; ++i)
-    t.atol[i] = o.atol ? *o.atol : std::clamp(c.atol * accuracy * scale[i], 1e-300, 1.0);
+    t.atol[i] = o.atol ? *o.atol : std::clamp(c * accuracy * scale[i], 1e-300, 1.0);
   return t;
 }
 

@@ -4,18 +4,20 @@
 //   alpha_s = max(|xi_ss(t0, p0)|, |xi0|, |w_c0| / omega0, 1e-6 rad, max_i |xi_ss(t_i, p_i)|),
 // with xi_ss the closed-form linear steady trim of the case's asymmetries (docs/physics.md
 // §3), xi0, w_c0, p0 the initial state, and the last term the largest quasi-steady trim on
-// the trajectory's time points t_i of the window (quasi_steady_trim_peak). The tolerances follow:
-//   rtol = c_r A,
-//   atol = c_a A (alpha_s, alpha_s, alpha_s W, alpha_s W, 1 rad/s, 1 rad, alpha_s, alpha_s)
-// for (xi, w_c, p, phi, attitude), W = omega0 (1 rad/s without a pitch frequency), and
-// c_r, c_a per method: the measured ratio of the global error to the tolerance
-// (bench/bench_motion_precision), so that the error meets A on the benchmark cases and on
-// the tests' known-answer and lock-in cases. With tabulated nonlinear aerodynamics the
-// error is not monotone in the tolerance (a step across a table's kink in angle loses the
-// method's order; the error moves by 2-3x between neighbouring tolerances), so each factor
-// is the largest at which that case meets A at every tighter tolerance of the sweep too
-// (tests/core/motion_accuracy_test.cpp, AerobeeClassNonlinearAero). A given rtol or atol
-// replaces its derived one.
+// the trajectory's time points t_i of the window (quasi_steady_trim_peak). The target is an
+// absolute error, and so is the error test: each component is weighed against its own scale,
+//   atol = c A (alpha_s, alpha_s, alpha_s W, alpha_s W, 1 rad/s, 1 rad, alpha_s, alpha_s)
+// for (xi, w_c, p, phi, attitude), W = omega0 (1 rad/s without a pitch frequency), with rtol
+// at the floor of its range (kDerivedRtol), not c A: a relative part would let the error grow
+// with |y|, and alpha_T rises to 10-30 alpha_s in the coning after burnout (on the Aerobee
+// 150 example's whole window rtol = c A missed the target 0.75-11.7x). c per method is the
+// measured ratio of the global error to the tolerance (bench/bench_motion_precision), so that
+// the error meets A on the benchmark cases and on the tests' known-answer, lock-in and
+// whole-window cases. With tabulated nonlinear aerodynamics the error is not monotone in the
+// tolerance (a step across a table's kink in angle loses the method's order; the error moves
+// by 2-3x between neighbouring tolerances), so each factor is the largest at which that case
+// meets A at every tighter tolerance of the sweep too (tests/core/motion_accuracy_test.cpp,
+// AerobeeClassNonlinearAero). A given rtol or atol replaces its derived one.
 #pragma once
 
 #include "core/case.hpp"
@@ -26,12 +28,13 @@ namespace rollres::core {
 
 inline constexpr double kAlphaTScaleFloorRad = 1e-6;
 inline constexpr double kMinAccuracy = 1e-12, kMaxAccuracy = 1e-2;
+// The derived rtol: the floor of IntegratorOptions' range (core/ode_integrator.cpp), so that
+// the absolute tolerances set the error test wherever c A scale_i is well above 1e-14 |y_i|
+// (at the default accuracy with Dormand-Prince 5, for xi: alpha_s above about 1e-4 |xi|).
+inline constexpr double kDerivedRtol = 1e-14;
 
-// The factors (c_r, c_a) of a method.
-struct ToleranceFactors {
-  double rtol = 1, atol = 1;
-};
-ToleranceFactors tolerance_factors(IntegratorOptions::Method m, IntegratorOptions::ErkTable t);
+// The factor c of a method.
+double tolerance_factor(IntegratorOptions::Method m, IntegratorOptions::ErkTable t);
 
 // The scale alpha_s of the accuracy at the start (rad): max(|xi_ss(t0, p0)|, |xi0|,
 // |w_c0| / omega0, floor).

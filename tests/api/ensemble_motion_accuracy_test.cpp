@@ -1,17 +1,17 @@
 // The answers the ensembles read from a motion run (the verdict, the time near resonance,
-// where the run stopped: POST /v1/monte-carlo, /v1/envelope) on the Aerobee 150 example's
-// whole window, linear aero, with the Monte Carlo's motion options as its request reader
-// fills them in, for the nominal case and the first dispersed samples of the benchmark's
-// dispersions (bench/bench_monte_carlo.cpp), against a tight reference by a second path:
-// CVODE Adams at rtol 1e-12 / atol 1e-14 in the body axes throughout (no non-rolling
-// segments, docs/physics.md §2 "Integration"). The default run gives the same status and
-// verdict, and the time near resonance and the stop within A times the window. The same tight
-// run with non-rolling segments meets A min(alpha_s, max alpha_T,ref) against the reference
-// on a 0.1 s grid (the change of coordinates is exact). The default's own alpha_T error is
-// printed, not held to A min(alpha_s, max alpha_T,ref): on this 246 s window (alpha_T grows
-// to 10-30 alpha_s in thin air) it is 0.75-11.7 times that over these seven runs (this test's
-// output), and 2.3-8.5 times that for the default in the body axes (nonrolling_segments
-// false; measured 2026-12-18).
+// where the run stopped: POST /v1/monte-carlo, /v1/envelope) and its alpha_T(t), on the
+// Aerobee 150 example's whole window (to apogee, 246 s), linear aero, with the Monte Carlo's
+// motion options as its request reader fills them in, for the nominal case and the first
+// dispersed samples of the benchmark's dispersions (bench/bench_monte_carlo.cpp), against a
+// tight reference by a second path: CVODE Adams at rtol 1e-12 / atol 1e-14 in the body axes
+// throughout (no non-rolling segments, docs/physics.md §2 "Integration"). The default run
+// gives the same status and verdict, the time near resonance and the stop within A times the
+// window, and meets its accuracy contract, max |alpha_T - alpha_T,ref| <= A min(alpha_s,
+// max alpha_T,ref) on a 0.1 s grid, although alpha_T grows to 10-30 alpha_s in the coning
+// after burnout (the error test is absolute, and the run stops at the burnout's jump, the
+// atmosphere's layers and the Mach table's points: core/motion_tolerances.hpp,
+// core/motion_breakpoints.hpp). The same tight run with non-rolling segments meets it too
+// (the change of coordinates is exact).
 #include <gtest/gtest.h>
 
 #include <nlohmann/json.hpp>
@@ -61,7 +61,7 @@ double max_alpha_t(const core::MotionResult& r) {
   return m;
 }
 
-TEST(EnsembleMotionAccuracy, AerobeeWholeWindowKeepsTheVerdictAndTimeNearResonanceOfABodyAxesReference) {
+TEST(EnsembleMotionAccuracy, AerobeeWholeWindowMeetsTheAccuracyAndKeepsTheVerdictOfABodyAxesReference) {
   const MonteCarloRequest r = aerobee_request(6);
   ASSERT_EQ(r.model, core::AeroModel::linear);
   core::MotionOptions o = r.motion;
@@ -89,6 +89,7 @@ TEST(EnsembleMotionAccuracy, AerobeeWholeWindowKeepsTheVerdictAndTimeNearResonan
                 k, core::to_string(got.status), core::to_string(got.lock_in.verdict), err / target, err_nr / target, got.peak_alpha_t,
                 ref.peak_alpha_t, got.lock_in.time_near_resonance_s, ref.lock_in.time_near_resonance_s, got.t_stop_s,
                 ref.t_stop_s, got.steps, ref.steps);
+    EXPECT_LE(err, target) << k;
     EXPECT_EQ(got.status, ref.status) << k;
     EXPECT_EQ(got.lock_in.verdict, ref.lock_in.verdict) << k;
     EXPECT_LE(err_nr, target) << k;

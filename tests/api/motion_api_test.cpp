@@ -86,16 +86,17 @@ TEST(MotionApi, ProvenanceEchoesEveryDefault) {
   EXPECT_TRUE(o.at("integrator").at("rtol").is_null());  // derived from the accuracy
   EXPECT_TRUE(o.at("integrator").at("atol").is_null());
   EXPECT_EQ(o.at("accuracy").get<double>(), 1e-6);
-  // What was used: rtol = c_r accuracy, atol per component (core/motion_tolerances.hpp).
+  // What was used: rtol at its floor, atol = c accuracy per component's scale
+  // (core/motion_tolerances.hpp).
   const json& g = r.at("integrator");
   EXPECT_EQ(g.at("rtol_from"), "accuracy");
   EXPECT_EQ(g.at("atol_from"), "accuracy");
-  const auto f = core::tolerance_factors(core::IntegratorOptions::Method::erk,
-                                         core::IntegratorOptions::ErkTable::dormand_prince_5);
-  EXPECT_DOUBLE_EQ(g.at("rtol").get<double>(), f.rtol * 1e-6);
+  const double c = core::tolerance_factor(core::IntegratorOptions::Method::erk,
+                                          core::IntegratorOptions::ErkTable::dormand_prince_5);
+  EXPECT_DOUBLE_EQ(g.at("rtol").get<double>(), core::kDerivedRtol);
   const double scale_rad = units::deg_to_rad(g.at("alpha_t_scale_deg").get<double>());
   EXPECT_TRUE(g.at("alpha_t_scale_from") == "start" || g.at("alpha_t_scale_from") == "quasi_steady_peak");
-  EXPECT_NEAR(g.at("atol").at("xi_rad").get<double>(), f.atol * 1e-6 * scale_rad, 1e-12 * f.atol * 1e-6 * scale_rad);
+  EXPECT_NEAR(g.at("atol").at("xi_rad").get<double>(), c * 1e-6 * scale_rad, 1e-12 * c * 1e-6 * scale_rad);
   EXPECT_GT(g.at("segments").get<int>(), 0);
   EXPECT_EQ(o.at("initial").at("start"), "given");
   EXPECT_EQ(o.at("aero_model"), "linear");

@@ -205,7 +205,8 @@ TEST(AccuracyOptions, GivenToleranceOverridesItsDerivedOne) {
 }
 
 // The scale is the closed-form steady trim at the start (or the initial motion, or the
-// floor), and the derived tolerances are proportional to the accuracy.
+// floor), the derived atol is proportional to the accuracy, and the derived rtol is its
+// floor at every accuracy (the error test is absolute).
 TEST(AccuracyOptions, ScaleIsTheStartTrimAndTolerancesFollowTheAccuracy) {
   const MotionRun r = held_at_resonance();
   const FlightCondition fc = FlightModel(r.c).at(0.0);
@@ -219,7 +220,8 @@ TEST(AccuracyOptions, ScaleIsTheStartTrimAndTolerancesFollowTheAccuracy) {
   MotionIntegratorOptions g;
   const MotionTolerances a = derive_tolerances(1e-6, g, fc, r.c.asymmetries, s0);
   const MotionTolerances b = derive_tolerances(1e-8, g, fc, r.c.asymmetries, s0);
-  EXPECT_NEAR(b.rtol / a.rtol, 1e-2, 1e-15);
+  EXPECT_EQ(a.rtol, kDerivedRtol);
+  EXPECT_EQ(b.rtol, kDerivedRtol);
   for (int i = 0; i < MotionState::kSize; ++i) EXPECT_NEAR(b.atol[i] / a.atol[i], 1e-2, 1e-15);
   EXPECT_NEAR(a.atol[2] / a.atol[0], fc.omega(), 1e-12 * fc.omega());  // w_c scales with omega
 }
