@@ -1,7 +1,8 @@
 // POST /v1/checks: a design check. The request is a case (vehicle, asymmetries, trajectory,
 // common options) plus `criteria` and optional per-analysis members under `analyses`.
 // One shard per analysis the criteria need; each shard runs that analysis through the
-// facade (plan + run_shard + combine), exactly as the server would; combine() evaluates
+// facade (plan, then shard_value and combined_value: run_shard and combine without the JSON
+// text between them), as the server would; combine() evaluates
 // every criterion against its analysis's result (api/checks_criteria.cpp).
 #include <algorithm>
 #include <set>
@@ -10,6 +11,7 @@
 #include "api/analysis.hpp"
 #include "api/analysis_factories.hpp"
 #include "api/checks.hpp"
+#include "api/facade_values.hpp"
 #include "api/json_case.hpp"
 #include "api/json_envelope.hpp"
 #include "api/units_us.hpp"
@@ -197,7 +199,7 @@ class ChecksAnalysis final : public Analysis {
     json out = {{"analysis", name}};
     try {
       const Plan p = api::plan(name, sub_request(normalized, name).dump());
-      std::vector<std::string> results(p.shards);
+      std::vector<json> results(p.shards);
       bool partial = false;
       RunContext sub;
       sub.cancel = ctx.cancel;
@@ -208,11 +210,10 @@ class ChecksAnalysis final : public Analysis {
           partial = true;
           break;
         }
-        results[i] = api::run_shard(p, i, sub);
+        results[i] = api::shard_value(p, i, sub);
       }
-      const Reply r = api::combine(p, results, Format::json, partial);
-      out["http_status"] = r.status;
-      out[r.status == 200 ? "result" : "problem"] = json::parse(r.body);
+      out["http_status"] = 200;
+      out["result"] = api::combined_value(p, std::move(results), partial, false);
     } catch (const ApiError& e) {
       out["http_status"] = e.status();
       out["problem"] = json::parse(problem_json(e));

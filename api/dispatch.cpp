@@ -5,6 +5,7 @@
 
 #include "api/analysis.hpp"
 #include "api/examples_data.hpp"
+#include "api/facade_values.hpp"
 #include "api/json_reader.hpp"
 #include "api/render_raster.hpp"
 #include "api/sha256.hpp"
@@ -93,7 +94,7 @@ Plan plan(std::string_view analysis, std::string_view body) {
   return p;
 }
 
-std::string run_shard(const Plan& p, std::size_t index, const RunContext& ctx) {
+json shard_value(const Plan& p, std::size_t index, const RunContext& ctx) {
   const Analysis& a = require(p.analysis);
   if (index >= p.shards) throw std::out_of_range("shard index past the plan");
   json shard = a.run_shard(analysis_request(p.canonical_request), index, ctx);
@@ -102,8 +103,10 @@ std::string run_shard(const Plan& p, std::size_t index, const RunContext& ctx) {
     refuse_non_finite(shard, warnings);
     if (!warnings.is_null()) shard["warnings"] = std::move(warnings);
   }
-  return shard.dump();
+  return shard;
 }
+
+std::string run_shard(const Plan& p, std::size_t index, const RunContext& ctx) { return shard_value(p, index, ctx).dump(); }
 
 Reply render(std::string_view analysis, const std::string& result_json, Format format) {
   try {
@@ -155,13 +158,9 @@ Reply shards_csv(const Plan& p, const std::vector<std::string>& shard_results) {
   }
 }
 
-Reply combine(const Plan& p, const std::vector<std::string>& shard_results, Format format, bool partial) {
+json combined_value(const Plan& p, std::vector<json> shards, bool partial, bool embed_plots) {
   const Analysis& a = require(p.analysis);
-  if (format == Format::csv && a.csv_from_shards()) return shards_csv(p, shard_results);
   const json normalized = json::parse(p.canonical_request);
-  std::vector<json> shards;
-  shards.reserve(shard_results.size());
-  for (const auto& s : shard_results) shards.push_back(s.empty() ? json() : json::parse(s));
   json result = a.combine(analysis_request(p.canonical_request), std::move(shards), partial);
   json warnings = json::array();
   if (result.contains("warnings")) {
@@ -181,14 +180,22 @@ Reply combine(const Plan& p, const std::vector<std::string>& shard_results, Form
       {"partial", partial},
   };
   // options.plots: the SVG plots embedded in the JSON result (docs/service.md: "or a `plots` member").
-  if (format == Format::json && normalized.value("/options/plots"_json_pointer, false)) {
+  if (embed_plots && normalized.value("/options/plots"_json_pointer, false)) {
     try {
       result["plots"] = {{"svg", a.svg(result)}};
     } catch (const ApiError& e) {
       result["provenance"]["warnings"].push_back("plots: " + e.detail());
     }
   }
-  return render(p.analysis, result.dump(), format);
+  return result;
+}
+
+Reply combine(const Plan& p, const std::vector<std::string>& shard_results, Format format, bool partial) {
+  if (format == Format::csv && require(p.analysis).csv_from_shards()) return shards_csv(p, shard_results);
+  std::vector<json> shards;
+  shards.reserve(shard_results.size());
+  for (const auto& s : shard_results) shards.push_back(s.empty() ? json() : json::parse(s));
+  return render(p.analysis, combined_value(p, std::move(shards), partial, format == Format::json).dump(), format);
 }
 
 Reply run(std::string_view analysis, std::string_view body, Format format, const RunContext& ctx,
