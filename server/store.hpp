@@ -202,6 +202,12 @@ class Store {
   std::atomic<bool> healthy_{true};
 };
 
+// A count or an index as SQL's 64-bit integer (both engines); past its range, the largest.
+inline std::int64_t sql_integer(std::size_t n) {
+  return n > static_cast<std::size_t>(std::numeric_limits<std::int64_t>::max()) ? std::numeric_limits<std::int64_t>::max()
+                                                                                 : static_cast<std::int64_t>(n);
+}
+
 struct StoreOptions {
   std::string spec;          // "" (sqlite under data_dir), "sqlite:PATH" or "postgresql://..."
   std::string data_dir;      // for the default sqlite store

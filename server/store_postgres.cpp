@@ -684,15 +684,12 @@ void PostgresStore::release(const std::string& replica, const Lease& l) {
 
 std::vector<std::pair<std::size_t, std::string>> PostgresStore::shards(const std::string& id, std::size_t first,
                                                                        std::size_t count) {
-  const auto bigint = [](std::size_t n) {
-    return std::to_string(std::min<std::size_t>(n, static_cast<std::size_t>(std::numeric_limits<std::int64_t>::max())));
-  };
   return with_session(false, [&](Session& s) {
     std::vector<std::pair<std::size_t, std::string>> out;
     const Result r = s.exec(
         "SELECT idx, result, result_sha256 FROM shards WHERE job_id = $1 AND result IS NOT NULL AND idx >= $2::bigint "
         "ORDER BY idx LIMIT $3::bigint",
-        {id, bigint(first), bigint(count)});
+        {id, std::to_string(sql_integer(first)), std::to_string(sql_integer(count))});
     for (int i = 0; i < r.rows(); ++i) {
       std::string text = r.text(i, 1);
       if (verified_shard(id, r.integer(i, 0), text, r.text(i, 2))) {

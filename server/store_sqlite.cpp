@@ -176,9 +176,12 @@ double now_s() {
   return duration<double>(system_clock::now().time_since_epoch()).count();
 }
 
-constexpr const char* kJobColumns =
-    "seq, id, analysis, request, request_sha256, shards, state, done, created_at, started_at, finished_at, error, "
-    "partial, idempotency_key, run_s, interruptions, stop, run_tick_at, work_unit, work_total, work_done";
+// The job columns read_job() reads, in its order; a listing selects no request (Store::list_jobs).
+std::string job_columns(bool with_request) {
+  return std::string("seq, id, analysis, ") + (with_request ? "request" : "'' AS request") +
+         ", request_sha256, shards, state, done, created_at, started_at, finished_at, error, "
+         "partial, idempotency_key, run_s, interruptions, stop, run_tick_at, work_unit, work_total, work_done";
+}
 
 // run_s is live: a running job adds the time since its last tick, when that is recent.
 JobRecord read_job(const Stmt& s, double now) {
@@ -210,16 +213,8 @@ JobRecord read_job(const Stmt& s, double now) {
   return j;
 }
 
-// A count or an index as SQL's 64-bit integer; past its range, the largest.
-std::int64_t sql_count(std::size_t n) {
-  return n > static_cast<std::size_t>(std::numeric_limits<std::int64_t>::max()) ? std::numeric_limits<std::int64_t>::max()
-                                                                                 : static_cast<std::int64_t>(n);
-}
-
 std::string select_jobs(const std::string& where, bool with_request = true) {
-  std::string columns = kJobColumns;
-  if (!with_request) columns.replace(columns.find(", request,"), 10, ", '' AS request,");
-  return "SELECT " + columns + " FROM jobs " + where;
+  return "SELECT " + job_columns(with_request) + " FROM jobs " + where;
 }
 
 // The run-time tick of a job as SQL: ?N is now (seconds since the epoch).
@@ -636,7 +631,7 @@ std::vector<std::pair<std::size_t, std::string>> SqliteStore::shards(const std::
       Stmt s(db_,
              "SELECT idx, result, result_sha256 FROM shards WHERE job_id = ?1 AND result IS NOT NULL AND idx >= ?2 "
              "ORDER BY idx LIMIT ?3");
-      s.bind(1, id).bind(2, sql_count(first)).bind(3, sql_count(count));
+      s.bind(1, id).bind(2, sql_integer(first)).bind(3, sql_integer(count));
       while (s.step()) {
         std::string text = s.text(1);
         if (!verified_shard(id, s.integer(0), text, s.text(2))) {
