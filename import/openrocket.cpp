@@ -56,6 +56,7 @@ std::string read_entry(zip_t* archive, zip_uint64_t index, std::size_t limit) {
 
 // ---- XML helpers ---------------------------------------------------------------------------
 
+using detail::count_of;
 using detail::number_of;
 
 std::string text_of(const pugi::xml_node& n, const char* child) { return n.child(child).child_value(); }
@@ -124,7 +125,7 @@ struct Walker {
 
   void fin_set(const pugi::xml_node& c, double x0, double len, double radius) {
     const std::string tag = c.name(), name = text_of(c, "name");
-    const int count = static_cast<int>(number_of(c, "fincount", 0));
+    const int count = count_of(c, "fincount", 0, 0, 1024);  // more than 16 is refused below
     if (tag == "tubefinset") return warn("tube_fins", "tube fin set '" + name + "' cannot be represented: it is left out of the aerodynamics");
     if (tag == "freeformfinset")
       return warn("freeform_fins", "freeform fin set '" + name + "' cannot be represented: it is left out of the aerodynamics");
@@ -205,7 +206,7 @@ struct Walker {
 
   void launch_guide(const pugi::xml_node& c) {
     core::LaunchGuide g;
-    g.count = std::clamp(static_cast<int>(number_of(c, "instancecount", 1.0)), 1, 64);
+    g.count = count_of(c, "instancecount", 1, 1, 64);
     if (std::string(c.name()) == "launchlug") {
       g.outer_radius_m = number_of(c, "radius");
       g.inner_radius_m = g.outer_radius_m - number_of(c, "thickness");

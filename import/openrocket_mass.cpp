@@ -52,7 +52,7 @@ MassPart tube(double density, double r_out, double r_in, double x, double len) {
 
 // Instances along the axis: instancecount copies instanceseparation apart.
 MassPart instances(const pugi::xml_node& c, const MassPart& one) {
-  const int n = std::clamp(static_cast<int>(number_of(c, "instancecount", 1.0)), 1, 64);
+  const int n = count_of(c, "instancecount", 1, 1, 64);
   const double sep = number_of(c, "instanceseparation");
   MassPart sum;
   for (int i = 0; i < n; ++i) {
@@ -146,7 +146,7 @@ std::vector<std::pair<double, double>> fin_polygon(const pugi::xml_node& c) {
 // Fins: strips of the planform polygon, N fins around the body at radius R + y.
 MassPart fin_mass(const pugi::xml_node& c, const Frame& f) {
   const auto pts = fin_polygon(c);
-  const int n = std::clamp(static_cast<int>(number_of(c, "fincount", 1.0)), 0, 64);
+  const int n = count_of(c, "fincount", 1, 0, 64);
   const double sheet = density_of(c) * number_of(c, "thickness");  // kg/m^2
   double a = 0, ax = 0, ay = 0, axx = 0, ayy = 0;  // polygon area and moments (shoelace)
   for (std::size_t i = 0; pts.size() >= 3 && i < pts.size(); ++i) {
@@ -229,7 +229,7 @@ MassPart outer_parts(const pugi::xml_node& c, const Frame& f, const std::string&
   }
   if (tag == "tubefinset") {
     const double r = radius_of(c, "radius", f.body_radius_m), len = number_of(c, "length");
-    const int n = std::clamp(static_cast<int>(number_of(c, "fincount", 1.0)), 0, 64);
+    const int n = count_of(c, "fincount", 1, 0, 64);
     MassPart s;
     for (int i = 0; i < n; ++i) s += tube(rho, r, r - number_of(c, "thickness"), f.x_m, len);
     return off_axis(s, f.body_radius_m + r);
@@ -278,6 +278,11 @@ double number_of(const pugi::xml_node& n, const char* child, double fallback) {
   const double v = std::strtod(text, &end);
   if (end == text || !std::isfinite(v)) return fallback;
   return v;
+}
+
+int count_of(const pugi::xml_node& n, const char* child, int fallback, int lo, int hi) {
+  const double v = std::trunc(number_of(n, child, fallback));
+  return static_cast<int>(std::clamp(v, static_cast<double>(lo), static_cast<double>(hi)));
 }
 
 double axial_length(const pugi::xml_node& c) {

@@ -39,6 +39,11 @@ struct Frame {
 // the value it resolved); "auto" alone or no element gives the fallback.
 double number_of(const pugi::xml_node& n, const char* child, double fallback = 0.0);
 
+// A count element (fincount, instancecount) read by number_of, truncated toward zero and
+// clamped to [lo, hi] before it becomes an int: a value beyond int's range (1e300) is
+// undefined behaviour to convert.
+int count_of(const pugi::xml_node& n, const char* child, int fallback, int lo, int hi);
+
 // The component's extent along the axis, for its placement in its parent (the root chord
 // of a fin set, the packed length of a parachute, the length of a tube or ring).
 double axial_length(const pugi::xml_node& c);

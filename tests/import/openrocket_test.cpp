@@ -84,6 +84,30 @@ TEST(OpenRocketImport, HostileInputsAreErrorsNotCrashes) {
   EXPECT_EQ(status_of(shared_file("A_simple_model_rocket.ork"), small), 413);
 }
 
+// A count far beyond int's range (found by fuzz_import under UBSan: converting 1e300 to int
+// is undefined) is clamped before the conversion: the fin set is refused as unusable, the
+// launch lug's instances are clamped to the [1, 64] the importer keeps.
+TEST(OpenRocketImport, CountsBeyondAnIntAreClampedBeforeTheyAreConverted) {
+  auto with = [](std::string xml, const std::string& from, const std::string& to) {
+    for (std::size_t at = xml.find(from); at != std::string::npos; at = xml.find(from, at + to.size()))
+      xml.replace(at, from.size(), to);
+    return xml;
+  };
+  const std::string xml = ork_xml(shared_file("A_simple_model_rocket.ork"));
+  ASSERT_NE(xml.find("<fincount>3</fincount>"), std::string::npos);
+  const std::string huge = with(with(xml, "<fincount>3</fincount>", "<fincount>1e300</fincount>"),
+                                "<instancecount>1</instancecount>", "<instancecount>1e300</instancecount>");
+  const Design d = read_ork(huge);
+  EXPECT_TRUE(d.geometry.fin_sets.empty());
+  EXPECT_TRUE(has_warning(d, "invalid_fins"));
+  ASSERT_EQ(d.geometry.launch_guides.size(), 1u);
+  EXPECT_EQ(d.geometry.launch_guides[0].count, 64);
+  const Design n = read_ork(with(xml, "<instancecount>1</instancecount>", "<instancecount>-1e300</instancecount>"));
+  ASSERT_EQ(n.geometry.launch_guides.size(), 1u);
+  EXPECT_EQ(n.geometry.launch_guides[0].count, 1);
+  EXPECT_EQ(n.geometry.fin_sets.size(), 1u);
+}
+
 // ---- the estimate against OpenRocket's stored values ----------------------------------------
 
 struct Point {
