@@ -422,16 +422,31 @@ const Simulation* conditions_of(const Design& d, const ImportOptions& o) {
   return d.simulations.empty() ? nullptr : &d.simulations.front();
 }
 
+// The imported geometry passes the rules a request's vehicle.geometry passes: its reader's
+// physical bounds (api/physical_limits.hpp, on the wire form the case will carry) and
+// core::validate. A design's 3e77 m nose is a 422 here, not a non-finite table later.
+void check_geometry(const core::AeroGeometry& g) {
+  const json wire = to_json(g);
+  Errors errors;
+  {
+    Reader r(wire, "/geometry", errors);
+    read_aero_geometry(r);
+  }
+  for (const auto& i : core::validate(g, "/geometry")) errors.add(i.pointer, i.detail);
+  if (errors.empty()) return;
+  std::string why;  // the first four rules broken, each with its pointer into the wire form
+  for (std::size_t i = 0; i < std::min<std::size_t>(errors.list().size(), 4); ++i)
+    why += (i ? "; " : "") + errors.list()[i].pointer + " " + errors.list()[i].detail;
+  reject(ErrorCode::invalid_upload, "/design", "the design's geometry cannot be estimated: " + why);
+}
+
 json build_result(const ImportInput& in, const ImportOptions& o) {
   Design d = read_design(in);
   check_options(o, d);
   Warnings w;
   for (const auto& x : d.warnings) w.add(x.code, x.message);
   const std::size_t attached = o.stages_attached == 0 ? d.stages.size() : static_cast<std::size_t>(o.stages_attached);
-  const core::Issues broken = core::validate(importer::stack_geometry(d, attached).geometry, "/geometry");
-  if (!broken.empty())
-    reject(ErrorCode::invalid_upload, "/design", "the design's geometry cannot be estimated: " + broken.front().pointer + " " +
-                                                     broken.front().detail);
+  check_geometry(importer::stack_geometry(d, attached).geometry);
   const bool any_data = std::any_of(d.simulations.begin(), d.simulations.end(), usable);
   const bool generate = o.trajectory == "generate" || (o.trajectory == "auto" && !any_data && !in.motor.empty());
   const Simulation* sim = generate ? conditions_of(d, o) : choose_simulation(d, o);

@@ -180,6 +180,30 @@ TEST(ImportOpenRocket, BadUploadsAndOptionsAre4xxWithAPointer) {
 }
 
 
+// Found by fuzz_import: a nose 3.3e77 m long passed core::validate (finite and positive),
+// and the generated trajectory's tables turned non-finite: a 500. The imported geometry now
+// passes vehicle.geometry's own bounds (a part's dimension is at most 1 km).
+TEST(ImportOpenRocket, APartBeyondThePhysicalBoundsIsA422NamingIt) {
+  std::string xml = importer::ork_xml(shared_openrocket_file("A_simple_model_rocket.ork"));
+  const std::size_t nose = xml.find("<nosecone>");
+  ASSERT_NE(nose, std::string::npos);
+  const std::size_t from = xml.find("<length>", nose), to = xml.find("</length>", nose);
+  ASSERT_LT(from, to);
+  xml.replace(from + 8, to - from - 8, "3.3e77");
+  for (const char* trajectory : {"flight_data", "generate"}) {
+    ImportInput in;
+    in.design = xml;
+    in.motor = shared_openrocket_file("Klima_C6.eng");
+    ImportOptions o;
+    o.trajectory = trajectory;
+    const Reply r = import_openrocket(in, o);
+    ASSERT_EQ(r.status, 422) << trajectory << ": " << r.body.substr(0, 1000);
+    const json p = json::parse(r.body);
+    EXPECT_TRUE(testing::has_pointer(p, "/design")) << p.dump();
+    EXPECT_NE(p.dump().find("/geometry/nose/length_m"), std::string::npos) << p.dump();
+  }
+}
+
 // Found by fuzz_import: a design whose XML holds a byte that is not UTF-8 reached the JSON
 // writer and was a 500. The text of a real design, with its rocket's name damaged two ways.
 TEST(ImportOpenRocket, TextThatIsNotUnicodeIsA422AtTheDesign) {
