@@ -582,7 +582,8 @@ paths:
       description: |
         A design is a case plus `criteria`. Each criterion runs the analysis it needs
         (`max_alpha_t` and `no_lock_in`: motion; `cg_tolerance_margin`: cg-tolerance;
-        `fin_divergence_margin`: fins/stiffness) through the same code path as its own
+        `flex_cg_tolerance_margin`: flex; `fin_divergence_margin`: fins/stiffness;
+        `max_lock_in_probability`: monte-carlo; `envelope_margin`: envelope) through the same code path as its own
         endpoint, once per analysis however many criteria use it. Per-analysis members
         (for example `options` of the motion run) go under `analyses/<name>`.
 
@@ -626,7 +627,8 @@ paths:
       description: |
         A case, one or two design variables (`design`) and one criterion of /v1/checks
         (`criterion`: `no_lock_in`, `max_alpha_t`, `cg_tolerance_margin`,
-        `fin_divergence_margin`, `max_lock_in_probability` with the Monte Carlo's options under
+        `flex_cg_tolerance_margin` (the only one that reads `vehicle.structure`: `joint_count`
+        needs it), `fin_divergence_margin`, `max_lock_in_probability` with the Monte Carlo's options under
         `analyses/monte-carlo`). Each evaluation is the design check of that criterion on the
         case with the variables set (docs/physics.md §13), so the criterion's rule is the
         check's. The search: a grid pass over `points` evenly spaced values (and the case's own
@@ -5207,8 +5209,8 @@ components:
           type: object
           description: |
             Members added to the request of one analysis, keyed by its name (`motion`,
-            `cg-tolerance`, `fins/stiffness`); its `options` are merged over the top-level
-            options. Every key must be used by a criterion. Errors point here.
+            `cg-tolerance`, `flex`, `fins/stiffness`, `monte-carlo`); its `options` are merged
+            over the top-level options. Every key must be used by a criterion. Errors point here.
           additionalProperties: { type: object }
       description: 'ChecksRequest in US customary units (`"units": "us"`), generated from it with api/units_us.json.'
     ChecksCriterionUs:
@@ -5224,6 +5226,15 @@ components:
         no valid time holds an offset, `no_offset_holds_anywhere`, with its lock-in margin in the
         figures, and without any valid time it is unavailable); a `fragile_tolerance` is reported
         in the message and figures.
+        `flex_cg_tolerance_margin`: the c.g. tolerance of the flexible vehicle (/v1/flex's
+        RPM-FLEXCOR iteration, with the structure's bending and joint slop; its options under
+        `analyses/flex`) is at least `min_margin_factor` times `expected_cg_offset_m`. The
+        tolerance is that of pass `pass` (0 is the rigid vehicle, 1 the first corrected one)
+        or, without `pass`, of the converged iteration: one that does not settle is
+        unavailable, naming every pass's tolerance; divergence fails. The check's flex request
+        iterates (`options.iterate` true; false is a 422) with a tolerance in metres (`delcg`
+        or `cg_offset`), and stops at the pass named unless the design sets `max_passes`. This
+        criterion reads `vehicle.structure`, so an envelope over `joint_count` answers with it.
         `fin_divergence_margin`: the fins' smallest divergence margin over the trajectory,
         q_div/qbar - 1 as /v1/fins/stiffness reports it, is at least `min_margin` (fins that
         cannot diverge pass).
@@ -5233,7 +5244,7 @@ components:
       properties:
         kind:
           type: string
-          enum: [ max_alpha_t, no_lock_in, cg_tolerance_margin, fin_divergence_margin, max_lock_in_probability, envelope_margin ]
+          enum: [ max_alpha_t, no_lock_in, cg_tolerance_margin, flex_cg_tolerance_margin, fin_divergence_margin, max_lock_in_probability, envelope_margin ]
         name:
           type: string
           maxLength: 200
@@ -5248,8 +5259,13 @@ components:
         expected_cg_offset_in:
           type: number
           exclusiveMinimum: 0
-          description: "length, in in: expected_cg_offset_m = expected_cg_offset_in x 0.0254: required for cg_tolerance_margin"
+          description: "length, in in: expected_cg_offset_m = expected_cg_offset_in x 0.0254: required for cg_tolerance_margin and flex_cg_tolerance_margin"
         min_margin_factor: { type: number, minimum: 1, default: 1 }
+        pass:
+          type: integer
+          minimum: 0
+          maximum: 20
+          description: "flex_cg_tolerance_margin: the pass of the RPM-FLEXCOR iteration whose tolerance is judged (0: the rigid vehicle); default: the converged iteration"
         min_margin:
           type: number
           minimum: 0
@@ -5338,9 +5354,10 @@ components:
         `joint_count`, the structure's joints, added at the middle of the longest bay (a copy
         of the nearest joint) or removed where two bays are shortest.
         A variable that changes only `vehicle.structure` (`joint_count`, a pointer into it)
-        needs a criterion whose analysis reads the structure; every check criterion runs the
-        rigid vehicle (the structure is read only by /v1/flex and the elastic contours), so
-        such an envelope is a 422 at `variable` naming the criterion, not a flat answer.
+        needs a criterion whose analysis reads the structure: `flex_cg_tolerance_margin` (the
+        flexible vehicle's c.g. tolerance, /v1/flex). Every other check criterion runs the
+        rigid vehicle, so such an envelope is a 422 at `variable` naming the criterion, not a
+        flat answer.
         Integer variables (`joint_count`, `/vehicle/fins/count`) are JSON integers in the
         result and the CSV.
         At the nominal value a variable leaves the case bit for bit as given.
@@ -6669,8 +6686,8 @@ components:
           type: object
           description: |
             Members added to the request of one analysis, keyed by its name (`motion`,
-            `cg-tolerance`, `fins/stiffness`); its `options` are merged over the top-level
-            options. Every key must be used by a criterion. Errors point here.
+            `cg-tolerance`, `flex`, `fins/stiffness`, `monte-carlo`); its `options` are merged
+            over the top-level options. Every key must be used by a criterion. Errors point here.
           additionalProperties: {type: object}
           examples:
             - motion: {options: {t_end_s: 60}}
@@ -6687,6 +6704,15 @@ components:
         no valid time holds an offset, `no_offset_holds_anywhere`, with its lock-in margin in the
         figures, and without any valid time it is unavailable); a `fragile_tolerance` is reported
         in the message and figures.
+        `flex_cg_tolerance_margin`: the c.g. tolerance of the flexible vehicle (/v1/flex's
+        RPM-FLEXCOR iteration, with the structure's bending and joint slop; its options under
+        `analyses/flex`) is at least `min_margin_factor` times `expected_cg_offset_m`. The
+        tolerance is that of pass `pass` (0 is the rigid vehicle, 1 the first corrected one)
+        or, without `pass`, of the converged iteration: one that does not settle is
+        unavailable, naming every pass's tolerance; divergence fails. The check's flex request
+        iterates (`options.iterate` true; false is a 422) with a tolerance in metres (`delcg`
+        or `cg_offset`), and stops at the pass named unless the design sets `max_passes`. This
+        criterion reads `vehicle.structure`, so an envelope over `joint_count` answers with it.
         `fin_divergence_margin`: the fins' smallest divergence margin over the trajectory,
         q_div/qbar - 1 as /v1/fins/stiffness reports it, is at least `min_margin` (fins that
         cannot diverge pass).
@@ -6694,13 +6720,14 @@ components:
         `analyses["monte-carlo"]`) upper bound of Wilson's interval at `confidence`, with every
         sample without a verdict counted as a lock-in, is at most `max_probability`.
       properties:
-        kind: {type: string, enum: [max_alpha_t, no_lock_in, cg_tolerance_margin, fin_divergence_margin, max_lock_in_probability, envelope_margin]}
+        kind: {type: string, enum: [max_alpha_t, no_lock_in, cg_tolerance_margin, flex_cg_tolerance_margin, fin_divergence_margin, max_lock_in_probability, envelope_margin]}
         name: {type: string, maxLength: 200, description: 'shown in reports and JUnit; default: a description of the criterion'}
         max_alpha_t_deg: {type: number, exclusiveMinimum: 0, maximum: 90, description: required for max_alpha_t}
         from_s: {type: number, description: 'max_alpha_t window start (default: the start of the run)'}
         to_s: {type: number, description: 'max_alpha_t window end, > from_s (default: the end of the run)'}
-        expected_cg_offset_m: {type: number, exclusiveMinimum: 0, description: required for cg_tolerance_margin}
+        expected_cg_offset_m: {type: number, exclusiveMinimum: 0, description: required for cg_tolerance_margin and flex_cg_tolerance_margin}
         min_margin_factor: {type: number, minimum: 1, default: 1}
+        pass: {type: integer, minimum: 0, maximum: 20, description: 'flex_cg_tolerance_margin: the pass of the RPM-FLEXCOR iteration whose tolerance is judged (0: the rigid vehicle); default: the converged iteration'}
         min_margin: {type: number, minimum: 0, default: 0.5, description: 'fin_divergence_margin: the least q_div/qbar - 1'}
         min_margin_fraction: {type: number, minimum: 0, maximum: 1, description: 'envelope_margin (required): the least fraction of its limit by which the flown value must be inside it'}
         max_probability: {type: number, minimum: 0, maximum: 1, description: required for max_lock_in_probability}
@@ -6796,9 +6823,10 @@ components:
         `joint_count`, the structure's joints, added at the middle of the longest bay (a copy
         of the nearest joint) or removed where two bays are shortest.
         A variable that changes only `vehicle.structure` (`joint_count`, a pointer into it)
-        needs a criterion whose analysis reads the structure; every check criterion runs the
-        rigid vehicle (the structure is read only by /v1/flex and the elastic contours), so
-        such an envelope is a 422 at `variable` naming the criterion, not a flat answer.
+        needs a criterion whose analysis reads the structure: `flex_cg_tolerance_margin` (the
+        flexible vehicle's c.g. tolerance, /v1/flex). Every other check criterion runs the
+        rigid vehicle, so such an envelope is a 422 at `variable` naming the criterion, not a
+        flat answer.
         Integer variables (`joint_count`, `/vehicle/fins/count`) are JSON integers in the
         result and the CSV.
         At the nominal value a variable leaves the case bit for bit as given.

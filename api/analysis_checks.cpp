@@ -14,6 +14,7 @@
 #include "api/facade_values.hpp"
 #include "api/json_case.hpp"
 #include "api/json_envelope.hpp"
+#include "api/json_flex_options.hpp"
 #include "api/units_us.hpp"
 
 namespace rollres::api {
@@ -25,8 +26,8 @@ constexpr std::size_t kMaxCriteria = 100;
 json read_criterion(Reader& r) {
   json c = json::object();
   const std::string kind =
-      r.string("kind", "", {"max_alpha_t", "no_lock_in", "cg_tolerance_margin", "fin_divergence_margin",
-                            "max_lock_in_probability", "envelope_margin"});
+      r.string("kind", "", {"max_alpha_t", "no_lock_in", "cg_tolerance_margin", "flex_cg_tolerance_margin",
+                            "fin_divergence_margin", "max_lock_in_probability", "envelope_margin"});
   if (!r.has("kind")) r.errors().add(r.child("kind"), "is required");
   const std::optional<std::string> name = r.optional_string("name", 200);
   c["kind"] = kind;
@@ -55,6 +56,15 @@ json read_criterion(Reader& r) {
     c["expected_cg_offset_m"] = expected;
     c["min_margin_factor"] = factor;
     label << "c.g. tolerance >= " << factor << " x expected offset " << expected << " m";
+  } else if (kind == "flex_cg_tolerance_margin") {
+    const double expected = r.number("expected_cg_offset_m", Range::positive());
+    const double factor = r.number("min_margin_factor", 1.0, Range::closed(1.0, 1e6));
+    c["expected_cg_offset_m"] = expected;
+    c["min_margin_factor"] = factor;
+    c["pass"] = r.has("pass") ? json(r.integer("pass", 1, 0, kMaxFlexPasses)) : json();
+    label << "flexible-vehicle c.g. tolerance";
+    if (c["pass"].is_number()) label << " (pass " << c["pass"].get<long>() << ")";
+    label << " >= " << factor << " x expected offset " << expected << " m";
   } else if (kind == "max_lock_in_probability") {
     const double max_p = r.number("max_probability", Range::closed(0.0, 1.0));
     const double confidence = r.number("confidence", 0.95, {core::Bound{0.5, 1.0, false, true}});
@@ -74,6 +84,33 @@ json read_criterion(Reader& r) {
   c["name"] = name ? *name : label.str();
   c["analysis"] = kind.empty() ? "" : checks::analysis_for(kind);
   return c;
+}
+
+// A flex_cg_tolerance_margin reads /v1/flex's RPM-FLEXCOR iteration in metres: the check's flex
+// request iterates (options.iterate; false is an error), with a tolerance in metres (delcg or
+// cg_offset), and, when the design sets no max_passes and every such criterion names a pass,
+// stops at the latest pass named.
+void flex_defaults(json& out, Errors& errors) {
+  long latest = -1;
+  bool all_named = true, any = false;
+  for (const auto& c : out.at("criteria")) {
+    if (c.value("kind", std::string()) != "flex_cg_tolerance_margin") continue;
+    any = true;
+    const auto pass = c.find("pass");
+    if (pass != c.end() && pass->is_number()) latest = std::max(latest, pass->get<long>());
+    else all_named = false;
+  }
+  if (!any) return;
+  json& options = out["analyses"]["flex"]["options"];
+  if (options.is_null()) options = json::object();
+  if (!options.is_object()) return;  // "must be an object": the flex normalize says so
+  if (options.contains("iterate") && options["iterate"] != true)
+    errors.add("/analyses/flex/options/iterate", "must be true: flex_cg_tolerance_margin reads the RPM-FLEXCOR iteration");
+  options["iterate"] = true;
+  if (options.contains("tolerance") && options["tolerance"] != "auto" && options["tolerance"] != "delcg" && options["tolerance"] != "cg_offset")
+    errors.add("/analyses/flex/options/tolerance",
+               "must be \"delcg\" or \"cg_offset\" (a tolerance in metres) for flex_cg_tolerance_margin, is " + options["tolerance"].dump());
+  if (all_named && !options.contains("max_passes")) options["max_passes"] = std::max(1L, latest);
 }
 
 // The analyses the criteria need, in registry order (the shard order).
@@ -168,6 +205,7 @@ class ChecksAnalysis final : public Analysis {
       for (const char* k : {"vehicle", "asymmetries", "trajectory"})
         if (request.is_object() && request.contains(k)) out[k] = request[k];
       out["analyses"] = extras;
+      flex_defaults(out, errors);
     }
     errors.throw_if_any("the design has invalid fields");
 

@@ -293,6 +293,7 @@ class ContoursAnalysis final : public Analysis {
         core::flex::IterationOptions io = r.passes;
         io.seed_p_res = r.cg.seed_p_res;
         io.dcg_form = r.cg.dcg_form;
+        io.gamma_family_rad = r.cg.gamma_family_rad;  // the rigid variant's family
         io.tolerance = core::flex::ToleranceKind::delcg;
         io.cancel = ctx.cancel;
         core::flex::FlexOptions fo = r.flex;

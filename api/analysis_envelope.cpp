@@ -401,8 +401,8 @@ void check_variables_are_read(const json& request, const json& design, const jso
                name.substr(0, 200) + " changes only vehicle.structure, which the criterion " + criterion.value("kind", std::string()) +
                    " does not read (its analysis, " + criterion.value("analysis", std::string()) +
                    ", runs the rigid vehicle): the envelope would be flat and say nothing about " + name.substr(0, 200) +
-                   ". vehicle.structure is read only by /v1/flex (FLEXCOR: joint slop and bending corrections) and the elastic "
-                   "variant of /v1/contours, which no check criterion runs");
+                   ". The criterion that reads it is flex_cg_tolerance_margin: the flexible vehicle's c.g. tolerance from "
+                   "/v1/flex (FLEXCOR: joint slop and bending corrections)");
   }
 }
 

@@ -59,7 +59,8 @@ FlexRequest read_request(const json& request, json* echo_out) {
                    : tol == "c_m0_intercept" ? core::flex::ToleranceKind::c_m0_intercept
                    : tol == "eps_intercept"  ? core::flex::ToleranceKind::eps_intercept
                                              : core::flex::ToleranceKind::delcg;
-    it.dcg_form = read_dcg_form(o, echo);  // the delcg tolerance's form (api/json_cg_tolerance.hpp)
+    it.dcg_form = read_dcg_form(o, echo);  // the delcg tolerance's form and family (api/json_cg_tolerance.hpp)
+    it.gamma_family_rad = read_gamma_family(o, out.c, echo);
     out.shapes_reported = static_cast<int>(o.integer("shapes_reported", out.shapes_reported, 0, 50));
     if (case_ok && !out.structure.segments.empty())
       check_flex_mesh(out.structure, f, out.c.vehicle.reference_diameter_m, out.c.vehicle.propulsion.nozzle_x_m, errors,

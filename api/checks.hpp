@@ -16,12 +16,12 @@ namespace rollres::api::checks {
 
 using json = nlohmann::json;
 
-// The analysis a criterion kind needs ("motion", "cg-tolerance", "fins/stiffness").
+// The analysis a criterion kind needs ("motion", "cg-tolerance", "fins/stiffness", "flex", ...).
 const char* analysis_for(const std::string& kind);
 
 // Whether a normalized criterion's analysis reads vehicle.structure (the FLEXCOR model:
-// /v1/flex, the elastic variant of /v1/contours). No criterion's does yet, so a design
-// variable that changes only the structure (joint_count) cannot move any criterion.
+// /v1/flex, the elastic variant of /v1/contours): flex_cg_tolerance_margin's does, so a design
+// variable that changes only the structure (joint_count) moves only that criterion.
 bool reads_structure(const json& criterion);
 
 // The sentence of an envelope_margin outcome, made from its figures alone (flown_value,
@@ -35,8 +35,8 @@ std::string envelope_margin_message(const json& figures);
 json evaluate(const json& criterion, const json* analysis_result, const std::string& unavailable_reason);
 
 // The criterion's margin, from an outcome of evaluate(): positive where it passes, in the
-// criterion's own terms (max_alpha_t: the limit less the peak, deg; cg_tolerance_margin: the
-// margin factor less the required factor; fin_divergence_margin: the margin less the required
+// criterion's own terms (max_alpha_t: the limit less the peak, deg; cg_tolerance_margin and
+// flex_cg_tolerance_margin: the margin factor less the required factor; fin_divergence_margin: the margin less the required
 // margin; envelope_margin: the flown value's fraction inside its limit less the required
 // fraction; max_lock_in_probability: the allowed probability less the gated upper bound).
 // nullopt for a criterion without a graded figure (no_lock_in is a verdict) or an

@@ -173,6 +173,56 @@ json cg_tolerance_margin(const json& c, const json& r) {
   return outcome(c, ratio >= factor ? "pass" : "fail", figures, fig);
 }
 
+// ---- the flexible vehicle's c.g. tolerance (FLEXCOR iterated with RPM, docs/physics.md §6) ----
+// The tolerance of pass `pass` of /v1/flex's iteration (pass 0 is the rigid vehicle), or of the
+// converged iteration when no pass is named. An iteration that does not settle gives no
+// converged tolerance: unavailable, naming the passes' values. Divergence (the structure loses
+// its stiffness at the resonant state) fails: no c.g. tolerance holds for a diverging vehicle.
+json flex_cg_tolerance_margin(const json& c, const json& r) {
+  const double expected = c.at("expected_cg_offset_m"), factor = c.at("min_margin_factor");
+  json fig = {{"expected_cg_offset_m", expected}, {"min_margin_factor", factor}, {"flex_status", result_status(r)}};
+  const json* it = member(r, {"/iteration"});
+  if (!it || !it->is_object() || !it->contains("passes") || !(*it)["passes"].is_array())
+    return outcome(c, "unavailable", "the flex result has no RPM-FLEXCOR iteration: " + r.value("message", std::string()), fig);
+  const std::string status = it->value("status", std::string());
+  const json& passes = (*it)["passes"];
+  fig["iteration_status"] = status;
+  fig["passes"] = passes.size() == 0 ? 0 : passes.back().value("pass", 0);
+  if (status == "divergence")
+    return outcome(c, "fail", "the structure diverges in the RPM-FLEXCOR iteration: " + it->value("message", std::string()), fig);
+  const bool named = c.contains("pass") && c["pass"].is_number();
+  const long want = named ? c["pass"].get<long>() : -1;
+  if (named && want >= static_cast<long>(passes.size()))
+    return outcome(c, "unavailable",
+                   "the iteration stopped after pass " + fmt(static_cast<double>(passes.size()) - 1) + " (" + status +
+                       "), before pass " + std::to_string(want) + ": " + it->value("message", std::string()),
+                   fig);
+  if (!named && status != "converged") {
+    std::string values;
+    for (const auto& p : passes)
+      values += (values.empty() ? "" : ", ") + (p["tolerance"].is_number() ? fmt(p["tolerance"].get<double>()) : std::string("none"));
+    return outcome(c, "unavailable",
+                   "the RPM-FLEXCOR iteration gives no converged tolerance (" + status + "; the passes' tolerances, m: " + values +
+                       "): name a pass (criterion pass) or damp it (options.relaxation)",
+                   fig);
+  }
+  const json& chosen = named ? passes[static_cast<std::size_t>(want)] : passes.back();
+  fig["pass"] = chosen.value("pass", 0);
+  if (!chosen["tolerance"].is_number())
+    return outcome(c, "unavailable",
+                   "pass " + fmt(fig["pass"].get<double>()) + " gives no tolerance (" + chosen.value("tolerance_status", std::string()) +
+                       "): " + chosen.value("tolerance_message", std::string()),
+                   fig);
+  const double tolerance = chosen["tolerance"].get<double>(), ratio = tolerance / expected;
+  fig["tolerance_m"] = tolerance;
+  fig["margin_factor"] = ratio;
+  if (passes.size() > 0 && passes[0]["tolerance"].is_number()) fig["rigid_tolerance_m"] = passes[0]["tolerance"];
+  const std::string figures = "flexible-vehicle tolerance " + fmt(tolerance) + " m (pass " + fmt(fig["pass"].get<double>()) +
+                              (named ? "" : ", converged") + ") is " + fmt(ratio, 3) + " x the expected offset " + fmt(expected) +
+                              " m (required " + fmt(factor, 3) + " x)";
+  return outcome(c, ratio >= factor ? "pass" : "fail", figures, fig);
+}
+
 // ---- fins -----------------------------------------------------------------------------------
 // The fins/stiffness result's margin is q_div/qbar - 1 at each time; its summary holds the
 // minimum over the trajectory (null when the fins cannot diverge at any time evaluated).
@@ -270,6 +320,7 @@ json max_lock_in_probability(const json& c, const json& r) {
 const char* analysis_for(const std::string& kind) {
   if (kind == "max_alpha_t" || kind == "no_lock_in") return "motion";
   if (kind == "cg_tolerance_margin") return "cg-tolerance";
+  if (kind == "flex_cg_tolerance_margin") return "flex";
   if (kind == "fin_divergence_margin") return "fins/stiffness";
   if (kind == "envelope_margin") return "envelope";
   if (kind == "max_lock_in_probability") return "monte-carlo";
@@ -303,6 +354,7 @@ json evaluate(const json& c, const json* r, const std::string& unavailable_reaso
   if (kind == "no_lock_in") return no_lock_in(c, *r);
   if (kind == "cg_tolerance_margin") return cg_tolerance_margin(c, *r);
   if (kind == "fin_divergence_margin") return fin_divergence_margin(c, *r);
+  if (kind == "flex_cg_tolerance_margin") return flex_cg_tolerance_margin(c, *r);
   if (kind == "envelope_margin") return envelope_margin(c, *r);
   if (kind == "max_lock_in_probability") return max_lock_in_probability(c, *r);
   return outcome(c, "unavailable", "unknown criterion kind " + kind);
@@ -316,7 +368,7 @@ std::optional<double> margin(const json& o) {
     return f[a].get<double>() - f[b].get<double>();
   };
   if (kind == "max_alpha_t") return diff("max_alpha_t_deg", "peak_alpha_t_deg");
-  if (kind == "cg_tolerance_margin") return diff("margin_factor", "min_margin_factor");
+  if (kind == "cg_tolerance_margin" || kind == "flex_cg_tolerance_margin") return diff("margin_factor", "min_margin_factor");
   if (kind == "fin_divergence_margin") return diff("min_divergence_margin", "min_margin");
   if (kind == "envelope_margin") return diff("margin_fraction", "min_margin_fraction");
   if (kind == "max_lock_in_probability") return diff("max_probability", "upper_bound");

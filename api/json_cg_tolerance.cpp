@@ -49,6 +49,20 @@ core::DcgForm read_dcg_form(Reader& o, json& echo) {
   return form == "seed_linear" ? core::DcgForm::seed_linear : core::DcgForm::self_trim;
 }
 
+std::vector<double> read_gamma_family(Reader& o, const core::Case& c, json& echo) {
+  std::vector<double> family_deg;
+  if (o.has("gamma_family_deg")) {
+    family_deg = o.numbers("gamma_family_deg", 1, Range::closed(-360.0, 360.0), kMaxFamily);
+  } else {
+    o.raw("gamma_family_deg");
+    family_deg = default_family_deg(c.vehicle.fins.count);
+  }
+  std::vector<double> out;
+  for (double d : family_deg) out.push_back(deg_to_rad(d));
+  echo["gamma_family_deg"] = family_deg;
+  return out;
+}
+
 core::CgToleranceOptions read_cg_tolerance_options(Reader& o, const core::Case& c, bool case_ok,
                                                    const CommonOptions& common, json& echo) {
   Errors& errors = o.errors();
@@ -59,15 +73,7 @@ core::CgToleranceOptions read_cg_tolerance_options(Reader& o, const core::Case& 
   if (case_ok) check_within_trajectory(errors, o.child("times_s"), g.times_s, c);
   echo["times_s"] = g.times_s.empty() ? json() : json(g.times_s);
 
-  std::vector<double> family_deg;
-  if (o.has("gamma_family_deg")) {
-    family_deg = o.numbers("gamma_family_deg", 1, Range::closed(-360.0, 360.0), kMaxFamily);
-  } else {
-    o.raw("gamma_family_deg");
-    family_deg = default_family_deg(c.vehicle.fins.count);
-  }
-  for (double d : family_deg) g.gamma_family_rad.push_back(deg_to_rad(d));
-  echo["gamma_family_deg"] = family_deg;
+  g.gamma_family_rad = read_gamma_family(o, c, echo);
 
   const std::string criterion = o.string("criterion", "minimum", {"minimum", "gamma_intersection"});
   g.criterion = criterion == "gamma_intersection" ? core::CgCriterion::gamma_intersection : core::CgCriterion::minimum;

@@ -19,6 +19,11 @@ struct CgRequest {
 core::CgToleranceOptions read_cg_tolerance_options(Reader& options, const core::Case& c, bool case_ok,
                                                    const CommonOptions& common, json& echo);
 
+// options.gamma_family_deg (default: five orientations over one fin period 360/N, {0} without
+// fins), echoed in degrees; returned in radians. Read by /v1/cg-tolerance, /v1/contours and
+// /v1/flex (its iteration's delcg tolerance), so that the three give one rigid tolerance.
+std::vector<double> read_gamma_family(Reader& options, const core::Case& c, json& echo);
+
 // options.dcg_form ("self_trim", the default, or "seed_linear"), echoed as "dcg_form".
 // Read by /v1/cg-tolerance, /v1/contours (options.cg_tolerance) and /v1/flex.
 core::DcgForm read_dcg_form(Reader& options, json& echo);

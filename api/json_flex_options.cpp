@@ -34,7 +34,7 @@ void check_flex_mesh(const core::flex::Structure& s, const core::flex::FlexOptio
 }
 
 void read_flex_pass_options(Reader& o, core::flex::IterationOptions& it, json& echo) {
-  it.max_passes = static_cast<int>(o.integer("max_passes", it.max_passes, 1, 20));
+  it.max_passes = static_cast<int>(o.integer("max_passes", it.max_passes, 1, kMaxFlexPasses));
   it.convergence_fraction = o.number("convergence_fraction", it.convergence_fraction, Range::closed(1e-9, 1.0));
   it.relaxation = o.number("relaxation", it.relaxation, Range::above_to(0.0, 1.0));
   echo["max_passes"] = it.max_passes;

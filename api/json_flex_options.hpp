@@ -24,6 +24,9 @@ void read_flex_model_options(Reader& o, core::flex::FlexOptions& f, json& echo);
 // error at `pointer` (the options' min_elements).
 void check_flex_mesh(const core::flex::Structure& s, const core::flex::FlexOptions& f, double diameter_m,
                      double nozzle_x_m, Errors& errors, const std::string& pointer);
+// The most FLEXCOR passes of an RPM-FLEXCOR iteration (options.max_passes; a check's
+// flex_cg_tolerance_margin pass).
+constexpr long kMaxFlexPasses = 20;
 // max_passes, convergence_fraction, relaxation.
 void read_flex_pass_options(Reader& o, core::flex::IterationOptions& it, json& echo);
 

@@ -147,10 +147,11 @@ ResonanceTime nominal_resonance_time(const Case& c, bool seed) {
 }
 
 ToleranceMeasure delcg_tolerance(const Case& c, AeroModel model, bool seed, DcgForm form,
-                                 const std::atomic<bool>* cancel) {
+                                 const std::vector<double>& gamma_family_rad, const std::atomic<bool>* cancel) {
   CgToleranceOptions o;
   o.seed_p_res = seed;
   o.dcg_form = form;
+  o.gamma_family_rad = gamma_family_rad;
   o.cancel = cancel;
   ToleranceMeasure m;
   CgToleranceResult r;
@@ -176,7 +177,7 @@ ToleranceMeasure delcg_tolerance(const Case& c, AeroModel model, bool seed, DcgF
 ToleranceMeasure single_point_tolerance(const Case& c, AeroModel model, ToleranceKind kind, double t, bool seed,
                                         int family, DcgForm form, const std::atomic<bool>* cancel) {
   ToleranceMeasure m;
-  if (kind == ToleranceKind::delcg) return delcg_tolerance(c, model, seed, form, cancel);
+  if (kind == ToleranceKind::delcg) return delcg_tolerance(c, model, seed, form, {}, cancel);
   const Asymmetries& a0 = c.asymmetries;
   if (kind == ToleranceKind::cg_offset) {
     const FlightModel fm(c);
@@ -323,6 +324,8 @@ class Passes {
          IterationResult& out)
       : rigid_(rigid), model_(model), flex_(flex), o_(o), tol_(std::move(tol)), out_(out), rigid_flight_(rigid) {
     if (!tol_) tol_ = [this](const Case& c, double tt) {
+      if (o_.tolerance == ToleranceKind::delcg)
+        return delcg_tolerance(c, model_, o_.seed_p_res, o_.dcg_form, o_.gamma_family_rad, o_.cancel);
       return single_point_tolerance(c, model_, o_.tolerance, tt, o_.seed_p_res, 24, o_.dcg_form, o_.cancel);
     };
   }

@@ -81,11 +81,12 @@ struct ToleranceMeasure {
 };
 using ToleranceFunction = std::function<ToleranceMeasure(const Case&, double time_s)>;
 
-// DELCG over the trajectory (core::cg_tolerance with its default window, family {0} and the
-// `minimum` criterion); time_s is the time that set the tolerance. `cancel` (not owned) stops
-// the run within a history point (status "cancelled", no value).
-ToleranceMeasure delcg_tolerance(const Case& c, AeroModel model, bool seed_p_res,
-                                 DcgForm dcg_form = DcgForm::self_trim, const std::atomic<bool>* cancel = nullptr);
+// DELCG over the trajectory (core::cg_tolerance with its default window, the Gamma family
+// `gamma_family_rad` (empty: {0}) and the `minimum` criterion); time_s is the time that set the
+// tolerance. `cancel` (not owned) stops the run within a history point (status "cancelled",
+// no value).
+ToleranceMeasure delcg_tolerance(const Case& c, AeroModel model, bool seed_p_res, DcgForm dcg_form = DcgForm::self_trim,
+                                 const std::vector<double>& gamma_family_rad = {}, const std::atomic<bool>* cancel = nullptr);
 
 // The single-point measure described above.
 ToleranceMeasure single_point_tolerance(const Case& c, AeroModel model, ToleranceKind kind, double time_s,
@@ -112,6 +113,9 @@ struct IterationOptions {
   ToleranceKind tolerance = ToleranceKind::delcg;
   bool seed_p_res = false;
   DcgForm dcg_form = DcgForm::self_trim;  // the DELCG form of the delcg tolerance (core/cg_tolerance.hpp)
+  // The delcg tolerance's Gamma family (CgToleranceOptions::gamma_family_rad; empty: {0}). The
+  // API gives /v1/cg-tolerance's, so that pass 0 is that analysis's rigid tolerance.
+  std::vector<double> gamma_family_rad;
   // Weight of the new pass's equivalent asymmetries (dC_m0, d eps, d a_n) against the
   // previous pass's, from pass 2 on; 1 takes the new ones as they are (the seed's passes).
   double relaxation = 1.0;

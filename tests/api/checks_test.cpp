@@ -351,6 +351,115 @@ TEST(ChecksDesign, RealCgToleranceMarginAgainstTheEndpointsTolerance) {
   EXPECT_EQ(res["analyses"].size(), 1u);  // cg-tolerance ran once for both
 }
 
+// ---- flex_cg_tolerance_margin: the c.g. tolerance of the flexible vehicle (docs/physics.md §6) ----
+
+// A normalized flex criterion as read_criterion builds it (its case needs a structure, which
+// the minimal case has not: the criterion is built by hand, the normalization is tested below).
+json flex_criterion(double expected_m, double factor, const json& pass) {
+  return {{"kind", "flex_cg_tolerance_margin"}, {"name", "flex"}, {"analysis", "flex"},
+          {"expected_cg_offset_m", expected_m}, {"min_margin_factor", factor}, {"pass", pass}};
+}
+
+json flex_result(const std::string& status, const std::vector<double>& tolerances) {
+  json passes = json::array();
+  for (std::size_t i = 0; i < tolerances.size(); ++i)
+    passes.push_back({{"pass", i}, {"tolerance", tolerances[i]}, {"tolerance_status", "ok"}, {"tolerance_message", ""}});
+  return {{"status", "ok"}, {"message", "m"}, {"iteration", {{"status", status}, {"message", "it"}, {"passes", passes}}}};
+}
+
+TEST(ChecksCriteria, FlexCgToleranceMarginReadsTheNamedPassOrTheConvergedIteration) {
+  const json alternating = flex_result("not_converged", {0.002, 0.001, 0.0});
+  // A named pass: its tolerance over the expected offset, against the factor.
+  const json e = checks::evaluate(flex_criterion(0.0005, 2.0, 1), &alternating, "");
+  EXPECT_EQ(e["status"], "pass") << e;
+  EXPECT_DOUBLE_EQ(e["figures"]["margin_factor"].get<double>(), 2.0);
+  EXPECT_DOUBLE_EQ(e["figures"]["tolerance_m"].get<double>(), 0.001);
+  EXPECT_DOUBLE_EQ(e["figures"]["rigid_tolerance_m"].get<double>(), 0.002);
+  EXPECT_DOUBLE_EQ(*checks::margin(e), 0.0);
+  EXPECT_EQ(checks::evaluate(flex_criterion(0.0005, 2.5, 1), &alternating, "")["status"], "fail");
+  EXPECT_EQ(checks::evaluate(flex_criterion(0.0005, 1.0, 2), &alternating, "")["status"], "fail");  // 0 m
+  // Pass 0 is the rigid vehicle.
+  EXPECT_DOUBLE_EQ(checks::evaluate(flex_criterion(0.0005, 1.0, 0), &alternating, "")["figures"]["margin_factor"].get<double>(), 4.0);
+  // A pass the iteration did not reach, or no converged tolerance, is no answer.
+  const json beyond = checks::evaluate(flex_criterion(0.0005, 1.0, 3), &alternating, "");
+  EXPECT_EQ(beyond["status"], "unavailable");
+  EXPECT_NE(beyond["message"].get<std::string>().find("before pass 3"), std::string::npos) << beyond["message"];
+  const json unsettled = checks::evaluate(flex_criterion(0.0005, 1.0, nullptr), &alternating, "");
+  EXPECT_EQ(unsettled["status"], "unavailable");
+  EXPECT_NE(unsettled["message"].get<std::string>().find("0.002, 0.001, 0"), std::string::npos) << unsettled["message"];
+  EXPECT_FALSE(checks::margin(unsettled));
+  // A converged iteration: its last pass.
+  const json settled = flex_result("converged", {0.002, 0.0016, 0.0015});
+  const json c = checks::evaluate(flex_criterion(0.0005, 1.0, nullptr), &settled, "");
+  EXPECT_EQ(c["status"], "pass");
+  EXPECT_DOUBLE_EQ(c["figures"]["margin_factor"].get<double>(), 3.0);
+  EXPECT_EQ(c["figures"]["pass"], 2);
+  // Divergence fails; a result without the iteration is unavailable.
+  const json diverging = flex_result("divergence", {0.002});
+  EXPECT_EQ(checks::evaluate(flex_criterion(0.0005, 1.0, 1), &diverging, "")["status"], "fail");
+  const json rigid_only = {{"status", "ok"}, {"message", "m"}};
+  EXPECT_EQ(checks::evaluate(flex_criterion(0.0005, 1.0, 1), &rigid_only, "")["status"], "unavailable");
+}
+
+// The check's flex request iterates, in metres, and stops at the pass the criterion names.
+TEST(ChecksDesign, AFlexCriterionMakesTheFlexRequestIterateToThePassItNames) {
+  json d = json::parse(example("aerobee150"));
+  d["criteria"] = {{{"kind", "flex_cg_tolerance_margin"}, {"expected_cg_offset_m", 0.001}, {"pass", 2}}};
+  const json n = json::parse(plan("checks", d.dump()).canonical_request);
+  EXPECT_EQ(n["criteria"][0]["analysis"], "flex");
+  EXPECT_EQ(n["analyses"]["flex"]["options"]["iterate"], true);
+  EXPECT_EQ(n["analyses"]["flex"]["options"]["max_passes"], 2);
+  EXPECT_EQ(n["criteria"][0]["name"], "flexible-vehicle c.g. tolerance (pass 2) >= 1 x expected offset 0.001 m");
+  d["analyses"]["flex"]["options"] = {{"max_passes", 5}};  // the design's own is kept
+  EXPECT_EQ(json::parse(plan("checks", d.dump()).canonical_request)["analyses"]["flex"]["options"]["max_passes"], 5);
+  d["analyses"]["flex"]["options"] = {{"iterate", false}};
+  EXPECT_TRUE(points_to(plan_error(d), "/analyses/flex/options/iterate"));
+  d["analyses"]["flex"]["options"] = {{"tolerance", "c_m0_intercept"}};
+  EXPECT_TRUE(points_to(plan_error(d), "/analyses/flex/options/tolerance"));
+  d.erase("analyses");
+  d["criteria"][0]["pass"] = 21;
+  EXPECT_TRUE(points_to(plan_error(d), "/criteria/0/pass"));
+  d["criteria"][0]["pass"] = 1;
+  d["vehicle"].erase("structure");  // FLEXCOR needs the structure: the flex request's own 422
+  EXPECT_TRUE(points_to(plan_error(d), "/vehicle/structure"));
+}
+
+// On the Aerobee 150 example with its thrust misalignment cut to 0.05 deg and no c.g. offset
+// (as given, pass 1 finds that the fins cannot drive the spin through resonance at some
+// orientation even without an offset: a zero tolerance): pass 0 of the iteration is the rigid
+// vehicle, whose tolerance is /v1/cg-tolerance's own (a second analysis, with the same Gamma
+// family); pass 1 is /v1/flex's first corrected pass.
+TEST(ChecksDesign, RealFlexToleranceOnTheExampleAgainstTheRigidAndTheFlexEndpoints) {
+  json c = json::parse(example("aerobee150"));
+  c["asymmetries"]["cg_offset_m"] = 0.0;
+  c["asymmetries"]["thrust_misalignment_deg"] = 0.05;
+  const Reply t = run("cg-tolerance", c.dump(), Format::json);
+  ASSERT_EQ(t.status, 200) << t.body.substr(0, 300);
+  const double rigid = json::parse(t.body)["tolerance"]["dcg_m"];
+  json f = c;
+  f["options"]["iterate"] = true;
+  f["options"]["max_passes"] = 1;
+  const Reply fr = run("flex", f.dump(), Format::json);
+  ASSERT_EQ(fr.status, 200) << fr.body.substr(0, 300);
+  const json passes = json::parse(fr.body)["iteration"]["passes"];
+  ASSERT_GE(passes.size(), 2u) << passes.dump().substr(0, 500);
+  const double first = passes[1]["tolerance"];
+  ASSERT_GT(first, 0.0) << passes.dump().substr(0, 500);
+  json d = c;
+  d["criteria"] = {{{"kind", "flex_cg_tolerance_margin"}, {"name", "rigid"}, {"expected_cg_offset_m", rigid / 2}, {"pass", 0}},
+                   {{"kind", "flex_cg_tolerance_margin"}, {"name", "flexible"}, {"expected_cg_offset_m", first / 2}, {"min_margin_factor", 2.0}, {"pass", 1}},
+                   {{"kind", "flex_cg_tolerance_margin"}, {"name", "too much"}, {"expected_cg_offset_m", first / 2}, {"min_margin_factor", 2.5}, {"pass", 1}}};
+  const Reply r = run("checks", d.dump(), Format::json);
+  ASSERT_EQ(r.status, 200) << r.body.substr(0, 300);
+  const json res = json::parse(r.body);
+  EXPECT_NEAR(res["criteria"][0]["figures"]["tolerance_m"].get<double>(), rigid, 1e-12 * rigid) << res["criteria"][0];
+  EXPECT_EQ(res["criteria"][0]["status"], "pass");
+  EXPECT_DOUBLE_EQ(res["criteria"][1]["figures"]["tolerance_m"].get<double>(), first);
+  EXPECT_EQ(res["criteria"][1]["status"], "pass");
+  EXPECT_EQ(res["criteria"][2]["status"], "fail");
+  EXPECT_EQ(res["analyses"].size(), 1u);  // one flex run for the three
+}
+
 // options.plots on a design: the check has no plot of its own (a warning says so), and the
 // analyses it runs get the case without it (the same canonical request as a direct run).
 TEST(ChecksDesign, PlotsOptionIsTheChecksOwn) {

@@ -501,9 +501,10 @@ TEST(EnvelopeApi, AVariableTheCriterionDoesNotReadIsSaidToSayNothing) {
   EXPECT_EQ(c.at("provenance").at("warnings"), json::array()) << c["provenance"].dump();
 }
 
-// joint_count (and a pointer into vehicle.structure) changes only the structure, which no
-// check criterion's analysis reads: a 422 at the variable naming the criterion, before
-// anything runs, instead of a flat envelope (walked on the Aerobee 150: "holds everywhere").
+// joint_count (and a pointer into vehicle.structure) changes only the structure, which only
+// flex_cg_tolerance_margin's analysis reads: with any other criterion a 422 at the variable
+// naming the criterion and the one that reads it, before anything runs, instead of a flat
+// envelope (walked on the Aerobee 150: "holds everywhere").
 TEST(EnvelopeApi, AStructureOnlyVariableWithACriterionThatDoesNotReadTheStructureIsA422) {
   json body = json::parse(example("aerobee150"));
   body["criterion"] = {{"kind", "no_lock_in"}};
@@ -513,7 +514,7 @@ TEST(EnvelopeApi, AStructureOnlyVariableWithACriterionThatDoesNotReadTheStructur
     const json p = run_json(body, 422);
     ASSERT_TRUE(has_pointer(p, "/design/variable")) << p.dump();
     const std::string said = p.at("errors")[0].at("detail");
-    for (const char* named : {"no_lock_in", "motion", "vehicle.structure", "/v1/flex"})
+    for (const char* named : {"no_lock_in", "motion", "vehicle.structure", "/v1/flex", "flex_cg_tolerance_margin"})
       EXPECT_NE(said.find(named), std::string::npos) << named << ": " << said;
     EXPECT_NE(said.find(design["variable"].get<std::string>()), std::string::npos) << said;
   }
@@ -523,6 +524,45 @@ TEST(EnvelopeApi, AStructureOnlyVariableWithACriterionThatDoesNotReadTheStructur
   const json p = run_json(body, 422);
   EXPECT_TRUE(has_pointer(p, "/design/1/variable")) << p.dump();
   EXPECT_FALSE(has_pointer(p, "/design/0/variable")) << p.dump();
+}
+
+// The maximum number of joints (the seed's section 6 question) with the criterion that reads
+// the structure: the flexible vehicle's c.g. tolerance after the first FLEXCOR pass. On the
+// Aerobee 150 with its thrust misalignment cut to 0.05 deg and no c.g. offset (with the
+// example's 0.3 deg the first pass finds no tolerance at any joint count: the fins cannot
+// drive the spin through resonance at some orientation of the family even without an offset),
+// more joints cost tolerance. The second method: the check itself on the case with the limit's
+// joint count passes, and with one more it fails.
+TEST(EnvelopeApi, TheMaximumJointCountIsWhereTheFlexibleToleranceStopsCoveringTheOffset) {
+  json body = json::parse(example("aerobee150"));
+  body["asymmetries"]["cg_offset_m"] = 0.0;
+  body["asymmetries"]["thrust_misalignment_deg"] = 0.05;
+  const json criterion = {{"kind", "flex_cg_tolerance_margin"}, {"expected_cg_offset_m", 0.0005}, {"min_margin_factor", 2.0}, {"pass", 1}};
+  body["design"] = {{"variable", "joint_count"}, {"from", 0}, {"to", 12}, {"points", 5}};
+  body["criterion"] = criterion;
+  const json r = run_json(body, 200);
+  ASSERT_EQ(r.at("crossings").size(), 1u) << r.dump().substr(0, 3000);
+  const json& x = r["crossings"][0];
+  EXPECT_EQ(x.at("kind"), "upper") << x.dump();
+  const long limit = x.at("limit").get<long>();
+  EXPECT_GT(limit, 0);
+  EXPECT_LT(limit, 12);
+  Errors errors;
+  const json design = envelope::read_design(body, errors);
+  ASSERT_TRUE(errors.empty());
+  const envelope::Variable joints = envelope::variable(design[0]);
+  for (const long n : {limit, limit + 1}) {
+    json check = body;
+    check.erase("design");
+    check.erase("criterion");
+    envelope::apply(check, joints, static_cast<double>(n));
+    ASSERT_EQ(check["vehicle"]["structure"]["joints"].size(), static_cast<std::size_t>(n));
+    check["criteria"] = json::array({criterion});
+    const json c = rollres::testing::run_json("checks", check, 200);
+    EXPECT_EQ(c["criteria"][0]["status"], n == limit ? "pass" : "fail") << n << " joints: " << c["criteria"][0].dump();
+  }
+  // The rigid vehicle's tolerance (pass 0) is the same at every joint count.
+  for (const auto& p : r.at("curve")) EXPECT_EQ(p["figures"]["rigid_tolerance_m"], r["curve"][0]["figures"]["rigid_tolerance_m"]);
 }
 
 // An integer variable's values are JSON integers everywhere (the design echo, the curve, the
