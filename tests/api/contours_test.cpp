@@ -181,7 +181,7 @@ TEST(Contours, ElasticVariantRunsTheIterationAsFlexDoes) {
   json flex = json::parse(example("aerobee150"));
   flex["asymmetries"]["c_m0"] = 0.0005;
   flex["asymmetries"]["cg_offset_m"] = 0.0;
-  flex["options"] = {{"iterate", true}};
+  flex["options"] = {{"iterate", true}, {"gamma_family_deg", {0}}};  // the contour's family
   const json f = json::parse(run("flex", flex.dump(), Format::json).body);
   EXPECT_EQ(p.at("flexcor").at("iteration_status"), f.at("iteration").at("status")) << p.dump();
   const double last = f.at("iteration").at("passes").back().at("tolerance").get<double>();
@@ -200,7 +200,7 @@ TEST(Contours, ElasticVariantCouplesTheFinsAsFlexDoes) {
   })");
   json req = sweep_case({{"parameter", "c_m0"}, {"values", {0.0005, 0.001}}});
   req["options"]["variants"] = {"elastic"};
-  req["options"]["cg_tolerance"] = {{"gamma_family_deg", {0}}};  // as the iteration's DELCG
+  req["options"]["cg_tolerance"] = {{"gamma_family_deg", {0}}};  // and /v1/flex's below
   const json plain = json::parse(run("contours", req.dump(), Format::json).body);
   req["vehicle"]["fin_structure"] = fins;
   const json res = json::parse(run("contours", req.dump(), Format::json).body);
@@ -209,7 +209,7 @@ TEST(Contours, ElasticVariantCouplesTheFinsAsFlexDoes) {
   flex["vehicle"]["fin_structure"] = fins;
   flex["asymmetries"]["c_m0"] = 0.0005;
   flex["asymmetries"]["cg_offset_m"] = 0.0;
-  flex["options"] = {{"iterate", true}};
+  flex["options"] = {{"iterate", true}, {"gamma_family_deg", {0}}};  // the contour's family
   const json f = json::parse(run("flex", flex.dump(), Format::json).body);
   ASSERT_TRUE(f.at("correction").at("fins").at("applied").get<bool>());
   ASSERT_LT(f.at("correction").at("fins").at("lift_effectiveness").get<double>(), 0.999);
@@ -239,14 +239,14 @@ TEST(Contours, FlexcorOptionsReachTheElasticVariantAsInFlex) {
   json req = sweep_case({{"parameter", "c_m0"}, {"values", {0.0005, 0.001}}});
   req["options"]["variants"] = {"elastic"};
   req["options"]["flexcor"] = {{"slop", false}, {"max_passes", 2}, {"min_elements", 40}};
-  req["options"]["cg_tolerance"] = {{"gamma_family_deg", {0}}};  // as the iteration's DELCG
+  req["options"]["cg_tolerance"] = {{"gamma_family_deg", {0}}};  // and /v1/flex's below
   const json res = json::parse(run("contours", req.dump(), Format::json).body);
   const json& p = res.at("contours").at("elastic")[0];
   EXPECT_EQ(res.at("provenance").at("options").at("flexcor").at("slop"), false);
   json flex = json::parse(example("aerobee150"));
   flex["asymmetries"]["c_m0"] = 0.0005;
   flex["asymmetries"]["cg_offset_m"] = 0.0;
-  flex["options"] = {{"iterate", true}, {"slop", false}, {"max_passes", 2}, {"min_elements", 40}};
+  flex["options"] = {{"iterate", true}, {"slop", false}, {"max_passes", 2}, {"min_elements", 40}, {"gamma_family_deg", {0}}};
   const json f = json::parse(run("flex", flex.dump(), Format::json).body);
   EXPECT_EQ(f.at("iteration").at("passes").size(), 3u);  // the rigid pass and two
   EXPECT_EQ(p.at("flexcor").at("passes"), 3);
