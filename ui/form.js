@@ -286,11 +286,12 @@ function rowTable(s, value, path) {
 }
 
 // ---- alternatives (oneOf) -------------------------------------------------------------------
-// The alternative a value is: the one whose required members it has and whose members it
-// knows; without a value, the one last chosen (ui.alternatives).
+// The alternative a value is: rows for an array; else the one whose required members it has
+// and whose members it knows; without a value, the one last chosen (ui.alternatives).
 function alternativeOf(s, value, pointer) {
-  const fits = (a) => value && typeof value === "object" && (a.required || []).every((k) => k in value) &&
-                      Object.keys(value).every((k) => k in (a.properties || {}));
+  const fits = (a) => isRows(a) ? Array.isArray(value)
+    : value && typeof value === "object" && !Array.isArray(value) && (a.required || []).every((k) => k in value) &&
+      Object.keys(value).every((k) => k in (a.properties || {}));
   const i = s.alternatives.findIndex(fits);
   return i >= 0 ? i : ui.alternatives[pointer] !== undefined ? ui.alternatives[pointer] : -1;
 }
@@ -310,7 +311,7 @@ function alternativesFor(name, s, value, path) {
     if (chosen >= 0) kept[chosen] = getAt(c, path);
     const to = Number(sel.value);
     ui.alternatives[pointer] = to;
-    setAt(c, path, to >= 0 ? kept[to] || {} : undefined);
+    setAt(c, path, to >= 0 ? kept[to] || (isRows(s.alternatives[to]) ? [] : {}) : undefined);
   }));
   box.appendChild(sel);
   if (chosen >= 0) {

@@ -53,11 +53,15 @@ function describeArray(s, node, depth) {
     node.type = "json";  // arrays of arrays (a 2-D table), free-form items
   }
 }
-// Alternatives (oneOf) of objects, as the trajectory's table or generate: the page shows the
-// one the value has (by its required members), or offers the choice when there is none.
+// Alternatives (oneOf) of objects, or of an object and rows of them (an envelope's design: one
+// variable, or a list of two), as the trajectory's table or generate: the page shows the one
+// the value has (by its required members, or by being an array), or offers the choice.
+const refName = (r) => (r && r.$ref ? r.$ref.split("/").pop() : "");
 function describeAlternatives(s, node, depth) {
-  const alts = (s.oneOf || s.anyOf).map((a) => ({ name: a.$ref ? a.$ref.split("/").pop() : "", ...describe(a, depth) }));
-  if (alts.every((a) => a.type === "object")) { node.type = "oneOf"; node.alternatives = alts; } else node.type = "json";
+  const alts = (s.oneOf || s.anyOf).map((a) => ({
+    name: refName(a) || (a.type === "array" && refName(a.items) ? refName(a.items) + " list" : ""), ...describe(a, depth) }));
+  const formable = (a) => a.type === "object" || (a.type === "array" && a.items !== undefined && rowsOf(a.items));
+  if (alts.every(formable)) { node.type = "oneOf"; node.alternatives = alts; } else node.type = "json";
 }
 
 function describe(raw, depth) {

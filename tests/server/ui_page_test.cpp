@@ -343,6 +343,42 @@ TEST(UiPage, ALongTableIsPagedAndAnAlternativeSwitchedBackIsRestored) {
   EXPECT_EQ(s["alternatives"][1]["chosen"], "TrajectoryTable");
 }
 
+// An envelope's design in the form (the oneOf of one variable and a list of them): one variable
+// is its fields; a 2-D envelope's two variables are a table with a row each; switching from the
+// one to the list and back restores the variable.
+TEST(UiPage, AnEnvelopesDesignIsOneVariablesFieldsOrARowPerVariable) {
+  Server server;
+  json c = json::parse(std::ifstream(std::string(ROLLRES_SOURCE_DIR) + "/examples/aerobee150.json"));
+  c["design"] = {{"variable", "payload_mass_kg"}, {"from", 0}, {"to", 30}, {"points", 3}, {"station_m", 1.143}};
+  c["criterion"] = {{"kind", "no_lock_in"}};
+  std::string literal;
+  for (char ch : json(c.dump()).dump()) literal += ch == '\'' ? std::string("\\u0027") : std::string(1, ch);
+  const std::string load = "showTab(\"json\"); document.getElementById(\"case\").value = " + literal +
+                           "; showTab(\"form\"); true";
+  const std::string sel =
+      "Array.from(document.querySelectorAll(\"#form .alternatives > select\")).filter(function (x) { "
+      "return x.getAttribute(\"aria-label\") === \"design: which form\"; })[0]";
+  const std::string fields = "window.__probe = {from_field: !!document.querySelector(\"[data-pointer=\\\"/design/from\\\"]\")}; ";
+  const std::string to_list = fields + "var s = " + sel + "; s.value = \"1\"; s.dispatchEvent(new Event(\"change\")); "
+                              "window.__probe.list = " + kCase + ".design; true";
+  const std::string add = click_table_button("/design", "+ row") + click_table_button("/design", "+ row") +
+                          "window.__probe.rows = " + kCase + ".design.length; true";
+  const std::string back = "var s = " + sel + "; s.value = \"0\"; s.dispatchEvent(new Event(\"change\")); "
+                           "window.__probe.back = " + kCase + ".design.variable; window.__png = 1; true";
+  const json s = browse(server, "#example=none&analysis=envelope", "form_design",
+                        step(kReady, load) + step("true", to_list) + step("true", add) + step("true", back) +
+                            final_state("window.__png === 1"));
+  ASSERT_FALSE(s.is_null());
+  EXPECT_EQ(s["probe"]["from_field"], true) << s["probe"];
+  EXPECT_EQ(s["probe"]["list"], json::array());
+  EXPECT_EQ(s["probe"]["rows"], 2);
+  EXPECT_EQ(s["probe"]["back"], "payload_mass_kg");
+  bool found = false;
+  for (const auto& a : s["alternatives"])
+    if (a["label"] == "design: which form") found = a["chosen"] == "EnvelopeVariable";
+  EXPECT_TRUE(found) << s["alternatives"].dump();
+}
+
 TEST(UiPage, RunsTheAerobeeExampleInChromiumAndShowsThePlots) {
   Server server;
   // Run motion as a job, then again with a 20% larger c.g. offset, set through the form: the
