@@ -248,6 +248,19 @@ std::string click_table_button(const std::string& pointer, const std::string& la
          ".find(b => b.textContent === \"" + label + "\").click(); ";
 }
 const std::string kCase = "JSON.parse(document.getElementById(\"case\").value)";
+// JS that puts case `c` into the JSON view (its apostrophes escaped for the page's script) and
+// shows the form.
+std::string load_case_js(const json& c) {
+  std::string literal;
+  for (char ch : json(c.dump()).dump()) literal += ch == '\'' ? std::string("\\u0027") : std::string(1, ch);
+  return "showTab(\"json\"); document.getElementById(\"case\").value = " + literal + "; showTab(\"form\"); true";
+}
+// JS that picks alternative `index` in the form's choice labelled `label` ("trajectory: which form").
+std::string choose_alternative_js(const std::string& label, int index) {
+  return "var s = Array.from(document.querySelectorAll(\"#form .alternatives > select\")).filter(function (x) { "
+         "return x.getAttribute(\"aria-label\") === \"" + label + "\"; })[0]; s.value = \"" + std::to_string(index) +
+         "\"; s.dispatchEvent(new Event(\"change\")); ";
+}
 
 // Tables in the form: the aero columns against Mach, the mass blocks and the stages as rows
 // (a stage's loaded/burnt_out members as columns); a row added and deleted again changes every
@@ -310,19 +323,13 @@ TEST(UiPage, ALongTableIsPagedAndAnAlternativeSwitchedBackIsRestored) {
     t["altitude_m"].push_back(100.0 * i);
   }
   c["trajectory"] = t;
-  std::string literal;
-  for (char ch : json(c.dump()).dump()) literal += ch == '\'' ? std::string("\\u0027") : std::string(1, ch);
-  const std::string load = "showTab(\"json\"); document.getElementById(\"case\").value = " + literal +
-                           "; showTab(\"form\"); true";
+  const std::string load = load_case_js(c);
   const std::string turn = click_table_button("/trajectory", "▶") + click_table_button("/trajectory", "+ mach") +
                            "window.__probe = {mach: " + kCase + ".trajectory.mach.length}; true";
-  const std::string sel =  // the trajectory's choice (vehicle.aero's comes first)
-      "Array.from(document.querySelectorAll(\"#form .alternatives > select\")).filter(function (x) { "
-      "return x.getAttribute(\"aria-label\") === \"trajectory: which form\"; })[0]";
-  const std::string away = "var s = " + sel + "; s.value = \"1\"; s.dispatchEvent(new Event(\"change\")); "
-                           "window.__probe.away = " + kCase + ".trajectory; true";
-  const std::string back = "var s = " + sel + "; s.value = \"0\"; s.dispatchEvent(new Event(\"change\")); "
-                           "window.__probe.back = " + kCase + ".trajectory.time_s.length; window.__png = 1; true";
+  // The trajectory's choice (vehicle.aero's comes first).
+  const std::string away = choose_alternative_js("trajectory: which form", 1) + "window.__probe.away = " + kCase + ".trajectory; true";
+  const std::string back = choose_alternative_js("trajectory: which form", 0) + "window.__probe.back = " + kCase +
+                           ".trajectory.time_s.length; window.__png = 1; true";
   const json s = browse(server, "#example=none", "form_pager",
                         step(kReady, load) + step("true", turn) + step("true", away) + step("true", back) +
                             final_state("window.__png === 1"));
@@ -351,20 +358,13 @@ TEST(UiPage, AnEnvelopesDesignIsOneVariablesFieldsOrARowPerVariable) {
   json c = json::parse(std::ifstream(std::string(ROLLRES_SOURCE_DIR) + "/examples/aerobee150.json"));
   c["design"] = {{"variable", "payload_mass_kg"}, {"from", 0}, {"to", 30}, {"points", 3}, {"station_m", 1.143}};
   c["criterion"] = {{"kind", "no_lock_in"}};
-  std::string literal;
-  for (char ch : json(c.dump()).dump()) literal += ch == '\'' ? std::string("\\u0027") : std::string(1, ch);
-  const std::string load = "showTab(\"json\"); document.getElementById(\"case\").value = " + literal +
-                           "; showTab(\"form\"); true";
-  const std::string sel =
-      "Array.from(document.querySelectorAll(\"#form .alternatives > select\")).filter(function (x) { "
-      "return x.getAttribute(\"aria-label\") === \"design: which form\"; })[0]";
+  const std::string load = load_case_js(c);
   const std::string fields = "window.__probe = {from_field: !!document.querySelector(\"[data-pointer=\\\"/design/from\\\"]\")}; ";
-  const std::string to_list = fields + "var s = " + sel + "; s.value = \"1\"; s.dispatchEvent(new Event(\"change\")); "
-                              "window.__probe.list = " + kCase + ".design; true";
+  const std::string to_list = fields + choose_alternative_js("design: which form", 1) + "window.__probe.list = " + kCase + ".design; true";
   const std::string add = click_table_button("/design", "+ row") + click_table_button("/design", "+ row") +
                           "window.__probe.rows = " + kCase + ".design.length; true";
-  const std::string back = "var s = " + sel + "; s.value = \"0\"; s.dispatchEvent(new Event(\"change\")); "
-                           "window.__probe.back = " + kCase + ".design.variable; window.__png = 1; true";
+  const std::string back = choose_alternative_js("design: which form", 0) + "window.__probe.back = " + kCase +
+                           ".design.variable; window.__png = 1; true";
   const json s = browse(server, "#example=none&analysis=envelope", "form_design",
                         step(kReady, load) + step("true", to_list) + step("true", add) + step("true", back) +
                             final_state("window.__png === 1"));
