@@ -329,13 +329,15 @@ TEST(Trajectory, ACancelledGenerationStopsWithinAStep) {
   EXPECT_EQ(r.status, TrajectoryResult::Status::cancelled);
   EXPECT_EQ(r.steps, 0);
   EXPECT_NE(r.message.find("cancelled"), std::string::npos);
-  // Set from another thread while a flight of about a million steps runs (a step cap of 1e8
-  // and a 1e-12 tolerance on 20000 s of a 1 ms output grid would take minutes): the
-  // generation stops mid-flight with status cancelled (the flag is read every step, as the
-  // preset flag above shows with no step taken); by the event, not this machine's speed.
+  // Set from another thread while a flight of 2e7 steps runs (no gravity, so no impact: 20000
+  // s at steps of at most 1 ms, a 1e-12 tolerance and a step cap of 1e8 take minutes; with
+  // gravity the flight impacted early enough to finish inside the 200 ms now and then: 1 run
+  // in 5 on 2026-12-18): the generation stops mid-flight with status cancelled (the flag is
+  // read every step, as the preset flag above shows with no step taken).
   TrajectorySpec longer = spec;
   std::atomic<bool> flag{false};
   longer.cancel = &flag;
+  longer.gravity = TrajectorySpec::Gravity::none;
   longer.end = TrajectorySpec::End::impact;
   longer.max_time_s = 20000.0;
   longer.output_interval_s = 1.0;
