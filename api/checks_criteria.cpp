@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "api/checks.hpp"
@@ -182,44 +183,49 @@ json flex_cg_tolerance_margin(const json& c, const json& r) {
   const double expected = c.at("expected_cg_offset_m"), factor = c.at("min_margin_factor");
   json fig = {{"expected_cg_offset_m", expected}, {"min_margin_factor", factor}, {"flex_status", result_status(r)}};
   const json* it = member(r, {"/iteration"});
-  if (!it || !it->is_object() || !it->contains("passes") || !(*it)["passes"].is_array())
+  const json* passes = it && it->is_object() ? member(*it, {"/passes"}) : nullptr;
+  if (!passes || !passes->is_array() || passes->empty())
     return outcome(c, "unavailable", "the flex result has no RPM-FLEXCOR iteration: " + r.value("message", std::string()), fig);
+  auto tolerance_of = [](const json& p) -> std::optional<double> {
+    const auto t = p.find("tolerance");
+    return t != p.end() && t->is_number() ? std::optional<double>(t->get<double>()) : std::nullopt;
+  };
   const std::string status = it->value("status", std::string());
-  const json& passes = (*it)["passes"];
   fig["iteration_status"] = status;
-  fig["passes"] = passes.size() == 0 ? 0 : passes.back().value("pass", 0);
+  fig["last_pass"] = passes->back().value("pass", 0);
   if (status == "divergence")
     return outcome(c, "fail", "the structure diverges in the RPM-FLEXCOR iteration: " + it->value("message", std::string()), fig);
-  const bool named = c.contains("pass") && c["pass"].is_number();
-  const long want = named ? c["pass"].get<long>() : -1;
-  if (named && want >= static_cast<long>(passes.size()))
+  const auto named = c.find("pass");
+  const long want = named != c.end() && named->is_number() ? named->get<long>() : -1;
+  if (want >= static_cast<long>(passes->size()))
     return outcome(c, "unavailable",
-                   "the iteration stopped after pass " + fmt(static_cast<double>(passes.size()) - 1) + " (" + status +
-                       "), before pass " + std::to_string(want) + ": " + it->value("message", std::string()),
+                   "the iteration stopped after pass " + std::to_string(passes->size() - 1) + " (" + status + "), before pass " +
+                       std::to_string(want) + ": " + it->value("message", std::string()),
                    fig);
-  if (!named && status != "converged") {
+  if (want < 0 && status != "converged") {
     std::string values;
-    for (const auto& p : passes)
-      values += (values.empty() ? "" : ", ") + (p["tolerance"].is_number() ? fmt(p["tolerance"].get<double>()) : std::string("none"));
+    for (const auto& p : *passes) values += (values.empty() ? "" : ", ") + (tolerance_of(p) ? fmt(*tolerance_of(p)) : std::string("none"));
     return outcome(c, "unavailable",
                    "the RPM-FLEXCOR iteration gives no converged tolerance (" + status + "; the passes' tolerances, m: " + values +
                        "): name a pass (criterion pass) or damp it (options.relaxation)",
                    fig);
   }
-  const json& chosen = named ? passes[static_cast<std::size_t>(want)] : passes.back();
-  fig["pass"] = chosen.value("pass", 0);
-  if (!chosen["tolerance"].is_number())
+  const json& chosen = want >= 0 ? (*passes)[static_cast<std::size_t>(want)] : passes->back();
+  const long pass = chosen.value("pass", 0L);
+  fig["pass"] = pass;
+  const std::optional<double> tolerance = tolerance_of(chosen);
+  if (!tolerance)
     return outcome(c, "unavailable",
-                   "pass " + fmt(fig["pass"].get<double>()) + " gives no tolerance (" + chosen.value("tolerance_status", std::string()) +
+                   "pass " + std::to_string(pass) + " gives no tolerance (" + chosen.value("tolerance_status", std::string()) +
                        "): " + chosen.value("tolerance_message", std::string()),
                    fig);
-  const double tolerance = chosen["tolerance"].get<double>(), ratio = tolerance / expected;
-  fig["tolerance_m"] = tolerance;
+  const double ratio = *tolerance / expected;
+  fig["tolerance_m"] = *tolerance;
   fig["margin_factor"] = ratio;
-  if (passes.size() > 0 && passes[0]["tolerance"].is_number()) fig["rigid_tolerance_m"] = passes[0]["tolerance"];
-  const std::string figures = "flexible-vehicle tolerance " + fmt(tolerance) + " m (pass " + fmt(fig["pass"].get<double>()) +
-                              (named ? "" : ", converged") + ") is " + fmt(ratio, 3) + " x the expected offset " + fmt(expected) +
-                              " m (required " + fmt(factor, 3) + " x)";
+  if (const auto rigid = tolerance_of(passes->front())) fig["rigid_tolerance_m"] = *rigid;
+  const std::string figures = "flexible-vehicle tolerance " + fmt(*tolerance) + " m (pass " + std::to_string(pass) +
+                              (want >= 0 ? "" : ", converged") + ") is " + fmt(ratio, 3) + " x the expected offset " +
+                              fmt(expected) + " m (required " + fmt(factor, 3) + " x)";
   return outcome(c, ratio >= factor ? "pass" : "fail", figures, fig);
 }
 
