@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 #include <string>
 #include <utility>
 
@@ -175,9 +176,10 @@ ToleranceMeasure delcg_tolerance(const Case& c, AeroModel model, bool seed, DcgF
 }
 
 ToleranceMeasure single_point_tolerance(const Case& c, AeroModel model, ToleranceKind kind, double t, bool seed,
-                                        int family, DcgForm form, const std::atomic<bool>* cancel) {
+                                        int family) {
   ToleranceMeasure m;
-  if (kind == ToleranceKind::delcg) return delcg_tolerance(c, model, seed, form, {}, cancel);
+  if (kind == ToleranceKind::delcg)
+    throw std::invalid_argument("single_point_tolerance: delcg is measured over the trajectory (delcg_tolerance)");
   const Asymmetries& a0 = c.asymmetries;
   if (kind == ToleranceKind::cg_offset) {
     const FlightModel fm(c);
@@ -326,7 +328,7 @@ class Passes {
     if (!tol_) tol_ = [this](const Case& c, double tt) {
       if (o_.tolerance == ToleranceKind::delcg)
         return delcg_tolerance(c, model_, o_.seed_p_res, o_.dcg_form, o_.gamma_family_rad, o_.cancel);
-      return single_point_tolerance(c, model_, o_.tolerance, tt, o_.seed_p_res, 24, o_.dcg_form, o_.cancel);
+      return single_point_tolerance(c, model_, o_.tolerance, tt, o_.seed_p_res, 24);
     };
   }
 

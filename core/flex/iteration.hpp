@@ -88,10 +88,10 @@ using ToleranceFunction = std::function<ToleranceMeasure(const Case&, double tim
 ToleranceMeasure delcg_tolerance(const Case& c, AeroModel model, bool seed_p_res, DcgForm dcg_form = DcgForm::self_trim,
                                  const std::vector<double>& gamma_family_rad = {}, const std::atomic<bool>* cancel = nullptr);
 
-// The single-point measure described above.
+// The single-point measure described above (cg_offset, c_m0_intercept, eps_intercept; delcg,
+// which is not one, is std::invalid_argument: delcg_tolerance measures it).
 ToleranceMeasure single_point_tolerance(const Case& c, AeroModel model, ToleranceKind kind, double time_s,
-                                        bool seed_p_res, int gamma_family = 24, DcgForm dcg_form = DcgForm::self_trim,
-                                        const std::atomic<bool>* cancel = nullptr);
+                                        bool seed_p_res, int gamma_family = 24);
 
 // The magnitude (C_m0 or eps) at which the roll balance holds with dcg = 0, for the case
 // that at_magnitude(mag) builds.
@@ -148,7 +148,8 @@ struct IterationResult {
   std::vector<FlexPass> passes;
 };
 
-// `tolerance` defaults to single_point_tolerance with options.tolerance.
+// `tolerance` defaults to options.tolerance's measure: delcg_tolerance with options.dcg_form and
+// options.gamma_family_rad, or single_point_tolerance.
 // Thread safety: reentrant; runs on the calling thread and calls `tolerance` there, once per
 // pass. `flex` may be shared with other threads' iterations (FlexModel is immutable).
 IterationResult iterate_rpm_flexcor(const Case& rigid, AeroModel model, const FlexModel& flex,
