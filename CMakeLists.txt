@@ -42,6 +42,15 @@ target_link_libraries(rollres_core
   PUBLIC Eigen3::Eigen
   PRIVATE Boost::headers SUNDIALS::cvode SUNDIALS::arkode SUNDIALS::kinsol SUNDIALS::nvecserial SUNDIALS::sunmatrixdense SUNDIALS::sunlinsoldense)
 target_compile_options(rollres_core PRIVATE ${ROLLRES_WARNINGS})
+# The motion right-hand side's complex products (core/motion.cpp, core/loads.cpp): GCC's C99
+# rule tests every product for NaN + i NaN, to call __muldc3 and recover infinities, about
+# 300 of a right-hand side's 1,700 instructions. These two files divide no complex by a
+# complex (their objects reference __muldc3 only, never __divdc3), so -fcx-limited-range
+# drops that test alone: every finite result is the same to the bit. (clang 14 has no such
+# flag; the fuzz builds keep the C99 rule.)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(core/motion.cpp core/loads.cpp PROPERTIES COMPILE_OPTIONS -fcx-limited-range)
+endif()
 
 # ---- import: OpenRocket (.ork: libzip + pugixml) and RASP motor files into core types ------
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)

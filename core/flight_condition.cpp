@@ -40,40 +40,19 @@ double FlightCondition::p_ss(double cant_rad) const {
   return -2.0 * velocity_m_s * c_l_delta * cant_rad / (diameter_m * c_lp);
 }
 
-namespace {
-Table1D column(const std::vector<double>& t, const std::vector<double>& v) {
-  if (v.empty()) return {};
-  return Table1D(t, v);
-}
-}  // namespace
-
 FlightModel::FlightModel(const Case& c) {
   const auto& tr = c.trajectory;
-  velocity_ = Table1D(tr.time_s, tr.velocity_m_s);
   altitude_form_ = tr.has_altitude();
-  if (altitude_form_) {
-    altitude_ = Table1D(tr.time_s, tr.altitude_m);
-  } else {
-    qbar_ = Table1D(tr.time_s, tr.qbar_pa);
-    mach_ = Table1D(tr.time_s, tr.mach);
-  }
+  static const std::vector<double> kAbsent;
+  trajectory_ = altitude_form_ ? ColumnTable(tr.time_s, {&tr.velocity_m_s, &tr.altitude_m, &kAbsent})
+                               : ColumnTable(tr.time_s, {&tr.velocity_m_s, &tr.qbar_pa, &tr.mach});
   const auto& m = c.vehicle.mass;
-  mass_ = Table1D(m.time_s, m.mass_kg);
-  pitch_inertia_ = Table1D(m.time_s, m.pitch_inertia_kg_m2);
-  roll_inertia_ = Table1D(m.time_s, m.roll_inertia_kg_m2);
-  x_cg_ = Table1D(m.time_s, m.x_cg_m);
+  mass_ = ColumnTable(m.time_s, {&m.mass_kg, &m.pitch_inertia_kg_m2, &m.roll_inertia_kg_m2, &m.x_cg_m});
   const auto& p = c.vehicle.propulsion;
-  thrust_ = column(p.time_s, p.thrust_n);
-  mass_flow_ = column(p.time_s, p.mass_flow_kg_s);
+  if (!p.thrust_n.empty()) propulsion_ = ColumnTable(p.time_s, {&p.thrust_n, &p.mass_flow_kg_s});
   nozzle_x_m_ = p.nozzle_x_m;
   const auto& a = c.vehicle.aero;
-  c_n_alpha_ = Table1D(a.mach, a.c_n_alpha);
-  x_cp_ = Table1D(a.mach, a.x_cp_m);
-  c_a_ = column(a.mach, a.c_a);
-  c_mq_ = column(a.mach, a.c_mq);
-  c_lp_ = column(a.mach, a.c_lp);
-  c_l_delta_ = column(a.mach, a.c_l_delta);
-  c_npa_ = column(a.mach, a.c_npa);
+  aero_ = ColumnTable(a.mach, {&a.c_n_alpha, &a.x_cp_m, &a.c_a, &a.c_mq, &a.c_lp, &a.c_l_delta, &a.c_npa});
   diameter_m_ = c.vehicle.reference_diameter_m;
   area_m2_ = c.vehicle.reference_area();
   t_begin_ = tr.time_s.front();
@@ -82,19 +61,19 @@ FlightModel::FlightModel(const Case& c) {
 }
 
 namespace {
-// The narrow segments of a table group (docs/physics.md §4 validity: jumps in thrust or mass)
+// The narrow segments of a table (docs/physics.md §4 validity: jumps in thrust or mass)
 // where any column changes.
-std::vector<std::pair<double, double>> narrow_segments(const std::vector<const Table1D*>& cols) {
+std::vector<std::pair<double, double>> narrow_segments(const ColumnTable& tab) {
   std::vector<std::pair<double, double>> out;
-  if (cols.empty() || cols.front()->empty()) return out;
-  const std::vector<double>& x = cols.front()->x();
+  if (tab.empty()) return out;
+  const std::vector<double>& x = tab.x();
   for (std::size_t i = 0; i + 1 < x.size(); ++i) {
     const double w = x[i + 1] - x[i];
     const bool narrow = w <= kMaxJumpWidth_s && (i == 0 || w <= kJumpNarrowness * (x[i] - x[i - 1])) &&
                         (i + 2 >= x.size() || w <= kJumpNarrowness * (x[i + 2] - x[i + 1]));
     if (!narrow) continue;
     bool changes = false;
-    for (const Table1D* c : cols) changes |= !c->empty() && c->y()[i + 1] != c->y()[i];
+    for (std::size_t j = 0; j < tab.columns(); ++j) changes |= tab.value(i + 1, j) != tab.value(i, j);
     if (changes) out.emplace_back(x[i], x[i + 1]);
   }
   return out;
@@ -102,14 +81,14 @@ std::vector<std::pair<double, double>> narrow_segments(const std::vector<const T
 }  // namespace
 
 void FlightModel::find_jumps() {
-  mass_jumps_ = narrow_segments({&mass_, &pitch_inertia_, &roll_inertia_, &x_cg_});
-  propulsion_jumps_ = narrow_segments({&thrust_, &mass_flow_});
-  if (!thrust_.empty()) {
-    auto on = [&](std::size_t i) { return thrust_.y()[i] != 0.0 || (!mass_flow_.empty() && mass_flow_.y()[i] != 0.0); };
-    off_before_front_ = thrust_.front_x() > t_begin_ && on(0);
-    off_after_back_ = thrust_.back_x() < t_end_ && on(thrust_.size() - 1);
-    if (off_before_front_) jump_times_.push_back(thrust_.front_x());
-    if (off_after_back_) jump_times_.push_back(thrust_.back_x());
+  mass_jumps_ = narrow_segments(mass_);
+  propulsion_jumps_ = narrow_segments(propulsion_);
+  if (!propulsion_.empty()) {
+    auto on = [&](std::size_t i) { return propulsion_.value(i, 0) != 0.0 || propulsion_.value(i, 1) != 0.0; };
+    off_before_front_ = propulsion_.front_x() > t_begin_ && on(0);
+    off_after_back_ = propulsion_.back_x() < t_end_ && on(propulsion_.size() - 1);
+    if (off_before_front_) jump_times_.push_back(propulsion_.front_x());
+    if (off_after_back_) jump_times_.push_back(propulsion_.back_x());
   }
   for (const auto* list : {&mass_jumps_, &propulsion_jumps_})
     for (const auto& [l, r] : *list) jump_times_.push_back(l);
@@ -131,62 +110,69 @@ double table_time(const std::vector<std::pair<double, double>>& jumps, double t,
 
 FlightCondition FlightModel::at(double t, Limit side) const { return at(t, side, nullptr); }
 
-// The tables of one input table share its abscissa (the constructor builds them from the
-// same vector), so each group is searched once; from the cursor's cells when there is one
-// (nullptr: a search of each group).
 FlightCondition FlightModel::at(double t, Limit side, Cursor* cursor) const {
   FlightCondition fc;
+  at(t, side, cursor, &fc);
+  return fc;
+}
+
+// Each table is searched once, from the cursor's cell when there is one (nullptr: a search).
+void FlightModel::at(double t, Limit side, Cursor* cursor, FlightCondition* out) const {
+  FlightCondition& fc = *out;
   fc.time_s = t;
   std::uint32_t cl = 0;
-  auto locate = [&cl](const Table1D& lead, double x, std::size_t* hint, std::uint32_t bit = 0) {
-    const Bracket b = hint ? lead.locate(x, hint) : lead.locate(x);
+  auto locate = [&cl](const ColumnTable& tab, double x, std::size_t* hint, std::uint32_t bit) {
+    const Bracket b = hint ? tab.locate(x, hint) : tab.locate(x);
     if (b.clamped) cl |= bit;
     return b;
   };
   auto hint = [cursor](std::size_t Cursor::*cell) { return cursor ? &(cursor->*cell) : nullptr; };
-  auto take = [](const Table1D& tab, const Bracket& b) { return tab.empty() ? 0.0 : tab.value_at(b); };
-
-  const Bracket bt = locate(velocity_, t, hint(&Cursor::trajectory), kClampTrajectory);
-  fc.velocity_m_s = velocity_.value_at(bt);
+  double v[3];
+  trajectory_.values_at(locate(trajectory_, t, hint(&Cursor::trajectory), kClampTrajectory), v);
+  fc.velocity_m_s = v[0];
   if (altitude_form_) {
-    fc.altitude_m = altitude_.value_at(bt);
+    fc.altitude_m = v[1];
     const AtmosphereState atm = us76(fc.altitude_m);
     if (atm.above_us76) cl |= kClampAtmosphere;
     fc.qbar_pa = 0.5 * atm.density_kg_m3 * fc.velocity_m_s * fc.velocity_m_s;
     fc.mach = fc.velocity_m_s / atm.speed_of_sound_m_s;
   } else {
     fc.altitude_m = std::numeric_limits<double>::quiet_NaN();
-    fc.qbar_pa = qbar_.value_at(bt);
-    fc.mach = mach_.value_at(bt);
+    fc.qbar_pa = v[1];
+    fc.mach = v[2];
   }
-  const Bracket bm = locate(mass_, mass_jumps_.empty() ? t : table_time(mass_jumps_, t, side), hint(&Cursor::mass), kClampMass);
-  fc.mass_kg = mass_.value_at(bm);
-  fc.pitch_inertia_kg_m2 = pitch_inertia_.value_at(bm);
-  fc.roll_inertia_kg_m2 = roll_inertia_.value_at(bm);
-  fc.x_cg_m = x_cg_.value_at(bm);
+  const double t_mass = mass_jumps_.empty() ? t : table_time(mass_jumps_, t, side);
+  double m[4];
+  mass_.values_at(locate(mass_, t_mass, hint(&Cursor::mass), kClampMass), m);
+  fc.mass_kg = m[0];
+  fc.pitch_inertia_kg_m2 = m[1];
+  fc.roll_inertia_kg_m2 = m[2];
+  fc.x_cg_m = m[3];
   // Propulsion tables end at burnout: past their ends the motor is off, which is not a clamp.
   // An end inside the trajectory is a jump: at its time, `side` says which limit.
   const bool after = side == Limit::after;
-  if (!thrust_.empty() && (off_before_front_ && !after ? t > thrust_.front_x() : t >= thrust_.front_x()) &&
-      (off_after_back_ && after ? t < thrust_.back_x() : t <= thrust_.back_x())) {
-    const Bracket bp =
-        locate(thrust_, propulsion_jumps_.empty() ? t : table_time(propulsion_jumps_, t, side), hint(&Cursor::propulsion));
-    fc.thrust_n = thrust_.value_at(bp);
-    fc.mass_flow_kg_s = take(mass_flow_, bp);
+  fc.thrust_n = fc.mass_flow_kg_s = 0.0;
+  if (!propulsion_.empty() && (off_before_front_ && !after ? t > propulsion_.front_x() : t >= propulsion_.front_x()) &&
+      (off_after_back_ && after ? t < propulsion_.back_x() : t <= propulsion_.back_x())) {
+    const double t_propulsion = propulsion_jumps_.empty() ? t : table_time(propulsion_jumps_, t, side);
+    double p[2];
+    propulsion_.values_at(locate(propulsion_, t_propulsion, hint(&Cursor::propulsion), 0), p);
+    fc.thrust_n = p[0];
+    fc.mass_flow_kg_s = p[1];
   }
   fc.nozzle_arm_m = nozzle_x_m_ - fc.x_cg_m;
-  const Bracket ba = locate(c_n_alpha_, fc.mach, hint(&Cursor::mach), kClampAeroMach);
-  fc.c_n_alpha = c_n_alpha_.value_at(ba);
-  fc.x_cp_m = x_cp_.value_at(ba);
-  fc.c_a = take(c_a_, ba);
-  fc.c_mq = take(c_mq_, ba);
-  fc.c_lp = take(c_lp_, ba);
-  fc.c_l_delta = take(c_l_delta_, ba);
-  fc.c_npa = take(c_npa_, ba);
+  double a[7];
+  aero_.values_at(locate(aero_, fc.mach, hint(&Cursor::mach), kClampAeroMach), a);
+  fc.c_n_alpha = a[0];
+  fc.x_cp_m = a[1];
+  fc.c_a = a[2];
+  fc.c_mq = a[3];
+  fc.c_lp = a[4];
+  fc.c_l_delta = a[5];
+  fc.c_npa = a[6];
   fc.diameter_m = diameter_m_;
   fc.area_m2 = area_m2_;
   fc.clamps = cl;
-  return fc;
 }
 
 }  // namespace rollres::core

@@ -93,6 +93,9 @@ class FlightModel {
   FlightCondition at(double t, Limit side = Limit::after) const;
   // The same condition, the tables searched from *cursor's cells (updated).
   FlightCondition at(double t, Limit side, Cursor* cursor) const;
+  // The same, written into *out (every field): a caller that keeps its last condition
+  // (MotionModel, once per right-hand-side evaluation) neither builds nor copies one.
+  void at(double t, Limit side, Cursor* cursor, FlightCondition* out) const;
   // The times of the jumps strictly inside (t_begin, t_end), sorted and unique (a jump
   // written as a narrow segment is at its first row).
   const std::vector<double>& jumps() const { return jump_times_; }
@@ -101,15 +104,15 @@ class FlightModel {
   double t_begin() const { return t_begin_; }
   double t_end() const { return t_end_; }
   // Time points of the trajectory table, for analyses evaluated "at every point".
-  const std::vector<double>& trajectory_times() const { return velocity_.x(); }
+  const std::vector<double>& trajectory_times() const { return trajectory_.x(); }
 
  private:
-  Table1D velocity_, altitude_, qbar_, mach_;
+  // One table per input table, its columns in this order (absent ones read 0):
+  // trajectory (V, altitude, -) or (V, qbar, Mach); mass (m, I, Ix, x_cg); propulsion
+  // (thrust, mass flow; empty without thrust); aero (C_Na, x_cp, C_A, C_mq, C_lp, C_ld, C_Npa).
+  ColumnTable trajectory_, mass_, propulsion_, aero_;
   bool altitude_form_ = true;
-  Table1D mass_, pitch_inertia_, roll_inertia_, x_cg_;
-  Table1D thrust_, mass_flow_;
   double nozzle_x_m_ = 0;
-  Table1D c_n_alpha_, x_cp_, c_a_, c_mq_, c_lp_, c_l_delta_, c_npa_;
   double diameter_m_ = 0, area_m2_ = 0;
   double t_begin_ = 0, t_end_ = 0;
   // Jump segments [left, right] of the mass and propulsion tables (table abscissae).

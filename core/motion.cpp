@@ -62,7 +62,7 @@ void MotionModel::derivatives(double t, const double* y, double* ydot) const {
 
 void MotionModel::derivatives(double t, const double* y, double* ydot, cplx roll_turn) const {
   const MotionState s = MotionState::unpack(y);
-  if (t != last_.time_s) last_ = flight_.at(t, Limit::after, &cursor_);  // corrector iterations repeat the same t
+  if (t != last_.time_s) flight_.at(t, Limit::after, &cursor_, &last_);  // corrector iterations repeat the same t
   const FlightCondition& fc = last_;
   const Loads l = loads(fc, s);
   const double mV = fc.mass_kg * fc.velocity_m_s;

@@ -33,17 +33,6 @@ void require_finite(const std::vector<double>& v, const char* what) {
 }
 }  // namespace
 
-namespace {
-// Cell i of g holding x (g[i] <= x < g[i+1], or x = g.back() in the last cell).
-Bracket cell(const std::vector<double>& g, std::size_t i, double x) {
-  Bracket b;
-  b.i = i;
-  b.width = g[i + 1] - g[i];
-  b.frac = (x - g[i]) / b.width;
-  return b;
-}
-}  // namespace
-
 Bracket bracket(const std::vector<double>& g, double x) {
   Bracket b;
   const std::size_t n = g.size();
@@ -91,13 +80,13 @@ Bracket Grid::locate(const std::vector<double>& g, double x) const {
   return cell(g, i, x);
 }
 
-Bracket Grid::locate(const std::vector<double>& g, double x, std::size_t* hint) const {
+// Past cell *hint: strictly inside the grid cells h + 1 and h - 1 (h - 1 wraps to a huge
+// index for h = 0, which fails i < n - 1 like any stale h); at or past an end (and for a
+// one-point grid) locate() decides.
+Bracket Grid::near(const std::vector<double>& g, double x, std::size_t* hint) const {
   const std::size_t n = g.size(), h = *hint;
-  // Strictly inside the grid the cell with g[i] <= x < g[i+1] is bracket()'s; at or past
-  // an end (and for a one-point grid) locate() decides. Cells h, h + 1 and h - 1 are
-  // tried (h - 1 wraps to a huge index for h = 0, which fails i < n - 1 like any stale h).
   if (x > g.front() && x < g.back())
-    for (const std::size_t i : {h, h + 1, h - 1})
+    for (const std::size_t i : {h + 1, h - 1})
       if (i < n - 1 && g[i] <= x && x < g[i + 1]) {  // n >= 2 here
         *hint = i;
         return cell(g, i, x);
@@ -112,6 +101,20 @@ Table1D::Table1D(std::vector<double> x, std::vector<double> y) : x_(std::move(x)
     throw std::invalid_argument("table abscissa and values differ in length");
   if (auto e = check_abscissa(x_); !e.empty()) throw std::invalid_argument(e);
   require_finite(y_, "value");
+  gx_ = Grid(x_);
+}
+
+ColumnTable::ColumnTable(std::vector<double> x, const std::vector<const std::vector<double>*>& columns)
+    : x_(std::move(x)), k_(columns.size()) {
+  if (auto e = check_abscissa(x_); !e.empty()) throw std::invalid_argument(e);
+  rows_.assign(x_.size() * k_, 0.0);
+  for (std::size_t j = 0; j < k_; ++j) {
+    const std::vector<double>& c = *columns[j];
+    if (c.empty()) continue;
+    if (c.size() != x_.size()) throw std::invalid_argument("table abscissa and values differ in length");
+    require_finite(c, "value");
+    for (std::size_t i = 0; i < x_.size(); ++i) rows_[i * k_ + j] = c[i];
+  }
   gx_ = Grid(x_);
 }
 

@@ -6,6 +6,7 @@
 // const lookups may run on any number of threads at once. The free functions are reentrant.
 #pragma once
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,14 @@ struct Bracket {
   bool clamped = false;
 };
 Bracket bracket(const std::vector<double>& grid, double x);
+// Cell i of g holding x (g[i] <= x < g[i+1], or x = g.back() in the last cell).
+inline Bracket cell(const std::vector<double>& g, std::size_t i, double x) {
+  Bracket b;
+  b.i = i;
+  b.width = g[i + 1] - g[i];
+  b.frac = (x - g[i]) / b.width;
+  return b;
+}
 
 // A grid that knows whether it is evenly spaced: then locate() is O(1) instead of a binary
 // search (the angle axes of coefficient tables usually are).
@@ -49,9 +58,16 @@ class Grid {
   // forward in small steps, e.g. along a run's time), else by locate(); *hint becomes the
   // bracket's cell. Any value of *hint gives the same result: a stale one (from another
   // grid, or out of range) only costs the search.
-  Bracket locate(const std::vector<double>& g, double x, std::size_t* hint) const;
+  // The cell with g[i] <= x < g[i+1] is bracket()'s (at x = g[0] too: cell 0, fraction 0,
+  // not clamped), so cell *hint is tried here and the rest is near().
+  Bracket locate(const std::vector<double>& g, double x, std::size_t* hint) const {
+    const std::size_t n = g.size(), h = *hint;
+    if (n >= 2 && h <= n - 2 && g[h] <= x && x < g[h + 1]) return cell(g, h, x);
+    return near(g, x, hint);
+  }
 
  private:
+  Bracket near(const std::vector<double>& g, double x, std::size_t* hint) const;
   bool uniform_ = false;
   double inv_step_ = 0.0;
 };
@@ -84,6 +100,47 @@ class Table1D {
 
  private:
   std::vector<double> x_, y_;
+  Grid gx_;
+};
+
+// The columns of one input table on its abscissa, stored row by row (row i holds every
+// column at x[i]; an absent column reads 0): one search and one pass over two adjacent rows
+// read them all (FlightModel's lookups, once per right-hand-side evaluation). Each value is
+// Table1D::value_at's for that column, to the last bit.
+class ColumnTable {
+ public:
+  ColumnTable() = default;
+  // Every column has x.size() values, or none (absent). Throws std::invalid_argument as
+  // Table1D does.
+  ColumnTable(std::vector<double> x, const std::vector<const std::vector<double>*>& columns);
+
+  bool empty() const { return x_.empty(); }
+  std::size_t size() const { return x_.size(); }
+  std::size_t columns() const { return k_; }
+  const std::vector<double>& x() const { return x_; }
+  double front_x() const { return x_.front(); }
+  double back_x() const { return x_.back(); }
+  double value(std::size_t row, std::size_t column) const { return rows_[row * k_ + column]; }
+
+  Bracket locate(double x) const { return gx_.locate(x_, x); }
+  Bracket locate(double x, std::size_t* hint) const { return gx_.locate(x_, x, hint); }
+  // out[j] = column j at b (b from locate), for every column; K must be columns() (the
+  // count known where the table is built, so that the loop is unrolled).
+  template <std::size_t K>
+  void values_at(const Bracket& b, double (&out)[K]) const {
+    if (K != k_) throw std::logic_error("ColumnTable::values_at: K is not the table's column count");
+    if (x_.size() == 1) {
+      for (std::size_t j = 0; j < K; ++j) out[j] = rows_[j];
+      return;
+    }
+    const double* lo = rows_.data() + b.i * K;
+    const double* hi = lo + K;
+    for (std::size_t j = 0; j < K; ++j) out[j] = lo[j] + b.frac * (hi[j] - lo[j]);
+  }
+
+ private:
+  std::vector<double> x_, rows_;
+  std::size_t k_ = 0;
   Grid gx_;
 };
 
