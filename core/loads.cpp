@@ -152,6 +152,11 @@ LoadModel::InducedCoefficients LoadModel::induced(const FlightCondition& fc, dou
 }
 
 Loads LoadModel::evaluate(const FlightCondition& fc, const LoadState& s) const {
+  static const MachBrackets kNoTables;  // the linear model searches no table
+  return model_ == AeroModel::nonlinear ? evaluate(fc, s, mach_brackets(fc.mach)) : evaluate(fc, s, kNoTables);
+}
+
+Loads LoadModel::evaluate(const FlightCondition& fc, const LoadState& s, const MachBrackets& mb) const {
   Loads out;
   const double qA = fc.qbar_pa * fc.area_m2;
   const double d = fc.diameter_m;
@@ -162,7 +167,6 @@ Loads LoadModel::evaluate(const FlightCondition& fc, const LoadState& s) const {
 
   // Principal aerodynamics per body plane: F = -qA (C_N(beta) + i C_N(alpha)) at the
   // reference station; pure moment qA d (C_m(alpha) - i C_m(beta)) about it.
-  const MachBrackets mb = mach_brackets(fc.mach);
   const PlaneCoefficients pa = plane(fc, alpha, mb, &out.clamps);
   const PlaneCoefficients pb = plane(fc, beta, mb, &out.clamps);
   const cplx f_aero = -qA * cplx(pb.c_n, pa.c_n);

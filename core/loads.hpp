@@ -99,6 +99,8 @@ class LoadModel {
                               const MachBrackets& mb, std::uint32_t* clamps = nullptr, bool with_roll = true) const;
 
  private:
+  // evaluate() with the Mach searches of the tables done (none for the linear model).
+  Loads evaluate(const FlightCondition& fc, const LoadState& s, const MachBrackets& mb) const;
   Fins fins_;
   Asymmetries asym_;
   // The asymmetries as phasors, computed once (docs/physics.md §1): Delta = dcg e^{i Gamma},

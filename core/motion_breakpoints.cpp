@@ -32,12 +32,14 @@ void mach_crossings(const FlightModel& flight, const std::vector<double>& knots,
                     std::vector<double>* out) {
   if (knots.size() < 2 || levels.empty()) return;
   std::vector<double> mach(knots.size());
-  for (std::size_t i = 0; i < knots.size(); ++i) mach[i] = flight.at(knots[i]).mach;
+  FlightModel::Cursor cursor;  // the knots are sorted, and each root lies between two
+  auto mach_at = [&](double t) { return flight.at(t, Limit::after, &cursor).mach; };
+  for (std::size_t i = 0; i < knots.size(); ++i) mach[i] = mach_at(knots[i]);
   for (std::size_t i = 0; i + 1 < knots.size(); ++i)
     for (const double m : levels) {
       const double a = mach[i] - m, b = mach[i + 1] - m;
       if (!std::isfinite(a) || !std::isfinite(b) || a == 0.0 || b == 0.0 || (a < 0) == (b < 0)) continue;
-      auto offset = [&](double t) { return flight.at(t).mach - m; };
+      auto offset = [&](double t) { return mach_at(t) - m; };
       const double t = roots::illinois(offset, knots[i], a, knots[i + 1], b).x;
       if (t > knots[i] && t < knots[i + 1]) out->push_back(t);
     }

@@ -36,18 +36,20 @@ double alpha_t_scale(const FlightCondition& fc0, const Asymmetries& a, const Mot
 double quasi_steady_trim_peak(const FlightModel& flight, double t0, double t1, const Asymmetries& a, double cant_rad,
                               const MotionState& s0, bool hold_spin) {
   std::vector<double> ts;
+  std::vector<FlightCondition> fcs;
+  FlightModel::Cursor cursor;
   for (const double t : flight.trajectory_times())
-    if (t >= t0 && t <= t1) ts.push_back(t);
+    if (t >= t0 && t <= t1) ts.push_back(t), fcs.push_back(flight.at(t, Limit::after, &cursor));
   std::vector<double> ps(ts.size());
   for (std::size_t i = 0; i < ts.size(); ++i) {
-    const double p = hold_spin ? s0.p : flight.at(ts[i]).p_ss(cant_rad);
+    const double p = hold_spin ? s0.p : fcs[i].p_ss(cant_rad);
     ps[i] = std::isfinite(p) ? p : s0.p;
   }
   double peak = 0;
   for (std::size_t i = 0; i < ts.size(); ++i) {
     const std::size_t lo = i > 0 ? i - 1 : i, hi = i + 1 < ts.size() ? i + 1 : i;
     const double pdot = hi > lo ? (ps[hi] - ps[lo]) / (ts[hi] - ts[lo]) : 0.0;
-    const double trim = std::abs(linear_steady_trim(flight.at(ts[i]), a, ps[i], pdot));
+    const double trim = std::abs(linear_steady_trim(fcs[i], a, ps[i], pdot));
     if (std::isfinite(trim)) peak = std::max(peak, trim);
   }
   return peak;

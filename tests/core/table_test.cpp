@@ -74,6 +74,43 @@ TEST(Table2D, RejectsBadShape) {
   EXPECT_THROW(Table2D({0.0, 1.0}, {1.0, 0.0}, {1, 2, 3, 4}), std::invalid_argument);
 }
 
+// A ColumnTable reads each column as its own Table1D does, to the bit (inside, at nodes,
+// clamped outside, from any hint); an absent column reads 0; a one-row table is constant.
+TEST(ColumnTable, EachColumnEqualsItsTable1D) {
+  const std::vector<double> xs{0.0, 1.0, 2.5, 7.0, 7.3};
+  const std::vector<double> a{1.0, -2.0, 0.5, 4.0, 1e-3}, b{0.1, 0.2, 0.3, 0.4, 0.7}, absent;
+  const ColumnTable tab(xs, {&a, &absent, &b});
+  const Table1D ta(xs, a), tb(xs, b);
+  ASSERT_EQ(tab.columns(), 3u);
+  std::size_t hint = 3;
+  for (int k = -10; k <= 90; ++k) {
+    const double x = 0.1 * k;
+    double v[3] = {-1, -1, -1}, w[3] = {-1, -1, -1};
+    const Bracket bx = tab.locate(x);
+    tab.values_at(bx, v);
+    tab.values_at(tab.locate(x, &hint), w);
+    EXPECT_EQ(v[0], ta(x)) << x;
+    EXPECT_EQ(v[1], 0.0) << x;
+    EXPECT_EQ(v[2], tb(x)) << x;
+    for (int j = 0; j < 3; ++j) EXPECT_EQ(v[j], w[j]) << x;
+    EXPECT_EQ(bx.clamped, ta.at(x).clamped) << x;
+  }
+  const std::vector<double> one_x{2.0}, one_y{9.0};
+  const ColumnTable one(one_x, {&one_y});
+  double c[1] = {0};
+  one.values_at(one.locate(-4.0), c);
+  EXPECT_EQ(c[0], 9.0);
+  double wrong[2];
+  EXPECT_THROW(tab.values_at(tab.locate(1.0), wrong), std::logic_error);
+}
+
+TEST(ColumnTable, RejectsWhatTable1DRejects) {
+  const std::vector<double> xs{0.0, 1.0}, short_column{1.0}, nan_column{1.0, std::nan("")}, back{1.0, 0.0};
+  EXPECT_THROW(ColumnTable(xs, {&short_column}), std::invalid_argument);
+  EXPECT_THROW(ColumnTable(xs, {&nan_column}), std::invalid_argument);
+  EXPECT_THROW(ColumnTable(back, {&xs}), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace rollres::core
 
