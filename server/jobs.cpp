@@ -27,6 +27,8 @@ struct JobManager::Running {
   // taken over (nothing may be written), or the drain.
   bool job_stopped = false, lease_lost = false, shutdown = false;
   bool limit_requested = false;
+  // Cancelled to give a reserved worker back to a synchronous request (yield_locked).
+  bool yielded = false;
 };
 
 namespace {
@@ -145,8 +147,13 @@ std::string JobManager::metrics_text() const {
   line("rollres_store_up", "gauge", "1 when the job store could be reached and written at its last use.",
        store_.healthy() ? "1" : "0");
   line("rollres_shards_running", "gauge", "Job shards running in this process.", std::to_string(running));
-  line("rollres_shard_workers", "gauge", "Workers that may run job shards (the rest are reserved for synchronous requests).",
+  line("rollres_shard_workers", "gauge",
+       "Workers that may run job shards at any time (the rest are reserved for synchronous requests, and run shards "
+       "only while none waits).",
        std::to_string(shard_capacity_));
+  line("rollres_shard_yields_total", "counter",
+       "Shards a reserved worker gave back to a synchronous request (released to run again; no interruption counts).",
+       std::to_string(yields_.load()));
   line("rollres_shard_reclaims_total", "counter", "Shards claimed from a holder whose lease had expired (it died).",
        std::to_string(reclaims_.load()));
   line("rollres_shard_leases_lost_total", "counter",
@@ -291,11 +298,35 @@ std::optional<JobRecord> JobManager::cancel(const std::string& id, milliseconds 
 void JobManager::run_sync(std::function<void()> task) {
   std::lock_guard<std::mutex> lock(mutex_);
   sync_.push_back(std::move(task));
+  yield_locked();
   work_cv_.notify_all();
 }
 
+// Up to shard_capacity_ shards run at any time; beyond it a worker (a reserved one) borrows
+// a shard only while no synchronous task waits, and yield_locked() takes it back.
 bool JobManager::can_claim_locked() const {
-  return !draining_ && !stopping_ && !claiming_ && running_.size() < shard_capacity_;
+  if (draining_ || stopping_ || claiming_ || shard_capacity_ == 0) return false;
+  return running_.size() < shard_capacity_ || sync_.empty();
+}
+
+// Synchronous tasks beyond the workers that are free take back borrowed workers: the newest
+// shards beyond shard_capacity_ are cancelled, and run_claimed releases their leases (no
+// interruption counts; any worker resumes them from the start).
+void JobManager::yield_locked() {
+  std::size_t yielding = 0;
+  for (const auto& r : running_) yielding += r->yielded;
+  const std::size_t busy = running_.size() - yielding + sync_running_ + (claiming_ ? 1 : 0);
+  std::size_t free = threads_wanted_ > busy ? threads_wanted_ - busy : 0;
+  std::size_t borrowed = running_.size() - yielding > shard_capacity_ ? running_.size() - yielding - shard_capacity_ : 0;
+  for (auto it = running_.rbegin(); it != running_.rend() && sync_.size() > free + yielding && borrowed > 0; ++it) {
+    Running& r = **it;
+    if (r.yielded || r.cancel.load()) continue;
+    r.yielded = true;
+    r.cancel = true;
+    ++yielding;
+    --borrowed;
+    yields_.fetch_add(1);
+  }
 }
 
 void JobManager::worker_loop() {
@@ -308,9 +339,12 @@ void JobManager::worker_loop() {
     if (!sync_.empty()) {
       auto task = std::move(sync_.front());
       sync_.pop_front();
+      ++sync_running_;
       lock.unlock();
       task();  // catches its own errors (routes.cpp)
       lock.lock();
+      --sync_running_;
+      if (sync_.empty()) work_cv_.notify_all();  // borrowing is allowed again
       continue;
     }
     if (stopping_) break;
@@ -348,6 +382,7 @@ void JobManager::worker_loop() {
     auto r = std::make_shared<Running>();
     r->lease = claim->lease;
     running_.push_back(r);
+    yield_locked();  // a synchronous task that came while this worker claimed
     claim_hint_ = true;  // there may be more
     lock.unlock();
     run_claimed(r, claim->job);

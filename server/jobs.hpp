@@ -32,8 +32,11 @@
 namespace rollres::server {
 
 struct JobOptions {
-  // Analysis threads. Synchronous requests may use all of them; job shards at most
-  // workers - sync_reserved, so that a running sweep cannot starve synchronous requests.
+  // Analysis threads. Synchronous requests may use all of them; job shards workers -
+  // sync_reserved at any time, so that a running sweep cannot starve synchronous requests,
+  // and the reserved ones too while no synchronous request waits: one that arrives cancels
+  // the newest such shard, whose lease goes back (it runs again from its start). With every
+  // worker reserved no shard runs.
   // 0: one thread for synchronous requests and no shards (an API-only replica).
   std::size_t workers = 1;
   std::size_t sync_reserved = 0;
@@ -113,6 +116,7 @@ class JobManager {
   void keeper_loop();
   void on_event(const StoreEvent& e);
   bool can_claim_locked() const;
+  void yield_locked();
   void run_claimed(const std::shared_ptr<Running>& r, const JobRecord& job);
   void renew_leases();
   // Finishes `id` if it is complete, or stopped with nothing running.
@@ -136,6 +140,7 @@ class JobManager {
   std::condition_variable settled_cv_;  // a shard returned, a job was stopped or finished
   std::condition_variable keeper_cv_;
   std::deque<std::function<void()>> sync_;
+  std::size_t sync_running_ = 0;  // workers running a synchronous task
   std::vector<std::shared_ptr<Running>> running_;
   bool claim_hint_ = true;  // shards may be open: try a claim now
   bool claiming_ = false;   // one worker claims at a time
@@ -150,7 +155,8 @@ class JobManager {
 
   mutable std::mutex log_mutex_;
   std::chrono::steady_clock::time_point last_store_log_{};
-  std::atomic<unsigned long long> leases_lost_{0}, reclaims_{0}, store_errors_{0}, finished_here_{0};
+  std::atomic<unsigned long long> leases_lost_{0}, reclaims_{0}, store_errors_{0}, finished_here_{0},
+      yields_{0};
   mutable std::atomic<std::size_t> last_queued_{0};
 };
 

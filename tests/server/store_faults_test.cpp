@@ -2,13 +2,16 @@
 // full disk makes the store unwritable, /readyz 503 and submissions 503 with Retry-After,
 // and the queue retries until space returns; a store file without a schema is refused; a
 // damaged stored result is a named 500 that the log explains, and a damaged shard is
-// computed again; a running sweep leaves the reserved worker to synchronous requests.
+// computed again; a running sweep borrows the reserved worker only while no synchronous
+// request waits.
 #include <sqlite3.h>
 #include <sys/mount.h>
 
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <functional>
+#include <utility>
 
 #include "tests/server/server_process.hpp"
 
@@ -215,11 +218,30 @@ TEST(StoreFaults, ADamagedShardResultIsComputedAgain) {
   EXPECT_NE(s.stderr_text().find("computed again"), std::string::npos) << s.stderr_text();
 }
 
-TEST(SyncReservation, ARunningSweepLeavesAWorkerToSynchronousRequests) {
+// The time a synchronous request took, and its status.
+std::pair<double, int> timed_sync_request(httplib::Client& c) {
+  const auto t0 = std::chrono::steady_clock::now();
+  auto sync = c.Post("/v1/selftest", json{{"shards", 1}, {"shard_ms", 0}}.dump(), "application/json");
+  return {std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), sync ? sync->status : 0};
+}
+
+// Waits (up to 5 s) until `pred` holds of /metrics' value `name`; returns the last value.
+double wait_for_metric(httplib::Client& c, const char* name, const std::function<bool(double)>& pred) {
+  const auto deadline = std::chrono::steady_clock::now() + 5s;
+  double v = metric(c.Get("/metrics")->body, name);
+  while (!pred(v) && std::chrono::steady_clock::now() < deadline) {
+    std::this_thread::sleep_for(10ms);
+    v = metric(c.Get("/metrics")->body, name);
+  }
+  return v;
+}
+
+TEST(SyncReservation, ASweepBorrowsTheReservedWorkerAndGivesItBackToASynchronousRequest) {
   // Two workers: one is reserved for synchronous requests (the default, a quarter rounded
-  // up), so a sweep of 30 s shards runs one at a time and a small request is answered at
-  // once instead of after a shard. By the event, not this machine's speed: a request that
-  // waited for a shard would wait some 25 s or more, and the bound (10 s) is far from both.
+  // up). While none waits, a sweep of 30 s shards runs on both; a small request cancels the
+  // borrowed shard (released, to run again) and is answered at once instead of after a
+  // shard. By the event, not this machine's speed: a request that waited for a shard would
+  // wait some 25 s or more, and the bound (10 s) is far from both.
   TempDir dir;
   ServerProcess server(dir.path(), {"--workers", "2"});
   server.start();
@@ -227,26 +249,52 @@ TEST(SyncReservation, ARunningSweepLeavesAWorkerToSynchronousRequests) {
   auto r = submit(c, json{{"shards", 4}, {"shard_ms", 30000}}.dump());
   ASSERT_TRUE(r && r->status == 202);
   const std::string location = r->get_header_value("Location");
-  poll_job(c, location, [](const json& j) { return j["state"] == "running"; });
-  // The job is marked running when its first shard is claimed, a moment before that shard
-  // counts in rollres_shards_running: wait for the count, then check it never exceeds one.
-  const auto shards_running = [&c] { return metric(c.Get("/metrics")->body, "rollres_shards_running"); };
-  const auto deadline = std::chrono::steady_clock::now() + 2s;
-  while (shards_running() < 1 && std::chrono::steady_clock::now() < deadline) std::this_thread::sleep_for(10ms);
-  const std::string metrics = c.Get("/metrics")->body;
-  EXPECT_EQ(metric(metrics, "rollres_shard_workers"), 1) << metrics;
-  EXPECT_EQ(metric(metrics, "rollres_shards_running"), 1) << metrics;
-  for (int i = 0; i < 3; ++i) {
-    EXPECT_LE(shards_running(), 1) << "a second shard took the reserved worker";
-    const auto t0 = std::chrono::steady_clock::now();
-    auto sync = c.Post("/v1/selftest", json{{"shards", 1}, {"shard_ms", 0}}.dump(), "application/json");
-    const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    ASSERT_TRUE(sync);
-    EXPECT_EQ(sync->status, 200);
+  ASSERT_EQ(wait_for_metric(c, "rollres_shards_running", [](double v) { return v >= 2; }), 2)
+      << "the reserved worker did not borrow a shard while no synchronous request waited";
+  EXPECT_EQ(metric(c.Get("/metrics")->body, "rollres_shard_workers"), 1);
+  for (int i = 1; i <= 3; ++i) {
+    const auto [waited, status] = timed_sync_request(c);
+    EXPECT_EQ(status, 200);
     EXPECT_LT(waited, 10.0) << "a synchronous request waited for a 30 s shard";
-    std::this_thread::sleep_for(300ms);
+    EXPECT_EQ(metric(c.Get("/metrics")->body, "rollres_shard_yields_total"), i);
+    EXPECT_EQ(wait_for_metric(c, "rollres_shards_running", [](double v) { return v >= 2; }), 2)
+        << "the reserved worker did not borrow a shard again";
   }
   c.Delete(location.c_str());
+}
+
+TEST(SyncReservation, AJobWhoseShardsWereYieldedFinishesWithEveryValue) {
+  // Shards of 1.5 s on two workers, and a synchronous request every 0.4 s for the job's first
+  // seconds: borrowed shards are given back and run again, and the job's result is whole.
+  TempDir dir;
+  ServerProcess server(dir.path(), {"--workers", "2"});
+  server.start();
+  auto c = server.client();
+  auto r = submit(c, json{{"shards", 6}, {"shard_ms", 1500}}.dump());
+  ASSERT_TRUE(r && r->status == 202);
+  const std::string location = r->get_header_value("Location");
+  ASSERT_EQ(wait_for_metric(c, "rollres_shards_running", [](double v) { return v >= 2; }), 2);
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(timed_sync_request(c).second, 200);
+    std::this_thread::sleep_for(400ms);
+  }
+  EXPECT_GE(metric(c.Get("/metrics")->body, "rollres_shard_yields_total"), 1);
+  const json j = poll_job(c, location, is_finished, 30000ms);
+  ASSERT_EQ(j["state"], "succeeded") << j.dump() << server.stderr_text();
+  expect_values(json::parse(c.Get((location + "/result").c_str())->body)["values"], 6);
+}
+
+TEST(SyncReservation, WithEveryWorkerReservedNoShardRuns) {
+  TempDir dir;
+  ServerProcess server(dir.path(), {"--workers", "2", "--sync-reserved-workers", "2"});
+  server.start();
+  auto c = server.client();
+  auto r = submit(c, json{{"shards", 2}, {"shard_ms", 0}}.dump());
+  ASSERT_TRUE(r && r->status == 202);
+  std::this_thread::sleep_for(1500ms);  // idle workers poll at least every 2 s; claims are at once
+  EXPECT_EQ(metric(c.Get("/metrics")->body, "rollres_shard_workers"), 0);
+  EXPECT_EQ(metric(c.Get("/metrics")->body, "rollres_shards_completed_total"), 0);
+  EXPECT_EQ(timed_sync_request(c).second, 200);
 }
 
 }  // namespace
