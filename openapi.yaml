@@ -1009,7 +1009,12 @@ paths:
         `rollres_http_request_duration_seconds{route}` (histogram), `rollres_jobs_queued`
         (the queue depth), `rollres_jobs_running`, `rollres_sync_requests_queued`,
         `rollres_workers`, `rollres_job_duration_seconds{analysis,state}` (histogram),
-        `rollres_shards_completed_total` and `rollres_integrator_steps_total`.
+        `rollres_shards_completed_total`, `rollres_integrator_steps_total`,
+        `rollres_motion_runs_total`, and the store's: `rollres_store_up`,
+        `rollres_shards_running`, `rollres_shard_workers` (the workers that may run shards at
+        any time), `rollres_shard_yields_total` (shards a reserved worker gave back to a
+        synchronous request), `rollres_shard_reclaims_total`,
+        `rollres_shard_leases_lost_total`, `rollres_store_errors_total`.
       operationId: metrics
       responses:
         '200':
