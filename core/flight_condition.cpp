@@ -43,8 +43,8 @@ double FlightCondition::p_ss(double cant_rad) const {
 FlightModel::FlightModel(const Case& c) {
   const auto& tr = c.trajectory;
   altitude_form_ = tr.has_altitude();
-  static const std::vector<double> kAbsent;
-  trajectory_ = altitude_form_ ? ColumnTable(tr.time_s, {&tr.velocity_m_s, &tr.altitude_m, &kAbsent})
+  static const auto* kAbsent = new std::vector<double>();  // never destroyed (docs/architecture.md)
+  trajectory_ = altitude_form_ ? ColumnTable(tr.time_s, {&tr.velocity_m_s, &tr.altitude_m, kAbsent})
                                : ColumnTable(tr.time_s, {&tr.velocity_m_s, &tr.qbar_pa, &tr.mach});
   const auto& m = c.vehicle.mass;
   mass_ = ColumnTable(m.time_s, {&m.mass_kg, &m.pitch_inertia_kg_m2, &m.roll_inertia_kg_m2, &m.x_cg_m});
