@@ -88,15 +88,6 @@ class Table1D {
 
   Sample1D at(double x) const;
   double operator()(double x) const { return at(x).value; }
-  // Tables on one abscissa (the columns of one input table) share one search: locate
-  // once, then read each column at the bracket. b must come from a table whose x() equals
-  // this one's.
-  Bracket locate(double x) const { return gx_.locate(x_, x); }
-  Bracket locate(double x, std::size_t* hint) const { return gx_.locate(x_, x, hint); }
-  double value_at(const Bracket& b) const {
-    if (x_.size() == 1) return y_[0];
-    return y_[b.i] + b.frac * (y_[b.i + 1] - y_[b.i]);
-  }
 
  private:
   std::vector<double> x_, y_;
@@ -106,7 +97,7 @@ class Table1D {
 // The columns of one input table on its abscissa, stored row by row (row i holds every
 // column at x[i]; an absent column reads 0): one search and one pass over two adjacent rows
 // read them all (FlightModel's lookups, once per right-hand-side evaluation). Each value is
-// Table1D::value_at's for that column, to the last bit.
+// Table1D::at's for that column, to the last bit.
 class ColumnTable {
  public:
   ColumnTable() = default;

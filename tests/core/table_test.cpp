@@ -203,19 +203,5 @@ TEST(Table2D, SharedSearchesEqualTheFullLookup) {
   EXPECT_FALSE(t.same_x(single));
 }
 
-// One search per input table (Table1D::locate + value_at) equals the lookup per column.
-TEST(Table1D, SharedSearchEqualsTheLookup) {
-  const std::vector<double> xs{0.0, 1.0, 2.5, 7.0};
-  const Table1D a(xs, {1.0, -2.0, 0.5, 4.0}), b(xs, {0.1, 0.2, 0.3, 0.4}), one({2.0}, {9.0});
-  for (int k = -10; k <= 90; ++k) {
-    const double x = 0.1 * k;
-    const Bracket bx = a.locate(x);
-    EXPECT_EQ(a.value_at(bx), a(x)) << x;
-    EXPECT_EQ(b.value_at(bx), b(x)) << x;
-    EXPECT_EQ(bx.clamped, a.at(x).clamped) << x;
-    EXPECT_EQ(one.value_at(one.locate(x)), 9.0);
-  }
-}
-
 }  // namespace
 }  // namespace rollres::core

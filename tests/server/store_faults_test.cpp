@@ -236,6 +236,15 @@ double wait_for_metric(httplib::Client& c, const char* name, const std::function
   return v;
 }
 
+// Submits a selftest sweep to a server with two workers and waits until both run its shards
+// (the reserved one borrowed one); its Location, or "" when either did not happen.
+std::string submit_on_both_workers(httplib::Client& c, int shards, int shard_ms) {
+  auto r = submit(c, json{{"shards", shards}, {"shard_ms", shard_ms}}.dump());
+  if (!r || r->status != 202) return "";
+  if (wait_for_metric(c, "rollres_shards_running", [](double v) { return v >= 2; }) != 2) return "";
+  return r->get_header_value("Location");
+}
+
 TEST(SyncReservation, ASweepBorrowsTheReservedWorkerAndGivesItBackToASynchronousRequest) {
   // Two workers: one is reserved for synchronous requests (the default, a quarter rounded
   // up). While none waits, a sweep of 30 s shards runs on both; a small request cancels the
@@ -246,11 +255,8 @@ TEST(SyncReservation, ASweepBorrowsTheReservedWorkerAndGivesItBackToASynchronous
   ServerProcess server(dir.path(), {"--workers", "2"});
   server.start();
   auto c = server.client();
-  auto r = submit(c, json{{"shards", 4}, {"shard_ms", 30000}}.dump());
-  ASSERT_TRUE(r && r->status == 202);
-  const std::string location = r->get_header_value("Location");
-  ASSERT_EQ(wait_for_metric(c, "rollres_shards_running", [](double v) { return v >= 2; }), 2)
-      << "the reserved worker did not borrow a shard while no synchronous request waited";
+  const std::string location = submit_on_both_workers(c, 4, 30000);
+  ASSERT_NE(location, "") << "the reserved worker did not borrow a shard while no synchronous request waited";
   EXPECT_EQ(metric(c.Get("/metrics")->body, "rollres_shard_workers"), 1);
   for (int i = 1; i <= 3; ++i) {
     const auto [waited, status] = timed_sync_request(c);
@@ -270,10 +276,8 @@ TEST(SyncReservation, AJobWhoseShardsWereYieldedFinishesWithEveryValue) {
   ServerProcess server(dir.path(), {"--workers", "2"});
   server.start();
   auto c = server.client();
-  auto r = submit(c, json{{"shards", 6}, {"shard_ms", 1500}}.dump());
-  ASSERT_TRUE(r && r->status == 202);
-  const std::string location = r->get_header_value("Location");
-  ASSERT_EQ(wait_for_metric(c, "rollres_shards_running", [](double v) { return v >= 2; }), 2);
+  const std::string location = submit_on_both_workers(c, 6, 1500);
+  ASSERT_NE(location, "");
   for (int i = 0; i < 6; ++i) {
     EXPECT_EQ(timed_sync_request(c).second, 200);
     std::this_thread::sleep_for(400ms);
